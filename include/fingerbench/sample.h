@@ -1,0 +1,20 @@
+/* sample.h - one row of output: the state and everything derived from it at one model time.
+ * These are the columns of MODEL.md section 7, in display units (deg, mm). */
+#ifndef FINGERBENCH_SAMPLE_H
+#define FINGERBENCH_SAMPLE_H
+
+typedef struct fb_sample {
+    double t;
+    double power;  /* W/cm; 0 in force-input mode */
+    double temp;   /* K above ambient; 0 in force-input mode */
+    double force;  /* N, the muscle's (or the scheduled) force, may be negative */
+    double tendon; /* N, max(force, 0) */
+    double tau[3]; /* N m */
+    double q_deg[3];
+    double w_degs[3];
+    double joint_mm[4][2]; /* base, PIP, DIP, fingertip */
+    double defl_mm;
+    int on_stop[3]; /* -1 on the lower stop, +1 on the upper, 0 free */
+} fb_sample;
+
+#endif

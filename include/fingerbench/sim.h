@@ -1,0 +1,63 @@
+/* sim.h - the coupled nine-state muscle-tendon-finger system on gsl_odeiv2, sampled on a grid.
+ * Advance it by slices of model time; change settings or input between slices without losing state. */
+#ifndef FINGERBENCH_SIM_H
+#define FINGERBENCH_SIM_H
+
+#include "fingerbench/config.h"
+#include "fingerbench/error.h"
+#include "fingerbench/finger.h"
+#include "fingerbench/sample.h"
+#include "fingerbench/schedule.h"
+#include "fingerbench/summary.h"
+
+typedef enum fb_input_mode { FB_INPUT_POWER, FB_INPUT_FORCE } fb_input_mode;
+
+typedef struct fb_sim_stats {
+    unsigned long rhs_evals;
+    unsigned long steps;    /* accepted and rejected, as GSL's evolve counts them */
+    unsigned long restarts; /* stepper restarts at edges, events and changes */
+    unsigned long events;   /* tendon slack/taut and stop contact changes located */
+    double last_event_t;
+} fb_sim_stats;
+
+typedef struct fb_sim fb_sim;
+
+/* Called for each grid sample as the run leaves its time (so a change made at that very time
+ * shows in it: inputs are right-continuous). */
+typedef void (*fb_sample_sink)(const fb_sample *sample, void *user);
+
+fb_sim *sim_create(const fb_config *cfg, fb_error *err);
+void sim_destroy(fb_sim *sim);
+
+/* A live change: the state and time are kept, the stepper restarts. Refused whole if invalid. */
+int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err);
+const fb_config *sim_config(const fb_sim *sim);
+
+/* Replaces the input (the schedule is copied); power and force modes exclude each other. */
+int sim_set_input(fb_sim *sim, fb_input_mode mode, const fb_schedule *schedule, fb_error *err);
+fb_input_mode sim_input_mode(const fb_sim *sim);
+const fb_schedule *sim_input(const fb_sim *sim);
+
+/* Rest state at t = 0, summary and statistics cleared; settings and input kept. */
+void sim_reset(fb_sim *sim);
+
+/* Sets the joint angles and velocities (rad, rad/s) at the present time. */
+int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err);
+
+/* Integrates to t_end (>= now), emitting the grid samples in [now, t_end). On a solver failure
+ * or a non-finite state, stops at the last good state and returns -1 with the reason. */
+int sim_advance_to(fb_sim *sim, double t_end, fb_error *err);
+int sim_advance(fb_sim *sim, double dt, fb_error *err);
+
+/* Emits the sample at the present time if it is a grid time not emitted yet: the end of a trace. */
+void sim_flush(fb_sim *sim);
+
+double sim_time(const fb_sim *sim);
+void sim_sample_now(const fb_sim *sim, fb_sample *out);
+double sim_energy(const fb_sim *sim);
+const fb_finger *sim_finger(const fb_sim *sim);
+const fb_summary *sim_summary(const fb_sim *sim);
+fb_sim_stats sim_stats(const fb_sim *sim);
+void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user);
+
+#endif

@@ -1,0 +1,32 @@
+/* summary.h - per-run figures folded from the sampled trace: peaks, minima, t90, finals.
+ * t90 needs the final peak, so the running maxima are kept as they rise. */
+#ifndef FINGERBENCH_SUMMARY_H
+#define FINGERBENCH_SUMMARY_H
+
+#include "fingerbench/sample.h"
+
+typedef struct fb_rise {
+    double *t, *value;
+    int count, cap;
+} fb_rise;
+
+typedef struct fb_summary {
+    long count;
+    double q_peak[3], q_min[3];
+    double w_peak[3], w_min[3];
+    double defl_peak, defl_peak_t;
+    fb_sample final;
+    fb_rise rise[3];
+} fb_summary;
+
+void summary_init(fb_summary *s);
+void summary_free(fb_summary *s);
+
+/* Folds one sample in; -1 only when memory for the rise record runs out. */
+int summary_add(fb_summary *s, const fb_sample *sample);
+
+/* The first sample time at which angle `joint` reached 90 % of its peak; NAN if the peak
+ * is not positive or no sample was taken. */
+double summary_t90(const fb_summary *s, int joint);
+
+#endif

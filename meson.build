@@ -1,0 +1,21 @@
+project('fingerbench', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>=0.63',
+  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_DEFAULT_SOURCE', language : 'c')
+
+# Found here, before any target needs them, so that a missing -dev package
+# fails the setup step with its name rather than a later link error.
+gsl_dep = dependency('gsl')
+ncurses_dep = dependency('ncursesw')
+readline_dep = dependency('readline')
+threads_dep = dependency('threads')
+m_dep = cc.find_library('m', required : false)
+
+inc = include_directories('include')
+
+subdir('src')
+subdir('tests')

@@ -1,0 +1,373 @@
+#include "fingerbench/params.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+#define DEG (M_PI / 180.0)
+#define FIELD(member) offsetof(fb_config, member)
+
+static const char *const VARIANT_WORDS[] = {"full", "paper", NULL};
+static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4",
+                                            "msbdf", "rk4imp", "bsimp", NULL};
+
+static double *field_of(fb_config *cfg, const fb_param *p)
+{
+    return (double *)((char *)cfg + p->offset) + p->index;
+}
+
+static double get_field(const fb_config *cfg, const fb_param *p)
+{
+    return field_of((fb_config *)cfg, p)[0];
+}
+
+static void put_field(fb_config *cfg, const fb_param *p, double si)
+{
+    field_of(cfg, p)[0] = si;
+}
+
+static double get_switch(const fb_config *cfg, const fb_param *p)
+{
+    return *(const bool *)((const char *)cfg + p->offset) ? 1.0 : 0.0;
+}
+
+static void put_switch(fb_config *cfg, const fb_param *p, double on)
+{
+    *(bool *)((char *)cfg + p->offset) = on != 0.0;
+}
+
+static double get_thickness(const fb_config *cfg, const fb_param *p)
+{
+    (void)p;
+    return cfg->thickness_m[0];
+}
+
+static void put_all_thickness(fb_config *cfg, const fb_param *p, double si)
+{
+    (void)p;
+    for (int i = 0; i < 3; i++)
+        cfg->thickness_m[i] = si;
+}
+
+static double get_stiffness(const fb_config *cfg, const fb_param *p)
+{
+    double k = NAN;
+    return config_joint_stiffness(cfg, p->index, &k, NULL) ? NAN : k;
+}
+
+static void put_stiffness(fb_config *cfg, const fb_param *p, double si)
+{
+    cfg->stiffness_source[p->index] = FB_STIFFNESS_FIXED;
+    cfg->stiffness_fixed[p->index] = si;
+    snprintf(cfg->stiffness_label[p->index], sizeof cfg->stiffness_label[p->index], "set");
+}
+
+static double get_com(const fb_config *cfg, const fb_param *p)
+{
+    return config_com(cfg, p->index);
+}
+
+static void put_com(fb_config *cfg, const fb_param *p, double si)
+{
+    cfg->com_fraction[p->index] = si / cfg->length_m[p->index];
+}
+
+static double get_inertia(const fb_config *cfg, const fb_param *p)
+{
+    return config_inertia(cfg, p->index);
+}
+
+/* Setting one inertia ends the physical preset's derivation for all three, keeping the others
+ * at the values they had. */
+static void put_inertia(fb_config *cfg, const fb_param *p, double si)
+{
+    for (int i = 0; i < 3; i++)
+        cfg->inertia_kgm2[i] = config_inertia(cfg, i);
+    cfg->inertia_from_links = false;
+    cfg->inertia_kgm2[p->index] = si;
+}
+
+static double get_pitch(const fb_config *cfg, const fb_param *p)
+{
+    (void)p;
+    return spiral_pitch(&cfg->spiral);
+}
+
+static void put_pitch(fb_config *cfg, const fb_param *p, double si)
+{
+    (void)p;
+    cfg->spiral.outer_radius_m = cfg->spiral.inner_radius_m + si * cfg->spiral.turns;
+}
+
+static double get_variant(const fb_config *cfg, const fb_param *p)
+{
+    (void)p;
+    return cfg->variant;
+}
+
+static void put_variant(fb_config *cfg, const fb_param *p, double v)
+{
+    (void)p;
+    cfg->variant = (fb_variant)(int)v;
+}
+
+static double get_stepper(const fb_config *cfg, const fb_param *p)
+{
+    (void)p;
+    return cfg->stepper;
+}
+
+static void put_stepper(fb_config *cfg, const fb_param *p, double v)
+{
+    (void)p;
+    cfg->stepper = (fb_stepper)(int)v;
+}
+
+#define NUM(n, d, lo, hi, member, idx, src, desc)                                                 \
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), idx, NULL, get_field, put_field}
+#define CUSTOM(n, d, lo, hi, idx, get, put, src, desc)                                            \
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, 0, idx, NULL, get, put}
+#define SWITCH(n, member, src, desc)                                                              \
+    {n, FB_PARAM_SWITCH, FB_DIM_NONE, 0, 1, desc, src, FIELD(member), 0, NULL, get_switch,        \
+     put_switch}
+#define PER_JOINT(macro, stem) macro(stem "1", 0), macro(stem "2", 1), macro(stem "3", 2)
+
+#define T_(n, i) NUM(n, FB_DIM_LENGTH, 0.05e-3, 5e-3, thickness_m, i, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of this joint")
+#define K_(n, i) CUSTOM(n, FB_DIM_STIFFNESS, 1e-9, 100.0, i, get_stiffness, put_stiffness, "from the stiffness convention", "spring stiffness of this joint (setting it fixes the value)")
+#define M_(n, i) NUM(n, FB_DIM_MASS, 1e-6, 1.0, mass_kg, i, "paper Table 2", "mass of this link")
+#define L_(n, i) NUM(n, FB_DIM_LENGTH, 1e-3, 0.5, length_m, i, "paper Table 2", "length of this link")
+#define LC_(n, i) CUSTOM(n, FB_DIM_LENGTH, 1e-5, 0.5, i, get_com, put_com, "MODEL.md (l/2)", "distance from the joint to this link's centre of mass")
+#define I_(n, i) CUSTOM(n, FB_DIM_INERTIA, 1e-14, 1.0, i, get_inertia, put_inertia, "paper Table 2, or m l^2/12 in the physical preset", "moment of inertia of this link about its centre of mass")
+#define QMIN_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_min_rad, i, "our choice (MODEL.md)", "lower joint limit")
+#define QMAX_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_max_rad, i, "our choice (MODEL.md)", "upper joint limit")
+#define SHARE_(n, member, idx) NUM(n, FB_DIM_RATIO, 0.0, 1.0, share, idx, "paper Eq. 10 (fitted)", "share of the tendon torque at " member)
+#define TF_(n, member, lo, desc) NUM(n, FB_DIM_NONE, lo, 1e6, muscle.member, 0, "paper Eq. 6", desc)
+
+static const fb_param TABLE[] = {
+    {"material", FB_PARAM_MATERIAL, FB_DIM_NONE, 0, 0, "spring material (abs, nylon, pla, petg, tpu or defined)", "paper Table 1 / typical", 0, 0, NULL, NULL, NULL},
+    CUSTOM("thickness", FB_DIM_LENGTH, 0.05e-3, 5e-3, 0, get_thickness, put_all_thickness, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of all three joints"),
+    PER_JOINT(T_, "t"),
+    PER_JOINT(K_, "k"),
+    NUM("r0", FB_DIM_LENGTH, 0.5e-3, 0.1, spiral.inner_radius_m, 0, "paper Fig. 1", "spiral inner radius (geometry convention)"),
+    NUM("rout", FB_DIM_LENGTH, 1e-3, 0.2, spiral.outer_radius_m, 0, "paper Fig. 1", "spiral outer radius (geometry convention)"),
+    NUM("turns", FB_DIM_NONE, 0.25, 50.0, spiral.turns, 0, "paper Fig. 1 (3 turns)", "spiral turns n (geometry convention)"),
+    CUSTOM("pitch", FB_DIM_LENGTH, 0.05e-3, 0.1, 0, get_pitch, put_pitch, "derived: (rout - r0) / turns", "radial gap per turn; setting it moves rout"),
+    NUM("width", FB_DIM_LENGTH, 0.1e-3, 0.05, spiral.width_m, 0, "our choice (not in the paper)", "spring strip width h (geometry convention)"),
+    PER_JOINT(M_, "m"),
+    PER_JOINT(L_, "l"),
+    PER_JOINT(LC_, "lc"),
+    PER_JOINT(I_, "i"),
+    NUM("damping", FB_DIM_ROT_DAMPING, 0.0, 1.0, damping, 0, "paper Table 2", "joint damping c_d, every joint"),
+    NUM("e", FB_DIM_LENGTH, 0.1e-3, 0.05, offset_m, 0, "paper Table 2", "tendon offset distance e"),
+    SHARE_("alpha", "MCP", 0),
+    SHARE_("beta", "PIP", 1),
+    SHARE_("gamma", "DIP", 2),
+    NUM("g", FB_DIM_ACCEL, 0.0, 100.0, gravity, 0, "standard gravity", "gravitational acceleration"),
+    SWITCH("gravity", gravity_on, "MODEL.md (on)", "gravity on or off"),
+    NUM("phi0", FB_DIM_ANGLE, -M_PI, M_PI, phi0_rad, 0, "paper (0: horizontal)", "base direction from the horizontal"),
+    SWITCH("limits", limits_on, "MODEL.md (on; off in the paper preset)", "joint stops on or off"),
+    PER_JOINT(QMIN_, "qmin"),
+    PER_JOINT(QMAX_, "qmax"),
+    NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 1e3, stop_stiffness, 0, "our choice (MODEL.md)", "stiffness of a joint stop"),
+    NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (MODEL.md)", "damping of a joint stop"),
+    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "MODEL.md", 0, 0, VARIANT_WORDS, get_variant, put_variant},
+    TF_("tf1_n1", tf1_n1, -1e6, "TF1 numerator, s coefficient"),
+    TF_("tf1_n0", tf1_n0, -1e6, "TF1 numerator, constant"),
+    TF_("tf1_d1", tf1_d1, 0.0, "TF1 denominator, s coefficient"),
+    TF_("tf1_d0", tf1_d0, 1e-9, "TF1 denominator, constant (> 0: a stable muscle)"),
+    TF_("tf2_n1", tf2_n1, -1e6, "TF2 numerator, s coefficient"),
+    TF_("tf2_n0", tf2_n0, -1e6, "TF2 numerator, constant"),
+    TF_("tf2_d0", tf2_d0, 1e-9, "TF2 pole magnitude (> 0)"),
+    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 6, "GSL stepper (explicit rkf45/rkck/rk8pd/rk4, implicit msbdf/rk4imp/bsimp)", "our choice", 0, 0, STEPPER_WORDS, get_stepper, put_stepper},
+    NUM("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, 0, "our choice", "solver relative tolerance"),
+    NUM("atol", FB_DIM_NONE, 1e-16, 1.0, atol, 0, "our choice", "solver absolute tolerance"),
+    NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "MODEL.md (100 Hz)", "output sample rate"),
+    NUM("hfixed", FB_DIM_TIME, 0.0, 1.0, fixed_step_s, 0, "our choice (0: adaptive)", "fixed solver step, no error control (0 = adaptive)"),
+    NUM("maxsteps", FB_DIM_NONE, 1e3, 1e9, max_steps_per_s, 0, "our choice", "most solver steps per model second before a run is called too stiff"),
+};
+
+enum { TABLE_COUNT = sizeof TABLE / sizeof TABLE[0] };
+
+const fb_param *params_table(int *count)
+{
+    *count = TABLE_COUNT;
+    return TABLE;
+}
+
+const fb_param *params_find(const char *name)
+{
+    for (int i = 0; i < TABLE_COUNT; i++)
+        if (strcasecmp(TABLE[i].name, name) == 0)
+            return &TABLE[i];
+    return NULL;
+}
+
+static int edit_distance(const char *a, const char *b)
+{
+    enum { MAXLEN = 32 };
+    size_t la = strlen(a), lb = strlen(b);
+    if (la >= MAXLEN || lb >= MAXLEN)
+        return MAXLEN;
+    int row[MAXLEN + 1];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= lb; j++) {
+            int up = row[j];
+            int cost = (a[i - 1] | 32) == (b[j - 1] | 32) ? 0 : 1;
+            int best = diag + cost;
+            if (up + 1 < best)
+                best = up + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+const char *params_closest(const char *name)
+{
+    const char *best = NULL;
+    int best_d = 3;
+    for (int i = 0; i < TABLE_COUNT; i++) {
+        int d = edit_distance(name, TABLE[i].name);
+        if (d < best_d) {
+            best_d = d;
+            best = TABLE[i].name;
+        }
+    }
+    return best;
+}
+
+double params_get(const fb_config *cfg, const fb_param *p)
+{
+    return p->get ? p->get(cfg, p) : NAN;
+}
+
+void params_format_range(const fb_param *p, char *out, size_t outlen)
+{
+    double scale = unit_display_scale(p->dim);
+    const char *u = unit_display(p->dim);
+    snprintf(out, outlen, "%g .. %g%s%s", p->min_si / scale, p->max_si / scale, *u ? " " : "", u);
+}
+
+int params_set_number(fb_config *cfg, const fb_param *p, double si, fb_error *err)
+{
+    char range[96];
+    params_format_range(p, range, sizeof range);
+    if (p->kind != FB_PARAM_NUMBER)
+        return fb_fail(err, "%s takes a word, not a number", p->name);
+    if (!isfinite(si))
+        return fb_fail(err, "%s must be a finite number (valid: %s)", p->name, range);
+    if (si < p->min_si || si > p->max_si) {
+        char shown[64];
+        unit_format(si, p->dim, shown, sizeof shown);
+        return fb_fail(err, "%s = %s is out of range (valid: %s)", p->name, shown, range);
+    }
+    fb_config trial = *cfg;
+    p->put(&trial, p, si);
+    if (config_check(&trial, err)) {
+        fb_error_prefix(err, "%s: ", p->name);
+        return -1;
+    }
+    *cfg = trial;
+    return 0;
+}
+
+static int word_index(const char *const *words, const char *word)
+{
+    for (int i = 0; words[i]; i++)
+        if (strcasecmp(words[i], word) == 0)
+            return i;
+    return -1;
+}
+
+static int switch_value(const char *word)
+{
+    static const char *const ON[] = {"on", "yes", "true", "1", NULL};
+    static const char *const OFF[] = {"off", "no", "false", "0", NULL};
+    if (word_index(ON, word) >= 0)
+        return 1;
+    return word_index(OFF, word) >= 0 ? 0 : -1;
+}
+
+static void join_words(const char *const *words, char *out, size_t outlen)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; words[i] && used < outlen; i++)
+        used += (size_t)snprintf(out + used, outlen - used, "%s%s", i ? ", " : "", words[i]);
+}
+
+int params_set_word(fb_config *cfg, const fb_param *p, const char *word,
+                    const fb_material_table *materials, fb_error *err)
+{
+    if (p->kind == FB_PARAM_SWITCH) {
+        int on = switch_value(word);
+        if (on < 0)
+            return fb_fail(err, "%s takes on or off, not '%s'", p->name, word);
+        p->put(cfg, p, on);
+        return 0;
+    }
+    if (p->kind == FB_PARAM_CHOICE) {
+        int i = word_index(p->choices, word);
+        if (i < 0) {
+            char list[160];
+            join_words(p->choices, list, sizeof list);
+            return fb_fail(err, "%s takes one of %s, not '%s'", p->name, list, word);
+        }
+        p->put(cfg, p, i);
+        return 0;
+    }
+    if (p->kind == FB_PARAM_MATERIAL) {
+        const fb_material *m = materials_find(materials, word);
+        if (!m) {
+            char list[256];
+            materials_list_names(materials, list, (int)sizeof list);
+            return fb_fail(err, "no material '%s' (known: %s; or `material define`)", word, list);
+        }
+        cfg->material = *m;
+        return 0;
+    }
+    return fb_fail(err, "%s takes a number", p->name);
+}
+
+int params_set_text(fb_config *cfg, const fb_param *p, const char *value, const char *unit,
+                    const fb_material_table *materials, fb_error *err)
+{
+    if (p->kind != FB_PARAM_NUMBER) {
+        if (unit)
+            return fb_fail(err, "%s takes one word, got '%s %s'", p->name, value, unit);
+        return params_set_word(cfg, p, value, materials, err);
+    }
+    double si = 0.0;
+    if (unit_parse(value, unit, p->dim, &si, err)) {
+        fb_error_prefix(err, "%s: ", p->name);
+        return -1;
+    }
+    return params_set_number(cfg, p, si, err);
+}
+
+void params_format(const fb_config *cfg, const fb_param *p, char *out, size_t outlen)
+{
+    switch (p->kind) {
+    case FB_PARAM_NUMBER:
+        unit_format(params_get(cfg, p), p->dim, out, outlen);
+        return;
+    case FB_PARAM_SWITCH:
+        snprintf(out, outlen, "%s", params_get(cfg, p) != 0.0 ? "on" : "off");
+        return;
+    case FB_PARAM_CHOICE:
+        snprintf(out, outlen, "%s", p->choices[(int)params_get(cfg, p)]);
+        return;
+    case FB_PARAM_MATERIAL:
+        snprintf(out, outlen, "%s", cfg->material.name);
+        return;
+    }
+}

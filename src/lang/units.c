@@ -1,0 +1,167 @@
+#include "fingerbench/units.h"
+
+#include <errno.h>
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct unit_word {
+    const char *word;
+    fb_dim dim;
+    double to_si;
+} unit_word;
+
+static const double DEG_RAD = M_PI / 180.0;
+
+/* The first word of each dimension is its display unit. */
+static const unit_word UNITS[] = {
+    {"mm", FB_DIM_LENGTH, 1e-3},          {"m", FB_DIM_LENGTH, 1.0},
+    {"cm", FB_DIM_LENGTH, 1e-2},          {"um", FB_DIM_LENGTH, 1e-6},
+    {"deg", FB_DIM_ANGLE, DEG_RAD},       {"rad", FB_DIM_ANGLE, 1.0},
+    {"g", FB_DIM_MASS, 1e-3},             {"kg", FB_DIM_MASS, 1.0},
+    {"mg", FB_DIM_MASS, 1e-6},            {"kgm2", FB_DIM_INERTIA, 1.0},
+    {"kg*m^2", FB_DIM_INERTIA, 1.0},      {"kgm^2", FB_DIM_INERTIA, 1.0},
+    {"gmm2", FB_DIM_INERTIA, 1e-9},       {"g*mm^2", FB_DIM_INERTIA, 1e-9},
+    {"Nm/rad", FB_DIM_STIFFNESS, 1.0},    {"N*m/rad", FB_DIM_STIFFNESS, 1.0},
+    {"Nm/deg", FB_DIM_STIFFNESS, 1.0 / DEG_RAD}, {"N*m/deg", FB_DIM_STIFFNESS, 1.0 / DEG_RAD},
+    {"mNm/rad", FB_DIM_STIFFNESS, 1e-3},  {"mNm/deg", FB_DIM_STIFFNESS, 1e-3 / DEG_RAD},
+    {"Nms/rad", FB_DIM_ROT_DAMPING, 1.0}, {"N*m*s/rad", FB_DIM_ROT_DAMPING, 1.0},
+    {"m/s^2", FB_DIM_ACCEL, 1.0},         {"m/s2", FB_DIM_ACCEL, 1.0},
+    {"GPa", FB_DIM_MODULUS, 1e9},         {"MPa", FB_DIM_MODULUS, 1e6},
+    {"kPa", FB_DIM_MODULUS, 1e3},         {"Pa", FB_DIM_MODULUS, 1.0},
+    {"g/cm3", FB_DIM_DENSITY, 1e3},       {"g/cm^3", FB_DIM_DENSITY, 1e3},
+    {"kg/m3", FB_DIM_DENSITY, 1.0},       {"kg/m^3", FB_DIM_DENSITY, 1.0},
+    {"s", FB_DIM_TIME, 1.0},              {"ms", FB_DIM_TIME, 1e-3},
+    {"us", FB_DIM_TIME, 1e-6},            {"min", FB_DIM_TIME, 60.0},
+    {"Hz", FB_DIM_FREQ, 1.0},             {"kHz", FB_DIM_FREQ, 1e3},
+    {"mHz", FB_DIM_FREQ, 1e-3},           {"W/cm", FB_DIM_POWER, 1.0},
+    {"mW/cm", FB_DIM_POWER, 1e-3},        {"W/m", FB_DIM_POWER, 1e-2},
+    {"N", FB_DIM_FORCE, 1.0},             {"mN", FB_DIM_FORCE, 1e-3},
+    {"%", FB_DIM_RATIO, 1e-2},
+};
+
+enum { UNIT_COUNT = sizeof UNITS / sizeof UNITS[0] };
+
+static const unit_word *find_unit(const char *word)
+{
+    for (int i = 0; i < UNIT_COUNT; i++)
+        if (strcmp(UNITS[i].word, word) == 0)
+            return &UNITS[i];
+    return NULL;
+}
+
+const char *unit_display(fb_dim dim)
+{
+    if (dim == FB_DIM_INERTIA)
+        return "kg m^2";
+    if (dim == FB_DIM_STIFFNESS)
+        return "N m/rad";
+    if (dim == FB_DIM_ROT_DAMPING)
+        return "N m s/rad";
+    if (dim == FB_DIM_RATIO)
+        return "";
+    for (int i = 0; i < UNIT_COUNT; i++)
+        if (UNITS[i].dim == dim)
+            return UNITS[i].word;
+    return "";
+}
+
+double unit_display_scale(fb_dim dim)
+{
+    if (dim == FB_DIM_RATIO || dim == FB_DIM_NONE)
+        return 1.0;
+    for (int i = 0; i < UNIT_COUNT; i++)
+        if (UNITS[i].dim == dim)
+            return UNITS[i].to_si;
+    return 1.0;
+}
+
+int unit_is_known(const char *word)
+{
+    return find_unit(word) != NULL;
+}
+
+void unit_list(fb_dim dim, char *out, size_t outlen)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < UNIT_COUNT && used < outlen; i++)
+        if (UNITS[i].dim == dim)
+            used += (size_t)snprintf(out + used, outlen - used, "%s%s", used ? ", " : "",
+                                     UNITS[i].word);
+    if (used == 0)
+        snprintf(out, outlen, "no unit");
+}
+
+/* strtod also reads hex, inf and nan; a value here is decimal only. */
+static size_t decimal_prefix(const char *s)
+{
+    size_t n = 0;
+    if (s[n] == '+' || s[n] == '-')
+        n++;
+    while ((s[n] >= '0' && s[n] <= '9') || s[n] == '.')
+        n++;
+    if ((s[n] == 'e' || s[n] == 'E') &&
+        ((s[n + 1] >= '0' && s[n + 1] <= '9') ||
+         ((s[n + 1] == '+' || s[n + 1] == '-') && s[n + 2] >= '0' && s[n + 2] <= '9'))) {
+        n += 2;
+        while (s[n] >= '0' && s[n] <= '9')
+            n++;
+    }
+    return n;
+}
+
+static int parse_number(const char *text, double *value, const char **rest, fb_error *err)
+{
+    size_t n = decimal_prefix(text);
+    char buf[64];
+    if (n == 0 || n >= sizeof buf || (n == 1 && (text[0] == '+' || text[0] == '-' ||
+                                                 text[0] == '.')))
+        return fb_fail(err, "'%s' is not a number", text);
+    memcpy(buf, text, n);
+    buf[n] = '\0';
+    errno = 0;
+    char *end = NULL;
+    double v = strtod(buf, &end);
+    if (*end != '\0')
+        return fb_fail(err, "'%s' is not a number", text);
+    if (errno == ERANGE || !isfinite(v))
+        return fb_fail(err, "'%s' is out of the range of numbers (too large or too small)", buf);
+    *value = v;
+    *rest = text + n;
+    return 0;
+}
+
+int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_error *err)
+{
+    double v = 0.0;
+    const char *attached = NULL;
+    if (parse_number(number, &v, &attached, err))
+        return -1;
+    if (*attached && unit)
+        return fb_fail(err, "'%s %s': two units", number, unit);
+    const char *word = *attached ? attached : unit;
+    if (!word || !*word) {
+        *si = v * unit_display_scale(dim);
+        return 0;
+    }
+    const unit_word *u = find_unit(word);
+    if (!u || u->dim != dim) {
+        char allowed[256];
+        unit_list(dim, allowed, sizeof allowed);
+        return fb_fail(err, "'%s' is not a unit for this value (use %s)", word, allowed);
+    }
+    *si = v * u->to_si;
+    if (!isfinite(*si))
+        return fb_fail(err, "'%s%s' is too large", number, unit ? unit : "");
+    return 0;
+}
+
+void unit_format(double si, fb_dim dim, char *out, size_t outlen)
+{
+    const char *u = unit_display(dim);
+    double shown = si / unit_display_scale(dim);
+    snprintf(out, outlen, "%.6g%s%s", shown, *u ? " " : "", u);
+}

@@ -1,0 +1,164 @@
+#include "fingerbench/config.h"
+
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+static const double DEG = M_PI / 180.0;
+
+static const char *const STEPPER_NAMES[FB_STEPPER_COUNT] = {
+    "rkf45", "rkck", "rk8pd", "rk4", "msbdf", "rk4imp", "bsimp",
+};
+
+static void table2_finger(fb_config *cfg)
+{
+    const double mass[3] = {5.85e-4, 4.50e-4, 3.91e-4};
+    const double length[3] = {12e-3, 9e-3, 12e-3};
+    const double inertia[3] = {6.26e-6, 5.55e-6, 6.76e-6};
+    for (int i = 0; i < 3; i++) {
+        cfg->mass_kg[i] = mass[i];
+        cfg->length_m[i] = length[i];
+        cfg->com_fraction[i] = 0.5;
+        cfg->inertia_kgm2[i] = inertia[i];
+    }
+    cfg->inertia_from_links = false;
+    cfg->damping = 1e-3;
+    cfg->offset_m = 4.5e-3;
+    cfg->share[0] = 0.25;
+    cfg->share[1] = 0.22;
+    cfg->share[2] = 0.20;
+}
+
+static void default_limits(fb_config *cfg)
+{
+    const double lo[3] = {-10.0, -5.0, -5.0};
+    const double hi[3] = {90.0, 110.0, 90.0};
+    for (int i = 0; i < 3; i++) {
+        cfg->q_min_rad[i] = lo[i] * DEG;
+        cfg->q_max_rad[i] = hi[i] * DEG;
+    }
+    cfg->stop_stiffness = 1.0;
+    cfg->stop_damping = 2e-3;
+    cfg->limits_on = true;
+}
+
+void config_defaults(fb_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg);
+    fb_material_table table;
+    materials_init(&table);
+    cfg->material = *materials_find(&table, "abs");
+    for (int i = 0; i < 3; i++) {
+        cfg->thickness_m[i] = 0.4e-3;
+        cfg->stiffness_source[i] = FB_STIFFNESS_PAPER;
+        cfg->stiffness_fixed[i] = config_table2_stiffness_measured();
+        snprintf(cfg->stiffness_label[i], sizeof cfg->stiffness_label[i], "Table 2 measured");
+    }
+    /* The Fig. 1 test spring; the width h is ours, the paper does not give one. */
+    cfg->spiral = (fb_spiral){.inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0,
+                              .width_m = 5e-3};
+    table2_finger(cfg);
+    default_limits(cfg);
+    cfg->gravity = 9.81;
+    cfg->gravity_on = true;
+    cfg->phi0_rad = 0.0;
+    cfg->variant = FB_VARIANT_FULL;
+    cfg->muscle = muscle_coeffs_paper();
+    cfg->stepper = FB_STEPPER_RKF45;
+    cfg->rtol = 1e-8;
+    cfg->atol = 1e-10;
+    cfg->sample_hz = 100.0;
+    cfg->fixed_step_s = 0.0;
+    cfg->max_steps_per_s = 2e5;
+}
+
+void config_apply_preset(fb_config *cfg, fb_preset preset)
+{
+    table2_finger(cfg);
+    default_limits(cfg);
+    if (preset == FB_PRESET_PAPER)
+        cfg->limits_on = false;
+    if (preset == FB_PRESET_PHYSICAL)
+        cfg->inertia_from_links = true;
+}
+
+int config_joint_stiffness(const fb_config *cfg, int joint, double *k, fb_error *err)
+{
+    switch (cfg->stiffness_source[joint]) {
+    case FB_STIFFNESS_PAPER:
+        *k = spring_stiffness_paper(cfg->material.youngs_pa, cfg->thickness_m[joint]);
+        return 0;
+    case FB_STIFFNESS_GEOMETRY:
+        return spring_stiffness_geometry(cfg->material.youngs_pa, cfg->thickness_m[joint],
+                                         &cfg->spiral, k, err);
+    case FB_STIFFNESS_FIXED:
+        *k = cfg->stiffness_fixed[joint];
+        return 0;
+    }
+    return fb_fail(err, "joint %d has no stiffness source", joint + 1);
+}
+
+double config_com(const fb_config *cfg, int link)
+{
+    return cfg->com_fraction[link] * cfg->length_m[link];
+}
+
+double config_inertia(const fb_config *cfg, int link)
+{
+    if (cfg->inertia_from_links)
+        return cfg->mass_kg[link] * cfg->length_m[link] * cfg->length_m[link] / 12.0;
+    return cfg->inertia_kgm2[link];
+}
+
+int config_check(const fb_config *cfg, fb_error *err)
+{
+    for (int i = 0; i < 3; i++) {
+        if (!(cfg->q_min_rad[i] < cfg->q_max_rad[i]))
+            return fb_fail(err, "joint %d: the lower limit %g deg must be below the upper %g deg",
+                           i + 1, cfg->q_min_rad[i] / DEG, cfg->q_max_rad[i] / DEG);
+        if (!(cfg->com_fraction[i] > 0.0 && cfg->com_fraction[i] <= 1.0))
+            return fb_fail(err, "link %d: the centre of mass must lie on the link (0 < lc <= l)",
+                           i + 1);
+    }
+    if (!(cfg->spiral.outer_radius_m > cfg->spiral.inner_radius_m))
+        return fb_fail(err, "spiral: the outer radius %g mm must exceed the inner %g mm",
+                       cfg->spiral.outer_radius_m * 1e3, cfg->spiral.inner_radius_m * 1e3);
+    for (int i = 0; i < 3; i++)
+        if (cfg->stiffness_source[i] == FB_STIFFNESS_GEOMETRY &&
+            !(cfg->thickness_m[i] < spiral_pitch(&cfg->spiral)))
+            return fb_fail(err, "joint %d: a %g mm strip does not fit the %g mm pitch", i + 1,
+                           cfg->thickness_m[i] * 1e3, spiral_pitch(&cfg->spiral) * 1e3);
+    return muscle_check(&cfg->muscle, err);
+}
+
+const char *config_stepper_name(fb_stepper stepper)
+{
+    return stepper < FB_STEPPER_COUNT ? STEPPER_NAMES[stepper] : "?";
+}
+
+int config_stepper_from_name(const char *name, fb_stepper *out)
+{
+    for (int i = 0; i < FB_STEPPER_COUNT; i++)
+        if (strcasecmp(name, STEPPER_NAMES[i]) == 0) {
+            *out = (fb_stepper)i;
+            return 0;
+        }
+    return -1;
+}
+
+const char *config_variant_name(fb_variant variant)
+{
+    return variant == FB_VARIANT_PAPER ? "paper" : "full";
+}
+
+double config_table2_stiffness_measured(void)
+{
+    return 6.12e-4 / DEG;
+}
+
+double config_table2_stiffness_theoretical(void)
+{
+    return 5.23e-4 / DEG;
+}

@@ -1,0 +1,117 @@
+#include "fingerbench/muscle.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
+#include <math.h>
+#include <string.h>
+
+fb_muscle_coeffs muscle_coeffs_paper(void)
+{
+    return (fb_muscle_coeffs){
+        .tf1_n1 = -2.072, .tf1_n0 = 6.622, .tf1_d1 = 2.112, .tf1_d0 = 0.1259,
+        .tf2_n1 = 0.02032, .tf2_n0 = 0.003318, .tf2_d0 = 0.2947,
+    };
+}
+
+int muscle_check(const fb_muscle_coeffs *c, fb_error *err)
+{
+    const double all[] = {c->tf1_n1, c->tf1_n0, c->tf1_d1, c->tf1_d0,
+                          c->tf2_n1, c->tf2_n0, c->tf2_d0};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        if (!isfinite(all[i]))
+            return fb_fail(err, "muscle coefficients must be finite numbers");
+    return 0;
+}
+
+void muscle_realise(const fb_muscle_coeffs *c, fb_muscle_ss *ss)
+{
+    memset(ss, 0, sizeof *ss);
+    /* TF1 in controllable canonical form: states x1 and x2 = x1'. */
+    ss->a[0][1] = 1.0;
+    ss->a[1][0] = -c->tf1_d0;
+    ss->a[1][1] = -c->tf1_d1;
+    ss->b[1] = 1.0;
+    ss->c_temp[0] = c->tf1_n0;
+    ss->c_temp[1] = c->tf1_n1;
+    /* TF2 driven by T = c_temp . x: x3' = -d0 x3 + T, F = n1 T + (n0 - n1 d0) x3. */
+    ss->a[2][0] = c->tf1_n0;
+    ss->a[2][1] = c->tf1_n1;
+    ss->a[2][2] = -c->tf2_d0;
+    ss->c_force[0] = c->tf2_n1 * c->tf1_n0;
+    ss->c_force[1] = c->tf2_n1 * c->tf1_n1;
+    ss->c_force[2] = c->tf2_n0 - c->tf2_n1 * c->tf2_d0;
+}
+
+void muscle_derivative(const fb_muscle_ss *ss, const double x[3], double power, double dx[3])
+{
+    for (int i = 0; i < 3; i++)
+        dx[i] = ss->a[i][0] * x[0] + ss->a[i][1] * x[1] + ss->a[i][2] * x[2] + ss->b[i] * power;
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+double muscle_temperature(const fb_muscle_ss *ss, const double x[3])
+{
+    return dot3(ss->c_temp, x);
+}
+
+double muscle_force(const fb_muscle_ss *ss, const double x[3])
+{
+    return dot3(ss->c_force, x);
+}
+
+double muscle_dc_gain_tf1(const fb_muscle_coeffs *c)
+{
+    return c->tf1_n0 / c->tf1_d0;
+}
+
+double muscle_dc_gain_tf2(const fb_muscle_coeffs *c)
+{
+    return c->tf2_n0 / c->tf2_d0;
+}
+
+double muscle_dc_gain_chain(const fb_muscle_coeffs *c)
+{
+    return muscle_dc_gain_tf1(c) * muscle_dc_gain_tf2(c);
+}
+
+int muscle_poles(const fb_muscle_coeffs *c, double re[3], double im[3], fb_error *err)
+{
+    const double den[3] = {c->tf1_d0, c->tf1_d1, 1.0};
+    double z[4];
+    gsl_poly_complex_workspace *ws = gsl_poly_complex_workspace_alloc(3);
+    if (!ws)
+        return fb_fail(err, "out of memory for the polynomial solver");
+    int status = gsl_poly_complex_solve(den, 3, ws, z);
+    gsl_poly_complex_workspace_free(ws);
+    if (status != GSL_SUCCESS)
+        return fb_fail(err, "TF1 poles: %s", gsl_strerror(status));
+    /* GSL leaves the order of the roots open; slowest first reads best. */
+    int slow_first = hypot(z[0], z[1]) <= hypot(z[2], z[3]);
+    for (int i = 0; i < 2; i++) {
+        int k = slow_first ? i : 1 - i;
+        re[i] = z[2 * k];
+        im[i] = z[2 * k + 1];
+    }
+    re[2] = -c->tf2_d0;
+    im[2] = 0.0;
+    return 0;
+}
+
+static double first_order_zero(double n1, double n0)
+{
+    return n1 != 0.0 ? -n0 / n1 : NAN;
+}
+
+double muscle_zero_tf1(const fb_muscle_coeffs *c)
+{
+    return first_order_zero(c->tf1_n1, c->tf1_n0);
+}
+
+double muscle_zero_tf2(const fb_muscle_coeffs *c)
+{
+    return first_order_zero(c->tf2_n1, c->tf2_n0);
+}

@@ -1,0 +1,586 @@
+/* DESIGN
+ * The state is y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3). The integration runs in segments that
+ * end at the next grid sample, the next edge of the input schedule, or the caller's end time,
+ * whichever comes first; evolve_apply lands on each end exactly.
+ *
+ * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Within a
+ * segment the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
+ * inside or above its range). After every step the regime the new state implies is compared with
+ * the frozen one; if it differs, the crossing time is located with GSL's Brent solver, each
+ * probe re-integrating the step from its start under the old regime, and the run restarts there
+ * in the new regime. So no step ever straddles a kink or an input edge. */
+#include "fingerbench/sim.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { NSTATE = 9, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
+
+static const double DEG = 180.0 / M_PI;
+static const double GRID_SNAP_S = 1e-9;
+static const double EVENT_TIME_TOL_S = 1e-12;
+
+typedef struct regime {
+    int pulling;
+    fb_stop_state stops;
+} regime;
+
+struct fb_sim {
+    fb_config cfg;
+    fb_finger finger;
+    fb_muscle_ss muscle;
+    fb_input_mode mode;
+    fb_schedule input;
+    fb_piece piece;
+    regime reg;
+    double t;
+    double y[NSTATE];
+    double h;
+    long next_sample;
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *driver;
+    fb_summary summary;
+    fb_sim_stats stats;
+    fb_sample_sink sink;
+    void *sink_user;
+};
+
+static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
+{
+    switch (s) {
+    case FB_STEPPER_RKCK:
+        return gsl_odeiv2_step_rkck;
+    case FB_STEPPER_RK8PD:
+        return gsl_odeiv2_step_rk8pd;
+    case FB_STEPPER_RK4:
+        return gsl_odeiv2_step_rk4;
+    case FB_STEPPER_MSBDF:
+        return gsl_odeiv2_step_msbdf;
+    case FB_STEPPER_RK4IMP:
+        return gsl_odeiv2_step_rk4imp;
+    case FB_STEPPER_BSIMP:
+        return gsl_odeiv2_step_bsimp;
+    case FB_STEPPER_RKF45:
+    case FB_STEPPER_COUNT:
+        break;
+    }
+    return gsl_odeiv2_step_rkf45;
+}
+
+/* The force on the tendon before the max(F, 0): the muscle's, or the scheduled one. */
+static double input_force(const fb_sim *sim, const fb_piece *piece, double t, const double *y)
+{
+    if (sim->mode == FB_INPUT_FORCE)
+        return piece_value(piece, t);
+    return muscle_force(&sim->muscle, y);
+}
+
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+    fb_sim *sim = params;
+    sim->stats.rhs_evals++;
+    double power = sim->mode == FB_INPUT_POWER ? piece_value(&sim->piece, t) : 0.0;
+    muscle_derivative(&sim->muscle, y, power, dydt);
+    double tendon = sim->reg.pulling ? input_force(sim, &sim->piece, t, y) : 0.0;
+    double tau[3];
+    finger_tendon_torques(&sim->finger, tendon, tau);
+    memcpy(dydt + 3, y + 6, 3 * sizeof(double));
+    if (finger_acceleration(&sim->finger, &sim->reg.stops, y + 3, y + 6, tau, dydt + 6))
+        return GSL_EBADFUNC;
+    for (int i = 3; i < NSTATE; i++)
+        if (!isfinite(dydt[i]))
+            return GSL_EBADFUNC;
+    return GSL_SUCCESS;
+}
+
+/* The implicit steppers want a Jacobian; forward differences under the frozen regime serve. */
+static int jacobian(double t, const double y[], double *dfdy, double dfdt[], void *params)
+{
+    double f0[NSTATE], f1[NSTATE], yp[NSTATE];
+    int status = rhs(t, y, f0, params);
+    if (status != GSL_SUCCESS)
+        return status;
+    const double root_eps = 1.4901161193847656e-08;
+    for (int j = 0; j < NSTATE; j++) {
+        memcpy(yp, y, sizeof yp);
+        double dy = root_eps * fmax(fabs(y[j]), 1e-4);
+        yp[j] += dy;
+        if ((status = rhs(t, yp, f1, params)) != GSL_SUCCESS)
+            return status;
+        for (int i = 0; i < NSTATE; i++)
+            dfdy[i * NSTATE + j] = (f1[i] - f0[i]) / dy;
+    }
+    double dt = root_eps * fmax(fabs(t), 1.0);
+    if ((status = rhs(t + dt, y, f1, params)) != GSL_SUCCESS)
+        return status;
+    for (int i = 0; i < NSTATE; i++)
+        dfdt[i] = (f1[i] - f0[i]) / dt;
+    return GSL_SUCCESS;
+}
+
+static regime regime_of(const fb_sim *sim, double t, const double *y)
+{
+    regime r;
+    r.pulling = input_force(sim, &sim->piece, t, y) > 0.0;
+    r.stops = finger_stop_state(&sim->finger, y + 3);
+    return r;
+}
+
+static int regime_equal(const regime *a, const regime *b)
+{
+    return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0;
+}
+
+static void restart_stepper(fb_sim *sim)
+{
+    gsl_odeiv2_driver_reset(sim->driver);
+    sim->stats.restarts++;
+}
+
+static int alloc_driver(fb_sim *sim, fb_error *err)
+{
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sim->sys, stepper_type(sim->cfg.stepper),
+                                                          1e-4, sim->cfg.atol, sim->cfg.rtol);
+    if (!d)
+        return fb_fail(err, "cannot set up the %s stepper", config_stepper_name(sim->cfg.stepper));
+    if (sim->driver)
+        gsl_odeiv2_driver_free(sim->driver);
+    sim->driver = d;
+    return 0;
+}
+
+static void sync_to_time(fb_sim *sim)
+{
+    sim->piece = schedule_piece_at(&sim->input, sim->t);
+    sim->reg = regime_of(sim, sim->t, sim->y);
+    restart_stepper(sim);
+}
+
+static long first_sample_at_or_after(double t, double hz)
+{
+    return (long)ceil(t * hz - GRID_SNAP_S * hz);
+}
+
+fb_sim *sim_create(const fb_config *cfg, fb_error *err)
+{
+    fb_gsl_errors_returned();
+    fb_sim *sim = calloc(1, sizeof *sim);
+    if (!sim) {
+        fb_fail(err, "out of memory for the simulation");
+        return NULL;
+    }
+    sim->sys = (gsl_odeiv2_system){rhs, jacobian, NSTATE, sim};
+    sim->input = schedule_constant(0.0);
+    summary_init(&sim->summary);
+    sim->h = 1e-4;
+    if (sim_configure(sim, cfg, err)) {
+        sim_destroy(sim);
+        return NULL;
+    }
+    return sim;
+}
+
+void sim_destroy(fb_sim *sim)
+{
+    if (!sim)
+        return;
+    if (sim->driver)
+        gsl_odeiv2_driver_free(sim->driver);
+    schedule_free(&sim->input);
+    summary_free(&sim->summary);
+    free(sim);
+}
+
+static int solver_settings_differ(const fb_config *a, const fb_config *b)
+{
+    return a->stepper != b->stepper || a->rtol != b->rtol || a->atol != b->atol;
+}
+
+int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
+{
+    fb_finger finger;
+    if (finger_build(cfg, &finger, err))
+        return -1;
+    fb_config old = sim->cfg;
+    int need_driver = !sim->driver || solver_settings_differ(&old, cfg);
+    sim->cfg = *cfg;
+    if (need_driver && alloc_driver(sim, err)) {
+        sim->cfg = old;
+        return -1;
+    }
+    sim->finger = finger;
+    muscle_realise(&cfg->muscle, &sim->muscle);
+    sim->next_sample = first_sample_at_or_after(sim->t, cfg->sample_hz);
+    sync_to_time(sim);
+    return 0;
+}
+
+const fb_config *sim_config(const fb_sim *sim)
+{
+    return &sim->cfg;
+}
+
+int sim_set_input(fb_sim *sim, fb_input_mode mode, const fb_schedule *schedule, fb_error *err)
+{
+    fb_schedule copy;
+    if (schedule_copy(&copy, schedule, err))
+        return -1;
+    schedule_free(&sim->input);
+    sim->input = copy;
+    sim->mode = mode;
+    sync_to_time(sim);
+    return 0;
+}
+
+fb_input_mode sim_input_mode(const fb_sim *sim)
+{
+    return sim->mode;
+}
+
+const fb_schedule *sim_input(const fb_sim *sim)
+{
+    return &sim->input;
+}
+
+void sim_reset(fb_sim *sim)
+{
+    sim->t = 0.0;
+    memset(sim->y, 0, sizeof sim->y);
+    sim->next_sample = 0;
+    sim->h = 1e-4;
+    summary_free(&sim->summary);
+    memset(&sim->stats, 0, sizeof sim->stats);
+    sync_to_time(sim);
+}
+
+int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err)
+{
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(q[i]) || !isfinite(qd[i]))
+            return fb_fail(err, "joint angles and velocities must be finite");
+    memcpy(sim->y + 3, q, 3 * sizeof(double));
+    memcpy(sim->y + 6, qd, 3 * sizeof(double));
+    sync_to_time(sim);
+    return 0;
+}
+
+static int state_finite(const double *y)
+{
+    for (int i = 0; i < NSTATE; i++)
+        if (!isfinite(y[i]))
+            return 0;
+    return 1;
+}
+
+/* One step towards `stop` (adaptive, or fixed when asked), landing on it exactly at the end. */
+static int take_step(fb_sim *sim, double stop)
+{
+    gsl_odeiv2_driver *d = sim->driver;
+    if (sim->cfg.fixed_step_s > 0.0) {
+        double h = fmin(sim->cfg.fixed_step_s, stop - sim->t);
+        int status = gsl_odeiv2_evolve_apply_fixed_step(d->e, d->c, d->s, &sim->sys, &sim->t, h,
+                                                        sim->y);
+        if (fabs(sim->t - stop) < EVENT_TIME_TOL_S)
+            sim->t = stop;
+        return status;
+    }
+    return gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &sim->t, stop, &sim->h, sim->y);
+}
+
+/* Integrates a copy of (t0, y0) to t1 under the present regime: the probe behind event location. */
+static int reintegrate(fb_sim *sim, double t0, const double *y0, double t1, double *out)
+{
+    memcpy(out, y0, NSTATE * sizeof(double));
+    gsl_odeiv2_driver_reset(sim->driver);
+    gsl_odeiv2_driver *d = sim->driver;
+    double t = t0, h = t1 - t0;
+    for (int n = 0; t < t1 && n < MIN_STEP_BUDGET; n++) {
+        int status = sim->cfg.fixed_step_s > 0.0
+                         ? gsl_odeiv2_evolve_apply_fixed_step(d->e, d->c, d->s, &sim->sys, &t,
+                                                              t1 - t, out)
+                         : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
+        if (status != GSL_SUCCESS)
+            return status;
+        if (sim->cfg.fixed_step_s > 0.0)
+            t = t1;
+    }
+    return t < t1 ? GSL_EMAXITER : GSL_SUCCESS;
+}
+
+/* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i. */
+static double event_value(const fb_sim *sim, int event, double t, const double *y)
+{
+    if (event == EVENT_TENDON)
+        return input_force(sim, &sim->piece, t, y);
+    int joint = (event - 1) % 3;
+    double edge = event <= 3 ? sim->finger.q_min[joint] : sim->finger.q_max[joint];
+    return y[3 + joint] - edge;
+}
+
+typedef struct probe {
+    fb_sim *sim;
+    int event;
+    double t0;
+    const double *y0;
+} probe;
+
+static double probe_event(double t, void *data)
+{
+    probe *p = data;
+    double y[NSTATE];
+    if (t <= p->t0)
+        return event_value(p->sim, p->event, p->t0, p->y0);
+    if (reintegrate(p->sim, p->t0, p->y0, t, y) != GSL_SUCCESS)
+        return NAN;
+    return event_value(p->sim, p->event, t, y);
+}
+
+/* The time in [t0, t1] at which `event` crosses zero; t0 if it does not change sign there. */
+static double locate_event(fb_sim *sim, int event, double t0, const double *y0, double t1,
+                           const double *y1)
+{
+    double g0 = event_value(sim, event, t0, y0), g1 = event_value(sim, event, t1, y1);
+    if (g0 == 0.0 || (g0 > 0.0) == (g1 > 0.0) || g1 == 0.0)
+        return g1 == 0.0 ? t1 : t0;
+    probe p = {sim, event, t0, y0};
+    gsl_function f = {probe_event, &p};
+    gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!solver || gsl_root_fsolver_set(solver, &f, t0, t1) != GSL_SUCCESS) {
+        gsl_root_fsolver_free(solver);
+        return t0;
+    }
+    double root = t1;
+    for (int iter = 0; iter < 100; iter++) {
+        if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS)
+            break;
+        root = gsl_root_fsolver_root(solver);
+        double lo = gsl_root_fsolver_x_lower(solver), hi = gsl_root_fsolver_x_upper(solver);
+        if (gsl_root_test_interval(lo, hi, EVENT_TIME_TOL_S, 0.0) == GSL_SUCCESS)
+            break;
+    }
+    gsl_root_fsolver_free(solver);
+    return root;
+}
+
+/* The events whose side differs between two regimes; each stop change is one event. */
+static int changed_events(const regime *a, const regime *b, int events[7])
+{
+    int n = 0;
+    if (a->pulling != b->pulling)
+        events[n++] = EVENT_TENDON;
+    for (int i = 0; i < 3; i++) {
+        int from = a->stops.side[i], to = b->stops.side[i];
+        if (from == to)
+            continue;
+        events[n++] = (from < 0 || to < 0) ? 1 + i : 4 + i;
+    }
+    return n;
+}
+
+static void adopt_event_side(regime *r, const regime *target, int event)
+{
+    if (event == EVENT_TENDON)
+        r->pulling = target->pulling;
+    else
+        r->stops.side[(event - 1) % 3] = target->stops.side[(event - 1) % 3];
+}
+
+/* After a step from (t0, y0) that changed the regime: move to the earliest crossing, adopt the
+ * side of that event there and restart. Returns 1 if no time was gained (a stall). */
+static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const regime *next)
+{
+    int events[7], n = changed_events(&sim->reg, next, events);
+    double y1[NSTATE], t1 = sim->t;
+    memcpy(y1, sim->y, sizeof y1);
+    int first = events[0];
+    double t_first = t1;
+    for (int i = 0; i < n; i++) {
+        double te = locate_event(sim, events[i], t0, y0, t1, y1);
+        if (te < t_first || i == 0) {
+            t_first = te;
+            first = events[i];
+        }
+    }
+    int stalled = t_first - t0 <= EVENT_TIME_TOL_S;
+    if (stalled) {
+        sim->t = t0;
+        memcpy(sim->y, y0, sizeof y1);
+    } else if (t_first < t1) {
+        double y[NSTATE];
+        if (reintegrate(sim, t0, y0, t_first, y) == GSL_SUCCESS) {
+            sim->t = t_first;
+            memcpy(sim->y, y, sizeof y);
+        }
+    }
+    adopt_event_side(&sim->reg, next, first);
+    sim->stats.events++;
+    sim->stats.last_event_t = sim->t;
+    restart_stepper(sim);
+    return stalled;
+}
+
+static int fail_at(fb_sim *sim, double t0, const double *y0, fb_error *err, const char *why)
+{
+    sim->t = t0;
+    memcpy(sim->y, y0, NSTATE * sizeof(double));
+    restart_stepper(sim);
+    return fb_fail(err, "the solver stopped at t = %.6g s: %s; the last good state is kept", t0,
+                   why);
+}
+
+static int integrate_segment(fb_sim *sim, double stop, unsigned long budget, fb_error *err)
+{
+    int stalls = 0;
+    while (sim->t < stop) {
+        double t0 = sim->t, y0[NSTATE];
+        memcpy(y0, sim->y, sizeof y0);
+        unsigned long before = sim->driver->e->count + sim->driver->e->failed_steps;
+        int status = take_step(sim, stop);
+        sim->stats.steps += sim->driver->e->count + sim->driver->e->failed_steps - before;
+        if (status != GSL_SUCCESS)
+            return fail_at(sim, t0, y0, err,
+                           status == GSL_EBADFUNC ? "the model produced a non-finite value"
+                                                  : gsl_strerror(status));
+        if (!state_finite(sim->y))
+            return fail_at(sim, t0, y0, err, "the state became NaN or infinite");
+        if (sim->stats.steps > budget)
+            return fb_fail(err,
+                           "at t = %.6g s the %s stepper needed more than %lu steps: the system "
+                           "is too stiff for it (try `set stepper msbdf`, or a smaller step)",
+                           sim->t, config_stepper_name(sim->cfg.stepper), budget);
+        regime next = regime_of(sim, sim->t, sim->y);
+        if (regime_equal(&next, &sim->reg))
+            continue;
+        if (++stalls > MAX_STALLS) {
+            sim->reg = next;
+            continue;
+        }
+        if (!handle_regime_change(sim, t0, y0, &next))
+            stalls = 0;
+    }
+    return 0;
+}
+
+static double grid_time(const fb_sim *sim, long k)
+{
+    return (double)k / sim->cfg.sample_hz;
+}
+
+static double snap_to_grid(const fb_sim *sim, double t)
+{
+    double k = nearbyint(t * sim->cfg.sample_hz);
+    double tg = k / sim->cfg.sample_hz;
+    return fabs(t - tg) < GRID_SNAP_S ? tg : t;
+}
+
+static void emit(fb_sim *sim)
+{
+    fb_sample s;
+    sim_sample_now(sim, &s);
+    summary_add(&sim->summary, &s);
+    if (sim->sink)
+        sim->sink(&s, sim->sink_user);
+}
+
+static void emit_due(fb_sim *sim)
+{
+    while (grid_time(sim, sim->next_sample) < sim->t - GRID_SNAP_S)
+        sim->next_sample++;
+    if (fabs(grid_time(sim, sim->next_sample) - sim->t) <= GRID_SNAP_S) {
+        emit(sim);
+        sim->next_sample++;
+    }
+}
+
+int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
+{
+    if (!isfinite(t_end) || t_end < sim->t)
+        return fb_fail(err, "cannot run to t = %g s from t = %g s", t_end, sim->t);
+    t_end = snap_to_grid(sim, t_end);
+    double allowed = fmax(MIN_STEP_BUDGET, sim->cfg.max_steps_per_s * (t_end - sim->t));
+    unsigned long budget = sim->stats.steps + (unsigned long)allowed;
+    while (sim->t < t_end) {
+        emit_due(sim);
+        double stop = fmin(fmin(t_end, grid_time(sim, sim->next_sample)), sim->piece.end);
+        if (integrate_segment(sim, stop, budget, err))
+            return -1;
+        if (sim->t >= sim->piece.end)
+            sync_to_time(sim);
+    }
+    return 0;
+}
+
+int sim_advance(fb_sim *sim, double dt, fb_error *err)
+{
+    if (!isfinite(dt) || dt < 0.0)
+        return fb_fail(err, "cannot run for %g s", dt);
+    return sim_advance_to(sim, sim->t + dt, err);
+}
+
+void sim_flush(fb_sim *sim)
+{
+    emit_due(sim);
+}
+
+double sim_time(const fb_sim *sim)
+{
+    return sim->t;
+}
+
+void sim_sample_now(const fb_sim *sim, fb_sample *s)
+{
+    const double *y = sim->y;
+    fb_piece piece = schedule_piece_at(&sim->input, sim->t);
+    memset(s, 0, sizeof *s);
+    s->t = sim->t;
+    if (sim->mode == FB_INPUT_POWER) {
+        s->power = piece_value(&piece, sim->t);
+        s->temp = muscle_temperature(&sim->muscle, y);
+    }
+    s->force = input_force(sim, &piece, sim->t, y);
+    s->tendon = fmax(s->force, 0.0);
+    finger_tendon_torques(&sim->finger, s->tendon, s->tau);
+    double xy[4][2];
+    finger_positions(&sim->finger, y + 3, xy);
+    fb_stop_state stops = finger_stop_state(&sim->finger, y + 3);
+    for (int i = 0; i < 3; i++) {
+        s->q_deg[i] = y[3 + i] * DEG;
+        s->w_degs[i] = y[6 + i] * DEG;
+        s->on_stop[i] = stops.side[i];
+    }
+    for (int j = 0; j < 4; j++) {
+        s->joint_mm[j][0] = xy[j][0] * 1e3;
+        s->joint_mm[j][1] = xy[j][1] * 1e3;
+    }
+    s->defl_mm = finger_tip_deflection(&sim->finger, xy[3]) * 1e3;
+}
+
+double sim_energy(const fb_sim *sim)
+{
+    return finger_energy(&sim->finger, sim->y + 3, sim->y + 6);
+}
+
+const fb_finger *sim_finger(const fb_sim *sim)
+{
+    return &sim->finger;
+}
+
+const fb_summary *sim_summary(const fb_sim *sim)
+{
+    return &sim->summary;
+}
+
+fb_sim_stats sim_stats(const fb_sim *sim)
+{
+    return sim->stats;
+}
+
+void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user)
+{
+    sim->sink = sink;
+    sim->sink_user = user;
+}

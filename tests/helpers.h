@@ -1,0 +1,25 @@
+/* helpers.h - what the test programs share: cmocka, and a sim run to a time with one input.
+ * Kept small on purpose; each test file says what it checks. */
+#ifndef FINGERBENCH_TEST_HELPERS_H
+#define FINGERBENCH_TEST_HELPERS_H
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include "fingerbench/sim.h"
+
+/* Asserts |actual - expected| <= tol, printing both on failure. */
+#define assert_near(actual, expected, tol)                                                        \
+    assert_near_at((actual), (expected), (tol), #actual, __FILE__, __LINE__)
+
+void assert_near_at(double actual, double expected, double tol, const char *what,
+                    const char *file, int line);
+
+/* A sim on cfg with a constant input, run to t_end; fails the test on any error. */
+fb_sim *run_constant(const fb_config *cfg, fb_input_mode mode, double level, double t_end);
+
+#endif
