@@ -14,7 +14,7 @@ void assert_near_at(double actual, double expected, double tol, const char *what
 
 fb_sim *run_constant(const fb_config *cfg, fb_input_mode mode, double level, double t_end)
 {
-    fb_error err = {{0}};
+    fb_error err = {{0}, 0};
     fb_sim *sim = sim_create(cfg, &err);
     if (!sim)
         fail_msg("sim_create: %s", err.msg);

@@ -3,9 +3,29 @@ cmocka_dep = dependency('cmocka')
 helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
-unit_tests = ['muscle', 'spring', 'finger']
+unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params']
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
   test(name, exe, timeout : 120)
 endforeach
+
+# The stepping loop, and the same under ThreadSanitizer (library sources compiled in, so
+# that every access is instrumented).
+loop_test_sources = ['test_loop.c', 'helpers.c', model_sources, loop_source]
+loop_inc = [inc, include_directories('../src/tui'), include_directories('../src')]
+test('loop', executable('test_loop', loop_test_sources,
+  include_directories : loop_inc,
+  dependencies : [gsl_dep, m_dep, threads_dep, cmocka_dep]), timeout : 120)
+test('loop_tsan', executable('test_loop_tsan', loop_test_sources,
+  include_directories : loop_inc,
+  c_args : ['-fsanitize=thread', '-O1', '-g'],
+  link_args : ['-fsanitize=thread'],
+  dependencies : [gsl_dep, m_dep, threads_dep, cmocka_dep]),
+  env : ['TSAN_OPTIONS=halt_on_error=1 exitcode=66'], timeout : 300)
+
+tmux = find_program('tmux', required : false)
+if tmux.found()
+  test('tui', find_program('tui_test.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 240, is_parallel : false)
+endif

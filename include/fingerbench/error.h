@@ -9,6 +9,7 @@ enum { FB_ERROR_LEN = 512 };
 
 typedef struct fb_error {
     char msg[FB_ERROR_LEN];
+    int located; /* the message already says where (file:line:col) */
 } fb_error;
 
 /* Formats the message into err (if err is not NULL) and returns -1, so that

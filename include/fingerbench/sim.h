@@ -41,6 +41,9 @@ const fb_schedule *sim_input(const fb_sim *sim);
 /* Rest state at t = 0, summary and statistics cleared; settings and input kept. */
 void sim_reset(fb_sim *sim);
 
+/* Restarts the run summary from the present time; the state is kept. */
+void sim_clear_summary(fb_sim *sim);
+
 /* Sets the joint angles and velocities (rad, rad/s) at the present time. */
 int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err);
 

@@ -23,6 +23,9 @@ typedef enum fb_dim {
     FB_DIM_POWER,
     FB_DIM_FORCE,
     FB_DIM_RATIO,
+    FB_DIM_ANGVEL,
+    FB_DIM_TEMP,
+    FB_DIM_TORQUE,
     FB_DIM_COUNT
 } fb_dim;
 
@@ -36,6 +39,10 @@ int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_
 
 /* True if `word` is a unit of any dimension (so "0.4 mm" can be read as one value). */
 int unit_is_known(const char *word);
+
+/* The unit word whose scale is exactly 1 (m, rad, kg ...), or "" for plain numbers: what
+ * exact values are written with. */
+const char *unit_si_word(fb_dim dim);
 
 /* Formats an SI value in the display unit with %g-like precision, e.g. "0.4 mm". */
 void unit_format(double si, fb_dim dim, char *out, size_t outlen);

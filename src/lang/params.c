@@ -1,5 +1,7 @@
 #include "fingerbench/params.h"
 
+#include "fingerbench/strutil.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -204,45 +206,9 @@ const fb_param *params_find(const char *name)
     return NULL;
 }
 
-static int edit_distance(const char *a, const char *b)
-{
-    enum { MAXLEN = 32 };
-    size_t la = strlen(a), lb = strlen(b);
-    if (la >= MAXLEN || lb >= MAXLEN)
-        return MAXLEN;
-    int row[MAXLEN + 1];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = (int)j;
-    for (size_t i = 1; i <= la; i++) {
-        int diag = row[0];
-        row[0] = (int)i;
-        for (size_t j = 1; j <= lb; j++) {
-            int up = row[j];
-            int cost = (a[i - 1] | 32) == (b[j - 1] | 32) ? 0 : 1;
-            int best = diag + cost;
-            if (up + 1 < best)
-                best = up + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
 const char *params_closest(const char *name)
 {
-    const char *best = NULL;
-    int best_d = 3;
-    for (int i = 0; i < TABLE_COUNT; i++) {
-        int d = edit_distance(name, TABLE[i].name);
-        if (d < best_d) {
-            best_d = d;
-            best = TABLE[i].name;
-        }
-    }
-    return best;
+    return str_closest(name, TABLE, TABLE_COUNT, sizeof TABLE[0]);
 }
 
 double params_get(const fb_config *cfg, const fb_param *p)

@@ -40,6 +40,9 @@ static const unit_word UNITS[] = {
     {"mW/cm", FB_DIM_POWER, 1e-3},        {"W/m", FB_DIM_POWER, 1e-2},
     {"N", FB_DIM_FORCE, 1.0},             {"mN", FB_DIM_FORCE, 1e-3},
     {"%", FB_DIM_RATIO, 1e-2},
+    {"deg/s", FB_DIM_ANGVEL, DEG_RAD},    {"rad/s", FB_DIM_ANGVEL, 1.0},
+    {"K", FB_DIM_TEMP, 1.0},              {"Nm", FB_DIM_TORQUE, 1.0},
+    {"N*m", FB_DIM_TORQUE, 1.0},          {"mNm", FB_DIM_TORQUE, 1e-3},
 };
 
 enum { UNIT_COUNT = sizeof UNITS / sizeof UNITS[0] };
@@ -62,6 +65,8 @@ const char *unit_display(fb_dim dim)
         return "N m s/rad";
     if (dim == FB_DIM_RATIO)
         return "";
+    if (dim == FB_DIM_TORQUE)
+        return "N m";
     for (int i = 0; i < UNIT_COUNT; i++)
         if (UNITS[i].dim == dim)
             return UNITS[i].word;
@@ -76,6 +81,14 @@ double unit_display_scale(fb_dim dim)
         if (UNITS[i].dim == dim)
             return UNITS[i].to_si;
     return 1.0;
+}
+
+const char *unit_si_word(fb_dim dim)
+{
+    for (int i = 0; i < UNIT_COUNT; i++)
+        if (UNITS[i].dim == dim && UNITS[i].to_si == 1.0)
+            return UNITS[i].word;
+    return "";
 }
 
 int unit_is_known(const char *word)
@@ -115,6 +128,9 @@ static size_t decimal_prefix(const char *s)
 
 static int parse_number(const char *text, double *value, const char **rest, fb_error *err)
 {
+    const char *digits = text + (text[0] == '+' || text[0] == '-');
+    if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
+        return fb_fail(err, "'%s': write numbers in decimal (hexadecimal is not read)", text);
     size_t n = decimal_prefix(text);
     char buf[64];
     if (n == 0 || n >= sizeof buf || (n == 1 && (text[0] == '+' || text[0] == '-' ||

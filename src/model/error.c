@@ -12,6 +12,7 @@ int fb_fail(fb_error *err, const char *fmt, ...)
         va_start(ap, fmt);
         vsnprintf(err->msg, sizeof err->msg, fmt, ap);
         va_end(ap);
+        err->located = 0;
     }
     return -1;
 }

@@ -257,6 +257,11 @@ void sim_reset(fb_sim *sim)
     sync_to_time(sim);
 }
 
+void sim_clear_summary(fb_sim *sim)
+{
+    summary_free(&sim->summary);
+}
+
 int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err)
 {
     for (int i = 0; i < 3; i++)

@@ -1,0 +1,21 @@
+/* csv.h - writes the sampled trace as CSV: one header line, the MODEL.md section 7 columns first.
+ * Write errors (a full disk) are kept and reported once, at close. */
+#ifndef FINGERBENCH_CSV_H
+#define FINGERBENCH_CSV_H
+
+#include "fingerbench/error.h"
+#include "fingerbench/sample.h"
+
+typedef struct fb_csv fb_csv;
+
+/* "-" writes to standard output. */
+fb_csv *csv_open(const char *path, fb_error *err);
+void csv_write(fb_csv *csv, const fb_sample *s);
+int csv_close(fb_csv *csv, fb_error *err);
+
+const char *csv_header(void);
+
+/* Formats one row (no newline) into out; returns its length. Used by the writer and tests. */
+int csv_format_row(const fb_sample *s, char *out, int outlen);
+
+#endif

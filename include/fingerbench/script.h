@@ -1,0 +1,34 @@
+/* script.h - a scene loaded as a flat list of lines, includes expanded (depth 8, no cycles),
+ * each line knowing its file, line number and folder; front ends step through it. */
+#ifndef FINGERBENCH_SCRIPT_H
+#define FINGERBENCH_SCRIPT_H
+
+#include "fingerbench/error.h"
+
+typedef struct fb_script_line {
+    char *text;
+    const char *file; /* owned by the script's name list */
+    const char *dir;  /* folder for relative paths in this line */
+    int line;
+} fb_script_line;
+
+typedef struct fb_script {
+    fb_script_line *lines;
+    int count, cap;
+    char **names; /* file and folder names, freed with the script */
+    int name_count, name_cap;
+    int next;     /* the first line not yet run */
+} fb_script;
+
+void script_init(fb_script *sc);
+void script_free(fb_script *sc);
+
+/* Appends a scene file, expanding `include` lines; errors give file and line. */
+int script_add_file(fb_script *sc, const char *path, fb_error *err);
+
+/* Appends text held in memory (the embedded default scene, -c), named `name`; includes in it
+ * resolve against `dir`. */
+int script_add_text(fb_script *sc, const char *text, const char *name, const char *dir,
+                    fb_error *err);
+
+#endif

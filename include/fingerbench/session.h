@@ -1,0 +1,93 @@
+/* session.h - one workbench session: settings, the simulation, the `at` schedule, the record that
+ * `save` writes, outputs and expectations. Every front end drives the model through this. */
+#ifndef FINGERBENCH_SESSION_H
+#define FINGERBENCH_SESSION_H
+
+#include "fingerbench/error.h"
+#include "fingerbench/materials.h"
+#include "fingerbench/script.h"
+#include "fingerbench/sim.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef struct fb_session fb_session;
+
+/* Where a line came from, for messages: "scenes/x.scene:12:7: ..." or "command line: ...". */
+typedef struct fb_source {
+    const char *name; /* a path, or "command line" */
+    int line;         /* 0 when there is no line number */
+    const char *dir;  /* folder that relative paths on this line start from; NULL: "." */
+    bool interactive; /* typed or keyed by a user now (a live change), not read from a scene */
+} fb_source;
+
+typedef enum fb_output_kind {
+    FB_OUTPUT_INFO,   /* results, tables, help */
+    FB_OUTPUT_FAILURE /* a failed expectation */
+} fb_output_kind;
+
+/* Receives every line the session prints. */
+typedef void (*fb_print_fn)(void *user, fb_output_kind kind, const char *line);
+
+fb_session *session_create(fb_error *err);
+void session_destroy(fb_session *s);
+
+void session_set_output(fb_session *s, fb_print_fn print, void *user);
+
+/* Runs one command line. On an error returns -1 with the message prefixed by the source and
+ * column; nothing of the failed command is applied. */
+int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err);
+
+/* Runs a scene file (relative includes resolve against its folder); stops at the first error. */
+int session_run_file(fb_session *s, const char *path, fb_error *err);
+
+/* Runs scene text held in memory (the embedded default scene, -c), named `name` in messages. */
+int session_run_text(fb_session *s, const char *text, const char *name, fb_error *err);
+
+/* Runs a loaded script to its end, carrying out each `run` at once. */
+int session_play(fb_session *s, fb_script *script, fb_error *err);
+
+/* Runs script lines until one asks to advance time: returns 1 with the model time it wants in
+ * *run_to (the caller advances, paced or not), 0 at the end, -1 on an error. */
+int session_script_step(fb_session *s, fb_script *script, double *run_to, fb_error *err);
+
+/* Executes one line the way a script would: a `run` is not carried out but handed back, as in
+ * session_script_step. Returns 1 with *run_to set, 0, or -1. */
+int session_execute_deferred(fb_session *s, const char *line, const fb_source *where,
+                             double *run_to, fb_error *err);
+
+/* Called with every sample emitted (beside the CSV trace), for live displays. */
+void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user);
+
+/* Clears the unsaved mark, e.g. once a scene has loaded. */
+void session_mark_saved(fb_session *s);
+
+/* Advances model time to t (>= now), running `at` commands on the way. Front ends that slice
+ * time (the workbench) call this with grid times. */
+int session_run_to(fb_session *s, double t, fb_error *err);
+
+/* Emits the last grid sample and closes the trace; call once when a front end is done. */
+int session_finish(fb_session *s, fb_error *err);
+
+/* Opens (or with NULL closes) the CSV trace; "-" is standard output. */
+int session_open_csv(fb_session *s, const char *path, fb_error *err);
+
+/* Writes the scene that reproduces the current run (see save in the README). */
+int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err);
+
+/* Writes the same scene atomically, replacing the file, without clearing the unsaved mark:
+ * the workbench keeps one after every live change, so a killed session loses nothing. */
+int session_autosave(fb_session *s, const char *path, fb_error *err);
+
+/* Prints the run summary through the output function. */
+void session_print_summary(fb_session *s);
+
+int session_expect_failures(const fb_session *s);
+bool session_has_unsaved_changes(const fb_session *s);
+
+/* Read-only views for front ends. */
+const fb_sim *session_sim(const fb_session *s);
+const fb_config *session_config(const fb_session *s);
+const fb_material_table *session_materials(const fb_session *s);
+
+#endif

@@ -1,0 +1,22 @@
+/* strutil.h - small string helpers the language needs in several places: close-match
+ * suggestions for misspelt words, and numbers printed so they read back exactly. */
+#ifndef FINGERBENCH_STRUTIL_H
+#define FINGERBENCH_STRUTIL_H
+
+#include <stddef.h>
+
+/* Levenshtein distance, case-insensitive; large for words over 31 bytes. */
+int str_edit_distance(const char *a, const char *b);
+
+/* The candidate within edit distance 2 of `word` that is closest, or NULL. `names` is walked
+ * as `count` records of `stride` bytes whose first member is a `const char *`. */
+const char *str_closest(const char *word, const void *names, int count, size_t stride);
+
+/* The shortest %g form that strtod reads back as the same double. */
+void format_exact(double v, char *out, size_t outlen);
+
+/* Copies s with control bytes and invalid UTF-8 shown as \xNN, so a message cannot upset a
+ * terminal. */
+void str_printable(const char *s, char *out, size_t outlen);
+
+#endif

@@ -1,0 +1,84 @@
+#include "headless.h"
+
+#include "fingerbench/session.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct printer {
+    FILE *out;
+    bool quiet;
+} printer;
+
+static void print_line(void *user, fb_output_kind kind, const char *line)
+{
+    const printer *p = user;
+    if (p->quiet && kind == FB_OUTPUT_INFO)
+        return;
+    fprintf(p->out, "%s\n", line);
+}
+
+/* -c takes several commands on one line, separated by ';' outside quotes. */
+static int run_command_string(fb_session *s, const char *text, fb_error *err)
+{
+    size_t len = strlen(text);
+    char *lines = malloc(len + 1);
+    if (!lines)
+        return fb_fail(err, "out of memory");
+    bool quoted = false;
+    for (size_t i = 0; i <= len; i++) {
+        quoted ^= text[i] == '"';
+        lines[i] = (text[i] == ';' && !quoted) ? '\n' : text[i];
+    }
+    int rc = session_run_text(s, lines, "command line", err);
+    free(lines);
+    return rc;
+}
+
+static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
+{
+    if (opts->input_count == 0)
+        return session_run_text(s, fb_default_scene, "default scene", err);
+    for (int i = 0; i < opts->input_count; i++) {
+        const fb_input_item *item = &opts->inputs[i];
+        int rc = item->is_commands ? run_command_string(s, item->text, err)
+                                   : session_run_file(s, item->text, err);
+        if (rc)
+            return -1;
+    }
+    return 0;
+}
+
+int headless_run(const fb_options *opts)
+{
+    fb_error err = {{0}, 0};
+    fb_session *s = session_create(&err);
+    if (!s) {
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        return 2;
+    }
+    /* With the trace on standard output, everything else goes to standard error. */
+    bool csv_on_stdout = opts->csv_path && strcmp(opts->csv_path, "-") == 0;
+    printer p = {csv_on_stdout ? stderr : stdout, opts->quiet};
+    session_set_output(s, print_line, &p);
+    int rc = 0;
+    if (opts->csv_path && session_open_csv(s, opts->csv_path, &err))
+        rc = -1;
+    if (rc == 0)
+        rc = play_inputs(s, opts, &err);
+    if (rc)
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+    fb_error finish_err = {{0}, 0};
+    if (session_finish(s, &finish_err)) {
+        fprintf(stderr, "fingerbench: %s\n", finish_err.msg);
+        rc = -1;
+    }
+    if (rc == 0 && !opts->quiet)
+        session_print_summary(s);
+    int failures = session_expect_failures(s);
+    session_destroy(s);
+    if (rc)
+        return 2;
+    return failures ? 1 : 0;
+}

@@ -1,0 +1,11 @@
+/* cmd_files.h - exec functions of include and save, for the command table.
+ * Includes resolve against the including scene's folder; saves are atomic. */
+#ifndef FINGERBENCH_CMD_FILES_H
+#define FINGERBENCH_CMD_FILES_H
+
+#include "session_internal.h"
+
+int cmd_include(fb_session *s, fb_call *c, fb_error *err);
+int cmd_save(fb_session *s, fb_call *c, fb_error *err);
+
+#endif

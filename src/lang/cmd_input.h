@@ -1,0 +1,11 @@
+/* cmd_input.h - exec functions of the input commands, power (W/cm, through the muscle) and
+ * force (N, straight onto the tendon), for the command table. */
+#ifndef FINGERBENCH_CMD_INPUT_H
+#define FINGERBENCH_CMD_INPUT_H
+
+#include "session_internal.h"
+
+int cmd_power(fb_session *s, fb_call *c, fb_error *err);
+int cmd_force(fb_session *s, fb_call *c, fb_error *err);
+
+#endif

@@ -1,0 +1,245 @@
+/* Commands that report: expect, keep, summary, info, csv, echo, help. They change nothing
+ * in the run, so none is recorded. */
+#include "cmd_output.h"
+
+#include "fingerbench/commands.h"
+#include "fingerbench/params.h"
+#include "fingerbench/strutil.h"
+#include "quantity.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+static const fb_keep *find_keep(const fb_session *s, const char *name)
+{
+    for (int i = 0; i < s->keep_count; i++)
+        if (strcmp(s->keeps[i].name, name) == 0)
+            return &s->keeps[i];
+    return NULL;
+}
+
+static int expected_value(fb_session *s, fb_call *c, int *i, fb_dim dim, double *v, fb_error *err)
+{
+    if (call_need(c, *i, "a value to compare with", err))
+        return -1;
+    const char *w = c->words->word[*i];
+    if (w[0] != '$')
+        return call_value(c, i, dim, v, err);
+    const fb_keep *k = find_keep(s, w + 1);
+    if (!k) {
+        c->bad_word = *i;
+        return fb_fail(err, "nothing was kept as '%s' (use `keep %s WHAT` first)", w + 1, w + 1);
+    }
+    *v = k->value;
+    *i += 1;
+    return 0;
+}
+
+typedef enum op { OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ } op;
+
+static int parse_op(fb_call *c, int i, op *out, fb_error *err)
+{
+    static const char *const OPS[] = {"<", "<=", ">", ">=", "=="};
+    if (call_need(c, i, "a comparison (< <= > >= ==)", err))
+        return -1;
+    for (int k = 0; k < 5; k++)
+        if (strcmp(c->words->word[i], OPS[k]) == 0) {
+            *out = (op)k;
+            return 0;
+        }
+    c->bad_word = i;
+    return fb_fail(err, "expect: '%s' is not one of < <= > >= ==", c->words->word[i]);
+}
+
+/* `tol 0.1deg` (absolute) or `tol 1%` (relative to the expected value). */
+static int parse_tolerance(fb_call *c, int *i, fb_dim dim, double expected, double *tol,
+                           fb_error *err)
+{
+    if (*i >= c->words->count || strcmp(c->words->word[*i], "tol") != 0)
+        return 0;
+    *i += 1;
+    if (call_need(c, *i, "a tolerance", err))
+        return -1;
+    const char *w = c->words->word[*i];
+    size_t len = strlen(w);
+    if (len > 1 && w[len - 1] == '%') {
+        double pct = 0.0;
+        if (call_value(c, i, FB_DIM_RATIO, &pct, err))
+            return -1;
+        *tol = fabs(expected) * pct;
+        return 0;
+    }
+    if (call_value(c, i, dim, tol, err))
+        return -1;
+    if (*tol < 0.0) {
+        c->bad_word = *i - 1;
+        return fb_fail(err, "expect: a tolerance must be >= 0");
+    }
+    return 0;
+}
+
+static int holds(op o, double actual, double expected, double tol)
+{
+    switch (o) {
+    case OP_LT:
+        return actual < expected + tol;
+    case OP_LE:
+        return actual <= expected + tol;
+    case OP_GT:
+        return actual > expected - tol;
+    case OP_GE:
+        return actual >= expected - tol;
+    case OP_EQ:
+        return fabs(actual - expected) <= tol;
+    }
+    return 0;
+}
+
+static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q,
+                           const char *op_word, double expected, int has_tol, double tol)
+{
+    char actual[48], want[48], tol_s[64] = "", where[300] = "";
+    unit_format(q->value, q->dim, actual, sizeof actual);
+    unit_format(expected, q->dim, want, sizeof want);
+    if (has_tol) {
+        snprintf(tol_s, sizeof tol_s, " tol ");
+        unit_format(tol, q->dim, tol_s + 5, sizeof tol_s - 5);
+    }
+    if (c->where && c->where->line > 0)
+        snprintf(where, sizeof where, "%s:%d: ", c->where->name, c->where->line);
+    else if (c->where && c->where->name)
+        snprintf(where, sizeof where, "%s: ", c->where->name);
+    session_print_failure(s, "%sexpect failed: %s = %s, expected %s %s%s", where, q->label,
+                   isnan(q->value) ? "undefined" : actual, op_word, want, tol_s);
+}
+
+int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
+{
+    int i = 1;
+    fb_quantity q;
+    op o = OP_EQ;
+    double expected = 0.0, tol = 0.0;
+    if (quantity_read(s, c, &i, &q, err))
+        return -1;
+    int op_at = i++;
+    if (parse_op(c, op_at, &o, err) || expected_value(s, c, &i, q.dim, &expected, err))
+        return -1;
+    int has_tol = i < c->words->count && strcmp(c->words->word[i], "tol") == 0;
+    if (parse_tolerance(c, &i, q.dim, expected, &tol, err) || call_end(c, i, err))
+        return -1;
+    if (o == OP_EQ && !has_tol) {
+        c->bad_word = op_at;
+        return fb_fail(err, "expect ... == needs a tolerance: add `tol VALUE` (or `tol 1%%`)");
+    }
+    if (!isnan(q.value) && holds(o, q.value, expected, tol))
+        return 0;
+    s->expect_failures++;
+    report_failure(s, c, &q, c->words->word[op_at], expected, has_tol, tol);
+    return 0;
+}
+
+int cmd_keep(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "a name to keep the value under", err))
+        return -1;
+    const char *name = c->words->word[1];
+    if (strlen(name) >= sizeof s->keeps[0].name || !name[0] || name[0] == '$') {
+        c->bad_word = 1;
+        return fb_fail(err, "keep: '%s' is not a usable name", name);
+    }
+    int i = 2;
+    fb_quantity q;
+    if (quantity_read(s, c, &i, &q, err) || call_end(c, i, err))
+        return -1;
+    fb_keep *slot = (fb_keep *)find_keep(s, name);
+    if (!slot) {
+        if (s->keep_count == FB_KEEP_MAX) {
+            c->bad_word = 1;
+            return fb_fail(err, "keep: at most %d values can be kept", FB_KEEP_MAX);
+        }
+        slot = &s->keeps[s->keep_count++];
+        snprintf(slot->name, sizeof slot->name, "%s", name);
+    }
+    slot->value = q.value;
+    return 0;
+}
+
+int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
+{
+    bool clear = c->words->count > 1 && strcmp(c->words->word[1], "clear") == 0;
+    if (call_end(c, clear ? 2 : 1, err))
+        return -1;
+    if (clear)
+        sim_clear_summary(s->sim);
+    else
+        session_print_summary(s);
+    return 0;
+}
+
+int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "a file name, - for standard output, or off", err) || call_end(c, 2, err))
+        return -1;
+    const char *path = c->words->word[1];
+    c->bad_word = 1;
+    return session_open_csv(s, strcmp(path, "off") == 0 ? NULL : path, err);
+}
+
+int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
+{
+    (void)err;
+    char text[FB_MAX_LINE];
+    lexer_join(c->words, 1, text, sizeof text);
+    session_printf(s, "%s", text);
+    return 0;
+}
+
+static void help_param(fb_session *s, const fb_param *p)
+{
+    char value[64], range[96];
+    params_format(&s->cfg, p, value, sizeof value);
+    if (p->kind == FB_PARAM_NUMBER) {
+        params_format_range(p, range, sizeof range);
+        session_printf(s, "%-10s %s (now %s; valid %s; source: %s)", p->name, p->description,
+                       value, range, p->source);
+    } else {
+        session_printf(s, "%-10s %s (now %s; source: %s)", p->name, p->description, value,
+                       p->source);
+    }
+}
+
+int cmd_help(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_end(c, 2, err))
+        return -1;
+    int n = 0;
+    if (c->words->count == 1) {
+        const fb_command *table = commands_table(&n);
+        session_printf(s, "commands (help COMMAND for one, help set for the parameters):");
+        for (int i = 0; i < n; i++)
+            session_printf(s, "  %-44s %s", table[i].usage, table[i].summary);
+        return 0;
+    }
+    const char *what = c->words->word[1];
+    const fb_command *cmd = commands_find(what);
+    const fb_param *p = params_find(what);
+    if (cmd) {
+        session_printf(s, "%s\n  %s", cmd->usage, cmd->summary);
+        if (strcmp(cmd->name, "set") == 0) {
+            const fb_param *table = params_table(&n);
+            for (int i = 0; i < n; i++)
+                help_param(s, &table[i]);
+        }
+    }
+    if (p)
+        help_param(s, p);
+    if (!cmd && !p) {
+        c->bad_word = 1;
+        return fb_fail(err, "help: no command or parameter '%s'", what);
+    }
+    return 0;
+}

@@ -1,0 +1,16 @@
+/* cmd_output.h - exec functions of the reporting commands (expect, keep, summary, csv, echo,
+ * help), for the command table. */
+#ifndef FINGERBENCH_CMD_OUTPUT_H
+#define FINGERBENCH_CMD_OUTPUT_H
+
+#include "session_internal.h"
+
+int cmd_expect(fb_session *s, fb_call *c, fb_error *err);
+int cmd_keep(fb_session *s, fb_call *c, fb_error *err);
+int cmd_summary(fb_session *s, fb_call *c, fb_error *err);
+int cmd_csv(fb_session *s, fb_call *c, fb_error *err);
+int cmd_echo(fb_session *s, fb_call *c, fb_error *err);
+int cmd_help(fb_session *s, fb_call *c, fb_error *err);
+int cmd_info(fb_session *s, fb_call *c, fb_error *err);
+
+#endif

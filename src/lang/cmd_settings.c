@@ -1,0 +1,234 @@
+/* Commands that change settings: set, get, material, thickness, stiffness, model, preset,
+ * initial. Each builds a new config and applies it whole, or reports why not. */
+#include "cmd_settings.h"
+
+#include "fingerbench/params.h"
+#include "fingerbench/strutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+static const fb_param *find_param(fb_call *c, int i, fb_error *err)
+{
+    if (call_need(c, i, "a parameter name (`help set` lists them)", err))
+        return NULL;
+    const fb_param *p = params_find(c->words->word[i]);
+    if (p)
+        return p;
+    c->bad_word = i;
+    char shown[96];
+    str_printable(c->words->word[i], shown, sizeof shown);
+    const char *close = params_closest(c->words->word[i]);
+    if (close)
+        fb_fail(err, "no parameter '%s' (did you mean '%s'?)", shown, close);
+    else
+        fb_fail(err, "no parameter '%s' (`help set` lists them)", shown);
+    return NULL;
+}
+
+/* Sets parameter p from words[i] (and a unit word after it), applying the result. */
+static int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, fb_error *err)
+{
+    if (call_need(c, i, "a value", err))
+        return -1;
+    const fb_words *w = c->words;
+    const char *unit = i + 1 < w->count && unit_is_known(w->word[i + 1]) ? w->word[i + 1] : NULL;
+    if (call_end(c, i + (unit ? 2 : 1), err))
+        return -1;
+    fb_config cfg = s->cfg;
+    c->bad_word = i;
+    if (params_set_text(&cfg, p, w->word[i], unit, &s->materials, err))
+        return -1;
+    return session_apply_config(s, &cfg, err);
+}
+
+int cmd_set(fb_session *s, fb_call *c, fb_error *err)
+{
+    const fb_param *p = find_param(c, 1, err);
+    return p ? set_from_words(s, c, p, 2, err) : -1;
+}
+
+int cmd_get(fb_session *s, fb_call *c, fb_error *err)
+{
+    const fb_param *p = find_param(c, 1, err);
+    if (!p || call_end(c, 2, err))
+        return -1;
+    char value[64], range[96];
+    params_format(&s->cfg, p, value, sizeof value);
+    if (p->kind == FB_PARAM_NUMBER) {
+        params_format_range(p, range, sizeof range);
+        session_printf(s, "%s = %s  (valid %s; %s)", p->name, value, range, p->source);
+    } else {
+        session_printf(s, "%s = %s  (%s)", p->name, value, p->source);
+    }
+    return 0;
+}
+
+static int material_define(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 2, "a name for the material", err))
+        return -1;
+    double youngs = NAN, density = NAN;
+    for (int i = 3; i < c->words->count; i++) {
+        const char *w = c->words->word[i];
+        const char *eq = strchr(w, '=');
+        c->bad_word = i;
+        if (!eq)
+            return fb_fail(err, "material define: expected E=VALUE or rho=VALUE, got '%s'", w);
+        int is_e = (eq - w == 1 && (w[0] == 'E' || w[0] == 'e'));
+        int is_rho = (eq - w == 3 && strncasecmp(w, "rho", 3) == 0);
+        if (!is_e && !is_rho)
+            return fb_fail(err, "material define: known keys are E and rho, not '%.*s'",
+                           (int)(eq - w), w);
+        if (unit_parse(eq + 1, NULL, is_e ? FB_DIM_MODULUS : FB_DIM_DENSITY,
+                       is_e ? &youngs : &density, err))
+            return -1;
+    }
+    if (isnan(youngs) || isnan(density)) {
+        c->bad_word = c->words->count - 1;
+        return fb_fail(err, "material define %s: give both E=... and rho=...",
+                       c->words->word[2]);
+    }
+    c->bad_word = 2;
+    snprintf(c->key, sizeof c->key, "define %s", c->words->word[2]);
+    return materials_define(&s->materials, c->words->word[2], youngs, density, err);
+}
+
+static void material_list(fb_session *s)
+{
+    for (int i = 0; i < s->materials.count; i++) {
+        const fb_material *m = &s->materials.items[i];
+        session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3  %s%s", m->name,
+                       m->youngs_pa / 1e9, m->density_kgm3 / 1e3, m->source,
+                       strcmp(m->name, s->cfg.material.name) == 0 ? "  (in use)" : "");
+    }
+}
+
+int cmd_material(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "a material name, `list` or `define`", err))
+        return -1;
+    const char *what = c->words->word[1];
+    if (strcmp(what, "define") == 0)
+        return material_define(s, c, err);
+    if (strcmp(what, "list") == 0) {
+        c->no_record = true;
+        material_list(s);
+        return call_end(c, 2, err);
+    }
+    return set_from_words(s, c, params_find("material"), 1, err);
+}
+
+/* "thickness 2 0.6mm" names a joint; "thickness 2 mm" is a value with its unit. */
+static int joint_word(const fb_call *c, int i)
+{
+    const fb_words *w = c->words;
+    if (i + 1 >= w->count || unit_is_known(w->word[i + 1]))
+        return 0;
+    const char *j = w->word[i];
+    return (j[0] >= '1' && j[0] <= '3' && j[1] == '\0') ? j[0] - '0' : 0;
+}
+
+int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
+{
+    int joint = joint_word(c, 1);
+    char name[16] = "thickness";
+    if (joint) {
+        snprintf(name, sizeof name, "t%d", joint);
+        snprintf(c->key, sizeof c->key, "thickness %d", joint);
+    }
+    return set_from_words(s, c, params_find(name), joint ? 2 : 1, err);
+}
+
+static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src,
+                                double fixed, const char *label)
+{
+    for (int i = 0; i < 3; i++) {
+        if (joint && i != joint - 1)
+            continue;
+        cfg->stiffness_source[i] = src;
+        if (src == FB_STIFFNESS_FIXED) {
+            cfg->stiffness_fixed[i] = fixed;
+            snprintf(cfg->stiffness_label[i], sizeof cfg->stiffness_label[i], "%s", label);
+        }
+    }
+    return 0;
+}
+
+int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
+{
+    int joint = joint_word(c, 1), i = joint ? 2 : 1;
+    if (joint)
+        snprintf(c->key, sizeof c->key, "stiffness %d", joint);
+    if (call_need(c, i, "paper, geometry, measured, theoretical or a value", err))
+        return -1;
+    const char *word = c->words->word[i];
+    fb_config cfg = s->cfg;
+    c->bad_word = i;
+    if (strcmp(word, "paper") == 0)
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_PAPER, 0, "");
+    else if (strcmp(word, "geometry") == 0)
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_GEOMETRY, 0, "");
+    else if (strcmp(word, "measured") == 0)
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, config_table2_stiffness_measured(),
+                             "Table 2 measured");
+    else if (strcmp(word, "theoretical") == 0)
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED,
+                             config_table2_stiffness_theoretical(), "Table 2 theoretical");
+    else {
+        double k = 0.0;
+        const fb_param *p = params_find("k1");
+        if (call_value_in(c, &i, FB_DIM_STIFFNESS, p->min_si, p->max_si, "stiffness", &k, err))
+            return -1;
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, k, "set");
+        i--;
+    }
+    if (call_end(c, i + 1, err))
+        return -1;
+    return session_apply_config(s, &cfg, err);
+}
+
+int cmd_model(fb_session *s, fb_call *c, fb_error *err)
+{
+    return set_from_words(s, c, params_find("model"), 1, err);
+}
+
+int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
+{
+    static const char *const NAMES[] = {"default", "paper", "physical"};
+    if (call_need(c, 1, "a preset: default, paper or physical", err) || call_end(c, 2, err))
+        return -1;
+    for (int i = 0; i < 3; i++)
+        if (strcmp(c->words->word[1], NAMES[i]) == 0) {
+            fb_config cfg = s->cfg;
+            config_apply_preset(&cfg, (fb_preset)i);
+            return session_apply_config(s, &cfg, err);
+        }
+    c->bad_word = 1;
+    return fb_fail(err, "no preset '%s' (default, paper or physical)", c->words->word[1]);
+}
+
+int cmd_initial(fb_session *s, fb_call *c, fb_error *err)
+{
+    double q[3] = {0, 0, 0}, w[3] = {0, 0, 0};
+    for (int i = 1; i < c->words->count;) {
+        const char *name = c->words->word[i];
+        int joint = (name[0] == 'q' || name[0] == 'w') && name[1] >= '1' && name[1] <= '3' &&
+                            name[2] == '\0'
+                        ? name[1] - '1'
+                        : -1;
+        if (joint < 0) {
+            c->bad_word = i;
+            return fb_fail(err, "initial: expected q1..q3 or w1..w3, got '%s'", name);
+        }
+        i++;
+        int is_angle = name[0] == 'q';
+        double *slot = is_angle ? &q[joint] : &w[joint];
+        if (is_angle ? call_value_in(c, &i, FB_DIM_ANGLE, -M_PI, M_PI, name, slot, err)
+                     : call_value_in(c, &i, FB_DIM_ANGVEL, -1e4, 1e4, name, slot, err))
+            return -1;
+    }
+    return sim_set_joints(s->sim, q, w, err);
+}

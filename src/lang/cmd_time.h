@@ -1,0 +1,12 @@
+/* cmd_time.h - exec functions of run, at and reset, for the command table.
+ * `run` and `at` keep model time within a sane bound (1e5 s). */
+#ifndef FINGERBENCH_CMD_TIME_H
+#define FINGERBENCH_CMD_TIME_H
+
+#include "session_internal.h"
+
+int cmd_run(fb_session *s, fb_call *c, fb_error *err);
+int cmd_at(fb_session *s, fb_call *c, fb_error *err);
+int cmd_reset(fb_session *s, fb_call *c, fb_error *err);
+
+#endif

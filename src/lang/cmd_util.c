@@ -1,0 +1,55 @@
+#include "session_internal.h"
+
+#include "fingerbench/strutil.h"
+
+#include <string.h>
+
+int call_need(fb_call *c, int i, const char *what, fb_error *err)
+{
+    if (i < c->words->count)
+        return 0;
+    c->bad_word = c->words->count - 1;
+    return fb_fail(err, "%s: missing %s", c->words->word[0], what);
+}
+
+int call_end(fb_call *c, int i, fb_error *err)
+{
+    if (i >= c->words->count)
+        return 0;
+    c->bad_word = i;
+    char shown[96];
+    str_printable(c->words->word[i], shown, sizeof shown);
+    return fb_fail(err, "%s: unexpected '%s' at the end", c->words->word[0], shown);
+}
+
+int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err)
+{
+    const fb_words *w = c->words;
+    if (call_need(c, *i, "a value", err))
+        return -1;
+    const char *unit = NULL;
+    if (*i + 1 < w->count && unit_is_known(w->word[*i + 1]))
+        unit = w->word[*i + 1];
+    if (unit_parse(w->word[*i], unit, dim, si, err)) {
+        c->bad_word = *i;
+        return -1;
+    }
+    *i += unit ? 2 : 1;
+    return 0;
+}
+
+int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
+                  double *si, fb_error *err)
+{
+    int at = *i;
+    if (call_value(c, i, dim, si, err))
+        return -1;
+    if (*si >= lo && *si <= hi)
+        return 0;
+    c->bad_word = at;
+    char shown[48], lo_s[48], hi_s[48];
+    unit_format(*si, dim, shown, sizeof shown);
+    unit_format(lo, dim, lo_s, sizeof lo_s);
+    unit_format(hi, dim, hi_s, sizeof hi_s);
+    return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
+}

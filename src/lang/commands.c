@@ -1,0 +1,62 @@
+/* The command table: one entry per command, as tmux keeps its cmd-*.c entries. */
+#include "fingerbench/commands.h"
+
+#include "cmd_files.h"
+#include "cmd_input.h"
+#include "cmd_output.h"
+#include "cmd_settings.h"
+#include "cmd_sweep.h"
+#include "cmd_time.h"
+#include "fingerbench/strutil.h"
+
+#include <string.h>
+
+enum { REC = FB_CMD_RECORDED, NOAT = FB_CMD_NOT_IN_AT };
+
+static const fb_command TABLE[] = {
+    {"set", "set NAME VALUE", "set a parameter (`help set` lists them, with units and ranges)", REC, cmd_set},
+    {"get", "get NAME", "show a parameter, its range and source", 0, cmd_get},
+    {"material", "material NAME | list | define NAME E=.. rho=..", "choose, list or define a spring material", REC, cmd_material},
+    {"thickness", "thickness [JOINT] VALUE", "spring thickness, all joints or joint 1..3", REC, cmd_thickness},
+    {"stiffness", "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE", "where the spring stiffness comes from", REC, cmd_stiffness},
+    {"model", "model full|paper", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model},
+    {"preset", "preset default|paper|physical", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset},
+    {"power", "power VALUE|off|pwm L period T duty D|sine O A F|ramp A B over T|steps T V ..|file PATH", "muscle input power, W/cm", REC, cmd_power},
+    {"force", "force VALUE|off|pwm ..|sine ..|ramp ..|steps ..|file PATH", "tendon force input, N (the paper's FIS mode)", REC, cmd_force},
+    {"initial", "initial [q1 A] [q2 A] [q3 A] [w1 V] ..", "joint angles and speeds now (others 0)", REC, cmd_initial},
+    {"run", "run DURATION | run to TIME", "advance model time", NOAT, cmd_run},
+    {"at", "at TIME|+DURATION COMMAND", "run COMMAND at a model time", NOAT, cmd_at},
+    {"reset", "reset", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset},
+    {"expect", "expect WHAT OP VALUE [tol T|P%]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..", 0, cmd_expect},
+    {"keep", "keep NAME WHAT", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep},
+    {"summary", "summary [clear]", "print the run summary, or restart it from now", 0, cmd_summary},
+    {"info", "info", "what is set now, with units and sources", 0, cmd_info},
+    {"csv", "csv PATH|-|off", "write the trace as CSV from now on", 0, cmd_csv},
+    {"include", "include PATH", "run another scene (relative to this one)", NOAT, cmd_include},
+    {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
+    {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},
+    {"sweep", "sweep NAME FROM TO step S [material a,b] [run T]", "one run per value, a table row each", NOAT, cmd_sweep},
+    {"echo", "echo TEXT", "print a line", 0, cmd_echo},
+    {"help", "help [COMMAND|PARAMETER]", "this list, or one entry", 0, cmd_help},
+};
+
+enum { TABLE_COUNT = sizeof TABLE / sizeof TABLE[0] };
+
+const fb_command *commands_table(int *count)
+{
+    *count = TABLE_COUNT;
+    return TABLE;
+}
+
+const fb_command *commands_find(const char *name)
+{
+    for (int i = 0; i < TABLE_COUNT; i++)
+        if (strcmp(TABLE[i].name, name) == 0)
+            return &TABLE[i];
+    return NULL;
+}
+
+const char *commands_closest(const char *name)
+{
+    return str_closest(name, TABLE, TABLE_COUNT, sizeof TABLE[0]);
+}

@@ -1,0 +1,96 @@
+/* The two longer reports: the run summary and `info`, the settings with units and sources. */
+#include "cmd_output.h"
+
+#include "fingerbench/params.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+void session_print_summary(fb_session *s)
+{
+    const fb_summary *sum = sim_summary(s->sim);
+    fb_sample now;
+    sim_sample_now(s->sim, &now);
+    session_printf(s, "summary: t = %g s, %ld samples", now.t, sum->count);
+    if (sum->count == 0)
+        return;
+    session_printf(s, "            peak        min      t90 s      final");
+    for (int i = 0; i < 3; i++) {
+        double t90 = summary_t90(sum, i);
+        char t90_s[16] = "         -";
+        if (!isnan(t90))
+            snprintf(t90_s, sizeof t90_s, "%10.3f", t90);
+        session_printf(s, "q%d deg   %10.5f %10.5f %s %10.5f", i + 1, sum->q_peak[i],
+                       sum->q_min[i], t90_s, now.q_deg[i]);
+    }
+    for (int i = 0; i < 3; i++)
+        session_printf(s, "w%d deg/s %10.5f %10.5f %10s %10.5f", i + 1, sum->w_peak[i],
+                       sum->w_min[i], "", now.w_degs[i]);
+    session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm",
+                   sum->defl_peak, sum->defl_peak_t, now.defl_mm);
+}
+
+static void info_stiffness(fb_session *s)
+{
+    const fb_config *cfg = &s->cfg;
+    for (int i = 0; i < 3; i++) {
+        double k = NAN;
+        fb_error err;
+        if (config_joint_stiffness(cfg, i, &k, &err))
+            continue;
+        fb_stiffness_source src = cfg->stiffness_source[i];
+        const char *how = src == FB_STIFFNESS_FIXED ? cfg->stiffness_label[i]
+                                                    : spring_source_description(src);
+        session_printf(s, "  joint %d  t = %.4g mm  k = %.4g N m/deg = %.4g N m/rad  [%s: %s]",
+                       i + 1, cfg->thickness_m[i] * 1e3, k * DEG, k, spring_source_name(src),
+                       how);
+    }
+}
+
+static void info_input(fb_session *s)
+{
+    char text[160];
+    int power = sim_input_mode(s->sim) == FB_INPUT_POWER;
+    schedule_describe(sim_input(s->sim), power ? "W/cm" : "N", text, sizeof text);
+    fb_sample now;
+    sim_sample_now(s->sim, &now);
+    session_printf(s, "input: %s %s; now %g %s", power ? "power" : "force", text,
+                   power ? now.power : now.force, power ? "W/cm" : "N");
+    for (int i = 0; i < s->pending_count; i++)
+        session_printf(s, "  at %g s: %s", s->pending[i].t, s->pending[i].text);
+}
+
+int cmd_info(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_end(c, 1, err))
+        return -1;
+    const fb_config *cfg = &s->cfg;
+    session_printf(s, "model time %g s; model %s; stepper %s, rtol %g, atol %g; %g Hz samples",
+                   sim_time(s->sim), config_variant_name(cfg->variant),
+                   config_stepper_name(cfg->stepper), cfg->rtol, cfg->atol, cfg->sample_hz);
+    session_printf(s, "material %s: E = %g GPa, rho = %g g/cm3 (%s)", cfg->material.name,
+                   cfg->material.youngs_pa / 1e9, cfg->material.density_kgm3 / 1e3,
+                   cfg->material.source);
+    info_stiffness(s);
+    info_input(s);
+    int n = 0;
+    const fb_param *table = params_table(&n);
+    for (int i = 0; i < n; i++) {
+        const fb_param *p = &table[i];
+        if (p->kind == FB_PARAM_MATERIAL || strncmp(p->name, "tf", 2) == 0 ||
+            (p->name[0] == 't' && p->name[1] >= '1' && p->name[1] <= '3') ||
+            (p->name[0] == 'k' && p->name[1] >= '1' && p->name[1] <= '3'))
+            continue; /* shown above, or muscle data shown below */
+        char value[64];
+        params_format(cfg, p, value, sizeof value);
+        session_printf(s, "  %-10s %-18s %s", p->name, value, p->source);
+    }
+    const fb_muscle_coeffs *m = &cfg->muscle;
+    session_printf(s, "muscle: TF1 = (%g s + %g)/(s^2 + %g s + %g), TF2 = (%g s + %g)/(s + %g)"
+                      " (paper Eq. 6)",
+                   m->tf1_n1, m->tf1_n0, m->tf1_d1, m->tf1_d0, m->tf2_n1, m->tf2_n0, m->tf2_d0);
+    return 0;
+}

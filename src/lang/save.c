@@ -1,0 +1,171 @@
+/* Turning the record back into a scene, and writing it atomically. */
+#include "session_internal.h"
+
+#include "fingerbench/strutil.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <libgen.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+typedef struct buffer {
+    char *data;
+    size_t len, cap;
+    int failed;
+} buffer;
+
+static void append(buffer *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static void append(buffer *b, const char *fmt, ...)
+{
+    if (b->failed)
+        return;
+    for (;;) {
+        va_list ap;
+        va_start(ap, fmt);
+        int n = vsnprintf(b->data + b->len, b->cap - b->len, fmt, ap);
+        va_end(ap);
+        if (n < 0) {
+            b->failed = 1;
+            return;
+        }
+        if ((size_t)n < b->cap - b->len) {
+            b->len += (size_t)n;
+            return;
+        }
+        size_t cap = (b->cap + (size_t)n) * 2;
+        char *grown = realloc(b->data, cap);
+        if (!grown) {
+            b->failed = 1;
+            return;
+        }
+        b->data = grown;
+        b->cap = cap;
+    }
+}
+
+static void append_time(buffer *b, const char *prefix, double t, const char *suffix)
+{
+    char num[32];
+    format_exact(t, num, sizeof num);
+    append(b, "%s%ss%s", prefix, num, suffix);
+}
+
+static void append_at(buffer *b, double t, const char *text)
+{
+    append_time(b, "at ", t, " ");
+    append(b, "%s\n", text);
+}
+
+char *session_render_scene(const fb_session *s, const char *overrides, double run_to)
+{
+    buffer b = {malloc(4096), 0, 4096, 0};
+    if (!b.data)
+        return NULL;
+    b.data[0] = '\0';
+    append_time(&b, "# fingerbench scene, saved at model time ", sim_time(s->sim), "\n");
+    for (int i = 0; i < s->settings.count; i++)
+        append(&b, "%s\n", s->settings.lines[i].text);
+    if (overrides && *overrides)
+        append(&b, "%s", overrides);
+    for (int i = 0; i < s->timeline.count; i++)
+        if (s->timeline.lines[i].text)
+            append_at(&b, s->timeline.lines[i].t, s->timeline.lines[i].text);
+    for (int i = 0; i < s->pending_count; i++)
+        append_at(&b, s->pending[i].t, s->pending[i].text);
+    if (run_to > 0.0) {
+        append_time(&b, "run to ", run_to, "\n");
+    } else {
+        double last_stop = 0.0;
+        for (int i = 0; i < s->timeline.count; i++)
+            if (!s->timeline.lines[i].text) {
+                last_stop = s->timeline.lines[i].t;
+                append_time(&b, "run to ", last_stop, "\n");
+            }
+        if (sim_time(s->sim) > last_stop)
+            append_time(&b, "run to ", sim_time(s->sim), "\n");
+    }
+    if (b.failed) {
+        free(b.data);
+        return NULL;
+    }
+    return b.data;
+}
+
+static int write_fully(int fd, const char *data, size_t len)
+{
+    while (len > 0) {
+        ssize_t n = write(fd, data, len);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return -1;
+        data += n;
+        len -= (size_t)n;
+    }
+    return 0;
+}
+
+/* Temporary file in the target's folder, fsync, rename: the old file or the new one, whole. */
+static int write_atomically(const char *path, const char *text, fb_error *err)
+{
+    char dir_copy[1024], tmp[1100];
+    snprintf(dir_copy, sizeof dir_copy, "%s", path);
+    snprintf(tmp, sizeof tmp, "%s/.fingerbench-save-XXXXXX", dirname(dir_copy));
+    int fd = mkstemp(tmp);
+    if (fd < 0)
+        return fb_fail(err, "save %s: cannot write in its folder: %s", path, strerror(errno));
+    int failed = write_fully(fd, text, strlen(text)) || fsync(fd) != 0;
+    int e = errno;
+    if (close(fd) != 0 && !failed) {
+        failed = 1;
+        e = errno;
+    }
+    if (!failed && rename(tmp, path) != 0) {
+        failed = 1;
+        e = errno;
+    }
+    if (failed) {
+        unlink(tmp);
+        return fb_fail(err, "save %s: %s; nothing was changed", path, strerror(e));
+    }
+    return 0;
+}
+
+int session_autosave(fb_session *s, const char *path, fb_error *err)
+{
+    char *text = session_render_scene(s, NULL, 0.0);
+    if (!text)
+        return fb_fail(err, "autosave %s: out of memory", path);
+    int rc = write_atomically(path, text, err);
+    free(text);
+    return rc;
+}
+
+int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err)
+{
+    struct stat st;
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            return fb_fail(err, "save %s: that is a folder", path);
+        if (!S_ISREG(st.st_mode))
+            return fb_fail(err, "save %s: not a regular file", path);
+        if (!overwrite)
+            return fb_fail(err, "save %s: the file exists (use `save! %s` to replace it)", path,
+                           path);
+    }
+    char *text = session_render_scene(s, NULL, 0.0);
+    if (!text)
+        return fb_fail(err, "save %s: out of memory", path);
+    int rc = write_atomically(path, text, err);
+    free(text);
+    if (rc == 0)
+        s->unsaved = false;
+    return rc;
+}

@@ -1,0 +1,166 @@
+#include "fingerbench/script.h"
+
+#include "fingerbench/lexer.h"
+#include "fingerbench/textfile.h"
+
+#include <errno.h>
+#include <libgen.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+enum { INCLUDE_DEPTH = 8 };
+
+typedef struct include_chain {
+    dev_t dev[INCLUDE_DEPTH + 1];
+    ino_t ino[INCLUDE_DEPTH + 1];
+    int depth;
+} include_chain;
+
+void script_init(fb_script *sc)
+{
+    memset(sc, 0, sizeof *sc);
+}
+
+void script_free(fb_script *sc)
+{
+    for (int i = 0; i < sc->count; i++)
+        free(sc->lines[i].text);
+    for (int i = 0; i < sc->name_count; i++)
+        free(sc->names[i]);
+    free(sc->lines);
+    free(sc->names);
+    script_init(sc);
+}
+
+static const char *keep_name(fb_script *sc, const char *name)
+{
+    if (sc->name_count == sc->name_cap) {
+        int cap = sc->name_cap ? 2 * sc->name_cap : 8;
+        char **grown = realloc(sc->names, sizeof *grown * (size_t)cap);
+        if (!grown)
+            return NULL;
+        sc->names = grown;
+        sc->name_cap = cap;
+    }
+    char *copy = strdup(name);
+    if (copy)
+        sc->names[sc->name_count++] = copy;
+    return copy;
+}
+
+static int push_line(fb_script *sc, const char *text, const char *file, const char *dir, int line)
+{
+    if (sc->count == sc->cap) {
+        int cap = sc->cap ? 2 * sc->cap : 64;
+        fb_script_line *grown = realloc(sc->lines, sizeof *grown * (size_t)cap);
+        if (!grown)
+            return -1;
+        sc->lines = grown;
+        sc->cap = cap;
+    }
+    char *copy = strdup(text);
+    if (!copy)
+        return -1;
+    sc->lines[sc->count++] = (fb_script_line){copy, file, dir, line};
+    return 0;
+}
+
+static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_error *err);
+
+/* An `include PATH` line: its path word, or NULL if the line is anything else. */
+static const char *include_target(const char *line, fb_words *w)
+{
+    int bad = 0;
+    if (lexer_split(line, w, &bad, NULL) || w->count < 1 || strcmp(w->word[0], "include") != 0)
+        return NULL;
+    return w->count == 2 ? w->word[1] : "";
+}
+
+static int add_lines(fb_script *sc, const fb_text *text, const char *file, const char *dir,
+                     include_chain *chain, fb_error *err)
+{
+    fb_words *w = malloc(sizeof *w);
+    if (!w)
+        return fb_fail(err, "out of memory");
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < text->count; i++) {
+        const char *target = include_target(text->lines[i], w);
+        if (!target) {
+            if (push_line(sc, text->lines[i], file, dir, i + 1))
+                rc = fb_fail(err, "out of memory");
+            continue;
+        }
+        if (!target[0]) {
+            rc = fb_fail(err, "%s:%d:1: include takes one file name", file, i + 1);
+            break;
+        }
+        char path[PATH_MAX];
+        if (target[0] == '/' || strcmp(dir, ".") == 0)
+            snprintf(path, sizeof path, "%s", target);
+        else
+            snprintf(path, sizeof path, "%s/%s", dir, target);
+        if (add_file(sc, path, chain, err)) {
+            if (!err || !err->located)
+                fb_error_prefix(err, "%s:%d:9: ", file, i + 1);
+            if (err)
+                err->located = 1;
+            rc = -1;
+        }
+    }
+    free(w);
+    return rc;
+}
+
+static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_error *err)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return fb_fail(err, "%s: %s", path, strerror(errno));
+    for (int i = 0; i < chain->depth; i++)
+        if (chain->dev[i] == st.st_dev && chain->ino[i] == st.st_ino)
+            return fb_fail(err, "%s includes itself (an include cycle)", path);
+    if (chain->depth > INCLUDE_DEPTH)
+        return fb_fail(err, "%s: includes nest deeper than %d", path, INCLUDE_DEPTH);
+    fb_text text;
+    if (text_load(path, FB_MAX_LINE, &text, err))
+        return -1;
+    char dir_copy[PATH_MAX];
+    snprintf(dir_copy, sizeof dir_copy, "%s", path);
+    const char *file = keep_name(sc, path), *dir = keep_name(sc, dirname(dir_copy));
+    int rc = -1;
+    if (!file || !dir)
+        fb_fail(err, "out of memory");
+    else {
+        chain->dev[chain->depth] = st.st_dev;
+        chain->ino[chain->depth++] = st.st_ino;
+        rc = add_lines(sc, &text, file, dir, chain, err);
+        chain->depth--;
+    }
+    text_free(&text);
+    return rc;
+}
+
+int script_add_file(fb_script *sc, const char *path, fb_error *err)
+{
+    include_chain chain = {.depth = 0};
+    return add_file(sc, path, &chain, err);
+}
+
+int script_add_text(fb_script *sc, const char *body, const char *name, const char *dir,
+                    fb_error *err)
+{
+    fb_text text;
+    if (text_from_string(body, FB_MAX_LINE, &text, err)) {
+        fb_error_prefix(err, "%s: ", name);
+        return -1;
+    }
+    const char *file = keep_name(sc, name), *kept_dir = keep_name(sc, dir);
+    include_chain chain = {.depth = 0};
+    int rc = file && kept_dir ? add_lines(sc, &text, file, kept_dir, &chain, err)
+                              : fb_fail(err, "out of memory");
+    text_free(&text);
+    return rc;
+}

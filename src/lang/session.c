@@ -1,0 +1,519 @@
+/* DESIGN
+ * A session owns the settings (fb_config), the material table and the sim, and keeps the record
+ * that `save` turns back into a scene:
+ *   - the settings log: state-changing commands applied before the run started, in order;
+ *   - the timeline: state-changing commands applied during the run, stamped with model time,
+ *     and the model times of run ends that are off the sample grid.
+ * Replaying the settings log, then the timeline as `at` lines, stops the integrator at exactly
+ * the same model times as the original run, so the replayed trace is bit-identical.
+ * `reset` folds the timeline into the settings log (the settings are kept) and starts a new run. */
+#include "session_internal.h"
+
+#include "fingerbench/commands.h"
+#include "fingerbench/strutil.h"
+#include "fingerbench/textfile.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double MAX_RUN_S = 1e5;
+static const double TIME_TOL_S = 1e-9;
+
+static void on_sample(const fb_sample *sample, void *user)
+{
+    fb_session *s = user;
+    if (s->csv)
+        csv_write(s->csv, sample);
+    if (s->observer)
+        s->observer(sample, s->observer_user);
+}
+
+void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user)
+{
+    s->observer = observer;
+    s->observer_user = user;
+}
+
+void session_mark_saved(fb_session *s)
+{
+    s->unsaved = false;
+}
+
+fb_session *session_create(fb_error *err)
+{
+    fb_session *s = calloc(1, sizeof *s);
+    if (!s) {
+        fb_fail(err, "out of memory for the session");
+        return NULL;
+    }
+    config_defaults(&s->cfg);
+    materials_init(&s->materials);
+    s->sim = sim_create(&s->cfg, err);
+    if (!s->sim) {
+        free(s);
+        return NULL;
+    }
+    sim_set_sink(s->sim, on_sample, s);
+    s->base_dir = ".";
+    return s;
+}
+
+static void clear_pending(fb_session *s)
+{
+    for (int i = 0; i < s->pending_count; i++)
+        free(s->pending[i].text);
+    s->pending_count = 0;
+}
+
+void session_destroy(fb_session *s)
+{
+    if (!s)
+        return;
+    csv_close(s->csv, NULL);
+    clear_pending(s);
+    free(s->pending);
+    record_clear(&s->settings);
+    record_clear(&s->timeline);
+    free(s->settings.lines);
+    free(s->timeline.lines);
+    sim_destroy(s->sim);
+    free(s);
+}
+
+void session_set_output(fb_session *s, fb_print_fn print, void *user)
+{
+    s->print = print;
+    s->print_user = user;
+}
+
+static void print_line(fb_session *s, fb_output_kind kind, const char *fmt, va_list ap)
+{
+    if (!s->print)
+        return;
+    char line[2048];
+    vsnprintf(line, sizeof line, fmt, ap);
+    s->print(s->print_user, kind, line);
+}
+
+void session_printf(fb_session *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    print_line(s, FB_OUTPUT_INFO, fmt, ap);
+    va_end(ap);
+}
+
+void session_print_failure(fb_session *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    print_line(s, FB_OUTPUT_FAILURE, fmt, ap);
+    va_end(ap);
+}
+
+int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err)
+{
+    if (sim_configure(s->sim, cfg, err))
+        return -1;
+    s->cfg = *cfg;
+    return 0;
+}
+
+void session_resolve_path(const fb_session *s, const char *path, char *out, size_t outlen)
+{
+    if (path[0] == '/' || strcmp(path, "-") == 0 || !s->base_dir || strcmp(s->base_dir, ".") == 0)
+        snprintf(out, outlen, "%s", path);
+    else
+        snprintf(out, outlen, "%s/%s", s->base_dir, path);
+}
+
+/* ---- the record ---- */
+
+int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state)
+{
+    fb_record_line *last = r->count ? &r->lines[r->count - 1] : NULL;
+    int same_moment = last && ((isnan(t) && isnan(last->t)) || t == last->t);
+    /* Only the line just before may be replaced: anything between could depend on it. */
+    if (text && last && last->text && same_moment && key[0] && strcmp(last->key, key) == 0) {
+        char *copy = strdup(text);
+        if (!copy)
+            return -1;
+        free(last->text);
+        last->text = copy;
+        return 0;
+    }
+    if (r->count == r->cap) {
+        int cap = r->cap ? 2 * r->cap : 32;
+        fb_record_line *grown = realloc(r->lines, sizeof *grown * (size_t)cap);
+        if (!grown)
+            return -1;
+        r->lines = grown;
+        r->cap = cap;
+    }
+    fb_record_line *line = &r->lines[r->count];
+    line->t = t;
+    line->text = text ? strdup(text) : NULL;
+    if (text && !line->text)
+        return -1;
+    snprintf(line->key, sizeof line->key, "%s", key);
+    line->initial_state = initial_state;
+    r->count++;
+    return 0;
+}
+
+void record_clear(fb_record *r)
+{
+    for (int i = 0; i < r->count; i++)
+        free(r->lines[i].text);
+    r->count = 0;
+}
+
+static void default_key(const fb_words *w, char *key, size_t len)
+{
+    if (w->count >= 2 && strcmp(w->word[0], "set") == 0)
+        snprintf(key, len, "set %s", w->word[1]);
+    else
+        snprintf(key, len, "%s", w->word[0]);
+}
+
+static void record_call(fb_session *s, const fb_call *call)
+{
+    char joined[FB_MAX_LINE], key[FB_KEY_LEN];
+    const char *text = call->canonical;
+    if (!text[0]) {
+        lexer_join(call->words, 0, joined, sizeof joined);
+        text = joined;
+    }
+    if (call->key[0])
+        snprintf(key, sizeof key, "%s", call->key);
+    else
+        default_key(call->words, key, sizeof key);
+    bool initial = strcmp(call->words->word[0], "initial") == 0;
+    if (s->run_started)
+        record_append(&s->timeline, sim_time(s->sim), text, key, initial);
+    else
+        record_append(&s->settings, NAN, text, key, initial);
+    if (call->where && call->where->interactive)
+        s->unsaved = true;
+}
+
+/* ---- executing lines ---- */
+
+static int located(fb_error *err, const fb_source *where, int column)
+{
+    if (!err || err->located)
+        return -1;
+    if (where && where->line > 0)
+        fb_error_prefix(err, "%s:%d:%d: ", where->name, where->line, column);
+    else
+        fb_error_prefix(err, "%s: ", where && where->name ? where->name : "command line");
+    err->located = 1;
+    return -1;
+}
+
+static int unknown_command(const char *word, fb_error *err)
+{
+    char shown[128];
+    str_printable(word, shown, sizeof shown);
+    const char *close = commands_closest(word);
+    if (close)
+        return fb_fail(err, "unknown command '%s' (did you mean '%s'? `help` lists them)", shown,
+                       close);
+    return fb_fail(err, "unknown command '%s' (`help` lists the commands)", shown);
+}
+
+int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err)
+{
+    fb_words *w = malloc(sizeof *w);
+    fb_call *call = malloc(sizeof *call);
+    int rc = 0, bad_column = 1;
+    if (!w || !call) {
+        rc = fb_fail(err, "out of memory");
+        goto done;
+    }
+    if (lexer_split(line, w, &bad_column, err)) {
+        rc = located(err, where, bad_column);
+        goto done;
+    }
+    if (w->count == 0)
+        goto done;
+    const fb_command *cmd = commands_find(w->word[0]);
+    if (!cmd) {
+        unknown_command(w->word[0], err);
+        rc = located(err, where, w->column[0]);
+        goto done;
+    }
+    if (s->in_at && (cmd->flags & FB_CMD_NOT_IN_AT)) {
+        fb_fail(err, "'%s' cannot be scheduled with `at`", cmd->name);
+        rc = located(err, where, w->column[0]);
+        goto done;
+    }
+    memset(call, 0, sizeof *call);
+    call->words = w;
+    call->where = where;
+    const char *saved_dir = s->base_dir;
+    if (where && where->dir)
+        s->base_dir = where->dir;
+    int failed = cmd->exec(s, call, err);
+    s->base_dir = saved_dir;
+    if (failed) {
+        int i = call->bad_word < w->count ? call->bad_word : w->count - 1;
+        rc = located(err, where, w->column[i]);
+        goto done;
+    }
+    if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
+        record_call(s, call);
+done:
+    free(w);
+    free(call);
+    return rc;
+}
+
+/* ---- the `at` schedule and the run loop ---- */
+
+int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
+                        fb_error *err)
+{
+    if (s->pending_count == s->pending_cap) {
+        int cap = s->pending_cap ? 2 * s->pending_cap : 16;
+        fb_pending *grown = realloc(s->pending, sizeof *grown * (size_t)cap);
+        if (!grown)
+            return fb_fail(err, "out of memory for the schedule");
+        s->pending = grown;
+        s->pending_cap = cap;
+    }
+    char *copy = strdup(text);
+    if (!copy)
+        return fb_fail(err, "out of memory for the schedule");
+    /* Keep the list sorted by time; equal times run in the order they were given. */
+    int i = s->pending_count;
+    while (i > 0 && s->pending[i - 1].t > t) {
+        s->pending[i] = s->pending[i - 1];
+        i--;
+    }
+    fb_pending *p = &s->pending[i];
+    p->t = t;
+    p->seq = s->pending_seq++;
+    p->text = copy;
+    if (where && where->line > 0)
+        snprintf(p->source, sizeof p->source, "%s:%d", where->name, where->line);
+    else
+        snprintf(p->source, sizeof p->source, "%s", where && where->name ? where->name : "at");
+    p->interactive = where && where->interactive;
+    s->pending_count++;
+    if (p->interactive)
+        s->unsaved = true;
+    return 0;
+}
+
+static int run_due(fb_session *s, fb_error *err)
+{
+    double now = sim_time(s->sim);
+    while (s->pending_count > 0 && s->pending[0].t <= now + TIME_TOL_S) {
+        fb_pending p = s->pending[0];
+        memmove(s->pending, s->pending + 1, sizeof p * (size_t)(s->pending_count - 1));
+        s->pending_count--;
+        fb_source where = {p.source, 0, NULL, p.interactive};
+        s->in_at++;
+        int rc = session_execute(s, p.text, &where, err);
+        s->in_at--;
+        free(p.text);
+        if (rc)
+            return -1;
+    }
+    return 0;
+}
+
+static bool on_grid(const fb_session *s, double t)
+{
+    double k = nearbyint(t * s->cfg.sample_hz);
+    return fabs(t - k / s->cfg.sample_hz) < TIME_TOL_S;
+}
+
+double session_quantize_time(double t)
+{
+    return nearbyint(t * 1e9) / 1e9;
+}
+
+int session_run_to(fb_session *s, double t_end, fb_error *err)
+{
+    t_end = session_quantize_time(t_end);
+    double now = sim_time(s->sim);
+    if (!isfinite(t_end) || t_end < now - TIME_TOL_S)
+        return fb_fail(err, "cannot run to %g s: the model is at %g s", t_end, now);
+    if (t_end - now > MAX_RUN_S)
+        return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go",
+                       t_end - now, MAX_RUN_S);
+    s->run_started = true;
+    for (;;) {
+        if (run_due(s, err))
+            return -1;
+        now = sim_time(s->sim);
+        if (now >= t_end - TIME_TOL_S)
+            break;
+        double next = t_end;
+        if (s->pending_count > 0 && s->pending[0].t < next)
+            next = s->pending[0].t;
+        if (sim_advance_to(s->sim, next, err))
+            return -1;
+    }
+    if (!on_grid(s, sim_time(s->sim)))
+        record_append(&s->timeline, sim_time(s->sim), NULL, "", false);
+    return 0;
+}
+
+void session_reset_run(fb_session *s)
+{
+    for (int i = 0; i < s->timeline.count; i++) {
+        const fb_record_line *line = &s->timeline.lines[i];
+        if (line->text && !line->initial_state)
+            record_append(&s->settings, NAN, line->text, line->key, false);
+    }
+    record_clear(&s->timeline);
+    int kept = 0;
+    for (int i = 0; i < s->settings.count; i++) {
+        if (s->settings.lines[i].initial_state)
+            free(s->settings.lines[i].text);
+        else
+            s->settings.lines[kept++] = s->settings.lines[i];
+    }
+    s->settings.count = kept;
+    clear_pending(s);
+    s->run_started = false;
+    s->expect_failures = 0;
+    /* The input restarts with the run: a ramp or PWM set at 10 s now starts at 0 s, as its line
+     * in the settings log will when replayed. */
+    fb_schedule input;
+    if (schedule_copy(&input, sim_input(s->sim), NULL) == 0) {
+        input.origin_s = 0.0;
+        sim_set_input(s->sim, sim_input_mode(s->sim), &input, NULL);
+        schedule_free(&input);
+    }
+    sim_reset(s->sim);
+}
+
+int session_finish(fb_session *s, fb_error *err)
+{
+    sim_flush(s->sim);
+    fb_csv *csv = s->csv;
+    s->csv = NULL;
+    return csv_close(csv, err);
+}
+
+int session_open_csv(fb_session *s, const char *path, fb_error *err)
+{
+    fb_error close_err = {{0}, 0};
+    fb_csv *old = s->csv;
+    s->csv = NULL;
+    int closed = csv_close(old, &close_err);
+    if (path) {
+        s->csv = csv_open(path, err);
+        if (!s->csv)
+            return -1;
+    }
+    if (closed) {
+        *err = close_err;
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- scripts ---- */
+
+int session_execute_deferred(fb_session *s, const char *line, const fb_source *where,
+                             double *run_to, fb_error *err)
+{
+    bool was = s->defer_runs;
+    s->defer_runs = true;
+    s->run_requested = false;
+    int rc = session_execute(s, line, where, err);
+    s->defer_runs = was;
+    if (rc == 0 && s->run_requested) {
+        s->run_requested = false;
+        *run_to = s->run_target;
+        return 1;
+    }
+    return rc;
+}
+
+int session_script_step(fb_session *s, fb_script *script, double *run_to, fb_error *err)
+{
+    while (script->next < script->count) {
+        const fb_script_line *line = &script->lines[script->next++];
+        fb_source where = {line->file, line->line, line->dir, false};
+        int rc = session_execute_deferred(s, line->text, &where, run_to, err);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}
+
+int session_play(fb_session *s, fb_script *script, fb_error *err)
+{
+    for (;;) {
+        double target = 0.0;
+        int rc = session_script_step(s, script, &target, err);
+        if (rc <= 0)
+            return rc;
+        if (session_run_to(s, target, err)) {
+            const fb_script_line *line = &script->lines[script->next - 1];
+            if (!err->located)
+                fb_error_prefix(err, "%s:%d:1: ", line->file, line->line);
+            err->located = 1;
+            return -1;
+        }
+    }
+}
+
+int session_run_text(fb_session *s, const char *body, const char *name, fb_error *err)
+{
+    fb_script script;
+    script_init(&script);
+    int rc = script_add_text(&script, body, name, s->base_dir ? s->base_dir : ".", err);
+    if (rc == 0)
+        rc = session_play(s, &script, err);
+    script_free(&script);
+    return rc;
+}
+
+int session_run_file(fb_session *s, const char *path, fb_error *err)
+{
+    fb_script script;
+    script_init(&script);
+    int rc = script_add_file(&script, path, err);
+    if (rc == 0)
+        rc = session_play(s, &script, err);
+    script_free(&script);
+    return rc;
+}
+
+/* ---- small accessors ---- */
+
+int session_expect_failures(const fb_session *s)
+{
+    return s->expect_failures;
+}
+
+bool session_has_unsaved_changes(const fb_session *s)
+{
+    return s->unsaved;
+}
+
+const fb_sim *session_sim(const fb_session *s)
+{
+    return s->sim;
+}
+
+const fb_config *session_config(const fb_session *s)
+{
+    return &s->cfg;
+}
+
+const fb_material_table *session_materials(const fb_session *s)
+{
+    return &s->materials;
+}

@@ -1,0 +1,110 @@
+/* session_internal.h - the session's state, shared by the modules that implement commands.
+ * Front ends use session.h; only src/lang sees inside. */
+#ifndef FINGERBENCH_SESSION_INTERNAL_H
+#define FINGERBENCH_SESSION_INTERNAL_H
+
+#include "fingerbench/csv.h"
+#include "fingerbench/lexer.h"
+#include "fingerbench/session.h"
+#include "fingerbench/units.h"
+
+
+enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48 };
+
+/* A command line kept for `save`: in the settings log, or stamped with a model time. */
+typedef struct fb_record_line {
+    double t;  /* stamp; NAN for the settings log; for stops, the time of an off-grid run end */
+    char *text; /* NULL for a stop */
+    char key[FB_KEY_LEN]; /* what it sets; a later line with the same key replaces it */
+    bool initial_state;   /* `initial`: belongs to one run only */
+} fb_record_line;
+
+typedef struct fb_record {
+    fb_record_line *lines;
+    int count, cap;
+} fb_record;
+
+typedef struct fb_pending {
+    double t;
+    long seq;
+    char *text;
+    char source[256]; /* where the `at` line was, for errors when it runs */
+    bool interactive;
+} fb_pending;
+
+typedef struct fb_keep {
+    char name[32];
+    double value;
+} fb_keep;
+
+struct fb_session {
+    fb_config cfg;
+    fb_material_table materials;
+    fb_sim *sim;
+    fb_record settings;  /* commands that made the settings the run started from */
+    fb_record timeline;  /* commands during the run, stamped */
+    bool run_started;
+    bool unsaved;
+    fb_pending *pending;
+    int pending_count, pending_cap;
+    long pending_seq;
+    fb_csv *csv;
+    fb_print_fn print;
+    void *print_user;
+    int expect_failures;
+    fb_keep keeps[FB_KEEP_MAX];
+    int keep_count;
+    const char *base_dir; /* folder of the line being run, for relative paths */
+    int in_at;            /* > 0 while an `at` command runs */
+    bool defer_runs;      /* `run` hands its target back instead of running */
+    bool run_requested;
+    double run_target;
+    fb_sample_sink observer;
+    void *observer_user;
+};
+
+/* What a command's exec function gets: the words, and room to say what to record. */
+typedef struct fb_call {
+    const fb_words *words;
+    const fb_source *where;
+    int bad_word;               /* index of the word at fault, for the column in errors */
+    char canonical[FB_MAX_LINE]; /* the line to record, if not the words as typed */
+    char key[FB_KEY_LEN];        /* overrides the default record key */
+    bool no_record;              /* this use of a recorded command changed nothing */
+} fb_call;
+
+void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void session_print_failure(fb_session *s, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Applies a new config to the session and its sim, whole or not at all. */
+int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);
+
+/* Resolves a path from a scene against the scene's folder. */
+void session_resolve_path(const fb_session *s, const char *path, char *out, size_t outlen);
+
+/* Command times are kept to the nanosecond, so that a saved scene writes them briefly and
+ * reads them back exactly (5.005 + 7 is 12.004999999999999 otherwise). */
+double session_quantize_time(double t);
+
+int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
+                        fb_error *err);
+void session_reset_run(fb_session *s);
+
+int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state);
+void record_clear(fb_record *r);
+
+/* The scene text of the current run (save and sweep share it); the caller frees it.
+ * `overrides` are lines placed after the settings; `run_to` > 0 replaces the final run. */
+char *session_render_scene(const fb_session *s, const char *overrides, double run_to);
+
+/* Word helpers for exec functions; on an error they set call->bad_word. */
+int call_need(fb_call *c, int i, const char *what, fb_error *err);
+int call_end(fb_call *c, int i, fb_error *err);
+/* Reads a value at words[*i] (with its unit attached, or as the next word) and moves *i on. */
+int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
+/* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
+int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
+                  double *si, fb_error *err);
+
+#endif

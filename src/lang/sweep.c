@@ -1,0 +1,150 @@
+/* sweep: one run per value (and per material) of the current run's recipe, a table row each.
+ * A case is the scene `save` would write, with the swept settings placed after the settings
+ * log, replayed in a fresh session: the same path as any scene, so a row equals a direct run. */
+#include "cmd_sweep.h"
+
+#include "fingerbench/params.h"
+#include "fingerbench/strutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_CASES = 10000, MAX_SWEEP_MATERIALS = 16 };
+
+typedef struct sweep_plan {
+    const fb_param *param;
+    double from, step;
+    int count;
+    char materials[MAX_SWEEP_MATERIALS][FB_MATERIAL_NAME_LEN];
+    int material_count;
+    double duration;
+} sweep_plan;
+
+static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
+{
+    char list[FB_MAX_LINE];
+    snprintf(list, sizeof list, "%s", c->words->word[i]);
+    c->bad_word = i;
+    for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
+         name = strtok_r(NULL, ",", &save)) {
+        if (plan->material_count == MAX_SWEEP_MATERIALS)
+            return fb_fail(err, "sweep: at most %d materials", MAX_SWEEP_MATERIALS);
+        if (!materials_find(&s->materials, name))
+            return fb_fail(err, "sweep: no material '%s'", name);
+        snprintf(plan->materials[plan->material_count++], FB_MATERIAL_NAME_LEN, "%s", name);
+    }
+    return 0;
+}
+
+static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
+{
+    memset(plan, 0, sizeof *plan);
+    plan->duration = 45.0;
+    if (call_need(c, 1, "a parameter to sweep", err))
+        return -1;
+    plan->param = params_find(c->words->word[1]);
+    c->bad_word = 1;
+    if (!plan->param || plan->param->kind != FB_PARAM_NUMBER)
+        return fb_fail(err, "sweep: '%s' is not a number parameter", c->words->word[1]);
+    const fb_param *p = plan->param;
+    double to = 0.0;
+    int i = 2;
+    if (call_value_in(c, &i, p->dim, p->min_si, p->max_si, "from", &plan->from, err) ||
+        call_value_in(c, &i, p->dim, p->min_si, p->max_si, "to", &to, err))
+        return -1;
+    if (call_need(c, i, "`step S`", err) || strcmp(c->words->word[i], "step") != 0) {
+        c->bad_word = i < c->words->count ? i : c->words->count - 1;
+        return fb_fail(err, "sweep: expected `step S` after the range");
+    }
+    i++;
+    int step_at = i;
+    if (call_value(c, &i, p->dim, &plan->step, err))
+        return -1;
+    double span = (to - plan->from) / plan->step;
+    c->bad_word = step_at;
+    if (!(plan->step > 0.0) || !(span >= -1e-9) || span > MAX_CASES)
+        return fb_fail(err, "sweep: the step must be > 0 and give at most %d values", MAX_CASES);
+    plan->count = (int)floor(span + 1e-9) + 1;
+    while (i < c->words->count) {
+        const char *key = c->words->word[i++];
+        if (call_need(c, i, "a value after it", err))
+            return -1;
+        if (strcmp(key, "material") == 0) {
+            if (parse_materials(s, c, i++, plan, err))
+                return -1;
+        } else if (strcmp(key, "run") == 0) {
+            if (call_value_in(c, &i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err))
+                return -1;
+        } else {
+            c->bad_word = i - 1;
+            return fb_fail(err, "sweep: expected `material a,b` or `run T`, got '%s'", key);
+        }
+    }
+    if ((long)plan->count * (plan->material_count ? plan->material_count : 1) > MAX_CASES) {
+        c->bad_word = 1;
+        return fb_fail(err, "sweep: more than %d cases", MAX_CASES);
+    }
+    return 0;
+}
+
+typedef struct sweep_row {
+    double value, k1;
+    double q_peak[3];
+    double defl_peak;
+} sweep_row;
+
+static int run_case(const fb_session *s, const sweep_plan *plan, const char *material,
+                    double value, sweep_row *row, fb_error *err)
+{
+    char overrides[256], number[32];
+    format_exact(value, number, sizeof number);
+    int n = snprintf(overrides, sizeof overrides, "set %s %s%s\n", plan->param->name, number,
+                     unit_si_word(plan->param->dim));
+    if (material)
+        snprintf(overrides + n, sizeof overrides - (size_t)n, "material %s\n", material);
+    char *scene = session_render_scene(s, overrides, plan->duration);
+    fb_session *child = scene ? session_create(err) : NULL;
+    int rc = child ? session_run_text(child, scene, "sweep case", err) : -1;
+    if (rc == 0) {
+        const fb_summary *sum = sim_summary(child->sim);
+        row->value = value;
+        config_joint_stiffness(&child->cfg, 0, &row->k1, NULL);
+        memcpy(row->q_peak, sum->q_peak, sizeof row->q_peak);
+        row->defl_peak = sum->defl_peak;
+    }
+    if (!scene)
+        fb_fail(err, "sweep: out of memory");
+    session_destroy(child);
+    free(scene);
+    return rc;
+}
+
+int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
+{
+    sweep_plan plan;
+    if (parse_plan(s, c, &plan, err))
+        return -1;
+    const char *unit = unit_display(plan.param->dim);
+    double scale = unit_display_scale(plan.param->dim);
+    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan.param->name,
+                   "k1 N m/deg", "peak q1", "peak q2", "peak q3", "defl mm");
+    int materials = plan.material_count ? plan.material_count : 1;
+    for (int m = 0; m < materials; m++) {
+        const char *material = plan.material_count ? plan.materials[m] : NULL;
+        for (int k = 0; k < plan.count; k++) {
+            sweep_row row;
+            if (run_case(s, &plan, material, plan.from + k * plan.step, &row, err)) {
+                fb_error_prefix(err, "sweep case %s = %g %s: ", plan.param->name,
+                                (plan.from + k * plan.step) / scale, unit);
+                return -1;
+            }
+            session_printf(s, "%-8s %10.5g %12.4e %10.5f %10.5f %10.5f %10.5f",
+                           material ? material : s->cfg.material.name, row.value / scale,
+                           row.k1 * M_PI / 180.0, row.q_peak[0], row.q_peak[1], row.q_peak[2],
+                           row.defl_peak);
+        }
+    }
+    return 0;
+}

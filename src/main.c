@@ -1,0 +1,92 @@
+/* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "headless.h"
+#include "options.h"
+#include "tui/tui.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#ifndef FB_VERSION
+#define FB_VERSION "unknown"
+#endif
+
+static void usage(FILE *out)
+{
+    fprintf(out,
+            "usage: fingerbench [SCENE...] [options]\n"
+            "       fingerbench --headless [SCENE...] [--csv FILE|-] [-c 'COMMANDS'] [--quiet]\n"
+            "\n"
+            "A workbench for a TCP-muscle, tendon-driven finger with 3D-printed spiral-spring\n"
+            "joints. Without a scene it opens on the built-in default scene (the paper's setup).\n"
+            "\n"
+            "  --headless      run without a terminal; exit 0 if all is well, 1 if an\n"
+            "                  expectation failed, 2 on an error\n"
+            "  --csv FILE      write the sampled trace as CSV (- for standard output)\n"
+            "  -c COMMANDS     run commands (lines separated by ';' or newlines)\n"
+            "  --quiet         print only failed expectations and errors\n"
+            "  --no-color      draw without colour (so does NO_COLOR in the environment)\n"
+            "  --ascii         draw with ASCII only, no braille or line drawing\n"
+            "  --help, --version\n"
+            "\n"
+            "Inside, `help` lists the commands; scenes are files of the same commands.\n");
+}
+
+static int add_input(fb_options *o, const char *text, bool commands)
+{
+    if (o->input_count == FB_MAX_INPUTS) {
+        fprintf(stderr, "fingerbench: at most %d scenes and -c options\n", FB_MAX_INPUTS);
+        return -1;
+    }
+    o->inputs[o->input_count++] = (fb_input_item){text, commands};
+    return 0;
+}
+
+/* Returns -1 to exit with status 2, 1 to exit 0 (help, version), 0 to go on. */
+static int parse_options(int argc, char **argv, fb_options *o)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 1;
+        }
+        if (strcmp(a, "--version") == 0) {
+            printf("fingerbench %s\n", FB_VERSION);
+            return 1;
+        }
+        if (strcmp(a, "--headless") == 0)
+            o->headless = true;
+        else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
+            o->quiet = true;
+        else if (strcmp(a, "--no-color") == 0)
+            o->no_color = true;
+        else if (strcmp(a, "--ascii") == 0)
+            o->ascii = true;
+        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0) && i + 1 >= argc) {
+            fprintf(stderr, "fingerbench: %s needs a value\n", a);
+            return -1;
+        } else if (strcmp(a, "--csv") == 0)
+            o->csv_path = argv[++i];
+        else if (strcmp(a, "-c") == 0) {
+            if (add_input(o, argv[++i], true))
+                return -1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "fingerbench: unknown option '%s' (see --help)\n", a);
+            return -1;
+        } else if (add_input(o, a, false))
+            return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    fb_options opts;
+    memset(&opts, 0, sizeof opts);
+    int rc = parse_options(argc, argv, &opts);
+    if (rc)
+        return rc > 0 ? 0 : 2;
+    if (opts.headless)
+        return headless_run(&opts);
+    return tui_run(&opts);
+}

@@ -1,0 +1,26 @@
+/* options.h - the program's command-line options, parsed once in main and handed to the front
+ * end it picks (the headless runner or the workbench). */
+#ifndef FINGERBENCH_OPTIONS_H
+#define FINGERBENCH_OPTIONS_H
+
+#include <stdbool.h>
+
+enum { FB_MAX_INPUTS = 64 };
+
+/* A scene file or a -c command string, in the order given. */
+typedef struct fb_input_item {
+    const char *text;
+    bool is_commands;
+} fb_input_item;
+
+typedef struct fb_options {
+    bool headless, quiet, no_color, ascii;
+    const char *csv_path;
+    fb_input_item inputs[FB_MAX_INPUTS];
+    int input_count;
+} fb_options;
+
+/* The scene every front end starts from when none is given (scenes/default.scene). */
+extern const char fb_default_scene[];
+
+#endif

@@ -1,0 +1,114 @@
+#include "canvas.h"
+
+#include <curses.h>
+#include <stdlib.h>
+#include <string.h>
+#include <wchar.h>
+
+/* Braille dot bits by (column, row) within a cell. */
+static const uint8_t BRAILLE_BIT[4][2] = {{0x01, 0x08}, {0x02, 0x10}, {0x04, 0x20}, {0x40, 0x80}};
+
+int canvas_resize(fb_canvas *c, int cols, int rows, bool braille)
+{
+    if (cols < 1 || rows < 1)
+        cols = rows = 1;
+    size_t n = (size_t)cols * (size_t)rows;
+    uint8_t *bits = calloc(n, 1), *ink = calloc(n, 1);
+    if (!bits || !ink) {
+        free(bits);
+        free(ink);
+        return -1;
+    }
+    canvas_free(c);
+    *c = (fb_canvas){cols, rows, braille, bits, ink};
+    return 0;
+}
+
+void canvas_free(fb_canvas *c)
+{
+    free(c->bits);
+    free(c->ink);
+    memset(c, 0, sizeof *c);
+}
+
+void canvas_clear(fb_canvas *c)
+{
+    size_t n = (size_t)c->cols * (size_t)c->rows;
+    memset(c->bits, 0, n);
+    memset(c->ink, 0, n);
+}
+
+int canvas_width(const fb_canvas *c)
+{
+    return c->cols * (c->braille ? 2 : 1);
+}
+
+int canvas_height(const fb_canvas *c)
+{
+    return c->rows * (c->braille ? 4 : 1);
+}
+
+void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink)
+{
+    if (x < 0 || y < 0 || x >= canvas_width(c) || y >= canvas_height(c))
+        return;
+    int col = c->braille ? x / 2 : x, row = c->braille ? y / 4 : y;
+    size_t i = (size_t)row * (size_t)c->cols + (size_t)col;
+    c->bits[i] |= c->braille ? BRAILLE_BIT[y % 4][x % 2] : 1;
+    c->ink[i] = ink;
+}
+
+void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink)
+{
+    int dx = abs(x1 - x0), dy = -abs(y1 - y0);
+    int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, e = dx + dy;
+    for (int guard = 0; guard < 100000; guard++) {
+        canvas_dot(c, x0, y0, ink);
+        if (x0 == x1 && y0 == y1)
+            return;
+        int e2 = 2 * e;
+        if (e2 >= dy) {
+            e += dy;
+            x0 += sx;
+        }
+        if (e2 <= dx) {
+            e += dx;
+            y0 += sy;
+        }
+    }
+}
+
+static attr_t ink_attr(const fb_inks *inks, uint8_t ink)
+{
+    return inks->attrs ? (attr_t)inks->attrs[ink] : 0;
+}
+
+static short ink_pair(const fb_inks *inks, uint8_t ink)
+{
+    return inks->pairs ? inks->pairs[ink] : 0;
+}
+
+void canvas_render(const fb_canvas *c, void *window, int top, int left, const fb_inks *inks)
+{
+    WINDOW *w = window;
+    for (int row = 0; row < c->rows; row++) {
+        wmove(w, top + row, left);
+        for (int col = 0; col < c->cols; col++) {
+            size_t i = (size_t)row * (size_t)c->cols + (size_t)col;
+            if (!c->bits[i]) {
+                waddch(w, ' ');
+                continue;
+            }
+            attr_t a = ink_attr(inks, c->ink[i]);
+            short pair = ink_pair(inks, c->ink[i]);
+            if (c->braille) {
+                wchar_t glyph[2] = {(wchar_t)(0x2800 + c->bits[i]), 0};
+                cchar_t cell;
+                setcchar(&cell, glyph, a, pair, NULL);
+                wadd_wch(w, &cell);
+            } else {
+                waddch(w, (chtype)(unsigned char)inks->ascii[c->ink[i]] | a | COLOR_PAIR(pair));
+            }
+        }
+    }
+}

@@ -1,0 +1,36 @@
+/* canvas.h - a grid of dots drawn into a curses window: braille cells (2x4 dots each) where the
+ * terminal speaks UTF-8, else one glyph per cell; each cell keeps the colour it was last given. */
+#ifndef FINGERBENCH_TUI_CANVAS_H
+#define FINGERBENCH_TUI_CANVAS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct fb_canvas {
+    int cols, rows;
+    bool braille;
+    uint8_t *bits;  /* per cell: braille dot bits, or non-zero for "set" */
+    uint8_t *ink;   /* per cell: the ink (series) last drawn there */
+} fb_canvas;
+
+/* Glyphs and colour pairs per ink, given by the caller when drawing. */
+typedef struct fb_inks {
+    const char *ascii;   /* one glyph per ink for ASCII drawing; index 0 unused */
+    const short *pairs;  /* colour pair per ink, or NULL without colour */
+    const int *attrs;    /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
+} fb_inks;
+
+int canvas_resize(fb_canvas *c, int cols, int rows, bool braille);
+void canvas_free(fb_canvas *c);
+void canvas_clear(fb_canvas *c);
+
+int canvas_width(const fb_canvas *c);  /* in dots */
+int canvas_height(const fb_canvas *c); /* in dots, 0 at the top */
+
+void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink);
+void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink);
+
+/* Draws every cell (blank ones as spaces) at (top, left) of the window. */
+void canvas_render(const fb_canvas *c, void *window, int top, int left, const fb_inks *inks);
+
+#endif

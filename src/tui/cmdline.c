@@ -1,0 +1,378 @@
+/* readline keeps global state and its hooks take no user pointer, so this module keeps the
+ * one command line of the process in a file-static struct. All calls come from the UI thread. */
+#include "cmdline.h"
+
+#include "fingerbench/commands.h"
+#include "fingerbench/lexer.h"
+#include "fingerbench/params.h"
+
+#include <curses.h>
+#include <readline/history.h>
+#include <readline/readline.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <wchar.h>
+
+enum { MAX_CANDIDATES = 256, LISTING_LEN = 1024 };
+
+static struct {
+    WINDOW *window;
+    bool active;
+    int pending_key;
+    bool key_waiting;
+    fb_line_fn on_line;
+    void *user;
+    char history_path[1024];
+    char materials[512];
+    const char *candidates[MAX_CANDIDATES];
+    int candidate_count, candidate_next;
+    char listing[LISTING_LEN];
+} cl;
+
+static int read_key(FILE *unused)
+{
+    (void)unused;
+    cl.key_waiting = false;
+    return cl.pending_key;
+}
+
+static int key_waiting(void)
+{
+    return cl.key_waiting;
+}
+
+static void no_terminal_prep(int meta)
+{
+    (void)meta;
+}
+
+static void no_terminal_deprep(void)
+{
+}
+
+/* Display columns of the first `bytes` bytes of s (invalid bytes count one column). */
+static int columns_of(const char *s, int bytes)
+{
+    mbstate_t st;
+    memset(&st, 0, sizeof st);
+    int cols = 0;
+    for (int i = 0; i < bytes;) {
+        wchar_t wc;
+        size_t n = mbrtowc(&wc, s + i, (size_t)(bytes - i), &st);
+        if (n == (size_t)-1 || n == (size_t)-2 || n == 0) {
+            memset(&st, 0, sizeof st);
+            cols++;
+            i++;
+            continue;
+        }
+        int w = wcwidth(wc);
+        cols += w > 0 ? w : 0;
+        i += (int)n;
+    }
+    return cols;
+}
+
+/* The byte offset at which the line's display reaches column `target`. */
+static int byte_at_column(const char *s, int target)
+{
+    int bytes = (int)strlen(s);
+    for (int i = 0; i <= bytes; i++)
+        if (columns_of(s, i) >= target)
+            return i;
+    return bytes;
+}
+
+static void redisplay(void)
+{
+    if (!cl.window || !cl.active)
+        return;
+    int width = getmaxx(cl.window);
+    const char *prompt = rl_display_prompt ? rl_display_prompt : "";
+    int prompt_cols = columns_of(prompt, (int)strlen(prompt));
+    int room = width - prompt_cols - 1;
+    int cursor = columns_of(rl_line_buffer, rl_point);
+    int shift = cursor > room ? cursor - room : 0;
+    int from = byte_at_column(rl_line_buffer, shift);
+    werase(cl.window);
+    mvwaddstr(cl.window, 0, 0, prompt);
+    waddnstr(cl.window, rl_line_buffer + from, -1);
+    wmove(cl.window, 0, prompt_cols + cursor - columns_of(rl_line_buffer, from));
+    wnoutrefresh(cl.window);
+}
+
+static void line_done(char *line)
+{
+    if (line && *line)
+        add_history(line);
+    cl.active = false;
+    curs_set(0);
+    if (cl.window) {
+        werase(cl.window);
+        wnoutrefresh(cl.window);
+    }
+    if (line && cl.on_line)
+        cl.on_line(cl.user, line);
+    free(line);
+}
+
+static void list_matches(char **matches, int count, int longest)
+{
+    (void)longest;
+    size_t used = 0;
+    cl.listing[0] = '\0';
+    for (int i = 1; i <= count && used + 2 < LISTING_LEN; i++)
+        used += (size_t)snprintf(cl.listing + used, LISTING_LEN - used, "%s%s", i > 1 ? "  " : "",
+                                 matches[i]);
+    rl_forced_update_display();
+}
+
+static char *next_candidate(const char *text, int state)
+{
+    if (state == 0)
+        cl.candidate_next = 0;
+    size_t len = strlen(text);
+    while (cl.candidate_next < cl.candidate_count) {
+        const char *c = cl.candidates[cl.candidate_next++];
+        if (strncmp(c, text, len) == 0)
+            return strdup(c);
+    }
+    return NULL;
+}
+
+static void offer(const char *word)
+{
+    if (cl.candidate_count < MAX_CANDIDATES)
+        cl.candidates[cl.candidate_count++] = word;
+}
+
+static void offer_list(const char *const *words)
+{
+    for (int i = 0; words[i]; i++)
+        offer(words[i]);
+}
+
+static void offer_materials(void)
+{
+    static char names[512];
+    snprintf(names, sizeof names, "%s", cl.materials);
+    for (char *save = NULL, *n = strtok_r(names, ", ", &save); n; n = strtok_r(NULL, ", ", &save))
+        offer(n);
+}
+
+static void offer_params(void)
+{
+    int n = 0;
+    const fb_param *table = params_table(&n);
+    for (int i = 0; i < n; i++)
+        offer(table[i].name);
+}
+
+static void offer_commands(void)
+{
+    int n = 0;
+    const fb_command *table = commands_table(&n);
+    for (int i = 0; i < n; i++)
+        offer(table[i].name);
+}
+
+static void offer_values_of(const char *param)
+{
+    static const char *const SWITCH[] = {"on", "off", NULL};
+    const fb_param *p = params_find(param);
+    if (!p)
+        return;
+    if (p->kind == FB_PARAM_SWITCH)
+        offer_list(SWITCH);
+    else if (p->kind == FB_PARAM_CHOICE)
+        offer_list(p->choices);
+    else if (p->kind == FB_PARAM_MATERIAL)
+        offer_materials();
+}
+
+/* Fills the candidates for word number n of a line whose earlier words are w[0..n-1].
+ * Returns true where file names fit instead. */
+static bool collect(const fb_words *w, int first, int n)
+{
+    static const char *const INPUT_FORMS[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
+    static const char *const SOURCES[] = {"paper", "geometry", "measured", "theoretical", NULL};
+    static const char *const PRESETS[] = {"default", "paper", "physical", NULL};
+    static const char *const MODELS[] = {"full", "paper", NULL};
+    if (n == first) {
+        offer_commands();
+        return false;
+    }
+    const char *cmd = w->word[first], *prev = w->word[n - 1];
+    int arg = n - first; /* 1 for the word right after the command */
+    if (strcmp(cmd, "at") == 0)
+        return arg >= 2 && collect(w, first + 2, n);
+    if (strcmp(cmd, "include") == 0 || strcmp(cmd, "save") == 0 || strcmp(cmd, "save!") == 0 ||
+        strcmp(cmd, "csv") == 0 || strcmp(prev, "file") == 0)
+        return true;
+    if ((strcmp(cmd, "set") == 0 || strcmp(cmd, "get") == 0 || strcmp(cmd, "sweep") == 0) &&
+        arg == 1)
+        offer_params();
+    else if (strcmp(cmd, "set") == 0 && arg == 2)
+        offer_values_of(w->word[first + 1]);
+    else if (strcmp(cmd, "help") == 0 && arg == 1) {
+        offer_commands();
+        offer_params();
+    } else if (strcmp(cmd, "material") == 0 && arg == 1) {
+        offer("list");
+        offer("define");
+        offer_materials();
+    } else if (strcmp(prev, "material") == 0)
+        offer_materials();
+    else if (strcmp(cmd, "model") == 0 && arg == 1)
+        offer_list(MODELS);
+    else if (strcmp(cmd, "preset") == 0 && arg == 1)
+        offer_list(PRESETS);
+    else if (strcmp(cmd, "stiffness") == 0 && arg <= 2)
+        offer_list(SOURCES);
+    else if ((strcmp(cmd, "power") == 0 || strcmp(cmd, "force") == 0) && arg == 1)
+        offer_list(INPUT_FORMS);
+    else if (strcmp(cmd, "summary") == 0 && arg == 1)
+        offer("clear");
+    return false;
+}
+
+static char **complete(const char *text, int start, int end)
+{
+    (void)end;
+    char before[FB_MAX_LINE];
+    snprintf(before, sizeof before, "%.*s", start, rl_line_buffer);
+    fb_words *w = malloc(sizeof *w);
+    int bad = 0;
+    cl.candidate_count = 0;
+    rl_attempted_completion_over = 1;
+    bool files = false;
+    if (w && lexer_split(before, w, &bad, NULL) == 0)
+        files = collect(w, 0, w->count);
+    free(w);
+    if (files)
+        return rl_completion_matches(text, rl_filename_completion_function);
+    return rl_completion_matches(text, next_candidate);
+}
+
+void cmdline_init(const char *history_path, fb_line_fn on_line, void *user)
+{
+    memset(&cl, 0, sizeof cl);
+    cl.on_line = on_line;
+    cl.user = user;
+    if (history_path)
+        snprintf(cl.history_path, sizeof cl.history_path, "%s", history_path);
+    /* readline must not touch the terminal, signals or LINES/COLUMNS: curses owns them. */
+    rl_catch_signals = 0;
+    rl_catch_sigwinch = 0;
+    rl_change_environment = 0;
+    rl_prep_term_function = no_terminal_prep;
+    rl_deprep_term_function = no_terminal_deprep;
+    rl_getc_function = read_key;
+    rl_input_available_hook = key_waiting;
+    rl_redisplay_function = redisplay;
+    rl_attempted_completion_function = complete;
+    rl_completion_display_matches_hook = list_matches;
+    rl_readline_name = "fingerbench";
+    rl_outstream = NULL;
+    using_history();
+    stifle_history(1000);
+    if (cl.history_path[0])
+        read_history(cl.history_path);
+    rl_callback_handler_install(":", line_done);
+}
+
+void cmdline_finish(void)
+{
+    rl_callback_handler_remove();
+    if (!cl.history_path[0])
+        return;
+    char tmp[1100];
+    snprintf(tmp, sizeof tmp, "%s.tmp", cl.history_path);
+    if (write_history(tmp) == 0)
+        rename(tmp, cl.history_path);
+    else
+        remove(tmp);
+}
+
+void cmdline_set_window(void *window)
+{
+    cl.window = window;
+}
+
+void cmdline_begin(void)
+{
+    cl.active = true;
+    rl_replace_line("", 0);
+    rl_point = rl_end = 0;
+    curs_set(1);
+    redisplay();
+}
+
+void cmdline_cancel(void)
+{
+    rl_callback_sigcleanup();
+    rl_replace_line("", 0);
+    rl_point = rl_end = 0;
+    cl.active = false;
+    curs_set(0);
+    if (cl.window) {
+        werase(cl.window);
+        wnoutrefresh(cl.window);
+    }
+}
+
+bool cmdline_active(void)
+{
+    return cl.active;
+}
+
+static void give(int byte)
+{
+    cl.pending_key = byte;
+    cl.key_waiting = true;
+    rl_callback_read_char();
+}
+
+static void give_sequence(const char *seq)
+{
+    for (; *seq && cl.active; seq++)
+        give((unsigned char)*seq);
+}
+
+bool cmdline_feed(int key)
+{
+    switch (key) {
+    case KEY_LEFT: give_sequence("\033[D"); break;
+    case KEY_RIGHT: give_sequence("\033[C"); break;
+    case KEY_UP: give_sequence("\033[A"); break;
+    case KEY_DOWN: give_sequence("\033[B"); break;
+    case KEY_HOME: give_sequence("\033[H"); break;
+    case KEY_END: give_sequence("\033[F"); break;
+    case KEY_DC: give_sequence("\033[3~"); break;
+    case KEY_BACKSPACE: give(0x7f); break;
+    case KEY_ENTER: give('\r'); break;
+    default:
+        if (key >= 0 && key < 256)
+            give(key);
+        break;
+    }
+    return cl.active;
+}
+
+void cmdline_redraw(void)
+{
+    redisplay();
+}
+
+void cmdline_set_materials(const char *names)
+{
+    snprintf(cl.materials, sizeof cl.materials, "%s", names);
+}
+
+const char *cmdline_take_listing(void)
+{
+    static char taken[LISTING_LEN];
+    snprintf(taken, sizeof taken, "%s", cl.listing);
+    cl.listing[0] = '\0';
+    return taken;
+}

@@ -1,0 +1,106 @@
+#include "keys.h"
+
+#include "fingerbench/params.h"
+#include "fingerbench/strutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const double THICKNESS_STEP_M = 0.05e-3;
+static const double INPUT_STEP = 0.1;
+
+/* Rounds to the nanometre (or nano-unit), so repeated steps read 0.45, not 0.45000000000000001. */
+static double tidy(double v)
+{
+    return nearbyint(v * 1e9) / 1e9;
+}
+
+static int thickness_command(int dir, const fb_status *st, char *cmd, size_t len, char *note,
+                             size_t notelen)
+{
+    const fb_param *p = params_find("thickness");
+    double t = tidy(st->cfg.thickness_m[0] + dir * THICKNESS_STEP_M);
+    if (t < p->min_si - 1e-12 || t > p->max_si + 1e-12) {
+        snprintf(note, notelen, "thickness stays at %g mm: the range is %g .. %g mm",
+                 st->cfg.thickness_m[0] * 1e3, p->min_si * 1e3, p->max_si * 1e3);
+        return 1;
+    }
+    char num[32];
+    format_exact(tidy(t * 1e3), num, sizeof num);
+    snprintf(cmd, len, "thickness %smm", num);
+    return 1;
+}
+
+static int input_command(int dir, const fb_status *st, char *cmd, size_t len, char *note,
+                         size_t notelen)
+{
+    const char *what = st->power_mode ? "power" : "force";
+    const char *unit = st->power_mode ? "W/cm" : "N";
+    double now = st->power_mode ? st->now.power : st->now.force;
+    double v = tidy(now + dir * INPUT_STEP);
+    if (v < 0.0 || v > 50.0) {
+        snprintf(note, notelen, "%s stays at %g %s: the range is 0 .. 50 %s", what, now, unit,
+                 unit);
+        return 1;
+    }
+    char num[32];
+    format_exact(v, num, sizeof num);
+    snprintf(cmd, len, "%s %s%s", what, num, unit);
+    return 1;
+}
+
+static int material_command(const fb_status *st, char *cmd, size_t len)
+{
+    char names[sizeof st->materials];
+    snprintf(names, sizeof names, "%s", st->materials);
+    const char *first = NULL, *next = NULL;
+    bool found = false;
+    for (char *save = NULL, *n = strtok_r(names, ", ", &save); n; n = strtok_r(NULL, ", ", &save)) {
+        if (!first)
+            first = n;
+        if (found && !next)
+            next = n;
+        found = found || strcmp(n, st->cfg.material.name) == 0;
+    }
+    snprintf(cmd, len, "material %s", next ? next : first ? first : "abs");
+    return 1;
+}
+
+int keys_knob_command(int key, const fb_status *st, char *cmd, size_t cmdlen, char *note,
+                      size_t notelen)
+{
+    cmd[0] = note[0] = '\0';
+    switch (key) {
+    case 'm':
+        return material_command(st, cmd, cmdlen);
+    case '+':
+    case '=':
+        return thickness_command(1, st, cmd, cmdlen, note, notelen);
+    case '-':
+        return thickness_command(-1, st, cmd, cmdlen, note, notelen);
+    case ']':
+        return input_command(1, st, cmd, cmdlen, note, notelen);
+    case '[':
+        return input_command(-1, st, cmd, cmdlen, note, notelen);
+    case 'r':
+        snprintf(cmd, cmdlen, "reset");
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+double keys_next_speed(int key, double speed)
+{
+    double next = key == '>' ? speed * 2.0 : speed / 2.0;
+    return fmin(64.0, fmax(0.25, next));
+}
+
+const char *keys_bar(int width)
+{
+    if (width >= 100)
+        return "q quit  spc pause  m material  +/- thickness  ]/[ power  >/< speed  Tab plot  "
+               "p pin  r reset  : command  ? help";
+    return "q quit spc pause m mat +- thk ][ pwr >< spd Tab plot p pin r rst : cmd ? help";
+}

@@ -1,0 +1,494 @@
+/* DESIGN
+ * One thread, the stepping loop, owns the fb_session: every session call happens on it. The UI
+ * thread never touches the model; it talks to the loop through three things behind one mutex:
+ *   - a command queue (UI -> loop): lines as the user typed them or a key produced them; the
+ *     loop wakes on the condition variable, takes one at a time and runs it without the lock;
+ *   - a sample ring (loop -> UI): every emitted sample, read by the UI from its own cursor;
+ *   - a status snapshot and a message queue (loop -> UI), copied whole under the lock, so the
+ *     UI never sees a torn sample or half a settings change.
+ * The loop wakes the UI through a pipe the UI polls beside its terminal.
+ *
+ * Pacing: model time follows wall time times the speed factor from an anchor (wall, model)
+ * set at every pause, resume, speed change and command. Each slice advances to the latest
+ * sample-grid time the wall clock allows (so slicing never changes the numbers: see sim.c),
+ * clamped to the scene's next `run` end. A slice that finds itself more than a fraction of a
+ * second of wall time behind does not try to catch up: it says "behind" and re-anchors.
+ * Paused and idle, the loop sleeps on the condition variable: no timer, no wake-ups. */
+#include "loop.h"
+
+#include "fingerbench/session.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+enum { RING = 8192, MESSAGES = 64, QUEUE = 256 };
+
+static const double SLICE_S = 1.0 / 60.0;
+static const double MAX_LAG_WALL_S = 0.25;
+
+typedef struct queued {
+    char *line;
+    bool interactive;
+} queued;
+
+struct fb_loop {
+    pthread_t thread;
+    pthread_mutex_t lock;
+    pthread_cond_t wake;
+    int pipe_fd[2];
+    bool quit;
+
+    /* shared, under lock */
+    queued queue[QUEUE];
+    int queue_head, queue_count;
+    fb_sample ring[RING];
+    uint64_t ring_written;
+    fb_message messages[MESSAGES];
+    int message_head, message_count;
+    fb_status status;
+    bool paused;
+    double speed;
+    bool pacing_changed;
+    uint64_t slices;
+    double busy_s;
+
+    /* the loop thread's own */
+    fb_session *session;
+    fb_script script;
+    bool script_waiting, script_done;
+    double script_target;
+    bool run_pending; /* a typed `run`: pause when it ends */
+    double run_target;
+    double anchor_wall, anchor_model;
+    bool lagging, failed;
+    char autosave_path[1024];
+};
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static void wake_ui(fb_loop *loop)
+{
+    char byte = 1;
+    ssize_t n = write(loop->pipe_fd[1], &byte, 1);
+    (void)n; /* a full pipe already means "wake up" */
+}
+
+/* Called with the lock held. */
+static void push_message(fb_loop *loop, bool error, const char *text)
+{
+    if (loop->message_count == MESSAGES) {
+        loop->message_head = (loop->message_head + 1) % MESSAGES;
+        loop->message_count--;
+    }
+    fb_message *m = &loop->messages[(loop->message_head + loop->message_count++) % MESSAGES];
+    m->error = error;
+    snprintf(m->text, sizeof m->text, "%s", text);
+}
+
+static void on_output(void *user, fb_output_kind kind, const char *line)
+{
+    fb_loop *loop = user;
+    pthread_mutex_lock(&loop->lock);
+    push_message(loop, kind == FB_OUTPUT_FAILURE, line);
+    wake_ui(loop);
+    pthread_mutex_unlock(&loop->lock);
+}
+
+static void on_sample(const fb_sample *sample, void *user)
+{
+    fb_loop *loop = user;
+    pthread_mutex_lock(&loop->lock);
+    loop->ring[loop->ring_written % RING] = *sample;
+    loop->ring_written++;
+    pthread_mutex_unlock(&loop->lock);
+}
+
+static void report_error(fb_loop *loop, const fb_error *err)
+{
+    pthread_mutex_lock(&loop->lock);
+    push_message(loop, true, err->msg);
+    wake_ui(loop);
+    pthread_mutex_unlock(&loop->lock);
+}
+
+static void anchor(fb_loop *loop)
+{
+    loop->anchor_wall = wall_now();
+    loop->anchor_model = sim_time(session_sim(loop->session));
+}
+
+static void describe_script(const fb_loop *loop, char *out, size_t len)
+{
+    if (loop->script_done || loop->script.count == 0)
+        snprintf(out, len, "%s", loop->run_pending ? "running a typed `run`" : "");
+    else if (loop->script_waiting)
+        snprintf(out, len, "scene: running to %g s", loop->script_target);
+    else
+        snprintf(out, len, "scene: line %d of %d", loop->script.next, loop->script.count);
+}
+
+static void publish(fb_loop *loop)
+{
+    const fb_session *s = loop->session;
+    const fb_sim *sim = session_sim(s);
+    fb_status st;
+    memset(&st, 0, sizeof st);
+    st.cfg = *session_config(s);
+    sim_sample_now(sim, &st.now);
+    const fb_summary *sum = sim_summary(sim);
+    memcpy(st.peak_q, sum->q_peak, sizeof st.peak_q);
+    st.peak_defl = sum->defl_peak;
+    st.power_mode = sim_input_mode(sim) == FB_INPUT_POWER;
+    schedule_describe(sim_input(sim), st.power_mode ? "W/cm" : "N", st.input, sizeof st.input);
+    for (int i = 0; i < 3; i++)
+        if (config_joint_stiffness(&st.cfg, i, &st.stiffness[i], NULL))
+            st.stiffness[i] = NAN;
+    describe_script(loop, st.script, sizeof st.script);
+    materials_list_names(session_materials(s), st.materials, (int)sizeof st.materials);
+    st.lagging = loop->lagging;
+    st.failed = loop->failed;
+    st.unsaved = session_has_unsaved_changes(s);
+    pthread_mutex_lock(&loop->lock);
+    st.paused = loop->paused;
+    st.speed = loop->speed;
+    st.version = loop->status.version;
+    if (memcmp(&st, &loop->status, sizeof st) != 0) {
+        st.version++;
+        loop->status = st;
+        wake_ui(loop);
+    }
+    pthread_mutex_unlock(&loop->lock);
+}
+
+static void run_typed(fb_loop *loop, const queued *q)
+{
+    fb_error err = {{0}, 0};
+    fb_source where = {"command line", 0, NULL, q->interactive};
+    double before = sim_time(session_sim(loop->session)), target = 0.0;
+    if (strncmp(q->line, "include ", 8) == 0 || strcmp(q->line, "include") == 0) {
+        /* A scene typed at the command line plays live, as one given at start does. */
+        fb_script next;
+        script_init(&next);
+        if (script_add_text(&next, q->line, "command line", ".", &err)) {
+            script_free(&next);
+            report_error(loop, &err);
+            return;
+        }
+        script_free(&loop->script);
+        loop->script = next;
+        loop->script_done = loop->script_waiting = false;
+        return;
+    }
+    int rc = session_execute_deferred(loop->session, q->line, &where, &target, &err);
+    if (rc < 0)
+        report_error(loop, &err);
+    if (rc == 1) {
+        loop->run_pending = true;
+        loop->run_target = target;
+        pthread_mutex_lock(&loop->lock);
+        loop->paused = false;
+        pthread_mutex_unlock(&loop->lock);
+    }
+    if (sim_time(session_sim(loop->session)) < before) { /* a reset abandons the scene */
+        loop->script_done = true;
+        loop->run_pending = false;
+    }
+    loop->failed = false;
+    if (loop->autosave_path[0] && q->interactive && session_has_unsaved_changes(loop->session) &&
+        session_autosave(loop->session, loop->autosave_path, &err))
+        report_error(loop, &err);
+}
+
+static void step_script(fb_loop *loop)
+{
+    if (loop->script_done || loop->script_waiting)
+        return;
+    fb_error err = {{0}, 0};
+    double target = 0.0;
+    int rc = session_script_step(loop->session, &loop->script, &target, &err);
+    if (rc == 1) {
+        loop->script_waiting = true;
+        loop->script_target = target;
+        return;
+    }
+    if (rc < 0)
+        report_error(loop, &err);
+    loop->script_done = true;
+}
+
+/* The latest grid time the wall clock allows, clamped to what the scene or a typed run waits
+ * for. */
+static double slice_target(fb_loop *loop, double speed)
+{
+    double hz = session_config(loop->session)->sample_hz;
+    double t = loop->anchor_model + (wall_now() - loop->anchor_wall) * speed;
+    t = floor(t * hz + 1e-6) / hz;
+    if (!loop->script_done && loop->script_waiting && t > loop->script_target)
+        t = loop->script_target;
+    if (loop->run_pending && t > loop->run_target)
+        t = loop->run_target;
+    return t;
+}
+
+static void advance(fb_loop *loop, double speed)
+{
+    fb_session *s = loop->session;
+    double now = sim_time(session_sim(s));
+    double target = slice_target(loop, speed);
+    if (target - now > MAX_LAG_WALL_S * speed) {
+        loop->lagging = true;
+        target = now + MAX_LAG_WALL_S * speed;
+        target = fmin(target, slice_target(loop, speed));
+    } else if (target - now < SLICE_S * speed * 2.0) {
+        loop->lagging = false;
+    }
+    if (target > now) {
+        fb_error err = {{0}, 0};
+        double t0 = wall_now();
+        if (session_run_to(s, target, &err)) {
+            report_error(loop, &err);
+            loop->failed = true;
+            pthread_mutex_lock(&loop->lock);
+            loop->paused = true;
+            pthread_mutex_unlock(&loop->lock);
+        }
+        double busy = wall_now() - t0;
+        pthread_mutex_lock(&loop->lock);
+        loop->slices++;
+        loop->busy_s += busy;
+        pthread_mutex_unlock(&loop->lock);
+    }
+    now = sim_time(session_sim(s));
+    if (loop->lagging)
+        anchor(loop);
+    if (loop->script_waiting && now >= loop->script_target - 1e-9)
+        loop->script_waiting = false;
+    if (loop->run_pending && now >= loop->run_target - 1e-9) {
+        loop->run_pending = false;
+        pthread_mutex_lock(&loop->lock);
+        loop->paused = true;
+        pthread_mutex_unlock(&loop->lock);
+    }
+}
+
+/* Waits for the next slice, a command, or (paused and idle) only for a command. */
+static void wait_for_work(fb_loop *loop, bool busy)
+{
+    if (loop->queue_count > 0 || loop->quit || loop->pacing_changed)
+        return;
+    if (!busy) {
+        pthread_cond_wait(&loop->wake, &loop->lock);
+        return;
+    }
+    struct timespec until;
+    clock_gettime(CLOCK_REALTIME, &until);
+    long ns = until.tv_nsec + (long)(SLICE_S * 1e9);
+    until.tv_sec += ns / 1000000000L;
+    until.tv_nsec = ns % 1000000000L;
+    pthread_cond_timedwait(&loop->wake, &loop->lock, &until);
+}
+
+static void *loop_main(void *arg)
+{
+    fb_loop *loop = arg;
+    anchor(loop);
+    publish(loop);
+    pthread_mutex_lock(&loop->lock);
+    while (!loop->quit) {
+        while (loop->queue_count > 0) {
+            queued q = loop->queue[loop->queue_head];
+            loop->queue_head = (loop->queue_head + 1) % QUEUE;
+            loop->queue_count--;
+            pthread_mutex_unlock(&loop->lock);
+            run_typed(loop, &q);
+            free(q.line);
+            anchor(loop);
+            pthread_mutex_lock(&loop->lock);
+        }
+        bool paused = loop->paused;
+        double speed = loop->speed;
+        if (loop->pacing_changed) {
+            loop->pacing_changed = false;
+            pthread_mutex_unlock(&loop->lock);
+            anchor(loop);
+            pthread_mutex_lock(&loop->lock);
+        }
+        pthread_mutex_unlock(&loop->lock);
+        if (!paused) {
+            step_script(loop);
+            advance(loop, speed);
+        } else if (!loop->script_done && !loop->script_waiting) {
+            step_script(loop); /* settings lines of a scene apply even while paused */
+        }
+        publish(loop);
+        pthread_mutex_lock(&loop->lock);
+        bool busy = !loop->paused || (!loop->script_done && !loop->script_waiting);
+        wait_for_work(loop, busy);
+    }
+    pthread_mutex_unlock(&loop->lock);
+    return NULL;
+}
+
+fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err)
+{
+    fb_loop *loop = calloc(1, sizeof *loop);
+    if (!loop) {
+        fb_fail(err, "out of memory");
+        return NULL;
+    }
+    if (autosave_path)
+        snprintf(loop->autosave_path, sizeof loop->autosave_path, "%s", autosave_path);
+    loop->session = session_create(err);
+    if (!loop->session || pipe(loop->pipe_fd) != 0) {
+        if (loop->session)
+            fb_fail(err, "cannot make the wake-up pipe: %s", strerror(errno));
+        session_destroy(loop->session);
+        free(loop);
+        return NULL;
+    }
+    for (int i = 0; i < 2; i++) {
+        fcntl(loop->pipe_fd[i], F_SETFL, O_NONBLOCK);
+        fcntl(loop->pipe_fd[i], F_SETFD, FD_CLOEXEC);
+    }
+    session_set_output(loop->session, on_output, loop);
+    session_set_sample_observer(loop->session, on_sample, loop);
+    loop->script = *script;
+    script_init(script);
+    loop->speed = 1.0;
+    pthread_mutex_init(&loop->lock, NULL);
+    pthread_cond_init(&loop->wake, NULL);
+    /* The loop must never take a signal meant for the UI (SIGWINCH, SIGINT ...). */
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &old);
+    int rc = pthread_create(&loop->thread, NULL, loop_main, loop);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (rc != 0) {
+        fb_fail(err, "cannot start the stepping thread: %s", strerror(rc));
+        session_destroy(loop->session);
+        free(loop);
+        return NULL;
+    }
+    return loop;
+}
+
+void loop_stop(fb_loop *loop)
+{
+    if (!loop)
+        return;
+    pthread_mutex_lock(&loop->lock);
+    loop->quit = true;
+    pthread_cond_signal(&loop->wake);
+    pthread_mutex_unlock(&loop->lock);
+    pthread_join(loop->thread, NULL);
+    if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
+        unlink(loop->autosave_path);
+    session_finish(loop->session, NULL);
+    for (int i = 0; i < loop->queue_count; i++)
+        free(loop->queue[(loop->queue_head + i) % QUEUE].line);
+    script_free(&loop->script);
+    session_destroy(loop->session);
+    close(loop->pipe_fd[0]);
+    close(loop->pipe_fd[1]);
+    pthread_mutex_destroy(&loop->lock);
+    pthread_cond_destroy(&loop->wake);
+    free(loop);
+}
+
+void loop_submit(fb_loop *loop, const char *line, bool interactive)
+{
+    char *copy = strdup(line);
+    pthread_mutex_lock(&loop->lock);
+    if (!copy || loop->queue_count == QUEUE) {
+        push_message(loop, true, "too many commands queued; this one was dropped");
+        free(copy);
+        wake_ui(loop);
+    } else {
+        loop->queue[(loop->queue_head + loop->queue_count++) % QUEUE] = (queued){copy, interactive};
+        pthread_cond_signal(&loop->wake);
+    }
+    pthread_mutex_unlock(&loop->lock);
+}
+
+void loop_set_paused(fb_loop *loop, bool paused)
+{
+    pthread_mutex_lock(&loop->lock);
+    loop->paused = paused;
+    loop->pacing_changed = true;
+    pthread_cond_signal(&loop->wake);
+    pthread_mutex_unlock(&loop->lock);
+}
+
+void loop_set_speed(fb_loop *loop, double speed)
+{
+    pthread_mutex_lock(&loop->lock);
+    loop->speed = speed;
+    loop->pacing_changed = true;
+    pthread_cond_signal(&loop->wake);
+    pthread_mutex_unlock(&loop->lock);
+}
+
+int loop_wake_fd(const fb_loop *loop)
+{
+    return loop->pipe_fd[0];
+}
+
+void loop_drain_wakeups(fb_loop *loop)
+{
+    char buf[256];
+    while (read(loop->pipe_fd[0], buf, sizeof buf) > 0)
+        ;
+}
+
+int loop_read_samples(fb_loop *loop, uint64_t *cursor, fb_sample *out, int max)
+{
+    pthread_mutex_lock(&loop->lock);
+    if (loop->ring_written - *cursor > RING)
+        *cursor = loop->ring_written - RING;
+    int n = 0;
+    while (*cursor < loop->ring_written && n < max)
+        out[n++] = loop->ring[(*cursor)++ % RING];
+    pthread_mutex_unlock(&loop->lock);
+    return n;
+}
+
+void loop_status(fb_loop *loop, fb_status *out)
+{
+    pthread_mutex_lock(&loop->lock);
+    *out = loop->status;
+    pthread_mutex_unlock(&loop->lock);
+}
+
+int loop_take_messages(fb_loop *loop, fb_message *out, int max)
+{
+    pthread_mutex_lock(&loop->lock);
+    int n = 0;
+    while (loop->message_count > 0 && n < max) {
+        out[n++] = loop->messages[loop->message_head];
+        loop->message_head = (loop->message_head + 1) % MESSAGES;
+        loop->message_count--;
+    }
+    pthread_mutex_unlock(&loop->lock);
+    return n;
+}
+
+void loop_work(fb_loop *loop, uint64_t *slices, double *busy_s)
+{
+    pthread_mutex_lock(&loop->lock);
+    *slices = loop->slices;
+    *busy_s = loop->busy_s;
+    pthread_mutex_unlock(&loop->lock);
+}

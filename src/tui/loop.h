@@ -1,0 +1,66 @@
+/* loop.h - the background stepping loop: a thread that owns the session, paces model time to
+ * wall time, plays the scene, and hands samples, status and messages to the UI thread. */
+#ifndef FINGERBENCH_TUI_LOOP_H
+#define FINGERBENCH_TUI_LOOP_H
+
+#include "fingerbench/config.h"
+#include "fingerbench/sample.h"
+#include "fingerbench/script.h"
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct fb_loop fb_loop;
+
+enum { FB_STATUS_TEXT = 160 };
+
+/* A consistent copy of what the panes show, taken under the loop's lock. */
+typedef struct fb_status {
+    fb_config cfg;
+    fb_sample now;
+    double peak_q[3], peak_defl;
+    double speed;
+    bool paused, lagging, failed, unsaved;
+    bool power_mode;
+    char input[FB_STATUS_TEXT];  /* the schedule, in words */
+    char script[FB_STATUS_TEXT]; /* what the scene is doing, "" when it is done */
+    double stiffness[3];         /* N m/rad */
+    char materials[320];         /* the material names, comma-separated, for m and completion */
+    uint64_t version;            /* changes whenever anything here does */
+} fb_status;
+
+typedef struct fb_message {
+    bool error;
+    char text[512];
+} fb_message;
+
+/* Starts the thread on a new session and the given script (taken over). With an
+ * `autosave_path`, the scene is written there after every live change. */
+fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err);
+
+/* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
+void loop_stop(fb_loop *loop);
+
+/* Queues a command line; `interactive` marks a user's live change for the record. */
+void loop_submit(fb_loop *loop, const char *line, bool interactive);
+
+void loop_set_paused(fb_loop *loop, bool paused);
+void loop_set_speed(fb_loop *loop, double speed);
+
+/* Readable when there is something new for the UI; drain it with loop_drain_wakeups. */
+int loop_wake_fd(const fb_loop *loop);
+void loop_drain_wakeups(fb_loop *loop);
+
+/* Copies samples newer than *cursor (at most max) and moves the cursor on; if the UI fell
+ * behind by more than the ring holds, the oldest are skipped. */
+int loop_read_samples(fb_loop *loop, uint64_t *cursor, fb_sample *out, int max);
+
+void loop_status(fb_loop *loop, fb_status *out);
+
+/* Takes the oldest queued output lines (at most max); returns how many. */
+int loop_take_messages(fb_loop *loop, fb_message *out, int max);
+
+/* Statistics of the pacing, for the benchmarks: slices run and their total work time. */
+void loop_work(fb_loop *loop, uint64_t *slices, double *busy_s);
+
+#endif

@@ -1,0 +1,90 @@
+#include "panel.h"
+
+#include "fingerbench/spring.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+enum { ITEMS = 12, ITEM_LEN = 96 };
+
+typedef struct items {
+    char text[ITEMS][ITEM_LEN];
+    int ink[ITEMS];
+    int count;
+} items;
+
+static void add(items *it, int ink, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+static void add(items *it, int ink, const char *fmt, ...)
+{
+    if (it->count == ITEMS)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(it->text[it->count], ITEM_LEN, fmt, ap);
+    va_end(ap);
+    it->ink[it->count++] = ink;
+}
+
+static void stiffness_item(items *it, const fb_status *st)
+{
+    const fb_config *cfg = &st->cfg;
+    const double per_deg = M_PI / 180.0;
+    bool same = st->stiffness[0] == st->stiffness[1] && st->stiffness[1] == st->stiffness[2] &&
+                cfg->stiffness_source[0] == cfg->stiffness_source[1] &&
+                cfg->stiffness_source[1] == cfg->stiffness_source[2];
+    const char *src = spring_source_name(cfg->stiffness_source[0]);
+    if (same)
+        add(it, INK_NONE, "k %.3e N m/deg [%s]", st->stiffness[0] * per_deg, src);
+    else
+        add(it, INK_NONE, "k %.2e/%.2e/%.2e N m/deg", st->stiffness[0] * per_deg,
+            st->stiffness[1] * per_deg, st->stiffness[2] * per_deg);
+}
+
+static void collect(items *it, const fb_status *st)
+{
+    const fb_config *cfg = &st->cfg;
+    add(it, INK_NONE, "%s E %.4g GPa", cfg->material.name, cfg->material.youngs_pa / 1e9);
+    add(it, INK_NONE, "t %.2f/%.2f/%.2f mm", cfg->thickness_m[0] * 1e3, cfg->thickness_m[1] * 1e3,
+        cfg->thickness_m[2] * 1e3);
+    stiffness_item(it, st);
+    add(it, INK_NONE, "model %s%s%s", cfg->variant == FB_VARIANT_PAPER ? "paper" : "full",
+        cfg->inertia_from_links ? ", physical I" : "", cfg->limits_on ? ", stops" : "");
+    add(it, INK_NONE, "%s %s (now %.3g %s)", st->power_mode ? "power" : "force", st->input,
+        st->power_mode ? st->now.power : st->now.force, st->power_mode ? "W/cm" : "N");
+    const char *state = st->failed ? "STOPPED (error)" : st->paused ? "PAUSED" : "running";
+    add(it, st->failed || st->lagging ? INK_ERROR : INK_NONE, "t %.2f s x%g %s%s", st->now.t,
+        st->speed, state, st->lagging ? ", BEHIND real time" : "");
+    add(it, INK_NONE, "peak q %.2f/%.2f/%.2f deg", st->peak_q[0], st->peak_q[1], st->peak_q[2]);
+    add(it, INK_NONE, "peak defl %.2f mm", st->peak_defl);
+    if (st->script[0])
+        add(it, INK_NONE, "%s", st->script);
+    if (st->unsaved)
+        add(it, INK_NONE, "unsaved changes");
+}
+
+void panel_draw(void *window, const fb_status *st, const fb_theme *theme, bool one_per_line)
+{
+    WINDOW *w = window;
+    int rows = getmaxy(w), cols = getmaxx(w);
+    werase(w);
+    items it = {.count = 0};
+    collect(&it, st);
+    int row = 0, col = 0;
+    for (int i = 0; i < it.count && row < rows; i++) {
+        int len = (int)strlen(it.text[i]);
+        if (col > 0 && (one_per_line || col + len > cols)) {
+            row++;
+            col = 0;
+            if (row >= rows)
+                break;
+        }
+        wattron(w, theme_attr(theme, it.ink[i]));
+        mvwprintw(w, row, col, "%.*s", cols - col, it.text[i]);
+        wattroff(w, theme_attr(theme, it.ink[i]));
+        col += len + 2;
+    }
+}

@@ -1,0 +1,643 @@
+/* The workbench's UI thread: terminal set-up and restore, layout, keys, signals and frames.
+ * Signal handlers only set flags and write to a self-pipe; all curses and readline calls are
+ * made here, never from the stepping loop (loop.c) or from a handler. */
+#include "tui.h"
+
+#include "cmdline.h"
+#include "figure.h"
+#include "history.h"
+#include "keys.h"
+#include "loop.h"
+#include "panel.h"
+#include "plot.h"
+#include "theme.h"
+
+#include <curses.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <poll.h>
+#include <readline/readline.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+enum { MIN_COLS = 60, MIN_ROWS = 18, HISTORY_SAMPLES = 20000, OVERLAY_LINES = 200 };
+
+static const double FRAME_S = 1.0 / 30.0;
+static const double CONFIRM_S = 4.0;
+
+typedef struct screen {
+    fb_loop *loop;
+    fb_theme theme;
+    WINDOW *plot_w, *figure_w, *panel_w, *message_w, *command_w, *keys_w, *overlay_w;
+    bool wide, too_small;
+    fb_plot plot;
+    fb_canvas figure_canvas;
+    fb_history history, ghost;
+    uint64_t cursor;
+    fb_status status;
+    char message[1200];
+    bool message_error;
+    char overlay[OVERLAY_LINES][256];
+    int overlay_count, overlay_top;
+    bool dirty;
+    double last_frame, quit_asked_at, interrupt_at;
+    bool quit;
+    long frames;
+    FILE *frame_log;
+    char autosave_path[1024];
+    char restore_path[1100];
+} screen;
+
+/* ---- signals: flags and a self-pipe ---- */
+
+static volatile sig_atomic_t got_interrupt, got_terminate;
+static int signal_pipe[2] = {-1, -1};
+
+static void on_signal(int sig)
+{
+    int saved = errno;
+    if (sig == SIGINT)
+        got_interrupt = 1;
+    else
+        got_terminate = 1;
+    char byte = 1;
+    ssize_t n = write(signal_pipe[1], &byte, 1);
+    (void)n;
+    errno = saved;
+}
+
+/* A crash still leaves the terminal usable, and the signal is raised again so that sanitizers
+ * and core dumps see it (htop's CRT.c does the same). */
+static void on_crash(int sig)
+{
+    endwin();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void install_signals(void)
+{
+    if (pipe(signal_pipe) == 0)
+        for (int i = 0; i < 2; i++)
+            fcntl(signal_pipe[i], F_SETFL, O_NONBLOCK);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+    const int crashes[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+    for (size_t i = 0; i < sizeof crashes / sizeof crashes[0]; i++)
+        signal(crashes[i], on_crash);
+    signal(SIGPIPE, SIG_IGN);
+}
+
+/* ---- paths ---- */
+
+static void state_path(const char *file, char *out, size_t len)
+{
+    const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
+    if (xdg && *xdg)
+        snprintf(out, len, "%s/fingerbench/%s", xdg, file);
+    else if (home && *home)
+        snprintf(out, len, "%s/.local/state/fingerbench/%s", home, file);
+    else
+        out[0] = '\0';
+}
+
+static void make_state_dir(const char *file)
+{
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s", file);
+    for (char *p = dir + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        mkdir(dir, 0700);
+        *p = '/';
+    }
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* ---- layout ---- */
+
+static void delete_windows(screen *sc)
+{
+    WINDOW **all[] = {&sc->plot_w,    &sc->figure_w,  &sc->panel_w,  &sc->message_w,
+                      &sc->command_w, &sc->keys_w,    &sc->overlay_w};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        if (*all[i])
+            delwin(*all[i]);
+        *all[i] = NULL;
+    }
+}
+
+static void layout(screen *sc)
+{
+    delete_windows(sc);
+    int rows = LINES, cols = COLS;
+    sc->too_small = rows < MIN_ROWS || cols < MIN_COLS;
+    if (sc->too_small)
+        return;
+    int bottom = rows - 3;
+    sc->wide = cols >= 110 && rows >= 28;
+    if (sc->wide) {
+        int right = cols / 3 > 36 ? cols / 3 : 36;
+        int figure_rows = bottom * 3 / 5;
+        sc->plot_w = newwin(bottom, cols - right - 1, 0, 0);
+        sc->figure_w = newwin(figure_rows, right, 0, cols - right);
+        sc->panel_w = newwin(bottom - figure_rows, right, figure_rows, cols - right);
+    } else {
+        int panel_rows = 3, top = bottom - panel_rows;
+        int figure_cols = cols / 3 > 22 ? cols / 3 : 22;
+        sc->plot_w = newwin(top, cols - figure_cols - 1, 0, 0);
+        sc->figure_w = newwin(top, figure_cols, 0, cols - figure_cols);
+        sc->panel_w = newwin(panel_rows, cols, top, 0);
+    }
+    sc->overlay_w = newwin(sc->wide ? bottom : bottom - 3, cols, 0, 0);
+    sc->message_w = newwin(1, cols, rows - 3, 0);
+    sc->command_w = newwin(1, cols, rows - 2, 0);
+    sc->keys_w = newwin(1, cols, rows - 1, 0);
+    cmdline_set_window(sc->command_w);
+    sc->plot.scaled = false;
+}
+
+/* ---- drawing ---- */
+
+static void draw_too_small(void)
+{
+    erase();
+    char text[64];
+    snprintf(text, sizeof text, "terminal too small (need %dx%d)", MIN_COLS, MIN_ROWS);
+    int len = (int)strlen(text);
+    mvaddnstr(LINES / 2, COLS > len ? (COLS - len) / 2 : 0, text, COLS);
+    wnoutrefresh(stdscr);
+}
+
+static void draw_overlay(screen *sc)
+{
+    WINDOW *w = sc->overlay_w;
+    int rows = getmaxy(w), cols = getmaxx(w), room = rows - 1;
+    werase(w);
+    for (int row = 0; row < room && sc->overlay_top + row < sc->overlay_count; row++)
+        mvwaddnstr(w, row, 0, sc->overlay[sc->overlay_top + row], cols);
+    char bar[96];
+    snprintf(bar, sizeof bar, " lines %d-%d of %d  Up/Down/PgUp/PgDn scroll, any other key closes ",
+             sc->overlay_top + 1, sc->overlay_top + (room < sc->overlay_count ? room : sc->overlay_count),
+             sc->overlay_count);
+    wattron(w, A_REVERSE);
+    mvwaddnstr(w, rows - 1, 0, bar, cols);
+    wattroff(w, A_REVERSE);
+}
+
+static void draw_bars(screen *sc)
+{
+    werase(sc->message_w);
+    int attr = sc->message_error ? theme_attr(&sc->theme, INK_ERROR) : 0;
+    wattron(sc->message_w, attr);
+    mvwaddnstr(sc->message_w, 0, 0, sc->message, COLS);
+    wattroff(sc->message_w, attr);
+    werase(sc->keys_w);
+    wattron(sc->keys_w, A_REVERSE);
+    mvwaddnstr(sc->keys_w, 0, 0, keys_bar(COLS), COLS);
+    whline(sc->keys_w, ' ', COLS);
+    wattroff(sc->keys_w, A_REVERSE);
+}
+
+static void draw_frame(screen *sc)
+{
+    if (sc->too_small) {
+        draw_too_small();
+    } else {
+        panel_draw(sc->panel_w, &sc->status, &sc->theme, sc->wide);
+        draw_bars(sc);
+        WINDOW *order[] = {sc->panel_w, sc->message_w, sc->keys_w, sc->plot_w, sc->figure_w};
+        int shown = sc->overlay_count ? 3 : 5;
+        if (sc->overlay_count) {
+            draw_overlay(sc);
+            wnoutrefresh(sc->overlay_w);
+        } else {
+            plot_draw(&sc->plot, sc->plot_w, &sc->history, &sc->ghost, &sc->theme);
+            figure_draw(sc->figure_w, &sc->figure_canvas, &sc->status, &sc->history, &sc->theme);
+        }
+        for (int i = 0; i < shown; i++)
+            wnoutrefresh(order[i]);
+        if (cmdline_active())
+            cmdline_redraw();
+        else {
+            werase(sc->command_w);
+            wnoutrefresh(sc->command_w);
+        }
+    }
+    doupdate();
+    sc->frames++;
+    sc->dirty = false;
+    sc->last_frame = wall_now();
+    if (sc->frame_log) {
+        fprintf(sc->frame_log, "frame %ld t=%.2f paused=%d\n", sc->frames, sc->status.now.t,
+                sc->status.paused);
+        fflush(sc->frame_log);
+    }
+}
+
+/* ---- messages from the loop ---- */
+
+static void say(screen *sc, bool error, const char *text)
+{
+    snprintf(sc->message, sizeof sc->message, "%s", text);
+    sc->message_error = error;
+    sc->dirty = true;
+}
+
+static void take_messages(screen *sc)
+{
+    fb_message batch[64];
+    int n = loop_take_messages(sc->loop, batch, 64);
+    if (n == 0)
+        return;
+    if (n == 1) {
+        say(sc, batch[0].error, batch[0].text);
+        return;
+    }
+    /* A command that printed several lines (help, info, summary, sweep) gets the plot pane. */
+    sc->overlay_count = sc->overlay_top = 0;
+    for (int i = 0; i < n; i++) {
+        for (char *line = batch[i].text; line && sc->overlay_count < OVERLAY_LINES;) {
+            char *nl = strchr(line, '\n');
+            snprintf(sc->overlay[sc->overlay_count++], sizeof sc->overlay[0], "%.*s",
+                     nl ? (int)(nl - line) : (int)strlen(line), line);
+            line = nl ? nl + 1 : NULL;
+        }
+    }
+    say(sc, batch[n - 1].error, batch[n - 1].error ? batch[n - 1].text : "");
+}
+
+static void take_samples(screen *sc)
+{
+    fb_sample chunk[256];
+    int n;
+    while ((n = loop_read_samples(sc->loop, &sc->cursor, chunk, 256)) > 0) {
+        for (int i = 0; i < n; i++)
+            history_push(&sc->history, &chunk[i]);
+        sc->dirty = true;
+    }
+    fb_status st;
+    loop_status(sc->loop, &st);
+    if (st.version != sc->status.version) {
+        sc->status = st;
+        cmdline_set_materials(st.materials);
+        sc->dirty = true;
+    }
+}
+
+/* ---- keys ---- */
+
+static void on_line(void *user, const char *line)
+{
+    screen *sc = user;
+    if (*line)
+        loop_submit(sc->loop, line, true);
+    sc->dirty = true;
+}
+
+static void request_quit(screen *sc)
+{
+    double now = wall_now();
+    if (!sc->status.unsaved || now - sc->quit_asked_at < CONFIRM_S) {
+        sc->quit = true;
+        return;
+    }
+    sc->quit_asked_at = now;
+    say(sc, true, "unsaved live changes: q again quits (an autosave is kept), or :save FILE");
+}
+
+static void show_help(screen *sc)
+{
+    static const char *const LINES_[] = {
+        "keys",
+        "  space   pause / resume            r   reset (t = 0, settings kept)",
+        "  m       next material             +/- spring thickness +-0.05 mm",
+        "  ] / [   power +-0.1 W/cm (force +-0.1 N in force mode)",
+        "  > / <   speed x2 / /2 (0.25x .. 64x)  Tab  next plot",
+        "  p / P   pin the trace as a ghost / drop the ghost",
+        "  :       type a command (Tab completes, Up/Down history, Ctrl-C cancels)",
+        "  q       quit (asks when there are unsaved live changes)",
+        "  Ctrl-C  pause; twice within 4 s quits.  Ctrl-L redraws.",
+        "commands: type :help for the list, :help set for the parameters",
+    };
+    sc->overlay_count = sc->overlay_top = 0;
+    for (size_t i = 0; i < sizeof LINES_ / sizeof LINES_[0]; i++)
+        snprintf(sc->overlay[sc->overlay_count++], sizeof sc->overlay[0], "%s", LINES_[i]);
+}
+
+static void knob(screen *sc, int key)
+{
+    char cmd[128], note[160];
+    if (!keys_knob_command(key, &sc->status, cmd, sizeof cmd, note, sizeof note))
+        return;
+    if (cmd[0])
+        loop_submit(sc->loop, cmd, true);
+    if (note[0])
+        say(sc, true, note);
+}
+
+/* Keys while an overlay is up: scroll it, or close it. */
+static void overlay_key(screen *sc, int key)
+{
+    int page = getmaxy(sc->overlay_w) - 1, last = sc->overlay_count - page;
+    int step = key == KEY_UP ? -1 : key == KEY_DOWN ? 1 : key == KEY_PPAGE ? -page
+             : key == KEY_NPAGE ? page : 0;
+    if (step == 0) {
+        sc->overlay_count = 0;
+    } else {
+        sc->overlay_top += step;
+        if (sc->overlay_top > last)
+            sc->overlay_top = last;
+        if (sc->overlay_top < 0)
+            sc->overlay_top = 0;
+    }
+    sc->dirty = true;
+}
+
+static void handle_key(screen *sc, int key)
+{
+    if (sc->overlay_count && key != KEY_RESIZE) {
+        overlay_key(sc, key);
+        return;
+    }
+    switch (key) {
+    case 'q':
+        request_quit(sc);
+        break;
+    case ' ':
+        loop_set_paused(sc->loop, !sc->status.paused);
+        break;
+    case '>':
+    case '<':
+        loop_set_speed(sc->loop, keys_next_speed(key, sc->status.speed));
+        break;
+    case '\t':
+        plot_next_mode(&sc->plot);
+        break;
+    case 'p':
+        history_copy(&sc->ghost, &sc->history);
+        say(sc, false, "pinned this trace as a ghost (P drops it)");
+        break;
+    case 'P':
+        history_clear(&sc->ghost);
+        break;
+    case '?':
+        show_help(sc);
+        break;
+    case ':':
+        cmdline_begin();
+        break;
+    case 12: /* Ctrl-L */
+        clearok(curscr, TRUE);
+        break;
+    case KEY_RESIZE:
+        layout(sc);
+        break;
+    default:
+        knob(sc, key);
+        break;
+    }
+    sc->dirty = true;
+}
+
+static void command_key(screen *sc, int key)
+{
+    if (key == KEY_RESIZE) {
+        layout(sc);
+        sc->dirty = true;
+        return;
+    }
+    /* In emacs mode a lone Esc leaves the command line; vi mode needs Esc for itself. */
+    if (key == 27 && rl_editing_mode == 1) {
+        nodelay(stdscr, TRUE);
+        int next = getch();
+        if (next == ERR) {
+            cmdline_cancel();
+            sc->dirty = true;
+            return;
+        }
+        cmdline_feed(27);
+        key = next;
+    }
+    cmdline_feed(key);
+    const char *listing = cmdline_take_listing();
+    if (listing[0])
+        say(sc, false, listing);
+    sc->dirty = true;
+}
+
+/* Reads every key curses holds. Returns false when the terminal's input is gone. */
+static bool read_keys(screen *sc)
+{
+    int key, n = 0;
+    nodelay(stdscr, TRUE);
+    while ((key = getch()) != ERR) {
+        n++;
+        if (cmdline_active())
+            command_key(sc, key);
+        else
+            handle_key(sc, key);
+    }
+    return n > 0;
+}
+
+static void handle_signals(screen *sc)
+{
+    char buf[16];
+    while (read(signal_pipe[0], buf, sizeof buf) > 0)
+        ;
+    if (got_terminate)
+        sc->quit = true;
+    if (!got_interrupt)
+        return;
+    got_interrupt = 0;
+    double now = wall_now();
+    if (cmdline_active()) {
+        cmdline_cancel();
+    } else if (now - sc->interrupt_at < CONFIRM_S) {
+        sc->quit = true;
+    } else {
+        loop_set_paused(sc->loop, true);
+        say(sc, false, "paused: Ctrl-C again to quit, space to go on");
+    }
+    sc->interrupt_at = now;
+    sc->dirty = true;
+}
+
+/* ---- the main loop ---- */
+
+static void run_ui(screen *sc)
+{
+    int idle_reads = 0;
+    while (!sc->quit && !got_terminate) {
+        double wait = sc->dirty ? sc->last_frame + FRAME_S - wall_now() : -1.0;
+        if (sc->dirty && wait <= 0.0) {
+            draw_frame(sc);
+            continue;
+        }
+        struct pollfd fds[3] = {{STDIN_FILENO, POLLIN, 0},
+                                {loop_wake_fd(sc->loop), POLLIN, 0},
+                                {signal_pipe[0], POLLIN, 0}};
+        int rc = poll(fds, 3, wait < 0.0 ? -1 : (int)(wait * 1000.0) + 1);
+        if (rc < 0 && errno != EINTR)
+            break;
+        if (fds[2].revents & POLLIN || got_interrupt || got_terminate)
+            handle_signals(sc);
+        if (fds[1].revents & POLLIN) {
+            loop_drain_wakeups(sc->loop);
+            take_samples(sc);
+            take_messages(sc);
+        }
+        if (fds[0].revents & (POLLHUP | POLLERR | POLLNVAL))
+            break; /* the terminal went away */
+        if (fds[0].revents & POLLIN) {
+            /* Readable but no key, again and again: the input was closed. */
+            idle_reads = read_keys(sc) ? 0 : idle_reads + 1;
+            if (idle_reads > 100)
+                break;
+        }
+        if (rc < 0)
+            read_keys(sc); /* EINTR: SIGWINCH brings KEY_RESIZE */
+    }
+}
+
+static int check_terminal(void)
+{
+    const char *term = getenv("TERM");
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
+        fprintf(stderr, "fingerbench: the workbench needs a terminal; to run a scene without "
+                        "one use: fingerbench --headless SCENE\n");
+        return -1;
+    }
+    if (!term || !*term || strcmp(term, "dumb") == 0) {
+        fprintf(stderr, "fingerbench: TERM is %s, which cannot draw the workbench; set TERM "
+                        "(e.g. xterm-256color) or use --headless\n",
+                term && *term ? term : "not set");
+        return -1;
+    }
+    return 0;
+}
+
+static int load_script(const fb_options *opts, fb_script *script, fb_error *err)
+{
+    script_init(script);
+    if (opts->input_count == 0)
+        return script_add_text(script, fb_default_scene, "default scene", ".", err);
+    for (int i = 0; i < opts->input_count; i++) {
+        const fb_input_item *it = &opts->inputs[i];
+        int rc = it->is_commands ? script_add_text(script, it->text, "command line", ".", err)
+                                 : script_add_file(script, it->text, err);
+        if (rc)
+            return -1;
+    }
+    return 0;
+}
+
+static int start_curses(screen *sc, const fb_options *opts)
+{
+    if (!newterm(NULL, stdout, stdin)) {
+        fprintf(stderr, "fingerbench: cannot use the terminal '%s' (see --headless)\n",
+                getenv("TERM"));
+        return -1;
+    }
+    cbreak();
+    noecho();
+    nonl();
+    keypad(stdscr, TRUE);
+    curs_set(0);
+    set_escdelay(25);
+    bool utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+    const char *no_color = getenv("NO_COLOR");
+    bool color = !opts->no_color && !(no_color && *no_color);
+    theme_init(&sc->theme, color, utf8 && !opts->ascii);
+    layout(sc);
+    return 0;
+}
+
+int tui_run(const fb_options *opts)
+{
+    setlocale(LC_ALL, "");
+    if (check_terminal())
+        return 2;
+    fb_script script;
+    fb_error err = {{0}, 0};
+    if (load_script(opts, &script, &err)) {
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        script_free(&script);
+        return 2;
+    }
+    screen *sc = calloc(1, sizeof *sc);
+    if (!sc || history_init(&sc->history, HISTORY_SAMPLES)) {
+        fprintf(stderr, "fingerbench: out of memory\n");
+        free(sc);
+        script_free(&script);
+        return 2;
+    }
+    plot_init(&sc->plot, 45.0);
+    const char *frame_log = getenv("FINGERBENCH_FRAME_LOG");
+    sc->frame_log = frame_log && *frame_log ? fopen(frame_log, "a") : NULL;
+    state_path("autosave.scene", sc->autosave_path, sizeof sc->autosave_path);
+    char history_path[1024];
+    state_path("history", history_path, sizeof history_path);
+    install_signals();
+    int rc = 0;
+    bool had_autosave = sc->autosave_path[0] && access(sc->autosave_path, R_OK) == 0;
+    if (had_autosave) {
+        /* Keep last session's autosave aside, so this session's cannot overwrite it. */
+        snprintf(sc->restore_path, sizeof sc->restore_path, "%s.restore", sc->autosave_path);
+        rename(sc->autosave_path, sc->restore_path);
+    }
+    if (sc->autosave_path[0])
+        make_state_dir(sc->autosave_path);
+    sc->loop = loop_start(&script, sc->autosave_path[0] ? sc->autosave_path : NULL, &err);
+    if (!sc->loop) {
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        rc = 2;
+    } else if (start_curses(sc, opts) == 0) {
+        cmdline_init(history_path[0] ? history_path : NULL, on_line, sc);
+        cmdline_set_window(sc->command_w);
+        if (had_autosave) {
+            char offer[1200];
+            snprintf(offer, sizeof offer,
+                     "last session left unsaved changes: `:include %s` restores them",
+                     sc->restore_path);
+            say(sc, false, offer);
+        }
+        sc->dirty = true;
+        run_ui(sc);
+        cmdline_finish();
+        delete_windows(sc);
+        endwin();
+    } else {
+        rc = 2;
+    }
+    loop_stop(sc->loop);
+    if (sc->frame_log)
+        fclose(sc->frame_log);
+    plot_free(&sc->plot);
+    canvas_free(&sc->figure_canvas);
+    history_free(&sc->history);
+    history_free(&sc->ghost);
+    free(sc);
+    script_free(&script);
+    return rc;
+}

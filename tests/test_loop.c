@@ -1,0 +1,123 @@
+/* The stepping loop, driven from this thread as the UI drives it: samples arrive in order,
+ * live commands take effect between slices, pause stops time, the status is consistent. Built a
+ * second time with -fsanitize=thread, where any data race fails the test. */
+#include "helpers.h"
+
+#include "loop.h"
+
+#include <math.h>
+#include <poll.h>
+#include <string.h>
+#include <time.h>
+
+static void sleep_s(double s)
+{
+    struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
+    nanosleep(&ts, NULL);
+}
+
+static fb_loop *start(const char *scene)
+{
+    fb_script script;
+    script_init(&script);
+    fb_error err = {{0}, 0};
+    if (script_add_text(&script, scene, "test", ".", &err))
+        fail_msg("%s", err.msg);
+    fb_loop *loop = loop_start(&script, NULL, &err);
+    if (!loop)
+        fail_msg("%s", err.msg);
+    return loop;
+}
+
+/* Reads samples for `seconds` of wall time, checking they come on the grid in order. */
+static int drain(fb_loop *loop, uint64_t *cursor, double seconds, double *last_t)
+{
+    static fb_sample chunk[512];
+    int total = 0;
+    for (double waited = 0.0; waited < seconds; waited += 0.01) {
+        struct pollfd p = {loop_wake_fd(loop), POLLIN, 0};
+        poll(&p, 1, 10);
+        loop_drain_wakeups(loop);
+        int n = loop_read_samples(loop, cursor, chunk, 512);
+        for (int i = 0; i < n; i++) {
+            assert_true(chunk[i].t > *last_t - 1e-12);
+            assert_near(chunk[i].t * 100.0, round(chunk[i].t * 100.0), 1e-6);
+            *last_t = chunk[i].t;
+        }
+        total += n;
+    }
+    return total;
+}
+
+static void samples_follow_wall_time_and_commands_apply(void **state)
+{
+    (void)state;
+    fb_loop *loop = start("power 3.4W/cm\nrun 1000s\n");
+    loop_set_speed(loop, 8.0);
+    uint64_t cursor = 0;
+    double last_t = -1.0;
+    int n = drain(loop, &cursor, 0.5, &last_t);
+    assert_true(n > 100); /* ~4 model seconds at 100 Hz */
+    loop_submit(loop, "thickness 0.6mm", true);
+    loop_submit(loop, "material nylon", true);
+    drain(loop, &cursor, 0.3, &last_t);
+    fb_status st;
+    loop_status(loop, &st);
+    assert_near(st.cfg.thickness_m[1], 0.6e-3, 1e-15);
+    assert_string_equal(st.cfg.material.name, "nylon");
+    assert_true(st.unsaved);
+    assert_near(st.speed, 8.0, 0.0);
+    assert_near(st.now.power, 3.4, 0.0);
+    /* A status is whole: its sample is the state at its own time. */
+    assert_near(st.now.tendon, fmax(st.now.force, 0.0), 0.0);
+    loop_stop(loop);
+}
+
+static void pause_stops_model_time(void **state)
+{
+    (void)state;
+    fb_loop *loop = start("run 1000s\n");
+    uint64_t cursor = 0;
+    double last_t = -1.0;
+    drain(loop, &cursor, 0.2, &last_t);
+    loop_set_paused(loop, true);
+    drain(loop, &cursor, 0.1, &last_t);
+    fb_status a, b;
+    loop_status(loop, &a);
+    sleep_s(0.3);
+    loop_status(loop, &b);
+    assert_true(b.paused);
+    assert_near(a.now.t, b.now.t, 0.0);
+    assert_int_equal(drain(loop, &cursor, 0.1, &last_t), 0);
+    loop_set_paused(loop, false);
+    assert_true(drain(loop, &cursor, 0.3, &last_t) > 0);
+    loop_stop(loop);
+}
+
+static void errors_come_back_as_messages(void **state)
+{
+    (void)state;
+    fb_loop *loop = start("run 1000s\n");
+    loop_submit(loop, "thickness 9mm", true);
+    loop_submit(loop, "bogus", true);
+    fb_message m[8];
+    int n = 0;
+    for (int i = 0; i < 100 && n < 2; i++) {
+        sleep_s(0.01);
+        n += loop_take_messages(loop, m + n, 8 - n);
+    }
+    assert_int_equal(n, 2);
+    assert_true(m[0].error && strstr(m[0].text, "out of range"));
+    assert_true(m[1].error && strstr(m[1].text, "unknown command"));
+    loop_stop(loop);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(samples_follow_wall_time_and_commands_apply),
+        cmocka_unit_test(pause_stops_model_time),
+        cmocka_unit_test(errors_come_back_as_messages),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,285 @@
+/* The coupled run: the paper's Fig. 6 and Fig. 7 orderings, accuracy across steppers, the
+ * sample grid, live changes, and the guard against blow-ups. */
+#include "helpers.h"
+
+#include <math.h>
+#include <string.h>
+
+static fb_config paper_run(const char *material, double thickness_mm)
+{
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_material_table table;
+    materials_init(&table);
+    cfg.material = *materials_find(&table, material);
+    for (int i = 0; i < 3; i++)
+        cfg.thickness_m[i] = thickness_mm * 1e-3;
+    return cfg;
+}
+
+/* The default scene: 3.4 W/cm for 20 s, then off, to 45 s. */
+static fb_sim *default_scene(const fb_config *cfg)
+{
+    fb_sim *sim = run_constant(cfg, FB_INPUT_POWER, 3.4, 20.0);
+    fb_error err;
+    fb_schedule off = schedule_constant(0.0);
+    if (sim_set_input(sim, FB_INPUT_POWER, &off, &err) || sim_advance_to(sim, 45.0, &err))
+        fail_msg("default scene: %s", err.msg);
+    sim_flush(sim);
+    return sim;
+}
+
+/* The speed the muscle drives. The first second is left out: from the straight start the
+ * finger sags under gravity at about G / c_d whatever the spring (MODEL.md section 5), and that
+ * transient says nothing about stiffness. */
+static void keep_driven_speed(const fb_sample *s, void *user)
+{
+    double *w = user;
+    if (s->t >= 1.0)
+        for (int i = 0; i < 3; i++)
+            w[i] = fmax(w[i], fabs(s->w_degs[i]));
+}
+
+static void fig6_thicker_springs_move_less(void **state)
+{
+    (void)state;
+    const char *materials[2] = {"abs", "nylon"};
+    const double t[3] = {0.4, 0.6, 0.8};
+    for (int m = 0; m < 2; m++) {
+        double prev_q[3] = {0}, prev_w[3] = {0};
+        for (int k = 0; k < 3; k++) {
+            fb_config cfg = paper_run(materials[m], t[k]);
+            double w[3] = {0, 0, 0};
+            fb_error err;
+            fb_sim *sim = sim_create(&cfg, &err);
+            sim_set_sink(sim, keep_driven_speed, w);
+            fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
+            assert_int_equal(sim_set_input(sim, FB_INPUT_POWER, &on, &err), 0);
+            assert_int_equal(sim_advance_to(sim, 20.0, &err), 0);
+            assert_int_equal(sim_set_input(sim, FB_INPUT_POWER, &off, &err), 0);
+            assert_int_equal(sim_advance_to(sim, 45.0, &err), 0);
+            const fb_summary *s = sim_summary(sim);
+            assert_true(s->q_peak[0] > 0.1);
+            for (int i = 0; i < 3; i++) {
+                if (k > 0) {
+                    assert_true(s->q_peak[i] < prev_q[i]);
+                    assert_true(w[i] < prev_w[i]);
+                }
+                prev_q[i] = s->q_peak[i];
+                prev_w[i] = w[i];
+            }
+            sim_destroy(sim);
+        }
+    }
+}
+
+static void fig7_nylon_deflects_more_than_abs(void **state)
+{
+    (void)state;
+    const double t[3] = {0.4, 0.6, 0.8};
+    for (int k = 0; k < 3; k++) {
+        fb_config a = paper_run("abs", t[k]), n = paper_run("nylon", t[k]);
+        fb_sim *sa = default_scene(&a), *sn = default_scene(&n);
+        assert_true(sim_summary(sn)->defl_peak > sim_summary(sa)->defl_peak);
+        sim_destroy(sa);
+        sim_destroy(sn);
+    }
+}
+
+typedef struct angles {
+    double q[4601][3];
+    int n;
+} angles;
+
+static void keep_angles(const fb_sample *s, void *user)
+{
+    angles *a = user;
+    if (a->n < 4601)
+        memcpy(a->q[a->n++], s->q_deg, sizeof a->q[0]);
+}
+
+static double trace_difference(fb_stepper stepper, double rtol)
+{
+    static angles ref, run;
+    fb_config cfg;
+    config_defaults(&cfg);
+    cfg.stepper = FB_STEPPER_RK8PD;
+    cfg.rtol = 1e-12;
+    cfg.atol = 1e-14;
+    ref.n = run.n = 0;
+    fb_error err;
+    fb_sim *a = sim_create(&cfg, &err);
+    sim_set_sink(a, keep_angles, &ref);
+    cfg.stepper = stepper;
+    cfg.rtol = rtol;
+    cfg.atol = 1e-10;
+    fb_sim *b = sim_create(&cfg, &err);
+    sim_set_sink(b, keep_angles, &run);
+    fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
+    fb_sim *both[2] = {a, b};
+    for (int i = 0; i < 2; i++)
+        if (sim_set_input(both[i], FB_INPUT_POWER, &on, &err) ||
+            sim_advance_to(both[i], 20.0, &err) ||
+            sim_set_input(both[i], FB_INPUT_POWER, &off, &err) ||
+            sim_advance_to(both[i], 45.0, &err))
+            fail_msg("%s", err.msg);
+    assert_int_equal(ref.n, 4500);
+    assert_int_equal(run.n, 4500);
+    double worst = 0.0;
+    for (int k = 0; k < ref.n; k++)
+        for (int i = 0; i < 3; i++)
+            worst = fmax(worst, fabs(ref.q[k][i] - run.q[k][i]));
+    sim_destroy(a);
+    sim_destroy(b);
+    return worst;
+}
+
+static void steppers_agree_to_a_ten_thousandth_degree(void **state)
+{
+    (void)state;
+    assert_true(trace_difference(FB_STEPPER_RKF45, 1e-8) < 1e-4);
+    assert_true(trace_difference(FB_STEPPER_RKCK, 1e-8) < 1e-4);
+    assert_true(trace_difference(FB_STEPPER_MSBDF, 1e-8) < 1e-3);
+}
+
+static void grid_and_right_continuity(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_sim *sim = default_scene(&cfg);
+    const fb_summary *s = sim_summary(sim);
+    assert_int_equal(s->count, 4501);
+    assert_near(s->final.t, 45.0, 0.0);
+    assert_near(s->final.power, 0.0, 0.0);
+    double t90 = summary_t90(s, 0);
+    assert_true(t90 > 10.0 && t90 < 20.0);
+    sim_destroy(sim);
+}
+
+static void live_change_keeps_state(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_sim *sim = run_constant(&cfg, FB_INPUT_POWER, 3.4, 10.0);
+    fb_sample before, after;
+    sim_sample_now(sim, &before);
+    cfg.thickness_m[0] = cfg.thickness_m[1] = cfg.thickness_m[2] = 0.6e-3;
+    fb_error err;
+    assert_int_equal(sim_configure(sim, &cfg, &err), 0);
+    sim_sample_now(sim, &after);
+    assert_near(after.t, 10.0, 0.0);
+    for (int i = 0; i < 3; i++)
+        assert_near(after.q_deg[i], before.q_deg[i], 0.0);
+    assert_near(after.force, before.force, 0.0);
+    assert_int_equal(sim_advance_to(sim, 40.0, &err), 0);
+    sim_sample_now(sim, &after);
+    assert_true(after.q_deg[0] < before.q_deg[0]); /* stiffer now */
+    /* A refused change leaves everything as it was. */
+    fb_config bad = cfg;
+    bad.com_fraction[1] = 2.0;
+    assert_int_equal(sim_configure(sim, &bad, &err), -1);
+    assert_near(sim_config(sim)->com_fraction[1], 0.5, 0.0);
+    sim_reset(sim);
+    assert_near(sim_time(sim), 0.0, 0.0);
+    assert_int_equal(sim_summary(sim)->count, 0);
+    sim_destroy(sim);
+}
+
+static void slices_match_one_advance(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_sim *whole = run_constant(&cfg, FB_INPUT_POWER, 3.4, 5.0);
+    fb_sim *sliced = run_constant(&cfg, FB_INPUT_POWER, 3.4, 0.0);
+    fb_error err;
+    for (int i = 1; i <= 150; i++)
+        assert_int_equal(sim_advance_to(sliced, i / 30.0, &err), 0);
+    fb_sample a, b;
+    sim_sample_now(whole, &a);
+    sim_sample_now(sliced, &b);
+    for (int i = 0; i < 3; i++)
+        assert_near(a.q_deg[i], b.q_deg[i], 1e-6);
+    assert_int_equal(sim_summary(whole)->count, sim_summary(sliced)->count);
+    sim_destroy(whole);
+    sim_destroy(sliced);
+}
+
+static void blow_up_is_reported_and_last_state_kept(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    config_apply_preset(&cfg, FB_PRESET_PHYSICAL);
+    cfg.stepper = FB_STEPPER_RK4;
+    cfg.fixed_step_s = 0.01;
+    fb_error err;
+    fb_sim *sim = sim_create(&cfg, &err);
+    fb_schedule on = schedule_constant(3.4);
+    assert_int_equal(sim_set_input(sim, FB_INPUT_POWER, &on, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 45.0, &err), -1);
+    assert_non_null(strstr(err.msg, "solver stopped"));
+    fb_sample s;
+    sim_sample_now(sim, &s);
+    assert_true(s.t < 45.0);
+    for (int i = 0; i < 3; i++)
+        assert_true(isfinite(s.q_deg[i]) && isfinite(s.w_degs[i]));
+    sim_destroy(sim);
+}
+
+static void stiff_preset_on_explicit_stepper_is_refused_with_advice(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    config_apply_preset(&cfg, FB_PRESET_PHYSICAL);
+    cfg.max_steps_per_s = 1e3;
+    fb_error err;
+    fb_sim *sim = sim_create(&cfg, &err);
+    fb_schedule on = schedule_constant(3.4);
+    assert_int_equal(sim_set_input(sim, FB_INPUT_POWER, &on, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 5.0, &err), -1);
+    assert_non_null(strstr(err.msg, "too stiff"));
+    assert_non_null(strstr(err.msg, "msbdf"));
+    sim_destroy(sim);
+    /* The implicit stepper copes with the same preset. */
+    cfg.stepper = FB_STEPPER_MSBDF;
+    sim = run_constant(&cfg, FB_INPUT_POWER, 3.4, 5.0);
+    fb_sample s;
+    sim_sample_now(sim, &s);
+    assert_true(s.q_deg[0] > 0.0);
+    sim_destroy(sim);
+}
+
+static void non_finite_state_is_refused(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_error err;
+    fb_sim *sim = sim_create(&cfg, &err);
+    const double nan3[3] = {NAN, 0, 0}, zero[3] = {0, 0, 0}, huge[3] = {1e300, 0, 0};
+    assert_int_equal(sim_set_joints(sim, nan3, zero, &err), -1);
+    assert_int_equal(sim_set_joints(sim, huge, zero, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 1.0, &err), -1);
+    assert_near(sim_time(sim), 0.0, 0.0);
+    sim_destroy(sim);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(fig6_thicker_springs_move_less),
+        cmocka_unit_test(fig7_nylon_deflects_more_than_abs),
+        cmocka_unit_test(steppers_agree_to_a_ten_thousandth_degree),
+        cmocka_unit_test(grid_and_right_continuity),
+        cmocka_unit_test(live_change_keeps_state),
+        cmocka_unit_test(slices_match_one_advance),
+        cmocka_unit_test(blow_up_is_reported_and_last_state_kept),
+        cmocka_unit_test(stiff_preset_on_explicit_stepper_is_refused_with_advice),
+        cmocka_unit_test(non_finite_state_is_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# End-to-end tests of the workbench in a real terminal: tmux runs it, send-keys types,
+# capture-pane reads the screen. Prints TAP. Usage: tui_test.sh FINGERBENCH
+set -u
+bin=$(readlink -f "$1")
+work=$(mktemp -d)
+sock="fbtest$$"
+trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
+n=0
+failed=0
+
+T() { tmux -L "$sock" "$@"; }
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; sed 's/^/# /' "$work/screen" 2>/dev/null; }
+check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
+screen() { T capture-pane -p -t fb > "$work/screen" 2>/dev/null; cat "$work/screen"; }
+
+# Starts the workbench at WxH with extra environment; its exit status and the terminal's
+# settings afterwards land in files.
+start() {
+    local w=$1 h=$2; shift 2
+    rm -f "$work/status" "$work/stty" "$work/frames"
+    T kill-session -t fb 2>/dev/null
+    T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
+        "env HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $* $bin; \
+         echo \$? > $work/status; stty -a > $work/stty; sleep 60"
+}
+
+# Waits (up to 10 s) until the screen matches a pattern.
+wait_for() {
+    for _ in $(seq 100); do
+        screen | grep -q -E "$1" && return 0
+        sleep 0.1
+    done
+    return 1
+}
+
+wait_exit() {
+    for _ in $(seq 100); do [ -s "$work/status" ] && return 0; sleep 0.1; done
+    return 1
+}
+
+figure_pane() { screen | cut -c 55- | head -17; }
+
+start 80 24 TERM=xterm-256color
+check "the default scene starts" 'wait_for "scene: running to 45 s"'
+a=$(figure_pane); sleep 1.5; b=$(figure_pane)
+check "the finger moves (two captures of its pane differ)" '[ "$a" != "$b" ]'
+check "the key bar fits 80 columns" 'screen | tail -1 | grep -q "? help"'
+
+T send-keys -t fb ':' 'material nylon' Enter
+T send-keys -t fb ':' 'thickness 0.6' Enter
+check "material nylon shows in the parameter pane" 'wait_for "^nylon E 0.793 GPa"'
+check "thickness 0.6 and its stiffness show" 'wait_for "t 0.60/0.60/0.60 mm  k 4.282e-04 N m/deg \[paper\]"'
+T send-keys -t fb '+'
+check "+ adds 0.05 mm to the thickness shown" 'wait_for "t 0.65/0.65/0.65 mm"'
+T send-keys -t fb ':' 'frobnicate 3' Enter
+check "an unknown command shows an error" 'wait_for "unknown command .frobnicate."'
+T send-keys -t fb '+'
+check "and the program goes on" 'wait_for "t 0.70/0.70/0.70 mm"'
+
+T send-keys -t fb ':' 'mat' Tab
+check "Tab completes a command" 'wait_for "^:material"'
+T send-keys -t fb C-u 'help' Enter
+check "help lists the commands over the plot" 'wait_for "set NAME VALUE +set a parameter"'
+T send-keys -t fb x
+
+T resize-window -t fb -x 60 -y 20
+check "60x20 still draws the workbench" 'wait_for "q quit"'
+T resize-window -t fb -x 40 -y 10
+check "40x10 says the terminal is too small" 'wait_for "terminal too small \(need 60x18\)"'
+T resize-window -t fb -x 200 -y 60
+check "200x60 draws the wide layout" 'wait_for "q quit  spc pause  m material"'
+T resize-window -t fb -x 80 -y 24
+sleep 0.3
+
+T send-keys -t fb q
+check "q with unsaved live changes asks first" 'wait_for "unsaved live changes: q again quits"'
+T send-keys -t fb q
+check "the second q exits with status 0" 'wait_exit && [ "$(cat $work/status)" = 0 ]'
+check "the alternate screen is left" '[ "$(T display -p -t fb "#{alternate_on}")" = 0 ]'
+check "the terminal modes are restored" 'grep -q " icanon" $work/stty && grep -q " echo " $work/stty'
+check "an autosave scene was kept" 'grep -q "thickness 0.7mm" $work/.local/state/fingerbench/autosave.scene'
+check "the history file was written" 'grep -q "material nylon" $work/.local/state/fingerbench/history'
+
+start 80 24 TERM=xterm-256color
+check "a later start offers the autosave" 'wait_for "last session left unsaved changes"'
+T send-keys -t fb ':' Up
+check "history is kept between sessions" 'wait_for "^:help"'
+T send-keys -t fb C-c
+pid=$(pgrep -n -f "^$bin\$")
+kill -HUP "$pid"
+check "SIGHUP exits cleanly" 'wait_exit && [ "$(cat $work/status)" = 0 ] && grep -q " icanon" $work/stty'
+
+for term in xterm screen tmux-256color linux vt100; do
+    start 80 24 TERM=$term
+    check "TERM=$term draws" 'wait_for "q quit"'
+    T send-keys -t fb q
+    wait_exit
+done
+
+start 80 24 TERM=xterm-256color NO_COLOR=1 LANG=C
+check "ASCII without colour marks the series with glyphs" 'wait_for "1q1"'
+T send-keys -t fb ' '
+check "space pauses" 'wait_for "PAUSED"'
+T send-keys -t fb C-c
+check "Ctrl-C pauses and says how to quit" 'wait_for "Ctrl-C again to quit"'
+T send-keys -t fb C-c
+check "Ctrl-C twice quits" 'wait_exit'
+
+start 80 24 TERM=dumb
+check "TERM=dumb gets advice instead of a broken screen" 'wait_for "cannot draw the workbench" && wait_exit'
+
+echo "1..$n"
+[ "$failed" -eq 0 ]
