@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The headless runner as a user meets it: exit codes 0/1/2, byte-identical CSV on every run,
+# --help and --version, no terminal and no stdin needed, every shipped scene passing.
+# Prints TAP. Usage: runner_test.sh FINGERBENCH SCENES_DIR
+set -u
+bin=$(readlink -f "$1")
+scenes=$(readlink -f "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+n=0
+failed=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; sed 's/^/# /' out err 2>/dev/null | head -20; }
+check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
+status() { "$@" >out 2>err </dev/null; echo $?; }
+
+for scene in "$scenes"/*.scene; do
+    check "scene $(basename "$scene") passes its expectations" \
+        '[ "$(status env -u TERM "$bin" --headless --quiet "$scene")" = 0 ]'
+done
+check "exit 0 when all is well" '[ "$(status "$bin" --headless -c "run 1s; expect t == 1s tol 0s")" = 0 ]'
+check "exit 1 when an expectation failed" '[ "$(status "$bin" --headless -c "run 1s; expect q1 > 5deg")" = 1 ]'
+check "the failure names the line and the values" 'grep -q "command line:2: expect failed: q1 = -1.2" out'
+check "exit 2 on an error" '[ "$(status "$bin" --headless -c "run 1s; bogus")" = 2 ]'
+check "the error says where" 'grep -q "command line:2:2: unknown command .bogus." err'
+check "exit 2 for a missing scene" '[ "$(status "$bin" --headless nosuch.scene)" = 2 ] && grep -q "nosuch.scene: No such file" err'
+check "exit 2 for an unknown option" '[ "$(status "$bin" --frobnicate)" = 2 ]'
+check "--help explains the options" '[ "$(status "$bin" --help)" = 0 ] && grep -q -- "--headless" out'
+check "--version names the program" '[ "$(status "$bin" --version)" = 0 ] && grep -q "^fingerbench [0-9]" out'
+"$bin" --headless --csv a.csv --quiet </dev/null
+"$bin" --headless --csv b.csv --quiet <&-
+check "the default scene gives the same CSV bytes every run (stdin closed too)" 'cmp -s a.csv b.csv'
+check "the CSV has the header and t = 0 .. 45 s at 100 Hz" \
+    '[ "$(head -1 a.csv | cut -d, -f1-17)" = "t_s,power_Wcm,temp_K,force_N,tendon_N,tau1_Nm,tau2_Nm,tau3_Nm,q1_deg,q2_deg,q3_deg,w1_degs,w2_degs,w3_degs,tip_x_mm,tip_y_mm,defl_mm" ] && [ "$(wc -l < a.csv)" = 4502 ] && [ "$(tail -1 a.csv | cut -d, -f1)" = 45 ]'
+check "--csv - writes the trace to stdout and the rest to stderr" \
+    '"$bin" --headless --csv - -c "run 0.05s" >out 2>err && [ "$(wc -l < out)" = 7 ] && grep -q summary err'
+check "the sample on a step shows the value after it" 'grep -q "^20,0," a.csv && grep -q "^19.99,3.4," a.csv'
+check "a full disk is an error, not a silent loss" '[ "$(status "$bin" --headless --csv /dev/full -c "run 1s")" = 2 ] && grep -q "No space left" err'
+echo "1..$n"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,363 @@
+/* The command language through the session: messages of bad lines (with their columns), units,
+ * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
+#include "helpers.h"
+
+#include "fingerbench/session.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+typedef struct output {
+    char text[16384];
+    int lines;
+} output;
+
+static void capture(void *user, fb_output_kind kind, const char *line)
+{
+    output *o = user;
+    (void)kind;
+    size_t used = strlen(o->text);
+    snprintf(o->text + used, sizeof o->text - used, "%s\n", line);
+    o->lines++;
+}
+
+static fb_session *new_session(output *out)
+{
+    fb_error err = {{0}, 0};
+    fb_session *s = session_create(&err);
+    if (!s)
+        fail_msg("%s", err.msg);
+    memset(out, 0, sizeof *out);
+    session_set_output(s, capture, out);
+    return s;
+}
+
+static const fb_source CMD = {"command line", 0, NULL, false};
+static const fb_source SCENE = {"x.scene", 12, NULL, false};
+
+/* Runs a line that must fail, and checks the message holds `want`. */
+static void refused(fb_session *s, const char *line, const char *want)
+{
+    fb_error err = {{0}, 0};
+    if (session_execute(s, line, &SCENE, &err) == 0)
+        fail_msg("'%s' was accepted", line);
+    if (!strstr(err.msg, want))
+        fail_msg("'%s' said \"%s\", not \"%s\"", line, err.msg, want);
+}
+
+static void run(fb_session *s, const char *line)
+{
+    fb_error err = {{0}, 0};
+    if (session_execute(s, line, &CMD, &err))
+        fail_msg("'%s': %s", line, err.msg);
+}
+
+static void bad_lines_say_where_and_what(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    refused(s, "thicknes 0.6mm", "x.scene:12:1: unknown command 'thicknes' (did you mean 'thickness'?");
+    refused(s, "set thickness 3N", "x.scene:12:15: thickness: 'N' is not a unit for this value (use mm");
+    refused(s, "thickness 9mm", "x.scene:12:11: thickness = 9 mm is out of range (valid: 0.05 .. 5 mm)");
+    refused(s, "set dampin 1e-3", "x.scene:12:5: no parameter 'dampin' (did you mean 'damping'?)");
+    refused(s, "set damping", "missing a value");
+    refused(s, "set damping 1e-3 now", "x.scene:12:18: set: unexpected 'now' at the end");
+    refused(s, "set rtol nan", "'nan' is not a number");
+    refused(s, "set rtol 0x10", "hexadecimal");
+    refused(s, "set l1 1e999", "out of the range of numbers");
+    refused(s, "set l1 1e-400", "out of the range of numbers");
+    refused(s, "echo \"open", "x.scene:12:6: the quote opened here is not closed");
+    refused(s, "expect q1 == 3deg", "needs a tolerance");
+    refused(s, "expect q1 ~ 3deg", "'~' is not one of < <= > >= ==");
+    refused(s, "material wood", "no material 'wood' (known: abs, nylon, pla, petg, tpu");
+    refused(s, "model fast", "model takes one of full, paper, not 'fast'");
+    refused(s, "power -1", "out of range (valid: 0 W/cm .. 50 W/cm)");
+    refused(s, "power sine 1 2 0.1Hz", "below 0");
+    refused(s, "run -1s", "a duration must be >= 0 s");
+    refused(s, "run 1e6s", "more than the 100000 s");
+    refused(s, "at -1s echo x", "outside 0 .. 100000 s");
+    refused(s, "at 1s run 2s", "'run' cannot be scheduled");
+    refused(s, "stiffness -2Nm/rad", "out of range");
+    session_destroy(s);
+}
+
+static void units_convert_to_si(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    const fb_config *cfg = session_config(s);
+    run(s, "thickness 0.6 mm");
+    assert_near(cfg->thickness_m[0], 0.6e-3, 0.6e-3 * 1e-15);
+    run(s, "set phi0 30deg");
+    assert_near(cfg->phi0_rad, M_PI / 6, 1e-15);
+    run(s, "set m1 0.585g");
+    assert_near(cfg->mass_kg[0], 0.585e-3, 0.585e-3 * 1e-15);
+    run(s, "set l2 9mm");
+    assert_near(cfg->length_m[1], 9e-3, 9e-3 * 1e-15);
+    run(s, "set k1 6.12e-4Nm/deg");
+    assert_near(cfg->stiffness_fixed[0], 6.12e-4 * 180.0 / M_PI, 1e-15);
+    run(s, "set rate 0.2kHz");
+    assert_near(cfg->sample_hz, 200.0, 0.0);
+    run(s, "set alpha 40%");
+    assert_near(cfg->share[0], 0.4, 1e-15);
+    run(s, "set hfixed 500us");
+    assert_near(cfg->fixed_step_s, 5e-4, 5e-4 * 1e-15);
+    run(s, "set hfixed 0");
+    run(s, "set phi0 -0");
+    assert_near(cfg->phi0_rad, 0.0, 0.0);
+    run(s, "material define mine E=1.2GPa rho=1.1g/cm3");
+    run(s, "material mine");
+    assert_near(cfg->material.youngs_pa, 1.2e9, 0.0);
+    session_destroy(s);
+}
+
+static void nothing_is_half_applied(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    fb_config before = *session_config(s);
+    refused(s, "thickness 2 9mm", "out of range");
+    refused(s, "initial q1 30deg q2 900deg", "out of range");
+    refused(s, "set lc1 20mm", "centre of mass");
+    assert_memory_equal(session_config(s), &before, sizeof before);
+    run(s, "power 3.4");
+    refused(s, "power pwm 3 period 2s duty 150%", "out of range");
+    assert_int_equal(sim_input(session_sim(s))->kind, FB_SCHEDULE_CONSTANT);
+    assert_near(sim_input(session_sim(s))->level, 3.4, 0.0);
+    session_destroy(s);
+}
+
+static void at_runs_in_time_order_and_ties_in_given_order(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "at 5s echo b");
+    run(s, "at 2s echo a");
+    run(s, "at 5s echo c");
+    run(s, "at +1s echo first");
+    run(s, "run 4s");
+    assert_string_equal(out.text, "first\na\n");
+    run(s, "run 2s");
+    assert_string_equal(out.text, "first\na\nb\nc\n");
+    refused(s, "at 3s echo late", "in the past");
+    run(s, "at 6s power 1");   /* due now: runs at the end of the next run */
+    run(s, "run 0s");
+    fb_sample now;
+    sim_sample_now(session_sim(s), &now);
+    assert_near(now.power, 1.0, 0.0);
+    session_destroy(s);
+}
+
+static char *write_file(const char *dir, const char *name, const char *body)
+{
+    static char path[8][512];
+    static int next;
+    char *p = path[next++ % 8];
+    snprintf(p, 512, "%s/%s", dir, name);
+    FILE *f = fopen(p, "w");
+    fputs(body, f);
+    fclose(f);
+    return p;
+}
+
+static void includes_resolve_nest_and_refuse_cycles(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-lang-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char sub[600];
+    snprintf(sub, sizeof sub, "%s/sub", dir);
+    mkdir(sub, 0700);
+    write_file(sub, "inner.scene", "echo inner\n");
+    char *outer = write_file(dir, "outer.scene", "include sub/inner.scene\necho outer\n");
+    output out;
+    fb_session *s = new_session(&out);
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_run_file(s, outer, &err), 0);
+    assert_string_equal(out.text, "inner\nouter\n");
+    char *loop = write_file(dir, "a.scene", "include b.scene\n");
+    write_file(dir, "b.scene", "include a.scene\n");
+    assert_int_equal(session_run_file(s, loop, &err), -1);
+    assert_non_null(strstr(err.msg, "include cycle"));
+    /* A chain of 10 files nests deeper than the 8 allowed. */
+    for (int i = 0; i < 10; i++) {
+        char name[32], body[64];
+        snprintf(name, sizeof name, "d%d.scene", i);
+        snprintf(body, sizeof body, i < 9 ? "include d%d.scene\n" : "echo deep\n", i + 1);
+        write_file(dir, name, body);
+    }
+    char d0[600];
+    snprintf(d0, sizeof d0, "%s/d0.scene", dir);
+    assert_int_equal(session_run_file(s, d0, &err), -1);
+    assert_non_null(strstr(err.msg, "deeper than 8"));
+    char d2[600];
+    snprintf(d2, sizeof d2, "%s/d2.scene", dir);
+    memset(out.text, 0, sizeof out.text);
+    assert_int_equal(session_run_file(s, d2, &err), 0); /* 7 deep is fine */
+    assert_string_equal(out.text, "deep\n");
+    char *bad = write_file(dir, "bad.scene", "echo one\nset l1 -3mm\necho never\n");
+    memset(out.text, 0, sizeof out.text);
+    assert_int_equal(session_run_file(s, bad, &err), -1);
+    assert_non_null(strstr(err.msg, "bad.scene:2:8:"));
+    assert_string_equal(out.text, "one\n"); /* the scene stops at its error */
+    session_destroy(s);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    static char buf[2][4 << 20];
+    static int which;
+    char *b = buf[which++ % 2];
+    size_t n = fread(b, 1, (4 << 20) - 1, f);
+    b[n] = '\0';
+    fclose(f);
+    return b;
+}
+
+static void save_then_replay_gives_identical_csv(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-save-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char a_csv[600], b_csv[600], scene[600];
+    snprintf(a_csv, sizeof a_csv, "%s/a.csv", dir);
+    snprintf(b_csv, sizeof b_csv, "%s/b.csv", dir);
+    snprintf(scene, sizeof scene, "%s/run.scene", dir);
+    output out;
+    fb_session *s = new_session(&out);
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_open_csv(s, a_csv, &err), 0);
+    const char *lines[] = {"material nylon", "power ramp 0 3.4 over 4s", "at 15s power off",
+                           "run 3.333s", "thickness 0.5mm", "run 4s", "force 2N",
+                           "at +2.5s stiffness 2 measured", "run 10s", "model paper",
+                           "run 5.5s"};
+    for (size_t i = 0; i < sizeof lines / sizeof lines[0]; i++)
+        run(s, lines[i]);
+    assert_int_equal(session_save(s, scene, false, &err), 0);
+    assert_int_equal(session_finish(s, &err), 0);
+    session_destroy(s);
+    fb_session *r = new_session(&out);
+    assert_int_equal(session_open_csv(r, b_csv, &err), 0);
+    assert_int_equal(session_run_file(r, scene, &err), 0);
+    assert_int_equal(session_finish(r, &err), 0);
+    session_destroy(r);
+    char *a = strdup(slurp(a_csv)), *b = slurp(b_csv);
+    assert_true(strlen(a) > 100000);
+    assert_string_equal(a, b);
+    free(a);
+    const char *saved = slurp(scene);
+    assert_non_null(strstr(saved, "at 3.333s thickness 0.5mm"));
+    assert_non_null(strstr(saved, "at 15s power off"));
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+static void save_is_atomic_and_keeps_what_exists(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-atomic-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char *existing = write_file(dir, "keep.scene", "echo precious\n");
+    output out;
+    fb_session *s = new_session(&out);
+    fb_error err = {{0}, 0};
+    run(s, "thickness 0.5mm");
+    assert_int_equal(session_save(s, existing, false, &err), -1);
+    assert_non_null(strstr(err.msg, "save!"));
+    assert_string_equal(slurp(existing), "echo precious\n");
+    assert_int_equal(session_save(s, dir, true, &err), -1);
+    assert_non_null(strstr(err.msg, "folder"));
+    char ro[600], inside[700];
+    snprintf(ro, sizeof ro, "%s/ro", dir);
+    mkdir(ro, 0500);
+    snprintf(inside, sizeof inside, "%s/x.scene", ro);
+    if (geteuid() != 0) { /* root writes anywhere */
+        assert_int_equal(session_save(s, inside, false, &err), -1);
+        assert_non_null(strstr(err.msg, "cannot write"));
+    }
+    assert_int_equal(session_save(s, "/dev/full", true, &err), -1);
+    assert_int_equal(session_save(s, existing, true, &err), 0);
+    assert_non_null(strstr(slurp(existing), "thickness 0.5mm"));
+    session_destroy(s);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "chmod 700 %s && rm -rf %s", ro, dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+static void sweep_rows_equal_direct_runs(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "power 3.4");
+    run(s, "at 20s power off");
+    run(s, "sweep thickness 0.4mm 0.6mm step 0.2mm material abs,nylon run 45s");
+    assert_int_equal(out.lines, 5);
+    char *table = strdup(out.text);
+    session_destroy(s);
+    fb_session *d = new_session(&out);
+    run(d, "material nylon");
+    run(d, "thickness 0.6mm");
+    run(d, "power 3.4");
+    run(d, "at 20s power off");
+    run(d, "run 45s");
+    const fb_summary *sum = sim_summary(session_sim(d));
+    char want[160];
+    snprintf(want, sizeof want, "nylon           0.6   4.2822e-04 %10.5f %10.5f %10.5f %10.5f",
+             sum->q_peak[0], sum->q_peak[1], sum->q_peak[2], sum->defl_peak);
+    assert_non_null(strstr(table, want));
+    free(table);
+    session_destroy(d);
+}
+
+static void expectations_count_failures(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "force 3N");
+    run(s, "run 10s");
+    run(s, "expect q1 > 10deg");
+    run(s, "expect q1 < 10deg");
+    run(s, "keep here q1");
+    run(s, "expect q1 == $here tol 0deg");
+    run(s, "expect peak defl > 1mm");
+    run(s, "expect t90 q1 < 2s");
+    run(s, "expect k1 == 1.714e-4Nm/deg tol 0.1%");
+    assert_int_equal(session_expect_failures(s), 1);
+    assert_non_null(strstr(out.text, "expect failed: q1 = "));
+    assert_non_null(strstr(out.text, "expected < 10 deg"));
+    refused(s, "expect q1 > $nothing", "nothing was kept as 'nothing'");
+    session_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(bad_lines_say_where_and_what),
+        cmocka_unit_test(units_convert_to_si),
+        cmocka_unit_test(nothing_is_half_applied),
+        cmocka_unit_test(at_runs_in_time_order_and_ties_in_given_order),
+        cmocka_unit_test(includes_resolve_nest_and_refuse_cycles),
+        cmocka_unit_test(save_then_replay_gives_identical_csv),
+        cmocka_unit_test(save_is_atomic_and_keeps_what_exists),
+        cmocka_unit_test(sweep_rows_equal_direct_runs),
+        cmocka_unit_test(expectations_count_failures),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
