@@ -1,5 +1,6 @@
 model_sources = files(
   'model/error.c',
+  'model/array.c',
   'model/materials.c',
   'model/spring.c',
   'model/muscle.c',

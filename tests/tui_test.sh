@@ -92,6 +92,13 @@ pid=$(pgrep -n -f "^$bin\$")
 kill -HUP "$pid"
 check "SIGHUP exits cleanly" 'wait_exit && [ "$(cat $work/status)" = 0 ] && grep -q " icanon" $work/stty'
 
+start 80 24 TERM=xterm-256color
+check "the workbench is up again" 'wait_for "q quit"'
+for _ in 1 2 3 4 5 6 7 8; do T send-keys -t fb '>'; done
+check "speed stops at 64x and says so" 'wait_for "x64 running" && wait_for "speed stays at its end"'
+kill -TERM "$(pgrep -n -f "^$bin\$")"
+check "SIGTERM exits cleanly" 'wait_exit && grep -q " icanon" $work/stty'
+
 for term in xterm screen tmux-256color linux vt100; do
     start 80 24 TERM=$term
     check "TERM=$term draws" 'wait_for "q quit"'

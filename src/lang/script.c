@@ -1,5 +1,7 @@
 #include "fingerbench/script.h"
 
+#include "fingerbench/array.h"
+
 #include "fingerbench/lexer.h"
 #include "fingerbench/textfile.h"
 
@@ -37,14 +39,8 @@ void script_free(fb_script *sc)
 
 static const char *keep_name(fb_script *sc, const char *name)
 {
-    if (sc->name_count == sc->name_cap) {
-        int cap = sc->name_cap ? 2 * sc->name_cap : 8;
-        char **grown = realloc(sc->names, sizeof *grown * (size_t)cap);
-        if (!grown)
-            return NULL;
-        sc->names = grown;
-        sc->name_cap = cap;
-    }
+    if (array_reserve((void **)&sc->names, &sc->name_cap, sc->name_count, sizeof *sc->names, 8))
+        return NULL;
     char *copy = strdup(name);
     if (copy)
         sc->names[sc->name_count++] = copy;
@@ -53,14 +49,8 @@ static const char *keep_name(fb_script *sc, const char *name)
 
 static int push_line(fb_script *sc, const char *text, const char *file, const char *dir, int line)
 {
-    if (sc->count == sc->cap) {
-        int cap = sc->cap ? 2 * sc->cap : 64;
-        fb_script_line *grown = realloc(sc->lines, sizeof *grown * (size_t)cap);
-        if (!grown)
-            return -1;
-        sc->lines = grown;
-        sc->cap = cap;
-    }
+    if (array_reserve((void **)&sc->lines, &sc->cap, sc->count, sizeof *sc->lines, 64))
+        return -1;
     char *copy = strdup(text);
     if (!copy)
         return -1;

@@ -9,6 +9,7 @@
  * `reset` folds the timeline into the settings log (the settings are kept) and starts a new run. */
 #include "session_internal.h"
 
+#include "fingerbench/array.h"
 #include "fingerbench/commands.h"
 #include "fingerbench/strutil.h"
 #include "fingerbench/textfile.h"
@@ -146,14 +147,8 @@ int record_append(fb_record *r, double t, const char *text, const char *key, boo
         last->text = copy;
         return 0;
     }
-    if (r->count == r->cap) {
-        int cap = r->cap ? 2 * r->cap : 32;
-        fb_record_line *grown = realloc(r->lines, sizeof *grown * (size_t)cap);
-        if (!grown)
-            return -1;
-        r->lines = grown;
-        r->cap = cap;
-    }
+    if (array_reserve((void **)&r->lines, &r->cap, r->count, sizeof *r->lines, 32))
+        return -1;
     fb_record_line *line = &r->lines[r->count];
     line->t = t;
     line->text = text ? strdup(text) : NULL;
@@ -278,14 +273,9 @@ done:
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err)
 {
-    if (s->pending_count == s->pending_cap) {
-        int cap = s->pending_cap ? 2 * s->pending_cap : 16;
-        fb_pending *grown = realloc(s->pending, sizeof *grown * (size_t)cap);
-        if (!grown)
-            return fb_fail(err, "out of memory for the schedule");
-        s->pending = grown;
-        s->pending_cap = cap;
-    }
+    if (array_reserve((void **)&s->pending, &s->pending_cap, s->pending_count,
+                      sizeof *s->pending, 16))
+        return fb_fail(err, "out of memory for the schedule");
     char *copy = strdup(text);
     if (!copy)
         return fb_fail(err, "out of memory for the schedule");

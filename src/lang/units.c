@@ -153,7 +153,7 @@ static int parse_number(const char *text, double *value, const char **rest, fb_e
 int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_error *err)
 {
     double v = 0.0;
-    const char *attached = NULL;
+    const char *attached = "";
     if (parse_number(number, &v, &attached, err))
         return -1;
     if (*attached && unit)

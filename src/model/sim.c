@@ -398,7 +398,7 @@ static void adopt_event_side(regime *r, const regime *target, int event)
  * side of that event there and restart. Returns 1 if no time was gained (a stall). */
 static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const regime *next)
 {
-    int events[7], n = changed_events(&sim->reg, next, events);
+    int events[7] = {EVENT_TENDON}, n = changed_events(&sim->reg, next, events);
     double y1[NSTATE], t1 = sim->t;
     memcpy(y1, sim->y, sizeof y1);
     int first = events[0];

@@ -1,5 +1,7 @@
 #include "fingerbench/summary.h"
 
+#include "fingerbench/array.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,18 +22,11 @@ void summary_free(fb_summary *s)
 
 static int rise_push(fb_rise *r, double t, double value)
 {
-    if (r->count == r->cap) {
-        int cap = r->cap ? 2 * r->cap : 256;
-        double *nt = realloc(r->t, sizeof(double) * (size_t)cap);
-        if (!nt)
-            return -1;
-        r->t = nt;
-        double *nv = realloc(r->value, sizeof(double) * (size_t)cap);
-        if (!nv)
-            return -1;
-        r->value = nv;
-        r->cap = cap;
-    }
+    int cap_t = r->cap, cap_v = r->cap;
+    if (array_reserve((void **)&r->t, &cap_t, r->count, sizeof(double), 256) ||
+        array_reserve((void **)&r->value, &cap_v, r->count, sizeof(double), 256))
+        return -1;
+    r->cap = cap_t < cap_v ? cap_t : cap_v;
     r->t[r->count] = t;
     r->value[r->count] = value;
     r->count++;

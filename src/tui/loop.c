@@ -16,6 +16,7 @@
  * Paused and idle, the loop sleeps on the condition variable: no timer, no wake-ups. */
 #include "loop.h"
 
+#include "fingerbench/array.h"
 #include "fingerbench/session.h"
 
 #include <errno.h>
@@ -29,7 +30,7 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { RING = 8192, MESSAGES = 64, QUEUE = 256 };
+enum { RING = 8192, MESSAGES = 512, QUEUE = 256 };
 
 static const double SLICE_S = 1.0 / 60.0;
 static const double MAX_LAG_WALL_S = 0.25;
@@ -70,6 +71,8 @@ struct fb_loop {
     double anchor_wall, anchor_model;
     bool lagging, failed;
     char autosave_path[1024];
+    fb_message *outbox; /* this command's output, queued whole when it is done */
+    int outbox_count, outbox_cap;
 };
 
 static double wall_now(void)
@@ -98,13 +101,29 @@ static void push_message(fb_loop *loop, bool error, const char *text)
     snprintf(m->text, sizeof m->text, "%s", text);
 }
 
+/* Runs on the loop thread only; the outbox is its own. */
 static void on_output(void *user, fb_output_kind kind, const char *line)
 {
     fb_loop *loop = user;
+    if (array_reserve((void **)&loop->outbox, &loop->outbox_cap, loop->outbox_count,
+                      sizeof *loop->outbox, 32))
+        return;
+    fb_message *m = &loop->outbox[loop->outbox_count++];
+    m->error = kind == FB_OUTPUT_FAILURE;
+    snprintf(m->text, sizeof m->text, "%s", line);
+}
+
+/* Queues the outbox in one go, so the UI never shows half of one command's output. */
+static void flush_output(fb_loop *loop)
+{
+    if (loop->outbox_count == 0)
+        return;
     pthread_mutex_lock(&loop->lock);
-    push_message(loop, kind == FB_OUTPUT_FAILURE, line);
+    for (int i = 0; i < loop->outbox_count; i++)
+        push_message(loop, loop->outbox[i].error, loop->outbox[i].text);
     wake_ui(loop);
     pthread_mutex_unlock(&loop->lock);
+    loop->outbox_count = 0;
 }
 
 static void on_sample(const fb_sample *sample, void *user)
@@ -118,10 +137,7 @@ static void on_sample(const fb_sample *sample, void *user)
 
 static void report_error(fb_loop *loop, const fb_error *err)
 {
-    pthread_mutex_lock(&loop->lock);
-    push_message(loop, true, err->msg);
-    wake_ui(loop);
-    pthread_mutex_unlock(&loop->lock);
+    on_output(loop, FB_OUTPUT_FAILURE, err->msg);
 }
 
 static void anchor(fb_loop *loop)
@@ -142,6 +158,7 @@ static void describe_script(const fb_loop *loop, char *out, size_t len)
 
 static void publish(fb_loop *loop)
 {
+    flush_output(loop);
     const fb_session *s = loop->session;
     const fb_sim *sim = session_sim(s);
     fb_status st;
@@ -161,15 +178,14 @@ static void publish(fb_loop *loop)
     st.lagging = loop->lagging;
     st.failed = loop->failed;
     st.unsaved = session_has_unsaved_changes(s);
+    /* Called after each slice or command only: paused and idle, the loop sleeps and nothing is
+     * published, so every call is news for the UI. */
     pthread_mutex_lock(&loop->lock);
     st.paused = loop->paused;
     st.speed = loop->speed;
-    st.version = loop->status.version;
-    if (memcmp(&st, &loop->status, sizeof st) != 0) {
-        st.version++;
-        loop->status = st;
-        wake_ui(loop);
-    }
+    st.version = loop->status.version + 1;
+    loop->status = st;
+    wake_ui(loop);
     pthread_mutex_unlock(&loop->lock);
 }
 
@@ -400,6 +416,7 @@ void loop_stop(fb_loop *loop)
     for (int i = 0; i < loop->queue_count; i++)
         free(loop->queue[(loop->queue_head + i) % QUEUE].line);
     script_free(&loop->script);
+    free(loop->outbox);
     session_destroy(loop->session);
     close(loop->pipe_fd[0]);
     close(loop->pipe_fd[1]);

@@ -163,7 +163,9 @@ static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool 
 static void draw_axes(const fb_plot *p, WINDOW *w, int rows, int width, bool unicode)
 {
     int plot_rows = rows - 2;
-    for (double v = p->y_lo; v <= p->y_hi + p->y_step * 0.5; v += p->y_step) {
+    int ticks = (int)lround((p->y_hi - p->y_lo) / p->y_step);
+    for (int k = 0; k <= ticks; k++) {
+        double v = p->y_lo + k * p->y_step;
         int row = 1 + (int)lround((p->y_hi - v) / (p->y_hi - p->y_lo) * (plot_rows - 1));
         mvwprintw(w, row, 0, "%*.4g", AXIS_WIDTH - 2, fabs(v) < p->y_step * 1e-6 ? 0.0 : v);
         mvwaddstr(w, row, AXIS_WIDTH - 1, unicode ? "\u2524" : "|");

@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -57,7 +58,7 @@ typedef struct screen {
 
 /* ---- signals: flags and a self-pipe ---- */
 
-static volatile sig_atomic_t got_interrupt, got_terminate;
+static volatile sig_atomic_t got_interrupt, got_terminate, got_resize;
 static int signal_pipe[2] = {-1, -1};
 
 static void on_signal(int sig)
@@ -65,6 +66,8 @@ static void on_signal(int sig)
     int saved = errno;
     if (sig == SIGINT)
         got_interrupt = 1;
+    else if (sig == SIGWINCH)
+        got_resize = 1;
     else
         got_terminate = 1;
     char byte = 1;
@@ -94,6 +97,9 @@ static void install_signals(void)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     sigaction(SIGHUP, &sa, NULL);
+    /* Our own SIGWINCH, not curses': a resize that lands while we draw (not in poll) must
+     * still wake the loop, and the self-pipe does that. */
+    sigaction(SIGWINCH, &sa, NULL);
     const int crashes[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
     for (size_t i = 0; i < sizeof crashes / sizeof crashes[0]; i++)
         signal(crashes[i], on_crash);
@@ -265,8 +271,8 @@ static void say(screen *sc, bool error, const char *text)
 
 static void take_messages(screen *sc)
 {
-    fb_message batch[64];
-    int n = loop_take_messages(sc->loop, batch, 64);
+    static fb_message batch[512];
+    int n = loop_take_messages(sc->loop, batch, 512);
     if (n == 0)
         return;
     if (n == 1) {
@@ -387,9 +393,13 @@ static void handle_key(screen *sc, int key)
         loop_set_paused(sc->loop, !sc->status.paused);
         break;
     case '>':
-    case '<':
-        loop_set_speed(sc->loop, keys_next_speed(key, sc->status.speed));
+    case '<': {
+        double speed = keys_next_speed(key, sc->status.speed);
+        if (speed == sc->status.speed)
+            say(sc, true, "speed stays at its end: 0.25x .. 64x real time");
+        loop_set_speed(sc->loop, speed);
         break;
+    }
     case '\t':
         plot_next_mode(&sc->plot);
         break;
@@ -460,11 +470,25 @@ static bool read_keys(screen *sc)
     return n > 0;
 }
 
+static void resize(screen *sc)
+{
+    struct winsize ws;
+    if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0 && ws.ws_col > 0)
+        resizeterm(ws.ws_row, ws.ws_col);
+    layout(sc);
+    clearok(curscr, TRUE);
+    sc->dirty = true;
+}
+
 static void handle_signals(screen *sc)
 {
     char buf[16];
     while (read(signal_pipe[0], buf, sizeof buf) > 0)
         ;
+    if (got_resize) {
+        got_resize = 0;
+        resize(sc);
+    }
     if (got_terminate)
         sc->quit = true;
     if (!got_interrupt)
@@ -500,7 +524,7 @@ static void run_ui(screen *sc)
         int rc = poll(fds, 3, wait < 0.0 ? -1 : (int)(wait * 1000.0) + 1);
         if (rc < 0 && errno != EINTR)
             break;
-        if (fds[2].revents & POLLIN || got_interrupt || got_terminate)
+        if (fds[2].revents & POLLIN || got_interrupt || got_terminate || got_resize)
             handle_signals(sc);
         if (fds[1].revents & POLLIN) {
             loop_drain_wakeups(sc->loop);
@@ -515,8 +539,6 @@ static void run_ui(screen *sc)
             if (idle_reads > 100)
                 break;
         }
-        if (rc < 0)
-            read_keys(sc); /* EINTR: SIGWINCH brings KEY_RESIZE */
     }
 }
 
