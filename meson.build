@@ -2,7 +2,7 @@ project('fingerbench', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>=0.63',
-  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=debugoptimized'])
+  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=release', 'b_lto=true'])
 
 cc = meson.get_compiler('c')
 add_project_arguments('-D_DEFAULT_SOURCE', language : 'c')

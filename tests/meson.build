@@ -3,7 +3,7 @@ cmocka_dep = dependency('cmocka')
 helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
-unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params', 'lang']
+unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params', 'lang', 'fastmath']
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
@@ -33,3 +33,4 @@ endif
 test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)
+subdir('bench')

@@ -17,6 +17,7 @@ typedef enum fb_stepper {
     FB_STEPPER_RKCK,
     FB_STEPPER_RK8PD,
     FB_STEPPER_RK4,
+    FB_STEPPER_RK2,
     FB_STEPPER_MSBDF,
     FB_STEPPER_RK4IMP,
     FB_STEPPER_BSIMP,

@@ -15,6 +15,7 @@ typedef enum fb_input_mode { FB_INPUT_POWER, FB_INPUT_FORCE } fb_input_mode;
 typedef struct fb_sim_stats {
     unsigned long rhs_evals;
     unsigned long steps;    /* accepted and rejected, as GSL's evolve counts them */
+    unsigned long rejected; /* of those, steps the error control refused and retried */
     unsigned long restarts; /* stepper restarts at edges, events and changes */
     unsigned long events;   /* tendon slack/taut and stop contact changes located */
     double last_event_t;

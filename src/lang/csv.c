@@ -1,6 +1,7 @@
 #include "fingerbench/csv.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,16 +47,73 @@ fb_csv *csv_open(const char *path, fb_error *err)
     return csv;
 }
 
+enum { DECIMALS = 9 };
+
+/* Appends v with up to 9 decimals, trailing zeros dropped ("0.01", "45", "-1.228533").
+ * printf's %g cost more than the whole simulation (MODEL.md's 17-column trace at 100 Hz);
+ * this is exact to the last printed digit for |v| < 1e6 and deterministic everywhere. */
+static char *put_number(char *p, double v)
+{
+    if (!(fabs(v) < 1e9))
+        return p + sprintf(p, "%.10g", v);
+    long long scaled = llround(v * 1e9);
+    if (scaled == 0) {
+        *p++ = '0';
+        return p;
+    }
+    if (scaled < 0) {
+        *p++ = '-';
+        scaled = -scaled;
+    }
+    long long whole = scaled / 1000000000LL, frac = scaled % 1000000000LL;
+    char digits[24];
+    int n = 0;
+    do {
+        digits[n++] = (char)('0' + whole % 10);
+        whole /= 10;
+    } while (whole > 0);
+    while (n > 0)
+        *p++ = digits[--n];
+    if (frac == 0)
+        return p;
+    *p++ = '.';
+    int last = DECIMALS;
+    while (frac % 10 == 0) {
+        frac /= 10;
+        last--;
+    }
+    for (int i = last - 1; i >= 0; i--) {
+        p[i] = (char)('0' + frac % 10);
+        frac /= 10;
+    }
+    return p + last;
+}
+
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    return snprintf(out, (size_t)outlen,
-                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,%d",
-                    s->t, s->power, s->temp, s->force, s->tendon, s->tau[0], s->tau[1],
-                    s->tau[2], s->q_deg[0], s->q_deg[1], s->q_deg[2], s->w_degs[0], s->w_degs[1],
-                    s->w_degs[2], s->joint_mm[3][0], s->joint_mm[3][1], s->defl_mm,
-                    s->joint_mm[1][0], s->joint_mm[1][1], s->joint_mm[2][0], s->joint_mm[2][1],
-                    s->on_stop[0], s->on_stop[1], s->on_stop[2]);
+    const double values[] = {s->t,              s->power,          s->temp,
+                             s->force,          s->tendon,         s->tau[0],
+                             s->tau[1],         s->tau[2],         s->q_deg[0],
+                             s->q_deg[1],       s->q_deg[2],       s->w_degs[0],
+                             s->w_degs[1],      s->w_degs[2],      s->joint_mm[3][0],
+                             s->joint_mm[3][1], s->defl_mm,        s->joint_mm[1][0],
+                             s->joint_mm[1][1], s->joint_mm[2][0], s->joint_mm[2][1]};
+    enum { COUNT = sizeof values / sizeof values[0], WORST = COUNT * 24 + 3 * 3 };
+    if (outlen < WORST)
+        return snprintf(out, (size_t)outlen, "row buffer too small");
+    char *p = out;
+    for (int i = 0; i < COUNT; i++) {
+        p = put_number(p, values[i]);
+        *p++ = ',';
+    }
+    for (int i = 0; i < 3; i++) {
+        int stop = s->on_stop[i];
+        if (stop < 0)
+            *p++ = '-';
+        *p++ = (char)('0' + (stop < 0 ? -stop : stop));
+        *p++ = i < 2 ? ',' : '\0';
+    }
+    return (int)(p - out - 1);
 }
 
 void csv_write(fb_csv *csv, const fb_sample *s)

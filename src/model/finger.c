@@ -1,5 +1,7 @@
 #include "fingerbench/finger.h"
 
+#include "fingerbench/fastmath.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -47,11 +49,31 @@ int finger_build(const fb_config *cfg, fb_finger *f, fb_error *err)
     return 0;
 }
 
-void finger_inertia_matrix(const fb_finger *f, const double q[3], double d[3][3])
+/* The sines and cosines the equations need, from three sin/cos pairs and angle addition:
+ * the right-hand side takes them once per evaluation instead of nine times. */
+typedef struct trig {
+    double c2, s2, c3, s3, c23, s23; /* of q2, q3, q2 + q3 */
+    double cp[3], sp[3];             /* of the absolute angles phi0 + q1, + q2, + q3 */
+} trig;
+
+static trig trig_of(const fb_finger *f, const double q[3])
 {
-    double b2 = f->coef_c2 * cos(q[1]);
-    double c3 = f->coef_c3 * cos(q[2]);
-    double a23 = f->coef_c23 * cos(q[1] + q[2]);
+    trig t;
+    fast_sincos(q[1], &t.s2, &t.c2);
+    fast_sincos(q[2], &t.s3, &t.c3);
+    t.c23 = t.c2 * t.c3 - t.s2 * t.s3;
+    t.s23 = t.s2 * t.c3 + t.c2 * t.s3;
+    fast_sincos(f->phi0 + q[0], &t.sp[0], &t.cp[0]);
+    t.cp[1] = t.cp[0] * t.c2 - t.sp[0] * t.s2;
+    t.sp[1] = t.sp[0] * t.c2 + t.cp[0] * t.s2;
+    t.cp[2] = t.cp[1] * t.c3 - t.sp[1] * t.s3;
+    t.sp[2] = t.sp[1] * t.c3 + t.cp[1] * t.s3;
+    return t;
+}
+
+static void inertia_from(const fb_finger *f, const trig *t, double d[3][3])
+{
+    double b2 = f->coef_c2 * t->c2, c3 = f->coef_c3 * t->c3, a23 = f->coef_c23 * t->c23;
     d[0][0] = f->d_base[0][0] + 2.0 * (b2 + c3 + a23);
     d[1][1] = f->d_base[1][1] + 2.0 * c3;
     d[2][2] = f->d_base[2][2];
@@ -69,15 +91,13 @@ void finger_inertia_matrix(const fb_finger *f, const double q[3], double d[3][3]
 
 /* h = Ddot qd - 1/2 d/dq (qd^T D qd): the same as summing the Christoffel symbols, with
  * D's dependence on q2 and q3 only (dD/dq1 = 0). */
-void finger_coriolis(const fb_finger *f, const double q[3], const double qd[3], double h[3])
+static void coriolis_from(const fb_finger *f, const trig *t, const double qd[3], double h[3])
 {
     if (f->paper_variant) {
         h[0] = h[1] = h[2] = 0.0;
         return;
     }
-    double b2 = f->coef_c2 * sin(q[1]);
-    double c3 = f->coef_c3 * sin(q[2]);
-    double a23 = f->coef_c23 * sin(q[1] + q[2]);
+    double b2 = f->coef_c2 * t->s2, c3 = f->coef_c3 * t->s3, a23 = f->coef_c23 * t->s23;
     /* Entries of -dD/dq2 and -dD/dq3 (symmetric; only the non-zero ones). */
     double p11 = 2.0 * (b2 + a23), p12 = b2 + a23, p13 = a23;
     double r11 = 2.0 * (c3 + a23), r12 = 2.0 * c3 + a23, r13 = a23 + c3, r22 = 2.0 * c3,
@@ -99,22 +119,31 @@ void finger_coriolis(const fb_finger *f, const double q[3], const double qd[3], 
     h[2] = ddot_qd[2] - 0.5 * quad_q3;
 }
 
-static void absolute_angles(const fb_finger *f, const double q[3], double phi[3])
+static void gravity_from(const fb_finger *f, const trig *t, double g[3])
 {
-    phi[0] = f->phi0 + q[0];
-    phi[1] = phi[0] + q[1];
-    phi[2] = phi[1] + q[2];
+    double t3 = f->grav[2] * t->cp[2];
+    double t2 = f->grav[1] * t->cp[1] + t3;
+    g[0] = f->grav[0] * t->cp[0] + t2;
+    g[1] = t2;
+    g[2] = t3;
+}
+
+void finger_inertia_matrix(const fb_finger *f, const double q[3], double d[3][3])
+{
+    trig t = trig_of(f, q);
+    inertia_from(f, &t, d);
+}
+
+void finger_coriolis(const fb_finger *f, const double q[3], const double qd[3], double h[3])
+{
+    trig t = trig_of(f, q);
+    coriolis_from(f, &t, qd, h);
 }
 
 void finger_gravity(const fb_finger *f, const double q[3], double g[3])
 {
-    double phi[3];
-    absolute_angles(f, q, phi);
-    double t3 = f->grav[2] * cos(phi[2]);
-    double t2 = f->grav[1] * cos(phi[1]) + t3;
-    g[0] = f->grav[0] * cos(phi[0]) + t2;
-    g[1] = t2;
-    g[2] = t3;
+    trig t = trig_of(f, q);
+    gravity_from(f, &t, g);
 }
 
 void finger_stop_torque(const fb_finger *f, const fb_stop_state *stops, const double q[3],
@@ -139,17 +168,20 @@ fb_stop_state finger_stop_state(const fb_finger *f, const double q[3])
     return s;
 }
 
-/* D is symmetric positive definite; an unrolled LDL^T keeps the hot path free of calls. */
+/* D is symmetric positive definite; an unrolled LDL^T keeps the hot path free of calls, and
+ * divides only three times (by the pivots), a division costing a dozen multiplications. */
 static int solve_spd3(double d[3][3], const double rhs[3], double x[3])
 {
     double d1 = d[0][0];
     if (!(d1 > 0.0))
         return -1;
-    double l21 = d[1][0] / d1, l31 = d[2][0] / d1;
+    double inv1 = 1.0 / d1;
+    double l21 = d[1][0] * inv1, l31 = d[2][0] * inv1;
     double d2 = d[1][1] - l21 * d[1][0];
     if (!(d2 > 0.0))
         return -1;
-    double l32 = (d[2][1] - l31 * d[1][0]) / d2;
+    double inv2 = 1.0 / d2;
+    double l32 = (d[2][1] - l31 * d[1][0]) * inv2;
     double d3 = d[2][2] - l31 * d[2][0] - l32 * l32 * d2;
     if (!(d3 > 0.0))
         return -1;
@@ -157,8 +189,8 @@ static int solve_spd3(double d[3][3], const double rhs[3], double x[3])
     double z2 = rhs[1] - l21 * z1;
     double z3 = rhs[2] - l31 * z1 - l32 * z2;
     x[2] = z3 / d3;
-    x[1] = z2 / d2 - l32 * x[2];
-    x[0] = z1 / d1 - l21 * x[1] - l31 * x[2];
+    x[1] = z2 * inv2 - l32 * x[2];
+    x[0] = z1 * inv1 - l21 * x[1] - l31 * x[2];
     return 0;
 }
 
@@ -166,9 +198,10 @@ int finger_acceleration(const fb_finger *f, const fb_stop_state *stops, const do
                         const double qd[3], const double tau[3], double qdd[3])
 {
     double d[3][3], h[3], g[3], stop[3], rhs[3];
-    finger_inertia_matrix(f, q, d);
-    finger_coriolis(f, q, qd, h);
-    finger_gravity(f, q, g);
+    trig t = trig_of(f, q);
+    inertia_from(f, &t, d);
+    coriolis_from(f, &t, qd, h);
+    gravity_from(f, &t, g);
     finger_stop_torque(f, stops, q, qd, stop);
     for (int i = 0; i < 3; i++)
         rhs[i] = tau[i] + stop[i] - h[i] - g[i] - f->stiffness[i] * q[i] - f->damping * qd[i];
@@ -177,17 +210,17 @@ int finger_acceleration(const fb_finger *f, const fb_stop_state *stops, const do
 
 double finger_energy(const fb_finger *f, const double q[3], const double qd[3])
 {
-    double d[3][3], phi[3];
-    finger_inertia_matrix(f, q, d);
+    double d[3][3];
+    trig t = trig_of(f, q);
+    inertia_from(f, &t, d);
     double kinetic = 0.0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             kinetic += 0.5 * qd[i] * d[i][j] * qd[j];
-    absolute_angles(f, q, phi);
     double potential = 0.0;
     fb_stop_state stops = finger_stop_state(f, q);
     for (int i = 0; i < 3; i++) {
-        potential += f->grav[i] * sin(phi[i]) + 0.5 * f->stiffness[i] * q[i] * q[i];
+        potential += f->grav[i] * t.sp[i] + 0.5 * f->stiffness[i] * q[i] * q[i];
         if (stops.side[i] != 0) {
             double over = q[i] - (stops.side[i] > 0 ? f->q_max[i] : f->q_min[i]);
             potential += 0.5 * f->stop_stiffness * over * over;
@@ -198,12 +231,11 @@ double finger_energy(const fb_finger *f, const double q[3], const double qd[3])
 
 void finger_positions(const fb_finger *f, const double q[3], double xy[4][2])
 {
-    double phi[3];
-    absolute_angles(f, q, phi);
+    trig t = trig_of(f, q);
     xy[0][0] = xy[0][1] = 0.0;
     for (int i = 0; i < 3; i++) {
-        xy[i + 1][0] = xy[i][0] + f->length[i] * cos(phi[i]);
-        xy[i + 1][1] = xy[i][1] + f->length[i] * sin(phi[i]);
+        xy[i + 1][0] = xy[i][0] + f->length[i] * t.cp[i];
+        xy[i + 1][1] = xy[i][1] + f->length[i] * t.sp[i];
     }
 }
 

@@ -42,10 +42,13 @@ void muscle_realise(const fb_muscle_coeffs *c, fb_muscle_ss *ss)
     ss->c_force[2] = c->tf2_n0 - c->tf2_n1 * c->tf2_d0;
 }
 
+/* The realisation is sparse (controllable canonical form): spelled out, it is a third of the
+ * full 3x3 product, and this runs in every right-hand side. */
 void muscle_derivative(const fb_muscle_ss *ss, const double x[3], double power, double dx[3])
 {
-    for (int i = 0; i < 3; i++)
-        dx[i] = ss->a[i][0] * x[0] + ss->a[i][1] * x[1] + ss->a[i][2] * x[2] + ss->b[i] * power;
+    dx[0] = x[1];
+    dx[1] = ss->a[1][0] * x[0] + ss->a[1][1] * x[1] + power;
+    dx[2] = ss->a[2][0] * x[0] + ss->a[2][1] * x[1] + ss->a[2][2] * x[2];
 }
 
 static double dot3(const double a[3], const double b[3])

@@ -58,6 +58,8 @@ static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
         return gsl_odeiv2_step_rk8pd;
     case FB_STEPPER_RK4:
         return gsl_odeiv2_step_rk4;
+    case FB_STEPPER_RK2:
+        return gsl_odeiv2_step_rk2;
     case FB_STEPPER_MSBDF:
         return gsl_odeiv2_step_msbdf;
     case FB_STEPPER_RK4IMP:
@@ -88,13 +90,13 @@ static int rhs(double t, const double y[], double dydt[], void *params)
     double tendon = sim->reg.pulling ? input_force(sim, &sim->piece, t, y) : 0.0;
     double tau[3];
     finger_tendon_torques(&sim->finger, tendon, tau);
-    memcpy(dydt + 3, y + 6, 3 * sizeof(double));
+    dydt[3] = y[6];
+    dydt[4] = y[7];
+    dydt[5] = y[8];
     if (finger_acceleration(&sim->finger, &sim->reg.stops, y + 3, y + 6, tau, dydt + 6))
         return GSL_EBADFUNC;
-    for (int i = 3; i < NSTATE; i++)
-        if (!isfinite(dydt[i]))
-            return GSL_EBADFUNC;
-    return GSL_SUCCESS;
+    /* A NaN or infinity anywhere makes the sum one too: a single test per call. */
+    return isfinite(dydt[6] + dydt[7] + dydt[8]) ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
 /* The implicit steppers want a Jacobian; forward differences under the frozen regime serve. */
@@ -287,7 +289,8 @@ static int take_step(fb_sim *sim, double stop)
     gsl_odeiv2_driver *d = sim->driver;
     if (sim->cfg.fixed_step_s > 0.0) {
         double h = fmin(sim->cfg.fixed_step_s, stop - sim->t);
-        int status = gsl_odeiv2_evolve_apply_fixed_step(d->e, d->c, d->s, &sim->sys, &sim->t, h,
+        /* No control: with one, GSL refuses a fixed step whose error estimate is too big. */
+        int status = gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &sim->t, h,
                                                         sim->y);
         if (fabs(sim->t - stop) < EVENT_TIME_TOL_S)
             sim->t = stop;
@@ -305,7 +308,7 @@ static int reintegrate(fb_sim *sim, double t0, const double *y0, double t1, doub
     double t = t0, h = t1 - t0;
     for (int n = 0; t < t1 && n < MIN_STEP_BUDGET; n++) {
         int status = sim->cfg.fixed_step_s > 0.0
-                         ? gsl_odeiv2_evolve_apply_fixed_step(d->e, d->c, d->s, &sim->sys, &t,
+                         ? gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &t,
                                                               t1 - t, out)
                          : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
         if (status != GSL_SUCCESS)
@@ -443,9 +446,11 @@ static int integrate_segment(fb_sim *sim, double stop, unsigned long budget, fb_
     while (sim->t < stop) {
         double t0 = sim->t, y0[NSTATE];
         memcpy(y0, sim->y, sizeof y0);
-        unsigned long before = sim->driver->e->count + sim->driver->e->failed_steps;
+        const gsl_odeiv2_evolve *e = sim->driver->e;
+        unsigned long before = e->count + e->failed_steps, failed_before = e->failed_steps;
         int status = take_step(sim, stop);
-        sim->stats.steps += sim->driver->e->count + sim->driver->e->failed_steps - before;
+        sim->stats.steps += e->count + e->failed_steps - before;
+        sim->stats.rejected += e->failed_steps - failed_before;
         if (status != GSL_SUCCESS)
             return fail_at(sim, t0, y0, err,
                            status == GSL_EBADFUNC ? "the model produced a non-finite value"

@@ -1,0 +1,99 @@
+/* bench_model: the default scene's 45 s run (Table 2, ABS 0.4 mm, 3.4 W/cm for 20 s, full model,
+ * rtol 1e-8) in-process, repeated: median wall time per run and its spread, RHS evaluations,
+ * steps, model seconds per wall second; summaries only, then with the 100 Hz CSV to a file and
+ * to /dev/null; then each stepper. Usage: bench_model [REPEATS] */
+#include "fingerbench/csv.h"
+#include "fingerbench/sim.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void to_csv(const fb_sample *s, void *user)
+{
+    csv_write(user, s);
+}
+
+/* One default-scene run; returns its wall time. */
+static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *stats)
+{
+    fb_error err = {{0}, 0};
+    double t0 = now_s();
+    fb_sim *sim = sim_create(cfg, &err);
+    fb_csv *csv = csv_path ? csv_open(csv_path, &err) : NULL;
+    if (!sim || (csv_path && !csv)) {
+        fprintf(stderr, "bench_model: %s\n", err.msg);
+        exit(1);
+    }
+    if (csv)
+        sim_set_sink(sim, to_csv, csv);
+    fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
+    if (sim_set_input(sim, FB_INPUT_POWER, &on, &err) || sim_advance_to(sim, 20.0, &err) ||
+        sim_set_input(sim, FB_INPUT_POWER, &off, &err) || sim_advance_to(sim, 45.0, &err)) {
+        fprintf(stderr, "bench_model: %s\n", err.msg);
+        exit(1);
+    }
+    sim_flush(sim);
+    csv_close(csv, NULL);
+    *stats = sim_stats(sim);
+    sim_destroy(sim);
+    return now_s() - t0;
+}
+
+static void report(const char *label, const fb_config *cfg, const char *csv_path, int repeats)
+{
+    double *t = malloc(sizeof(double) * (size_t)repeats);
+    fb_sim_stats st = {0};
+    for (int i = 0; i < repeats; i++)
+        t[i] = one_run(cfg, csv_path, &st);
+    qsort(t, (size_t)repeats, sizeof(double), by_value);
+    double median = t[repeats / 2];
+    printf("%-32s median %7.3f ms (min %6.3f, p10 %6.3f, p90 %6.3f)  rhs %6lu  accepted %5lu"
+           " (+%lu rejected)  %6.0f model-s/s\n",
+           label, median * 1e3, t[0] * 1e3, t[repeats / 10] * 1e3, t[repeats * 9 / 10] * 1e3,
+           st.rhs_evals, st.steps - st.rejected, st.rejected, 45.0 / median);
+    free(t);
+}
+
+int main(int argc, char **argv)
+{
+    int repeats = argc > 1 ? atoi(argv[1]) : 51;
+    if (repeats < 3)
+        repeats = 3;
+    fb_config cfg;
+    config_defaults(&cfg);
+    printf("default 45 s run, %d repeats each\n", repeats);
+    report("rkf45, summaries only", &cfg, NULL, repeats);
+    report("rkf45, CSV to /dev/null", &cfg, "/dev/null", repeats);
+    char path[] = "/tmp/bench_model_XXXXXX";
+    int fd = mkstemp(path);
+    if (fd >= 0) {
+        report("rkf45, CSV to a file", &cfg, path, repeats);
+        remove(path);
+    }
+    for (int s = 0; s < FB_STEPPER_COUNT; s++) {
+        fb_config c = cfg;
+        c.stepper = (fb_stepper)s;
+        if (c.stepper == FB_STEPPER_RK4)
+            c.fixed_step_s = 1e-3; /* rk4 has no error estimate worth steering by */
+        char label[64];
+        snprintf(label, sizeof label, "%s%s, summaries only", config_stepper_name(c.stepper),
+                 c.fixed_step_s > 0 ? " (fixed 1 ms)" : "");
+        report(label, &c, NULL, repeats > 11 ? 11 : repeats);
+    }
+    return 0;
+}
