@@ -33,10 +33,10 @@ model_sources = files(
 
 fb_lib = static_library('fingerbench', model_sources,
   include_directories : inc,
-  dependencies : [gsl_dep, m_dep])
+  dependencies : [gsl_dep, m_dep, threads_dep])
 
 fb_dep = declare_dependency(link_with : fb_lib, include_directories : inc,
-  dependencies : [gsl_dep, m_dep])
+  dependencies : [gsl_dep, m_dep, threads_dep])
 
 embed = executable('embed', 'tools/embed.c', native : true)
 default_scene_c = custom_target('default_scene',

@@ -23,7 +23,7 @@ start() {
     T kill-session -t fb 2>/dev/null
     T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
         "env HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $* $bin; \
-         echo \$? > $work/status; stty -a > $work/stty; sleep 60"
+         rc=\$?; stty -a > $work/stty; echo \$rc > $work/status; sleep 60"
 }
 
 # Waits (up to 10 s) until the screen matches a pattern.

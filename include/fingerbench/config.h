@@ -57,6 +57,7 @@ typedef struct fb_config {
     double sample_hz;
     double fixed_step_s;       /* 0: adaptive steps under rtol/atol */
     double max_steps_per_s;    /* work bound before a run is called too stiff */
+    double sweep_threads;      /* threads a sweep runs its cases on; 0: one per core */
 } fb_config;
 
 /* The built-in defaults: Table 2, ABS 0.4 mm in the paper convention, limits on. */

@@ -188,6 +188,7 @@ static const fb_param TABLE[] = {
     NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "MODEL.md (100 Hz)", "output sample rate"),
     NUM("hfixed", FB_DIM_TIME, 0.0, 1.0, fixed_step_s, 0, "our choice (0: adaptive)", "fixed solver step, no error control (0 = adaptive)"),
     NUM("maxsteps", FB_DIM_NONE, 1e3, 1e9, max_steps_per_s, 0, "our choice", "most solver steps per model second before a run is called too stiff"),
+    NUM("threads", FB_DIM_NONE, 0, 256, sweep_threads, 0, "our choice (0: one per core)", "threads a sweep runs its cases on"),
 };
 
 enum { TABLE_COUNT = sizeof TABLE / sizeof TABLE[0] };

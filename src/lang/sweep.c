@@ -7,9 +7,11 @@
 #include "fingerbench/strutil.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 enum { MAX_CASES = 10000, MAX_SWEEP_MATERIALS = 16 };
 
@@ -121,30 +123,108 @@ static int run_case(const fb_session *s, const sweep_plan *plan, const char *mat
     return rc;
 }
 
+typedef struct sweep_job {
+    const fb_session *s;
+    const sweep_plan *plan;
+    sweep_row *rows;
+    int *failed; /* per case: 0, or 1 with its message in errors */
+    fb_error *errors;
+    int count, next, stop;
+    pthread_mutex_t lock;
+} sweep_job;
+
+static const char *case_material(const sweep_plan *plan, int i)
+{
+    return plan->material_count ? plan->materials[i / plan->count] : NULL;
+}
+
+static double case_value(const sweep_plan *plan, int i)
+{
+    return plan->from + (i % plan->count) * plan->step;
+}
+
+/* Each worker takes the next case; every case is its own session, so threads share no GSL
+ * object and nothing else but this job's counter. */
+static void *sweep_worker(void *arg)
+{
+    sweep_job *job = arg;
+    for (;;) {
+        pthread_mutex_lock(&job->lock);
+        int i = job->stop ? job->count : job->next++;
+        pthread_mutex_unlock(&job->lock);
+        if (i >= job->count)
+            return NULL;
+        if (run_case(job->s, job->plan, case_material(job->plan, i), case_value(job->plan, i),
+                     &job->rows[i], &job->errors[i])) {
+            job->failed[i] = 1;
+            pthread_mutex_lock(&job->lock);
+            job->stop = 1;
+            pthread_mutex_unlock(&job->lock);
+        }
+    }
+}
+
+static int thread_count(const fb_session *s, int cases)
+{
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    int n = s->cfg.sweep_threads > 0 ? (int)s->cfg.sweep_threads : (int)(cores > 0 ? cores : 1);
+    return n < cases ? n : cases;
+}
+
+static int run_all(const fb_session *s, sweep_job *job, fb_error *err)
+{
+    enum { MAX_THREADS = 256 };
+    pthread_t threads[MAX_THREADS];
+    int n = thread_count(s, job->count), started = 0;
+    for (; started < n && started < MAX_THREADS; started++)
+        if (pthread_create(&threads[started], NULL, sweep_worker, job) != 0)
+            break;
+    if (started == 0)
+        sweep_worker(job);
+    for (int i = 0; i < started; i++)
+        pthread_join(threads[i], NULL);
+    for (int i = 0; i < job->count; i++)
+        if (job->failed[i]) {
+            const fb_param *p = job->plan->param;
+            *err = job->errors[i];
+            fb_error_prefix(err, "sweep case %s = %g %s: ", p->name,
+                            case_value(job->plan, i) / unit_display_scale(p->dim),
+                            unit_display(p->dim));
+            return -1;
+        }
+    return 0;
+}
+
+static void print_rows(fb_session *s, const sweep_plan *plan, const sweep_row *rows, int count)
+{
+    double scale = unit_display_scale(plan->param->dim);
+    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan->param->name,
+                   "k1 N m/deg", "peak q1", "peak q2", "peak q3", "defl mm");
+    for (int i = 0; i < count; i++) {
+        const char *material = case_material(plan, i);
+        session_printf(s, "%-8s %10.5g %12.4e %10.5f %10.5f %10.5f %10.5f",
+                       material ? material : s->cfg.material.name, rows[i].value / scale,
+                       rows[i].k1 * M_PI / 180.0, rows[i].q_peak[0], rows[i].q_peak[1],
+                       rows[i].q_peak[2], rows[i].defl_peak);
+    }
+}
+
 int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
 {
     sweep_plan plan;
     if (parse_plan(s, c, &plan, err))
         return -1;
-    const char *unit = unit_display(plan.param->dim);
-    double scale = unit_display_scale(plan.param->dim);
-    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan.param->name,
-                   "k1 N m/deg", "peak q1", "peak q2", "peak q3", "defl mm");
-    int materials = plan.material_count ? plan.material_count : 1;
-    for (int m = 0; m < materials; m++) {
-        const char *material = plan.material_count ? plan.materials[m] : NULL;
-        for (int k = 0; k < plan.count; k++) {
-            sweep_row row;
-            if (run_case(s, &plan, material, plan.from + k * plan.step, &row, err)) {
-                fb_error_prefix(err, "sweep case %s = %g %s: ", plan.param->name,
-                                (plan.from + k * plan.step) / scale, unit);
-                return -1;
-            }
-            session_printf(s, "%-8s %10.5g %12.4e %10.5f %10.5f %10.5f %10.5f",
-                           material ? material : s->cfg.material.name, row.value / scale,
-                           row.k1 * M_PI / 180.0, row.q_peak[0], row.q_peak[1], row.q_peak[2],
-                           row.defl_peak);
-        }
-    }
-    return 0;
+    int count = plan.count * (plan.material_count ? plan.material_count : 1);
+    sweep_job job = {s, &plan, calloc((size_t)count, sizeof(sweep_row)),
+                     calloc((size_t)count, sizeof(int)), calloc((size_t)count, sizeof(fb_error)),
+                     count, 0, 0, PTHREAD_MUTEX_INITIALIZER};
+    int rc = -1;
+    if (!job.rows || !job.failed || !job.errors)
+        fb_fail(err, "sweep: out of memory for %d cases", count);
+    else if ((rc = run_all(s, &job, err)) == 0)
+        print_rows(s, &plan, job.rows, count);
+    free(job.rows);
+    free(job.failed);
+    free(job.errors);
+    return rc;
 }

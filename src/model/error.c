@@ -1,6 +1,7 @@
 #include "fingerbench/error.h"
 
 #include <gsl/gsl_errno.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -35,7 +36,13 @@ void fb_error_prefix(fb_error *err, const char *fmt, ...)
     err->msg[plen + mlen] = '\0';
 }
 
-void fb_gsl_errors_returned(void)
+static void turn_off_gsl_handler(void)
 {
     gsl_set_error_handler_off();
+}
+
+void fb_gsl_errors_returned(void)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, turn_off_gsl_handler);
 }

@@ -16,7 +16,7 @@ static double tidy(double v)
     return nearbyint(v * 1e9) / 1e9;
 }
 
-static int thickness_command(int dir, const fb_status *st, char *cmd, size_t len, char *note,
+static int thickness_command(int dir, fb_status *st, char *cmd, size_t len, char *note,
                              size_t notelen)
 {
     const fb_param *p = params_find("thickness");
@@ -29,10 +29,12 @@ static int thickness_command(int dir, const fb_status *st, char *cmd, size_t len
     char num[32];
     format_exact(tidy(t * 1e3), num, sizeof num);
     snprintf(cmd, len, "thickness %smm", num);
+    for (int i = 0; i < 3; i++)
+        st->cfg.thickness_m[i] = t;
     return 1;
 }
 
-static int input_command(int dir, const fb_status *st, char *cmd, size_t len, char *note,
+static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *note,
                          size_t notelen)
 {
     const char *what = st->power_mode ? "power" : "force";
@@ -47,10 +49,11 @@ static int input_command(int dir, const fb_status *st, char *cmd, size_t len, ch
     char num[32];
     format_exact(v, num, sizeof num);
     snprintf(cmd, len, "%s %s%s", what, num, unit);
+    *(st->power_mode ? &st->now.power : &st->now.force) = v;
     return 1;
 }
 
-static int material_command(const fb_status *st, char *cmd, size_t len)
+static int material_command(fb_status *st, char *cmd, size_t len)
 {
     char names[sizeof st->materials];
     snprintf(names, sizeof names, "%s", st->materials);
@@ -63,11 +66,13 @@ static int material_command(const fb_status *st, char *cmd, size_t len)
             next = n;
         found = found || strcmp(n, st->cfg.material.name) == 0;
     }
-    snprintf(cmd, len, "material %s", next ? next : first ? first : "abs");
+    const char *chosen = next ? next : first ? first : "abs";
+    snprintf(cmd, len, "material %s", chosen);
+    snprintf(st->cfg.material.name, sizeof st->cfg.material.name, "%s", chosen);
     return 1;
 }
 
-int keys_knob_command(int key, const fb_status *st, char *cmd, size_t cmdlen, char *note,
+int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note,
                       size_t notelen)
 {
     cmd[0] = note[0] = '\0';

@@ -32,7 +32,8 @@
 
 enum { RING = 8192, MESSAGES = 512, QUEUE = 256 };
 
-static const double SLICE_S = 1.0 / 60.0;
+/* In step with the UI's 30 frames a second: a slice per frame, and half the wake-ups of 60. */
+static const double SLICE_S = 1.0 / 30.0;
 static const double MAX_LAG_WALL_S = 0.25;
 
 typedef struct queued {
@@ -46,6 +47,7 @@ struct fb_loop {
     pthread_cond_t wake;
     int pipe_fd[2];
     bool quit;
+    bool wake_pending; /* a byte is in the pipe that the UI has not drained: no need for more */
 
     /* shared, under lock */
     queued queue[QUEUE];
@@ -82,8 +84,12 @@ static double wall_now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
+/* Called with the lock held. */
 static void wake_ui(fb_loop *loop)
 {
+    if (loop->wake_pending)
+        return;
+    loop->wake_pending = true;
     char byte = 1;
     ssize_t n = write(loop->pipe_fd[1], &byte, 1);
     (void)n; /* a full pipe already means "wake up" */
@@ -466,8 +472,11 @@ int loop_wake_fd(const fb_loop *loop)
 void loop_drain_wakeups(fb_loop *loop)
 {
     char buf[256];
+    pthread_mutex_lock(&loop->lock);
+    loop->wake_pending = false;
     while (read(loop->pipe_fd[0], buf, sizeof buf) > 0)
         ;
+    pthread_mutex_unlock(&loop->lock);
 }
 
 int loop_read_samples(fb_loop *loop, uint64_t *cursor, fb_sample *out, int max)

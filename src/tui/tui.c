@@ -398,6 +398,7 @@ static void handle_key(screen *sc, int key)
         if (speed == sc->status.speed)
             say(sc, true, "speed stays at its end: 0.25x .. 64x real time");
         loop_set_speed(sc->loop, speed);
+        sc->status.speed = speed; /* the next key steps from here, before the loop answers */
         break;
     }
     case '\t':
@@ -515,22 +516,24 @@ static void run_ui(screen *sc)
     while (!sc->quit && !got_terminate) {
         double wait = sc->dirty ? sc->last_frame + FRAME_S - wall_now() : -1.0;
         if (sc->dirty && wait <= 0.0) {
-            draw_frame(sc);
-            continue;
-        }
-        struct pollfd fds[3] = {{STDIN_FILENO, POLLIN, 0},
-                                {loop_wake_fd(sc->loop), POLLIN, 0},
-                                {signal_pipe[0], POLLIN, 0}};
-        int rc = poll(fds, 3, wait < 0.0 ? -1 : (int)(wait * 1000.0) + 1);
-        if (rc < 0 && errno != EINTR)
-            break;
-        if (fds[2].revents & POLLIN || got_interrupt || got_terminate || got_resize)
-            handle_signals(sc);
-        if (fds[1].revents & POLLIN) {
             loop_drain_wakeups(sc->loop);
             take_samples(sc);
             take_messages(sc);
+            draw_frame(sc);
+            continue;
         }
+        /* While a frame is due anyway, the loop's news waits for it: its wake-ups then cost
+         * one pipe write a frame, not one a slice. */
+        struct pollfd fds[3] = {{STDIN_FILENO, POLLIN, 0},
+                                {signal_pipe[0], POLLIN, 0},
+                                {sc->dirty ? -1 : loop_wake_fd(sc->loop), POLLIN, 0}};
+        int rc = poll(fds, 3, wait < 0.0 ? -1 : (int)(wait * 1000.0) + 1);
+        if (rc < 0 && errno != EINTR)
+            break;
+        if (fds[1].revents & POLLIN || got_interrupt || got_terminate || got_resize)
+            handle_signals(sc);
+        if (fds[2].revents & POLLIN)
+            sc->dirty = true; /* news from the loop: fetched when the frame is drawn */
         if (fds[0].revents & (POLLHUP | POLLERR | POLLNVAL))
             break; /* the terminal went away */
         if (fds[0].revents & POLLIN) {
@@ -587,6 +590,11 @@ static int start_curses(screen *sc, const fb_options *opts)
     keypad(stdscr, TRUE);
     curs_set(0);
     set_escdelay(25);
+    /* One write() per frame (each write is at least one SSH packet): until the first endwin,
+     * ncurses 6.4 flushes its buffer at every cursor jump (about 8 writes a frame here, seen
+     * with strace); once endwin and refresh have run it flushes only at the end of doupdate. */
+    endwin();
+    refresh();
     bool utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
     const char *no_color = getenv("NO_COLOR");
     bool color = !opts->no_color && !(no_color && *no_color);
