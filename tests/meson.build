@@ -17,12 +17,16 @@ loop_inc = [inc, include_directories('../src/tui'), include_directories('../src'
 test('loop', executable('test_loop', loop_test_sources,
   include_directories : loop_inc,
   dependencies : [gsl_dep, m_dep, threads_dep, cmocka_dep]), timeout : 120)
+# A build already under a sanitizer (CI's address/undefined and thread builds) cannot link
+# a second one into the same program.
+if get_option('b_sanitize') == 'none'
 test('loop_tsan', executable('test_loop_tsan', loop_test_sources,
   include_directories : loop_inc,
   c_args : ['-fsanitize=thread', '-O1', '-g'],
   link_args : ['-fsanitize=thread'],
   dependencies : [gsl_dep, m_dep, threads_dep, cmocka_dep]),
   env : ['TSAN_OPTIONS=halt_on_error=1 exitcode=66'], timeout : 300)
+endif
 
 tmux = find_program('tmux', required : false)
 if tmux.found()
@@ -34,3 +38,10 @@ test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)
 subdir('bench')
+
+test('hostile', find_program('hostile_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 300)
+if tmux.found()
+  test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 300, is_parallel : false)
+endif

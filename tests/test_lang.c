@@ -158,10 +158,10 @@ static void at_runs_in_time_order_and_ties_in_given_order(void **state)
 
 static char *write_file(const char *dir, const char *name, const char *body)
 {
-    static char path[8][512];
+    static char path[8][1024];
     static int next;
     char *p = path[next++ % 8];
-    snprintf(p, 512, "%s/%s", dir, name);
+    snprintf(p, 1024, "%s/%s", dir, name);
     FILE *f = fopen(p, "w");
     fputs(body, f);
     fclose(f);

@@ -48,11 +48,13 @@ const char *str_closest(const char *word, const void *names, int count, size_t s
 
 void format_exact(double v, char *out, size_t outlen)
 {
+    char text[40] = "";
     for (int precision = 1; precision <= 17; precision++) {
-        snprintf(out, outlen, "%.*g", precision, v);
-        if (strtod(out, NULL) == v)
-            return;
+        snprintf(text, sizeof text, "%.*g", precision, v);
+        if (strtod(text, NULL) == v)
+            break;
     }
+    snprintf(out, outlen, "%s", text);
 }
 
 /* Length of the valid UTF-8 sequence at s, or 0. */

@@ -51,36 +51,63 @@ static void no_terminal_deprep(void)
 {
 }
 
-/* Display columns of the first `bytes` bytes of s (invalid bytes count one column). */
-static int columns_of(const char *s, int bytes)
+/* One pass over the line: the display column of the cursor (rl_point is a byte offset) and the
+ * first byte at or past column `shift`. Linear, so a 10 000-byte paste stays cheap. */
+typedef struct line_columns {
+    int cursor;       /* column of rl_point */
+    int shift_byte;   /* first byte whose column is >= shift */
+    int shift_column; /* that byte's column */
+} line_columns;
+
+static int char_width(const char *s, int left, mbstate_t *st, int *bytes)
+{
+    wchar_t wc;
+    size_t n = mbrtowc(&wc, s, (size_t)left, st);
+    if (n == (size_t)-1 || n == (size_t)-2 || n == 0) {
+        memset(st, 0, sizeof *st);
+        *bytes = 1;
+        return 1; /* an invalid byte shows as one column */
+    }
+    *bytes = (int)n;
+    int w = wcwidth(wc);
+    return w > 0 ? w : 0;
+}
+
+static int text_columns(const char *s)
 {
     mbstate_t st;
     memset(&st, 0, sizeof st);
-    int cols = 0;
-    for (int i = 0; i < bytes;) {
-        wchar_t wc;
-        size_t n = mbrtowc(&wc, s + i, (size_t)(bytes - i), &st);
-        if (n == (size_t)-1 || n == (size_t)-2 || n == 0) {
-            memset(&st, 0, sizeof st);
-            cols++;
-            i++;
-            continue;
-        }
-        int w = wcwidth(wc);
-        cols += w > 0 ? w : 0;
-        i += (int)n;
-    }
+    int cols = 0, len = (int)strlen(s), step = 1;
+    for (int i = 0; i < len; i += step)
+        cols += char_width(s + i, len - i, &st, &step);
     return cols;
 }
 
-/* The byte offset at which the line's display reaches column `target`. */
-static int byte_at_column(const char *s, int target)
+static line_columns measure_line(const char *s, int point, int room)
 {
-    int bytes = (int)strlen(s);
-    for (int i = 0; i <= bytes; i++)
-        if (columns_of(s, i) >= target)
-            return i;
-    return bytes;
+    mbstate_t st;
+    memset(&st, 0, sizeof st);
+    int len = (int)strlen(s), col = 0, step = 1;
+    line_columns lc = {0, len, 0};
+    for (int i = 0; i < len; i += step) {
+        if (i == point)
+            lc.cursor = col;
+        col += char_width(s + i, len - i, &st, &step);
+    }
+    if (point >= len)
+        lc.cursor = col;
+    int shift = lc.cursor > room ? lc.cursor - room : 0;
+    memset(&st, 0, sizeof st);
+    col = 0;
+    for (int i = 0; i <= len; i += step) {
+        if (col >= shift || i == len) {
+            lc.shift_byte = i;
+            lc.shift_column = col;
+            break;
+        }
+        col += char_width(s + i, len - i, &st, &step);
+    }
+    return lc;
 }
 
 static void redisplay(void)
@@ -89,15 +116,12 @@ static void redisplay(void)
         return;
     int width = getmaxx(cl.window);
     const char *prompt = rl_display_prompt ? rl_display_prompt : "";
-    int prompt_cols = columns_of(prompt, (int)strlen(prompt));
-    int room = width - prompt_cols - 1;
-    int cursor = columns_of(rl_line_buffer, rl_point);
-    int shift = cursor > room ? cursor - room : 0;
-    int from = byte_at_column(rl_line_buffer, shift);
+    int prompt_cols = text_columns(prompt);
+    line_columns lc = measure_line(rl_line_buffer, rl_point, width - prompt_cols - 1);
     werase(cl.window);
     mvwaddstr(cl.window, 0, 0, prompt);
-    waddnstr(cl.window, rl_line_buffer + from, -1);
-    wmove(cl.window, 0, prompt_cols + cursor - columns_of(rl_line_buffer, from));
+    waddnstr(cl.window, rl_line_buffer + lc.shift_byte, -1);
+    wmove(cl.window, 0, prompt_cols + lc.cursor - lc.shift_column);
     wnoutrefresh(cl.window);
 }
 

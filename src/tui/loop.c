@@ -73,6 +73,8 @@ struct fb_loop {
     double anchor_wall, anchor_model;
     bool lagging, failed;
     char autosave_path[1024];
+    bool autosave_due;
+    double autosave_at;
     fb_message *outbox; /* this command's output, queued whole when it is done */
     int outbox_count, outbox_cap;
 };
@@ -229,7 +231,21 @@ static void run_typed(fb_loop *loop, const queued *q)
         loop->run_pending = false;
     }
     loop->failed = false;
-    if (loop->autosave_path[0] && q->interactive && session_has_unsaved_changes(loop->session) &&
+    if (q->interactive)
+        loop->autosave_due = true;
+}
+
+/* Writes the autosave scene at most once a second (each write is an fsync), and always
+ * the latest: a burst of knob presses costs one write, not one each. */
+static void autosave(fb_loop *loop)
+{
+    double now = wall_now();
+    if (!loop->autosave_due || !loop->autosave_path[0] || now - loop->autosave_at < 1.0)
+        return;
+    loop->autosave_due = false;
+    loop->autosave_at = now;
+    fb_error err = {{0}, 0};
+    if (session_has_unsaved_changes(loop->session) &&
         session_autosave(loop->session, loop->autosave_path, &err))
         report_error(loop, &err);
 }
@@ -355,9 +371,11 @@ static void *loop_main(void *arg)
         } else if (!loop->script_done && !loop->script_waiting) {
             step_script(loop); /* settings lines of a scene apply even while paused */
         }
+        autosave(loop);
         publish(loop);
         pthread_mutex_lock(&loop->lock);
-        bool busy = !loop->paused || (!loop->script_done && !loop->script_waiting);
+        bool busy = !loop->paused || (!loop->script_done && !loop->script_waiting) ||
+                    loop->autosave_due;
         wait_for_work(loop, busy);
     }
     pthread_mutex_unlock(&loop->lock);
@@ -418,6 +436,8 @@ void loop_stop(fb_loop *loop)
     pthread_join(loop->thread, NULL);
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
+    else if (loop->autosave_path[0])
+        session_autosave(loop->session, loop->autosave_path, NULL);
     session_finish(loop->session, NULL);
     for (int i = 0; i < loop->queue_count; i++)
         free(loop->queue[(loop->queue_head + i) % QUEUE].line);

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The workbench under abuse in tmux: a burst of 10 000 keystrokes, a storm of resizes, 1x1 and
+# 500x200 terminals, stdin closed, TERM unset, SIGTSTP and SIGCONT. It must never crash and must
+# leave the terminal restored. Prints TAP. Usage: tui_abuse.sh FINGERBENCH
+set -u
+bin=$(readlink -f "$1")
+work=$(mktemp -d)
+sock="fbabuse$$"
+trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
+n=0
+failed=0
+T() { tmux -L "$sock" "$@"; }
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; T capture-pane -p -t fb 2>/dev/null | sed 's/^/# /' | head -30; }
+check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
+screen() { T capture-pane -p -t fb 2>/dev/null; }
+wait_for() { for _ in $(seq 100); do screen | grep -q -E "$1" && return 0; sleep 0.1; done; return 1; }
+wait_exit() { for _ in $(seq 100); do [ -s "$work/status" ] && return 0; sleep 0.1; done; return 1; }
+alive() { pgrep -f "^$bin\$" >/dev/null; }
+start() {
+    local w=$1 h=$2; shift 2
+    rm -f "$work/status" "$work/stty"
+    T kill-session -t fb 2>/dev/null
+    T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
+        "env $* HOME=$work LANG=C.UTF-8 $bin; rc=\$?; stty -a > $work/stty; \
+         echo \$rc > $work/status; sleep 60"
+}
+quit() { T send-keys -t fb Escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }
+
+start 80 24 TERM=xterm-256color
+wait_for "q quit"
+keys=$(tr -dc 'a-pr-zA-Z0-9 +\-\[\]<>:?' < /dev/urandom | head -c 10000)
+T send-keys -t fb -l "$keys"
+sleep 2
+T send-keys -t fb Escape Escape
+T send-keys -t fb C-u
+T send-keys -t fb Enter
+check "a burst of 10 000 keystrokes leaves it running" 'alive'
+T send-keys -t fb x
+T send-keys -t fb ':' 'echo still here' Enter
+check "and it still takes commands" 'wait_for "still here"'
+for i in $(seq 300); do
+    T resize-window -t fb -x $((20 + RANDOM % 200)) -y $((5 + RANDOM % 60)) 2>/dev/null
+    sleep 0.01
+done
+T resize-window -t fb -x 80 -y 24
+check "300 resizes in 3 s leave it running and drawing" 'alive && wait_for "q quit"'
+quit
+check "it quits cleanly after all that" '[ "$(cat $work/status)" = 0 ] && grep -q " icanon" $work/stty'
+
+start 1 1 TERM=xterm-256color
+sleep 1
+check "a 1x1 terminal does not crash it" 'alive'
+T resize-window -t fb -x 80 -y 24
+check "and it draws again when enlarged" 'wait_for "q quit"'
+quit
+start 500 200 TERM=xterm-256color
+check "a 500x200 terminal draws" 'wait_for "q quit  spc pause"'
+quit
+
+# Ctrl-Z needs a shell with job control, as a user has: a tmux pane's own group is orphaned,
+# and the kernel drops SIGTSTP there.
+T kill-session -t fb 2>/dev/null
+T -f /dev/null new-session -d -s fb -x 80 -y 24 "env -i PATH=$PATH HOME=$work TERM=xterm-256color LANG=C.UTF-8 PS1='shell> ' bash --norc --noprofile -i"
+sleep 0.5
+T send-keys -t fb "$bin" Enter
+wait_for "q quit"
+pid=$(pgrep -n -f "^$bin\$")
+T send-keys -t fb C-z
+check "Ctrl-Z stops it and gives the shell back" 'wait_for "shell> " && grep -q "^State:.*T" /proc/$pid/status'
+T send-keys -t fb "fg" Enter
+check "fg (SIGCONT) brings the screen back" 'wait_for "q quit" && alive'
+kill -INT "$pid"; sleep 0.2; kill -INT "$pid"
+check "SIGINT twice quits cleanly" 'for _ in $(seq 50); do alive || break; sleep 0.1; done; ! alive && wait_for "shell> "'
+
+T kill-session -t fb 2>/dev/null
+rm -f "$work/status"
+T -f /dev/null new-session -d -s fb -x 80 -y 24 \
+    "env HOME=$work TERM=xterm-256color $bin <&-; echo \$? > $work/status; sleep 60"
+check "stdin closed: a clear message, not a broken screen" 'wait_for "needs a terminal" && wait_exit'
+start 80 24 -u TERM
+check "TERM unset: a clear message" 'wait_for "TERM is not set" && wait_exit'
+
+echo "1..$n"
+[ "$failed" -eq 0 ]
