@@ -3,7 +3,7 @@ cmocka_dep = dependency('cmocka')
 helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
-unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params', 'lang', 'fastmath']
+unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property']
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
@@ -45,3 +45,8 @@ if tmux.found()
   test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 300, is_parallel : false)
 endif
+subdir('fuzz')
+
+test('valgrind', find_program('valgrind_test.sh'),
+  args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
+  protocol : 'tap', timeout : 600)

@@ -7,11 +7,13 @@
 #include "fingerbench/params.h"
 
 #include <curses.h>
+#include <fcntl.h>
 #include <readline/history.h>
 #include <readline/readline.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <wchar.h>
 
 enum { MAX_CANDIDATES = 256, LISTING_LEN = 1024 };
@@ -310,12 +312,19 @@ void cmdline_finish(void)
     rl_callback_handler_remove();
     if (!cl.history_path[0])
         return;
+    /* Written beside it, synced, then renamed: a kill at any moment leaves the old history or
+     * the new one, never half of one. */
     char tmp[1100];
     snprintf(tmp, sizeof tmp, "%s.tmp", cl.history_path);
-    if (write_history(tmp) == 0)
+    int fd = -1;
+    if (write_history(tmp) == 0 && (fd = open(tmp, O_RDONLY)) >= 0 && fsync(fd) == 0) {
+        close(fd);
         rename(tmp, cl.history_path);
-    else
-        remove(tmp);
+        return;
+    }
+    if (fd >= 0)
+        close(fd);
+    remove(tmp);
 }
 
 void cmdline_set_window(void *window)

@@ -1,0 +1,21 @@
+/* Fuzz target: one command line through a session, as typed at the workbench. */
+#include "fuzz_common.h"
+
+#include "fingerbench/session.h"
+
+#include <stdlib.h>
+
+static fb_session *session;
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    fuzz_enter_scratch();
+    fb_error err;
+    if (!session && !(session = session_create(&err)))
+        abort();
+    char *text = fuzz_text(data, size, 0);
+    fb_source where = {"fuzz", 1, NULL, true};
+    session_execute(session, text, &where, &err);
+    free(text);
+    return 0;
+}
