@@ -3,8 +3,8 @@
 #include <math.h>
 #include <stdio.h>
 
-void assert_near_at(double actual, double expected, double tol, const char *what,
-                    const char *file, int line)
+void assert_near_at(double actual, double expected, double tol, const char *what, const char *file,
+                    int line)
 {
     if (!(fabs(actual - expected) <= tol)) {
         print_error("%s = %.12g, expected %.12g within %g\n", what, actual, expected, tol);

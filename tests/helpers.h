@@ -13,11 +13,11 @@
 #include "fingerbench/sim.h"
 
 /* Asserts |actual - expected| <= tol, printing both on failure. */
-#define assert_near(actual, expected, tol)                                                        \
+#define assert_near(actual, expected, tol)                                                         \
     assert_near_at((actual), (expected), (tol), #actual, __FILE__, __LINE__)
 
-void assert_near_at(double actual, double expected, double tol, const char *what,
-                    const char *file, int line);
+void assert_near_at(double actual, double expected, double tol, const char *what, const char *file,
+                    int line);
 
 /* A sim on cfg with a constant input, run to t_end; fails the test on any error. */
 fb_sim *run_constant(const fb_config *cfg, fb_input_mode mode, double level, double t_end);

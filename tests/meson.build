@@ -47,6 +47,9 @@ if tmux.found()
 endif
 subdir('fuzz')
 
-test('valgrind', find_program('valgrind_test.sh'),
-  args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
-  protocol : 'tap', timeout : 600)
+# valgrind cannot run a program built with a sanitizer.
+if get_option('b_sanitize') == 'none'
+  test('valgrind', find_program('valgrind_test.sh'),
+    args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
+    protocol : 'tap', timeout : 600)
+endif

@@ -46,8 +46,8 @@ static void inertia_matrix_matches_model_md(void **state)
                          l[0] * lc3 * c23) +
                  in[1] + in[2];
     double d13 = m[2] * (lc3 * lc3 + l[0] * lc3 * c23 + l[1] * lc3 * c3) + in[2];
-    double d22 = m[1] * lc2 * lc2 + m[2] * (l[1] * l[1] + lc3 * lc3 + 2 * l[1] * lc3 * c3) +
-                 in[1] + in[2];
+    double d22 =
+        m[1] * lc2 * lc2 + m[2] * (l[1] * l[1] + lc3 * lc3 + 2 * l[1] * lc3 * c3) + in[1] + in[2];
     double d23 = m[2] * (lc3 * lc3 + l[1] * lc3 * c3) + in[2];
     double d33 = m[2] * lc3 * lc3 + in[2];
     const double want[3][3] = {{d11, d12, d13}, {d12, d22, d23}, {d13, d23, d33}};

@@ -61,9 +61,12 @@ static void bad_lines_say_where_and_what(void **state)
     (void)state;
     output out;
     fb_session *s = new_session(&out);
-    refused(s, "thicknes 0.6mm", "x.scene:12:1: unknown command 'thicknes' (did you mean 'thickness'?");
-    refused(s, "set thickness 3N", "x.scene:12:15: thickness: 'N' is not a unit for this value (use mm");
-    refused(s, "thickness 9mm", "x.scene:12:11: thickness = 9 mm is out of range (valid: 0.05 .. 5 mm)");
+    refused(s, "thicknes 0.6mm",
+            "x.scene:12:1: unknown command 'thicknes' (did you mean 'thickness'?");
+    refused(s, "set thickness 3N",
+            "x.scene:12:15: thickness: 'N' is not a unit for this value (use mm");
+    refused(s, "thickness 9mm",
+            "x.scene:12:11: thickness = 9 mm is out of range (valid: 0.05 .. 5 mm)");
     refused(s, "set dampin 1e-3", "x.scene:12:5: no parameter 'dampin' (did you mean 'damping'?)");
     refused(s, "set damping", "missing a value");
     refused(s, "set damping 1e-3 now", "x.scene:12:18: set: unexpected 'now' at the end");
@@ -148,7 +151,7 @@ static void at_runs_in_time_order_and_ties_in_given_order(void **state)
     run(s, "run 2s");
     assert_string_equal(out.text, "first\na\nb\nc\n");
     refused(s, "at 3s echo late", "in the past");
-    run(s, "at 6s power 1");   /* due now: runs at the end of the next run */
+    run(s, "at 6s power 1"); /* due now: runs at the end of the next run */
     run(s, "run 0s");
     fb_sample now;
     sim_sample_now(session_sim(s), &now);
@@ -241,9 +244,11 @@ static void save_then_replay_gives_identical_csv(void **state)
     fb_session *s = new_session(&out);
     fb_error err = {{0}, 0};
     assert_int_equal(session_open_csv(s, a_csv, &err), 0);
-    const char *lines[] = {"material nylon", "power ramp 0 3.4 over 4s", "at 15s power off",
-                           "run 3.333s", "thickness 0.5mm", "run 4s", "force 2N",
-                           "at +2.5s stiffness 2 measured", "run 10s", "model paper",
+    const char *lines[] = {"material nylon",   "power ramp 0 3.4 over 4s",
+                           "at 15s power off", "run 3.333s",
+                           "thickness 0.5mm",  "run 4s",
+                           "force 2N",         "at +2.5s stiffness 2 measured",
+                           "run 10s",          "model paper",
                            "run 5.5s"};
     for (size_t i = 0; i < sizeof lines / sizeof lines[0]; i++)
         run(s, lines[i]);

@@ -60,9 +60,11 @@ static void text_values_with_units(void **state)
     fb_material_table mats;
     materials_init(&mats);
     fb_error err;
-    assert_int_equal(params_set_text(&cfg, params_find("thickness"), "0.6mm", NULL, &mats, &err), 0);
+    assert_int_equal(params_set_text(&cfg, params_find("thickness"), "0.6mm", NULL, &mats, &err),
+                     0);
     assert_near(cfg.thickness_m[2], 0.6e-3, 1e-18);
-    assert_int_equal(params_set_text(&cfg, params_find("k1"), "6.12e-4Nm/deg", NULL, &mats, &err), 0);
+    assert_int_equal(params_set_text(&cfg, params_find("k1"), "6.12e-4Nm/deg", NULL, &mats, &err),
+                     0);
     assert_near(cfg.stiffness_fixed[0], 6.12e-4 * 180 / M_PI, 1e-15);
     assert_int_equal(cfg.stiffness_source[0], FB_STIFFNESS_FIXED);
     assert_int_equal(params_set_text(&cfg, params_find("phi0"), "-90", "deg", &mats, &err), 0);

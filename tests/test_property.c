@@ -94,8 +94,7 @@ static void random_parameter_sets_stay_finite_and_balanced(void **state)
              * drops the Coriolis terms, so it is not conservative and is not checked.) 2 % and
              * a tenth of a microjoule allow for the trapezoid at 100 Hz. */
             double gained = sim_energy(sim) - e0;
-            if (cfg.variant == FB_VARIANT_FULL &&
-                !(gained <= c.work + 0.02 * fabs(c.work) + 1e-7))
+            if (cfg.variant == FB_VARIANT_FULL && !(gained <= c.work + 0.02 * fabs(c.work) + 1e-7))
                 fail_msg("case %d: energy rose by %g J, the tendon did %g J", k, gained, c.work);
         } else {
             refused++;

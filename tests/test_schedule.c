@@ -126,8 +126,8 @@ static void sim_lands_on_edges(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(constant_and_ramp), cmocka_unit_test(pwm_edges),
-        cmocka_unit_test(sine_values),       cmocka_unit_test(steps_and_samples),
+        cmocka_unit_test(constant_and_ramp),  cmocka_unit_test(pwm_edges),
+        cmocka_unit_test(sine_values),        cmocka_unit_test(steps_and_samples),
         cmocka_unit_test(sim_lands_on_edges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -10,6 +10,9 @@ trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
 n=0
 failed=0
 T() { tmux -L "$sock" "$@"; }
+# A session that outlives the others keeps the tmux server up: killing the last session stops
+# the server, racing the next new-session.
+T -f /dev/null new-session -d -s keep "sleep 600"
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; T capture-pane -p -t fb 2>/dev/null | sed 's/^/# /' | head -30; }
 check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }

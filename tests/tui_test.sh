@@ -10,6 +10,9 @@ n=0
 failed=0
 
 T() { tmux -L "$sock" "$@"; }
+# A session that outlives the others keeps the tmux server up: killing the last session stops
+# the server, racing the next new-session.
+T -f /dev/null new-session -d -s keep "sleep 600"
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; sed 's/^/# /' "$work/screen" 2>/dev/null; }
 check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }

@@ -30,7 +30,7 @@ typedef struct fb_config {
     fb_material material;
     double thickness_m[3];
     fb_stiffness_source stiffness_source[3];
-    double stiffness_fixed[3]; /* N m/rad, used where the source is FB_STIFFNESS_FIXED */
+    double stiffness_fixed[3];   /* N m/rad, used where the source is FB_STIFFNESS_FIXED */
     char stiffness_label[3][24]; /* names a fixed value: "Table 2 measured", "user" */
     fb_spiral spiral;
 
@@ -55,9 +55,9 @@ typedef struct fb_config {
     fb_stepper stepper;
     double rtol, atol;
     double sample_hz;
-    double fixed_step_s;       /* 0: adaptive steps under rtol/atol */
-    double max_steps_per_s;    /* work bound before a run is called too stiff */
-    double sweep_threads;      /* threads a sweep runs its cases on; 0: one per core */
+    double fixed_step_s;    /* 0: adaptive steps under rtol/atol */
+    double max_steps_per_s; /* work bound before a run is called too stiff */
+    double sweep_threads;   /* threads a sweep runs its cases on; 0: one per core */
 } fb_config;
 
 /* The built-in defaults: Table 2, ABS 0.4 mm in the paper convention, limits on. */

@@ -1,5 +1,6 @@
-/* finger.h - the planar 3-link finger: inertia matrix, Coriolis, gravity, springs, stops, kinematics.
- * Built once from a config into constants, so the right-hand side does no setup per call. */
+/* finger.h - the planar 3-link finger: inertia matrix, Coriolis, gravity, springs, stops,
+ * kinematics. Built once from a config into constants, so the right-hand side does no setup per
+ * call. */
 #ifndef FINGERBENCH_FINGER_H
 #define FINGERBENCH_FINGER_H
 
@@ -11,9 +12,9 @@
 /* D(q) = base + b cos q2 terms + c cos q3 terms + a cos(q2+q3) terms (MODEL.md section 5). */
 typedef struct fb_finger {
     double d_base[3][3];
-    double coef_c2, coef_c3, coef_c23;   /* b = (m2 lc2 + m3 l2) l1, c = m3 l2 lc3, a = m3 l1 lc3 */
-    double grav[3];                       /* g (m1 lc1 + (m2+m3) l1), g (m2 lc2 + m3 l2), g m3 lc3 */
-    double stiffness[3];                  /* N m/rad */
+    double coef_c2, coef_c3, coef_c23; /* b = (m2 lc2 + m3 l2) l1, c = m3 l2 lc3, a = m3 l1 lc3 */
+    double grav[3];                    /* g (m1 lc1 + (m2+m3) l1), g (m2 lc2 + m3 l2), g m3 lc3 */
+    double stiffness[3];               /* N m/rad */
     double damping;
     double length[3];
     double phi0;

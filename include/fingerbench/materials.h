@@ -11,9 +11,9 @@ enum { FB_MATERIAL_NAME_LEN = 32, FB_MATERIALS_MAX = 32 };
 
 typedef struct fb_material {
     char name[FB_MATERIAL_NAME_LEN];
-    double youngs_pa;       /* E, Pa */
-    double density_kgm3;    /* rho, kg/m^3 */
-    const char *source;     /* where the numbers come from, for display */
+    double youngs_pa;    /* E, Pa */
+    double density_kgm3; /* rho, kg/m^3 */
+    const char *source;  /* where the numbers come from, for display */
 } fb_material;
 
 /* The built-in table plus whatever the user defined; owned by the caller. */

@@ -1,5 +1,6 @@
 /* params.h - the one table of settable parameters: name, unit, valid range, description, source.
- * It drives `set`/`get`, help, completion and validation; a set is range-checked, then applied whole. */
+ * It drives `set`/`get`, help, completion and validation; a set is range-checked, then applied
+ * whole. */
 #ifndef FINGERBENCH_PARAMS_H
 #define FINGERBENCH_PARAMS_H
 
@@ -12,9 +13,9 @@
 
 typedef enum fb_param_kind {
     FB_PARAM_NUMBER,
-    FB_PARAM_SWITCH,   /* on / off */
-    FB_PARAM_CHOICE,   /* one of a list of words */
-    FB_PARAM_MATERIAL  /* a name from the material table */
+    FB_PARAM_SWITCH,  /* on / off */
+    FB_PARAM_CHOICE,  /* one of a list of words */
+    FB_PARAM_MATERIAL /* a name from the material table */
 } fb_param_kind;
 
 typedef struct fb_param fb_param;
@@ -25,9 +26,9 @@ struct fb_param {
     fb_dim dim;
     double min_si, max_si;
     const char *description;
-    const char *source; /* "paper Table 2", "MODEL.md", "our choice" ... */
-    size_t offset;      /* where the value lives in fb_config */
-    int index;          /* which joint or link, for per-joint entries */
+    const char *source;         /* "paper Table 2", "MODEL.md", "our choice" ... */
+    size_t offset;              /* where the value lives in fb_config */
+    int index;                  /* which joint or link, for per-joint entries */
     const char *const *choices; /* NULL-terminated, for FB_PARAM_CHOICE */
     double (*get)(const fb_config *cfg, const fb_param *p);
     void (*put)(fb_config *cfg, const fb_param *p, double si);

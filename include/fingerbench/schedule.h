@@ -9,11 +9,11 @@
 
 typedef enum fb_schedule_kind {
     FB_SCHEDULE_CONSTANT,
-    FB_SCHEDULE_STEPS,   /* value v_i from time t_i on; 0 before the first */
-    FB_SCHEDULE_RAMP,    /* from -> to, linearly over a duration that starts at `origin` */
-    FB_SCHEDULE_PWM,     /* level for duty*period, then 0, repeating from `origin` */
-    FB_SCHEDULE_SINE,    /* offset + amplitude sin(2 pi f (t - origin)) */
-    FB_SCHEDULE_SAMPLES  /* (t_i, v_i) interpolated linearly, held flat outside */
+    FB_SCHEDULE_STEPS,  /* value v_i from time t_i on; 0 before the first */
+    FB_SCHEDULE_RAMP,   /* from -> to, linearly over a duration that starts at `origin` */
+    FB_SCHEDULE_PWM,    /* level for duty*period, then 0, repeating from `origin` */
+    FB_SCHEDULE_SINE,   /* offset + amplitude sin(2 pi f (t - origin)) */
+    FB_SCHEDULE_SAMPLES /* (t_i, v_i) interpolated linearly, held flat outside */
 } fb_schedule_kind;
 
 enum { FB_SCHEDULE_PATH_LEN = 512, FB_SCHEDULE_MAX_POINTS = 1000000 };
@@ -25,13 +25,14 @@ typedef struct fb_schedule {
     double from, to, duration_s;
     double period_s, duty;
     double offset, amplitude, frequency_hz;
-    int count;       /* steps and samples: points owned by the schedule */
+    int count; /* steps and samples: points owned by the schedule */
     double *times;
     double *values;
     char path[FB_SCHEDULE_PATH_LEN]; /* samples: the file they came from */
 } fb_schedule;
 
-/* One smooth stretch [start, end): value(t) = base + slope (t - start) + amp sin(omega (t - origin)). */
+/* One smooth stretch [start, end): value(t) = base + slope (t - start) + amp sin(omega (t -
+ * origin)). */
 typedef struct fb_piece {
     double start, end;
     double base, slope;

@@ -17,7 +17,7 @@ typedef struct fb_script {
     int count, cap;
     char **names; /* file and folder names, freed with the script */
     int name_count, name_cap;
-    int next;     /* the first line not yet run */
+    int next; /* the first line not yet run */
 } fb_script;
 
 void script_init(fb_script *sc);

@@ -1,5 +1,6 @@
 /* sim.h - the coupled nine-state muscle-tendon-finger system on gsl_odeiv2, sampled on a grid.
- * Advance it by slices of model time; change settings or input between slices without losing state. */
+ * Advance it by slices of model time; change settings or input between slices without losing state.
+ */
 #ifndef FINGERBENCH_SIM_H
 #define FINGERBENCH_SIM_H
 

@@ -8,7 +8,7 @@
 enum { FB_TEXT_MAX_BYTES = 64 * 1024 * 1024 };
 
 typedef struct fb_text {
-    char *data;    /* the whole file, with each line end replaced by '\0' */
+    char *data; /* the whole file, with each line end replaced by '\0' */
     char **lines;
     int count;
 } fb_text;

@@ -1,5 +1,6 @@
 /* units.h - physical dimensions, the unit words users type (mm, deg, GPa, W/cm ...) and SI scaling.
- * A value is parsed strictly: no hex, no nan/inf, no overflow, and a unit of the right dimension. */
+ * A value is parsed strictly: no hex, no nan/inf, no overflow, and a unit of the right dimension.
+ */
 #ifndef FINGERBENCH_UNITS_H
 #define FINGERBENCH_UNITS_H
 

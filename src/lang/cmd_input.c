@@ -47,8 +47,7 @@ static int parse_pwm(fb_call *c, const input_kind *k, double now, fb_schedule *o
     return 0;
 }
 
-static int parse_sine(fb_call *c, const input_kind *k, double now, fb_schedule *out,
-                      fb_error *err)
+static int parse_sine(fb_call *c, const input_kind *k, double now, fb_schedule *out, fb_error *err)
 {
     int i = 2;
     double offset = 0.0, amplitude = 0.0, freq = 0.0;
@@ -66,8 +65,7 @@ static int parse_sine(fb_call *c, const input_kind *k, double now, fb_schedule *
     return 0;
 }
 
-static int parse_ramp(fb_call *c, const input_kind *k, double now, fb_schedule *out,
-                      fb_error *err)
+static int parse_ramp(fb_call *c, const input_kind *k, double now, fb_schedule *out, fb_error *err)
 {
     int i = 2;
     double from = 0.0, to = 0.0, over = 0.0;

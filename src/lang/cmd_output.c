@@ -114,7 +114,7 @@ static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q
     else if (c->where && c->where->name)
         snprintf(where, sizeof where, "%s: ", c->where->name);
     session_print_failure(s, "%sexpect failed: %s = %s, expected %s %s%s", where, q->label,
-                   isnan(q->value) ? "undefined" : actual, op_word, want, tol_s);
+                          isnan(q->value) ? "undefined" : actual, op_word, want, tol_s);
 }
 
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
@@ -204,8 +204,8 @@ static void help_param(fb_session *s, const fb_param *p)
     params_format(&s->cfg, p, value, sizeof value);
     if (p->kind == FB_PARAM_NUMBER) {
         params_format_range(p, range, sizeof range);
-        session_printf(s, "%-10s %s (now %s; valid %s; source: %s)", p->name, p->description,
-                       value, range, p->source);
+        session_printf(s, "%-10s %s (now %s; valid %s; source: %s)", p->name, p->description, value,
+                       range, p->source);
     } else {
         session_printf(s, "%-10s %s (now %s; source: %s)", p->name, p->description, value,
                        p->source);

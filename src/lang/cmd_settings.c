@@ -88,8 +88,7 @@ static int material_define(fb_session *s, fb_call *c, fb_error *err)
     }
     if (isnan(youngs) || isnan(density)) {
         c->bad_word = c->words->count - 1;
-        return fb_fail(err, "material define %s: give both E=... and rho=...",
-                       c->words->word[2]);
+        return fb_fail(err, "material define %s: give both E=... and rho=...", c->words->word[2]);
     }
     c->bad_word = 2;
     snprintf(c->key, sizeof c->key, "define %s", c->words->word[2]);
@@ -142,8 +141,8 @@ int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
     return set_from_words(s, c, params_find(name), joint ? 2 : 1, err);
 }
 
-static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src,
-                                double fixed, const char *label)
+static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src, double fixed,
+                                const char *label)
 {
     for (int i = 0; i < 3; i++) {
         if (joint && i != joint - 1)
@@ -175,8 +174,8 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
         set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, config_table2_stiffness_measured(),
                              "Table 2 measured");
     else if (strcmp(word, "theoretical") == 0)
-        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED,
-                             config_table2_stiffness_theoretical(), "Table 2 theoretical");
+        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, config_table2_stiffness_theoretical(),
+                             "Table 2 theoretical");
     else {
         double k = 0.0;
         const fb_param *p = params_find("k1");

@@ -13,6 +13,8 @@
 
 enum { REC = FB_CMD_RECORDED, NOAT = FB_CMD_NOT_IN_AT };
 
+/* One entry a line reads better than reflowed. */
+/* clang-format off */
 static const fb_command TABLE[] = {
     {"set", "set NAME VALUE", "set a parameter (`help set` lists them, with units and ranges)", REC, cmd_set},
     {"get", "get NAME", "show a parameter, its range and source", 0, cmd_get},
@@ -40,6 +42,7 @@ static const fb_command TABLE[] = {
     {"help", "help [COMMAND|PARAMETER]", "this list, or one entry", 0, cmd_help},
 };
 
+/* clang-format on */
 enum { TABLE_COUNT = sizeof TABLE / sizeof TABLE[0] };
 
 const fb_command *commands_table(int *count)

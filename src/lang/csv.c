@@ -91,13 +91,27 @@ static char *put_number(char *p, double v)
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    const double values[] = {s->t,              s->power,          s->temp,
-                             s->force,          s->tendon,         s->tau[0],
-                             s->tau[1],         s->tau[2],         s->q_deg[0],
-                             s->q_deg[1],       s->q_deg[2],       s->w_degs[0],
-                             s->w_degs[1],      s->w_degs[2],      s->joint_mm[3][0],
-                             s->joint_mm[3][1], s->defl_mm,        s->joint_mm[1][0],
-                             s->joint_mm[1][1], s->joint_mm[2][0], s->joint_mm[2][1]};
+    const double values[] = {s->t,
+                             s->power,
+                             s->temp,
+                             s->force,
+                             s->tendon,
+                             s->tau[0],
+                             s->tau[1],
+                             s->tau[2],
+                             s->q_deg[0],
+                             s->q_deg[1],
+                             s->q_deg[2],
+                             s->w_degs[0],
+                             s->w_degs[1],
+                             s->w_degs[2],
+                             s->joint_mm[3][0],
+                             s->joint_mm[3][1],
+                             s->defl_mm,
+                             s->joint_mm[1][0],
+                             s->joint_mm[1][1],
+                             s->joint_mm[2][0],
+                             s->joint_mm[2][1]};
     enum { COUNT = sizeof values / sizeof values[0], WORST = COUNT * 24 + 3 * 3 };
     if (outlen < WORST)
         return snprintf(out, (size_t)outlen, "row buffer too small");

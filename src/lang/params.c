@@ -12,7 +12,7 @@
 #define FIELD(member) offsetof(fb_config, member)
 
 static const char *const VARIANT_WORDS[] = {"full", "paper", NULL};
-static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4",  "rk2",
+static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4", "rk2",
                                             "msbdf", "rk4imp", "bsimp", NULL};
 
 static double *field_of(fb_config *cfg, const fb_param *p)
@@ -127,6 +127,8 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
     cfg->stepper = (fb_stepper)(int)v;
 }
 
+/* One entry a line reads better than reflowed. */
+/* clang-format off */
 #define NUM(n, d, lo, hi, member, idx, src, desc)                                                 \
     {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), idx, NULL, get_field, put_field}
 #define CUSTOM(n, d, lo, hi, idx, get, put, src, desc)                                            \
@@ -191,6 +193,7 @@ static const fb_param TABLE[] = {
     NUM("threads", FB_DIM_NONE, 0, 256, sweep_threads, 0, "our choice (0: one per core)", "threads a sweep runs its cases on"),
 };
 
+/* clang-format on */
 enum { TABLE_COUNT = sizeof TABLE / sizeof TABLE[0] };
 
 const fb_param *params_table(int *count)

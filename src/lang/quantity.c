@@ -15,7 +15,10 @@ typedef struct column {
     double to_si;
 } column;
 
-#define COL(n, d, member, scale) {n, d, offsetof(fb_sample, member), scale}
+#define COL(n, d, member, scale)                                                                   \
+    {                                                                                              \
+        n, d, offsetof(fb_sample, member), scale                                                   \
+    }
 
 static const column COLUMNS[] = {
     COL("t", FB_DIM_TIME, t, 1.0),
@@ -81,9 +84,10 @@ static int read_param(fb_session *s, fb_call *c, int i, fb_quantity *out, fb_err
     const fb_param *p = params_find(c->words->word[i]);
     if (!p || p->kind != FB_PARAM_NUMBER) {
         c->bad_word = i;
-        return fb_fail(err, "'%s' is not a sample column (t, power, temp, force, tendon, "
-                            "tau1..3, q1..3, w1..3, x, y, defl), a summary (peak, min, final, "
-                            "t90 ...) or a number parameter",
+        return fb_fail(err,
+                       "'%s' is not a sample column (t, power, temp, force, tendon, "
+                       "tau1..3, q1..3, w1..3, x, y, defl), a summary (peak, min, final, "
+                       "t90 ...) or a number parameter",
                        c->words->word[i]);
     }
     out->value = params_get(&s->cfg, p);

@@ -23,14 +23,14 @@ void session_print_summary(fb_session *s)
         char t90_s[16] = "         -";
         if (!isnan(t90))
             snprintf(t90_s, sizeof t90_s, "%10.3f", t90);
-        session_printf(s, "q%d deg   %10.5f %10.5f %s %10.5f", i + 1, sum->q_peak[i],
-                       sum->q_min[i], t90_s, now.q_deg[i]);
+        session_printf(s, "q%d deg   %10.5f %10.5f %s %10.5f", i + 1, sum->q_peak[i], sum->q_min[i],
+                       t90_s, now.q_deg[i]);
     }
     for (int i = 0; i < 3; i++)
         session_printf(s, "w%d deg/s %10.5f %10.5f %10s %10.5f", i + 1, sum->w_peak[i],
                        sum->w_min[i], "", now.w_degs[i]);
-    session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm",
-                   sum->defl_peak, sum->defl_peak_t, now.defl_mm);
+    session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm", sum->defl_peak,
+                   sum->defl_peak_t, now.defl_mm);
 }
 
 static void info_stiffness(fb_session *s)
@@ -42,11 +42,10 @@ static void info_stiffness(fb_session *s)
         if (config_joint_stiffness(cfg, i, &k, &err))
             continue;
         fb_stiffness_source src = cfg->stiffness_source[i];
-        const char *how = src == FB_STIFFNESS_FIXED ? cfg->stiffness_label[i]
-                                                    : spring_source_description(src);
+        const char *how =
+            src == FB_STIFFNESS_FIXED ? cfg->stiffness_label[i] : spring_source_description(src);
         session_printf(s, "  joint %d  t = %.4g mm  k = %.4g N m/deg = %.4g N m/rad  [%s: %s]",
-                       i + 1, cfg->thickness_m[i] * 1e3, k * DEG, k, spring_source_name(src),
-                       how);
+                       i + 1, cfg->thickness_m[i] * 1e3, k * DEG, k, spring_source_name(src), how);
     }
 }
 
@@ -89,8 +88,9 @@ int cmd_info(fb_session *s, fb_call *c, fb_error *err)
         session_printf(s, "  %-10s %-18s %s", p->name, value, p->source);
     }
     const fb_muscle_coeffs *m = &cfg->muscle;
-    session_printf(s, "muscle: TF1 = (%g s + %g)/(s^2 + %g s + %g), TF2 = (%g s + %g)/(s + %g)"
-                      " (paper Eq. 6)",
+    session_printf(s,
+                   "muscle: TF1 = (%g s + %g)/(s^2 + %g s + %g), TF2 = (%g s + %g)/(s + %g)"
+                   " (paper Eq. 6)",
                    m->tf1_n1, m->tf1_n0, m->tf1_d1, m->tf1_d0, m->tf2_n1, m->tf2_n0, m->tf2_d0);
     return 0;
 }

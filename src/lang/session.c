@@ -273,8 +273,8 @@ done:
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err)
 {
-    if (array_reserve((void **)&s->pending, &s->pending_cap, s->pending_count,
-                      sizeof *s->pending, 16))
+    if (array_reserve((void **)&s->pending, &s->pending_cap, s->pending_count, sizeof *s->pending,
+                      16))
         return fb_fail(err, "out of memory for the schedule");
     char *copy = strdup(text);
     if (!copy)
@@ -336,8 +336,8 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
     if (!isfinite(t_end) || t_end < now - TIME_TOL_S)
         return fb_fail(err, "cannot run to %g s: the model is at %g s", t_end, now);
     if (t_end - now > MAX_RUN_S)
-        return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go",
-                       t_end - now, MAX_RUN_S);
+        return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go", t_end - now,
+                       MAX_RUN_S);
     s->run_started = true;
     for (;;) {
         if (run_due(s, err))

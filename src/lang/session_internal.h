@@ -8,12 +8,11 @@
 #include "fingerbench/session.h"
 #include "fingerbench/units.h"
 
-
 enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48 };
 
 /* A command line kept for `save`: in the settings log, or stamped with a model time. */
 typedef struct fb_record_line {
-    double t;  /* stamp; NAN for the settings log; for stops, the time of an off-grid run end */
+    double t;   /* stamp; NAN for the settings log; for stops, the time of an off-grid run end */
     char *text; /* NULL for a stop */
     char key[FB_KEY_LEN]; /* what it sets; a later line with the same key replaces it */
     bool initial_state;   /* `initial`: belongs to one run only */
@@ -41,8 +40,8 @@ struct fb_session {
     fb_config cfg;
     fb_material_table materials;
     fb_sim *sim;
-    fb_record settings;  /* commands that made the settings the run started from */
-    fb_record timeline;  /* commands during the run, stamped */
+    fb_record settings; /* commands that made the settings the run started from */
+    fb_record timeline; /* commands during the run, stamped */
     bool run_started;
     bool unsaved;
     fb_pending *pending;
@@ -67,7 +66,7 @@ struct fb_session {
 typedef struct fb_call {
     const fb_words *words;
     const fb_source *where;
-    int bad_word;               /* index of the word at fault, for the column in errors */
+    int bad_word;                /* index of the word at fault, for the column in errors */
     char canonical[FB_MAX_LINE]; /* the line to record, if not the words as typed */
     char key[FB_KEY_LEN];        /* overrides the default record key */
     bool no_record;              /* this use of a recorded command changed nothing */

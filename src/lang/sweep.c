@@ -97,8 +97,8 @@ typedef struct sweep_row {
     double defl_peak;
 } sweep_row;
 
-static int run_case(const fb_session *s, const sweep_plan *plan, const char *material,
-                    double value, sweep_row *row, fb_error *err)
+static int run_case(const fb_session *s, const sweep_plan *plan, const char *material, double value,
+                    sweep_row *row, fb_error *err)
 {
     char overrides[256], number[32];
     format_exact(value, number, sizeof number);
@@ -215,9 +215,15 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
     if (parse_plan(s, c, &plan, err))
         return -1;
     int count = plan.count * (plan.material_count ? plan.material_count : 1);
-    sweep_job job = {s, &plan, calloc((size_t)count, sizeof(sweep_row)),
-                     calloc((size_t)count, sizeof(int)), calloc((size_t)count, sizeof(fb_error)),
-                     count, 0, 0, PTHREAD_MUTEX_INITIALIZER};
+    sweep_job job = {s,
+                     &plan,
+                     calloc((size_t)count, sizeof(sweep_row)),
+                     calloc((size_t)count, sizeof(int)),
+                     calloc((size_t)count, sizeof(fb_error)),
+                     count,
+                     0,
+                     0,
+                     PTHREAD_MUTEX_INITIALIZER};
     int rc = -1;
     if (!job.rows || !job.failed || !job.errors)
         fb_fail(err, "sweep: out of memory for %d cases", count);

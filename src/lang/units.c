@@ -16,6 +16,8 @@ typedef struct unit_word {
 static const double DEG_RAD = M_PI / 180.0;
 
 /* The first word of each dimension is its display unit. */
+/* One entry a line reads better than reflowed. */
+/* clang-format off */
 static const unit_word UNITS[] = {
     {"mm", FB_DIM_LENGTH, 1e-3},          {"m", FB_DIM_LENGTH, 1.0},
     {"cm", FB_DIM_LENGTH, 1e-2},          {"um", FB_DIM_LENGTH, 1e-6},
@@ -45,6 +47,7 @@ static const unit_word UNITS[] = {
     {"N*m", FB_DIM_TORQUE, 1.0},          {"mNm", FB_DIM_TORQUE, 1e-3},
 };
 
+/* clang-format on */
 enum { UNIT_COUNT = sizeof UNITS / sizeof UNITS[0] };
 
 static const unit_word *find_unit(const char *word)
@@ -133,8 +136,8 @@ static int parse_number(const char *text, double *value, const char **rest, fb_e
         return fb_fail(err, "'%s': write numbers in decimal (hexadecimal is not read)", text);
     size_t n = decimal_prefix(text);
     char buf[64];
-    if (n == 0 || n >= sizeof buf || (n == 1 && (text[0] == '+' || text[0] == '-' ||
-                                                 text[0] == '.')))
+    if (n == 0 || n >= sizeof buf ||
+        (n == 1 && (text[0] == '+' || text[0] == '-' || text[0] == '.')))
         return fb_fail(err, "'%s' is not a number", text);
     memcpy(buf, text, n);
     buf[n] = '\0';

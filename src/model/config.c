@@ -57,8 +57,8 @@ void config_defaults(fb_config *cfg)
         snprintf(cfg->stiffness_label[i], sizeof cfg->stiffness_label[i], "Table 2 measured");
     }
     /* The Fig. 1 test spring; the width h is ours, the paper does not give one. */
-    cfg->spiral = (fb_spiral){.inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0,
-                              .width_m = 5e-3};
+    cfg->spiral =
+        (fb_spiral){.inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0, .width_m = 5e-3};
     table2_finger(cfg);
     default_limits(cfg);
     cfg->gravity = 9.81;

@@ -100,8 +100,7 @@ static void coriolis_from(const fb_finger *f, const trig *t, const double qd[3],
     double b2 = f->coef_c2 * t->s2, c3 = f->coef_c3 * t->s3, a23 = f->coef_c23 * t->s23;
     /* Entries of -dD/dq2 and -dD/dq3 (symmetric; only the non-zero ones). */
     double p11 = 2.0 * (b2 + a23), p12 = b2 + a23, p13 = a23;
-    double r11 = 2.0 * (c3 + a23), r12 = 2.0 * c3 + a23, r13 = a23 + c3, r22 = 2.0 * c3,
-           r23 = c3;
+    double r11 = 2.0 * (c3 + a23), r12 = 2.0 * c3 + a23, r13 = a23 + c3, r22 = 2.0 * c3, r23 = c3;
     double w1 = qd[0], w2 = qd[1], w3 = qd[2];
     /* Ddot = w2 dD/dq2 + w3 dD/dq3, so Ddot qd row by row: */
     double dd11 = -(w2 * p11 + w3 * r11), dd12 = -(w2 * p12 + w3 * r12),
@@ -112,8 +111,8 @@ static void coriolis_from(const fb_finger *f, const trig *t, const double qd[3],
         dd13 * w1 + dd23 * w2,
     };
     double quad_q2 = -(p11 * w1 * w1 + 2.0 * p12 * w1 * w2 + 2.0 * p13 * w1 * w3);
-    double quad_q3 = -(r11 * w1 * w1 + r22 * w2 * w2 + 2.0 * r12 * w1 * w2 +
-                       2.0 * r13 * w1 * w3 + 2.0 * r23 * w2 * w3);
+    double quad_q3 = -(r11 * w1 * w1 + r22 * w2 * w2 + 2.0 * r12 * w1 * w2 + 2.0 * r13 * w1 * w3 +
+                       2.0 * r23 * w2 * w3);
     h[0] = ddot_qd[0];
     h[1] = ddot_qd[1] - 0.5 * quad_q2;
     h[2] = ddot_qd[2] - 0.5 * quad_q3;

@@ -13,10 +13,8 @@ static const char SOURCE_USER[] = "user-defined";
 /* Moduli of printed parts vary with infill and raster; these sit mid-range of
  * published FDM tensile tests, and the table says they are not the paper's. */
 static const fb_material BUILTIN[] = {
-    {"abs", 1.607e9, 1040.0, SOURCE_PAPER},
-    {"nylon", 0.793e9, 1060.0, SOURCE_PAPER},
-    {"pla", 3.5e9, 1240.0, SOURCE_TYPICAL},
-    {"petg", 2.1e9, 1270.0, SOURCE_TYPICAL},
+    {"abs", 1.607e9, 1040.0, SOURCE_PAPER},   {"nylon", 0.793e9, 1060.0, SOURCE_PAPER},
+    {"pla", 3.5e9, 1240.0, SOURCE_TYPICAL},   {"petg", 2.1e9, 1270.0, SOURCE_TYPICAL},
     {"tpu", 0.026e9, 1210.0, SOURCE_TYPICAL},
 };
 
@@ -50,8 +48,9 @@ int materials_define(fb_material_table *table, const char *name, double youngs_p
                      double density_kgm3, fb_error *err)
 {
     if (!valid_material_name(name))
-        return fb_fail(err, "material name '%s': use a letter then letters, digits, '_' or '-' "
-                            "(at most %d characters)",
+        return fb_fail(err,
+                       "material name '%s': use a letter then letters, digits, '_' or '-' "
+                       "(at most %d characters)",
                        name, FB_MATERIAL_NAME_LEN - 1);
     if (!isfinite(youngs_pa) || youngs_pa < 1e6 || youngs_pa > 500e9)
         return fb_fail(err, "material %s: E must be between 0.001 and 500 GPa", name);

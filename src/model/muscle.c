@@ -8,8 +8,13 @@
 fb_muscle_coeffs muscle_coeffs_paper(void)
 {
     return (fb_muscle_coeffs){
-        .tf1_n1 = -2.072, .tf1_n0 = 6.622, .tf1_d1 = 2.112, .tf1_d0 = 0.1259,
-        .tf2_n1 = 0.02032, .tf2_n0 = 0.003318, .tf2_d0 = 0.2947,
+        .tf1_n1 = -2.072,
+        .tf1_n0 = 6.622,
+        .tf1_d1 = 2.112,
+        .tf1_d0 = 0.1259,
+        .tf2_n1 = 0.02032,
+        .tf2_n0 = 0.003318,
+        .tf2_d0 = 0.2947,
     };
 }
 

@@ -1,7 +1,7 @@
 #include "fingerbench/schedule.h"
 
-#include <stdio.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,20 +14,29 @@ fb_schedule schedule_constant(double value)
 
 fb_schedule schedule_ramp(double origin_s, double from, double to, double duration_s)
 {
-    return (fb_schedule){.kind = FB_SCHEDULE_RAMP, .origin_s = origin_s, .from = from, .to = to,
+    return (fb_schedule){.kind = FB_SCHEDULE_RAMP,
+                         .origin_s = origin_s,
+                         .from = from,
+                         .to = to,
                          .duration_s = duration_s};
 }
 
 fb_schedule schedule_pwm(double origin_s, double level, double period_s, double duty)
 {
-    return (fb_schedule){.kind = FB_SCHEDULE_PWM, .origin_s = origin_s, .level = level,
-                         .period_s = period_s, .duty = duty};
+    return (fb_schedule){.kind = FB_SCHEDULE_PWM,
+                         .origin_s = origin_s,
+                         .level = level,
+                         .period_s = period_s,
+                         .duty = duty};
 }
 
 fb_schedule schedule_sine(double origin_s, double offset, double amplitude, double frequency_hz)
 {
-    return (fb_schedule){.kind = FB_SCHEDULE_SINE, .origin_s = origin_s, .offset = offset,
-                         .amplitude = amplitude, .frequency_hz = frequency_hz};
+    return (fb_schedule){.kind = FB_SCHEDULE_SINE,
+                         .origin_s = origin_s,
+                         .offset = offset,
+                         .amplitude = amplitude,
+                         .frequency_hz = frequency_hz};
 }
 
 static int check_points(const double *times, const double *values, int count, fb_error *err)
@@ -112,8 +121,8 @@ static int finite_all(const double *v, int n)
 
 static int check_shape(const fb_schedule *s, fb_error *err)
 {
-    const double numbers[] = {s->origin_s, s->level,  s->from,      s->to,        s->duration_s,
-                              s->period_s, s->duty,   s->offset,    s->amplitude, s->frequency_hz};
+    const double numbers[] = {s->origin_s, s->level, s->from,   s->to,        s->duration_s,
+                              s->period_s, s->duty,  s->offset, s->amplitude, s->frequency_hz};
     if (!finite_all(numbers, (int)(sizeof numbers / sizeof numbers[0])))
         return fb_fail(err, "schedule numbers must be finite");
     if (s->kind == FB_SCHEDULE_RAMP && !(s->duration_s > 0.0))
@@ -123,8 +132,7 @@ static int check_shape(const fb_schedule *s, fb_error *err)
     if (s->kind == FB_SCHEDULE_PWM && !(s->duty >= 0.0 && s->duty <= 1.0))
         return fb_fail(err, "a PWM duty must be between 0%% and 100%%, got %g%%", s->duty * 100);
     if (s->kind == FB_SCHEDULE_SINE && !(s->frequency_hz > 0.0 && s->frequency_hz <= 1000.0))
-        return fb_fail(err, "a sine frequency must be in (0, 1000] Hz, got %g Hz",
-                       s->frequency_hz);
+        return fb_fail(err, "a sine frequency must be in (0, 1000] Hz, got %g Hz", s->frequency_hz);
     return 0;
 }
 
@@ -164,8 +172,8 @@ int schedule_check_range(const fb_schedule *s, double lo, double hi, fb_error *e
     double vmin = 0.0, vmax = 0.0;
     value_extremes(s, &vmin, &vmax);
     if (vmin < lo || vmax > hi)
-        return fb_fail(err, "the schedule reaches %g..%g, outside the valid %g..%g", vmin, vmax,
-                       lo, hi);
+        return fb_fail(err, "the schedule reaches %g..%g, outside the valid %g..%g", vmin, vmax, lo,
+                       hi);
     return 0;
 }
 
@@ -222,7 +230,9 @@ static fb_piece samples_piece(const fb_schedule *s, double t)
     if (i == s->count - 1)
         return flat(s->times[i], FOREVER, s->values[i]);
     double dt = s->times[i + 1] - s->times[i];
-    return (fb_piece){.start = s->times[i], .end = s->times[i + 1], .base = s->values[i],
+    return (fb_piece){.start = s->times[i],
+                      .end = s->times[i + 1],
+                      .base = s->values[i],
                       .slope = (s->values[i + 1] - s->values[i]) / dt};
 }
 
@@ -233,7 +243,9 @@ static fb_piece ramp_piece(const fb_schedule *s, double t)
         return flat(-FOREVER, s->origin_s, s->from);
     if (t >= end)
         return flat(end, FOREVER, s->to);
-    return (fb_piece){.start = s->origin_s, .end = end, .base = s->from,
+    return (fb_piece){.start = s->origin_s,
+                      .end = end,
+                      .base = s->from,
                       .slope = (s->to - s->from) / s->duration_s};
 }
 
@@ -249,8 +261,11 @@ fb_piece schedule_piece_at(const fb_schedule *s, double t)
     case FB_SCHEDULE_PWM:
         return pwm_piece(s, t);
     case FB_SCHEDULE_SINE:
-        return (fb_piece){.start = -FOREVER, .end = FOREVER, .base = s->offset,
-                          .amp = s->amplitude, .omega = 2.0 * M_PI * s->frequency_hz,
+        return (fb_piece){.start = -FOREVER,
+                          .end = FOREVER,
+                          .base = s->offset,
+                          .amp = s->amplitude,
+                          .omega = 2.0 * M_PI * s->frequency_hz,
                           .origin = s->origin_s};
     case FB_SCHEDULE_SAMPLES:
         return samples_piece(s, t);

@@ -146,7 +146,7 @@ static void restart_stepper(fb_sim *sim)
 static int alloc_driver(fb_sim *sim, fb_error *err)
 {
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sim->sys, stepper_type(sim->cfg.stepper),
-                                                          1e-4, sim->cfg.atol, sim->cfg.rtol);
+                                                         1e-4, sim->cfg.atol, sim->cfg.rtol);
     if (!d)
         return fb_fail(err, "cannot set up the %s stepper", config_stepper_name(sim->cfg.stepper));
     if (sim->driver)
@@ -290,8 +290,8 @@ static int take_step(fb_sim *sim, double stop)
     if (sim->cfg.fixed_step_s > 0.0) {
         double h = fmin(sim->cfg.fixed_step_s, stop - sim->t);
         /* No control: with one, GSL refuses a fixed step whose error estimate is too big. */
-        int status = gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &sim->t, h,
-                                                        sim->y);
+        int status =
+            gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &sim->t, h, sim->y);
         if (fabs(sim->t - stop) < EVENT_TIME_TOL_S)
             sim->t = stop;
         return status;
@@ -307,10 +307,10 @@ static int reintegrate(fb_sim *sim, double t0, const double *y0, double t1, doub
     gsl_odeiv2_driver *d = sim->driver;
     double t = t0, h = t1 - t0;
     for (int n = 0; t < t1 && n < MIN_STEP_BUDGET; n++) {
-        int status = sim->cfg.fixed_step_s > 0.0
-                         ? gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &t,
-                                                              t1 - t, out)
-                         : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
+        int status =
+            sim->cfg.fixed_step_s > 0.0
+                ? gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &t, t1 - t, out)
+                : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
         if (status != GSL_SUCCESS)
             return status;
         if (sim->cfg.fixed_step_s > 0.0)

@@ -46,8 +46,7 @@ int spiral_length_quadrature(const fb_spiral *spiral, double *length_m, fb_error
     gsl_function f = {spiral_arc_integrand, (void *)spiral};
     double abserr = 0.0;
     int status = gsl_integration_qag(&f, 0.0, 2.0 * M_PI * spiral->turns, 0.0, 1e-13,
-                                     WORKSPACE_INTERVALS, GSL_INTEG_GAUSS61, ws, length_m,
-                                     &abserr);
+                                     WORKSPACE_INTERVALS, GSL_INTEG_GAUSS61, ws, length_m, &abserr);
     gsl_integration_workspace_free(ws);
     if (status != GSL_SUCCESS)
         return fb_fail(err, "spiral length quadrature failed: %s", gsl_strerror(status));
@@ -66,8 +65,7 @@ double spiral_length_closed_form(const fb_spiral *spiral)
            b;
 }
 
-double spring_stiffness_strip(double youngs_pa, double width_m, double thickness_m,
-                              double length_m)
+double spring_stiffness_strip(double youngs_pa, double width_m, double thickness_m, double length_m)
 {
     return youngs_pa * width_m * thickness_m * thickness_m * thickness_m / (12.0 * length_m);
 }

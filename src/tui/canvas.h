@@ -9,15 +9,15 @@
 typedef struct fb_canvas {
     int cols, rows;
     bool braille;
-    uint8_t *bits;  /* per cell: braille dot bits, or non-zero for "set" */
-    uint8_t *ink;   /* per cell: the ink (series) last drawn there */
+    uint8_t *bits; /* per cell: braille dot bits, or non-zero for "set" */
+    uint8_t *ink;  /* per cell: the ink (series) last drawn there */
 } fb_canvas;
 
 /* Glyphs and colour pairs per ink, given by the caller when drawing. */
 typedef struct fb_inks {
-    const char *ascii;   /* one glyph per ink for ASCII drawing; index 0 unused */
-    const short *pairs;  /* colour pair per ink, or NULL without colour */
-    const int *attrs;    /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
+    const char *ascii;  /* one glyph per ink for ASCII drawing; index 0 unused */
+    const short *pairs; /* colour pair per ink, or NULL without colour */
+    const int *attrs;   /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
 } fb_inks;
 
 int canvas_resize(fb_canvas *c, int cols, int rows, bool braille);

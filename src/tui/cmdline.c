@@ -49,9 +49,7 @@ static void no_terminal_prep(int meta)
     (void)meta;
 }
 
-static void no_terminal_deprep(void)
-{
-}
+static void no_terminal_deprep(void) {}
 
 /* One pass over the line: the display column of the cursor (rl_point is a byte offset) and the
  * first byte at or past column `shift`. Linear, so a 10 000-byte paste stays cheap. */
@@ -372,23 +370,25 @@ static void give_sequence(const char *seq)
         give((unsigned char)*seq);
 }
 
+/* Function keys as curses reports them, and the sequences readline expects for them. */
+static const struct {
+    int key;
+    const char *sequence;
+} KEY_SEQUENCES[] = {
+    {KEY_LEFT, "\033[D"}, {KEY_RIGHT, "\033[C"},   {KEY_UP, "\033[A"},
+    {KEY_DOWN, "\033[B"}, {KEY_HOME, "\033[H"},    {KEY_END, "\033[F"},
+    {KEY_DC, "\033[3~"},  {KEY_BACKSPACE, "\177"}, {KEY_ENTER, "\r"},
+};
+
 bool cmdline_feed(int key)
 {
-    switch (key) {
-    case KEY_LEFT: give_sequence("\033[D"); break;
-    case KEY_RIGHT: give_sequence("\033[C"); break;
-    case KEY_UP: give_sequence("\033[A"); break;
-    case KEY_DOWN: give_sequence("\033[B"); break;
-    case KEY_HOME: give_sequence("\033[H"); break;
-    case KEY_END: give_sequence("\033[F"); break;
-    case KEY_DC: give_sequence("\033[3~"); break;
-    case KEY_BACKSPACE: give(0x7f); break;
-    case KEY_ENTER: give('\r'); break;
-    default:
-        if (key >= 0 && key < 256)
-            give(key);
-        break;
-    }
+    for (size_t i = 0; i < sizeof KEY_SEQUENCES / sizeof KEY_SEQUENCES[0]; i++)
+        if (KEY_SEQUENCES[i].key == key) {
+            give_sequence(KEY_SEQUENCES[i].sequence);
+            return cl.active;
+        }
+    if (key >= 0 && key < 256)
+        give(key);
     return cl.active;
 }
 

@@ -1,5 +1,6 @@
 /* cmdline.h - the command line at the bottom: GNU readline in callback mode, drawn by us into a
- * curses window, with history kept in a file and completion from the command and parameter tables. */
+ * curses window, with history kept in a file and completion from the command and parameter tables.
+ */
 #ifndef FINGERBENCH_TUI_CMDLINE_H
 #define FINGERBENCH_TUI_CMDLINE_H
 

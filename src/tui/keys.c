@@ -34,8 +34,7 @@ static int thickness_command(int dir, fb_status *st, char *cmd, size_t len, char
     return 1;
 }
 
-static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *note,
-                         size_t notelen)
+static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *note, size_t notelen)
 {
     const char *what = st->power_mode ? "power" : "force";
     const char *unit = st->power_mode ? "W/cm" : "N";
@@ -72,8 +71,7 @@ static int material_command(fb_status *st, char *cmd, size_t len)
     return 1;
 }
 
-int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note,
-                      size_t notelen)
+int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note, size_t notelen)
 {
     cmd[0] = note[0] = '\0';
     switch (key) {

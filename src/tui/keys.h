@@ -10,8 +10,7 @@
 /* The command for a knob key, or 0 if the key is not a knob. On a range end, the command is
  * empty and *note says why. The status is updated as if the command had run, so that keys
  * pressed faster than the loop answers still step from one another. */
-int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note,
-                      size_t notelen);
+int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note, size_t notelen);
 
 /* The next speed factor for > or <, within 0.25x .. 64x. */
 double keys_next_speed(int key, double speed);

@@ -62,6 +62,7 @@ struct fb_loop {
     bool pacing_changed;
     uint64_t slices;
     double busy_s;
+    uint64_t commands_done;
 
     /* the loop thread's own */
     fb_session *session;
@@ -191,6 +192,7 @@ static void publish(fb_loop *loop)
     pthread_mutex_lock(&loop->lock);
     st.paused = loop->paused;
     st.speed = loop->speed;
+    st.commands_done = loop->commands_done;
     st.version = loop->status.version + 1;
     loop->status = st;
     wake_ui(loop);
@@ -355,6 +357,7 @@ static void *loop_main(void *arg)
             free(q.line);
             anchor(loop);
             pthread_mutex_lock(&loop->lock);
+            loop->commands_done++;
         }
         bool paused = loop->paused;
         double speed = loop->speed;
@@ -374,8 +377,8 @@ static void *loop_main(void *arg)
         autosave(loop);
         publish(loop);
         pthread_mutex_lock(&loop->lock);
-        bool busy = !loop->paused || (!loop->script_done && !loop->script_waiting) ||
-                    loop->autosave_due;
+        bool busy =
+            !loop->paused || (!loop->script_done && !loop->script_waiting) || loop->autosave_due;
         wait_for_work(loop, busy);
     }
     pthread_mutex_unlock(&loop->lock);

@@ -27,6 +27,7 @@ typedef struct fb_status {
     double stiffness[3];         /* N m/rad */
     char materials[320];         /* the material names, comma-separated, for m and completion */
     uint64_t version;            /* changes whenever anything here does */
+    uint64_t commands_done;      /* commands from loop_submit run so far */
 } fb_status;
 
 typedef struct fb_message {

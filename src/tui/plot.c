@@ -102,8 +102,8 @@ static void autoscale(fb_plot *p, const fb_history *h, const fb_history *ghost)
         lo = 0.0;
         hi = 1.0;
     }
-    bool fits = p->scaled && lo >= p->y_lo && hi <= p->y_hi &&
-                (hi - lo) > 0.4 * (p->y_hi - p->y_lo);
+    bool fits =
+        p->scaled && lo >= p->y_lo && hi <= p->y_hi && (hi - lo) > 0.4 * (p->y_hi - p->y_lo);
     if (fits)
         return;
     if (hi - lo < 1e-9) {

@@ -12,10 +12,10 @@ void theme_init(fb_theme *t, bool color, bool unicode)
     t->unicode = unicode;
     t->color = color && has_colors();
     static const short FG[INK_COUNT] = {
-        [INK_SERIES1] = COLOR_GREEN, [INK_SERIES2] = COLOR_YELLOW, [INK_SERIES3] = COLOR_CYAN,
-        [INK_GHOST] = COLOR_WHITE,   [INK_LINK] = COLOR_WHITE,     [INK_JOINT] = COLOR_YELLOW,
-        [INK_STOP] = COLOR_RED,      [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
-        [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = COLOR_WHITE,    [INK_AXIS] = COLOR_WHITE,
+        [INK_SERIES1] = COLOR_GREEN,  [INK_SERIES2] = COLOR_YELLOW, [INK_SERIES3] = COLOR_CYAN,
+        [INK_GHOST] = COLOR_WHITE,    [INK_LINK] = COLOR_WHITE,     [INK_JOINT] = COLOR_YELLOW,
+        [INK_STOP] = COLOR_RED,       [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
+        [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = COLOR_WHITE,     [INK_AXIS] = COLOR_WHITE,
         [INK_ERROR] = COLOR_RED,
     };
     if (t->color) {

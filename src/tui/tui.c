@@ -23,9 +23,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 enum { MIN_COLS = 60, MIN_ROWS = 18, HISTORY_SAMPLES = 20000, OVERLAY_LINES = 200 };
@@ -43,6 +43,8 @@ typedef struct screen {
     fb_history history, ghost;
     uint64_t cursor;
     fb_status status;
+    uint64_t commands_sent; /* to the loop; while it has done fewer, knob values are ours */
+    double speed;           /* the UI's own setting: it alone changes it */
     char message[1200];
     bool message_error;
     char overlay[OVERLAY_LINES][256];
@@ -143,8 +145,8 @@ static double wall_now(void)
 
 static void delete_windows(screen *sc)
 {
-    WINDOW **all[] = {&sc->plot_w,    &sc->figure_w,  &sc->panel_w,  &sc->message_w,
-                      &sc->command_w, &sc->keys_w,    &sc->overlay_w};
+    WINDOW **all[] = {&sc->plot_w,    &sc->figure_w, &sc->panel_w,  &sc->message_w,
+                      &sc->command_w, &sc->keys_w,   &sc->overlay_w};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
         if (*all[i])
             delwin(*all[i]);
@@ -203,7 +205,8 @@ static void draw_overlay(screen *sc)
         mvwaddnstr(w, row, 0, sc->overlay[sc->overlay_top + row], cols);
     char bar[96];
     snprintf(bar, sizeof bar, " lines %d-%d of %d  Up/Down/PgUp/PgDn scroll, any other key closes ",
-             sc->overlay_top + 1, sc->overlay_top + (room < sc->overlay_count ? room : sc->overlay_count),
+             sc->overlay_top + 1,
+             sc->overlay_top + (room < sc->overlay_count ? room : sc->overlay_count),
              sc->overlay_count);
     wattron(w, A_REVERSE);
     mvwaddnstr(w, rows - 1, 0, bar, cols);
@@ -304,6 +307,13 @@ static void take_samples(screen *sc)
     fb_status st;
     loop_status(sc->loop, &st);
     if (st.version != sc->status.version) {
+        if (st.commands_done < sc->commands_sent) {
+            /* Older than the knob presses still queued: keep what they asked for. */
+            memcpy(st.cfg.thickness_m, sc->status.cfg.thickness_m, sizeof st.cfg.thickness_m);
+            st.cfg.material = sc->status.cfg.material;
+            st.now.power = sc->status.now.power;
+            st.now.force = sc->status.now.force;
+        }
         sc->status = st;
         cmdline_set_materials(st.materials);
         sc->dirty = true;
@@ -312,11 +322,17 @@ static void take_samples(screen *sc)
 
 /* ---- keys ---- */
 
+static void submit(screen *sc, const char *line)
+{
+    loop_submit(sc->loop, line, true);
+    sc->commands_sent++;
+}
+
 static void on_line(void *user, const char *line)
 {
     screen *sc = user;
     if (*line)
-        loop_submit(sc->loop, line, true);
+        submit(sc, line);
     sc->dirty = true;
 }
 
@@ -356,7 +372,7 @@ static void knob(screen *sc, int key)
     if (!keys_knob_command(key, &sc->status, cmd, sizeof cmd, note, sizeof note))
         return;
     if (cmd[0])
-        loop_submit(sc->loop, cmd, true);
+        submit(sc, cmd);
     if (note[0])
         say(sc, true, note);
 }
@@ -365,8 +381,11 @@ static void knob(screen *sc, int key)
 static void overlay_key(screen *sc, int key)
 {
     int page = getmaxy(sc->overlay_w) - 1, last = sc->overlay_count - page;
-    int step = key == KEY_UP ? -1 : key == KEY_DOWN ? 1 : key == KEY_PPAGE ? -page
-             : key == KEY_NPAGE ? page : 0;
+    int step = key == KEY_UP      ? -1
+               : key == KEY_DOWN  ? 1
+               : key == KEY_PPAGE ? -page
+               : key == KEY_NPAGE ? page
+                                  : 0;
     if (step == 0) {
         sc->overlay_count = 0;
     } else {
@@ -394,11 +413,11 @@ static void handle_key(screen *sc, int key)
         break;
     case '>':
     case '<': {
-        double speed = keys_next_speed(key, sc->status.speed);
-        if (speed == sc->status.speed)
+        double speed = keys_next_speed(key, sc->speed);
+        if (speed == sc->speed)
             say(sc, true, "speed stays at its end: 0.25x .. 64x real time");
+        sc->speed = speed;
         loop_set_speed(sc->loop, speed);
-        sc->status.speed = speed; /* the next key steps from here, before the loop answers */
         break;
     }
     case '\t':
@@ -554,8 +573,9 @@ static int check_terminal(void)
         return -1;
     }
     if (!term || !*term || strcmp(term, "dumb") == 0) {
-        fprintf(stderr, "fingerbench: TERM is %s, which cannot draw the workbench; set TERM "
-                        "(e.g. xterm-256color) or use --headless\n",
+        fprintf(stderr,
+                "fingerbench: TERM is %s, which cannot draw the workbench; set TERM "
+                "(e.g. xterm-256color) or use --headless\n",
                 term && *term ? term : "not set");
         return -1;
     }
@@ -623,6 +643,7 @@ int tui_run(const fb_options *opts)
         return 2;
     }
     plot_init(&sc->plot, 45.0);
+    sc->speed = 1.0;
     const char *frame_log = getenv("FINGERBENCH_FRAME_LOG");
     sc->frame_log = frame_log && *frame_log ? fopen(frame_log, "a") : NULL;
     state_path("autosave.scene", sc->autosave_path, sizeof sc->autosave_path);

@@ -48,12 +48,10 @@ int main(int argc, char **argv)
     int lines = 0;
     session_set_output(s, count_lines, &lines);
     /* Six more materials beside the five built in, spread over the printable range. */
-    const char *extra[] = {"material define m1 E=0.5GPa rho=1.1g/cm3",
-                           "material define m2 E=1.0GPa rho=1.1g/cm3",
-                           "material define m3 E=1.3GPa rho=1.1g/cm3",
-                           "material define m4 E=2.5GPa rho=1.2g/cm3",
-                           "material define m5 E=3.0GPa rho=1.2g/cm3",
-                           "material define m6 E=4.0GPa rho=1.3g/cm3"};
+    const char *extra[] = {
+        "material define m1 E=0.5GPa rho=1.1g/cm3", "material define m2 E=1.0GPa rho=1.1g/cm3",
+        "material define m3 E=1.3GPa rho=1.1g/cm3", "material define m4 E=2.5GPa rho=1.2g/cm3",
+        "material define m5 E=3.0GPa rho=1.2g/cm3", "material define m6 E=4.0GPa rho=1.3g/cm3"};
     for (size_t i = 0; i < sizeof extra / sizeof extra[0]; i++)
         run(s, extra[i]);
     run(s, "power 3.4W/cm");
@@ -62,8 +60,7 @@ int main(int argc, char **argv)
                         "material abs,nylon,pla,petg,tpu,m1,m2,m3,m4,m5,m6 run 45s";
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     double one_thread = 0.0;
-    printf("sweep of 1001 cases (91 thicknesses x 11 materials, 45 s each), %d repeats\n",
-           repeats);
+    printf("sweep of 1001 cases (91 thicknesses x 11 materials, 45 s each), %d repeats\n", repeats);
     for (long threads = 1; threads <= (cores > 1 ? cores : 1); threads++) {
         char set[32];
         snprintf(set, sizeof set, "set threads %ld", threads);
