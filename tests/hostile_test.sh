@@ -3,27 +3,21 @@
 # that says where and what (exit 2), or be read correctly (exit 0), never a crash or a hang.
 # Prints TAP. Usage: hostile_test.sh FINGERBENCH
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
 cd "$work" || exit 1
-n=0
-failed=0
+. "$here/tap.sh"
+dump() { head -c 600 err; }
 
 # run NAME EXPECTED_STATUS PATTERN ARGS...: the status, and PATTERN in the output.
 run() {
     local name=$1 want=$2 pattern=$3
     shift 3
     timeout 30 "$bin" --headless --quiet "$@" >out 2>err </dev/null
-    local got=$?
-    n=$((n + 1))
-    if [ "$got" = "$want" ] && { [ -z "$pattern" ] || grep -q -E -- "$pattern" out err; }; then
-        echo "ok $n - $name"
-    else
-        failed=$((failed + 1))
-        echo "not ok $n - $name (status $got, wanted $want)"
-        head -c 600 err | sed 's/^/# /'
-    fi
+    got=$?
+    check "$name" '[ "$got" = "$want" ] && { [ -z "$pattern" ] || grep -q -E -- "$pattern" out err; }'
 }
 line() { printf '%s\n' "$@" > s.scene; }
 
@@ -90,7 +84,7 @@ run "a good power file with a header" 0 "" s.scene
 mkdir -p ro && chmod 500 ro
 line "save ro/x.scene"
 if [ "$(id -u)" = 0 ]; then
-    n=$((n + 1)); echo "ok $n - save to a read-only folder # SKIP root writes anywhere"
+    ok "save to a read-only folder # SKIP root writes anywhere"
 else
     run "save to a read-only folder" 2 "save ro/x.scene: cannot write in its folder" s.scene
 fi
@@ -99,5 +93,4 @@ run "save to a path that is a directory" 2 "save adir: that is a folder" s.scene
 line "save! /dev/full"
 run "save to /dev/full" 2 "save /dev/full: not a regular file" s.scene
 run "a CSV to a full disk" 2 "csv /dev/full: No space left on device" --csv /dev/full -c "run 1s"
-echo "1..$n"
-[ "$failed" -eq 0 ]
+finish

@@ -3,16 +3,14 @@
 # --help and --version, no terminal and no stdin needed, every shipped scene passing.
 # Prints TAP. Usage: runner_test.sh FINGERBENCH SCENES_DIR
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 scenes=$(readlink -f "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-n=0
-failed=0
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; sed 's/^/# /' out err 2>/dev/null | head -20; }
-check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
+. "$here/tap.sh"
+dump() { cat out err 2>/dev/null; }
 status() { "$@" >out 2>err </dev/null; echo $?; }
 
 for scene in "$scenes"/*.scene; do
@@ -37,5 +35,4 @@ check "--csv - writes the trace to stdout and the rest to stderr" \
     '"$bin" --headless --csv - -c "run 0.05s" >out 2>err && [ "$(wc -l < out)" = 7 ] && grep -q summary err'
 check "the sample on a step shows the value after it" 'grep -q "^20,0," a.csv && grep -q "^19.99,3.4," a.csv'
 check "a full disk is an error, not a silent loss" '[ "$(status "$bin" --headless --csv /dev/full -c "run 1s")" = 2 ] && grep -q "No space left" err'
-echo "1..$n"
-[ "$failed" -eq 0 ]
+finish

@@ -3,31 +3,10 @@
 # 500x200 terminals, stdin closed, TERM unset, SIGTSTP and SIGCONT. It must never crash and must
 # leave the terminal restored. Prints TAP. Usage: tui_abuse.sh FINGERBENCH
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
-sock="fbabuse$$"
-trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
-n=0
-failed=0
-T() { tmux -L "$sock" "$@"; }
-# A session that outlives the others keeps the tmux server up: killing the last session stops
-# the server, racing the next new-session.
-T -f /dev/null new-session -d -s keep "sleep 600"
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; T capture-pane -p -t fb 2>/dev/null | sed 's/^/# /' | head -30; }
-check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
-screen() { T capture-pane -p -t fb 2>/dev/null; }
-wait_for() { for _ in $(seq 100); do screen | grep -q -E "$1" && return 0; sleep 0.1; done; return 1; }
-wait_exit() { for _ in $(seq 100); do [ -s "$work/status" ] && return 0; sleep 0.1; done; return 1; }
-alive() { pgrep -f "^$bin\$" >/dev/null; }
-start() {
-    local w=$1 h=$2; shift 2
-    rm -f "$work/status" "$work/stty"
-    T kill-session -t fb 2>/dev/null
-    T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
-        "env $* HOME=$work LANG=C.UTF-8 $bin; rc=\$?; stty -a > $work/stty; \
-         echo \$rc > $work/status; sleep 60"
-}
+. "$here/tmux.sh"
 quit() { T send-keys -t fb Escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }
 
 start 80 24 TERM=xterm-256color
@@ -84,5 +63,4 @@ check "stdin closed: a clear message, not a broken screen" 'wait_for "needs a te
 start 80 24 -u TERM
 check "TERM unset: a clear message" 'wait_for "TERM is not set" && wait_exit'
 
-echo "1..$n"
-[ "$failed" -eq 0 ]
+finish

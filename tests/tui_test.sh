@@ -2,46 +2,10 @@
 # End-to-end tests of the workbench in a real terminal: tmux runs it, send-keys types,
 # capture-pane reads the screen. Prints TAP. Usage: tui_test.sh FINGERBENCH
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
-sock="fbtest$$"
-trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
-n=0
-failed=0
-
-T() { tmux -L "$sock" "$@"; }
-# A session that outlives the others keeps the tmux server up: killing the last session stops
-# the server, racing the next new-session.
-T -f /dev/null new-session -d -s keep "sleep 600"
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; sed 's/^/# /' "$work/screen" 2>/dev/null; }
-check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
-screen() { T capture-pane -p -t fb > "$work/screen" 2>/dev/null; cat "$work/screen"; }
-
-# Starts the workbench at WxH with extra environment; its exit status and the terminal's
-# settings afterwards land in files.
-start() {
-    local w=$1 h=$2; shift 2
-    rm -f "$work/status" "$work/stty" "$work/frames"
-    T kill-session -t fb 2>/dev/null
-    T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
-        "env HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $* $bin; \
-         rc=\$?; stty -a > $work/stty; echo \$rc > $work/status; sleep 60"
-}
-
-# Waits (up to 10 s) until the screen matches a pattern.
-wait_for() {
-    for _ in $(seq 100); do
-        screen | grep -q -E "$1" && return 0
-        sleep 0.1
-    done
-    return 1
-}
-
-wait_exit() {
-    for _ in $(seq 100); do [ -s "$work/status" ] && return 0; sleep 0.1; done
-    return 1
-}
+. "$here/tmux.sh"
 
 figure_pane() { screen | cut -c 55- | head -17; }
 
@@ -121,5 +85,4 @@ check "Ctrl-C twice quits" 'wait_exit'
 start 80 24 TERM=dumb
 check "TERM=dumb gets advice instead of a broken screen" 'wait_for "cannot draw the workbench" && wait_exit'
 
-echo "1..$n"
-[ "$failed" -eq 0 ]
+finish

@@ -9,6 +9,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
+
 enum { SAMPLES = 4600 };
 
 typedef struct trace {
@@ -23,18 +25,11 @@ static void keep(const fb_sample *s, void *user)
         memcpy(t->q[t->n++], s->q_deg, sizeof t->q[0]);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 static double run(const fb_config *cfg, trace *out, unsigned long *rhs)
 {
     fb_error err = {{0}, 0};
     out->n = 0;
-    double t0 = now_s();
+    double t0 = bench_now();
     fb_sim *sim = sim_create(cfg, &err);
     sim_set_sink(sim, keep, out);
     fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
@@ -46,7 +41,7 @@ static double run(const fb_config *cfg, trace *out, unsigned long *rhs)
     sim_flush(sim);
     *rhs = sim_stats(sim).rhs_evals;
     sim_destroy(sim);
-    return now_s() - t0;
+    return bench_now() - t0;
 }
 
 int main(int argc, char **argv)

@@ -10,18 +10,7 @@
 #include <string.h>
 #include <time.h>
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static int by_value(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 static void to_csv(const fb_sample *s, void *user)
 {
@@ -32,7 +21,7 @@ static void to_csv(const fb_sample *s, void *user)
 static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *stats)
 {
     fb_error err = {{0}, 0};
-    double t0 = now_s();
+    double t0 = bench_now();
     fb_sim *sim = sim_create(cfg, &err);
     fb_csv *csv = csv_path ? csv_open(csv_path, &err) : NULL;
     if (!sim || (csv_path && !csv)) {
@@ -51,7 +40,7 @@ static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *
     csv_close(csv, NULL);
     *stats = sim_stats(sim);
     sim_destroy(sim);
-    return now_s() - t0;
+    return bench_now() - t0;
 }
 
 static void report(const char *label, const fb_config *cfg, const char *csv_path, int repeats)
@@ -60,7 +49,7 @@ static void report(const char *label, const fb_config *cfg, const char *csv_path
     fb_sim_stats st = {0};
     for (int i = 0; i < repeats; i++)
         t[i] = one_run(cfg, csv_path, &st);
-    qsort(t, (size_t)repeats, sizeof(double), by_value);
+    bench_sort(t, repeats);
     double median = t[repeats / 2];
     printf("%-32s median %7.3f ms (min %6.3f, p10 %6.3f, p90 %6.3f)  rhs %6lu  accepted %5lu"
            " (+%lu rejected)  %6.0f model-s/s\n",

@@ -7,22 +7,11 @@
 #include <time.h>
 #include <unistd.h>
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static int by_value(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 static double one(const char *bin, const char *csv)
 {
-    double t0 = now_s();
+    double t0 = bench_now();
     pid_t pid = fork();
     if (pid == 0) {
         execl(bin, bin, "--headless", "--quiet", "--csv", csv, (char *)NULL);
@@ -34,7 +23,7 @@ static double one(const char *bin, const char *csv)
         fprintf(stderr, "bench_process: %s failed\n", bin);
         exit(1);
     }
-    return now_s() - t0;
+    return bench_now() - t0;
 }
 
 int main(int argc, char **argv)
@@ -57,7 +46,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < 2 && sinks[k]; k++) {
         for (int i = 0; i < n; i++)
             t[i] = one(argv[1], sinks[k]);
-        qsort(t, (size_t)n, sizeof(double), by_value);
+        bench_sort(t, n);
         printf("fingerbench --headless --csv %-10s median %6.2f ms (min %5.2f, p10 %5.2f, p90 "
                "%5.2f) over %d runs\n",
                k ? "FILE" : "/dev/null", t[n / 2] * 1e3, t[0] * 1e3, t[n / 10] * 1e3,

@@ -8,12 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
+#include "bench_util.h"
 
 static void count_lines(void *user, fb_output_kind kind, const char *line)
 {
@@ -30,12 +25,6 @@ static void run(fb_session *s, const char *line)
         fprintf(stderr, "bench_sweep: %s\n", err.msg);
         exit(1);
     }
-}
-
-static int by_value(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
 }
 
 int main(int argc, char **argv)
@@ -68,15 +57,15 @@ int main(int argc, char **argv)
         double t[16];
         for (int r = 0; r < repeats && r < 16; r++) {
             lines = 0;
-            double t0 = now_s();
+            double t0 = bench_now();
             run(s, sweep);
-            t[r] = now_s() - t0;
+            t[r] = bench_now() - t0;
             if (lines != 1002) {
                 fprintf(stderr, "bench_sweep: %d table lines, expected 1002\n", lines);
                 return 1;
             }
         }
-        qsort(t, (size_t)(repeats < 16 ? repeats : 16), sizeof(double), by_value);
+        bench_sort(t, repeats < 16 ? repeats : 16);
         double median = t[(repeats < 16 ? repeats : 16) / 2];
         if (threads == 1)
             one_thread = median;

@@ -16,18 +16,13 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench_util.h"
+
 typedef struct usage {
     double cpu_s;
     long writes;
     long frames;
 } usage;
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 static long proc_value(pid_t pid, const char *file, const char *key)
 {
@@ -85,8 +80,8 @@ static double pump(int fd, double seconds, long *bytes, double start, double *fi
 {
     char buf[65536];
     static char tail[16];
-    double until = now_s() + seconds;
-    while (now_s() < until) {
+    double until = bench_now() + seconds;
+    while (bench_now() < until) {
         struct pollfd p = {fd, POLLIN, 0};
         if (poll(&p, 1, 20) <= 0)
             continue;
@@ -101,7 +96,7 @@ static double pump(int fd, double seconds, long *bytes, double start, double *fi
             memcpy(joined + t, buf, (size_t)n);
             joined[t + (size_t)n] = '\0';
             if (memmem(joined, t + (size_t)n, "q quit", 6))
-                *first_frame = now_s() - start;
+                *first_frame = bench_now() - start;
             size_t keep = (size_t)n < sizeof tail - 1 ? (size_t)n : sizeof tail - 1;
             memcpy(tail, buf + n - (ssize_t)keep, keep);
             tail[keep] = '\0';
@@ -130,7 +125,7 @@ static int bench(const char *bin, int cols, int rows, const char *term, const ch
     close(lfd);
     struct winsize ws = {(unsigned short)rows, (unsigned short)cols, 0, 0};
     int fd = -1;
-    double start = now_s();
+    double start = bench_now();
     pid_t pid = forkpty(&fd, NULL, NULL, &ws);
     if (pid == 0) {
         setenv("TERM", term, 1);
