@@ -55,6 +55,17 @@ check "fg (SIGCONT) brings the screen back" 'wait_for "q quit" && alive'
 kill -INT "$pid"; sleep 0.2; kill -INT "$pid"
 check "SIGINT twice quits cleanly" 'for _ in $(seq 50); do alive || break; sleep 0.1; done; ! alive && wait_for "shell> "'
 
+start 80 24 TERM=xterm-256color
+wait_for "q quit"
+T send-keys -t fb ':' 'thickness 0.55mm' Enter
+sleep 1.5
+kill -KILL "$(pgrep -n -f "^$bin\$")"
+check "kill -9 after a live change leaves it in the autosave" \
+    'grep -q "thickness 0.55mm" $work/.local/state/fingerbench/autosave.scene'
+start 80 24 TERM=xterm-256color
+check "and the next start offers it back" 'wait_for "last session left unsaved changes"'
+quit
+
 T kill-session -t fb 2>/dev/null
 rm -f "$work/status"
 T -f /dev/null new-session -d -s fb -x 80 -y 24 \
