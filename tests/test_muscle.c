@@ -30,6 +30,7 @@ static void poles_and_zero_match_model(void **state)
     assert_near(-1.0 / re[0], 16.3, 0.05);
     assert_near(-1.0 / re[1], 0.49, 0.005);
     assert_near(muscle_zero_tf1(&c), 3.196, 5e-4);
+    assert_near(muscle_zero_tf2(&c), -0.003318 / 0.02032, 1e-12); /* -0.16329, left half plane */
     assert_true(muscle_zero_tf1(&c) > 0.0);
 }
 

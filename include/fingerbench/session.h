@@ -59,9 +59,6 @@ int session_execute_deferred(fb_session *s, const char *line, const fb_source *w
 /* Called with every sample emitted (beside the CSV trace), for live displays. */
 void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user);
 
-/* Clears the unsaved mark, e.g. once a scene has loaded. */
-void session_mark_saved(fb_session *s);
-
 /* Advances model time to t (>= now), running `at` commands on the way. Front ends that slice
  * time (the workbench) call this with grid times. */
 int session_run_to(fb_session *s, double t, fb_error *err);

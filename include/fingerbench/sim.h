@@ -52,7 +52,6 @@ int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error 
 /* Integrates to t_end (>= now), emitting the grid samples in [now, t_end). On a solver failure
  * or a non-finite state, stops at the last good state and returns -1 with the reason. */
 int sim_advance_to(fb_sim *sim, double t_end, fb_error *err);
-int sim_advance(fb_sim *sim, double dt, fb_error *err);
 
 /* Emits the sample at the present time if it is a grid time not emitted yet: the end of a trace. */
 void sim_flush(fb_sim *sim);

@@ -39,11 +39,6 @@ void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *u
     s->observer_user = user;
 }
 
-void session_mark_saved(fb_session *s)
-{
-    s->unsaved = false;
-}
-
 fb_session *session_create(fb_error *err)
 {
     fb_session *s = calloc(1, sizeof *s);

@@ -524,13 +524,6 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
     return 0;
 }
 
-int sim_advance(fb_sim *sim, double dt, fb_error *err)
-{
-    if (!isfinite(dt) || dt < 0.0)
-        return fb_fail(err, "cannot run for %g s", dt);
-    return sim_advance_to(sim, sim->t + dt, err);
-}
-
 void sim_flush(fb_sim *sim)
 {
     emit_due(sim);

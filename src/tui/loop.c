@@ -60,8 +60,6 @@ struct fb_loop {
     bool paused;
     double speed;
     bool pacing_changed;
-    uint64_t slices;
-    double busy_s;
     uint64_t commands_done;
 
     /* the loop thread's own */
@@ -297,7 +295,6 @@ static void advance(fb_loop *loop, double speed)
     }
     if (target > now) {
         fb_error err = {{0}, 0};
-        double t0 = wall_now();
         if (session_run_to(s, target, &err)) {
             report_error(loop, &err);
             loop->failed = true;
@@ -305,11 +302,6 @@ static void advance(fb_loop *loop, double speed)
             loop->paused = true;
             pthread_mutex_unlock(&loop->lock);
         }
-        double busy = wall_now() - t0;
-        pthread_mutex_lock(&loop->lock);
-        loop->slices++;
-        loop->busy_s += busy;
-        pthread_mutex_unlock(&loop->lock);
     }
     now = sim_time(session_sim(s));
     if (loop->lagging)
@@ -532,12 +524,4 @@ int loop_take_messages(fb_loop *loop, fb_message *out, int max)
     }
     pthread_mutex_unlock(&loop->lock);
     return n;
-}
-
-void loop_work(fb_loop *loop, uint64_t *slices, double *busy_s)
-{
-    pthread_mutex_lock(&loop->lock);
-    *slices = loop->slices;
-    *busy_s = loop->busy_s;
-    pthread_mutex_unlock(&loop->lock);
 }

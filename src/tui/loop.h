@@ -61,7 +61,4 @@ void loop_status(fb_loop *loop, fb_status *out);
 /* Takes the oldest queued output lines (at most max); returns how many. */
 int loop_take_messages(fb_loop *loop, fb_message *out, int max);
 
-/* Statistics of the pacing, for the benchmarks: slices run and their total work time. */
-void loop_work(fb_loop *loop, uint64_t *slices, double *busy_s);
-
 #endif

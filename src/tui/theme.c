@@ -4,7 +4,7 @@
 #include <string.h>
 
 /* Without colour each series keeps a glyph of its own, as the legend shows. */
-static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123.#o@:+.#-!";
+static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123.#o@:+.#!";
 
 void theme_init(fb_theme *t, bool color, bool unicode)
 {
@@ -15,8 +15,7 @@ void theme_init(fb_theme *t, bool color, bool unicode)
         [INK_SERIES1] = COLOR_GREEN,  [INK_SERIES2] = COLOR_YELLOW, [INK_SERIES3] = COLOR_CYAN,
         [INK_GHOST] = COLOR_WHITE,    [INK_LINK] = COLOR_WHITE,     [INK_JOINT] = COLOR_YELLOW,
         [INK_STOP] = COLOR_RED,       [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
-        [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = COLOR_WHITE,     [INK_AXIS] = COLOR_WHITE,
-        [INK_ERROR] = COLOR_RED,
+        [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = COLOR_WHITE,     [INK_ERROR] = COLOR_RED,
     };
     if (t->color) {
         start_color();

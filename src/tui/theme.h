@@ -20,7 +20,6 @@ enum fb_ink {
     INK_TRAIL_NEW,
     INK_TRAIL_OLD,
     INK_BASE,
-    INK_AXIS,
     INK_ERROR,
     INK_COUNT
 };
