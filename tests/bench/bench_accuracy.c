@@ -31,14 +31,12 @@ static double run(const fb_config *cfg, trace *out, unsigned long *rhs)
     out->n = 0;
     double t0 = bench_now();
     fb_sim *sim = sim_create(cfg, &err);
-    sim_set_sink(sim, keep, out);
-    fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
-    if (sim_set_input(sim, FB_INPUT_POWER, &on, &err) || sim_advance_to(sim, 20.0, &err) ||
-        sim_set_input(sim, FB_INPUT_POWER, &off, &err) || sim_advance_to(sim, 45.0, &err)) {
+    if (!sim) {
         fprintf(stderr, "bench_accuracy: %s\n", err.msg);
         exit(1);
     }
-    sim_flush(sim);
+    sim_set_sink(sim, keep, out);
+    bench_default_scene(sim, "bench_accuracy");
     *rhs = sim_stats(sim).rhs_evals;
     sim_destroy(sim);
     return bench_now() - t0;

@@ -30,13 +30,7 @@ static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *
     }
     if (csv)
         sim_set_sink(sim, to_csv, csv);
-    fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
-    if (sim_set_input(sim, FB_INPUT_POWER, &on, &err) || sim_advance_to(sim, 20.0, &err) ||
-        sim_set_input(sim, FB_INPUT_POWER, &off, &err) || sim_advance_to(sim, 45.0, &err)) {
-        fprintf(stderr, "bench_model: %s\n", err.msg);
-        exit(1);
-    }
-    sim_flush(sim);
+    bench_default_scene(sim, "bench_model");
     csv_close(csv, NULL);
     *stats = sim_stats(sim);
     sim_destroy(sim);

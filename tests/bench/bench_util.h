@@ -3,6 +3,9 @@
 #ifndef FINGERBENCH_BENCH_UTIL_H
 #define FINGERBENCH_BENCH_UTIL_H
 
+#include "fingerbench/sim.h"
+
+#include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
@@ -23,6 +26,20 @@ static inline int bench_compare(const void *a, const void *b)
 static inline void bench_sort(double *t, int n)
 {
     qsort(t, (size_t)n, sizeof(double), bench_compare);
+}
+
+/* The default scene on a sim that is already created (3.4 W/cm for 20 s, then off, to 45 s,
+ * then the last sample); exits with the message on any error, as a benchmark cannot go on. */
+static inline void bench_default_scene(fb_sim *sim, const char *who)
+{
+    fb_error err = {{0}, 0};
+    fb_schedule on = schedule_constant(3.4), off = schedule_constant(0.0);
+    if (sim_set_input(sim, FB_INPUT_POWER, &on, &err) || sim_advance_to(sim, 20.0, &err) ||
+        sim_set_input(sim, FB_INPUT_POWER, &off, &err) || sim_advance_to(sim, 45.0, &err)) {
+        fprintf(stderr, "%s: %s\n", who, err.msg);
+        exit(1);
+    }
+    sim_flush(sim);
 }
 
 #endif
