@@ -201,7 +201,7 @@ int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
 static void help_param(fb_session *s, const fb_param *p)
 {
     char value[64], range[96];
-    params_format(&s->cfg, p, value, sizeof value);
+    params_format(session_config(s), p, value, sizeof value);
     if (p->kind == FB_PARAM_NUMBER) {
         params_format_range(p, range, sizeof range);
         session_printf(s, "%-10s %s (now %s; valid %s; source: %s)", p->name, p->description, value,

@@ -37,7 +37,7 @@ static int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, f
     const char *unit = i + 1 < w->count && unit_is_known(w->word[i + 1]) ? w->word[i + 1] : NULL;
     if (call_end(c, i + (unit ? 2 : 1), err))
         return -1;
-    fb_config cfg = s->cfg;
+    fb_config cfg = *session_config(s);
     c->bad_word = i;
     if (params_set_text(&cfg, p, w->word[i], unit, &s->materials, err))
         return -1;
@@ -56,7 +56,7 @@ int cmd_get(fb_session *s, fb_call *c, fb_error *err)
     if (!p || call_end(c, 2, err))
         return -1;
     char value[64], range[96];
-    params_format(&s->cfg, p, value, sizeof value);
+    params_format(session_config(s), p, value, sizeof value);
     if (p->kind == FB_PARAM_NUMBER) {
         params_format_range(p, range, sizeof range);
         session_printf(s, "%s = %s  (valid %s; %s)", p->name, value, range, p->source);
@@ -101,7 +101,7 @@ static void material_list(fb_session *s)
         const fb_material *m = &s->materials.items[i];
         session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3  %s%s", m->name,
                        m->youngs_pa / 1e9, m->density_kgm3 / 1e3, m->source,
-                       strcmp(m->name, s->cfg.material.name) == 0 ? "  (in use)" : "");
+                       strcmp(m->name, session_config(s)->material.name) == 0 ? "  (in use)" : "");
     }
 }
 
@@ -164,7 +164,7 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, i, "paper, geometry, measured, theoretical or a value", err))
         return -1;
     const char *word = c->words->word[i];
-    fb_config cfg = s->cfg;
+    fb_config cfg = *session_config(s);
     c->bad_word = i;
     if (strcmp(word, "paper") == 0)
         set_stiffness_source(&cfg, joint, FB_STIFFNESS_PAPER, 0, "");
@@ -201,7 +201,7 @@ int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     for (int i = 0; i < 3; i++)
         if (strcmp(c->words->word[1], NAMES[i]) == 0) {
-            fb_config cfg = s->cfg;
+            fb_config cfg = *session_config(s);
             config_apply_preset(&cfg, (fb_preset)i);
             return session_apply_config(s, &cfg, err);
         }

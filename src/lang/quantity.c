@@ -90,7 +90,7 @@ static int read_param(fb_session *s, fb_call *c, int i, fb_quantity *out, fb_err
                        "t90 ...) or a number parameter",
                        c->words->word[i]);
     }
-    out->value = params_get(&s->cfg, p);
+    out->value = params_get(session_config(s), p);
     out->dim = p->dim;
     snprintf(out->label, sizeof out->label, "%s", p->name);
     return 0;

@@ -35,7 +35,7 @@ void session_print_summary(fb_session *s)
 
 static void info_stiffness(fb_session *s)
 {
-    const fb_config *cfg = &s->cfg;
+    const fb_config *cfg = session_config(s);
     for (int i = 0; i < 3; i++) {
         double k = NAN;
         fb_error err;
@@ -66,7 +66,7 @@ int cmd_info(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_end(c, 1, err))
         return -1;
-    const fb_config *cfg = &s->cfg;
+    const fb_config *cfg = session_config(s);
     session_printf(s, "model time %g s; model %s; stepper %s, rtol %g, atol %g; %g Hz samples",
                    sim_time(s->sim), config_variant_name(cfg->variant),
                    config_stepper_name(cfg->stepper), cfg->rtol, cfg->atol, cfg->sample_hz);

@@ -46,9 +46,10 @@ fb_session *session_create(fb_error *err)
         fb_fail(err, "out of memory for the session");
         return NULL;
     }
-    config_defaults(&s->cfg);
+    fb_config cfg;
+    config_defaults(&cfg);
     materials_init(&s->materials);
-    s->sim = sim_create(&s->cfg, err);
+    s->sim = sim_create(&cfg, err);
     if (!s->sim) {
         free(s);
         return NULL;
@@ -113,10 +114,7 @@ void session_print_failure(fb_session *s, const char *fmt, ...)
 
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err)
 {
-    if (sim_configure(s->sim, cfg, err))
-        return -1;
-    s->cfg = *cfg;
-    return 0;
+    return sim_configure(s->sim, cfg, err);
 }
 
 void session_resolve_path(const fb_session *s, const char *path, char *out, size_t outlen)
@@ -315,8 +313,8 @@ static int run_due(fb_session *s, fb_error *err)
 
 static bool on_grid(const fb_session *s, double t)
 {
-    double k = nearbyint(t * s->cfg.sample_hz);
-    return fabs(t - k / s->cfg.sample_hz) < TIME_TOL_S;
+    double k = nearbyint(t * session_config(s)->sample_hz);
+    return fabs(t - k / session_config(s)->sample_hz) < TIME_TOL_S;
 }
 
 double session_quantize_time(double t)
@@ -495,7 +493,7 @@ const fb_sim *session_sim(const fb_session *s)
 
 const fb_config *session_config(const fb_session *s)
 {
-    return &s->cfg;
+    return sim_config(s->sim);
 }
 
 const fb_material_table *session_materials(const fb_session *s)

@@ -37,7 +37,6 @@ typedef struct fb_keep {
 } fb_keep;
 
 struct fb_session {
-    fb_config cfg;
     fb_material_table materials;
     fb_sim *sim;
     fb_record settings; /* commands that made the settings the run started from */
@@ -76,7 +75,7 @@ void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(p
 void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-/* Applies a new config to the session and its sim, whole or not at all. */
+/* Applies a new config to the sim (the settings live there only), whole or not at all. */
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);
 
 /* Resolves a path from a scene against the scene's folder. */

@@ -112,7 +112,7 @@ static int run_case(const fb_session *s, const sweep_plan *plan, const char *mat
     if (rc == 0) {
         const fb_summary *sum = sim_summary(child->sim);
         row->value = value;
-        config_joint_stiffness(&child->cfg, 0, &row->k1, NULL);
+        config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
         memcpy(row->q_peak, sum->q_peak, sizeof row->q_peak);
         row->defl_peak = sum->defl_peak;
     }
@@ -167,7 +167,8 @@ static void *sweep_worker(void *arg)
 static int thread_count(const fb_session *s, int cases)
 {
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    int n = s->cfg.sweep_threads > 0 ? (int)s->cfg.sweep_threads : (int)(cores > 0 ? cores : 1);
+    int n = session_config(s)->sweep_threads > 0 ? (int)session_config(s)->sweep_threads
+                                                 : (int)(cores > 0 ? cores : 1);
     return n < cases ? n : cases;
 }
 
@@ -203,9 +204,9 @@ static void print_rows(fb_session *s, const sweep_plan *plan, const sweep_row *r
     for (int i = 0; i < count; i++) {
         const char *material = case_material(plan, i);
         session_printf(s, "%-8s %10.5g %12.4e %10.5f %10.5f %10.5f %10.5f",
-                       material ? material : s->cfg.material.name, rows[i].value / scale,
-                       rows[i].k1 * M_PI / 180.0, rows[i].q_peak[0], rows[i].q_peak[1],
-                       rows[i].q_peak[2], rows[i].defl_peak);
+                       material ? material : session_config(s)->material.name,
+                       rows[i].value / scale, rows[i].k1 * M_PI / 180.0, rows[i].q_peak[0],
+                       rows[i].q_peak[1], rows[i].q_peak[2], rows[i].defl_peak);
     }
 }
 

@@ -461,22 +461,27 @@ void loop_submit(fb_loop *loop, const char *line, bool interactive)
     pthread_mutex_unlock(&loop->lock);
 }
 
-void loop_set_paused(fb_loop *loop, bool paused)
+/* Sets what the UI controls of the pacing (NULL: leave as is); the loop re-anchors. */
+static void set_pacing(fb_loop *loop, const bool *paused, const double *speed)
 {
     pthread_mutex_lock(&loop->lock);
-    loop->paused = paused;
+    if (paused)
+        loop->paused = *paused;
+    if (speed)
+        loop->speed = *speed;
     loop->pacing_changed = true;
     pthread_cond_signal(&loop->wake);
     pthread_mutex_unlock(&loop->lock);
 }
 
+void loop_set_paused(fb_loop *loop, bool paused)
+{
+    set_pacing(loop, &paused, NULL);
+}
+
 void loop_set_speed(fb_loop *loop, double speed)
 {
-    pthread_mutex_lock(&loop->lock);
-    loop->speed = speed;
-    loop->pacing_changed = true;
-    pthread_cond_signal(&loop->wake);
-    pthread_mutex_unlock(&loop->lock);
+    set_pacing(loop, NULL, &speed);
 }
 
 int loop_wake_fd(const fb_loop *loop)
