@@ -27,7 +27,9 @@ model_sources = files(
   'lang/cmd_output.c',
   'lang/report.c',
   'lang/cmd_files.c',
+  'lang/rerun.c',
   'lang/sweep.c',
+  'lang/solve.c',
   'lang/commands.c',
 )
 

@@ -23,7 +23,8 @@ typedef struct fb_source {
 
 typedef enum fb_output_kind {
     FB_OUTPUT_INFO,   /* results, tables, help */
-    FB_OUTPUT_FAILURE /* a failed expectation */
+    FB_OUTPUT_FAILURE, /* a failed expectation */
+    FB_OUTPUT_RESULT   /* what a what-if command found (solve, sweep rows): kept by --quiet */
 } fb_output_kind;
 
 /* Receives every line the session prints. */

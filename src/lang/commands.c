@@ -5,6 +5,7 @@
 #include "cmd_input.h"
 #include "cmd_output.h"
 #include "cmd_settings.h"
+#include "cmd_solve.h"
 #include "cmd_sweep.h"
 #include "cmd_time.h"
 #include "fingerbench/strutil.h"
@@ -38,6 +39,7 @@ static const fb_command TABLE[] = {
     {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
     {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},
     {"sweep", "sweep NAME FROM TO step S [material a,b] [run T]", "one run per value, a table row each", NOAT, cmd_sweep},
+    {"solve", "solve NAME for WHAT = VALUE in LO HI [run D] [tol T] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
     {"echo", "echo TEXT", "print a line", 0, cmd_echo},
     {"help", "help [COMMAND|PARAMETER]", "this list, or one entry", 0, cmd_help},
 };

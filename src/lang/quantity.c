@@ -1,8 +1,8 @@
 #include "quantity.h"
 
-#include "fingerbench/params.h"
-
+#include <ctype.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -42,12 +42,12 @@ static const column COLUMNS[] = {
 
 enum { COLUMN_COUNT = sizeof COLUMNS / sizeof COLUMNS[0] };
 
-static const column *find_column(const char *name)
+static int find_column(const char *name)
 {
     for (int i = 0; i < COLUMN_COUNT; i++)
         if (strcmp(COLUMNS[i].name, name) == 0)
-            return &COLUMNS[i];
-    return NULL;
+            return i;
+    return -1;
 }
 
 static double column_value(const column *col, const fb_sample *s)
@@ -55,87 +55,167 @@ static double column_value(const column *col, const fb_sample *s)
     return *(const double *)((const char *)s + col->offset) * col->to_si;
 }
 
-/* peak / min of q and w, peak of defl, t90 of q: what the summary keeps. */
-static int summary_value(const fb_summary *sum, const char *stat, const column *col, double *v)
+static const char *const STAT_WORDS[] = {"", "peak", "min", "final", "t90", "maxabs"};
+enum { STAT_WORD_COUNT = sizeof STAT_WORDS / sizeof STAT_WORDS[0] };
+
+/* peak / min / maxabs of q and w, peak of defl, t90 of q: what the summary keeps. */
+static bool summary_kept(fb_stat stat, const column *col)
 {
-    int joint = col->name[1] - '1';
-    int angle = col->name[0] == 'q' && col->name[2] == '\0';
-    int speed = col->name[0] == 'w' && col->name[2] == '\0';
-    if (sum->count == 0)
-        return -1;
-    if (strcmp(stat, "t90") == 0 && angle)
-        *v = summary_t90(sum, joint);
-    else if (strcmp(col->name, "defl") == 0 && strcmp(stat, "peak") == 0)
-        *v = sum->defl_peak * 1e-3;
-    else if ((angle || speed) && strcmp(stat, "maxabs") == 0) {
-        const double *hi = angle ? sum->q_peak : sum->w_peak, *lo = angle ? sum->q_min : sum->w_min;
-        *v = fmax(fabs(hi[joint]), fabs(lo[joint])) * DEG;
-    } else if (angle || speed) {
-        const double *table = strcmp(stat, "peak") == 0 ? (angle ? sum->q_peak : sum->w_peak)
-                                                        : (angle ? sum->q_min : sum->w_min);
-        *v = table[joint] * DEG;
-    } else
-        return -1;
-    return 0;
+    bool angle = col->name[0] == 'q' && col->name[2] == '\0';
+    bool speed = col->name[0] == 'w' && col->name[2] == '\0';
+    if (stat == FB_STAT_T90)
+        return angle;
+    if (stat == FB_STAT_PEAK && strcmp(col->name, "defl") == 0)
+        return true;
+    return (stat == FB_STAT_PEAK || stat == FB_STAT_MIN || stat == FB_STAT_MAXABS) &&
+           (angle || speed);
 }
 
-static int read_param(fb_session *s, fb_call *c, int i, fb_quantity *out, fb_error *err)
+static double summary_value(const fb_summary *sum, fb_stat stat, const column *col)
 {
-    const fb_param *p = params_find(c->words->word[i]);
-    if (!p || p->kind != FB_PARAM_NUMBER) {
-        c->bad_word = i;
+    int joint = col->name[1] - '1';
+    bool angle = col->name[0] == 'q';
+    if (stat == FB_STAT_T90)
+        return summary_t90(sum, joint);
+    if (strcmp(col->name, "defl") == 0)
+        return sum->defl_peak * 1e-3;
+    const double *hi = angle ? sum->q_peak : sum->w_peak, *lo = angle ? sum->q_min : sum->w_min;
+    if (stat == FB_STAT_MAXABS)
+        return fmax(fabs(hi[joint]), fabs(lo[joint])) * DEG;
+    return (stat == FB_STAT_PEAK ? hi[joint] : lo[joint]) * DEG;
+}
+
+static int param_measure(const char *name, fb_measure *out, fb_error *err)
+{
+    const fb_param *p = params_find(name);
+    if (!p || p->kind != FB_PARAM_NUMBER)
         return fb_fail(err,
                        "'%s' is not a sample column (t, power, temp, force, tendon, "
                        "tau1..3, q1..3, w1..3, x, y, defl), a summary (peak, min, final, "
                        "t90 ...) or a number parameter",
-                       c->words->word[i]);
-    }
-    out->value = params_get(session_config(s), p);
-    out->dim = p->dim;
+                       name);
+    *out = (fb_measure){FB_STAT_PARAM, -1, p, p->dim, ""};
     snprintf(out->label, sizeof out->label, "%s", p->name);
     return 0;
 }
 
-int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err)
+static int stat_measure(fb_stat stat, const char *name, fb_measure *out, fb_error *err)
+{
+    int col = find_column(name);
+    if (col < 0)
+        return fb_fail(err, "%s: no column '%s'", STAT_WORDS[stat], name);
+    if (stat != FB_STAT_FINAL && !summary_kept(stat, &COLUMNS[col]))
+        return fb_fail(err,
+                       "%s %s: no such summary (peak, min, maxabs of q1..3 and w1..3, t90 of "
+                       "q1..3, peak defl, final of any column)",
+                       STAT_WORDS[stat], name);
+    *out = (fb_measure){stat, col, NULL, stat == FB_STAT_T90 ? FB_DIM_TIME : COLUMNS[col].dim, ""};
+    snprintf(out->label, sizeof out->label, "%s %s", STAT_WORDS[stat], name);
+    return 0;
+}
+
+static fb_stat stat_from_word(const char *word)
+{
+    for (int k = 1; k < STAT_WORD_COUNT; k++)
+        if (strcmp(word, STAT_WORDS[k]) == 0)
+            return (fb_stat)k;
+    return FB_STAT_NOW;
+}
+
+int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
 {
     if (call_need(c, *i, "what to check (q1, peak q1, t90 q2, k1 ...)", err))
         return -1;
     const char *first = c->words->word[*i];
-    static const char *const STATS[] = {"peak", "min", "final", "t90", "maxabs"};
-    for (int k = 0; k < 5; k++) {
-        if (strcmp(first, STATS[k]) != 0)
-            continue;
+    fb_stat stat = stat_from_word(first);
+    if (stat != FB_STAT_NOW) {
         if (call_need(c, *i + 1, "a column after it", err))
             return -1;
-        const column *col = find_column(c->words->word[*i + 1]);
         c->bad_word = *i + 1;
-        if (!col)
-            return fb_fail(err, "%s: no column '%s'", first, c->words->word[*i + 1]);
-        snprintf(out->label, sizeof out->label, "%s %s", first, col->name);
-        out->dim = k == 3 ? FB_DIM_TIME : col->dim;
-        if (k == 2) {
-            fb_sample now;
-            sim_sample_now(s->sim, &now);
-            out->value = column_value(col, &now);
-        } else if (summary_value(sim_summary(s->sim), first, col, &out->value)) {
-            return fb_fail(err, "%s %s: no such summary (or nothing has run yet)", first,
-                           col->name);
-        }
+        if (stat_measure(stat, c->words->word[*i + 1], out, err))
+            return -1;
         *i += 2;
         return 0;
     }
-    const column *col = find_column(first);
-    if (!col) {
-        if (read_param(s, c, *i, out, err))
-            return -1;
-        *i += 1;
+    int col = find_column(first);
+    c->bad_word = *i;
+    if (col < 0 && param_measure(first, out, err))
+        return -1;
+    if (col >= 0) {
+        *out = (fb_measure){FB_STAT_NOW, col, NULL, COLUMNS[col].dim, ""};
+        snprintf(out->label, sizeof out->label, "%s", first);
+    }
+    *i += 1;
+    return 0;
+}
+
+int measure_parse_name(const char *name, fb_measure *out, fb_error *err)
+{
+    const char *sep = strchr(name, '_');
+    char word[16];
+    if (sep && (size_t)(sep - name) < sizeof word) {
+        snprintf(word, sizeof word, "%.*s", (int)(sep - name), name);
+        fb_stat stat = stat_from_word(word);
+        if (stat != FB_STAT_NOW)
+            return stat_measure(stat, sep + 1, out, err);
+    }
+    int col = find_column(name);
+    if (col < 0)
+        return param_measure(name, out, err);
+    *out = (fb_measure){FB_STAT_FINAL, col, NULL, COLUMNS[col].dim, ""};
+    snprintf(out->label, sizeof out->label, "final %s", name);
+    return 0;
+}
+
+int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err)
+{
+    if (m->stat == FB_STAT_PARAM) {
+        *value = params_get(session_config(s), m->param);
         return 0;
     }
-    fb_sample now;
-    sim_sample_now(s->sim, &now);
-    out->value = column_value(col, &now);
-    out->dim = col->dim;
-    snprintf(out->label, sizeof out->label, "%s", col->name);
-    *i += 1;
+    const column *col = &COLUMNS[m->column];
+    if (m->stat == FB_STAT_NOW || m->stat == FB_STAT_FINAL) {
+        fb_sample now;
+        sim_sample_now(session_sim(s), &now);
+        *value = column_value(col, &now);
+        return 0;
+    }
+    const fb_summary *sum = sim_summary(session_sim(s));
+    if (sum->count == 0)
+        return fb_fail(err, "%s: nothing has run yet", m->label);
+    *value = summary_value(sum, m->stat, col);
+    return 0;
+}
+
+void unit_header(const char *name, fb_dim dim, char *out, size_t len)
+{
+    const char *unit = unit_display(dim);
+    size_t n = (size_t)snprintf(out, len, "%s", name);
+    if (!*unit || n + 1 >= len)
+        return;
+    out[n++] = '_';
+    for (; *unit && n + 1 < len; unit++)
+        if (isalnum((unsigned char)*unit))
+            out[n++] = *unit;
+    out[n] = '\0';
+}
+
+void measure_header(const fb_measure *m, char *out, size_t len)
+{
+    char name[48];
+    snprintf(name, sizeof name, "%s", m->label);
+    for (char *p = name; *p; p++)
+        if (*p == ' ')
+            *p = '_';
+    unit_header(name, m->dim, out, len);
+}
+
+int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err)
+{
+    fb_measure m;
+    if (measure_parse(c, i, &m, err) || measure_eval(s, &m, &out->value, err))
+        return -1;
+    out->dim = m.dim;
+    snprintf(out->label, sizeof out->label, "%s", m.label);
     return 0;
 }

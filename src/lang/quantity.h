@@ -1,9 +1,12 @@
-/* quantity.h - the values a scene can name in `expect` and `keep`: sample columns now
- * (q1, force, defl ...), run summaries (peak q1, t90 q2 ...) and parameters, all in SI. */
+/* quantity.h - the values a scene can name in `expect`, `keep`, `solve` and sweep columns:
+ * sample columns now (q1, force, defl ...), run summaries (peak q1, t90 q2 ...) and parameters,
+ * all in SI. A measure is parsed once and read from any session (a rerun's, too). */
 #ifndef FINGERBENCH_QUANTITY_H
 #define FINGERBENCH_QUANTITY_H
 
 #include "session_internal.h"
+
+#include "fingerbench/params.h"
 
 typedef struct fb_quantity {
     double value; /* SI; NAN where undefined (t90 of a peak that is not positive) */
@@ -11,7 +14,41 @@ typedef struct fb_quantity {
     char label[48];
 } fb_quantity;
 
-/* Reads WHAT at words[*i] (one word, or two for `peak q1`), moving *i past it. */
+typedef enum fb_stat {
+    FB_STAT_NOW,
+    FB_STAT_PEAK,
+    FB_STAT_MIN,
+    FB_STAT_FINAL,
+    FB_STAT_T90,
+    FB_STAT_MAXABS,
+    FB_STAT_PARAM
+} fb_stat;
+
+/* What to read: a statistic of a sample column, or a number parameter. */
+typedef struct fb_measure {
+    fb_stat stat;
+    int column;            /* index into the sample columns, unless a parameter */
+    const fb_param *param; /* for FB_STAT_PARAM */
+    fb_dim dim;
+    char label[48]; /* "peak q1", "k1" */
+} fb_measure;
+
+/* Parses WHAT at words[*i] (one word, or two for `peak q1`), moving *i past it. */
+int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err);
+
+/* Parses the one-word form of sweep columns: "peak_q1", "t90_q2", "final_q3", "k1". */
+int measure_parse_name(const char *name, fb_measure *out, fb_error *err);
+
+/* The measure's value in s now, SI; -1 when a summary has no samples yet. */
+int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err);
+
+/* A column name with its display unit, for CSV headers: "peak_q1_deg", "t90_q1_s". */
+void measure_header(const fb_measure *m, char *out, size_t len);
+
+/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
+void unit_header(const char *name, fb_dim dim, char *out, size_t len);
+
+/* Reads WHAT at words[*i] in the session now: measure_parse, then measure_eval. */
 int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err);
 
 #endif

@@ -125,6 +125,14 @@ void session_resolve_path(const fb_session *s, const char *path, char *out, size
         snprintf(out, outlen, "%s/%s", s->base_dir, path);
 }
 
+void session_print_result(fb_session *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    print_line(s, FB_OUTPUT_RESULT, fmt, ap);
+    va_end(ap);
+}
+
 /* ---- the record ---- */
 
 int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state)

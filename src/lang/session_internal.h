@@ -74,6 +74,7 @@ typedef struct fb_call {
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+void session_print_result(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Applies a new config to the sim (the settings live there only), whole or not at all. */
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);

@@ -1,9 +1,9 @@
 /* sweep: one run per value (and per material) of the current run's recipe, a table row each.
- * A case is the scene `save` would write, with the swept settings placed after the settings
- * log, replayed in a fresh session: the same path as any scene, so a row equals a direct run. */
+ * A case is a rerun (rerun.h) with the swept settings, so a row equals a direct run. */
 #include "cmd_sweep.h"
 
 #include "fingerbench/params.h"
+#include "fingerbench/rerun.h"
 #include "fingerbench/strutil.h"
 
 #include <math.h>
@@ -16,7 +16,7 @@
 enum { MAX_CASES = 10000, MAX_SWEEP_MATERIALS = 16 };
 
 typedef struct sweep_plan {
-    const fb_param *param;
+    fb_knob knob;
     double from, step;
     int count;
     char materials[MAX_SWEEP_MATERIALS][FB_MATERIAL_NAME_LEN];
@@ -46,11 +46,12 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     plan->duration = 45.0;
     if (call_need(c, 1, "a parameter to sweep", err))
         return -1;
-    plan->param = params_find(c->words->word[1]);
     c->bad_word = 1;
-    if (!plan->param || plan->param->kind != FB_PARAM_NUMBER)
-        return fb_fail(err, "sweep: '%s' is not a number parameter", c->words->word[1]);
-    const fb_param *p = plan->param;
+    if (knob_find(c->words->word[1], &plan->knob, err)) {
+        fb_error_prefix(err, "sweep: ");
+        return -1;
+    }
+    const fb_knob *p = &plan->knob;
     double to = 0.0;
     int i = 2;
     if (call_value_in(c, &i, p->dim, p->min_si, p->max_si, "from", &plan->from, err) ||
@@ -100,27 +101,22 @@ typedef struct sweep_row {
 static int run_case(const fb_session *s, const sweep_plan *plan, const char *material, double value,
                     sweep_row *row, fb_error *err)
 {
-    char overrides[256], number[32];
-    format_exact(value, number, sizeof number);
-    int n = snprintf(overrides, sizeof overrides, "set %s %s%s\n", plan->param->name, number,
-                     unit_si_word(plan->param->dim));
+    char overrides[256] = "";
+    knob_line(&plan->knob, value, overrides, sizeof overrides);
     if (material)
-        snprintf(overrides + n, sizeof overrides - (size_t)n, "material %s\n", material);
-    char *scene = session_render_scene(s, overrides, plan->duration);
-    fb_session *child = scene ? session_create(err) : NULL;
-    int rc = child ? session_run_text(child, scene, "sweep case", err) : -1;
-    if (rc == 0) {
-        const fb_summary *sum = sim_summary(child->sim);
-        row->value = value;
-        config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
-        memcpy(row->q_peak, sum->q_peak, sizeof row->q_peak);
-        row->defl_peak = sum->defl_peak;
-    }
-    if (!scene)
-        fb_fail(err, "sweep: out of memory");
+        snprintf(overrides + strlen(overrides), sizeof overrides - strlen(overrides),
+                 "material %s\n", material);
+    fb_rerun how = {overrides, plan->duration, NULL, NULL};
+    fb_session *child = session_rerun(s, &how, err);
+    if (!child)
+        return -1;
+    const fb_summary *sum = sim_summary(session_sim(child));
+    row->value = value;
+    config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
+    memcpy(row->q_peak, sum->q_peak, sizeof row->q_peak);
+    row->defl_peak = sum->defl_peak;
     session_destroy(child);
-    free(scene);
-    return rc;
+    return 0;
 }
 
 typedef struct sweep_job {
@@ -186,7 +182,7 @@ static int run_all(const fb_session *s, sweep_job *job, fb_error *err)
         pthread_join(threads[i], NULL);
     for (int i = 0; i < job->count; i++)
         if (job->failed[i]) {
-            const fb_param *p = job->plan->param;
+            const fb_knob *p = &job->plan->knob;
             *err = job->errors[i];
             fb_error_prefix(err, "sweep case %s = %g %s: ", p->name,
                             case_value(job->plan, i) / unit_display_scale(p->dim),
@@ -198,8 +194,8 @@ static int run_all(const fb_session *s, sweep_job *job, fb_error *err)
 
 static void print_rows(fb_session *s, const sweep_plan *plan, const sweep_row *rows, int count)
 {
-    double scale = unit_display_scale(plan->param->dim);
-    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan->param->name,
+    double scale = unit_display_scale(plan->knob.dim);
+    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan->knob.name,
                    "k1 N m/deg", "peak q1", "peak q2", "peak q3", "defl mm");
     for (int i = 0; i < count; i++) {
         const char *material = case_material(plan, i);

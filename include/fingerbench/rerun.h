@@ -1,0 +1,45 @@
+/* rerun.h - runs the current scene again from t = 0 in a fresh session with some settings
+ * changed (what `solve`, `sweep` and `fit` evaluate), and the knobs they turn. */
+#ifndef FINGERBENCH_RERUN_H
+#define FINGERBENCH_RERUN_H
+
+#include "fingerbench/params.h"
+#include "fingerbench/session.h"
+
+#include <stddef.h>
+
+/* What a what-if command varies: a number parameter, or the level of a constant input. */
+typedef enum fb_knob_kind { FB_KNOB_PARAM, FB_KNOB_POWER, FB_KNOB_FORCE } fb_knob_kind;
+
+typedef struct fb_knob {
+    fb_knob_kind kind;
+    const fb_param *param; /* FB_KNOB_PARAM only */
+    const char *name;      /* "thickness", "power" */
+    fb_dim dim;
+    double min_si, max_si;
+} fb_knob;
+
+/* Any number parameter (`help set`), `power` or `force`. */
+int knob_find(const char *name, fb_knob *out, fb_error *err);
+
+/* Appends the scene line that sets the knob to si exactly ("set thickness 0.0004m\n",
+ * "power 3.4W/cm\n") to out; returns -1 if it does not fit. */
+int knob_line(const fb_knob *k, double si, char *out, size_t len);
+
+/* How a rerun differs from the current scene. */
+typedef struct fb_rerun {
+    const char *overrides;   /* scene lines placed after the settings log; NULL for none */
+    double duration;         /* model seconds from t = 0; <= 0: session_rerun_duration() */
+    fb_sample_sink observer; /* optional: sees every sample of the rerun */
+    void *observer_user;
+} fb_rerun;
+
+/* The current run's length if it has run, else the 45 s of the paper's experiments. */
+double session_rerun_duration(const fb_session *s);
+
+/* Replays the current scene (the settings, the overrides, its `at` schedule) from t = 0 for
+ * the duration, in a new session that the caller reads and destroys. s is only read, so
+ * several threads may rerun the same session at once. NULL with the message on an error. */
+fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *err);
+
+#endif
