@@ -33,6 +33,8 @@ typedef struct fb_config {
     double stiffness_fixed[3];   /* N m/rad, used where the source is FB_STIFFNESS_FIXED */
     char stiffness_label[3][24]; /* names a fixed value: "Table 2 measured", "user" */
     fb_spiral spiral;
+    double hub_bore_m;   /* printed spring: hole through the hub (diameter) */
+    double ring_width_m; /* printed spring: radial width of the mounting ring outside rout */
 
     double mass_kg[3];
     double length_m[3];

@@ -1,7 +1,12 @@
-/* Commands that read or write files: include and save (save! replaces an existing file). */
+/* Commands that read or write files: include, save (save! replaces an existing file) and
+ * export. */
 #include "cmd_files.h"
 
+#include "fingerbench/spring_export.h"
+
 #include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 int cmd_include(fb_session *s, fb_call *c, fb_error *err)
@@ -24,4 +29,56 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     session_printf(s, "saved %s", c->words->word[1]);
     return 0;
+}
+
+/* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
+static int export_spring_to(fb_session *s, int joint, const char *path, fb_error *err)
+{
+    fb_spring_format format;
+    if (spring_format_of(path, &format, err))
+        return -1;
+    const fb_config *cfg = session_config(s);
+    fb_spring_print print;
+    spring_print_from_config(cfg, joint, &print);
+    char *text = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&text, &len);
+    if (!mem)
+        return fb_fail(err, "export %s: out of memory", path);
+    double k = 0.0;
+    int rc = spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k,
+                          err);
+    if (fclose(mem) != 0 && !rc)
+        rc = fb_fail(err, "export %s: out of memory", path);
+    char resolved[PATH_MAX];
+    session_resolve_path(s, path, resolved, sizeof resolved);
+    if (!rc)
+        rc = session_write_atomically("export", resolved, text, err);
+    free(text);
+    if (!rc)
+        session_printf(s, "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
+                       joint + 1, path, k, print.thickness_m * 1e3);
+    return rc;
+}
+
+int cmd_export(fb_session *s, fb_call *c, fb_error *err)
+{
+    const fb_words *w = c->words;
+    if (call_need(c, 1, "what to export (spring)", err))
+        return -1;
+    c->bad_word = 1;
+    if (strcmp(w->word[1], "spring") != 0)
+        return fb_fail(err, "export: only `export spring [JOINT] FILE.stl|FILE.scad` exists");
+    int joint = 0, at = 2;
+    if (w->count == 4) {
+        c->bad_word = 2;
+        if (strlen(w->word[2]) != 1 || w->word[2][0] < '1' || w->word[2][0] > '3')
+            return fb_fail(err, "export spring: the joint is 1, 2 or 3");
+        joint = w->word[2][0] - '1';
+        at = 3;
+    }
+    if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
+        return -1;
+    c->bad_word = at;
+    return export_spring_to(s, joint, w->word[at], err);
 }

@@ -1,4 +1,4 @@
-/* cmd_files.h - exec functions of include and save, for the command table.
+/* cmd_files.h - exec functions of include, save and export, for the command table.
  * Includes resolve against the including scene's folder; saves are atomic. */
 #ifndef FINGERBENCH_CMD_FILES_H
 #define FINGERBENCH_CMD_FILES_H
@@ -7,5 +7,6 @@
 
 int cmd_include(fb_session *s, fb_call *c, fb_error *err);
 int cmd_save(fb_session *s, fb_call *c, fb_error *err);
+int cmd_export(fb_session *s, fb_call *c, fb_error *err);
 
 #endif

@@ -159,6 +159,8 @@ static const fb_param TABLE[] = {
     NUM("turns", FB_DIM_NONE, 0.25, 50.0, spiral.turns, 0, "paper Fig. 1 (3 turns)", "spiral turns n (geometry convention)"),
     CUSTOM("pitch", FB_DIM_LENGTH, 0.05e-3, 0.1, 0, get_pitch, put_pitch, "derived: (rout - r0) / turns", "radial gap per turn; setting it moves rout"),
     NUM("width", FB_DIM_LENGTH, 0.1e-3, 0.05, spiral.width_m, 0, "our choice (not in the paper)", "spring strip width h (geometry convention)"),
+    NUM("bore", FB_DIM_LENGTH, 0.1e-3, 0.2, hub_bore_m, 0, "our choice (M3 shaft)", "printed spring: diameter of the hole through the hub"),
+    NUM("ring", FB_DIM_LENGTH, 0.1e-3, 0.05, ring_width_m, 0, "our choice", "printed spring: radial width of the mounting ring"),
     PER_JOINT(M_, "m"),
     PER_JOINT(L_, "l"),
     PER_JOINT(LC_, "lc"),

@@ -113,14 +113,15 @@ static int write_fully(int fd, const char *data, size_t len)
 }
 
 /* Temporary file in the target's folder, fsync, rename: the old file or the new one, whole. */
-static int write_atomically(const char *path, const char *text, fb_error *err)
+int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err)
 {
     char dir_copy[1024], tmp[1100];
     snprintf(dir_copy, sizeof dir_copy, "%s", path);
     snprintf(tmp, sizeof tmp, "%s/.fingerbench-save-XXXXXX", dirname(dir_copy));
     int fd = mkstemp(tmp);
     if (fd < 0)
-        return fb_fail(err, "save %s: cannot write in its folder: %s", path, strerror(errno));
+        return fb_fail(err, "%s %s: cannot write in its folder: %s", verb, path,
+                       strerror(errno));
     int failed = write_fully(fd, text, strlen(text)) || fsync(fd) != 0;
     int e = errno;
     if (close(fd) != 0 && !failed) {
@@ -133,7 +134,7 @@ static int write_atomically(const char *path, const char *text, fb_error *err)
     }
     if (failed) {
         unlink(tmp);
-        return fb_fail(err, "save %s: %s; nothing was changed", path, strerror(e));
+        return fb_fail(err, "%s %s: %s; nothing was changed", verb, path, strerror(e));
     }
     return 0;
 }
@@ -143,7 +144,7 @@ int session_autosave(fb_session *s, const char *path, fb_error *err)
     char *text = session_render_scene(s, NULL, 0.0);
     if (!text)
         return fb_fail(err, "autosave %s: out of memory", path);
-    int rc = write_atomically(path, text, err);
+    int rc = session_write_atomically("save", path, text, err);
     free(text);
     return rc;
 }
@@ -163,7 +164,7 @@ int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err)
     char *text = session_render_scene(s, NULL, 0.0);
     if (!text)
         return fb_fail(err, "save %s: out of memory", path);
-    int rc = write_atomically(path, text, err);
+    int rc = session_write_atomically("save", path, text, err);
     free(text);
     if (rc == 0)
         s->unsaved = false;

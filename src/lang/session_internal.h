@@ -86,6 +86,10 @@ void session_resolve_path(const fb_session *s, const char *path, char *out, size
  * reads them back exactly (5.005 + 7 is 12.004999999999999 otherwise). */
 double session_quantize_time(double t);
 
+/* Writes `text` to `path` whole or not at all (temporary file, fsync, rename); messages start
+ * with `verb` ("save", "export"). */
+int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err);
+
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err);
 void session_reset_run(fb_session *s);

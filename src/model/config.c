@@ -59,6 +59,9 @@ void config_defaults(fb_config *cfg)
     /* The Fig. 1 test spring; the width h is ours, the paper does not give one. */
     cfg->spiral =
         (fb_spiral){.inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0, .width_m = 5e-3};
+    /* Mounting parts of a printed spring, ours: an M3 shaft, a ring as wide as a few nozzles. */
+    cfg->hub_bore_m = 3e-3;
+    cfg->ring_width_m = 2e-3;
     table2_finger(cfg);
     default_limits(cfg);
     cfg->gravity = 9.81;
