@@ -35,4 +35,16 @@ check "--csv - writes the trace to stdout and the rest to stderr" \
     '"$bin" --headless --csv - -c "run 0.05s" >out 2>err && [ "$(wc -l < out)" = 7 ] && grep -q summary err'
 check "the sample on a step shows the value after it" 'grep -q "^20,0," a.csv && grep -q "^19.99,3.4," a.csv'
 check "a full disk is an error, not a silent loss" '[ "$(status "$bin" --headless --csv /dev/full -c "run 1s")" = 2 ] && grep -q "No space left" err'
+# The sample at the end of a run counts for expect, summary and keep (the end summary has it).
+check "expect sees the last sample of a run" \
+    '[ "$(status "$bin" --headless -c "power 3.4W/cm; run 45s; expect peak q1 > 11.3475")" = 0 ]'
+check "summary right after run counts every sample, the last one included" \
+    '"$bin" --headless -c "power 3.4W/cm; run 45s; summary" >out 2>err && [ "$(grep -c "4501 samples" out)" = 2 ] && ! grep -q "4500 samples" out'
+check "keep reads the same peak as the end summary" \
+    '[ "$(status "$bin" --headless -c "power 3.4W/cm; run 45s; keep p peak q1; expect q1 == \$p tol 0deg")" = 0 ]'
+# One display unit per parameter: a bare stiffness is N m/deg, as the panel shows it.
+check "a bare stiffness is read in N m/deg, the unit shown" \
+    '"$bin" --headless -c "set k1 1.714e-4; get k1; set k2 0.01Nm/rad; get k2" >out 2>err && grep -q "^k1 = 0.0001714 N m/deg" out && grep -q "^k2 = 0.000174533 N m/deg" out'
+check "help set gives stiffness ranges in N m/deg" \
+    '"$bin" --headless -c "help k1" >out 2>err && grep -q "valid 1e-11 .. 2 N m/deg" out'
 finish

@@ -80,6 +80,10 @@ int session_autosave(fb_session *s, const char *path, fb_error *err);
 /* Prints the run summary through the output function. */
 void session_print_summary(fb_session *s);
 
+/* The run summary over every sample up to now, the one at the present time included (it is
+ * emitted only with the next advance); the caller frees it with summary_free. -1: no memory. */
+int session_summary(const fb_session *s, fb_summary *out);
+
 int session_expect_failures(const fb_session *s);
 bool session_has_unsaved_changes(const fb_session *s);
 

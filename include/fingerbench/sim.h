@@ -56,6 +56,10 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err);
 /* Emits the sample at the present time if it is a grid time not emitted yet: the end of a trace. */
 void sim_flush(fb_sim *sim);
 
+/* True when the present time is a grid time whose sample is not emitted yet: it goes out with
+ * the next advance (after the commands stamped at this time), but it is already known. */
+bool sim_sample_due(const fb_sim *sim);
+
 double sim_time(const fb_sim *sim);
 void sim_sample_now(const fb_sim *sim, fb_sample *out);
 double sim_energy(const fb_sim *sim);

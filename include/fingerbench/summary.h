@@ -22,6 +22,9 @@ typedef struct fb_summary {
 void summary_init(fb_summary *s);
 void summary_free(fb_summary *s);
 
+/* A deep copy (the rise records too); -1 with dst empty when memory runs out. */
+int summary_copy(fb_summary *dst, const fb_summary *src);
+
 /* Folds one sample in; -1 only when memory for the rise record runs out. */
 int summary_add(fb_summary *s, const fb_sample *sample);
 

@@ -180,11 +180,15 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
         *value = column_value(col, &now);
         return 0;
     }
-    const fb_summary *sum = sim_summary(session_sim(s));
-    if (sum->count == 0)
-        return fb_fail(err, "%s: nothing has run yet", m->label);
-    *value = summary_value(sum, m->stat, col);
-    return 0;
+    /* The sample at the present time counts: `run 45s; expect peak q1 ..` sees t = 45 s. */
+    fb_summary sum;
+    if (session_summary(s, &sum))
+        return fb_fail(err, "%s: out of memory for the summary", m->label);
+    int rc = sum.count == 0 ? fb_fail(err, "%s: nothing has run yet", m->label) : 0;
+    if (rc == 0)
+        *value = summary_value(&sum, m->stat, col);
+    summary_free(&sum);
+    return rc;
 }
 
 void unit_header(const char *name, fb_dim dim, char *out, size_t len)

@@ -11,12 +11,19 @@
 
 void session_print_summary(fb_session *s)
 {
-    const fb_summary *sum = sim_summary(s->sim);
+    fb_summary view;
+    if (session_summary(s, &view)) {
+        session_printf(s, "summary: out of memory");
+        return;
+    }
+    const fb_summary *sum = &view;
     fb_sample now;
     sim_sample_now(s->sim, &now);
     session_printf(s, "summary: t = %g s, %ld samples", now.t, sum->count);
-    if (sum->count == 0)
+    if (sum->count == 0) {
+        summary_free(&view);
         return;
+    }
     session_printf(s, "            peak        min      t90 s      final");
     for (int i = 0; i < 3; i++) {
         double t90 = summary_t90(sum, i);
@@ -31,6 +38,7 @@ void session_print_summary(fb_session *s)
                        sum->w_min[i], "", now.w_degs[i]);
     session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm", sum->defl_peak,
                    sum->defl_peak_t, now.defl_mm);
+    summary_free(&view);
 }
 
 static void info_stiffness(fb_session *s)

@@ -484,6 +484,17 @@ int session_run_file(fb_session *s, const char *path, fb_error *err)
 
 /* ---- small accessors ---- */
 
+int session_summary(const fb_session *s, fb_summary *out)
+{
+    if (summary_copy(out, sim_summary(s->sim)))
+        return -1;
+    if (!sim_sample_due(s->sim))
+        return 0;
+    fb_sample now;
+    sim_sample_now(s->sim, &now);
+    return summary_add(out, &now);
+}
+
 int session_expect_failures(const fb_session *s)
 {
     return s->expect_failures;

@@ -110,13 +110,17 @@ static int run_case(const fb_session *s, const sweep_plan *plan, const char *mat
     fb_session *child = session_rerun(s, &how, err);
     if (!child)
         return -1;
-    const fb_summary *sum = sim_summary(session_sim(child));
-    row->value = value;
-    config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
-    memcpy(row->q_peak, sum->q_peak, sizeof row->q_peak);
-    row->defl_peak = sum->defl_peak;
+    fb_summary sum;
+    int rc = session_summary(child, &sum) ? fb_fail(err, "sweep: out of memory") : 0;
+    if (rc == 0) {
+        row->value = value;
+        config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
+        memcpy(row->q_peak, sum.q_peak, sizeof row->q_peak);
+        row->defl_peak = sum.defl_peak;
+        summary_free(&sum);
+    }
     session_destroy(child);
-    return 0;
+    return rc;
 }
 
 typedef struct sweep_job {

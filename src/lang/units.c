@@ -26,8 +26,8 @@ static const unit_word UNITS[] = {
     {"mg", FB_DIM_MASS, 1e-6},            {"kgm2", FB_DIM_INERTIA, 1.0},
     {"kg*m^2", FB_DIM_INERTIA, 1.0},      {"kgm^2", FB_DIM_INERTIA, 1.0},
     {"gmm2", FB_DIM_INERTIA, 1e-9},       {"g*mm^2", FB_DIM_INERTIA, 1e-9},
-    {"Nm/rad", FB_DIM_STIFFNESS, 1.0},    {"N*m/rad", FB_DIM_STIFFNESS, 1.0},
     {"Nm/deg", FB_DIM_STIFFNESS, 1.0 / DEG_RAD}, {"N*m/deg", FB_DIM_STIFFNESS, 1.0 / DEG_RAD},
+    {"Nm/rad", FB_DIM_STIFFNESS, 1.0},    {"N*m/rad", FB_DIM_STIFFNESS, 1.0},
     {"mNm/rad", FB_DIM_STIFFNESS, 1e-3},  {"mNm/deg", FB_DIM_STIFFNESS, 1e-3 / DEG_RAD},
     {"Nms/rad", FB_DIM_ROT_DAMPING, 1.0}, {"N*m*s/rad", FB_DIM_ROT_DAMPING, 1.0},
     {"m/s^2", FB_DIM_ACCEL, 1.0},         {"m/s2", FB_DIM_ACCEL, 1.0},
@@ -63,7 +63,7 @@ const char *unit_display(fb_dim dim)
     if (dim == FB_DIM_INERTIA)
         return "kg m^2";
     if (dim == FB_DIM_STIFFNESS)
-        return "N m/rad";
+        return "N m/deg"; /* the paper's unit (Table 3), and the panel's */
     if (dim == FB_DIM_ROT_DAMPING)
         return "N m s/rad";
     if (dim == FB_DIM_RATIO)

@@ -529,6 +529,11 @@ void sim_flush(fb_sim *sim)
     emit_due(sim);
 }
 
+bool sim_sample_due(const fb_sim *sim)
+{
+    return fabs(grid_time(sim, sim->next_sample) - sim->t) <= GRID_SNAP_S;
+}
+
 double sim_time(const fb_sim *sim)
 {
     return sim->t;

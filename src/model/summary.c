@@ -20,6 +20,32 @@ void summary_free(fb_summary *s)
     summary_init(s);
 }
 
+int summary_copy(fb_summary *dst, const fb_summary *src)
+{
+    summary_init(dst);
+    *dst = *src;
+    for (int i = 0; i < 3; i++) {
+        fb_rise *r = &dst->rise[i];
+        size_t bytes = sizeof(double) * (size_t)src->rise[i].count;
+        r->t = bytes ? malloc(bytes) : NULL;
+        r->value = bytes ? malloc(bytes) : NULL;
+        r->cap = src->rise[i].count;
+        if (bytes && (!r->t || !r->value)) {
+            for (int j = 0; j <= i; j++) {
+                free(dst->rise[j].t);
+                free(dst->rise[j].value);
+            }
+            summary_init(dst);
+            return -1;
+        }
+        if (bytes) {
+            memcpy(r->t, src->rise[i].t, bytes);
+            memcpy(r->value, src->rise[i].value, bytes);
+        }
+    }
+    return 0;
+}
+
 static int rise_push(fb_rise *r, double t, double value)
 {
     int cap_t = r->cap, cap_v = r->cap;

@@ -172,9 +172,14 @@ static void publish(fb_loop *loop)
     memset(&st, 0, sizeof st);
     st.cfg = *session_config(s);
     sim_sample_now(sim, &st.now);
+    /* The sample at the present time counts, as it does for `summary` and `expect`. */
     const fb_summary *sum = sim_summary(sim);
-    memcpy(st.peak_q, sum->q_peak, sizeof st.peak_q);
-    st.peak_defl = sum->defl_peak;
+    bool due = sim_sample_due(sim);
+    for (int i = 0; i < 3; i++)
+        st.peak_q[i] = sum->count && !(due && st.now.q_deg[i] > sum->q_peak[i]) ? sum->q_peak[i]
+                                                                                : st.now.q_deg[i];
+    st.peak_defl =
+        sum->count && !(due && st.now.defl_mm > sum->defl_peak) ? sum->defl_peak : st.now.defl_mm;
     st.power_mode = sim_input_mode(sim) == FB_INPUT_POWER;
     schedule_describe(sim_input(sim), st.power_mode ? "W/cm" : "N", st.input, sizeof st.input);
     for (int i = 0; i < 3; i++)
