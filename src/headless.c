@@ -1,10 +1,35 @@
 #include "headless.h"
 
+#include "fingerbench/cancel.h"
 #include "fingerbench/session.h"
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* A signal asks the run to stop: the session notices within a step and the trace is closed
+ * with the rows it has. Process-wide, as signals are. */
+static fb_cancel_flag stop_requested;
+static volatile sig_atomic_t stop_signal;
+
+static void on_stop_signal(int sig)
+{
+    stop_signal = sig;
+    cancel_raise(&stop_requested);
+}
+
+static void catch_stop_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    const int signals[] = {SIGINT, SIGTERM, SIGHUP};
+    for (size_t i = 0; i < sizeof signals / sizeof signals[0]; i++)
+        sigaction(signals[i], &sa, NULL);
+}
 
 typedef struct printer {
     FILE *out;
@@ -62,22 +87,29 @@ int headless_run(const fb_options *opts)
     bool csv_on_stdout = opts->csv_path && strcmp(opts->csv_path, "-") == 0;
     printer p = {csv_on_stdout ? stderr : stdout, opts->quiet};
     session_set_output(s, print_line, &p);
+    catch_stop_signals();
+    session_set_cancel(s, &stop_requested);
     int rc = 0;
     if (opts->csv_path && session_open_csv(s, opts->csv_path, &err))
         rc = -1;
     if (rc == 0)
         rc = play_inputs(s, opts, &err);
-    if (rc)
+    if (rc && stop_signal)
+        fprintf(stderr, "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
+                        "up to there\n", (int)stop_signal, sim_time(session_sim(s)));
+    else if (rc)
         fprintf(stderr, "fingerbench: %s\n", err.msg);
     fb_error finish_err = {{0}, 0};
     if (session_finish(s, &finish_err)) {
         fprintf(stderr, "fingerbench: %s\n", finish_err.msg);
         rc = -1;
     }
-    if (rc == 0 && !opts->quiet)
+    if (rc == 0 && !opts->quiet && !stop_signal)
         session_print_summary(s);
     int failures = session_expect_failures(s);
     session_destroy(s);
+    if (stop_signal)
+        return 128 + stop_signal; /* what a shell reports for a program the signal ended */
     if (rc)
         return 2;
     return failures ? 1 : 0;

@@ -4,6 +4,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export']
+unit_tests += ['safety']
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
@@ -41,6 +42,12 @@ subdir('bench')
 
 test('hostile', find_program('hostile_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
+test('safety_headless', find_program('safety_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 300)
+if tmux.found()
+  test('safety_tui', find_program('safety_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 300, is_parallel : false)
+endif
 if tmux.found()
   test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 300, is_parallel : false)

@@ -57,7 +57,7 @@ check "history is kept between sessions" 'wait_for "^:help"'
 T send-keys -t fb C-c
 pid=$(pgrep -n -f "^$bin\$")
 kill -HUP "$pid"
-check "SIGHUP exits cleanly" 'wait_exit && [ "$(cat $work/status)" = 0 ] && grep -q " icanon" $work/stty'
+check "SIGHUP exits cleanly, with the status 129 a shell expects" 'wait_exit && [ "$(cat $work/status)" = 129 ] && grep -q " icanon" $work/stty'
 
 start 80 24 TERM=xterm-256color
 check "the workbench is up again" 'wait_for "q quit"'

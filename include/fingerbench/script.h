@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_SCRIPT_H
 #define FINGERBENCH_SCRIPT_H
 
+#include "fingerbench/cancel.h"
 #include "fingerbench/error.h"
 
 typedef struct fb_script_line {
@@ -18,7 +19,13 @@ typedef struct fb_script {
     char **names; /* file and folder names, freed with the script */
     int name_count, name_cap;
     int next; /* the first line not yet run */
+    /* Expansion stops when this is raised (NULL: never), or after max_lines lines read,
+     * includes counted (0: FB_SCRIPT_MAX_LINES): nine small files can ask for 10^8. */
+    fb_cancel_flag *cancel;
+    long max_lines, lines_read;
 } fb_script;
+
+enum { FB_SCRIPT_MAX_LINES = 1000000 };
 
 void script_init(fb_script *sc);
 void script_free(fb_script *sc);

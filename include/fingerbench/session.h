@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_SESSION_H
 #define FINGERBENCH_SESSION_H
 
+#include "fingerbench/cancel.h"
 #include "fingerbench/error.h"
 #include "fingerbench/materials.h"
 #include "fingerbench/script.h"
@@ -34,6 +35,13 @@ fb_session *session_create(fb_error *err);
 void session_destroy(fb_session *s);
 
 void session_set_output(fb_session *s, fb_print_fn print, void *user);
+
+/* Long work (runs, sweeps, include expansion) stops within a few milliseconds of `flag` being
+ * raised, with an error; NULL: never. The caller owns the flag, raises and clears it. */
+void session_set_cancel(fb_session *s, fb_cancel_flag *flag);
+fb_cancel_flag *session_cancel_flag(const fb_session *s);
+/* The flag is raised: a failure just returned was the cancel. */
+bool session_cancelled(const fb_session *s);
 
 /* Runs one command line. On an error returns -1 with the message prefixed by the source and
  * column; nothing of the failed command is applied. */

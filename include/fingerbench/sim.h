@@ -4,6 +4,7 @@
 #ifndef FINGERBENCH_SIM_H
 #define FINGERBENCH_SIM_H
 
+#include "fingerbench/cancel.h"
 #include "fingerbench/config.h"
 #include "fingerbench/error.h"
 #include "fingerbench/finger.h"
@@ -67,5 +68,9 @@ const fb_finger *sim_finger(const fb_sim *sim);
 const fb_summary *sim_summary(const fb_sim *sim);
 fb_sim_stats sim_stats(const fb_sim *sim);
 void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user);
+
+/* With a flag (NULL: none), sim_advance_to checks it after every step and, once it is raised,
+ * stops where it is with an error saying so; the state stays valid. */
+void sim_set_cancel(fb_sim *sim, fb_cancel_flag *flag);
 
 #endif

@@ -57,6 +57,8 @@ fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *er
         return NULL;
     }
     fb_session *child = session_create(err);
+    if (child)
+        session_set_cancel(child, s->cancel); /* a cancel of the caller stops its reruns */
     if (child && how->observer)
         session_set_sample_observer(child, how->observer, how->observer_user);
     if (child && session_run_text(child, scene, "rerun", err)) {

@@ -76,7 +76,19 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
     if (!w)
         return fb_fail(err, "out of memory");
     int rc = 0;
+    long budget = sc->max_lines > 0 ? sc->max_lines : FB_SCRIPT_MAX_LINES;
     for (int i = 0; rc == 0 && i < text->count; i++) {
+        if (cancel_raised(sc->cancel) || ++sc->lines_read > budget) {
+            rc = cancel_raised(sc->cancel)
+                     ? fb_fail(err, "%s:%d:1: reading the scene was cancelled", file, i + 1)
+                     : fb_fail(err,
+                               "%s:%d:1: the scene expands to more than %ld lines with its "
+                               "includes (--max-lines sets the budget)",
+                               file, i + 1, budget);
+            if (err)
+                err->located = 1; /* the outer include lines would only bury the place */
+            break;
+        }
         const char *target = include_target(text->lines[i], w);
         if (!target) {
             if (push_line(sc, text->lines[i], file, dir, i + 1))

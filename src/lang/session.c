@@ -81,6 +81,22 @@ void session_destroy(fb_session *s)
     free(s);
 }
 
+void session_set_cancel(fb_session *s, fb_cancel_flag *flag)
+{
+    s->cancel = flag;
+    sim_set_cancel(s->sim, flag);
+}
+
+fb_cancel_flag *session_cancel_flag(const fb_session *s)
+{
+    return s->cancel;
+}
+
+bool session_cancelled(const fb_session *s)
+{
+    return cancel_raised(s->cancel);
+}
+
 void session_set_output(fb_session *s, fb_print_fn print, void *user)
 {
     s->print = print;
@@ -341,6 +357,8 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
                        MAX_RUN_S);
     s->run_started = true;
     for (;;) {
+        if (cancel_raised(s->cancel))
+            return fb_fail(err, "stopped at t = %g s: cancelled", sim_time(s->sim));
         if (run_due(s, err))
             return -1;
         now = sim_time(s->sim);
@@ -434,6 +452,9 @@ int session_execute_deferred(fb_session *s, const char *line, const fb_source *w
 int session_script_step(fb_session *s, fb_script *script, double *run_to, fb_error *err)
 {
     while (script->next < script->count) {
+        if (cancel_raised(s->cancel))
+            return fb_fail(err, "stopped before line %d of %d: cancelled", script->next + 1,
+                           script->count);
         const fb_script_line *line = &script->lines[script->next++];
         fb_source where = {line->file, line->line, line->dir, false};
         int rc = session_execute_deferred(s, line->text, &where, run_to, err);
@@ -464,6 +485,7 @@ int session_run_text(fb_session *s, const char *body, const char *name, fb_error
 {
     fb_script script;
     script_init(&script);
+    script.cancel = s->cancel;
     int rc = script_add_text(&script, body, name, s->base_dir ? s->base_dir : ".", err);
     if (rc == 0)
         rc = session_play(s, &script, err);
@@ -475,6 +497,7 @@ int session_run_file(fb_session *s, const char *path, fb_error *err)
 {
     fb_script script;
     script_init(&script);
+    script.cancel = s->cancel;
     int rc = script_add_file(&script, path, err);
     if (rc == 0)
         rc = session_play(s, &script, err);

@@ -59,6 +59,7 @@ struct fb_session {
     double run_target;
     fb_sample_sink observer;
     void *observer_user;
+    fb_cancel_flag *cancel;
 };
 
 /* What a command's exec function gets: the words, and room to say what to record. */

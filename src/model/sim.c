@@ -47,6 +47,7 @@ struct fb_sim {
     fb_sim_stats stats;
     fb_sample_sink sink;
     void *sink_user;
+    fb_cancel_flag *cancel;
 };
 
 static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
@@ -457,6 +458,8 @@ static int integrate_segment(fb_sim *sim, double stop, unsigned long budget, fb_
                                                   : gsl_strerror(status));
         if (!state_finite(sim->y))
             return fail_at(sim, t0, y0, err, "the state became NaN or infinite");
+        if (cancel_raised(sim->cancel))
+            return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
         if (sim->stats.steps > budget)
             return fb_fail(err,
                            "at t = %.6g s the %s stepper needed more than %lu steps: the system "
@@ -591,4 +594,9 @@ void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user)
 {
     sim->sink = sink;
     sim->sink_user = user;
+}
+
+void sim_set_cancel(fb_sim *sim, fb_cancel_flag *flag)
+{
+    sim->cancel = flag;
 }

@@ -17,6 +17,7 @@
 #include "loop.h"
 
 #include "fingerbench/array.h"
+#include "fingerbench/cancel.h"
 #include "fingerbench/session.h"
 
 #include <errno.h>
@@ -24,6 +25,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +37,8 @@ enum { RING = 8192, MESSAGES = 512, QUEUE = 256 };
 /* In step with the UI's 30 frames a second: a slice per frame, and half the wake-ups of 60. */
 static const double SLICE_S = 1.0 / 30.0;
 static const double MAX_LAG_WALL_S = 0.25;
+/* Work shorter than this is a slice or a quick command: Ctrl-C then pauses as before. */
+static const double CANCEL_AFTER_S = 0.15;
 
 typedef struct queued {
     char *line;
@@ -48,6 +52,8 @@ struct fb_loop {
     int pipe_fd[2];
     bool quit;
     bool wake_pending; /* a byte is in the pipe that the UI has not drained: no need for more */
+    fb_cancel_flag cancel;    /* raised by the UI (loop_cancel, loop_stop), cleared by the loop */
+    _Atomic double busy_since; /* wall time the loop's current work began; 0 when it waits */
 
     /* shared, under lock */
     queued queue[QUEUE];
@@ -144,7 +150,17 @@ static void on_sample(const fb_sample *sample, void *user)
 
 static void report_error(fb_loop *loop, const fb_error *err)
 {
-    on_output(loop, FB_OUTPUT_FAILURE, err->msg);
+    if (!session_cancelled(loop->session)) {
+        on_output(loop, FB_OUTPUT_FAILURE, err->msg);
+        return;
+    }
+    char kept[160];
+    snprintf(kept, sizeof kept, "cancelled: paused at t = %.3f s, everything before it is kept",
+             sim_time(session_sim(loop->session)));
+    on_output(loop, FB_OUTPUT_INFO, kept);
+    pthread_mutex_lock(&loop->lock);
+    loop->paused = true;
+    pthread_mutex_unlock(&loop->lock);
 }
 
 static void anchor(fb_loop *loop)
@@ -211,6 +227,7 @@ static void run_typed(fb_loop *loop, const queued *q)
         /* A scene typed at the command line plays live, as one given at start does. */
         fb_script next;
         script_init(&next);
+        next.cancel = &loop->cancel;
         if (script_add_text(&next, q->line, "command line", ".", &err)) {
             script_free(&next);
             report_error(loop, &err);
@@ -302,7 +319,7 @@ static void advance(fb_loop *loop, double speed)
         fb_error err = {{0}, 0};
         if (session_run_to(s, target, &err)) {
             report_error(loop, &err);
-            loop->failed = true;
+            loop->failed = !session_cancelled(s);
             pthread_mutex_lock(&loop->lock);
             loop->paused = true;
             pthread_mutex_unlock(&loop->lock);
@@ -338,6 +355,21 @@ static void wait_for_work(fb_loop *loop, bool busy)
     pthread_cond_timedwait(&loop->wake, &loop->lock, &until);
 }
 
+static void begin_work(fb_loop *loop)
+{
+    atomic_store(&loop->busy_since, wall_now());
+}
+
+/* A cancel is for the work it interrupted, not the next; one raised to quit stays. */
+static void end_work(fb_loop *loop)
+{
+    atomic_store(&loop->busy_since, 0.0);
+    pthread_mutex_lock(&loop->lock);
+    if (!loop->quit)
+        cancel_clear(&loop->cancel);
+    pthread_mutex_unlock(&loop->lock);
+}
+
 static void *loop_main(void *arg)
 {
     fb_loop *loop = arg;
@@ -345,17 +377,21 @@ static void *loop_main(void *arg)
     publish(loop);
     pthread_mutex_lock(&loop->lock);
     while (!loop->quit) {
-        while (loop->queue_count > 0) {
+        while (loop->queue_count > 0 && !loop->quit) {
             queued q = loop->queue[loop->queue_head];
             loop->queue_head = (loop->queue_head + 1) % QUEUE;
             loop->queue_count--;
             pthread_mutex_unlock(&loop->lock);
+            begin_work(loop);
             run_typed(loop, &q);
+            end_work(loop);
             free(q.line);
             anchor(loop);
             pthread_mutex_lock(&loop->lock);
             loop->commands_done++;
         }
+        if (loop->quit)
+            break;
         bool paused = loop->paused;
         double speed = loop->speed;
         if (loop->pacing_changed) {
@@ -365,12 +401,14 @@ static void *loop_main(void *arg)
             pthread_mutex_lock(&loop->lock);
         }
         pthread_mutex_unlock(&loop->lock);
+        begin_work(loop);
         if (!paused) {
             step_script(loop);
             advance(loop, speed);
         } else if (!loop->script_done && !loop->script_waiting) {
             step_script(loop); /* settings lines of a scene apply even while paused */
         }
+        end_work(loop);
         autosave(loop);
         publish(loop);
         pthread_mutex_lock(&loop->lock);
@@ -404,9 +442,11 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err)
         fcntl(loop->pipe_fd[i], F_SETFD, FD_CLOEXEC);
     }
     session_set_output(loop->session, on_output, loop);
+    session_set_cancel(loop->session, &loop->cancel);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);
+    loop->script.cancel = &loop->cancel;
     loop->speed = 1.0;
     pthread_mutex_init(&loop->lock, NULL);
     pthread_cond_init(&loop->wake, NULL);
@@ -431,6 +471,7 @@ void loop_stop(fb_loop *loop)
         return;
     pthread_mutex_lock(&loop->lock);
     loop->quit = true;
+    cancel_raise(&loop->cancel); /* whatever the loop is doing, it ends now */
     pthread_cond_signal(&loop->wake);
     pthread_mutex_unlock(&loop->lock);
     pthread_join(loop->thread, NULL);
@@ -449,6 +490,15 @@ void loop_stop(fb_loop *loop)
     pthread_mutex_destroy(&loop->lock);
     pthread_cond_destroy(&loop->wake);
     free(loop);
+}
+
+bool loop_cancel(fb_loop *loop)
+{
+    double since = atomic_load(&loop->busy_since);
+    if (since == 0.0 || wall_now() - since < CANCEL_AFTER_S)
+        return false;
+    cancel_raise(&loop->cancel);
+    return true;
 }
 
 void loop_submit(fb_loop *loop, const char *line, bool interactive)

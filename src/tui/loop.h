@@ -42,6 +42,11 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err)
 /* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
 void loop_stop(fb_loop *loop);
 
+/* Cancels the loop's work in progress if it has run for more than a moment (a long `run`,
+ * `sweep` or scene line, or a slow slice); the loop then pauses and says what was kept.
+ * Returns false, doing nothing, when the loop is idle or only at a quick slice. */
+bool loop_cancel(fb_loop *loop);
+
 /* Queues a command line; `interactive` marks a user's live change for the record. */
 void loop_submit(fb_loop *loop, const char *line, bool interactive);
 

@@ -71,7 +71,7 @@ static void on_signal(int sig)
     else if (sig == SIGWINCH)
         got_resize = 1;
     else
-        got_terminate = 1;
+        got_terminate = sig;
     char byte = 1;
     ssize_t n = write(signal_pipe[1], &byte, 1);
     (void)n;
@@ -442,6 +442,10 @@ static void handle_key(screen *sc, int key)
     case KEY_RESIZE:
         layout(sc);
         break;
+    case 27:
+        if (loop_cancel(sc->loop))
+            say(sc, false, "cancelling the work in progress...");
+        break;
     default:
         knob(sc, key);
         break;
@@ -517,6 +521,9 @@ static void handle_signals(screen *sc)
     double now = wall_now();
     if (cmdline_active()) {
         cmdline_cancel();
+    } else if (loop_cancel(sc->loop)) {
+        say(sc, false, "cancelling the work in progress...");
+        now = 0.0; /* this Ctrl-C was the cancel: the next one pauses, not quits */
     } else if (now - sc->interrupt_at < CONFIRM_S) {
         sc->quit = true;
     } else {
@@ -682,6 +689,8 @@ int tui_run(const fb_options *opts)
         rc = 2;
     }
     loop_stop(sc->loop);
+    if (got_terminate && rc == 0)
+        rc = 128 + got_terminate; /* as a shell reports a program that SIGTERM or SIGHUP ended */
     if (sc->frame_log)
         fclose(sc->frame_log);
     plot_free(&sc->plot);

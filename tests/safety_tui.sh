@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The workbench always stops when asked, in tmux: q, SIGTERM and SIGHUP end it within a
+# generous 2 s whatever the loop is doing (a sweep of long runs, a tiny fixed step), with the
+# exit status a shell expects; Ctrl-C and Esc cancel the work in progress and keep it running.
+# Prints TAP. Usage: safety_tui.sh FINGERBENCH
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+bin=$(readlink -f "$1")
+work=$(mktemp -d)
+. "$here/tmux.sh"
+now_ms() { date +%s%3N; }
+pid_of() { pgrep -f "^$bin\$" | head -1; }
+SWEEP='sweep thickness 0.3mm 0.6mm step 0.01mm run 2000s'
+
+# busy COMMAND: a fresh workbench, stuck in COMMAND for a second.
+busy() {
+    start 80 24 TERM=xterm-256color
+    wait_for "q quit"
+    T send-keys -t fb ':' "$1" Enter
+    sleep 1
+}
+# ended_by NAME STATUS ACTION...: ACTION ends it within 2 s with STATUS, nothing left running.
+ended_by() {
+    local name=$1 want=$2 start_ms
+    shift 2
+    start_ms=$(now_ms)
+    "$@"
+    for _ in $(seq 40); do [ -s "$work/status" ] && break; sleep 0.05; done
+    local took=$(($(now_ms) - start_ms)) got
+    got=$(cat "$work/status" 2>/dev/null)
+    check "$name (status $got after $took ms)" \
+        '[ "$got" = "$want" ] && [ "$took" -lt 2000 ] && ! alive'
+}
+quit_keys() { T send-keys -t fb q; sleep 0.1; T send-keys -t fb q; }
+signal() { kill -"$1" "$(pid_of)"; }
+
+busy "$SWEEP"
+ended_by "q ends a sweep of long runs" 0 quit_keys
+busy "set hfixed 1e-9"
+ended_by "q ends a run with a tiny fixed step" 0 quit_keys
+busy "$SWEEP"
+ended_by "SIGTERM ends it during a sweep" 143 signal TERM
+busy "$SWEEP"
+ended_by "SIGHUP (an SSH drop) during a sweep leaves nothing running" 129 signal HUP
+
+busy "$SWEEP"
+T send-keys -t fb C-c
+check "Ctrl-C cancels a sweep and says what was kept" 'wait_for "cancelled" && alive'
+T send-keys -t fb ':' 'echo still here' Enter
+check "and the workbench goes on" 'wait_for "still here"'
+T send-keys -t fb ':' "$SWEEP" Enter
+sleep 1
+T send-keys -t fb Escape
+sleep 0.5
+T send-keys -t fb ':' 'echo after escape' Enter
+check "Esc cancels one too" 'wait_for "after escape" && alive'
+ended_by "and it quits" 0 quit_keys
+finish
