@@ -1,6 +1,7 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
 #include "headless.h"
 #include "options.h"
+#include "tui/theme_choice.h"
 #include "tui/tui.h"
 
 #include <stdio.h>
@@ -26,6 +27,8 @@ static void usage(FILE *out)
             "  --quiet         print only failed expectations and errors\n"
             "  --no-color      draw without colour (so does NO_COLOR in the environment)\n"
             "  --ascii         draw with ASCII only, no braille or line drawing\n"
+            "  --theme NAME    dark, light (nothing drawn in white) or mono; the default\n"
+            "                  follows COLORFGBG, and is mono under NO_COLOR\n"
             "  --help, --version\n"
             "\n"
             "Inside, `help` lists the commands; scenes are files of the same commands.\n");
@@ -62,11 +65,20 @@ static int parse_options(int argc, char **argv, fb_options *o)
             o->no_color = true;
         else if (strcmp(a, "--ascii") == 0)
             o->ascii = true;
-        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0) && i + 1 >= argc) {
+        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0) &&
+                 i + 1 >= argc) {
             fprintf(stderr, "fingerbench: %s needs a value\n", a);
             return -1;
         } else if (strcmp(a, "--csv") == 0)
             o->csv_path = argv[++i];
+        else if (strcmp(a, "--theme") == 0) {
+            o->theme = argv[++i];
+            if (theme_by_name(o->theme) < 0) {
+                fprintf(stderr, "fingerbench: --theme '%s': the themes are dark, light, mono\n",
+                        o->theme);
+                return -1;
+            }
+        }
         else if (strcmp(a, "-c") == 0) {
             if (add_input(o, argv[++i], true))
                 return -1;

@@ -51,8 +51,10 @@ default_scene_c = custom_target('default_scene',
 loop_source = files('tui/loop.c')
 
 tui_sources = files(
+  'tui/theme_choice.c',
   'tui/theme.c',
   'tui/canvas.c',
+  'tui/figure_fit.c',
   'tui/history.c',
   'tui/plot.c',
   'tui/figure.c',

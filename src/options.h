@@ -16,6 +16,7 @@ typedef struct fb_input_item {
 typedef struct fb_options {
     bool headless, quiet, no_color, ascii;
     const char *csv_path;
+    const char *theme; /* dark, light, mono; NULL: from COLORFGBG and NO_COLOR */
     fb_input_item inputs[FB_MAX_INPUTS];
     int input_count;
 } fb_options;

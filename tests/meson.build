@@ -11,6 +11,12 @@ foreach name : unit_tests
   test(name, exe, timeout : 120)
 endforeach
 
+# The workbench's curses-free drawing decisions (figure zoom, themes).
+view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c')
+test('view', executable('test_view', 'test_view.c', view_sources,
+  include_directories : include_directories('../src/tui'),
+  link_with : helpers, dependencies : [fb_dep, cmocka_dep]), timeout : 120)
+
 # The stepping loop, and the same under ThreadSanitizer (library sources compiled in, so
 # that every access is instrumented).
 loop_test_sources = ['test_loop.c', 'helpers.c', model_sources, loop_source]
@@ -32,6 +38,11 @@ endif
 tmux = find_program('tmux', required : false)
 if tmux.found()
   test('tui', find_program('tui_test.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 240, is_parallel : false)
+endif
+
+if tmux.found()
+  test('tui_view', find_program('tui_view_test.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 240, is_parallel : false)
 endif
 

@@ -10,16 +10,18 @@ T -f /dev/null new-session -d -s keep "sleep 600"
 screen() { T capture-pane -p -t fb 2>/dev/null; }
 dump() { screen; }
 
-# start W H [-u VAR]... [VAR=VALUE]...: the workbench in session fb; its exit status and the
-# terminal's modes afterwards land in $work/status and $work/stty.
+# start W H [-u VAR]... [VAR=VALUE]... [-- ARG...]: the workbench in session fb; its exit
+# status and the terminal's modes afterwards land in $work/status and $work/stty.
 start() {
-    local w=$1 h=$2 unset=""
+    local w=$1 h=$2 unset="" vars="" args=""
     shift 2
     while [ "${1:-}" = -u ]; do unset="$unset -u $2"; shift 2; done
+    while [ $# -gt 0 ] && [ "$1" != -- ]; do vars="$vars $1"; shift; done
+    [ "${1:-}" = -- ] && shift && args="$*"
     rm -f "$work/status" "$work/stty" "$work/frames"
     T kill-session -t fb 2>/dev/null
     T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
-        "env $unset HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $* $bin; \
+        "env $unset HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $vars $bin $args; \
          rc=\$?; stty -a > $work/stty; echo \$rc > $work/status; sleep 60"
 }
 

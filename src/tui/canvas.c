@@ -13,14 +13,15 @@ int canvas_resize(fb_canvas *c, int cols, int rows, bool braille)
     if (cols < 1 || rows < 1)
         cols = rows = 1;
     size_t n = (size_t)cols * (size_t)rows;
-    uint8_t *bits = calloc(n, 1), *ink = calloc(n, 1);
-    if (!bits || !ink) {
+    uint8_t *bits = calloc(n, 1), *ink = calloc(n, 1), *mark = calloc(n, 1);
+    if (!bits || !ink || !mark) {
         free(bits);
         free(ink);
+        free(mark);
         return -1;
     }
     canvas_free(c);
-    *c = (fb_canvas){cols, rows, braille, bits, ink};
+    *c = (fb_canvas){cols, rows, braille, bits, ink, mark};
     return 0;
 }
 
@@ -28,6 +29,7 @@ void canvas_free(fb_canvas *c)
 {
     free(c->bits);
     free(c->ink);
+    free(c->mark);
     memset(c, 0, sizeof *c);
 }
 
@@ -36,6 +38,7 @@ void canvas_clear(fb_canvas *c)
     size_t n = (size_t)c->cols * (size_t)c->rows;
     memset(c->bits, 0, n);
     memset(c->ink, 0, n);
+    memset(c->mark, 0, n);
 }
 
 int canvas_width(const fb_canvas *c)
@@ -60,10 +63,30 @@ void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink)
 
 void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink)
 {
+    canvas_stroke(c, x0, y0, x1, y1, ink, STROKE_THIN);
+}
+
+/* One step of a stroke: a heavy one doubles each dot across the line's main direction. */
+static void stroke_dot(fb_canvas *c, int x, int y, uint8_t ink, fb_stroke style, bool steep,
+                       int step)
+{
+    if (style == STROKE_DOTTED && step % 2)
+        return;
+    canvas_dot(c, x, y, ink);
+    if (style == STROKE_HEAVY)
+        canvas_dot(c, x + (steep ? 1 : 0), y + (steep ? 0 : 1), ink);
+}
+
+void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb_stroke style)
+{
+    /* One glyph a cell cannot show weight; a dotted line there skips every other cell. */
+    if (!c->braille && style == STROKE_HEAVY)
+        style = STROKE_THIN;
+    bool steep = abs(y1 - y0) > abs(x1 - x0);
     int dx = abs(x1 - x0), dy = -abs(y1 - y0);
     int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, e = dx + dy;
     for (int guard = 0; guard < 100000; guard++) {
-        canvas_dot(c, x0, y0, ink);
+        stroke_dot(c, x0, y0, ink, style, steep, guard);
         if (x0 == x1 && y0 == y1)
             return;
         int e2 = 2 * e;
@@ -76,6 +99,15 @@ void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink)
             y0 += sy;
         }
     }
+}
+
+void canvas_mark(fb_canvas *c, int x, int y, uint8_t ink)
+{
+    if (x < 0 || y < 0 || x >= canvas_width(c) || y >= canvas_height(c))
+        return;
+    canvas_dot(c, x, y, ink);
+    int col = c->braille ? x / 2 : x, row = c->braille ? y / 4 : y;
+    c->mark[(size_t)row * (size_t)c->cols + (size_t)col] = 1;
 }
 
 static attr_t ink_attr(const fb_inks *inks, uint8_t ink)
@@ -103,6 +135,8 @@ void canvas_render(const fb_canvas *c, void *window, int top, int left, const fb
             short pair = ink_pair(inks, c->ink[i]);
             if (c->braille) {
                 wchar_t glyph[2] = {(wchar_t)(0x2800 + c->bits[i]), 0};
+                if (c->mark[i] && inks->marks && inks->marks[c->ink[i]])
+                    glyph[0] = inks->marks[c->ink[i]];
                 cchar_t cell;
                 setcchar(&cell, glyph, a, pair, NULL);
                 wadd_wch(w, &cell);

@@ -5,12 +5,14 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+#include <wchar.h>
 
 typedef struct fb_canvas {
     int cols, rows;
     bool braille;
     uint8_t *bits; /* per cell: braille dot bits, or non-zero for "set" */
     uint8_t *ink;  /* per cell: the ink (series) last drawn there */
+    uint8_t *mark; /* per cell: non-zero where a mark glyph replaces the dots */
 } fb_canvas;
 
 /* Glyphs and colour pairs per ink, given by the caller when drawing. */
@@ -18,7 +20,11 @@ typedef struct fb_inks {
     const char *ascii;  /* one glyph per ink for ASCII drawing; index 0 unused */
     const short *pairs; /* colour pair per ink, or NULL without colour */
     const int *attrs;   /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
+    const wchar_t *marks; /* a mark's glyph per ink when drawing braille, or NULL */
 } fb_inks;
+
+/* How a line is drawn: one dot wide, two dots wide (heavier), or every other dot. */
+typedef enum fb_stroke { STROKE_THIN, STROKE_HEAVY, STROKE_DOTTED } fb_stroke;
 
 int canvas_resize(fb_canvas *c, int cols, int rows, bool braille);
 void canvas_free(fb_canvas *c);
@@ -29,6 +35,10 @@ int canvas_height(const fb_canvas *c); /* in dots, 0 at the top */
 
 void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink);
 void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink);
+void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb_stroke style);
+
+/* A mark (a joint, a stop): the whole cell holding dot (x, y) shows the ink's mark glyph. */
+void canvas_mark(fb_canvas *c, int x, int y, uint8_t ink);
 
 /* Draws every cell (blank ones as spaces) at (top, left) of the window. */
 void canvas_render(const fb_canvas *c, void *window, int top, int left, const fb_inks *inks);

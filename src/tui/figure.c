@@ -3,127 +3,153 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
-enum { TRAIL_SAMPLES = 300, TRAIL_STRIDE = 6 };
+enum { TRAIL_SAMPLES = 300, TRAIL_STRIDE = 6, ZOOM_TRAIL_SAMPLES = 100 };
 
-/* Maps millimetres to dots. Braille dots are square; a plain cell is about twice as tall as
- * it is wide, so x counts double there. */
-typedef struct view {
-    double cx, cy, scale, aspect;
-} view;
+static const double BASE_HALF_MM = 4.0, BASE_BACK_MM = 1.5;
 
-/* Fits the box the finger can reach, in its own frame from half a reach behind the base to a
- * reach ahead (flexion curls it towards +y), turned by phi0; the scale then never changes
- * while it moves. */
-static view fit(const fb_canvas *c, double reach_mm, double phi0)
+typedef struct pose {
+    double joint[4][2];     /* base (MCP), PIP, DIP, fingertip, mm */
+    double tendon[3][2][2]; /* per link: its two ends, offset e to the flexion side */
+    double base[2][2];      /* the wall behind the MCP joint */
+} pose;
+
+static pose pose_of(const fb_sample *s, const fb_config *cfg)
 {
-    const double lo = -0.5 * reach_mm, hi = 1.05 * reach_mm;
-    const double corners[4][2] = {{lo, lo}, {lo, hi}, {hi, lo}, {hi, hi}};
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (int i = 0; i < 4; i++) {
-        double x = corners[i][0] * cos(phi0) - corners[i][1] * sin(phi0);
-        double y = corners[i][0] * sin(phi0) + corners[i][1] * cos(phi0);
-        x0 = fmin(x0, x);
-        x1 = fmax(x1, x);
-        y0 = fmin(y0, y);
-        y1 = fmax(y1, y);
-    }
-    view v;
-    v.aspect = c->braille ? 1.0 : 2.0;
-    double w = canvas_width(c), h = canvas_height(c);
-    v.scale = fmin((h - 1) / (y1 - y0), (w - 1) / ((x1 - x0) * v.aspect));
-    v.cx = (w - (x1 - x0) * v.scale * v.aspect) / 2.0 - x0 * v.scale * v.aspect;
-    v.cy = (h - (y1 - y0) * v.scale) / 2.0 + y1 * v.scale;
-    return v;
-}
-
-static int dot_x(const view *v, double x_mm)
-{
-    return (int)lround(v->cx + x_mm * v->scale * v->aspect);
-}
-
-static int dot_y(const view *v, double y_mm)
-{
-    return (int)lround(v->cy - y_mm * v->scale);
-}
-
-static void segment(fb_canvas *c, const view *v, const double a[2], const double b[2], int ink)
-{
-    canvas_line(c, dot_x(v, a[0]), dot_y(v, a[1]), dot_x(v, b[0]), dot_y(v, b[1]), (uint8_t)ink);
-}
-
-static void blob(fb_canvas *c, const view *v, const double p[2], int ink)
-{
-    int x = dot_x(v, p[0]), y = dot_y(v, p[1]);
-    int r = c->braille ? 1 : 0;
-    for (int dy = -r; dy <= r; dy++)
-        for (int dx = -r; dx <= r; dx++)
-            canvas_dot(c, x + dx, y + dy, (uint8_t)ink);
-}
-
-/* The tendon runs along the flexion side of each link, offset e from it. */
-static void tendon(fb_canvas *c, const view *v, const fb_sample *s, double e_mm)
-{
+    pose p;
+    memcpy(p.joint, s->joint_mm, sizeof p.joint);
+    double e = cfg->offset_m * 1e3;
     for (int i = 0; i < 3; i++) {
         const double *a = s->joint_mm[i], *b = s->joint_mm[i + 1];
         double dx = b[0] - a[0], dy = b[1] - a[1], len = hypot(dx, dy);
-        if (len <= 0.0)
-            continue;
-        double nx = -dy / len * e_mm, ny = dx / len * e_mm;
-        double p[2] = {a[0] + nx, a[1] + ny}, q[2] = {b[0] + nx, b[1] + ny};
-        segment(c, v, p, q, INK_TENDON);
+        double nx = len > 0.0 ? -dy / len * e : 0.0, ny = len > 0.0 ? dx / len * e : 0.0;
+        double ends[2][2] = {{a[0] + nx, a[1] + ny}, {b[0] + nx, b[1] + ny}};
+        memcpy(p.tendon[i], ends, sizeof ends);
     }
+    double ux = cos(cfg->phi0_rad), uy = sin(cfg->phi0_rad);
+    double wall[2][2] = {
+        {-uy * BASE_HALF_MM - ux * BASE_BACK_MM, ux * BASE_HALF_MM - uy * BASE_BACK_MM},
+        {uy * BASE_HALF_MM - ux * BASE_BACK_MM, -ux * BASE_HALF_MM - uy * BASE_BACK_MM}};
+    memcpy(p.base, wall, sizeof wall);
+    return p;
 }
 
-static void trail(fb_canvas *c, const view *v, const fb_history *h)
+/* What the zoom must keep in view: the pose now and the fingertip's last second; older trail
+ * may fall off the edge rather than keep a finger that has curled up small. */
+static fb_box extent(const pose *p, const fb_history *h)
+{
+    fb_box b = box_empty();
+    for (int i = 0; i < 4; i++)
+        box_add(&b, p->joint[i][0], p->joint[i][1]);
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 2; k++)
+            box_add(&b, p->tendon[i][k][0], p->tendon[i][k][1]);
+    for (int k = 0; k < 2; k++)
+        box_add(&b, p->base[k][0], p->base[k][1]);
+    int first = h->count > ZOOM_TRAIL_SAMPLES ? h->count - ZOOM_TRAIL_SAMPLES : 0;
+    for (int i = first; i < h->count; i += TRAIL_STRIDE)
+        box_add(&b, history_at(h, i)->joint_mm[3][0], history_at(h, i)->joint_mm[3][1]);
+    return b;
+}
+
+static void segment(fb_canvas *c, const fb_figure_view *v, const double a[2], const double b[2],
+                    int ink, fb_stroke style)
+{
+    canvas_stroke(c, figure_dot_x(v, a[0]), figure_dot_y(v, a[1]), figure_dot_x(v, b[0]),
+                  figure_dot_y(v, b[1]), (uint8_t)ink, style);
+}
+
+static void trail(fb_canvas *c, const fb_figure_view *v, const fb_history *h)
 {
     int first = h->count > TRAIL_SAMPLES ? h->count - TRAIL_SAMPLES : 0;
     for (int i = first; i < h->count; i += TRAIL_STRIDE) {
         const fb_sample *s = history_at(h, i);
         int ink = i - first > TRAIL_SAMPLES / 2 ? INK_TRAIL_NEW : INK_TRAIL_OLD;
-        canvas_dot(c, dot_x(v, s->joint_mm[3][0]), dot_y(v, s->joint_mm[3][1]), (uint8_t)ink);
+        canvas_dot(c, figure_dot_x(v, s->joint_mm[3][0]), figure_dot_y(v, s->joint_mm[3][1]),
+                   (uint8_t)ink);
     }
 }
 
-static void base(fb_canvas *c, const view *v, double phi0)
+static void draw_pose(fb_canvas *c, const fb_figure_view *v, const pose *p, const fb_sample *s)
 {
-    /* A short wall across the base direction, behind the MCP joint. */
-    double ux = cos(phi0), uy = sin(phi0), half = 4.0;
-    double a[2] = {-uy * half - ux * 1.5, ux * half - uy * 1.5};
-    double b[2] = {uy * half - ux * 1.5, -ux * half - uy * 1.5};
-    segment(c, v, a, b, INK_BASE);
+    segment(c, v, p->base[0], p->base[1], INK_BASE, STROKE_HEAVY);
+    for (int i = 0; i < 3; i++)
+        segment(c, v, p->tendon[i][0], p->tendon[i][1], INK_TENDON, STROKE_DOTTED);
+    for (int i = 0; i < 3; i++)
+        segment(c, v, p->joint[i], p->joint[i + 1], INK_LINK, STROKE_HEAVY);
+    for (int i = 0; i < 3; i++)
+        canvas_mark(c, figure_dot_x(v, p->joint[i][0]), figure_dot_y(v, p->joint[i][1]),
+                    s->on_stop[i] ? INK_STOP : INK_JOINT);
 }
 
-void figure_draw(void *window, fb_canvas *canvas, const fb_status *st, const fb_history *h,
+/* The legend names each ink with the very glyph the pane draws it in: spaced out if it fits,
+ * else tight, and entries that still do not fit are left off from the end. */
+static void legend(WINDOW *w, int row, int cols, const fb_theme *theme)
+{
+    static const int INKS[] = {INK_JOINT, INK_STOP, INK_LINK, INK_TENDON, INK_TRAIL_NEW};
+    static const char *const NAMES[] = {"joint", "stop", "link", "tendon", "tip"};
+    enum { N = sizeof INKS / sizeof INKS[0] };
+    int wide = -2;
+    for (int i = 0; i < N; i++)
+        wide += theme_sample_width(theme, INKS[i]) + 1 + (int)strlen(NAMES[i]) + 2;
+    int inner = wide <= cols ? 1 : 0, outer = wide <= cols ? 2 : 1;
+    wmove(w, row, 0);
+    for (int i = 0, x = 0; i < N; i++) {
+        int width = theme_sample_width(theme, INKS[i]) + inner + (int)strlen(NAMES[i]);
+        if (x + width > cols)
+            break;
+        wattron(w, theme_attr(theme, INKS[i]));
+        mvwaddstr(w, row, x, theme_sample(theme, INKS[i]));
+        wattroff(w, theme_attr(theme, INKS[i]));
+        wprintw(w, "%*s%s", inner, "", NAMES[i]);
+        x += width + outer;
+    }
+}
+
+/* "q2 q3 on stop", or nothing. */
+static void stop_note(WINDOW *w, int cols, const fb_sample *s, const fb_theme *theme)
+{
+    char note[32] = "";
+    for (int i = 0; i < 3; i++)
+        if (s->on_stop[i])
+            snprintf(note + strlen(note), sizeof note - strlen(note), "q%d ", i + 1);
+    if (!note[0])
+        return;
+    strcat(note, "on stop");
+    int len = (int)strlen(note);
+    if (len + 8 > cols)
+        return;
+    wattron(w, theme_attr(theme, INK_STOP));
+    mvwaddstr(w, 0, cols - len, note);
+    wattroff(w, theme_attr(theme, INK_STOP));
+}
+
+void figure_draw(void *window, fb_figure *fig, const fb_status *st, const fb_history *h,
                  const fb_theme *theme)
 {
     WINDOW *w = window;
     int rows = getmaxy(w), cols = getmaxx(w);
     werase(w);
-    if (rows < 4 || cols < 8)
+    if (rows < 5 || cols < 8)
         return;
-    mvwprintw(w, 0, 0, "%.*s", cols, "finger");
-    if (canvas->cols != cols || canvas->rows != rows - 1 || canvas->braille != theme->unicode)
-        canvas_resize(canvas, cols, rows - 1, theme->unicode);
-    canvas_clear(canvas);
-    const fb_config *cfg = &st->cfg;
-    double reach = (cfg->length_m[0] + cfg->length_m[1] + cfg->length_m[2]) * 1e3;
-    view v = fit(canvas, reach, cfg->phi0_rad);
+    mvwaddnstr(w, 0, 0, "finger", cols);
+    fb_canvas *c = &fig->canvas;
+    if (c->cols != cols || c->rows != rows - 2 || c->braille != theme->braille)
+        canvas_resize(c, cols, rows - 2, theme->braille);
+    canvas_clear(c);
     const fb_sample *s = &st->now;
-    trail(canvas, &v, h);
-    base(canvas, &v, cfg->phi0_rad);
-    tendon(canvas, &v, s, cfg->offset_m * 1e3);
-    for (int i = 0; i < 3; i++)
-        segment(canvas, &v, s->joint_mm[i], s->joint_mm[i + 1], INK_LINK);
-    for (int i = 0; i < 3; i++)
-        blob(canvas, &v, s->joint_mm[i], s->on_stop[i] ? INK_STOP : INK_JOINT);
-    canvas_render(canvas, w, 1, 0, &theme->inks);
-    int stops = 0;
-    for (int i = 0; i < 3; i++)
-        stops += s->on_stop[i] != 0;
-    if (stops && cols > 20) {
-        wattron(w, theme_attr(theme, INK_STOP));
-        mvwprintw(w, 0, cols - 14, "%d on a stop", stops);
-        wattroff(w, theme_attr(theme, INK_STOP));
-    }
+    pose p = pose_of(s, &st->cfg);
+    fb_box box = extent(&p, h);
+    figure_view_follow(&fig->view, &box, canvas_width(c), canvas_height(c), c->braille ? 1.0 : 2.0);
+    trail(c, &fig->view, h);
+    draw_pose(c, &fig->view, &p, s);
+    canvas_render(c, w, 1, 0, &theme->inks);
+    legend(w, rows - 1, cols, theme);
+    stop_note(w, cols, s, theme);
+}
+
+void figure_free(fb_figure *fig)
+{
+    canvas_free(&fig->canvas);
 }

@@ -150,13 +150,12 @@ static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool 
     int x = (int)strlen(m->title) + 2;
     for (int k = 0; k < m->series && x + 6 < width; k++) {
         wattron(w, theme_attr(theme, INK_SERIES1 + k));
-        mvwprintw(w, 0, x, "%c%s", theme->color ? '-' : theme->inks.ascii[INK_SERIES1 + k],
-                  m->names[k]);
+        mvwprintw(w, 0, x, "%s%s", theme_sample(theme, INK_SERIES1 + k), m->names[k]);
         wattroff(w, theme_attr(theme, INK_SERIES1 + k));
-        x += (int)strlen(m->names[k]) + 3;
+        x += theme_sample_width(theme, INK_SERIES1 + k) + (int)strlen(m->names[k]) + 2;
     }
     if (ghost && x + 7 < width)
-        mvwprintw(w, 0, x, "%c ghost", theme->inks.ascii[INK_GHOST]);
+        mvwprintw(w, 0, x, "%s ghost", theme_sample(theme, INK_PIN1));
     mvwprintw(w, 0, width - 11 > x + 8 ? width - 11 : width, "[Tab] next");
 }
 
@@ -188,7 +187,7 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_history *
     werase(w);
     if (rows < 5 || width < AXIS_WIDTH + 10)
         return;
-    bool braille = theme->unicode && theme->color;
+    bool braille = theme->braille;
     if (p->canvas.cols != width - AXIS_WIDTH || p->canvas.rows != rows - 2 ||
         p->canvas.braille != braille)
         canvas_resize(&p->canvas, width - AXIS_WIDTH, rows - 2, braille);
@@ -197,7 +196,7 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_history *
     canvas_clear(&p->canvas);
     if (ghost && ghost->count)
         for (int k = 0; k < MODES[p->mode].series; k++)
-            plot_series(p, ghost, k, INK_GHOST);
+            plot_series(p, ghost, k, INK_PIN1);
     for (int k = 0; k < MODES[p->mode].series; k++)
         plot_series(p, h, k, (uint8_t)(INK_SERIES1 + k));
     draw_title(p, w, theme, ghost && ghost->count, width);

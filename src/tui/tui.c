@@ -39,7 +39,7 @@ typedef struct screen {
     WINDOW *plot_w, *figure_w, *panel_w, *message_w, *command_w, *keys_w, *overlay_w;
     bool wide, too_small;
     fb_plot plot;
-    fb_canvas figure_canvas;
+    fb_figure figure;
     fb_history history, ghost;
     uint64_t cursor;
     fb_status status;
@@ -171,7 +171,8 @@ static void layout(screen *sc)
         sc->panel_w = newwin(bottom - figure_rows, right, figure_rows, cols - right);
     } else {
         int panel_rows = 3, top = bottom - panel_rows;
-        int figure_cols = cols / 3 > 22 ? cols / 3 : 22;
+        /* The finger needs 30 columns to be seen from the back of a room. */
+        int figure_cols = cols * 3 / 7 > 26 ? cols * 3 / 7 : 26;
         sc->plot_w = newwin(top, cols - figure_cols - 1, 0, 0);
         sc->figure_w = newwin(top, figure_cols, 0, cols - figure_cols);
         sc->panel_w = newwin(panel_rows, cols, top, 0);
@@ -241,7 +242,7 @@ static void draw_frame(screen *sc)
             wnoutrefresh(sc->overlay_w);
         } else {
             plot_draw(&sc->plot, sc->plot_w, &sc->history, &sc->ghost, &sc->theme);
-            figure_draw(sc->figure_w, &sc->figure_canvas, &sc->status, &sc->history, &sc->theme);
+            figure_draw(sc->figure_w, &sc->figure, &sc->status, &sc->history, &sc->theme);
         }
         for (int i = 0; i < shown; i++)
             wnoutrefresh(order[i]);
@@ -622,10 +623,12 @@ static int start_curses(screen *sc, const fb_options *opts)
      * with strace); once endwin and refresh have run it flushes only at the end of doupdate. */
     endwin();
     refresh();
-    bool utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
     const char *no_color = getenv("NO_COLOR");
-    bool color = !opts->no_color && !(no_color && *no_color);
-    theme_init(&sc->theme, color, utf8 && !opts->ascii);
+    int name = opts->theme ? theme_by_name(opts->theme)
+                           : (int)theme_default(getenv("COLORFGBG"),
+                                                opts->no_color || (no_color && *no_color));
+    theme_init(&sc->theme, (fb_theme_name)name,
+               theme_unicode_ok(nl_langinfo(CODESET), getenv("TERM"), opts->ascii));
     layout(sc);
     return 0;
 }
@@ -694,7 +697,7 @@ int tui_run(const fb_options *opts)
     if (sc->frame_log)
         fclose(sc->frame_log);
     plot_free(&sc->plot);
-    canvas_free(&sc->figure_canvas);
+    figure_free(&sc->figure);
     history_free(&sc->history);
     history_free(&sc->ghost);
     free(sc);
