@@ -9,23 +9,19 @@ static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!";
 
 /* -1 is the terminal's own foreground: links and base then show on any background. */
 static const short PALETTE[2][INK_COUNT] = {
-    [THEME_DARK] =
-        {
-            [INK_SERIES1] = COLOR_GREEN,    [INK_SERIES2] = COLOR_YELLOW, [INK_SERIES3] = COLOR_CYAN,
-            [INK_PIN1] = -1,                [INK_PIN2] = COLOR_BLUE,      [INK_PIN3] = COLOR_MAGENTA,
-            [INK_PIN4] = COLOR_RED,         [INK_LINK] = -1,              [INK_JOINT] = COLOR_YELLOW,
-            [INK_STOP] = COLOR_RED,         [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
-            [INK_TRAIL_OLD] = COLOR_BLUE,   [INK_BASE] = -1,              [INK_ERROR] = COLOR_RED,
-        },
+    [THEME_DARK] = {[INK_SERIES1] = COLOR_GREEN, [INK_SERIES2] = COLOR_YELLOW,
+                    [INK_SERIES3] = COLOR_CYAN, [INK_PIN1] = -1, [INK_PIN2] = COLOR_BLUE,
+                    [INK_PIN3] = COLOR_MAGENTA, [INK_PIN4] = COLOR_RED, [INK_LINK] = -1,
+                    [INK_JOINT] = COLOR_YELLOW, [INK_STOP] = COLOR_RED,
+                    [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
+                    [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED},
     /* On white, yellow and cyan are hard to see and white is invisible. */
-    [THEME_LIGHT] =
-        {
-            [INK_SERIES1] = COLOR_BLUE,     [INK_SERIES2] = COLOR_RED,    [INK_SERIES3] = COLOR_GREEN,
-            [INK_PIN1] = -1,                [INK_PIN2] = COLOR_MAGENTA,   [INK_PIN3] = COLOR_CYAN,
-            [INK_PIN4] = COLOR_YELLOW,      [INK_LINK] = -1,              [INK_JOINT] = COLOR_BLUE,
-            [INK_STOP] = COLOR_RED,         [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_GREEN,
-            [INK_TRAIL_OLD] = COLOR_CYAN,   [INK_BASE] = -1,              [INK_ERROR] = COLOR_RED,
-        },
+    [THEME_LIGHT] = {[INK_SERIES1] = COLOR_BLUE, [INK_SERIES2] = COLOR_RED,
+                     [INK_SERIES3] = COLOR_GREEN, [INK_PIN1] = -1, [INK_PIN2] = COLOR_MAGENTA,
+                     [INK_PIN3] = COLOR_CYAN, [INK_PIN4] = COLOR_YELLOW, [INK_LINK] = -1,
+                     [INK_JOINT] = COLOR_BLUE, [INK_STOP] = COLOR_RED,
+                     [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_GREEN,
+                     [INK_TRAIL_OLD] = COLOR_CYAN, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED},
 };
 
 static void set_attrs(fb_theme *t)
