@@ -8,6 +8,8 @@ model_sources = files(
   'model/schedule.c',
   'model/config.c',
   'model/finger.c',
+  'model/dynamics.c',
+  'model/rosenbrock.c',
   'model/summary.c',
   'model/sim.c',
   'lang/units.c',

@@ -96,6 +96,6 @@ run "a CSV to a full disk" 2 "csv /dev/full: No space left on device" --csv /dev
 line "preset physical" "set stepper rk4" "set hfixed 10ms" "power 3.4" "run 10s"
 run "a blow-up stops with the last good state, not a crash" 2 \
     "s.scene:5:1: the solver stopped at t = [0-9.e-]+ s: .*; the last good state is kept" s.scene
-line "preset physical" "set maxsteps 1000" "power 3.4" "run 5s"
+line "preset physical" "set stepper rkf45" "set maxsteps 1000" "power 3.4" "run 5s"
 run "too stiff for the stepper: said, with advice" 2 "too stiff for it \(try .set stepper msbdf." s.scene
 finish

@@ -140,6 +140,7 @@ static void steppers_agree_to_a_ten_thousandth_degree(void **state)
     assert_true(trace_difference(FB_STEPPER_RKF45, 1e-8) < 1e-4);
     assert_true(trace_difference(FB_STEPPER_RKCK, 1e-8) < 1e-4);
     assert_true(trace_difference(FB_STEPPER_MSBDF, 1e-8) < 1e-3);
+    assert_true(trace_difference(FB_STEPPER_RODAS4, 1e-5) < 1e-5);
 }
 
 static void grid_and_right_continuity(void **state)
@@ -170,9 +171,11 @@ static void live_change_keeps_state(void **state)
     assert_int_equal(sim_configure(sim, &cfg, &err), 0);
     sim_sample_now(sim, &after);
     assert_near(after.t, 10.0, 0.0);
+    /* Kept to the solver's accuracy: with dense output the state before the change is the
+     * step's interpolant, the one after it the step taken again to exactly 10 s. */
     for (int i = 0; i < 3; i++)
-        assert_near(after.q_deg[i], before.q_deg[i], 0.0);
-    assert_near(after.force, before.force, 0.0);
+        assert_near(after.q_deg[i], before.q_deg[i], 1e-6);
+    assert_near(after.force, before.force, 1e-9);
     assert_int_equal(sim_advance_to(sim, 40.0, &err), 0);
     sim_sample_now(sim, &after);
     assert_true(after.q_deg[0] < before.q_deg[0]); /* stiffer now */
@@ -207,6 +210,83 @@ static void slices_match_one_advance(void **state)
     sim_destroy(sliced);
 }
 
+typedef struct recorder {
+    fb_sample rows[700];
+    int n;
+} recorder;
+
+static void record_sample(const fb_sample *s, void *user)
+{
+    recorder *r = user;
+    if (r->n < 700)
+        r->rows[r->n++] = *s;
+}
+
+/* With dense output, where the caller pauses is not a stop of the integrator: a run sliced at
+ * odd times gives the very same samples as one advance. */
+static void dense_output_makes_slicing_invisible(void **state)
+{
+    (void)state;
+    static recorder whole, sliced;
+    whole.n = sliced.n = 0;
+    fb_config cfg;
+    config_defaults(&cfg);
+    cfg.stepper = FB_STEPPER_RODAS4;
+    cfg.rtol = 1e-5;
+    fb_error err;
+    fb_sim *a = sim_create(&cfg, &err), *b = sim_create(&cfg, &err);
+    sim_set_sink(a, record_sample, &whole);
+    sim_set_sink(b, record_sample, &sliced);
+    fb_schedule on = schedule_constant(3.4);
+    assert_int_equal(sim_set_input(a, FB_INPUT_POWER, &on, &err), 0);
+    assert_int_equal(sim_set_input(b, FB_INPUT_POWER, &on, &err), 0);
+    assert_int_equal(sim_advance_to(a, 6.0, &err), 0);
+    for (int i = 1; i <= 180; i++)
+        assert_int_equal(sim_advance_to(b, i / 30.0, &err), 0);
+    print_message("%lu steps for 600 samples\n", sim_stats(a).steps);
+    assert_int_equal(whole.n, 600);
+    assert_int_equal(sliced.n, 600);
+    assert_memory_equal(whole.rows, sliced.rows, sizeof(fb_sample) * 600);
+    assert_true(sim_stats(a).steps < 300); /* half as many steps as samples, or fewer */
+    sim_destroy(a);
+    sim_destroy(b);
+}
+
+static double every_tenth_second(double after, void *user)
+{
+    ++*(int *)user;
+    return (floor(after * 10.0 + 1e-9) + 1.0) / 10.0;
+}
+
+/* Extra stop times (a controller's, say) are landed on and change the trace only within the
+ * tolerance. */
+static void extra_stop_times_are_landed_on(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    cfg.stepper = FB_STEPPER_RODAS4;
+    cfg.rtol = 1e-5;
+    fb_sim *free_run = run_constant(&cfg, FB_INPUT_POWER, 3.4, 5.0);
+    fb_error err;
+    fb_sim *stopped = sim_create(&cfg, &err);
+    int asked = 0;
+    sim_set_stop_times(stopped, every_tenth_second, &asked);
+    fb_schedule on = schedule_constant(3.4);
+    assert_int_equal(sim_set_input(stopped, FB_INPUT_POWER, &on, &err), 0);
+    assert_int_equal(sim_advance_to(stopped, 5.0, &err), 0);
+    assert_true(asked >= 50);
+    assert_true(sim_stats(stopped).steps >= 50);
+    assert_true(sim_stats(free_run).steps < sim_stats(stopped).steps);
+    fb_sample a, b;
+    sim_sample_now(free_run, &a);
+    sim_sample_now(stopped, &b);
+    for (int i = 0; i < 3; i++)
+        assert_near(a.q_deg[i], b.q_deg[i], 1e-5);
+    sim_destroy(free_run);
+    sim_destroy(stopped);
+}
+
 static void blow_up_is_reported_and_last_state_kept(void **state)
 {
     (void)state;
@@ -235,6 +315,7 @@ static void stiff_preset_on_explicit_stepper_is_refused_with_advice(void **state
     fb_config cfg;
     config_defaults(&cfg);
     config_apply_preset(&cfg, FB_PRESET_PHYSICAL);
+    cfg.stepper = FB_STEPPER_RKF45;
     cfg.max_steps_per_s = 1e3;
     fb_error err;
     fb_sim *sim = sim_create(&cfg, &err);
@@ -244,13 +325,16 @@ static void stiff_preset_on_explicit_stepper_is_refused_with_advice(void **state
     assert_non_null(strstr(err.msg, "too stiff"));
     assert_non_null(strstr(err.msg, "msbdf"));
     sim_destroy(sim);
-    /* The implicit stepper copes with the same preset. */
-    cfg.stepper = FB_STEPPER_MSBDF;
-    sim = run_constant(&cfg, FB_INPUT_POWER, 3.4, 5.0);
-    fb_sample s;
-    sim_sample_now(sim, &s);
-    assert_true(s.q_deg[0] > 0.0);
-    sim_destroy(sim);
+    /* The implicit and Rosenbrock steppers cope with the same preset. */
+    const fb_stepper stiff[2] = {FB_STEPPER_MSBDF, FB_STEPPER_RODAS4};
+    for (int k = 0; k < 2; k++) {
+        cfg.stepper = stiff[k];
+        sim = run_constant(&cfg, FB_INPUT_POWER, 3.4, 5.0);
+        fb_sample s;
+        sim_sample_now(sim, &s);
+        assert_true(s.q_deg[0] > 0.0);
+        sim_destroy(sim);
+    }
 }
 
 static void non_finite_state_is_refused(void **state)
@@ -277,6 +361,8 @@ int main(void)
         cmocka_unit_test(grid_and_right_continuity),
         cmocka_unit_test(live_change_keeps_state),
         cmocka_unit_test(slices_match_one_advance),
+        cmocka_unit_test(dense_output_makes_slicing_invisible),
+        cmocka_unit_test(extra_stop_times_are_landed_on),
         cmocka_unit_test(blow_up_is_reported_and_last_state_kept),
         cmocka_unit_test(stiff_preset_on_explicit_stepper_is_refused_with_advice),
         cmocka_unit_test(non_finite_state_is_refused),

@@ -21,6 +21,7 @@ typedef enum fb_stepper {
     FB_STEPPER_MSBDF,
     FB_STEPPER_RK4IMP,
     FB_STEPPER_BSIMP,
+    FB_STEPPER_RODAS4, /* ours (rosenbrock.h), with dense output */
     FB_STEPPER_COUNT
 } fb_stepper;
 

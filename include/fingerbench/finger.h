@@ -53,6 +53,18 @@ fb_stop_state finger_stop_state(const fb_finger *f, const double q[3]);
 int finger_acceleration(const fb_finger *f, const fb_stop_state *stops, const double q[3],
                         const double qd[3], const double tau[3], double qdd[3]);
 
+/* qddot and its partial derivatives under fixed stop sides: [i][k] = d qdd_i / d q_k (and / d
+ * qdot_k), and d qdd / d F_t, D^-1 times the joint torques per newton of tendon force. */
+typedef struct fb_accel_partials {
+    double qdd[3];
+    double by_q[3][3];
+    double by_qd[3][3];
+    double by_force[3];
+} fb_accel_partials;
+
+int finger_acceleration_partials(const fb_finger *f, const fb_stop_state *stops, const double q[3],
+                                 const double qd[3], const double tau[3], fb_accel_partials *out);
+
 /* 1/2 qd^T D qd + P_g + 1/2 sum K q^2 (+ stop springs where a joint is past a stop). */
 double finger_energy(const fb_finger *f, const double q[3], const double qd[3]);
 

@@ -61,6 +61,8 @@ void schedule_free(fb_schedule *s);
 /* The piece that holds t; inputs are right-continuous, so t on an edge gets the later piece. */
 fb_piece schedule_piece_at(const fb_schedule *s, double t);
 double piece_value(const fb_piece *p, double t);
+/* d value / dt within the piece. */
+double piece_rate(const fb_piece *p, double t);
 double schedule_value(const fb_schedule *s, double t);
 
 /* Writes the schedule in the command language's words, e.g. "pwm 3.4 period 2 duty 40%";

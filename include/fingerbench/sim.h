@@ -16,10 +16,11 @@ typedef enum fb_input_mode { FB_INPUT_POWER, FB_INPUT_FORCE } fb_input_mode;
 
 typedef struct fb_sim_stats {
     unsigned long rhs_evals;
-    unsigned long steps;    /* accepted and rejected, as GSL's evolve counts them */
-    unsigned long rejected; /* of those, steps the error control refused and retried */
-    unsigned long restarts; /* stepper restarts at edges, events and changes */
-    unsigned long events;   /* tendon slack/taut and stop contact changes located */
+    unsigned long jacobians; /* analytic Jacobians, for the implicit and Rosenbrock steppers */
+    unsigned long steps;     /* accepted and rejected, as GSL's evolve counts them */
+    unsigned long rejected;  /* of those, steps the error control refused and retried */
+    unsigned long restarts;  /* stepper restarts at edges, events and changes */
+    unsigned long events;    /* tendon slack/taut and stop contact changes located */
     double last_event_t;
 } fb_sim_stats;
 
@@ -49,6 +50,12 @@ void sim_clear_summary(fb_sim *sim);
 
 /* Sets the joint angles and velocities (rad, rad/s) at the present time. */
 int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err);
+
+/* Times the integrator must land on exactly, besides input edges and events (a controller's
+ * sample times, say): next(after, user) is the first such time after `after`, or INFINITY.
+ * NULL removes them. */
+typedef double (*fb_stop_times)(double after, void *user);
+void sim_set_stop_times(fb_sim *sim, fb_stop_times next, void *user);
 
 /* Integrates to t_end (>= now), emitting the grid samples in [now, t_end). On a solver failure
  * or a non-finite state, stops at the last good state and returns -1 with the reason. */

@@ -12,8 +12,8 @@
 #define FIELD(member) offsetof(fb_config, member)
 
 static const char *const VARIANT_WORDS[] = {"full", "paper", NULL};
-static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4", "rk2",
-                                            "msbdf", "rk4imp", "bsimp", NULL};
+static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4",    "rk2",
+                                            "msbdf", "rk4imp", "bsimp", "rodas4", NULL};
 
 static double *field_of(fb_config *cfg, const fb_param *p)
 {
@@ -186,7 +186,7 @@ static const fb_param TABLE[] = {
     TF_("tf2_n1", tf2_n1, -1e6, "TF2 numerator, s coefficient"),
     TF_("tf2_n0", tf2_n0, -1e6, "TF2 numerator, constant"),
     TF_("tf2_d0", tf2_d0, 1e-9, "TF2 pole magnitude (> 0)"),
-    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 7, "GSL stepper (explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp)", "our choice", 0, 0, STEPPER_WORDS, get_stepper, put_stepper},
+    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 8, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, STEPPER_WORDS, get_stepper, put_stepper},
     NUM("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, 0, "our choice", "solver relative tolerance"),
     NUM("atol", FB_DIM_NONE, 1e-16, 1.0, atol, 0, "our choice", "solver absolute tolerance"),
     NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "MODEL.md (100 Hz)", "output sample rate"),

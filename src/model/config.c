@@ -9,7 +9,7 @@
 static const double DEG = M_PI / 180.0;
 
 static const char *const STEPPER_NAMES[FB_STEPPER_COUNT] = {
-    "rkf45", "rkck", "rk8pd", "rk4", "rk2", "msbdf", "rk4imp", "bsimp",
+    "rkf45", "rkck", "rk8pd", "rk4", "rk2", "msbdf", "rk4imp", "bsimp", "rodas4",
 };
 
 static void table2_finger(fb_config *cfg)

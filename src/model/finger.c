@@ -89,33 +89,82 @@ static void inertia_from(const fb_finger *f, const trig *t, double d[3][3])
     d[2][1] = d[1][2];
 }
 
-/* h = Ddot qd - 1/2 d/dq (qd^T D qd): the same as summing the Christoffel symbols, with
- * D's dependence on q2 and q3 only (dD/dq1 = 0). */
+/* The parts of D that vary, as the sine factors of its derivatives: with sb = b sin q2,
+ * sa = a sin(q2 + q3) and sc = c sin q3, p = -dD/dq2 and r = -dD/dq3 (dD/dq1 = 0). */
+typedef struct dd_terms {
+    double p[3][3], r[3][3];
+} dd_terms;
+
+static dd_terms dd_terms_of(double sb, double sa, double sc)
+{
+    dd_terms m = {{{0}}, {{0}}};
+    m.p[0][0] = 2.0 * (sb + sa);
+    m.p[0][1] = m.p[1][0] = sb + sa;
+    m.p[0][2] = m.p[2][0] = sa;
+    m.r[0][0] = 2.0 * (sc + sa);
+    m.r[0][1] = m.r[1][0] = 2.0 * sc + sa;
+    m.r[0][2] = m.r[2][0] = sa + sc;
+    m.r[1][1] = 2.0 * sc;
+    m.r[1][2] = m.r[2][1] = sc;
+    return m;
+}
+
+static dd_terms dd_sines(const fb_finger *f, const trig *t)
+{
+    return dd_terms_of(f->coef_c2 * t->s2, f->coef_c23 * t->s23, f->coef_c3 * t->s3);
+}
+
+/* m is a 3x3 matrix by rows. */
+static void mat3_vec(const double *m, const double v[3], double out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = m[3 * i] * v[0] + m[3 * i + 1] * v[1] + m[3 * i + 2] * v[2];
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* h = Ddot qd - 1/2 d/dq (qd^T D qd), the same as summing the Christoffel symbols:
+ * h = -(w2 p + w3 r) w + 1/2 (0, w'pw, w'rw). It is linear in (sb, sa, sc), so the cosine
+ * factors in place of the sines give dh/dq2 and dh/dq3. */
+static void coriolis_with(const dd_terms *m, const double w[3], double h[3])
+{
+    double pw[3], rw[3];
+    mat3_vec(&m->p[0][0], w, pw);
+    mat3_vec(&m->r[0][0], w, rw);
+    for (int i = 0; i < 3; i++)
+        h[i] = -(w[1] * pw[i] + w[2] * rw[i]);
+    h[1] += 0.5 * dot3(w, pw);
+    h[2] += 0.5 * dot3(w, rw);
+}
+
+/* dh/dw of the above, entry [i][k] = dh_i / dw_k. */
+static void coriolis_by_w(const dd_terms *m, const double w[3], double out[3][3])
+{
+    double pw[3], rw[3];
+    mat3_vec(&m->p[0][0], w, pw);
+    mat3_vec(&m->r[0][0], w, rw);
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            out[i][k] = -(w[1] * m->p[i][k] + w[2] * m->r[i][k]);
+    for (int i = 0; i < 3; i++) {
+        out[i][1] -= pw[i];
+        out[i][2] -= rw[i];
+        out[1][i] += pw[i];
+        out[2][i] += rw[i];
+    }
+}
+
 static void coriolis_from(const fb_finger *f, const trig *t, const double qd[3], double h[3])
 {
     if (f->paper_variant) {
         h[0] = h[1] = h[2] = 0.0;
         return;
     }
-    double b2 = f->coef_c2 * t->s2, c3 = f->coef_c3 * t->s3, a23 = f->coef_c23 * t->s23;
-    /* Entries of -dD/dq2 and -dD/dq3 (symmetric; only the non-zero ones). */
-    double p11 = 2.0 * (b2 + a23), p12 = b2 + a23, p13 = a23;
-    double r11 = 2.0 * (c3 + a23), r12 = 2.0 * c3 + a23, r13 = a23 + c3, r22 = 2.0 * c3, r23 = c3;
-    double w1 = qd[0], w2 = qd[1], w3 = qd[2];
-    /* Ddot = w2 dD/dq2 + w3 dD/dq3, so Ddot qd row by row: */
-    double dd11 = -(w2 * p11 + w3 * r11), dd12 = -(w2 * p12 + w3 * r12),
-           dd13 = -(w2 * p13 + w3 * r13), dd22 = -w3 * r22, dd23 = -w3 * r23;
-    double ddot_qd[3] = {
-        dd11 * w1 + dd12 * w2 + dd13 * w3,
-        dd12 * w1 + dd22 * w2 + dd23 * w3,
-        dd13 * w1 + dd23 * w2,
-    };
-    double quad_q2 = -(p11 * w1 * w1 + 2.0 * p12 * w1 * w2 + 2.0 * p13 * w1 * w3);
-    double quad_q3 = -(r11 * w1 * w1 + r22 * w2 * w2 + 2.0 * r12 * w1 * w2 + 2.0 * r13 * w1 * w3 +
-                       2.0 * r23 * w2 * w3);
-    h[0] = ddot_qd[0];
-    h[1] = ddot_qd[1] - 0.5 * quad_q2;
-    h[2] = ddot_qd[2] - 0.5 * quad_q3;
+    dd_terms m = dd_sines(f, t);
+    coriolis_with(&m, qd, h);
 }
 
 static void gravity_from(const fb_finger *f, const trig *t, double g[3])
@@ -169,42 +218,160 @@ fb_stop_state finger_stop_state(const fb_finger *f, const double q[3])
 
 /* D is symmetric positive definite; an unrolled LDL^T keeps the hot path free of calls, and
  * divides only three times (by the pivots), a division costing a dozen multiplications. */
-static int solve_spd3(double d[3][3], const double rhs[3], double x[3])
+typedef struct ldl3 {
+    double inv[3];
+    double l21, l31, l32;
+} ldl3;
+
+static int ldl3_factor(double d[3][3], ldl3 *f)
 {
     double d1 = d[0][0];
     if (!(d1 > 0.0))
         return -1;
-    double inv1 = 1.0 / d1;
-    double l21 = d[1][0] * inv1, l31 = d[2][0] * inv1;
-    double d2 = d[1][1] - l21 * d[1][0];
+    f->inv[0] = 1.0 / d1;
+    f->l21 = d[1][0] * f->inv[0];
+    f->l31 = d[2][0] * f->inv[0];
+    double d2 = d[1][1] - f->l21 * d[1][0];
     if (!(d2 > 0.0))
         return -1;
-    double inv2 = 1.0 / d2;
-    double l32 = (d[2][1] - l31 * d[1][0]) * inv2;
-    double d3 = d[2][2] - l31 * d[2][0] - l32 * l32 * d2;
+    f->inv[1] = 1.0 / d2;
+    f->l32 = (d[2][1] - f->l31 * d[1][0]) * f->inv[1];
+    double d3 = d[2][2] - f->l31 * d[2][0] - f->l32 * f->l32 * d2;
     if (!(d3 > 0.0))
         return -1;
+    f->inv[2] = 1.0 / d3;
+    return 0;
+}
+
+static void ldl3_solve(const ldl3 *f, const double rhs[3], double x[3])
+{
     double z1 = rhs[0];
-    double z2 = rhs[1] - l21 * z1;
-    double z3 = rhs[2] - l31 * z1 - l32 * z2;
-    x[2] = z3 / d3;
-    x[1] = z2 * inv2 - l32 * x[2];
-    x[0] = z1 * inv1 - l21 * x[1] - l31 * x[2];
+    double z2 = rhs[1] - f->l21 * z1;
+    double z3 = rhs[2] - f->l31 * z1 - f->l32 * z2;
+    x[2] = z3 * f->inv[2];
+    x[1] = z2 * f->inv[1] - f->l32 * x[2];
+    x[0] = z1 * f->inv[0] - f->l21 * x[1] - f->l31 * x[2];
+}
+
+/* The generalised forces on the right of D qdd = ... for the given torques. */
+static void net_torque(const fb_finger *f, const trig *t, const fb_stop_state *stops,
+                       const double q[3], const double qd[3], const double tau[3], double out[3])
+{
+    double h[3], g[3], stop[3];
+    coriolis_from(f, t, qd, h);
+    gravity_from(f, t, g);
+    finger_stop_torque(f, stops, q, qd, stop);
+    for (int i = 0; i < 3; i++)
+        out[i] = tau[i] + stop[i] - h[i] - g[i] - f->stiffness[i] * q[i] - f->damping * qd[i];
+}
+
+/* qdd, leaving the angles' sines and cosines and D's factors for the partials. */
+static int accelerate(const fb_finger *f, const fb_stop_state *stops, const double q[3],
+                      const double qd[3], const double tau[3], trig *t, ldl3 *fac, double qdd[3])
+{
+    double d[3][3], rhs[3];
+    *t = trig_of(f, q);
+    inertia_from(f, t, d);
+    if (ldl3_factor(d, fac))
+        return -1;
+    net_torque(f, t, stops, q, qd, tau, rhs);
+    ldl3_solve(fac, rhs, qdd);
     return 0;
 }
 
 int finger_acceleration(const fb_finger *f, const fb_stop_state *stops, const double q[3],
                         const double qd[3], const double tau[3], double qdd[3])
 {
-    double d[3][3], h[3], g[3], stop[3], rhs[3];
-    trig t = trig_of(f, q);
-    inertia_from(f, &t, d);
-    coriolis_from(f, &t, qd, h);
-    gravity_from(f, &t, g);
-    finger_stop_torque(f, stops, q, qd, stop);
-    for (int i = 0; i < 3; i++)
-        rhs[i] = tau[i] + stop[i] - h[i] - g[i] - f->stiffness[i] * q[i] - f->damping * qd[i];
-    return solve_spd3(d, rhs, qdd);
+    trig t;
+    ldl3 fac;
+    return accelerate(f, stops, q, qd, tau, &t, &fac, qdd);
+}
+
+/* d(net torque)/dq and /dqd, less the Coriolis part: gravity, springs, damping and stops.
+ * dG_j/dq_k = -sum over links i >= max(j, k) of g_i sin(phi_i). */
+static void conservative_partials(const fb_finger *f, const trig *t, const fb_stop_state *stops,
+                                  double by_q[3][3], double by_qd[3][3])
+{
+    double tail[3];
+    tail[2] = f->grav[2] * t->sp[2];
+    tail[1] = f->grav[1] * t->sp[1] + tail[2];
+    tail[0] = f->grav[0] * t->sp[0] + tail[1];
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < 3; k++) {
+            by_q[j][k] = tail[j > k ? j : k];
+            by_qd[j][k] = 0.0;
+        }
+    for (int i = 0; i < 3; i++) {
+        by_q[i][i] -= f->stiffness[i];
+        by_qd[i][i] -= f->damping;
+        if (stops->side[i] != 0) {
+            by_q[i][i] -= f->stop_stiffness;
+            by_qd[i][i] -= f->stop_damping;
+        }
+    }
+}
+
+/* Adds the Coriolis terms' partials and D's own: d(D^-1 r)/dq_k = D^-1 (dr/dq_k - dD/dq_k qdd). */
+static void inertial_partials(const fb_finger *f, const trig *t, const double qd[3],
+                              const double qdd[3], double by_q[3][3], double by_qd[3][3])
+{
+    dd_terms m = dd_sines(f, t);
+    if (f->paper_variant) {
+        /* Only the diagonal of D is kept, and no Coriolis terms. */
+        dd_terms diag = {{{0}}, {{0}}};
+        for (int i = 0; i < 3; i++) {
+            diag.p[i][i] = m.p[i][i];
+            diag.r[i][i] = m.r[i][i];
+        }
+        m = diag;
+    } else {
+        dd_terms by_q2 = dd_terms_of(f->coef_c2 * t->c2, f->coef_c23 * t->c23, 0.0);
+        dd_terms by_q3 = dd_terms_of(0.0, f->coef_c23 * t->c23, f->coef_c3 * t->c3);
+        double h2[3], h3[3], hw[3][3];
+        coriolis_with(&by_q2, qd, h2);
+        coriolis_with(&by_q3, qd, h3);
+        coriolis_by_w(&m, qd, hw);
+        for (int i = 0; i < 3; i++) {
+            by_q[i][1] -= h2[i];
+            by_q[i][2] -= h3[i];
+            for (int k = 0; k < 3; k++)
+                by_qd[i][k] -= hw[i][k];
+        }
+    }
+    double pa[3], ra[3]; /* -dD/dq2 qdd and -dD/dq3 qdd */
+    mat3_vec(&m.p[0][0], qdd, pa);
+    mat3_vec(&m.r[0][0], qdd, ra);
+    for (int i = 0; i < 3; i++) {
+        by_q[i][1] += pa[i];
+        by_q[i][2] += ra[i];
+    }
+}
+
+static void solve_columns(const ldl3 *fac, double m[3][3])
+{
+    for (int k = 0; k < 3; k++) {
+        double col[3] = {m[0][k], m[1][k], m[2][k]}, x[3];
+        ldl3_solve(fac, col, x);
+        for (int i = 0; i < 3; i++)
+            m[i][k] = x[i];
+    }
+}
+
+int finger_acceleration_partials(const fb_finger *f, const fb_stop_state *stops, const double q[3],
+                                 const double qd[3], const double tau[3], fb_accel_partials *out)
+{
+    trig t;
+    ldl3 fac;
+    if (accelerate(f, stops, q, qd, tau, &t, &fac, out->qdd))
+        return -1;
+    conservative_partials(f, &t, stops, out->by_q, out->by_qd);
+    inertial_partials(f, &t, qd, out->qdd, out->by_q, out->by_qd);
+    solve_columns(&fac, out->by_q);
+    solve_columns(&fac, out->by_qd);
+    double per_newton[3];
+    finger_tendon_torques(f, 1.0, per_newton);
+    ldl3_solve(&fac, per_newton, out->by_force);
+    return 0;
 }
 
 double finger_energy(const fb_finger *f, const double q[3], const double qd[3])

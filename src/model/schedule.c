@@ -283,6 +283,14 @@ double piece_value(const fb_piece *p, double t)
     return v;
 }
 
+double piece_rate(const fb_piece *p, double t)
+{
+    double r = p->slope;
+    if (p->amp != 0.0)
+        r += p->amp * p->omega * cos(p->omega * (t - p->origin));
+    return r;
+}
+
 double schedule_value(const fb_schedule *s, double t)
 {
     fb_piece p = schedule_piece_at(s, t);

@@ -1,15 +1,24 @@
 /* DESIGN
- * The state is y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3). The integration runs in segments that
- * end at the next grid sample, the next edge of the input schedule, or the caller's end time,
- * whichever comes first; evolve_apply lands on each end exactly.
+ * The state is y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3). Two times are kept: the present
+ * (samples, reports and changes happen there) and the integrator's, which is at or ahead of
+ * it. GSL's steppers are made to stop at every grid sample and at the caller's end, so the two
+ * are equal. The Rosenbrock stepper has dense output: it stops only where the model changes
+ * (an input edge, an event, an extra stop time), and the present moves through its last step
+ * by interpolation, so grid samples and slice ends cost no steps and a run gives the same
+ * trace however it is sliced. A change at the present (a live setting, a new input) takes the
+ * last step again from its start to the present exactly, and restarts there.
  *
- * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Within a
- * segment the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
- * inside or above its range). After every step the regime the new state implies is compared with
- * the frozen one; if it differs, the crossing time is located with GSL's Brent solver, each
- * probe re-integrating the step from its start under the old regime, and the run restarts there
- * in the new regime. So no step ever straddles a kink or an input edge. */
+ * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Between them
+ * the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
+ * inside or above its range). After every step the regime the new state implies is compared
+ * with the frozen one; if it differs, the crossing time is located with GSL's Brent solver (on
+ * the step's interpolant, or for GSL's steppers by integrating the step again to each probe),
+ * the step is taken again to the crossing, and the side of that event is taken from the
+ * step's end, where the state is past the kink. So no step ever straddles a kink or an edge. */
 #include "fingerbench/sim.h"
+
+#include "fingerbench/dynamics.h"
+#include "fingerbench/rosenbrock.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -18,31 +27,31 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { NSTATE = 9, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
+enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
 
 static const double DEG = 180.0 / M_PI;
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
 
-typedef struct regime {
-    int pulling;
-    fb_stop_state stops;
-} regime;
-
 struct fb_sim {
     fb_config cfg;
-    fb_finger finger;
-    fb_muscle_ss muscle;
+    fb_dynamics dyn; /* its piece and regime are those of the integrator's time */
     fb_input_mode mode;
     fb_schedule input;
-    fb_piece piece;
-    regime reg;
-    double t;
-    double y[NSTATE];
+    double t, y[NSTATE];             /* the present */
+    double t_int, y_int[NSTATE];     /* the integrator, t_int >= t */
+    double step_t0, step_y0[NSTATE]; /* where its last step started */
+    fb_regime next_regime;           /* taken up at the next step when regime_due */
+    int regime_due;
+    int stalls;
     double h;
     long next_sample;
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *driver;
+    int dense; /* the stepper interpolates within its steps */
+    fb_wmatrix wmatrix;
+    fb_stop_times stop_times;
+    void *stop_user;
     fb_summary summary;
     fb_sim_stats stats;
     fb_sample_sink sink;
@@ -53,6 +62,8 @@ struct fb_sim {
 static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
 {
     switch (s) {
+    case FB_STEPPER_RODAS4:
+        return fb_step_rodas4;
     case FB_STEPPER_RKCK:
         return gsl_odeiv2_step_rkck;
     case FB_STEPPER_RK8PD:
@@ -74,66 +85,62 @@ static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
     return gsl_odeiv2_step_rkf45;
 }
 
-/* The force on the tendon before the max(F, 0): the muscle's, or the scheduled one. */
-static double input_force(const fb_sim *sim, const fb_piece *piece, double t, const double *y)
-{
-    if (sim->mode == FB_INPUT_FORCE)
-        return piece_value(piece, t);
-    return muscle_force(&sim->muscle, y);
-}
-
 static int rhs(double t, const double y[], double dydt[], void *params)
 {
     fb_sim *sim = params;
     sim->stats.rhs_evals++;
-    double power = sim->mode == FB_INPUT_POWER ? piece_value(&sim->piece, t) : 0.0;
-    muscle_derivative(&sim->muscle, y, power, dydt);
-    double tendon = sim->reg.pulling ? input_force(sim, &sim->piece, t, y) : 0.0;
-    double tau[3];
-    finger_tendon_torques(&sim->finger, tendon, tau);
-    dydt[3] = y[6];
-    dydt[4] = y[7];
-    dydt[5] = y[8];
-    if (finger_acceleration(&sim->finger, &sim->reg.stops, y + 3, y + 6, tau, dydt + 6))
+    if (dynamics_rhs(&sim->dyn, t, y, dydt))
         return GSL_EBADFUNC;
     /* A NaN or infinity anywhere makes the sum one too: a single test per call. */
     return isfinite(dydt[6] + dydt[7] + dydt[8]) ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
-/* The implicit steppers want a Jacobian; forward differences under the frozen regime serve. */
 static int jacobian(double t, const double y[], double *dfdy, double dfdt[], void *params)
 {
-    double f0[NSTATE], f1[NSTATE], yp[NSTATE];
-    int status = rhs(t, y, f0, params);
-    if (status != GSL_SUCCESS)
-        return status;
-    const double root_eps = 1.4901161193847656e-08;
-    for (int j = 0; j < NSTATE; j++) {
-        memcpy(yp, y, sizeof yp);
-        double dy = root_eps * fmax(fabs(y[j]), 1e-4);
-        yp[j] += dy;
-        if ((status = rhs(t, yp, f1, params)) != GSL_SUCCESS)
-            return status;
-        for (int i = 0; i < NSTATE; i++)
-            dfdy[i * NSTATE + j] = (f1[i] - f0[i]) / dy;
-    }
-    double dt = root_eps * fmax(fabs(t), 1.0);
-    if ((status = rhs(t + dt, y, f1, params)) != GSL_SUCCESS)
-        return status;
-    for (int i = 0; i < NSTATE; i++)
-        dfdt[i] = (f1[i] - f0[i]) / dt;
+    fb_sim *sim = params;
+    fb_jacobian j;
+    sim->stats.jacobians++;
+    if (dynamics_jacobian(&sim->dyn, t, y, &j))
+        return GSL_EBADFUNC;
+    dynamics_jacobian_dense(&sim->dyn, &j, dfdy);
+    memcpy(dfdt, j.dfdt, sizeof j.dfdt);
     return GSL_SUCCESS;
 }
 
-static regime regime_of(const fb_sim *sim, double t, const double *y)
+/* The Rosenbrock stepper's linear algebra, in the Jacobian's blocks. */
+static int block_factor(void *user, double t, const double y[], double inv_gamma_h, double dfdt[])
 {
-    regime r;
-    r.pulling = input_force(sim, &sim->piece, t, y) > 0.0;
-    r.stops = finger_stop_state(&sim->finger, y + 3);
+    fb_sim *sim = user;
+    fb_jacobian j;
+    sim->stats.jacobians++;
+    if (dynamics_jacobian(&sim->dyn, t, y, &j))
+        return GSL_EBADFUNC;
+    if (dynamics_factor(&sim->dyn, &j, inv_gamma_h, &sim->wmatrix))
+        return GSL_FAILURE; /* evolve halves the step and tries again */
+    memcpy(dfdt, j.dfdt, sizeof j.dfdt);
+    return GSL_SUCCESS;
+}
+
+static int block_solve(void *user, double b[])
+{
+    dynamics_solve(&((fb_sim *)user)->wmatrix, b);
+    return GSL_SUCCESS;
+}
+
+static double input_force(const fb_sim *sim, const fb_piece *piece, double t, const double *y)
+{
+    return dynamics_input_force(&sim->dyn, piece, t, y);
+}
+
+static fb_regime regime_of(const fb_sim *sim, double t, const double *y)
+{
+    fb_regime r;
+    r.pulling = input_force(sim, &sim->dyn.piece, t, y) > 0.0;
+    r.stops = finger_stop_state(&sim->dyn.finger, y + 3);
     return r;
 }
 
-static int regime_equal(const regime *a, const regime *b)
+static int regime_equal(const fb_regime *a, const fb_regime *b)
 {
     return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0;
 }
@@ -153,14 +160,86 @@ static int alloc_driver(fb_sim *sim, fb_error *err)
     if (sim->driver)
         gsl_odeiv2_driver_free(sim->driver);
     sim->driver = d;
+    sim->dense = sim->cfg.stepper == FB_STEPPER_RODAS4;
+    if (sim->dense)
+        rosenbrock_set_linear(d->s, &(fb_rosenbrock_linear){block_factor, block_solve, sim});
     return 0;
 }
 
+/* The integrator takes up the input's piece and the regime at its own time. */
+static void restart_integrator(fb_sim *sim)
+{
+    sim->dyn.piece = schedule_piece_at(&sim->input, sim->t_int);
+    sim->dyn.regime = regime_of(sim, sim->t_int, sim->y_int);
+    sim->regime_due = 0;
+    restart_stepper(sim);
+}
+
+/* After a change: the integrator starts again from the present. */
 static void sync_to_time(fb_sim *sim)
 {
-    sim->piece = schedule_piece_at(&sim->input, sim->t);
-    sim->reg = regime_of(sim, sim->t, sim->y);
-    restart_stepper(sim);
+    sim->t_int = sim->step_t0 = sim->t;
+    memcpy(sim->y_int, sim->y, sizeof sim->y);
+    memcpy(sim->step_y0, sim->y, sizeof sim->y);
+    sim->stalls = 0;
+    restart_integrator(sim);
+}
+
+/* The state at t within the stepper's last step, from its dense output. */
+static void dense_state(const fb_sim *sim, double t, double *y)
+{
+    const gsl_odeiv2_step *s = sim->driver->s;
+    double h = rosenbrock_last_h(s);
+    double theta = h > 0.0 ? (t - rosenbrock_last_t0(s)) / h : 1.0;
+    rosenbrock_dense(s, fmin(fmax(theta, 0.0), 1.0), y);
+}
+
+/* Integrates a copy of (t0, y0) to t1 under the present regime: the probe behind event location
+ * for GSL's steppers. */
+static int reintegrate(fb_sim *sim, double t0, const double *y0, double t1, double *out)
+{
+    memcpy(out, y0, NSTATE * sizeof(double));
+    gsl_odeiv2_driver_reset(sim->driver);
+    gsl_odeiv2_driver *d = sim->driver;
+    double t = t0, h = t1 - t0;
+    for (int n = 0; t < t1 && n < MIN_STEP_BUDGET; n++) {
+        int status =
+            sim->cfg.fixed_step_s > 0.0
+                ? gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &t, t1 - t, out)
+                : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
+        if (status != GSL_SUCCESS)
+            return status;
+        if (sim->cfg.fixed_step_s > 0.0)
+            t = t1;
+    }
+    return t < t1 ? GSL_EMAXITER : GSL_SUCCESS;
+}
+
+/* The last step taken again from (t0, y0), shorter, to end at t1. With dense output it is one
+ * step, so that its interpolant covers all of [t0, t1]; it is shorter than a step the error
+ * control accepted, so it needs no control of its own. */
+static int redo_step(fb_sim *sim, double t0, const double *y0, double t1, double *out)
+{
+    if (!sim->dense)
+        return reintegrate(sim, t0, y0, t1, out);
+    memcpy(out, y0, NSTATE * sizeof(double));
+    if (t1 <= t0)
+        return GSL_SUCCESS;
+    double yerr[NSTATE];
+    gsl_odeiv2_driver_reset(sim->driver);
+    return gsl_odeiv2_step_apply(sim->driver->s, t0, t1 - t0, out, yerr, NULL, NULL, &sim->sys);
+}
+
+/* Before a change at the present: bring the integrator back to it, exactly. */
+static void settle(fb_sim *sim)
+{
+    if (sim->t_int <= sim->t)
+        return;
+    double y[NSTATE];
+    if (redo_step(sim, sim->step_t0, sim->step_y0, sim->t, y) == GSL_SUCCESS)
+        memcpy(sim->y, y, sizeof y);
+    sim->t_int = sim->t;
+    memcpy(sim->y_int, sim->y, sizeof y);
 }
 
 static long first_sample_at_or_after(double t, double hz)
@@ -208,6 +287,8 @@ int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
     fb_finger finger;
     if (finger_build(cfg, &finger, err))
         return -1;
+    if (sim->driver)
+        settle(sim);
     fb_config old = sim->cfg;
     int need_driver = !sim->driver || solver_settings_differ(&old, cfg);
     sim->cfg = *cfg;
@@ -215,8 +296,8 @@ int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
         sim->cfg = old;
         return -1;
     }
-    sim->finger = finger;
-    muscle_realise(&cfg->muscle, &sim->muscle);
+    sim->dyn.finger = finger;
+    muscle_realise(&cfg->muscle, &sim->dyn.muscle);
     sim->next_sample = first_sample_at_or_after(sim->t, cfg->sample_hz);
     sync_to_time(sim);
     return 0;
@@ -232,9 +313,11 @@ int sim_set_input(fb_sim *sim, fb_input_mode mode, const fb_schedule *schedule, 
     fb_schedule copy;
     if (schedule_copy(&copy, schedule, err))
         return -1;
+    settle(sim);
     schedule_free(&sim->input);
     sim->input = copy;
     sim->mode = mode;
+    sim->dyn.force_input = mode == FB_INPUT_FORCE;
     sync_to_time(sim);
     return 0;
 }
@@ -270,10 +353,25 @@ int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error 
     for (int i = 0; i < 3; i++)
         if (!isfinite(q[i]) || !isfinite(qd[i]))
             return fb_fail(err, "joint angles and velocities must be finite");
+    settle(sim);
     memcpy(sim->y + 3, q, 3 * sizeof(double));
     memcpy(sim->y + 6, qd, 3 * sizeof(double));
     sync_to_time(sim);
     return 0;
+}
+
+void sim_set_stop_times(fb_sim *sim, fb_stop_times next, void *user)
+{
+    sim->stop_times = next;
+    sim->stop_user = user;
+}
+
+static double next_stop_time(const fb_sim *sim)
+{
+    if (!sim->stop_times)
+        return INFINITY;
+    double t = sim->stop_times(sim->t_int, sim->stop_user);
+    return t > sim->t_int ? t : INFINITY;
 }
 
 static int state_finite(const double *y)
@@ -284,49 +382,31 @@ static int state_finite(const double *y)
     return 1;
 }
 
-/* One step towards `stop` (adaptive, or fixed when asked), landing on it exactly at the end. */
+/* One step of the integrator towards `stop` (adaptive, or fixed when asked), landing on it
+ * exactly if it gets there. */
 static int take_step(fb_sim *sim, double stop)
 {
     gsl_odeiv2_driver *d = sim->driver;
     if (sim->cfg.fixed_step_s > 0.0) {
-        double h = fmin(sim->cfg.fixed_step_s, stop - sim->t);
+        double h = fmin(sim->cfg.fixed_step_s, stop - sim->t_int);
         /* No control: with one, GSL refuses a fixed step whose error estimate is too big. */
-        int status =
-            gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &sim->t, h, sim->y);
-        if (fabs(sim->t - stop) < EVENT_TIME_TOL_S)
-            sim->t = stop;
+        int status = gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &sim->t_int, h,
+                                                        sim->y_int);
+        if (fabs(sim->t_int - stop) < EVENT_TIME_TOL_S)
+            sim->t_int = stop;
         return status;
     }
-    return gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &sim->t, stop, &sim->h, sim->y);
-}
-
-/* Integrates a copy of (t0, y0) to t1 under the present regime: the probe behind event location. */
-static int reintegrate(fb_sim *sim, double t0, const double *y0, double t1, double *out)
-{
-    memcpy(out, y0, NSTATE * sizeof(double));
-    gsl_odeiv2_driver_reset(sim->driver);
-    gsl_odeiv2_driver *d = sim->driver;
-    double t = t0, h = t1 - t0;
-    for (int n = 0; t < t1 && n < MIN_STEP_BUDGET; n++) {
-        int status =
-            sim->cfg.fixed_step_s > 0.0
-                ? gsl_odeiv2_evolve_apply_fixed_step(d->e, NULL, d->s, &sim->sys, &t, t1 - t, out)
-                : gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &t, t1, &h, out);
-        if (status != GSL_SUCCESS)
-            return status;
-        if (sim->cfg.fixed_step_s > 0.0)
-            t = t1;
-    }
-    return t < t1 ? GSL_EMAXITER : GSL_SUCCESS;
+    return gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sim->sys, &sim->t_int, stop, &sim->h,
+                                   sim->y_int);
 }
 
 /* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i. */
 static double event_value(const fb_sim *sim, int event, double t, const double *y)
 {
     if (event == EVENT_TENDON)
-        return input_force(sim, &sim->piece, t, y);
+        return input_force(sim, &sim->dyn.piece, t, y);
     int joint = (event - 1) % 3;
-    double edge = event <= 3 ? sim->finger.q_min[joint] : sim->finger.q_max[joint];
+    double edge = event <= 3 ? sim->dyn.finger.q_min[joint] : sim->dyn.finger.q_max[joint];
     return y[3 + joint] - edge;
 }
 
@@ -343,7 +423,9 @@ static double probe_event(double t, void *data)
     double y[NSTATE];
     if (t <= p->t0)
         return event_value(p->sim, p->event, p->t0, p->y0);
-    if (reintegrate(p->sim, p->t0, p->y0, t, y) != GSL_SUCCESS)
+    if (p->sim->dense)
+        dense_state(p->sim, t, y);
+    else if (reintegrate(p->sim, p->t0, p->y0, t, y) != GSL_SUCCESS)
         return NAN;
     return event_value(p->sim, p->event, t, y);
 }
@@ -376,7 +458,7 @@ static double locate_event(fb_sim *sim, int event, double t0, const double *y0, 
 }
 
 /* The events whose side differs between two regimes; each stop change is one event. */
-static int changed_events(const regime *a, const regime *b, int events[7])
+static int changed_events(const fb_regime *a, const fb_regime *b, int events[7])
 {
     int n = 0;
     if (a->pulling != b->pulling)
@@ -390,7 +472,7 @@ static int changed_events(const regime *a, const regime *b, int events[7])
     return n;
 }
 
-static void adopt_event_side(regime *r, const regime *target, int event)
+static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
 {
     if (event == EVENT_TENDON)
         r->pulling = target->pulling;
@@ -398,13 +480,14 @@ static void adopt_event_side(regime *r, const regime *target, int event)
         r->stops.side[(event - 1) % 3] = target->stops.side[(event - 1) % 3];
 }
 
-/* After a step from (t0, y0) that changed the regime: move to the earliest crossing, adopt the
- * side of that event there and restart. Returns 1 if no time was gained (a stall). */
-static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const regime *next)
+/* After a step from (t0, y0) that changed the regime: move the integrator to the earliest
+ * crossing; the next step takes up that event's side from the step's end. Returns 1 if no time
+ * was gained (a stall). */
+static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const fb_regime *next)
 {
-    int events[7] = {EVENT_TENDON}, n = changed_events(&sim->reg, next, events);
-    double y1[NSTATE], t1 = sim->t;
-    memcpy(y1, sim->y, sizeof y1);
+    int events[7] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
+    double y1[NSTATE], t1 = sim->t_int;
+    memcpy(y1, sim->y_int, sizeof y1);
     int first = events[0];
     double t_first = t1;
     for (int i = 0; i < n; i++) {
@@ -416,66 +499,97 @@ static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const 
     }
     int stalled = t_first - t0 <= EVENT_TIME_TOL_S;
     if (stalled) {
-        sim->t = t0;
-        memcpy(sim->y, y0, sizeof y1);
+        sim->t_int = t0;
+        memcpy(sim->y_int, y0, sizeof y1);
     } else if (t_first < t1) {
         double y[NSTATE];
-        if (reintegrate(sim, t0, y0, t_first, y) == GSL_SUCCESS) {
-            sim->t = t_first;
-            memcpy(sim->y, y, sizeof y);
+        if (redo_step(sim, t0, y0, t_first, y) == GSL_SUCCESS) {
+            sim->t_int = t_first;
+            memcpy(sim->y_int, y, sizeof y);
         }
     }
-    adopt_event_side(&sim->reg, next, first);
+    sim->next_regime = sim->dyn.regime;
+    adopt_event_side(&sim->next_regime, next, first);
+    sim->regime_due = 1;
     sim->stats.events++;
-    sim->stats.last_event_t = sim->t;
-    restart_stepper(sim);
+    sim->stats.last_event_t = sim->t_int;
     return stalled;
 }
 
+/* A failed step leaves the last good state as the present. */
 static int fail_at(fb_sim *sim, double t0, const double *y0, fb_error *err, const char *why)
 {
-    sim->t = t0;
+    sim->t = sim->t_int = t0;
     memcpy(sim->y, y0, NSTATE * sizeof(double));
+    memcpy(sim->y_int, y0, NSTATE * sizeof(double));
     restart_stepper(sim);
     return fb_fail(err, "the solver stopped at t = %.6g s: %s; the last good state is kept", t0,
                    why);
 }
 
-static int integrate_segment(fb_sim *sim, double stop, unsigned long budget, fb_error *err)
+/* Takes up what the last step left due (a new input piece at an edge, an event's side). */
+static void begin_step(fb_sim *sim)
 {
-    int stalls = 0;
-    while (sim->t < stop) {
-        double t0 = sim->t, y0[NSTATE];
-        memcpy(y0, sim->y, sizeof y0);
-        const gsl_odeiv2_evolve *e = sim->driver->e;
-        unsigned long before = e->count + e->failed_steps, failed_before = e->failed_steps;
-        int status = take_step(sim, stop);
-        sim->stats.steps += e->count + e->failed_steps - before;
-        sim->stats.rejected += e->failed_steps - failed_before;
-        if (status != GSL_SUCCESS)
-            return fail_at(sim, t0, y0, err,
-                           status == GSL_EBADFUNC ? "the model produced a non-finite value"
-                                                  : gsl_strerror(status));
-        if (!state_finite(sim->y))
-            return fail_at(sim, t0, y0, err, "the state became NaN or infinite");
-        if (cancel_raised(sim->cancel))
-            return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
-        if (sim->stats.steps > budget)
-            return fb_fail(err,
-                           "at t = %.6g s the %s stepper needed more than %lu steps: the system "
-                           "is too stiff for it (try `set stepper msbdf`, or a smaller step)",
-                           sim->t, config_stepper_name(sim->cfg.stepper), budget);
-        regime next = regime_of(sim, sim->t, sim->y);
-        if (regime_equal(&next, &sim->reg))
-            continue;
-        if (++stalls > MAX_STALLS) {
-            sim->reg = next;
-            continue;
-        }
-        if (!handle_regime_change(sim, t0, y0, &next))
-            stalls = 0;
+    if (sim->t_int >= sim->dyn.piece.end) {
+        restart_integrator(sim);
+    } else if (sim->regime_due) {
+        sim->dyn.regime = sim->next_regime;
+        sim->regime_due = 0;
+        restart_stepper(sim);
     }
+}
+
+/* One accepted step of the integrator, to `limit` at most, with its events handled. */
+static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
+{
+    begin_step(sim);
+    double stop = fmin(fmin(limit, sim->dyn.piece.end), next_stop_time(sim));
+    double t0 = sim->t_int, y0[NSTATE];
+    memcpy(y0, sim->y_int, sizeof y0);
+    const gsl_odeiv2_evolve *e = sim->driver->e;
+    unsigned long before = e->count + e->failed_steps, failed_before = e->failed_steps;
+    int status = take_step(sim, stop);
+    sim->stats.steps += e->count + e->failed_steps - before;
+    sim->stats.rejected += e->failed_steps - failed_before;
+    if (status != GSL_SUCCESS)
+        return fail_at(sim, t0, y0, err,
+                       status == GSL_EBADFUNC ? "the model produced a non-finite value"
+                                              : gsl_strerror(status));
+    if (!state_finite(sim->y_int))
+        return fail_at(sim, t0, y0, err, "the state became NaN or infinite");
+    if (cancel_raised(sim->cancel))
+        return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
+    if (sim->stats.steps > budget)
+        return fb_fail(
+            err,
+            "at t = %.6g s the %s stepper needed more than %lu steps: the system "
+            "is too stiff for it (try `set stepper msbdf` or `rodas4`, or a smaller step)",
+            sim->t_int, config_stepper_name(sim->cfg.stepper), budget);
+    sim->step_t0 = t0;
+    memcpy(sim->step_y0, y0, sizeof y0);
+    fb_regime next = regime_of(sim, sim->t_int, sim->y_int);
+    if (regime_equal(&next, &sim->dyn.regime))
+        return 0;
+    if (++sim->stalls > MAX_STALLS) {
+        sim->dyn.regime = next;
+        restart_stepper(sim);
+        return 0;
+    }
+    if (!handle_regime_change(sim, t0, y0, &next))
+        sim->stalls = 0;
     return 0;
+}
+
+/* The present moves to t, which the integrator has reached. */
+static void move_present(fb_sim *sim, double t)
+{
+    if (t >= sim->t_int) {
+        sim->t = sim->t_int;
+        memcpy(sim->y, sim->y_int, sizeof sim->y);
+        return;
+    }
+    dense_state(sim, t, sim->y);
+    sim->t = t;
 }
 
 static double grid_time(const fb_sim *sim, long k)
@@ -518,11 +632,11 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
     unsigned long budget = sim->stats.steps + (unsigned long)allowed;
     while (sim->t < t_end) {
         emit_due(sim);
-        double stop = fmin(fmin(t_end, grid_time(sim, sim->next_sample)), sim->piece.end);
-        if (integrate_segment(sim, stop, budget, err))
-            return -1;
-        if (sim->t >= sim->piece.end)
-            sync_to_time(sim);
+        double target = fmin(t_end, grid_time(sim, sim->next_sample));
+        while (sim->t_int < target)
+            if (integrator_step(sim, sim->dense ? INFINITY : target, budget, err))
+                return -1;
+        move_present(sim, target);
     }
     return 0;
 }
@@ -550,14 +664,14 @@ void sim_sample_now(const fb_sim *sim, fb_sample *s)
     s->t = sim->t;
     if (sim->mode == FB_INPUT_POWER) {
         s->power = piece_value(&piece, sim->t);
-        s->temp = muscle_temperature(&sim->muscle, y);
+        s->temp = muscle_temperature(&sim->dyn.muscle, y);
     }
     s->force = input_force(sim, &piece, sim->t, y);
     s->tendon = fmax(s->force, 0.0);
-    finger_tendon_torques(&sim->finger, s->tendon, s->tau);
+    finger_tendon_torques(&sim->dyn.finger, s->tendon, s->tau);
     double xy[4][2];
-    finger_positions(&sim->finger, y + 3, xy);
-    fb_stop_state stops = finger_stop_state(&sim->finger, y + 3);
+    finger_positions(&sim->dyn.finger, y + 3, xy);
+    fb_stop_state stops = finger_stop_state(&sim->dyn.finger, y + 3);
     for (int i = 0; i < 3; i++) {
         s->q_deg[i] = y[3 + i] * DEG;
         s->w_degs[i] = y[6 + i] * DEG;
@@ -567,17 +681,17 @@ void sim_sample_now(const fb_sim *sim, fb_sample *s)
         s->joint_mm[j][0] = xy[j][0] * 1e3;
         s->joint_mm[j][1] = xy[j][1] * 1e3;
     }
-    s->defl_mm = finger_tip_deflection(&sim->finger, xy[3]) * 1e3;
+    s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
 }
 
 double sim_energy(const fb_sim *sim)
 {
-    return finger_energy(&sim->finger, sim->y + 3, sim->y + 6);
+    return finger_energy(&sim->dyn.finger, sim->y + 3, sim->y + 6);
 }
 
 const fb_finger *sim_finger(const fb_sim *sim)
 {
-    return &sim->finger;
+    return &sim->dyn.finger;
 }
 
 const fb_summary *sim_summary(const fb_sim *sim)

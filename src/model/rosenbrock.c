@@ -1,0 +1,250 @@
+/* DESIGN
+ * RODAS4 (Hairer and Wanner, Solving ODEs II, section IV.7, their code rodas) in their form:
+ *   (I / (gamma h) - J) k_i = f(t0 + c_i h, y0 + sum_j a_ij k_j) + d_i h df/dt
+ *                             + sum_j (C_ij / h) k_j,
+ * with J and df/dt at (t0, y0). The method is stiffly accurate: the new solution is the last
+ * stage's argument plus k_6, and k_6 alone is the error estimate against the embedded order-3
+ * solution. Its dense output, y0 (1 - s) + s (y1 + (1 - s) (e1 + s e2)) with e1, e2 fixed
+ * combinations of the k_i, costs no evaluation.
+ *
+ * GSL's evolve retries a rejected step from the same start, so the state always holds the
+ * step evolve last returned. It hands each step f(t0, y0) (can_use_dydt_in), and from the
+ * second step on takes that from the previous step's dydt_out, so dydt_out must be the exact
+ * f(t1, y1): one evaluation, which the next step then does not spend. */
+#include "fingerbench/rosenbrock.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { STAGES = 6 };
+
+static const double GAMMA = 0.25;
+static const double C_NODE[STAGES] = {0.0, 0.386, 0.21, 0.63, 1.0, 1.0};
+static const double D_TIME[STAGES] = {0.25, -0.1043, 0.1035, -0.0362, 0.0, 0.0};
+static const double A[STAGES][STAGES - 1] = {
+    {0},
+    {1.544},
+    {0.9466785280815826, 0.2557011698983284},
+    {3.314825187068521, 2.896124015972201, 0.9986419139977817},
+    {1.221224509226641, 6.019134481288629, 12.53708332932087, -0.687886036105895},
+    {1.221224509226641, 6.019134481288629, 12.53708332932087, -0.687886036105895, 1.0},
+};
+static const double C[STAGES][STAGES - 1] = {
+    {0},
+    {-5.6688},
+    {-2.430093356833875, -0.2063599157091915},
+    {-0.1073529058151375, -9.594562251023355, -20.47028614809616},
+    {7.496443313967647, -10.24680431464352, -33.99990352819905, 11.7089089320616},
+    {8.083246795921522, -7.981132988064893, -31.52159432874371, 16.31930543123136,
+     -6.058818238834054},
+};
+static const double DENSE[2][STAGES - 1] = {
+    {10.12623508344586, -7.487995877610167, -34.80091861555747, -7.992771707568823,
+     1.025137723295662},
+    {-0.6762803392801253, 6.087714651680015, 16.43084320892478, 24.76722511418386,
+     -6.594389125716872},
+};
+
+typedef struct ros_state {
+    size_t dim;
+    double *k[STAGES];
+    double *arg, *rhs, *dfdt, *y0, *y1, *e1, *e2;
+    double t0, h;
+    fb_rosenbrock_linear linear;
+    int has_linear;
+    /* the dense fallback */
+    double *dfdy;
+    gsl_matrix *w;
+    gsl_permutation *perm;
+} ros_state;
+
+static void ros_free(void *vstate)
+{
+    ros_state *s = vstate;
+    if (!s)
+        return;
+    free(s->k[0]);
+    gsl_matrix_free(s->w);
+    gsl_permutation_free(s->perm);
+    free(s);
+}
+
+static void *ros_alloc(size_t dim)
+{
+    ros_state *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->dim = dim;
+    enum { VECTORS = STAGES + 7 };
+    double *block = calloc(dim * VECTORS + dim * dim, sizeof(double));
+    s->w = gsl_matrix_alloc(dim, dim);
+    s->perm = gsl_permutation_alloc(dim);
+    if (!block || !s->w || !s->perm) {
+        free(block);
+        ros_free(s);
+        return NULL;
+    }
+    double **slots[VECTORS - STAGES] = {&s->arg, &s->rhs, &s->dfdt, &s->y0, &s->y1, &s->e1, &s->e2};
+    for (int i = 0; i < STAGES; i++)
+        s->k[i] = block + dim * (size_t)i;
+    for (int i = 0; i < VECTORS - STAGES; i++)
+        *slots[i] = block + dim * (size_t)(STAGES + i);
+    s->dfdy = block + dim * VECTORS;
+    return s;
+}
+
+static int dense_factor(ros_state *s, double t, const double y[], double lambda,
+                        const gsl_odeiv2_system *sys)
+{
+    if (!sys->jacobian)
+        return GSL_EFAULT;
+    int status = sys->jacobian(t, y, s->dfdy, s->dfdt, sys->params);
+    if (status != GSL_SUCCESS)
+        return status;
+    for (size_t i = 0; i < s->dim; i++)
+        for (size_t j = 0; j < s->dim; j++)
+            gsl_matrix_set(s->w, i, j, (i == j ? lambda : 0.0) - s->dfdy[i * s->dim + j]);
+    int sign;
+    if (gsl_linalg_LU_decomp(s->w, s->perm, &sign) != GSL_SUCCESS)
+        return GSL_FAILURE;
+    for (size_t i = 0; i < s->dim; i++)
+        if (gsl_matrix_get(s->w, i, i) == 0.0)
+            return GSL_FAILURE;
+    return GSL_SUCCESS;
+}
+
+static int factor(ros_state *s, double t, const double y[], double lambda,
+                  const gsl_odeiv2_system *sys)
+{
+    if (s->has_linear)
+        return s->linear.factor(s->linear.user, t, y, lambda, s->dfdt);
+    return dense_factor(s, t, y, lambda, sys);
+}
+
+static int solve(ros_state *s, double b[])
+{
+    if (s->has_linear)
+        return s->linear.solve(s->linear.user, b);
+    gsl_vector_view v = gsl_vector_view_array(b, s->dim);
+    return gsl_linalg_LU_svx(s->w, s->perm, &v.vector);
+}
+
+/* Stage i's right-hand side f(arg) + d_i h df/dt + sum_j (C_ij / h) k_j, solved in place. */
+static int stage(ros_state *s, int i, double t, double h, const double y[], const double *f0,
+                 const gsl_odeiv2_system *sys)
+{
+    size_t n = s->dim;
+    double *b = s->k[i];
+    if (i == 0) {
+        memcpy(b, f0, n * sizeof(double));
+    } else {
+        for (size_t m = 0; m < n; m++) {
+            double a = y[m];
+            for (int j = 0; j < i; j++)
+                a += A[i][j] * s->k[j][m];
+            s->arg[m] = a;
+        }
+        int status = GSL_ODEIV_FN_EVAL(sys, t + C_NODE[i] * h, s->arg, b);
+        if (status != GSL_SUCCESS)
+            return status;
+    }
+    for (size_t m = 0; m < n; m++) {
+        double v = b[m] + D_TIME[i] * h * s->dfdt[m];
+        for (int j = 0; j < i; j++)
+            v += C[i][j] / h * s->k[j][m];
+        b[m] = v;
+    }
+    return solve(s, b);
+}
+
+static int ros_apply(void *vstate, size_t dim, double t, double h, double y[], double yerr[],
+                     const double dydt_in[], double dydt_out[], const gsl_odeiv2_system *sys)
+{
+    ros_state *s = vstate;
+    int status = factor(s, t, y, 1.0 / (GAMMA * h), sys);
+    if (status != GSL_SUCCESS)
+        return status;
+    const double *f0 = dydt_in;
+    if (!f0) {
+        if ((status = GSL_ODEIV_FN_EVAL(sys, t, y, s->rhs)) != GSL_SUCCESS)
+            return status;
+        f0 = s->rhs;
+    }
+    for (int i = 0; i < STAGES; i++)
+        if ((status = stage(s, i, t, h, y, f0, sys)) != GSL_SUCCESS)
+            return status;
+    /* Stage 6's argument is y0 + sum a_6j k_j, the embedded solution; y1 adds k_6. */
+    for (size_t m = 0; m < dim; m++) {
+        double e1 = 0.0, e2 = 0.0;
+        for (int j = 0; j < STAGES - 1; j++) {
+            e1 += DENSE[0][j] * s->k[j][m];
+            e2 += DENSE[1][j] * s->k[j][m];
+        }
+        s->e1[m] = e1;
+        s->e2[m] = e2;
+        s->y0[m] = y[m];
+        s->y1[m] = s->arg[m] + s->k[STAGES - 1][m];
+        yerr[m] = s->k[STAGES - 1][m];
+    }
+    if (dydt_out && (status = GSL_ODEIV_FN_EVAL(sys, t + h, s->y1, dydt_out)) != GSL_SUCCESS)
+        return status;
+    memcpy(y, s->y1, dim * sizeof(double));
+    s->t0 = t;
+    s->h = h;
+    return GSL_SUCCESS;
+}
+
+static int ros_set_driver(void *vstate, const gsl_odeiv2_driver *d)
+{
+    (void)vstate;
+    (void)d;
+    return GSL_SUCCESS;
+}
+
+static int ros_reset(void *vstate, size_t dim)
+{
+    (void)dim;
+    ros_state *s = vstate;
+    s->t0 = s->h = 0.0;
+    return GSL_SUCCESS;
+}
+
+static unsigned int ros_order(void *vstate)
+{
+    (void)vstate;
+    return 4; /* the error estimate, k_6, is O(h^4): GSL's control takes its exponent from this */
+}
+
+static const gsl_odeiv2_step_type rodas4_type = {
+    "rodas4", 1, 1, ros_alloc, ros_apply, ros_set_driver, ros_reset, ros_order, ros_free,
+};
+
+const gsl_odeiv2_step_type *fb_step_rodas4 = &rodas4_type;
+
+void rosenbrock_set_linear(gsl_odeiv2_step *step, const fb_rosenbrock_linear *linear)
+{
+    ros_state *s = step->state;
+    s->has_linear = linear != NULL;
+    if (linear)
+        s->linear = *linear;
+}
+
+double rosenbrock_last_t0(const gsl_odeiv2_step *step)
+{
+    return ((const ros_state *)step->state)->t0;
+}
+
+double rosenbrock_last_h(const gsl_odeiv2_step *step)
+{
+    return ((const ros_state *)step->state)->h;
+}
+
+void rosenbrock_dense(const gsl_odeiv2_step *step, double theta, double y[])
+{
+    const ros_state *s = step->state;
+    double rest = 1.0 - theta;
+    for (size_t m = 0; m < s->dim; m++)
+        y[m] = s->y0[m] * rest + theta * (s->y1[m] + rest * (s->e1[m] + theta * s->e2[m]));
+}
