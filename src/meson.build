@@ -35,6 +35,7 @@ model_sources = files(
   'lang/sweep.c',
   'lang/solve.c',
   'lang/commands.c',
+  'lang/help.c',
 )
 
 fb_lib = static_library('fingerbench', model_sources,
@@ -63,6 +64,7 @@ tui_sources = files(
   'tui/panel.c',
   'tui/keys.c',
   'tui/cmdline.c',
+  'tui/pager.c',
   'tui/tui.c',
 )
 

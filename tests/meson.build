@@ -39,6 +39,8 @@ tmux = find_program('tmux', required : false)
 if tmux.found()
   test('tui', find_program('tui_test.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 240, is_parallel : false)
+  test('workbench', find_program('workbench_test.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 240, is_parallel : false)
 endif
 
 if tmux.found()

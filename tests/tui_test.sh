@@ -18,19 +18,19 @@ check "the key bar fits 80 columns" 'screen | tail -1 | grep -q "? help"'
 T send-keys -t fb ':' 'material nylon' Enter
 T send-keys -t fb ':' 'thickness 0.6' Enter
 check "material nylon shows in the parameter pane" 'wait_for "^nylon E 0.793 GPa"'
-check "thickness 0.6 and its stiffness show" 'wait_for "t 0.60/0.60/0.60 mm  k 4.282e-04 N m/deg \[paper\]"'
+check "thickness 0.6 and its stiffness show" 'wait_for "thick 0.60/0.60/0.60 mm  k 4.282e-04 N m/deg \[paper\]"'
 T send-keys -t fb '+'
-check "+ adds 0.05 mm to the thickness shown" 'wait_for "t 0.65/0.65/0.65 mm"'
+check "+ adds 0.05 mm to the thickness shown" 'wait_for "thick 0.65/0.65/0.65 mm"'
 T send-keys -t fb ':' 'frobnicate 3' Enter
 check "an unknown command shows an error" 'wait_for "unknown command .frobnicate."'
 T send-keys -t fb '+'
-check "and the program goes on" 'wait_for "t 0.70/0.70/0.70 mm"'
+check "and the program goes on" 'wait_for "thick 0.70/0.70/0.70 mm"'
 
 T send-keys -t fb ':' 'mat' Tab
 check "Tab completes a command" 'wait_for "^:material"'
 T send-keys -t fb C-u 'help' Enter
 check "help lists the commands over the plot" 'wait_for "set NAME VALUE +set a parameter"'
-T send-keys -t fb x
+T send-keys -t fb q
 
 T resize-window -t fb -x 60 -y 20
 check "60x20 still draws the workbench" 'wait_for "q quit"'

@@ -100,10 +100,38 @@ double keys_next_speed(int key, double speed)
     return fmin(64.0, fmax(0.25, next));
 }
 
+/* Each key's label, long and short, and the order labels are dropped in when even the short
+ * ones do not fit (0: never): `q quit`, `: cmd` and `? help` always stay. */
+static const struct {
+    const char *wide, *narrow;
+    int drop;
+} BAR[] = {
+    {"q quit", "q quit", 0},        {"spc pause", "spc pause", 7}, {"m material", "m mat", 6},
+    {"+/- thickness", "+- thk", 5}, {"]/[ power", "][ pwr", 4},    {">/< speed", ">< spd", 3},
+    {"Tab plot", "Tab plot", 2},    {"p pin", "p pin", 9},         {"r reset", "r rst", 8},
+    {"R replay", "R rpl", 1},       {": command", ": cmd", 0},     {"? help", "? help", 0},
+};
+enum { BAR_COUNT = sizeof BAR / sizeof BAR[0] };
+
+static int bar_text(bool wide, int dropped, char *out, size_t len)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < BAR_COUNT; i++)
+        if (BAR[i].drop == 0 || BAR[i].drop > dropped)
+            used +=
+                (size_t)snprintf(out + used, len - used, "%s%s", used ? (wide ? "  " : " ") : "",
+                                 wide ? BAR[i].wide : BAR[i].narrow);
+    return (int)used;
+}
+
 const char *keys_bar(int width)
 {
-    if (width >= 100)
-        return "q quit  spc pause  m material  +/- thickness  ]/[ power  >/< speed  Tab plot  "
-               "p pin  r reset  : command  ? help";
-    return "q quit spc pause m mat +- thk ][ pwr >< spd Tab plot p pin r rst : cmd ? help";
+    static char bar[256];
+    if (bar_text(true, 0, bar, sizeof bar) <= width)
+        return bar;
+    for (int dropped = 0; dropped < BAR_COUNT; dropped++)
+        if (bar_text(false, dropped, bar, sizeof bar) <= width)
+            break;
+    return bar;
 }

@@ -48,8 +48,8 @@ static void collect(items *it, const fb_status *st)
 {
     const fb_config *cfg = &st->cfg;
     add(it, INK_NONE, "%s E %.4g GPa", cfg->material.name, cfg->material.youngs_pa / 1e9);
-    add(it, INK_NONE, "t %.2f/%.2f/%.2f mm", cfg->thickness_m[0] * 1e3, cfg->thickness_m[1] * 1e3,
-        cfg->thickness_m[2] * 1e3);
+    add(it, INK_NONE, "thick %.2f/%.2f/%.2f mm", cfg->thickness_m[0] * 1e3,
+        cfg->thickness_m[1] * 1e3, cfg->thickness_m[2] * 1e3);
     stiffness_item(it, st);
     add(it, INK_NONE, "model %s%s%s", cfg->variant == FB_VARIANT_PAPER ? "paper" : "full",
         cfg->inertia_from_links ? ", physical I" : "", cfg->limits_on ? ", stops" : "");

@@ -5,9 +5,11 @@
 
 #include "cmdline.h"
 #include "figure.h"
+#include "fingerbench/help.h"
 #include "history.h"
 #include "keys.h"
 #include "loop.h"
+#include "pager.h"
 #include "panel.h"
 #include "plot.h"
 #include "theme.h"
@@ -17,6 +19,7 @@
 #include <fcntl.h>
 #include <langinfo.h>
 #include <locale.h>
+#include <math.h>
 #include <poll.h>
 #include <readline/readline.h>
 #include <signal.h>
@@ -28,10 +31,12 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { MIN_COLS = 60, MIN_ROWS = 18, HISTORY_SAMPLES = 20000, OVERLAY_LINES = 200 };
+enum { MIN_COLS = 60, MIN_ROWS = 18, HISTORY_SAMPLES = 20000 };
 
 static const double FRAME_S = 1.0 / 30.0;
 static const double CONFIRM_S = 4.0;
+/* An information message goes after this long; an error stays until the next message. */
+static const double MESSAGE_S = 6.0;
 
 typedef struct screen {
     fb_loop *loop;
@@ -45,10 +50,10 @@ typedef struct screen {
     fb_status status;
     uint64_t commands_sent; /* to the loop; while it has done fewer, knob values are ours */
     double speed;           /* the UI's own setting: it alone changes it */
-    char message[1200];
+    char message[1200], last_message[1200];
     bool message_error;
-    char overlay[OVERLAY_LINES][256];
-    int overlay_count, overlay_top;
+    double message_at;
+    fb_pager pager;
     bool dirty;
     double last_frame, quit_asked_at, interrupt_at;
     bool quit;
@@ -197,29 +202,17 @@ static void draw_too_small(void)
     wnoutrefresh(stdscr);
 }
 
-static void draw_overlay(screen *sc)
-{
-    WINDOW *w = sc->overlay_w;
-    int rows = getmaxy(w), cols = getmaxx(w), room = rows - 1;
-    werase(w);
-    for (int row = 0; row < room && sc->overlay_top + row < sc->overlay_count; row++)
-        mvwaddnstr(w, row, 0, sc->overlay[sc->overlay_top + row], cols);
-    char bar[96];
-    snprintf(bar, sizeof bar, " lines %d-%d of %d  Up/Down/PgUp/PgDn scroll, any other key closes ",
-             sc->overlay_top + 1,
-             sc->overlay_top + (room < sc->overlay_count ? room : sc->overlay_count),
-             sc->overlay_count);
-    wattron(w, A_REVERSE);
-    mvwaddnstr(w, rows - 1, 0, bar, cols);
-    wattroff(w, A_REVERSE);
-}
-
 static void draw_bars(screen *sc)
 {
     werase(sc->message_w);
     int attr = sc->message_error ? theme_attr(&sc->theme, INK_ERROR) : 0;
     wattron(sc->message_w, attr);
-    mvwaddnstr(sc->message_w, 0, 0, sc->message, COLS);
+    /* Cut, a message says so and how to read it whole. */
+    static const char MORE[] = " ... Enter: all";
+    int room = (int)strlen(sc->message) > COLS ? COLS - (int)sizeof MORE + 1 : COLS;
+    mvwaddnstr(sc->message_w, 0, 0, sc->message, room > 0 ? room : 0);
+    if (room < COLS)
+        waddnstr(sc->message_w, MORE, COLS);
     wattroff(sc->message_w, attr);
     werase(sc->keys_w);
     wattron(sc->keys_w, A_REVERSE);
@@ -233,19 +226,25 @@ static void draw_frame(screen *sc)
     if (sc->too_small) {
         draw_too_small();
     } else {
+        /* Every cell is drawn again each frame, the gaps between panes too (blank stdscr
+         * under them), so whatever closed leaves nothing behind; doupdate sends only the
+         * cells that changed. */
+        werase(stdscr);
+        wnoutrefresh(stdscr);
         panel_draw(sc->panel_w, &sc->status, &sc->theme, sc->wide);
         draw_bars(sc);
-        WINDOW *order[] = {sc->panel_w, sc->message_w, sc->keys_w, sc->plot_w, sc->figure_w};
-        int shown = sc->overlay_count ? 3 : 5;
-        if (sc->overlay_count) {
-            draw_overlay(sc);
-            wnoutrefresh(sc->overlay_w);
-        } else {
+        WINDOW *order[] = {sc->plot_w, sc->figure_w, sc->panel_w, sc->message_w, sc->keys_w};
+        bool paged = pager_is_open(&sc->pager);
+        if (!paged) {
             plot_draw(&sc->plot, sc->plot_w, &sc->history, &sc->ghost, &sc->theme);
             figure_draw(sc->figure_w, &sc->figure, &sc->status, &sc->history, &sc->theme);
         }
-        for (int i = 0; i < shown; i++)
+        for (int i = paged ? 2 : 0; i < 5; i++)
             wnoutrefresh(order[i]);
+        if (paged) {
+            pager_draw(&sc->pager, sc->overlay_w);
+            wnoutrefresh(sc->overlay_w);
+        }
         if (cmdline_active())
             cmdline_redraw();
         else {
@@ -266,11 +265,36 @@ static void draw_frame(screen *sc)
 
 /* ---- messages from the loop ---- */
 
+static void show_in_pager(screen *sc, const char *text)
+{
+    if (pager_add(&sc->pager, text, COLS) && !pager_is_open(&sc->pager))
+        snprintf(sc->message, sizeof sc->message, "out of memory for the output");
+}
+
 static void say(screen *sc, bool error, const char *text)
 {
     snprintf(sc->message, sizeof sc->message, "%s", text);
+    if (text[0])
+        snprintf(sc->last_message, sizeof sc->last_message, "%s", text);
     sc->message_error = error;
+    sc->message_at = wall_now();
     sc->dirty = true;
+}
+
+/* Enter: the last message whole, in the pager (the message line cuts a long one). */
+static void show_last_message(screen *sc)
+{
+    pager_clear(&sc->pager);
+    show_in_pager(sc, sc->last_message[0] ? sc->last_message : "no message yet");
+}
+
+/* Information goes after a few seconds; an error stays until something replaces it. */
+static void expire_message(screen *sc)
+{
+    if (sc->message[0] && !sc->message_error && wall_now() - sc->message_at >= MESSAGE_S) {
+        sc->message[0] = '\0';
+        sc->dirty = true;
+    }
 }
 
 static void take_messages(screen *sc)
@@ -283,16 +307,10 @@ static void take_messages(screen *sc)
         say(sc, batch[0].error, batch[0].text);
         return;
     }
-    /* A command that printed several lines (help, info, summary, sweep) gets the plot pane. */
-    sc->overlay_count = sc->overlay_top = 0;
-    for (int i = 0; i < n; i++) {
-        for (char *line = batch[i].text; line && sc->overlay_count < OVERLAY_LINES;) {
-            char *nl = strchr(line, '\n');
-            snprintf(sc->overlay[sc->overlay_count++], sizeof sc->overlay[0], "%.*s",
-                     nl ? (int)(nl - line) : (int)strlen(line), line);
-            line = nl ? nl + 1 : NULL;
-        }
-    }
+    /* A command that printed several lines (help, info, summary, sweep) gets the pager. */
+    pager_clear(&sc->pager);
+    for (int i = 0; i < n; i++)
+        show_in_pager(sc, batch[i].text);
     say(sc, batch[n - 1].error, batch[n - 1].error ? batch[n - 1].text : "");
 }
 
@@ -350,21 +368,9 @@ static void request_quit(screen *sc)
 
 static void show_help(screen *sc)
 {
-    static const char *const LINES_[] = {
-        "keys",
-        "  space   pause / resume            r   reset (t = 0, settings kept)",
-        "  m       next material             +/- spring thickness +-0.05 mm",
-        "  ] / [   power +-0.1 W/cm (force +-0.1 N in force mode)",
-        "  > / <   speed x2 / /2 (0.25x .. 64x)  Tab  next plot",
-        "  p / P   pin the trace as a ghost / drop the ghost",
-        "  :       type a command (Tab completes, Up/Down history, Ctrl-C cancels)",
-        "  q       quit (asks when there are unsaved live changes)",
-        "  Ctrl-C  pause; twice within 4 s quits.  Ctrl-L redraws.",
-        "commands: type :help for the list, :help set for the parameters",
-    };
-    sc->overlay_count = sc->overlay_top = 0;
-    for (size_t i = 0; i < sizeof LINES_ / sizeof LINES_[0]; i++)
-        snprintf(sc->overlay[sc->overlay_count++], sizeof sc->overlay[0], "%s", LINES_[i]);
+    pager_clear(&sc->pager);
+    for (const char *const *line = help_key_lines(); *line; line++)
+        show_in_pager(sc, *line);
 }
 
 static void knob(screen *sc, int key)
@@ -378,35 +384,23 @@ static void knob(screen *sc, int key)
         say(sc, true, note);
 }
 
-/* Keys while an overlay is up: scroll it, or close it. */
-static void overlay_key(screen *sc, int key)
+/* Keys while the pager is up: it takes them all (none is a knob), except a resize and F10. */
+static void pager_key_pressed(screen *sc, int key)
 {
-    int page = getmaxy(sc->overlay_w) - 1, last = sc->overlay_count - page;
-    int step = key == KEY_UP      ? -1
-               : key == KEY_DOWN  ? 1
-               : key == KEY_PPAGE ? -page
-               : key == KEY_NPAGE ? page
-                                  : 0;
-    if (step == 0) {
-        sc->overlay_count = 0;
-    } else {
-        sc->overlay_top += step;
-        if (sc->overlay_top > last)
-            sc->overlay_top = last;
-        if (sc->overlay_top < 0)
-            sc->overlay_top = 0;
-    }
+    if (pager_key(&sc->pager, key, getmaxy(sc->overlay_w) - 1) == PAGER_COMMAND)
+        cmdline_begin();
     sc->dirty = true;
 }
 
 static void handle_key(screen *sc, int key)
 {
-    if (sc->overlay_count && key != KEY_RESIZE) {
-        overlay_key(sc, key);
+    if (pager_is_open(&sc->pager) && key != KEY_RESIZE && key != KEY_F(10)) {
+        pager_key_pressed(sc, key);
         return;
     }
     switch (key) {
     case 'q':
+    case KEY_F(10):
         request_quit(sc);
         break;
     case ' ':
@@ -432,10 +426,17 @@ static void handle_key(screen *sc, int key)
         history_clear(&sc->ghost);
         break;
     case '?':
+    case 'h':
+    case KEY_F(1):
         show_help(sc);
         break;
     case ':':
         cmdline_begin();
+        break;
+    case '\r':
+    case '\n':
+    case KEY_ENTER:
+        show_last_message(sc);
         break;
     case 12: /* Ctrl-L */
         clearok(curscr, TRUE);
@@ -541,7 +542,12 @@ static void run_ui(screen *sc)
 {
     int idle_reads = 0;
     while (!sc->quit && !got_terminate) {
-        double wait = sc->dirty ? sc->last_frame + FRAME_S - wall_now() : -1.0;
+        expire_message(sc);
+        double wait = sc->dirty ? fmax(sc->last_frame + FRAME_S - wall_now(), 0.0) : -1.0;
+        if (sc->message[0] && !sc->message_error) {
+            double expiry = fmax(sc->message_at + MESSAGE_S - wall_now(), 0.0);
+            wait = wait < 0.0 || expiry < wait ? expiry : wait;
+        }
         if (sc->dirty && wait <= 0.0) {
             loop_drain_wakeups(sc->loop);
             take_samples(sc);
@@ -698,6 +704,7 @@ int tui_run(const fb_options *opts)
         fclose(sc->frame_log);
     plot_free(&sc->plot);
     figure_free(&sc->figure);
+    pager_free(&sc->pager);
     history_free(&sc->history);
     history_free(&sc->ghost);
     free(sc);

@@ -1,0 +1,36 @@
+/* pager.h - the overlay that shows long output (help, info, summary, sweep tables, long
+ * messages) and pages it like less: it takes every key while open, so none reaches a knob. */
+#ifndef FINGERBENCH_TUI_PAGER_H
+#define FINGERBENCH_TUI_PAGER_H
+
+#include <stdbool.h>
+
+typedef struct fb_pager {
+    char **lines;
+    int count, cap;
+    int top;
+    bool searching; /* typing a `/` pattern */
+    char query[64];
+    char note[64]; /* "pattern not found" and the like, shown in the bar */
+} fb_pager;
+
+typedef enum fb_pager_action {
+    PAGER_KEPT,   /* the key paged, searched, or was ignored */
+    PAGER_CLOSED, /* Esc, q, Enter */
+    PAGER_COMMAND /* `:`: closed, and the command line wanted */
+} fb_pager_action;
+
+void pager_free(fb_pager *p);
+void pager_clear(fb_pager *p);
+bool pager_is_open(const fb_pager *p);
+
+/* Appends text (several lines if it holds newlines), wrapped at `width` columns. */
+int pager_add(fb_pager *p, const char *text, int width);
+
+/* Acts on one key; `page` is the number of text rows shown. */
+fb_pager_action pager_key(fb_pager *p, int key, int page);
+
+/* Draws the text rows and a bar with the position and the keys, into a curses window. */
+void pager_draw(const fb_pager *p, void *window);
+
+#endif
