@@ -1,5 +1,5 @@
-/* The finger of MODEL.md section 5, checked against independent forms of the same equations:
- * D typed from MODEL.md, Christoffel symbols and gravity from finite differences, energy,
+/* The finger of README, The model: Finger, checked against independent forms of the same equations:
+ * D typed from that section, Christoffel symbols and gravity from finite differences, energy,
  * statics. */
 #include "helpers.h"
 

@@ -1,4 +1,5 @@
-/* The TCP muscle of MODEL.md section 2: gains, poles, zero, the dip of T, the tendon's slack. */
+/* The TCP muscle of README, The model: Muscle (paper Eq. 6a, 6b): gains, poles, zero, the dip
+ * of T, the tendon's slack. */
 #include "helpers.h"
 
 #include "fingerbench/muscle.h"

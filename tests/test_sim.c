@@ -30,8 +30,8 @@ static fb_sim *default_scene(const fb_config *cfg)
 }
 
 /* The speed the muscle drives. The first second is left out: from the straight start the
- * finger sags under gravity at about G / c_d whatever the spring (MODEL.md section 5), and that
- * transient says nothing about stiffness. */
+ * finger sags under gravity at about G / c_d whatever the spring (README, The model: the
+ * paper's claims), and that transient says nothing about stiffness. */
 static void keep_driven_speed(const fb_sample *s, void *user)
 {
     double *w = user;

@@ -1,4 +1,4 @@
-/* The spiral spring of MODEL.md section 4: length, Table 3, the two conventions. */
+/* The spiral spring of README, The model: Springs: length, Table 3, the two conventions. */
 #include "helpers.h"
 
 #include "fingerbench/materials.h"
@@ -58,7 +58,7 @@ static void table3_nylon_within_tolerance(void **state)
     for (int i = 0; i < 3; i++) {
         double quoted = spring_stiffness_paper(e_quoted, t[i]) * M_PI / 180.0;
         assert_true(fabs(quoted - printed[i]) / printed[i] < 0.015);
-        /* MODEL.md: the rows follow E = 0.80 GPa rather than the quoted 0.793 GPa. They do
+        /* The paper's slip: the rows follow E = 0.80 GPa rather than the quoted 0.793 GPa. They do
          * so only to 0.5 % (8.53e-5, 4.32e-4, 1.37e-3 against the printed row): closer, not
          * exact. */
         double at_080 = spring_stiffness_paper(0.80e9, t[i]) * M_PI / 180.0;

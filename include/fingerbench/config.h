@@ -79,7 +79,6 @@ double config_inertia(const fb_config *cfg, int link);
 int config_check(const fb_config *cfg, fb_error *err);
 
 const char *config_stepper_name(fb_stepper stepper);
-int config_stepper_from_name(const char *name, fb_stepper *out);
 const char *config_variant_name(fb_variant variant);
 
 /* The paper's measured mean and theoretical spring constants, Table 2, in N m/rad. */

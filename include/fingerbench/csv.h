@@ -1,4 +1,5 @@
-/* csv.h - writes the sampled trace as CSV: one header line, the MODEL.md section 7 columns first.
+/* csv.h - writes the sampled trace as CSV: one header line, the columns of README, The model:
+ * Outputs first.
  * Write errors (a full disk) are kept and reported once, at close. */
 #ifndef FINGERBENCH_CSV_H
 #define FINGERBENCH_CSV_H

@@ -9,7 +9,8 @@
 
 #include <stdbool.h>
 
-/* D(q) = base + b cos q2 terms + c cos q3 terms + a cos(q2+q3) terms (MODEL.md section 5). */
+/* D(q) = base + b cos q2 terms + c cos q3 terms + a cos(q2+q3) terms (README, The model:
+ * Finger). */
 typedef struct fb_finger {
     double d_base[3][3];
     double coef_c2, coef_c3, coef_c23; /* b = (m2 lc2 + m3 l2) l1, c = m3 l2 lc3, a = m3 l1 lc3 */

@@ -25,7 +25,7 @@ fb_muscle_coeffs muscle_coeffs_paper(void);
 /* Refuses non-finite coefficients and a TF1 or TF2 without a pole at all. */
 int muscle_check(const fb_muscle_coeffs *c, fb_error *err);
 
-/* The controllable canonical realisation of TF1 then TF2 (MODEL.md section 2). */
+/* The controllable canonical realisation of TF1 then TF2 (README, The model: Muscle). */
 void muscle_realise(const fb_muscle_coeffs *c, fb_muscle_ss *ss);
 
 /* dx/dt for power P [W/cm]. */

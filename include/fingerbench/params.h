@@ -26,7 +26,7 @@ struct fb_param {
     fb_dim dim;
     double min_si, max_si;
     const char *description;
-    const char *source;         /* "paper Table 2", "MODEL.md", "our choice" ... */
+    const char *source;         /* "paper Table 2", "our choice (l/2)" ... */
     size_t offset;              /* where the value lives in fb_config */
     int index;                  /* which joint or link, for per-joint entries */
     const char *const *choices; /* NULL-terminated, for FB_PARAM_CHOICE */

@@ -5,7 +5,7 @@
 
 #include "fingerbench/error.h"
 
-/* Where a joint's stiffness comes from (MODEL.md section 4). */
+/* Where a joint's stiffness comes from (README, The model: Springs). */
 typedef enum fb_stiffness_source {
     FB_STIFFNESS_PAPER,    /* E t^4 / (12 * 20 mm), read as N m/deg, as Table 3 does */
     FB_STIFFNESS_GEOMETRY, /* E h t^3 / (12 L), L from the spiral's own geometry, N m/rad */

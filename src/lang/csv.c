@@ -50,7 +50,8 @@ fb_csv *csv_open(const char *path, fb_error *err)
 enum { DECIMALS = 9 };
 
 /* Appends v with up to 9 decimals, trailing zeros dropped ("0.01", "45", "-1.228533").
- * printf's %g cost more than the whole simulation (MODEL.md's 17-column trace at 100 Hz);
+ * printf's %g cost more than the whole simulation (the 17-column trace of README, The model:
+ * Outputs, at 100 Hz);
  * this is exact to the last printed digit for |v| < 1e6 and deterministic everywhere. */
 static char *put_number(char *p, double v)
 {

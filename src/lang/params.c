@@ -142,10 +142,10 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
 #define K_(n, i) CUSTOM(n, FB_DIM_STIFFNESS, 1e-11 / DEG, 2.0 / DEG, i, get_stiffness, put_stiffness, "from the stiffness convention", "spring stiffness of this joint (setting it fixes the value)")
 #define M_(n, i) NUM(n, FB_DIM_MASS, 1e-6, 1.0, mass_kg, i, "paper Table 2", "mass of this link")
 #define L_(n, i) NUM(n, FB_DIM_LENGTH, 1e-3, 0.5, length_m, i, "paper Table 2", "length of this link")
-#define LC_(n, i) CUSTOM(n, FB_DIM_LENGTH, 1e-5, 0.5, i, get_com, put_com, "MODEL.md (l/2)", "distance from the joint to this link's centre of mass")
+#define LC_(n, i) CUSTOM(n, FB_DIM_LENGTH, 1e-5, 0.5, i, get_com, put_com, "our choice (l/2; the paper has none)", "distance from the joint to this link's centre of mass")
 #define I_(n, i) CUSTOM(n, FB_DIM_INERTIA, 1e-14, 1.0, i, get_inertia, put_inertia, "paper Table 2, or m l^2/12 in the physical preset", "moment of inertia of this link about its centre of mass")
-#define QMIN_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_min_rad, i, "our choice (MODEL.md)", "lower joint limit")
-#define QMAX_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_max_rad, i, "our choice (MODEL.md)", "upper joint limit")
+#define QMIN_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_min_rad, i, "our choice (the paper has none)", "lower joint limit")
+#define QMAX_(n, i) NUM(n, FB_DIM_ANGLE, -M_PI, M_PI, q_max_rad, i, "our choice (the paper has none)", "upper joint limit")
 #define SHARE_(n, member, idx) NUM(n, FB_DIM_RATIO, 0.0, 1.0, share, idx, "paper Eq. 10 (fitted)", "share of the tendon torque at " member)
 #define TF_(n, member, lo, desc) NUM(n, FB_DIM_NONE, lo, 1e6, muscle.member, 0, "paper Eq. 6", desc)
 
@@ -171,14 +171,14 @@ static const fb_param TABLE[] = {
     SHARE_("beta", "PIP", 1),
     SHARE_("gamma", "DIP", 2),
     NUM("g", FB_DIM_ACCEL, 0.0, 100.0, gravity, 0, "standard gravity", "gravitational acceleration"),
-    SWITCH("gravity", gravity_on, "MODEL.md (on)", "gravity on or off"),
+    SWITCH("gravity", gravity_on, "paper Eq. 16-19 (on)", "gravity on or off"),
     NUM("phi0", FB_DIM_ANGLE, -M_PI, M_PI, phi0_rad, 0, "paper (0: horizontal)", "base direction from the horizontal"),
-    SWITCH("limits", limits_on, "MODEL.md (on; off in the paper preset)", "joint stops on or off"),
+    SWITCH("limits", limits_on, "our choice (on; off in the paper preset)", "joint stops on or off"),
     PER_JOINT(QMIN_, "qmin"),
     PER_JOINT(QMAX_, "qmax"),
-    NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / DEG, stop_stiffness, 0, "our choice (MODEL.md)", "stiffness of a joint stop"),
-    NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (MODEL.md)", "damping of a joint stop"),
-    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "MODEL.md", 0, 0, VARIANT_WORDS, get_variant, put_variant},
+    NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / DEG, stop_stiffness, 0, "our choice (the paper has none)", "stiffness of a joint stop"),
+    NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (the paper has none)", "damping of a joint stop"),
+    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, VARIANT_WORDS, get_variant, put_variant},
     TF_("tf1_n1", tf1_n1, -1e6, "TF1 numerator, s coefficient"),
     TF_("tf1_n0", tf1_n0, -1e6, "TF1 numerator, constant"),
     TF_("tf1_d1", tf1_d1, 0.0, "TF1 denominator, s coefficient"),
@@ -189,7 +189,7 @@ static const fb_param TABLE[] = {
     {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 8, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, STEPPER_WORDS, get_stepper, put_stepper},
     NUM("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, 0, "our choice", "solver relative tolerance"),
     NUM("atol", FB_DIM_NONE, 1e-16, 1.0, atol, 0, "our choice", "solver absolute tolerance"),
-    NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "MODEL.md (100 Hz)", "output sample rate"),
+    NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "our choice (100 Hz)", "output sample rate"),
     NUM("hfixed", FB_DIM_TIME, 0.0, 1.0, fixed_step_s, 0, "our choice (0: adaptive)", "fixed solver step, no error control (0 = adaptive)"),
     NUM("maxsteps", FB_DIM_NONE, 1e3, 1e9, max_steps_per_s, 0, "our choice", "most solver steps per model second before a run is called too stiff"),
     NUM("threads", FB_DIM_NONE, 0, 256, sweep_threads, 0, "our choice (0: one per core)", "threads a sweep runs its cases on"),

@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <strings.h>
 
 static const double DEG = M_PI / 180.0;
 
@@ -139,16 +138,6 @@ int config_check(const fb_config *cfg, fb_error *err)
 const char *config_stepper_name(fb_stepper stepper)
 {
     return stepper < FB_STEPPER_COUNT ? STEPPER_NAMES[stepper] : "?";
-}
-
-int config_stepper_from_name(const char *name, fb_stepper *out)
-{
-    for (int i = 0; i < FB_STEPPER_COUNT; i++)
-        if (strcasecmp(name, STEPPER_NAMES[i]) == 0) {
-            *out = (fb_stepper)i;
-            return 0;
-        }
-    return -1;
 }
 
 const char *config_variant_name(fb_variant variant)

@@ -5,7 +5,8 @@
 #include <gsl/gsl_math.h>
 #include <math.h>
 
-/* Table 3 gives "L = 20 x pi" but its numbers divide by 20 mm: MODEL.md section 4. */
+/* Table 3 gives "L = 20 x pi" but its numbers divide by 20 mm (README, The model: the paper's
+ * slips). */
 static const double PAPER_TABLE3_LENGTH_M = 20e-3;
 
 double spiral_pitch(const fb_spiral *spiral)
