@@ -19,7 +19,7 @@ static void check_sample(const fb_sample *s, void *user)
 {
     checks *c = user;
     const double *v = &s->t;
-    for (size_t i = 0; i < sizeof(fb_sample) / sizeof(double) - 2; i++)
+    for (size_t i = 0; i < offsetof(fb_sample, on_stop) / sizeof(double); i++)
         if (!isfinite(v[i]))
             c->non_finite++;
     /* tau is smooth (it follows the muscle) even where q moves fast, so the trapezoid over

@@ -66,6 +66,16 @@ check "speed stops at 64x and says so" 'wait_for "x64 running" && wait_for "spee
 kill -TERM "$(pgrep -n -f "^$bin\$")"
 check "SIGTERM exits cleanly" 'wait_exit && grep -q " icanon" $work/stty'
 
+start 80 24 TERM=xterm-256color
+T send-keys -t fb ':' 'control q1 pid target 60deg' Enter
+check "control shows its target and the saturation" 'wait_for "control q1 .* -> 60.00 deg" && wait_for "SATURATED at 10 W/cm"'
+T send-keys -t fb ']'
+check "] moves the control target up 1 deg" 'wait_for "control q1 .* 61.00 deg"'
+T send-keys -t fb '[' '['
+check "[ moves it down" 'wait_for "control q1 .* 59.00 deg"'
+kill -TERM "$(pgrep -n -f "^$bin\$")"
+wait_exit
+
 for term in xterm screen tmux-256color linux vt100; do
     start 80 24 TERM=$term
     check "TERM=$term draws" 'wait_for "q quit"'

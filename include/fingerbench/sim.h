@@ -6,6 +6,7 @@
 
 #include "fingerbench/cancel.h"
 #include "fingerbench/config.h"
+#include "fingerbench/control.h"
 #include "fingerbench/error.h"
 #include "fingerbench/finger.h"
 #include "fingerbench/sample.h"
@@ -41,6 +42,13 @@ const fb_config *sim_config(const fb_sim *sim);
 int sim_set_input(fb_sim *sim, fb_input_mode mode, const fb_schedule *schedule, fb_error *err);
 fb_input_mode sim_input_mode(const fb_sim *sim);
 const fb_schedule *sim_input(const fb_sim *sim);
+
+/* Closed-loop control of the power (power-input mode only); the sim stops at the controller's
+ * sample times. Derived gains are derived again on every sim_configure. */
+int sim_set_control(fb_sim *sim, const fb_control_law *law, const fb_schedule *target,
+                    fb_error *err);
+void sim_control_off(fb_sim *sim);
+const fb_controller *sim_control(const fb_sim *sim);
 
 /* Rest state at t = 0, summary and statistics cleared; settings and input kept. */
 void sim_reset(fb_sim *sim);

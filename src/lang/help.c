@@ -10,7 +10,7 @@ static const char *const KEY_LINES[] = {
     "  R          replay the loaded scene from t = 0 (built-in defaults first)",
     "  m          next material",
     "  + / -      spring thickness of all joints +/- 0.05 mm",
-    "  ] / [      power +/- 0.1 W/cm (force +/- 0.1 N in force mode)",
+    "  ] / [      power +/- 0.1 W/cm (force +/- 0.1 N; under control: target +/- 1 deg, 0.5 mm)",
     "  > / <      speed x2 / /2 (0.25x .. 64x real time)",
     "  Tab        next plot: angles, speeds, forces, temperature, power, deflection",
     "  p / P      pin the trace as a ghost / drop the ghost",

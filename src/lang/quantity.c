@@ -114,6 +114,35 @@ static int stat_measure(fb_stat stat, const char *name, fb_measure *out, fb_erro
     return 0;
 }
 
+static const char *const CONTROL_WORDS[] = {"rise", "overshoot", "settle", "sserr"};
+
+/* The control figures: one word each, of whatever quantity the controller holds. */
+static int control_measure(const char *word, fb_measure *out)
+{
+    static const fb_dim DIMS[] = {FB_DIM_TIME, FB_DIM_RATIO, FB_DIM_TIME, FB_DIM_ANGLE};
+    for (int k = 0; k < 4; k++)
+        if (strcmp(word, CONTROL_WORDS[k]) == 0) {
+            *out = (fb_measure){FB_STAT_CONTROL, k, NULL, DIMS[k], ""};
+            snprintf(out->label, sizeof out->label, "%s", word);
+            return 1;
+        }
+    return 0;
+}
+
+static int control_eval(const fb_session *s, const fb_summary *sum, const fb_measure *m,
+                        double *value, fb_error *err)
+{
+    const fb_controller *ctl = sim_control(session_sim(s));
+    if (sum->control.samples == 0)
+        return fb_fail(err, "%s: no controlled run yet (`control q1 pid target ..`, then run)",
+                       m->label);
+    double unit = ctl->law.measure == FB_CONTROL_DEFL ? 1e-3 : DEG;
+    const double values[] = {summary_control_rise(sum), summary_control_overshoot(sum),
+                             summary_control_settle(sum), sum->control.final_error * unit};
+    *value = values[m->column];
+    return 0;
+}
+
 static fb_stat stat_from_word(const char *word)
 {
     for (int k = 1; k < STAT_WORD_COUNT; k++)
@@ -135,6 +164,10 @@ int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
         if (stat_measure(stat, c->words->word[*i + 1], out, err))
             return -1;
         *i += 2;
+        return 0;
+    }
+    if (control_measure(first, out)) {
+        *i += 1;
         return 0;
     }
     int col = find_column(first);
@@ -159,6 +192,8 @@ int measure_parse_name(const char *name, fb_measure *out, fb_error *err)
         if (stat != FB_STAT_NOW)
             return stat_measure(stat, sep + 1, out, err);
     }
+    if (control_measure(name, out))
+        return 0;
     int col = find_column(name);
     if (col < 0)
         return param_measure(name, out, err);
@@ -173,7 +208,7 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
         *value = params_get(session_config(s), m->param);
         return 0;
     }
-    const column *col = &COLUMNS[m->column];
+    const column *col = m->stat == FB_STAT_CONTROL ? NULL : &COLUMNS[m->column];
     if (m->stat == FB_STAT_NOW || m->stat == FB_STAT_FINAL) {
         fb_sample now;
         sim_sample_now(session_sim(s), &now);
@@ -185,7 +220,9 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
     if (session_summary(s, &sum))
         return fb_fail(err, "%s: out of memory for the summary", m->label);
     int rc = sum.count == 0 ? fb_fail(err, "%s: nothing has run yet", m->label) : 0;
-    if (rc == 0)
+    if (rc == 0 && !col)
+        rc = control_eval(s, &sum, m, value, err);
+    else if (rc == 0)
         *value = summary_value(&sum, m->stat, col);
     summary_free(&sum);
     return rc;
@@ -220,6 +257,9 @@ int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error 
     if (measure_parse(c, i, &m, err) || measure_eval(s, &m, &out->value, err))
         return -1;
     out->dim = m.dim;
+    if (m.stat == FB_STAT_CONTROL && m.column == 3 &&
+        sim_control(session_sim(s))->law.measure == FB_CONTROL_DEFL)
+        out->dim = FB_DIM_LENGTH;
     snprintf(out->label, sizeof out->label, "%s", m.label);
     return 0;
 }

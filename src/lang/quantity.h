@@ -21,7 +21,8 @@ typedef enum fb_stat {
     FB_STAT_FINAL,
     FB_STAT_T90,
     FB_STAT_MAXABS,
-    FB_STAT_PARAM
+    FB_STAT_PARAM,
+    FB_STAT_CONTROL /* column: 0 rise, 1 overshoot, 2 settle, 3 sserr of the controlled quantity */
 } fb_stat;
 
 /* What to read: a statistic of a sample column, or a number parameter. */

@@ -9,6 +9,32 @@
 
 #define DEG (M_PI / 180.0)
 
+/* "-" for a figure not reached yet (NAN). */
+static void figure(char *out, size_t len, const char *fmt, double v)
+{
+    if (isnan(v))
+        snprintf(out, len, "-");
+    else
+        snprintf(out, len, fmt, v);
+}
+
+static void print_control_summary(fb_session *s, const fb_summary *sum)
+{
+    const fb_control_summary *c = &sum->control;
+    if (!c->samples)
+        return;
+    const char *unit = sim_control(s->sim)->law.measure == FB_CONTROL_DEFL ? "mm" : "deg";
+    char rise[24], over[24], settle[24];
+    figure(rise, sizeof rise, "%.3f s", summary_control_rise(sum));
+    figure(over, sizeof over, "%.2f %%", 100.0 * summary_control_overshoot(sum));
+    figure(settle, sizeof settle, "%.3f s", summary_control_settle(sum));
+    session_printf(s,
+                   "control: step %.5g -> %.5g %s at %g s: rise %s, overshoot %s, settle (2 %%) "
+                   "%s, sserr %.5f %s, saturated %.1f %% of samples",
+                   c->start_value, c->target, unit, c->start_t, rise, over, settle, c->final_error,
+                   unit, 100.0 * (double)c->saturated_samples / (double)c->samples);
+}
+
 void session_print_summary(fb_session *s)
 {
     fb_summary view;
@@ -38,6 +64,7 @@ void session_print_summary(fb_session *s)
                        sum->w_min[i], "", now.w_degs[i]);
     session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm", sum->defl_peak,
                    sum->defl_peak_t, now.defl_mm);
+    print_control_summary(s, sum);
     summary_free(&view);
 }
 

@@ -57,6 +57,9 @@ struct fb_sim {
     fb_sample_sink sink;
     void *sink_user;
     fb_cancel_flag *cancel;
+    fb_controller control;
+    double control_t, power_before; /* the last update, and the power held until then */
+    int saturated_before;
 };
 
 static const gsl_odeiv2_step_type *stepper_type(fb_stepper s)
@@ -166,10 +169,38 @@ static int alloc_driver(fb_sim *sim, fb_error *err)
     return 0;
 }
 
+/* The controlled quantity in state y, SI. */
+static double control_measured(const fb_sim *sim, const double *y)
+{
+    if (sim->control.law.measure != FB_CONTROL_DEFL)
+        return y[3 + sim->control.law.measure];
+    double xy[4][2];
+    finger_positions(&sim->dyn.finger, y + 3, xy);
+    return finger_tip_deflection(&sim->dyn.finger, xy[3]);
+}
+
+/* The input's smooth piece from the integrator's time. Under control it is the power held
+ * until the controller's next time (a piece edge, so the integrator stops there), after the
+ * controller has run if it is due now. */
+static fb_piece take_up_input(fb_sim *sim)
+{
+    if (!sim->control.on || sim->mode != FB_INPUT_POWER)
+        return schedule_piece_at(&sim->input, sim->t_int);
+    if (control_due(&sim->control, sim->t_int)) {
+        sim->power_before = sim->control.power;
+        sim->saturated_before = sim->control.saturated;
+        sim->control_t = sim->t_int;
+        control_advance(&sim->control, sim->t_int, control_measured(sim, sim->y_int));
+    }
+    return (fb_piece){sim->t_int, control_next_time(&sim->control), sim->control.power,
+                      0.0,        0.0,
+                      0.0,        sim->t_int};
+}
+
 /* The integrator takes up the input's piece and the regime at its own time. */
 static void restart_integrator(fb_sim *sim)
 {
-    sim->dyn.piece = schedule_piece_at(&sim->input, sim->t_int);
+    sim->dyn.piece = take_up_input(sim);
     sim->dyn.regime = regime_of(sim, sim->t_int, sim->y_int);
     sim->regime_due = 0;
     restart_stepper(sim);
@@ -274,6 +305,7 @@ void sim_destroy(fb_sim *sim)
         gsl_odeiv2_driver_free(sim->driver);
     schedule_free(&sim->input);
     summary_free(&sim->summary);
+    control_free(&sim->control);
     free(sim);
 }
 
@@ -298,6 +330,8 @@ int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
     }
     sim->dyn.finger = finger;
     muscle_realise(&cfg->muscle, &sim->dyn.muscle);
+    if (sim->control.on && sim->control.law.derived_gains)
+        control_derive_gains(cfg, sim->control.law.measure, &sim->control.law, NULL);
     sim->next_sample = first_sample_at_or_after(sim->t, cfg->sample_hz);
     sync_to_time(sim);
     return 0;
@@ -310,6 +344,8 @@ const fb_config *sim_config(const fb_sim *sim)
 
 int sim_set_input(fb_sim *sim, fb_input_mode mode, const fb_schedule *schedule, fb_error *err)
 {
+    if (mode == FB_INPUT_FORCE && sim->control.on)
+        return fb_fail(err, "control sets the muscle power: `control off` before a force input");
     fb_schedule copy;
     if (schedule_copy(&copy, schedule, err))
         return -1;
@@ -332,6 +368,33 @@ const fb_schedule *sim_input(const fb_sim *sim)
     return &sim->input;
 }
 
+int sim_set_control(fb_sim *sim, const fb_control_law *law, const fb_schedule *target,
+                    fb_error *err)
+{
+    if (sim->mode != FB_INPUT_POWER)
+        return fb_fail(err, "control sets the muscle power: `force off` first");
+    fb_control_law l = *law;
+    if (l.derived_gains && control_derive_gains(&sim->cfg, l.measure, &l, err))
+        return -1;
+    settle(sim);
+    if (control_set(&sim->control, &l, target, sim->t, err))
+        return -1;
+    sync_to_time(sim);
+    return 0;
+}
+
+void sim_control_off(fb_sim *sim)
+{
+    settle(sim);
+    control_off(&sim->control);
+    sync_to_time(sim);
+}
+
+const fb_controller *sim_control(const fb_sim *sim)
+{
+    return &sim->control;
+}
+
 void sim_reset(fb_sim *sim)
 {
     sim->t = 0.0;
@@ -340,6 +403,9 @@ void sim_reset(fb_sim *sim)
     sim->h = 1e-4;
     summary_free(&sim->summary);
     memset(&sim->stats, 0, sizeof sim->stats);
+    control_reset(&sim->control);
+    sim->control_t = sim->power_before = 0.0;
+    sim->saturated_before = 0;
     sync_to_time(sim);
 }
 
@@ -540,7 +606,7 @@ static void begin_step(fb_sim *sim)
 }
 
 /* One accepted step of the integrator, to `limit` at most, with its events handled. */
-static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
+static int step_with_events(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
 {
     begin_step(sim);
     double stop = fmin(fmin(limit, sim->dyn.piece.end), next_stop_time(sim));
@@ -577,6 +643,17 @@ static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_e
     }
     if (!handle_regime_change(sim, t0, y0, &next))
         sim->stalls = 0;
+    return 0;
+}
+
+/* A step; the controller then runs as soon as the integrator reaches its time, so that a sample
+ * there shows the new power (inputs are right-continuous). */
+static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
+{
+    if (step_with_events(sim, limit, budget, err))
+        return -1;
+    if (!sim->regime_due && control_due(&sim->control, sim->t_int))
+        restart_integrator(sim);
     return 0;
 }
 
@@ -664,6 +741,8 @@ void sim_sample_now(const fb_sim *sim, fb_sample *s)
     s->t = sim->t;
     if (sim->mode == FB_INPUT_POWER) {
         s->power = piece_value(&piece, sim->t);
+        if (sim->control.on)
+            s->power = sim->t >= sim->control_t ? sim->control.power : sim->power_before;
         s->temp = muscle_temperature(&sim->dyn.muscle, y);
     }
     s->force = input_force(sim, &piece, sim->t, y);
@@ -682,6 +761,14 @@ void sim_sample_now(const fb_sim *sim, fb_sample *s)
         s->joint_mm[j][1] = xy[j][1] * 1e3;
     }
     s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
+    if (sim->control.on) {
+        double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
+        s->control_on = 1;
+        s->control_measure = (int)sim->control.law.measure;
+        s->saturated = sim->t >= sim->control_t ? sim->control.saturated : sim->saturated_before;
+        s->target = control_target(&sim->control, sim->t) * display;
+        s->measured = control_measured(sim, y) * display;
+    }
 }
 
 double sim_energy(const fb_sim *sim)

@@ -294,8 +294,8 @@ void mesh_triangle_normal(const fb_mesh *m, int i, double n[3])
 {
     const double *a = m->vertex[m->triangle[i][0]], *b = m->vertex[m->triangle[i][1]],
                  *c = m->vertex[m->triangle[i][2]];
-    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     n[0] = u[1] * v[2] - u[2] * v[1];
     n[1] = u[2] * v[0] - u[0] * v[2];
     n[2] = u[0] * v[1] - u[1] * v[0];

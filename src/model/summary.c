@@ -59,8 +59,65 @@ static int rise_push(fb_rise *r, double t, double value)
     return 0;
 }
 
+static double control_band(const fb_control_summary *c)
+{
+    double ref = c->target != 0.0 ? c->target : c->target - c->start_value;
+    return 0.02 * fabs(ref);
+}
+
+static void control_restart(fb_control_summary *c, const fb_sample *x)
+{
+    *c = (fb_control_summary){1, x->t, x->measured, x->target, 0.0, NAN, NAN, NAN, 0.0, 0, 0};
+}
+
+static void control_add(fb_control_summary *c, const fb_sample *x)
+{
+    if (!x->control_on) {
+        c->active = 0;
+        return;
+    }
+    if (!c->active || fabs(x->target - c->target) > control_band(c))
+        control_restart(c, x);
+    c->target = x->target;
+    double step = c->target - c->start_value, dir = step >= 0.0 ? 1.0 : -1.0;
+    double excursion = (x->measured - c->start_value) * dir;
+    c->peak_excursion = fmax(c->peak_excursion, excursion);
+    if (isnan(c->t10) && excursion >= 0.1 * fabs(step))
+        c->t10 = x->t;
+    if (isnan(c->t90) && excursion >= 0.9 * fabs(step))
+        c->t90 = x->t;
+    int inside = fabs(x->measured - c->target) <= control_band(c);
+    if (!inside)
+        c->settled_since_t = NAN;
+    else if (isnan(c->settled_since_t))
+        c->settled_since_t = x->t;
+    c->final_error = c->target - x->measured;
+    c->samples++;
+    c->saturated_samples += x->saturated != 0;
+}
+
+double summary_control_rise(const fb_summary *s)
+{
+    return s->control.samples ? s->control.t90 - s->control.t10 : NAN;
+}
+
+double summary_control_settle(const fb_summary *s)
+{
+    return s->control.samples ? s->control.settled_since_t - s->control.start_t : NAN;
+}
+
+double summary_control_overshoot(const fb_summary *s)
+{
+    const fb_control_summary *c = &s->control;
+    double step = fabs(c->target - c->start_value);
+    if (!c->samples || !(step > 0.0))
+        return NAN;
+    return fmax(0.0, c->peak_excursion - step) / step;
+}
+
 int summary_add(fb_summary *s, const fb_sample *x)
 {
+    control_add(&s->control, x);
     int first = s->count == 0;
     for (int i = 0; i < 3; i++) {
         if (first || x->q_deg[i] > s->q_peak[i]) {

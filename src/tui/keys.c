@@ -34,8 +34,22 @@ static int thickness_command(int dir, fb_status *st, char *cmd, size_t len, char
     return 1;
 }
 
+/* With control on, ] and [ move its target instead: 1 deg, or 0.5 mm of deflection. */
+static int target_command(int dir, fb_status *st, char *cmd, size_t len)
+{
+    bool defl = st->now.control_measure == 3;
+    double v = fmax(0.0, tidy(st->now.target + dir * (defl ? 0.5 : 1.0)));
+    char num[32];
+    format_exact(v, num, sizeof num);
+    snprintf(cmd, len, "control target %s%s", num, defl ? "mm" : "deg");
+    st->now.target = v;
+    return 1;
+}
+
 static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *note, size_t notelen)
 {
+    if (st->now.control_on)
+        return target_command(dir, st, cmd, len);
     const char *what = st->power_mode ? "power" : "force";
     const char *unit = st->power_mode ? "W/cm" : "N";
     double now = st->power_mode ? st->now.power : st->now.force;

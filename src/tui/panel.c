@@ -44,6 +44,23 @@ static void stiffness_item(items *it, const fb_status *st)
             st->stiffness[1] * per_deg, st->stiffness[2] * per_deg);
 }
 
+/* The input, or what the controller holds and whether its actuator is saturated. */
+static void input_item(items *it, const fb_status *st)
+{
+    static const char *const MEASURES[] = {"q1", "q2", "q3", "defl"};
+    const fb_sample *now = &st->now;
+    if (!now->control_on) {
+        add(it, INK_NONE, "%s %s (now %.3g %s)", st->power_mode ? "power" : "force", st->input,
+            st->power_mode ? now->power : now->force, st->power_mode ? "W/cm" : "N");
+        return;
+    }
+    const char *unit = now->control_measure == 3 ? "mm" : "deg";
+    add(it, INK_NONE, "control %s %.2f -> %.2f %s, power %.3g W/cm",
+        MEASURES[now->control_measure & 3], now->measured, now->target, unit, now->power);
+    if (now->saturated)
+        add(it, INK_ERROR, "SATURATED at %.3g W/cm", now->power);
+}
+
 static void collect(items *it, const fb_status *st)
 {
     const fb_config *cfg = &st->cfg;
@@ -53,8 +70,7 @@ static void collect(items *it, const fb_status *st)
     stiffness_item(it, st);
     add(it, INK_NONE, "model %s%s%s", cfg->variant == FB_VARIANT_PAPER ? "paper" : "full",
         cfg->inertia_from_links ? ", physical I" : "", cfg->limits_on ? ", stops" : "");
-    add(it, INK_NONE, "%s %s (now %.3g %s)", st->power_mode ? "power" : "force", st->input,
-        st->power_mode ? st->now.power : st->now.force, st->power_mode ? "W/cm" : "N");
+    input_item(it, st);
     const char *state = st->failed ? "STOPPED (error)" : st->paused ? "PAUSED" : "running";
     add(it, st->failed || st->lagging ? INK_ERROR : INK_NONE, "t %.2f s x%g %s%s", st->now.t,
         st->speed, state, st->lagging ? ", BEHIND real time" : "");

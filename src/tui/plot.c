@@ -22,8 +22,19 @@ static const mode_info MODES[PLOT_MODE_COUNT] = {
     [PLOT_DEFLECTION] = {"fingertip deflection, mm", 1, {"defl"}},
 };
 
+/* Series -1 is the control target, drawn where the plot shows what the controller holds. */
+enum { SERIES_TARGET = -1 };
+
+static bool shows_target(fb_plot_mode mode, const fb_sample *s)
+{
+    return s && s->control_on &&
+           (s->control_measure == 3 ? mode == PLOT_DEFLECTION : mode == PLOT_ANGLES);
+}
+
 static double series_value(fb_plot_mode mode, int series, const fb_sample *s)
 {
+    if (series == SERIES_TARGET)
+        return s->target;
     switch (mode) {
     case PLOT_ANGLES:
         return s->q_deg[series];
@@ -77,7 +88,8 @@ static void data_range(const fb_plot *p, const fb_history *h, double *lo, double
         const fb_sample *s = history_at(h, i);
         if (s->t < p->t_left || s->t > p->t_left + p->window_s)
             continue;
-        for (int k = 0; k < MODES[p->mode].series; k++) {
+        for (int k = shows_target(p->mode, s) ? SERIES_TARGET : 0; k < MODES[p->mode].series;
+             k++) {
             double v = series_value(p->mode, k, s);
             *lo = fmin(*lo, v);
             *hi = fmax(*hi, v);
@@ -126,7 +138,8 @@ static void plot_series(fb_plot *p, const fb_history *h, int series, uint8_t ink
     bool have = false;
     for (int i = 0; i < h->count; i++) {
         const fb_sample *s = history_at(h, i);
-        if (s->t < p->t_left || s->t > p->t_left + p->window_s) {
+        if (s->t < p->t_left || s->t > p->t_left + p->window_s ||
+            (series == SERIES_TARGET && !shows_target(p->mode, s))) {
             have = false;
             continue;
         }
@@ -143,7 +156,8 @@ static void plot_series(fb_plot *p, const fb_history *h, int series, uint8_t ink
     }
 }
 
-static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool ghost, int width)
+static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool ghost, bool target,
+                       int width)
 {
     const mode_info *m = &MODES[p->mode];
     mvwprintw(w, 0, 0, "%.*s", width, m->title);
@@ -154,8 +168,16 @@ static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool 
         wattroff(w, theme_attr(theme, INK_SERIES1 + k));
         x += theme_sample_width(theme, INK_SERIES1 + k) + (int)strlen(m->names[k]) + 2;
     }
-    if (ghost && x + 7 < width)
+    if (ghost && x + 7 < width) {
         mvwprintw(w, 0, x, "%s ghost", theme_sample(theme, INK_PIN1));
+        x += theme_sample_width(theme, INK_PIN1) + 7;
+    }
+    if (target && x + 8 < width) {
+        wattron(w, theme_attr(theme, INK_PIN2));
+        mvwprintw(w, 0, x, "%starget", theme_sample(theme, INK_PIN2));
+        wattroff(w, theme_attr(theme, INK_PIN2));
+        x += theme_sample_width(theme, INK_PIN2) + 8;
+    }
     mvwprintw(w, 0, width - 11 > x + 8 ? width - 11 : width, "[Tab] next");
 }
 
@@ -197,9 +219,12 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_history *
     if (ghost && ghost->count)
         for (int k = 0; k < MODES[p->mode].series; k++)
             plot_series(p, ghost, k, INK_PIN1);
+    bool target = shows_target(p->mode, history_last(h));
+    if (target)
+        plot_series(p, h, SERIES_TARGET, INK_PIN2);
     for (int k = 0; k < MODES[p->mode].series; k++)
         plot_series(p, h, k, (uint8_t)(INK_SERIES1 + k));
-    draw_title(p, w, theme, ghost && ghost->count, width);
+    draw_title(p, w, theme, ghost && ghost->count, target, width);
     draw_axes(p, w, rows, width, theme->unicode);
     canvas_render(&p->canvas, w, 1, AXIS_WIDTH, &theme->inks);
 }

@@ -332,6 +332,7 @@ static void take_samples(screen *sc)
             st.cfg.material = sc->status.cfg.material;
             st.now.power = sc->status.now.power;
             st.now.force = sc->status.now.force;
+            st.now.target = sc->status.now.target;
         }
         sc->status = st;
         cmdline_set_materials(st.materials);

@@ -1,0 +1,242 @@
+/* `control q1|q2|q3|defl pid [options] TARGET`, `control TARGET` (a new target for the running
+ * law) and `control off`. Gains are typed per display unit (W/cm per deg or per mm). */
+#include "cmd_control.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+static const char *const MEASURES[] = {"q1", "q2", "q3", "defl"};
+static const char *const OPTIONS[] = {"kp", "ki", "kd", "rate", "delay", "noise", "seed", "pmax"};
+enum { OPTION_COUNT = sizeof OPTIONS / sizeof OPTIONS[0] };
+
+static int is_option(const char *w)
+{
+    for (int i = 0; i < OPTION_COUNT; i++)
+        if (strcmp(w, OPTIONS[i]) == 0)
+            return i;
+    return -1;
+}
+
+static fb_dim measure_dim(fb_control_measure m)
+{
+    return m == FB_CONTROL_DEFL ? FB_DIM_LENGTH : FB_DIM_ANGLE;
+}
+
+/* SI per display unit of the measure: gains typed per deg or per mm. */
+static double display_unit(fb_control_measure m)
+{
+    return m == FB_CONTROL_DEFL ? 1e-3 : DEG;
+}
+
+static double target_max(fb_control_measure m)
+{
+    return m == FB_CONTROL_DEFL ? 0.2 : M_PI;
+}
+
+static int target_value(fb_call *c, int *i, fb_control_measure m, double *v, fb_error *err)
+{
+    return call_value_in(c, i, measure_dim(m), 0.0, target_max(m), "the target", v, err);
+}
+
+static int expect_word(fb_call *c, int i, const char *word, fb_error *err)
+{
+    if (call_need(c, i, word, err))
+        return -1;
+    c->bad_word = i;
+    return strcmp(c->words->word[i], word) == 0
+               ? 0
+               : fb_fail(err, "control: expected '%s' here, got '%s'", word, c->words->word[i]);
+}
+
+static int parse_steps(fb_call *c, int *i, fb_control_measure m, fb_schedule *out, fb_error *err)
+{
+    enum { MAX_STEPS = FB_MAX_WORDS / 2 };
+    double t[MAX_STEPS], v[MAX_STEPS];
+    int n = 0, at = *i;
+    while (*i < c->words->count && is_option(c->words->word[*i]) < 0 && n < MAX_STEPS) {
+        if (call_value_in(c, i, FB_DIM_TIME, 0.0, 1e5, "the step time", &t[n], err) ||
+            target_value(c, i, m, &v[n], err))
+            return -1;
+        n++;
+    }
+    c->bad_word = at;
+    if (n == 0)
+        return fb_fail(err, "control steps: give time, target pairs");
+    return schedule_steps(out, t, v, n, err);
+}
+
+/* target V | steps T V .. | ramp A B over T | sine O A F, starting at words[*i]. */
+static int parse_target(fb_session *s, fb_call *c, int *i, fb_control_measure m, fb_schedule *out,
+                        fb_error *err)
+{
+    const char *form = c->words->word[(*i)++];
+    double a = 0.0, b = 0.0, d = 0.0, now = sim_time(s->sim);
+    if (strcmp(form, "target") == 0) {
+        if (target_value(c, i, m, &a, err))
+            return -1;
+        *out = schedule_constant(a);
+    } else if (strcmp(form, "steps") == 0) {
+        return parse_steps(c, i, m, out, err);
+    } else if (strcmp(form, "ramp") == 0) {
+        if (target_value(c, i, m, &a, err) || target_value(c, i, m, &b, err) ||
+            expect_word(c, (*i)++, "over", err) ||
+            call_value_in(c, i, FB_DIM_TIME, 1e-6, 1e5, "the ramp time", &d, err))
+            return -1;
+        *out = schedule_ramp(now, a, b, d);
+    } else {
+        if (target_value(c, i, m, &a, err) || target_value(c, i, m, &b, err) ||
+            call_value_in(c, i, FB_DIM_FREQ, 1e-4, 1e3, "the frequency", &d, err))
+            return -1;
+        if (b > a)
+            return fb_fail(err, "control sine: an amplitude above the offset would go below 0");
+        *out = schedule_sine(now, a, b, d);
+    }
+    return 0;
+}
+
+static int is_target_form(const char *w)
+{
+    return strcmp(w, "target") == 0 || strcmp(w, "steps") == 0 || strcmp(w, "ramp") == 0 ||
+           strcmp(w, "sine") == 0;
+}
+
+static int parse_option(fb_call *c, int *i, fb_control_law *law, bool *gain_given, fb_error *err)
+{
+    int which = is_option(c->words->word[(*i)++]);
+    double v = 0.0, unit = display_unit(law->measure);
+    switch (which) {
+    case 0:
+    case 1:
+    case 2:
+        if (call_value(c, i, FB_DIM_NONE, &v, err))
+            return -1;
+        *(which == 0 ? &law->kp : which == 1 ? &law->ki : &law->kd) = v / unit;
+        gain_given[which] = true;
+        return 0;
+    case 3:
+        return call_value_in(c, i, FB_DIM_FREQ, 0.1, 1e4, "the rate", &law->rate_hz, err);
+    case 4:
+        return call_value_in(c, i, FB_DIM_TIME, 0.0, 10.0, "the delay", &law->delay_s, err);
+    case 5:
+        return call_value_in(c, i, measure_dim(law->measure), 0.0, target_max(law->measure),
+                             "the noise", &law->noise, err);
+    case 6:
+        if (call_value_in(c, i, FB_DIM_NONE, 0.0, 4294967295.0, "the seed", &v, err))
+            return -1;
+        law->seed = (unsigned long)v;
+        return 0;
+    default:
+        return call_value_in(c, i, FB_DIM_POWER, 1e-3, 50.0, "pmax", &law->pmax, err);
+    }
+}
+
+static int parse_law(fb_session *s, fb_call *c, fb_control_law *law, fb_schedule *target,
+                     fb_error *err)
+{
+    bool gain_given[3] = {false, false, false}, have_target = false;
+    int i = 3;
+    while (i < c->words->count) {
+        const char *w = c->words->word[i];
+        int at = i;
+        if (is_option(w) >= 0) {
+            if (parse_option(c, &i, law, gain_given, err))
+                return -1;
+        } else if (is_target_form(w) && !have_target) {
+            if (parse_target(s, c, &i, law->measure, target, err))
+                return -1;
+            have_target = true;
+        } else {
+            c->bad_word = at;
+            return fb_fail(err,
+                           "control: '%s' is not kp, ki, kd, rate, delay, noise, seed, pmax "
+                           "or a target (target, steps, ramp, sine)",
+                           w);
+        }
+    }
+    if (!have_target) {
+        c->bad_word = c->words->count - 1;
+        return fb_fail(err, "control: missing the target (target V, steps T V .., ramp, sine)");
+    }
+    fb_control_law derived = *law;
+    if (control_derive_gains(session_config(s), law->measure, &derived, err)) {
+        schedule_free(target);
+        return -1;
+    }
+    law->derived_gains = !gain_given[0] && !gain_given[1] && !gain_given[2];
+    if (!gain_given[0])
+        law->kp = derived.kp;
+    if (!gain_given[1])
+        law->ki = derived.ki;
+    if (!gain_given[2])
+        law->kd = derived.kd;
+    return 0;
+}
+
+static void describe(fb_session *s)
+{
+    const fb_controller *ctl = sim_control(s->sim);
+    const fb_control_law *l = &ctl->law;
+    double unit = display_unit(l->measure);
+    const char *per = l->measure == FB_CONTROL_DEFL ? "mm" : "deg";
+    char delay[32] = "";
+    if (l->delay_s > 0.0)
+        snprintf(delay, sizeof delay, ", delay %g s", l->delay_s);
+    /* one line: more would open the workbench's output overlay over the plot */
+    session_printf(s, "control %s: kp %.4g ki %.4g kd %.4g (%s, W/cm per %s), %g Hz%s, 0..%g W/cm",
+                   MEASURES[l->measure], l->kp * unit, l->ki * unit, l->kd * unit,
+                   l->derived_gains ? "derived" : "set", per, l->rate_hz, delay, l->pmax);
+}
+
+static int new_target(fb_session *s, fb_call *c, fb_error *err)
+{
+    const fb_controller *ctl = sim_control(s->sim);
+    if (!ctl->on)
+        return fb_fail(err, "control: no law is running (`control q1 pid target 20deg`)");
+    fb_control_law law = ctl->law;
+    fb_schedule target;
+    int i = 1;
+    if (parse_target(s, c, &i, law.measure, &target, err))
+        return -1;
+    int rc = call_end(c, i, err) ? -1 : sim_set_control(s->sim, &law, &target, err);
+    schedule_free(&target);
+    return rc;
+}
+
+int cmd_control(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "q1, q2, q3, defl, a target or off", err))
+        return -1;
+    snprintf(c->key, sizeof c->key, "control");
+    const char *what = c->words->word[1];
+    c->bad_word = 1;
+    if (strcmp(what, "off") == 0) {
+        if (call_end(c, 2, err))
+            return -1;
+        sim_control_off(s->sim);
+        return 0;
+    }
+    if (is_target_form(what))
+        return new_target(s, c, err);
+    fb_control_law law;
+    control_law_defaults(&law);
+    int m = 0;
+    while (m < 4 && strcmp(what, MEASURES[m]) != 0)
+        m++;
+    if (m == 4)
+        return fb_fail(err, "control: '%s' is not q1, q2, q3, defl, a target or off", what);
+    law.measure = (fb_control_measure)m;
+    if (expect_word(c, 2, "pid", err))
+        return -1;
+    fb_schedule target = schedule_constant(0.0);
+    if (parse_law(s, c, &law, &target, err))
+        return -1;
+    int rc = sim_set_control(s->sim, &law, &target, err);
+    schedule_free(&target);
+    if (!rc && !s->in_at)
+        describe(s);
+    return rc;
+}

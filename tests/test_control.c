@@ -1,0 +1,274 @@
+/* Closed-loop control: the derived default gains meet the specification on the default finger
+ * and on nylon springs; the sampled law is exact at its sample times (hold, delay); anti-windup;
+ * seeded noise and replays are reproducible; the control figures of the summary. */
+#include "helpers.h"
+
+#include "fingerbench/session.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef struct trace {
+    fb_sample *s;
+    int count, cap;
+} trace;
+
+static void collect(const fb_sample *sample, void *user)
+{
+    trace *t = user;
+    if (t->count == t->cap) {
+        t->cap = t->cap ? 2 * t->cap : 16384;
+        t->s = realloc(t->s, sizeof *t->s * (size_t)t->cap);
+        assert_non_null(t->s);
+    }
+    t->s[t->count++] = *sample;
+}
+
+/* Runs scene text in a new session, collecting every sample. */
+static fb_session *run_scene(const char *text, trace *t)
+{
+    fb_error err;
+    fb_session *s = session_create(&err);
+    assert_non_null(s);
+    memset(t, 0, sizeof *t);
+    session_set_sample_observer(s, collect, t);
+    if (session_run_text(s, text, "test", &err) || session_finish(s, &err))
+        fail_msg("%s", err.msg);
+    return s;
+}
+
+static double final_q1_at_full_power(const char *setup)
+{
+    char text[512];
+    snprintf(text, sizeof text, "%s\npower 10W/cm\nrun 300s", setup);
+    trace t;
+    fb_session *s = run_scene(text, &t);
+    double q = t.s[t.count - 1].q_deg[0];
+    free(t.s);
+    session_destroy(s);
+    return q;
+}
+
+/* The issue's specification for one constant target: within 2 % from 90 s on, overshoot under
+ * 10 %, the power within 0 .. pmax throughout. */
+static void check_target(const char *setup, double target)
+{
+    char text[512];
+    snprintf(text, sizeof text, "%s\ncontrol q1 pid target %.6gdeg\nrun 120s", setup, target);
+    trace t;
+    fb_session *s = run_scene(text, &t);
+    double peak = -INFINITY;
+    for (int i = 0; i < t.count; i++) {
+        const fb_sample *x = &t.s[i];
+        peak = fmax(peak, x->q_deg[0]);
+        if (!(x->power >= 0.0 && x->power <= 10.0))
+            fail_msg("%s target %g: power %g W/cm at %g s", setup, target, x->power, x->t);
+        if (x->t >= 90.0 && fabs(x->q_deg[0] - target) > 0.02 * target)
+            fail_msg("%s target %g deg: q1 = %g deg at %g s", setup, target, x->q_deg[0], x->t);
+    }
+    if (peak > 1.1 * target)
+        fail_msg("%s target %g deg: overshoot to %g deg", setup, target, peak);
+    free(t.s);
+    session_destroy(s);
+}
+
+/* Targets from 5 deg to 70 % of what full power holds, at four points of that range. */
+static void check_range(const char *setup)
+{
+    /* nylon 0.8 mm: full power holds under 5 deg, so the range is taken below that */
+    double full = final_q1_at_full_power(setup), hi = 0.7 * full, lo = hi >= 5.0 ? 5.0 : hi / 4.0;
+    print_message("%s: full power holds q1 = %.3f deg; targets %.3f .. %.3f deg\n", setup, full, lo,
+                  hi);
+    for (int k = 0; k < 4; k++)
+        check_target(setup, lo + (hi - lo) * k / 3.0);
+}
+
+static void default_gains_work_on_abs_04(void **state)
+{
+    (void)state;
+    check_range("material abs\nthickness 0.4mm");
+}
+
+static void default_gains_work_on_nylon(void **state)
+{
+    (void)state;
+    check_range("material nylon\nthickness 0.4mm");
+    check_range("material nylon\nthickness 0.6mm");
+    check_range("material nylon\nthickness 0.8mm");
+}
+
+/* The derivation by hand: ki = w_c / G(0), kp = ki / p_slow, with w_c = 2/3 of TF2's pole,
+ * G(0) = 0.592188 N per W/cm x alpha e / K1, K1 = 9.821261e-3 N m/rad (ABS 0.4 mm, paper). */
+static void derived_gains_follow_the_model(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_control_law law;
+    control_law_defaults(&law);
+    fb_error err;
+    assert_int_equal(control_derive_gains(&cfg, FB_CONTROL_Q1, &law, &err), 0);
+    double gain = 0.592188 * 0.25 * 4.5e-3 / 9.821261e-3; /* rad per W/cm */
+    double wc = 2.0 / 3.0 * 0.2947, p_slow = 0.061403;
+    assert_near(law.ki, wc / gain, 1e-4 * law.ki);
+    assert_near(law.kp, wc / gain / p_slow, 1e-3 * law.kp);
+    /* four times stiffer springs, four times the gains */
+    cfg.thickness_m[0] = 0.4e-3 * sqrt(2.0);
+    fb_control_law stiff = law;
+    assert_int_equal(control_derive_gains(&cfg, FB_CONTROL_Q1, &stiff, &err), 0);
+    assert_near(stiff.ki, 4.0 * law.ki, 1e-9 * law.ki);
+}
+
+/* With kp only, the power held from update k on is kp (r - q1(k T - delay)), clamped: checked
+ * on the 100 Hz trace, whose grid holds every update and measurement time. */
+static void sampled_law_is_exact_with_delay(void **state)
+{
+    (void)state;
+    trace t;
+    fb_session *s =
+        run_scene("control q1 pid kp 0.4 ki 0 kd 0 rate 5Hz delay 0.3s target 10deg\nrun 20s", &t);
+    int checked = 0;
+    for (int i = 0; i < t.count; i++) {
+        double time = t.s[i].t;
+        int k_now = (int)floor(time * 5.0 + 1e-9);
+        double tk = k_now / 5.0, tm = fmax(0.0, tk - 0.3);
+        int im = (int)lround(tm * 100.0);
+        double want = fmin(fmax(0.4 * (10.0 - t.s[im].q_deg[0]), 0.0), 10.0);
+        assert_near(t.s[i].power, want, 1e-12);
+        checked++;
+    }
+    assert_true(checked > 1900);
+    free(t.s);
+    session_destroy(s);
+}
+
+/* An unreachable target saturates the actuator; when it comes back within reach the integral
+ * has not wound up (a wound-up one, ki x 22 deg x 60 s = 66 W/cm, would hold pmax for a long
+ * time), so the power leaves pmax at once and the angle comes back to the target. Going down
+ * is passive cooling: it undershoots and recovers with the muscle's 16 s pole. */
+static void anti_windup_keeps_the_integral_bounded(void **state)
+{
+    (void)state;
+    trace t;
+    fb_session *s = run_scene("control q1 pid target 60deg\nrun 60s\ncontrol target 25deg\n"
+                              "run 90s",
+                              &t);
+    int saturated = 0, back = 0;
+    for (int i = 0; i < t.count; i++) {
+        const fb_sample *x = &t.s[i];
+        if (x->t > 5.0 && x->t < 60.0) {
+            assert_near(x->power, 10.0, 0.0);
+            saturated += x->saturated;
+        }
+        if (x->t >= 62.0 && x->t < 63.0)
+            assert_true(x->power < 10.0);
+        back |= x->t > 60.0 && x->q_deg[0] <= 25.5;
+    }
+    assert_true(saturated > 5000 && back);
+    assert_near(t.s[t.count - 1].q_deg[0], 25.0, 0.02 * 25.0);
+    free(t.s);
+    session_destroy(s);
+}
+
+static int traces_equal(const trace *a, const trace *b)
+{
+    return a->count == b->count && memcmp(a->s, b->s, sizeof *a->s * (size_t)a->count) == 0;
+}
+
+static void noise_is_seeded_and_replays_are_identical(void **state)
+{
+    (void)state;
+    const char *scene = "control q1 pid noise 0.2deg seed 7 delay 0.05s target 15deg\nrun 10s\n"
+                        "at 12s control target 18deg\nrun 20s";
+    trace a, b, c;
+    fb_session *sa = run_scene(scene, &a), *sb = run_scene(scene, &b);
+    assert_true(traces_equal(&a, &b));
+    char *other = strdup(scene);
+    other[strstr(other, "seed 7") - other + 5] = '8';
+    fb_session *sc = run_scene(other, &c);
+    assert_false(traces_equal(&a, &c));
+    char path[] = "/tmp/fingerbench-control-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    fb_error err;
+    assert_int_equal(session_save(sa, path, true, &err), 0);
+    trace d;
+    fb_error e2;
+    fb_session *sd = session_create(&e2);
+    memset(&d, 0, sizeof d);
+    session_set_sample_observer(sd, collect, &d);
+    if (session_run_file(sd, path, &e2) || session_finish(sd, &e2))
+        fail_msg("%s", e2.msg);
+    assert_true(traces_equal(&a, &d));
+    unlink(path);
+    free(a.s), free(b.s), free(c.s), free(d.s), free(other);
+    session_destroy(sa), session_destroy(sb), session_destroy(sc), session_destroy(sd);
+}
+
+static void summary_figures_and_expect(void **state)
+{
+    (void)state;
+    trace t;
+    fb_session *s = run_scene("control q1 pid target 20deg\nrun 90s\nexpect overshoot < 10%\n"
+                              "expect settle < 90s\nexpect sserr == 0deg tol 0.4deg\n"
+                              "expect rise > 1s",
+                              &t);
+    assert_int_equal(session_expect_failures(s), 0);
+    const fb_summary *sum = sim_summary(session_sim(s));
+    /* the figures by hand from the trace */
+    double t10 = NAN, t90 = NAN, last_out = 0.0;
+    for (int i = 0; i < t.count; i++) {
+        double q = t.s[i].q_deg[0];
+        if (isnan(t10) && q >= 2.0)
+            t10 = t.s[i].t;
+        if (isnan(t90) && q >= 18.0)
+            t90 = t.s[i].t;
+        if (fabs(q - 20.0) > 0.4)
+            last_out = t.s[i + 1 < t.count ? i + 1 : i].t;
+    }
+    assert_near(summary_control_rise(sum), t90 - t10, 1e-12);
+    assert_near(summary_control_settle(sum), last_out, 1e-12);
+    free(t.s);
+    session_destroy(s);
+}
+
+static void bad_control_lines_are_refused(void **state)
+{
+    (void)state;
+    fb_error err;
+    fb_session *s = session_create(&err);
+    const char *bad[] = {"control",
+                         "control q4 pid target 10deg",
+                         "control q1 pd target 1deg",
+                         "control q1 pid",
+                         "control q1 pid target 10 mm",
+                         "control q1 pid rate 0Hz target 1deg",
+                         "control q1 pid kp nan target 1deg",
+                         "control target 5deg",
+                         "control q1 pid target 10deg extra"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        if (session_execute(s, bad[i], NULL, &err) == 0)
+            fail_msg("accepted: %s", bad[i]);
+    assert_int_equal(session_execute(s, "force 1N", NULL, &err), 0);
+    assert_int_equal(session_execute(s, "control q1 pid target 10deg", NULL, &err), -1);
+    session_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(derived_gains_follow_the_model),
+        cmocka_unit_test(default_gains_work_on_abs_04),
+        cmocka_unit_test(default_gains_work_on_nylon),
+        cmocka_unit_test(sampled_law_is_exact_with_delay),
+        cmocka_unit_test(anti_windup_keeps_the_integral_bounded),
+        cmocka_unit_test(noise_is_seeded_and_replays_are_identical),
+        cmocka_unit_test(summary_figures_and_expect),
+        cmocka_unit_test(bad_control_lines_are_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
