@@ -124,12 +124,15 @@ static void derived_gains_follow_the_model(void **state)
 
 /* With kp only, the power held from update k on is kp (r - q1(k T - delay)), clamped: checked
  * on the 100 Hz trace, whose grid holds every update and measurement time. */
-static void sampled_law_is_exact_with_delay(void **state)
+static void check_sampled_law(const char *stepper)
 {
-    (void)state;
     trace t;
-    fb_session *s =
-        run_scene("control q1 pid kp 0.4 ki 0 kd 0 rate 5Hz delay 0.3s target 10deg\nrun 20s", &t);
+    char scene[256];
+    snprintf(scene, sizeof scene,
+             "set stepper %s\ncontrol q1 pid kp 0.4 ki 0 kd 0 rate 5Hz delay 0.3s target 10deg\n"
+             "run 20s",
+             stepper);
+    fb_session *s = run_scene(scene, &t);
     int checked = 0;
     for (int i = 0; i < t.count; i++) {
         double time = t.s[i].t;
@@ -143,6 +146,15 @@ static void sampled_law_is_exact_with_delay(void **state)
     assert_true(checked > 1900);
     free(t.s);
     session_destroy(s);
+}
+
+/* The same with GSL's RK pair and with the dense-output Rosenbrock stepper, whose integrator
+ * runs ahead of the samples. */
+static void sampled_law_is_exact_with_delay(void **state)
+{
+    (void)state;
+    check_sampled_law("rkf45");
+    check_sampled_law("rodas4");
 }
 
 /* An unreachable target saturates the actuator; when it comes back within reach the integral

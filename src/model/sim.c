@@ -182,16 +182,21 @@ static double control_measured(const fb_sim *sim, const double *y)
 /* The input's smooth piece from the integrator's time. Under control it is the power held
  * until the controller's next time (a piece edge, so the integrator stops there), after the
  * controller has run if it is due now. */
+static void run_controller_if_due(fb_sim *sim)
+{
+    if (sim->mode != FB_INPUT_POWER || !control_due(&sim->control, sim->t_int))
+        return;
+    sim->power_before = sim->control.power;
+    sim->saturated_before = sim->control.saturated;
+    sim->control_t = sim->t_int;
+    control_advance(&sim->control, sim->t_int, control_measured(sim, sim->y_int));
+}
+
 static fb_piece take_up_input(fb_sim *sim)
 {
     if (!sim->control.on || sim->mode != FB_INPUT_POWER)
         return schedule_piece_at(&sim->input, sim->t_int);
-    if (control_due(&sim->control, sim->t_int)) {
-        sim->power_before = sim->control.power;
-        sim->saturated_before = sim->control.saturated;
-        sim->control_t = sim->t_int;
-        control_advance(&sim->control, sim->t_int, control_measured(sim, sim->y_int));
-    }
+    run_controller_if_due(sim);
     return (fb_piece){sim->t_int, control_next_time(&sim->control), sim->control.power,
                       0.0,        0.0,
                       0.0,        sim->t_int};
@@ -606,7 +611,7 @@ static void begin_step(fb_sim *sim)
 }
 
 /* One accepted step of the integrator, to `limit` at most, with its events handled. */
-static int step_with_events(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
+static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
 {
     begin_step(sim);
     double stop = fmin(fmin(limit, sim->dyn.piece.end), next_stop_time(sim));
@@ -643,17 +648,6 @@ static int step_with_events(fb_sim *sim, double limit, unsigned long budget, fb_
     }
     if (!handle_regime_change(sim, t0, y0, &next))
         sim->stalls = 0;
-    return 0;
-}
-
-/* A step; the controller then runs as soon as the integrator reaches its time, so that a sample
- * there shows the new power (inputs are right-continuous). */
-static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
-{
-    if (step_with_events(sim, limit, budget, err))
-        return -1;
-    if (!sim->regime_due && control_due(&sim->control, sim->t_int))
-        restart_integrator(sim);
     return 0;
 }
 
@@ -709,11 +703,17 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
     unsigned long budget = sim->stats.steps + (unsigned long)allowed;
     while (sim->t < t_end) {
         emit_due(sim);
-        double target = fmin(t_end, grid_time(sim, sim->next_sample));
+        /* The present stops at the controller's times too, and the controller runs only
+         * there, where the integrator is: its update never sees a state that a change at an
+         * earlier present would undo. */
+        double target = fmin(fmin(t_end, grid_time(sim, sim->next_sample)),
+                             control_next_time(&sim->control));
         while (sim->t_int < target)
             if (integrator_step(sim, sim->dense ? INFINITY : target, budget, err))
                 return -1;
         move_present(sim, target);
+        if (sim->t == sim->t_int)
+            run_controller_if_due(sim);
     }
     return 0;
 }
