@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* A signal asks the run to stop: the session notices within a step and the trace is closed
  * with the rows it has. Process-wide, as signals are. */
@@ -53,12 +54,40 @@ static int run_command_string(fb_session *s, const char *text, fb_error *err)
         return fb_fail(err, "out of memory");
     bool quoted = false;
     for (size_t i = 0; i <= len; i++) {
-        quoted ^= text[i] == '"';
+        if (quoted && text[i] == '\\' && text[i + 1]) { /* \" stays inside the quotes */
+            lines[i] = text[i];
+            i++;
+        } else {
+            quoted ^= text[i] == '"';
+        }
         lines[i] = (text[i] == ';' && !quoted) ? '\n' : text[i];
     }
     int rc = session_run_text(s, lines, "command line", err);
     free(lines);
     return rc;
+}
+
+/* --csv may replace a file, but never a scene this run reads. */
+static int csv_spares_inputs(const fb_options *opts, fb_error *err)
+{
+    struct stat out, in;
+    if (strcmp(opts->csv_path, "-") == 0 || stat(opts->csv_path, &out) != 0)
+        return 0;
+    for (int i = 0; i < opts->input_count; i++)
+        if (!opts->inputs[i].is_commands && stat(opts->inputs[i].text, &in) == 0 &&
+            in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return fb_fail(err, "--csv %s: that is the scene %s; the trace would replace it",
+                           opts->csv_path, opts->inputs[i].text);
+    return 0;
+}
+
+static int apply_policy(fb_session *s, const fb_options *opts, fb_error *err)
+{
+    session_set_line_budget(s, opts->max_lines);
+    for (int i = 0; opts->allow_write[i]; i++)
+        if (session_allow_write(s, opts->allow_write[i], err))
+            return -1;
+    return opts->csv_path ? csv_spares_inputs(opts, err) : 0;
 }
 
 static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
@@ -89,8 +118,8 @@ int headless_run(const fb_options *opts)
     session_set_output(s, print_line, &p);
     catch_stop_signals();
     session_set_cancel(s, &stop_requested);
-    int rc = 0;
-    if (opts->csv_path && session_open_csv(s, opts->csv_path, &err))
+    int rc = apply_policy(s, opts, &err);
+    if (rc == 0 && opts->csv_path && session_open_csv(s, opts->csv_path, &err))
         rc = -1;
     if (rc == 0)
         rc = play_inputs(s, opts, &err);

@@ -5,6 +5,7 @@
 #include "tui/tui.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifndef FB_VERSION
@@ -25,6 +26,9 @@ static void usage(FILE *out)
             "  --csv FILE      write the sampled trace as CSV (- for standard output)\n"
             "  -c COMMANDS     run commands (lines separated by ';' or newlines)\n"
             "  --quiet         print only failed expectations and errors\n"
+            "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
+            "                  their own folder and the current one)\n"
+            "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
             "  --no-color      draw without colour (so does NO_COLOR in the environment)\n"
             "  --ascii         draw with ASCII only, no braille or line drawing\n"
             "  --theme NAME    dark, light (nothing drawn in white) or mono; the default\n"
@@ -41,6 +45,30 @@ static int add_input(fb_options *o, const char *text, bool commands)
         return -1;
     }
     o->inputs[o->input_count++] = (fb_input_item){text, commands};
+    return 0;
+}
+
+/* --allow-write DIR (repeatable) and --max-lines N. */
+static int safety_option(fb_options *o, const char *name, const char *value)
+{
+    if (strcmp(name, "--max-lines") == 0) {
+        char *end = NULL;
+        double n = strtod(value, &end);
+        if (end == value || *end || !(n >= 1 && n <= 1e9)) {
+            fprintf(stderr, "fingerbench: --max-lines takes a number of lines, 1 to 1e9\n");
+            return -1;
+        }
+        o->max_lines = (long)n;
+        return 0;
+    }
+    int n = 0;
+    while (o->allow_write[n])
+        n++;
+    if (n == FB_MAX_ALLOW_WRITE) {
+        fprintf(stderr, "fingerbench: at most %d --allow-write folders\n", FB_MAX_ALLOW_WRITE);
+        return -1;
+    }
+    o->allow_write[n] = value;
     return 0;
 }
 
@@ -65,7 +93,8 @@ static int parse_options(int argc, char **argv, fb_options *o)
             o->no_color = true;
         else if (strcmp(a, "--ascii") == 0)
             o->ascii = true;
-        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0) &&
+        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0 ||
+                  strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0) &&
                  i + 1 >= argc) {
             fprintf(stderr, "fingerbench: %s needs a value\n", a);
             return -1;
@@ -78,8 +107,10 @@ static int parse_options(int argc, char **argv, fb_options *o)
                         o->theme);
                 return -1;
             }
-        }
-        else if (strcmp(a, "-c") == 0) {
+        } else if (strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0) {
+            if (safety_option(o, a, argv[++i]))
+                return -1;
+        } else if (strcmp(a, "-c") == 0) {
             if (add_input(o, argv[++i], true))
                 return -1;
         } else if (a[0] == '-' && a[1] != '\0') {

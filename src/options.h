@@ -5,7 +5,7 @@
 
 #include <stdbool.h>
 
-enum { FB_MAX_INPUTS = 64 };
+enum { FB_MAX_INPUTS = 64, FB_MAX_ALLOW_WRITE = 16 };
 
 /* A scene file or a -c command string, in the order given. */
 typedef struct fb_input_item {
@@ -17,6 +17,8 @@ typedef struct fb_options {
     bool headless, quiet, no_color, ascii;
     const char *csv_path;
     const char *theme; /* dark, light, mono; NULL: from COLORFGBG and NO_COLOR */
+    const char *allow_write[FB_MAX_ALLOW_WRITE + 1]; /* NULL-terminated: --allow-write DIR */
+    long max_lines;                                  /* --max-lines N; 0: the default */
     fb_input_item inputs[FB_MAX_INPUTS];
     int input_count;
 } fb_options;

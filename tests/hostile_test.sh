@@ -90,9 +90,8 @@ else
 fi
 line "save adir"
 run "save to a path that is a directory" 2 "save adir: that is a folder" s.scene
-line "save! /dev/full"
-run "save to /dev/full" 2 "save /dev/full: not a regular file" s.scene
-run "a CSV to a full disk" 2 "csv /dev/full: No space left on device" --csv /dev/full -c "run 1s"
+run "save to /dev/full" 2 "save /dev/full: not a regular file" -c "save! /dev/full"
+run "a CSV to a device is refused at once" 2 "csv /dev/full: not a regular file" --csv /dev/full -c "run 1s"
 line "preset physical" "set stepper rk4" "set hfixed 10ms" "power 3.4" "run 10s"
 run "a blow-up stops with the last good state, not a crash" 2 \
     "s.scene:5:1: the solver stopped at t = [0-9.e-]+ s: .*; the last good state is kept" s.scene

@@ -34,7 +34,8 @@ check "the CSV has the header and t = 0 .. 45 s at 100 Hz" \
 check "--csv - writes the trace to stdout and the rest to stderr" \
     '"$bin" --headless --csv - -c "run 0.05s" >out 2>err && [ "$(wc -l < out)" = 7 ] && grep -q summary err'
 check "the sample on a step shows the value after it" 'grep -q "^20,0," a.csv && grep -q "^19.99,3.4," a.csv'
-check "a full disk is an error, not a silent loss" '[ "$(status "$bin" --headless --csv /dev/full -c "run 1s")" = 2 ] && grep -q "No space left" err'
+# A trace goes to a regular file or to standard output: a full disk shows on the latter.
+check "a full disk is an error, not a silent loss" '"$bin" --headless --csv - -c "run 1s" >/dev/full 2>err; [ $? = 2 ] && grep -q "No space left" err'
 # The sample at the end of a run counts for expect, summary and keep (the end summary has it).
 check "expect sees the last sample of a run" \
     '[ "$(status "$bin" --headless -c "power 3.4W/cm; run 45s; expect peak q1 > 11.3475")" = 0 ]'

@@ -6,7 +6,8 @@ set -u
 here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
-trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
+outside=$(mktemp -d) # neither the scenes' folder nor the current one
+trap 'chmod -R u+w "$work"; rm -rf "$work" "$outside"' EXIT
 cd "$work" || exit 1
 . "$here/tap.sh"
 dump() { head -c 600 err; }
@@ -52,5 +53,75 @@ stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' 
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-7' -c 'run 1000s'
 check "the rows so far are there" '[ "$(wc -l < t.csv)" -gt 2 ]'
+
+# ---- 1. a scene file is data, not a program ----
+mkdir -p mail
+printf '%s\n' 'at 99999s echo ;echo PWNED >pwned;' 'save! fake_bashrc' > mail/payload.scene
+run "the at payload scene still runs" 0 "" mail/payload.scene
+check "its save is written beside the scene, the payload quoted" \
+    'grep -qx "at 99999s echo \";echo\" PWNED \">pwned;\"" mail/fake_bashrc'
+(cd mail && bash fake_bashrc >/dev/null 2>&1)
+check "sourcing the save with bash runs nothing" '[ ! -e mail/pwned ] && [ ! -e pwned ]'
+run "and it loads back as a scene" 0 "" mail/fake_bashrc
+printf '%s\n' 'at 1s csv! "a \"q\".csv"' 'run 2s' 'save! "we\"ird.scene"' > mail/quote.scene
+run "a quote in a path saves and replays" 0 "" mail/quote.scene
+cp 'mail/we"ird.scene' first.scene
+run "the replay of it saves the same bytes" 0 "" -c 'include "mail/we\"ird.scene"' -c 'save! mail/second.scene'
+check "byte for byte" 'cmp -s first.scene mail/second.scene'
+line "at 5s set k1 banana"
+run "an at line is checked in full when given" 2 "s.scene:1:14: k1: 'banana' is not a number" s.scene
+for target in ../escape.scene .bashrc sub/../../x /tmp/abs.scene; do
+    printf '%s\n' "save! $target" > mail/w.scene
+    run "a scene cannot save to $target" 2 "mail/w.scene:1:7: save .*--allow-write DIR" mail/w.scene
+done
+ln -sfn "$outside" mail/link
+printf '%s\n' 'csv link/t.csv' > mail/w.scene
+run "nor through a symlink out of its folder" 2 "mail/w.scene:1:5: csv link/t.csv: a scene file may write only" mail/w.scene
+printf '%s\n' 'at 1s csv ../t.csv' > mail/w.scene
+run "nor from an at line" 2 "mail/w.scene:1:11: csv ../t.csv" mail/w.scene
+printf '%s\n' "csv $outside/t.csv" 'run 0.1s' > mail/w.scene
+run "--allow-write DIR lets it write in DIR" 0 "" --allow-write "$outside" mail/w.scene
+check "where it wrote" '[ -s "$outside/t.csv" ]'
+run "--allow-write needs a folder" 2 "--allow-write nowhere: No such file" --allow-write nowhere mail/w.scene
+run "what the user types may write anywhere" 0 "" -c "save! $outside/typed.scene"
+printf '0 1\n10 1\n' > p.txt
+printf '0 2\n10 2\n' > mail/p.txt
+printf '%s\n' 'at 1s power file p.txt' 'run 2s' 'expect power == 2W/cm tol 1e-9W/cm' 'csv! c.csv' > mail/rel.scene
+run "relative paths, even in at lines, start from the scene's folder" 0 "" mail/rel.scene
+check "its csv too" '[ -e mail/c.csv ] && [ ! -e c.csv ]'
+printf '%s\n' 'at 12.34s set damping 1e-3' 'at 20s set damping 2e-3' 'at 120s echo x' 'save! times.scene' > mail/t.scene
+run "saved times" 0 "" mail/t.scene
+check "read like hand-written ones" 'grep -q "^at 12.34s " mail/times.scene && grep -q "^at 20s " mail/times.scene && grep -q "^at 120s " mail/times.scene && ! grep -q "e+" mail/times.scene'
+
+# ---- 2. no silent overwrite, no hang on special files ----
+rm -f t.csv
+line "csv t.csv" "run 0.1s"
+run "csv writes a new file" 0 "" s.scene
+run "csv refuses to replace it" 2 "s.scene:1:5: csv t.csv: the file exists \(.csv!. replaces it\)" s.scene
+line "csv! t.csv" "run 0.1s"
+run "csv! replaces it" 0 "" s.scene
+printf 'run 0.1s\n' > mine.scene
+cp mine.scene mine.copy
+run "--csv never replaces the scene being read" 2 "--csv mine.scene: that is the scene mine.scene" --csv mine.scene mine.scene
+check "which is intact" 'cmp -s mine.scene mine.copy'
+mkfifo fifo
+line "csv fifo"
+start=$(now_ms)
+run "a FIFO is refused at once" 2 "s.scene:1:5: csv fifo: not a regular file" s.scene
+check "at once, not after a hang ($(($(now_ms) - start)) ms)" '[ $(($(now_ms) - start)) -lt 5000 ]'
+run "so is a device" 2 "csv /dev/null: not a regular file" --csv /dev/null -c "run 0.1s"
+rm -f two.csv
+"$bin" --headless --quiet --csv two.csv -c 'run 20s' >/dev/null 2>&1 &
+"$bin" --headless --quiet --csv two.csv -c 'thickness 0.5mm' -c 'run 20s' >/dev/null 2>&1
+wait
+check "two runs writing one CSV do not interleave" \
+    'well_formed two.csv && [ "$(grep -c ^t_s two.csv)" = 1 ] && [ "$(wc -l < two.csv)" = 2002 ]'
+check "and leave no temporary file" '[ -z "$(ls -A | grep fingerbench)" ]'
+rm -f m.csv m.scene
+(umask 027 && "$bin" --headless --quiet --csv m.csv -c 'save m.scene' -c 'run 0.1s')
+check "a new file honours the umask" '[ "$(stat -c %a m.csv)" = 640 ] && [ "$(stat -c %a m.scene)" = 640 ]'
+chmod 604 m.csv m.scene
+"$bin" --headless --quiet --csv m.csv -c 'save! m.scene' -c 'run 0.1s'
+check "a replaced file keeps its mode" '[ "$(stat -c %a m.csv)" = 604 ] && [ "$(stat -c %a m.scene)" = 604 ]'
 
 finish

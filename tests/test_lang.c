@@ -36,8 +36,8 @@ static fb_session *new_session(output *out)
     return s;
 }
 
-static const fb_source CMD = {"command line", 0, NULL, false};
-static const fb_source SCENE = {"x.scene", 12, NULL, false};
+static const fb_source CMD = {"command line", 0, NULL, false, NULL};
+static const fb_source SCENE = {"x.scene", 12, NULL, false, NULL};
 
 /* Runs a line that must fail, and checks the message holds `want`. */
 static void refused(fb_session *s, const char *line, const char *want)

@@ -12,7 +12,7 @@
 #include <time.h>
 #include <unistd.h>
 
-static const fb_source CMD = {"command line", 0, NULL, false};
+static const fb_source CMD = {"command line", 0, NULL, false, NULL};
 
 static double wall_now(void)
 {
@@ -93,11 +93,98 @@ static void a_raised_flag_stops_a_sweep_of_long_runs(void **state)
     session_destroy(s);
 }
 
+static char *render(fb_session *s)
+{
+    char *text = session_scene_text(s);
+    if (!text)
+        fail_msg("out of memory");
+    return text;
+}
+
+/* Save, load and save again give the same bytes, for every command form, however hostile its
+ * strings; and a save never holds a line a shell would run. */
+static void saved_scenes_replay_byte_for_byte(void **state)
+{
+    (void)state;
+    static const char *const FORMS[][3] = {
+        {"at 99999s echo ;echo PWNED >/tmp/pwned;", NULL, NULL},
+        {"at 20s echo \"a \\\" quote\" $(touch x) `id` \\ back", NULL, NULL},
+        {"set damping 2e-3", "at 12.34s set damping 1e-3", "run 13s"},
+        {"material nylon", "at 120s material abs", "run 1s"},
+        {"material define soft E=1GPa rho=1.1", "at 5s material soft", NULL},
+        {"thickness 2 0.45mm", "at +3s thickness 0.5mm", "run 4s"},
+        {"power pwm 3.4 period 2s duty 0.5", "at 1s power ramp 0 3 over 2s", "run 2s"},
+        {"force 0.5", "at 0.5s force sine 0.2 0.1 1", "run 1s"},
+        {"initial q1 10deg w2 1", "at 2s stiffness 1 geometry", "run 2.5s"},
+        {"model paper", "at 1s preset physical", NULL},
+        {"at 3s csv \"a \\\"b.csv\"", "at 4s save! \"my scene#1.scene\"", NULL},
+        {"at 1s expect q1 < 90deg", "at 2s keep k q1", "at 3s echo tab\there"},
+    };
+    for (size_t f = 0; f < sizeof FORMS / sizeof FORMS[0]; f++) {
+        fb_session *a = new_session();
+        session_set_no_writes(a, true);
+        for (int i = 0; i < 3 && FORMS[f][i]; i++)
+            must(a, FORMS[f][i]);
+        char *first = render(a);
+        fb_session *b = new_session();
+        session_set_no_writes(b, true);
+        fb_error err = {{0}, 0};
+        if (session_run_text(b, first, "saved.scene", &err))
+            fail_msg("form %zu: the save does not load: %s\n%s", f, err.msg, first);
+        char *second = render(b);
+        if (strcmp(first, second) != 0)
+            fail_msg("form %zu differs:\n%s---\n%s", f, first, second);
+        assert_null(strstr(first, "e+"));
+        assert_null(strstr(first, " ;echo"));
+        free(first);
+        free(second);
+        session_destroy(a);
+        session_destroy(b);
+    }
+}
+
+static void an_at_line_is_checked_in_full_when_given(void **state)
+{
+    (void)state;
+    fb_session *s = new_session();
+    static const char *const BAD[] = {"at 5s set k1 banana", "at 5s material unobtainium",
+                                      "at 5s thickness 9mm", "at 5s power ramp 0 3 over",
+                                      "at 5s expect q1 <", "at 5s run 1s"};
+    for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
+        fb_error err = {{0}, 0};
+        assert_int_equal(session_execute(s, BAD[i], &CMD, &err), -1);
+        assert_non_null(strstr(err.msg, "command line: "));
+    }
+    char *text = render(s);
+    assert_null(strstr(text, "\nat ")); /* nothing of them was kept */
+    free(text);
+    session_destroy(s);
+}
+
+static void fifty_thousand_at_lines_in_reverse_are_quick(void **state)
+{
+    (void)state;
+    fb_session *s = new_session();
+    double start = wall_now();
+    for (int i = 50000; i > 0; i--) {
+        char line[64];
+        snprintf(line, sizeof line, "at %ds power 1W/cm", i);
+        must(s, line);
+    }
+    double took = wall_now() - start;
+    printf("# 50000 at lines in reverse order: %.3f s\n", took);
+    assert_true(took < 5.0); /* generous; was 17 s as a sorted array */
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_raised_flag_stops_a_tiny_step_run),
         cmocka_unit_test(a_raised_flag_stops_a_sweep_of_long_runs),
+        cmocka_unit_test(saved_scenes_replay_byte_for_byte),
+        cmocka_unit_test(an_at_line_is_checked_in_full_when_given),
+        cmocka_unit_test(fifty_thousand_at_lines_in_reverse_are_quick),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

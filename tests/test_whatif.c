@@ -33,7 +33,7 @@ static fb_session *new_session(output *out)
     return s;
 }
 
-static const fb_source CMD = {"command line", 0, NULL, false};
+static const fb_source CMD = {"command line", 0, NULL, false, NULL};
 
 static void run(fb_session *s, const char *line)
 {

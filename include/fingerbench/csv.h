@@ -7,10 +7,14 @@
 #include "fingerbench/error.h"
 #include "fingerbench/sample.h"
 
+#include <stdbool.h>
+
 typedef struct fb_csv fb_csv;
 
-/* "-" writes to standard output. */
-fb_csv *csv_open(const char *path, fb_error *err);
+/* "-" writes to standard output. A path must be a regular file or none (a FIFO or device is
+ * refused at once); it exists only with `replace`, and is written whole at csv_close, through
+ * a temporary file beside it (the umask's mode for a new file, the old one's otherwise). */
+fb_csv *csv_open(const char *path, bool replace, fb_error *err);
 void csv_write(fb_csv *csv, const fb_sample *s);
 int csv_close(fb_csv *csv, fb_error *err);
 

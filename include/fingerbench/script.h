@@ -11,6 +11,7 @@ typedef struct fb_script_line {
     const char *file; /* owned by the script's name list */
     const char *dir;  /* folder for relative paths in this line */
     int line;
+    const char *write_root; /* see fb_source: the top scene file's folder; NULL for -c text */
 } fb_script_line;
 
 typedef struct fb_script {

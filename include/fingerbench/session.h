@@ -20,6 +20,9 @@ typedef struct fb_source {
     int line;         /* 0 when there is no line number */
     const char *dir;  /* folder that relative paths on this line start from; NULL: "." */
     bool interactive; /* typed or keyed by a user now (a live change), not read from a scene */
+    /* The folder of the scene file this line came from: what it writes is confined there (and
+     * to the current folder and --allow-write ones). NULL: typed or -c, the user's own. */
+    const char *write_root;
 } fb_source;
 
 typedef enum fb_output_kind {
@@ -40,6 +43,21 @@ void session_set_output(fb_session *s, fb_print_fn print, void *user);
  * raised, with an error; NULL: never. The caller owns the flag, raises and clears it. */
 void session_set_cancel(fb_session *s, fb_cancel_flag *flag);
 fb_cancel_flag *session_cancel_flag(const fb_session *s);
+
+/* --allow-write DIR: lines from scene files may also write inside DIR (it must exist). */
+int session_allow_write(fb_session *s, const char *dir, fb_error *err);
+
+/* --max-lines: scenes run later may expand to at most `lines` lines (0: FB_SCRIPT_MAX_LINES). */
+void session_set_line_budget(fb_session *s, long lines);
+
+/* The session checks every path but writes no file (for fuzzing). */
+void session_set_no_writes(fb_session *s, bool no_writes);
+
+/* Standard output is a screen (the workbench): `csv -` is refused. */
+void session_set_screen_output(fb_session *s, bool screen);
+
+/* Runs stop with an error once model time would pass `seconds` (0: no limit; for fuzzing). */
+void session_set_time_budget(fb_session *s, double seconds);
 /* The flag is raised: a failure just returned was the cancel. */
 bool session_cancelled(const fb_session *s);
 
@@ -75,8 +93,12 @@ int session_run_to(fb_session *s, double t, fb_error *err);
 /* Emits the last grid sample and closes the trace; call once when a front end is done. */
 int session_finish(fb_session *s, fb_error *err);
 
-/* Opens (or with NULL closes) the CSV trace; "-" is standard output. */
+/* Opens (or with NULL closes) the CSV trace, replacing a file there (as --csv may); "-" is
+ * standard output. */
 int session_open_csv(fb_session *s, const char *path, fb_error *err);
+
+/* The text `save` would write now; the caller frees it (NULL: out of memory). */
+char *session_scene_text(const fb_session *s);
 
 /* Writes the scene that reproduces the current run (see save in the README). */
 int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err);

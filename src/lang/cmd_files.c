@@ -25,7 +25,13 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     c->bad_word = 1;
     bool overwrite = strcmp(c->words->word[0], "save!") == 0;
-    if (session_save(s, c->words->word[1], overwrite, err))
+    char path[PATH_MAX];
+    int may = session_output_path(s, "save", c->words->word[1], path, sizeof path, err);
+    if (may != 0)
+        return may < 0 ? -1 : 0;
+    if (strcmp(path, "-") == 0)
+        return fb_fail(err, "save: name a file to write the scene to");
+    if (session_save(s, path, overwrite, err))
         return -1;
     session_printf(s, "saved %s", c->words->word[1]);
     return 0;
@@ -51,9 +57,13 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
     char resolved[PATH_MAX];
-    session_resolve_path(s, path, resolved, sizeof resolved);
-    if (!rc)
+    int may = rc ? -1 : session_output_path(s, "export", path, resolved, sizeof resolved, err);
+    if (may == 0 && strcmp(resolved, "-") == 0)
+        may = fb_fail(err, "export: name a file");
+    if (may == 0)
         rc = session_write_atomically("export", resolved, text, err);
+    else
+        rc = may < 0 ? -1 : 0;
     free(text);
     if (!rc)
         session_printf(s, "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",

@@ -112,9 +112,9 @@ static int parse_file(fb_session *s, fb_call *c, const input_kind *k, fb_schedul
         return -1;
     }
     /* The record names the file absolutely, so a saved scene finds it from anywhere. */
-    char *absolute = realpath(path, NULL);
-    if (absolute && strlen(absolute) < sizeof c->canonical - 32)
-        snprintf(c->canonical, sizeof c->canonical, "%s file \"%s\"", c->words->word[0], absolute);
+    char *absolute = realpath(path, NULL), quoted[FB_MAX_LINE - 32];
+    if (absolute && lexer_quote(absolute, quoted, sizeof quoted) == 0)
+        snprintf(c->canonical, sizeof c->canonical, "%s file %s", c->words->word[0], quoted);
     free(absolute);
     return 0;
 }

@@ -7,6 +7,7 @@
 #include "fingerbench/strutil.h"
 #include "quantity.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -184,16 +185,25 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_need(c, 1, "a file name, - for standard output, or off", err) || call_end(c, 2, err))
         return -1;
-    const char *path = c->words->word[1];
+    const char *word = c->words->word[1];
     c->bad_word = 1;
-    return session_open_csv(s, strcmp(path, "off") == 0 ? NULL : path, err);
+    if (strcmp(word, "off") == 0)
+        return session_open_trace(s, NULL, false, err);
+    char path[PATH_MAX];
+    int may = session_output_path(s, "csv", word, path, sizeof path, err);
+    if (may != 0)
+        return may < 0 ? -1 : 0;
+    return session_open_trace(s, path, strcmp(c->words->word[0], "csv!") == 0, err);
 }
 
 int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
 {
     (void)err;
-    char text[FB_MAX_LINE];
-    lexer_join(c->words, 1, text, sizeof text);
+    char text[FB_MAX_LINE + FB_MAX_WORDS] = "";
+    size_t used = 0;
+    for (int i = 1; i < c->words->count; i++)
+        used += (size_t)snprintf(text + used, sizeof text - used, "%s%s", i > 1 ? " " : "",
+                                 c->words->word[i]);
     session_printf(s, "%s", text);
     return 0;
 }

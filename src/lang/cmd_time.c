@@ -69,8 +69,13 @@ int cmd_at(fb_session *s, fb_call *c, fb_error *err)
         return fb_fail(err, "at: unknown command '%s'", c->words->word[i]);
     if (cmd->flags & FB_CMD_NOT_IN_AT)
         return fb_fail(err, "at: '%s' cannot be scheduled", cmd->name);
-    char text[FB_MAX_LINE];
-    lexer_join(c->words, i, text, sizeof text);
+    /* Kept as the canonical line, checked in full now: a scene saved from it holds only
+     * commands, each in quotes that nothing can leave. */
+    char text[FB_MAX_LINE - 64];
+    if (lexer_join(c->words, i, text, sizeof text))
+        return fb_fail(err, "at: the command is too long to be saved once quoted");
+    if (session_check_scheduled(s, c->words, i, &c->bad_word, err))
+        return -1;
     return session_schedule_at(s, t, text, c->where, err);
 }
 

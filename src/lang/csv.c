@@ -1,10 +1,15 @@
 #include "fingerbench/csv.h"
 
+#include "fingerbench/outfile.h"
+
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static const char HEADER[] =
     "t_s,power_Wcm,temp_K,force_N,tendon_N,tau1_Nm,tau2_Nm,tau3_Nm,"
@@ -15,7 +20,8 @@ struct fb_csv {
     FILE *out;
     int own;
     int write_errno;
-    char path[512];
+    char path[PATH_MAX]; /* the file named, written at close */
+    char tmp[PATH_MAX];  /* where the rows go until then */
 };
 
 const char *csv_header(void)
@@ -23,7 +29,33 @@ const char *csv_header(void)
     return HEADER;
 }
 
-fb_csv *csv_open(const char *path, fb_error *err)
+/* The rows go to a temporary file beside the target until csv_close. */
+static int open_beside(fb_csv *csv, const char *path, bool replace, fb_error *err)
+{
+    struct stat st;
+    bool exists = stat(path, &st) == 0;
+    if (exists && !S_ISREG(st.st_mode))
+        return fb_fail(err, "csv %s: not a regular file (a trace goes to a file, or - headless)",
+                       path);
+    if (exists && !replace)
+        return fb_fail(err, "csv %s: the file exists (`csv!` replaces it)", path);
+    char *real = exists ? realpath(path, NULL) : NULL; /* a link's file is replaced, not it */
+    snprintf(csv->path, sizeof csv->path, "%s", real ? real : path);
+    free(real);
+    int fd = outfile_create_beside("csv", csv->path, csv->tmp, sizeof csv->tmp, err);
+    if (fd < 0)
+        return -1;
+    if (!(csv->out = fdopen(fd, "w"))) {
+        int e = errno;
+        close(fd);
+        unlink(csv->tmp);
+        return fb_fail(err, "csv %s: %s", path, strerror(e));
+    }
+    csv->own = 1;
+    return 0;
+}
+
+fb_csv *csv_open(const char *path, bool replace, fb_error *err)
 {
     fb_csv *csv = calloc(1, sizeof *csv);
     if (!csv) {
@@ -33,12 +65,7 @@ fb_csv *csv_open(const char *path, fb_error *err)
     snprintf(csv->path, sizeof csv->path, "%s", path);
     if (strcmp(path, "-") == 0) {
         csv->out = stdout;
-    } else {
-        csv->out = fopen(path, "we");
-        csv->own = 1;
-    }
-    if (!csv->out) {
-        fb_fail(err, "csv %s: %s", path, strerror(errno));
+    } else if (open_beside(csv, path, replace, err)) {
         free(csv);
         return NULL;
     }
@@ -149,9 +176,18 @@ int csv_close(fb_csv *csv, fb_error *err)
         e = errno;
     if (csv->own && fclose(csv->out) != 0 && e == 0)
         e = errno;
-    char path[512];
+    /* Whole rows only reach the file, and all at once: another run's trace never mixes in. */
+    if (csv->own && e == 0 && rename(csv->tmp, csv->path) != 0)
+        e = errno;
+    if (csv->own && e)
+        unlink(csv->tmp);
+    char path[PATH_MAX];
     snprintf(path, sizeof path, "%s", csv->path);
+    bool own = csv->own;
     free(csv);
+    if (e && own)
+        return fb_fail(err, "csv %s: %s: nothing was written (a file there is kept)", path,
+                       strerror(e));
     if (e)
         return fb_fail(err, "csv %s: %s: the trace is incomplete", path, strerror(e));
     return 0;

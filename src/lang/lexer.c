@@ -1,5 +1,7 @@
 #include "fingerbench/lexer.h"
 
+#include <ctype.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -7,6 +9,8 @@ static int is_blank(char c)
 {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
+
+static const char ESCAPED[] = "\"\\$`";
 
 int lexer_split(const char *line, fb_words *out, int *bad_column, fb_error *err)
 {
@@ -30,8 +34,12 @@ int lexer_split(const char *line, fb_words *out, int *bad_column, fb_error *err)
         out->word[out->count++] = dst;
         if (line[i] == '"') {
             size_t start = i++;
-            while (i < len && line[i] != '"')
+            while (i < len && line[i] != '"') {
+                /* As in a shell's double quotes: \" \\ \$ \` stand for the character. */
+                if (line[i] == '\\' && i + 1 < len && strchr(ESCAPED, line[i + 1]))
+                    i++;
                 *dst++ = line[i++];
+            }
             if (i >= len) {
                 *bad_column = (int)start + 1;
                 return fb_fail(err, "the quote opened here is not closed");
@@ -46,12 +54,65 @@ int lexer_split(const char *line, fb_words *out, int *bad_column, fb_error *err)
     return 0;
 }
 
-void lexer_join(const fb_words *w, int from, char *out, int outlen)
+/* Characters a word may hold unquoted: none of them means anything to a shell either, so a
+ * saved scene fed to one cannot run anything. */
+static bool plain_char(unsigned char c)
+{
+    return isalnum(c) || c >= 0x80 || strchr("_.,+-=/:%@^!", c) != NULL;
+}
+
+static bool needs_quotes(const char *word)
+{
+    if (!word[0])
+        return true;
+    for (const unsigned char *p = (const unsigned char *)word; *p; p++)
+        if (!plain_char(*p))
+            return true;
+    return false;
+}
+
+/* Appends the word, quoted if it must be; false when it does not fit. */
+static bool put_word(const char *word, char *out, int outlen, int *used)
+{
+    bool quote = needs_quotes(word);
+    int n = *used;
+    if (quote && n < outlen)
+        out[n++] = '"';
+    for (const char *p = word; *p && n < outlen; p++) {
+        if (quote && strchr(ESCAPED, *p)) {
+            out[n++] = '\\';
+            if (n == outlen)
+                break;
+        }
+        out[n++] = *p;
+    }
+    if (quote && n < outlen)
+        out[n++] = '"';
+    if (n >= outlen)
+        return false;
+    out[n] = '\0';
+    *used = n;
+    return true;
+}
+
+int lexer_join(const fb_words *w, int from, char *out, int outlen)
 {
     int used = 0;
     out[0] = '\0';
-    for (int i = from; i < w->count && used < outlen; i++) {
-        const char *fmt = strpbrk(w->word[i], " \t#") ? "%s\"%s\"" : "%s%s";
-        used += snprintf(out + used, (size_t)(outlen - used), fmt, i > from ? " " : "", w->word[i]);
+    for (int i = from; i < w->count; i++) {
+        if (i > from && used + 1 < outlen)
+            out[used++] = ' ';
+        if (!put_word(w->word[i], out, outlen, &used)) {
+            out[used < outlen ? used : outlen - 1] = '\0';
+            return -1;
+        }
     }
+    return 0;
+}
+
+int lexer_quote(const char *word, char *out, int outlen)
+{
+    int used = 0;
+    out[0] = '\0';
+    return put_word(word, out, outlen, &used) ? 0 : -1;
 }

@@ -57,8 +57,11 @@ fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *er
         return NULL;
     }
     fb_session *child = session_create(err);
-    if (child)
+    if (child) {
         session_set_cancel(child, s->cancel); /* a cancel of the caller stops its reruns */
+        session_set_time_budget(child, s->time_budget);
+        session_set_no_writes(child, true); /* a rerun is a measurement: its `at csv` is not */
+    }
     if (child && how->observer)
         session_set_sample_observer(child, how->observer, how->observer_user);
     if (child && session_run_text(child, scene, "rerun", err)) {

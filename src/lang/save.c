@@ -1,11 +1,11 @@
 /* Turning the record back into a scene, and writing it atomically. */
 #include "session_internal.h"
 
+#include "fingerbench/outfile.h"
 #include "fingerbench/strutil.h"
 
 #include <errno.h>
-#include <fcntl.h>
-#include <libgen.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -50,10 +50,17 @@ static void append(buffer *b, const char *fmt, ...)
     }
 }
 
+/* Times are kept to the nanosecond (session_quantize_time), so nine decimals are exact; they
+ * are written as a person would: "20", "12.34", never "2e+01". */
 static void append_time(buffer *b, const char *prefix, double t, const char *suffix)
 {
-    char num[32];
-    format_exact(t, num, sizeof num);
+    char num[48];
+    snprintf(num, sizeof num, "%.9f", t);
+    char *end = num + strlen(num) - 1;
+    while (*end == '0')
+        *end-- = '\0';
+    if (*end == '.')
+        *end = '\0';
     append(b, "%s%ss%s", prefix, num, suffix);
 }
 
@@ -115,13 +122,10 @@ static int write_fully(int fd, const char *data, size_t len)
 /* Temporary file in the target's folder, fsync, rename: the old file or the new one, whole. */
 int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err)
 {
-    char dir_copy[1024], tmp[1100];
-    snprintf(dir_copy, sizeof dir_copy, "%s", path);
-    snprintf(tmp, sizeof tmp, "%s/.fingerbench-save-XXXXXX", dirname(dir_copy));
-    int fd = mkstemp(tmp);
+    char tmp[PATH_MAX];
+    int fd = outfile_create_beside(verb, path, tmp, sizeof tmp, err);
     if (fd < 0)
-        return fb_fail(err, "%s %s: cannot write in its folder: %s", verb, path,
-                       strerror(errno));
+        return -1;
     int failed = write_fully(fd, text, strlen(text)) || fsync(fd) != 0;
     int e = errno;
     if (close(fd) != 0 && !failed) {
@@ -139,6 +143,11 @@ int session_write_atomically(const char *verb, const char *path, const char *tex
     return 0;
 }
 
+char *session_scene_text(const fb_session *s)
+{
+    return session_render_scene(s, NULL, 0.0);
+}
+
 int session_autosave(fb_session *s, const char *path, fb_error *err)
 {
     char *text = session_render_scene(s, NULL, 0.0);
@@ -152,15 +161,8 @@ int session_autosave(fb_session *s, const char *path, fb_error *err)
 int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err)
 {
     struct stat st;
-    if (stat(path, &st) == 0) {
-        if (S_ISDIR(st.st_mode))
-            return fb_fail(err, "save %s: that is a folder", path);
-        if (!S_ISREG(st.st_mode))
-            return fb_fail(err, "save %s: not a regular file", path);
-        if (!overwrite)
-            return fb_fail(err, "save %s: the file exists (use `save! %s` to replace it)", path,
-                           path);
-    }
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode) && !overwrite)
+        return fb_fail(err, "save %s: the file exists (use `save! %s` to replace it)", path, path);
     char *text = session_render_scene(s, NULL, 0.0);
     if (!text)
         return fb_fail(err, "save %s: out of memory", path);

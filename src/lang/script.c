@@ -47,18 +47,20 @@ static const char *keep_name(fb_script *sc, const char *name)
     return copy;
 }
 
-static int push_line(fb_script *sc, const char *text, const char *file, const char *dir, int line)
+static int push_line(fb_script *sc, const char *text, const char *file, const char *dir,
+                     const char *root, int line)
 {
     if (array_reserve((void **)&sc->lines, &sc->cap, sc->count, sizeof *sc->lines, 64))
         return -1;
     char *copy = strdup(text);
     if (!copy)
         return -1;
-    sc->lines[sc->count++] = (fb_script_line){copy, file, dir, line};
+    sc->lines[sc->count++] = (fb_script_line){copy, file, dir, line, root};
     return 0;
 }
 
-static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_error *err);
+static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
+                    fb_error *err);
 
 /* An `include PATH` line: its path word, or NULL if the line is anything else. */
 static const char *include_target(const char *line, fb_words *w)
@@ -70,7 +72,7 @@ static const char *include_target(const char *line, fb_words *w)
 }
 
 static int add_lines(fb_script *sc, const fb_text *text, const char *file, const char *dir,
-                     include_chain *chain, fb_error *err)
+                     const char *root, include_chain *chain, fb_error *err)
 {
     fb_words *w = malloc(sizeof *w);
     if (!w)
@@ -91,7 +93,7 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
         }
         const char *target = include_target(text->lines[i], w);
         if (!target) {
-            if (push_line(sc, text->lines[i], file, dir, i + 1))
+            if (push_line(sc, text->lines[i], file, dir, root, i + 1))
                 rc = fb_fail(err, "out of memory");
             continue;
         }
@@ -104,7 +106,7 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
             snprintf(path, sizeof path, "%s", target);
         else
             snprintf(path, sizeof path, "%s/%s", dir, target);
-        if (add_file(sc, path, chain, err)) {
+        if (add_file(sc, path, root, chain, err)) {
             if (!err || !err->located)
                 fb_error_prefix(err, "%s:%d:9: ", file, i + 1);
             if (err)
@@ -116,7 +118,9 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
     return rc;
 }
 
-static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_error *err)
+/* `root`: the folder writes are confined to, the top scene file's; NULL makes this file top. */
+static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
+                    fb_error *err)
 {
     struct stat st;
     if (stat(path, &st) != 0)
@@ -138,7 +142,7 @@ static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_er
     else {
         chain->dev[chain->depth] = st.st_dev;
         chain->ino[chain->depth++] = st.st_ino;
-        rc = add_lines(sc, &text, file, dir, chain, err);
+        rc = add_lines(sc, &text, file, dir, root ? root : dir, chain, err);
         chain->depth--;
     }
     text_free(&text);
@@ -148,7 +152,7 @@ static int add_file(fb_script *sc, const char *path, include_chain *chain, fb_er
 int script_add_file(fb_script *sc, const char *path, fb_error *err)
 {
     include_chain chain = {.depth = 0};
-    return add_file(sc, path, &chain, err);
+    return add_file(sc, path, NULL, &chain, err);
 }
 
 int script_add_text(fb_script *sc, const char *body, const char *name, const char *dir,
@@ -161,7 +165,7 @@ int script_add_text(fb_script *sc, const char *body, const char *name, const cha
     }
     const char *file = keep_name(sc, name), *kept_dir = keep_name(sc, dir);
     include_chain chain = {.depth = 0};
-    int rc = file && kept_dir ? add_lines(sc, &text, file, kept_dir, &chain, err)
+    int rc = file && kept_dir ? add_lines(sc, &text, file, kept_dir, NULL, &chain, err)
                               : fb_fail(err, "out of memory");
     text_free(&text);
     return rc;

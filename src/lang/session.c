@@ -61,8 +61,10 @@ fb_session *session_create(fb_error *err)
 
 static void clear_pending(fb_session *s)
 {
-    for (int i = 0; i < s->pending_count; i++)
+    for (int i = 0; i < s->pending_count; i++) {
         free(s->pending[i].text);
+        free(s->pending[i].source);
+    }
     s->pending_count = 0;
 }
 
@@ -70,6 +72,12 @@ void session_destroy(fb_session *s)
 {
     if (!s)
         return;
+    session_destroy(s->probe);
+    for (int i = 0; i < s->allowed_count; i++)
+        free(s->allowed[i]);
+    for (int i = 0; i < s->name_count; i++)
+        free(s->names[i]);
+    free(s->names);
     csv_close(s->csv, NULL);
     clear_pending(s);
     free(s->pending);
@@ -95,6 +103,26 @@ fb_cancel_flag *session_cancel_flag(const fb_session *s)
 bool session_cancelled(const fb_session *s)
 {
     return cancel_raised(s->cancel);
+}
+
+void session_set_line_budget(fb_session *s, long lines)
+{
+    s->max_lines = lines;
+}
+
+void session_set_no_writes(fb_session *s, bool no_writes)
+{
+    s->no_writes = no_writes;
+}
+
+void session_set_screen_output(fb_session *s, bool screen)
+{
+    s->screen_output = screen;
+}
+
+void session_set_time_budget(fb_session *s, double seconds)
+{
+    s->time_budget = seconds;
 }
 
 void session_set_output(fb_session *s, fb_print_fn print, void *user)
@@ -238,81 +266,138 @@ static int unknown_command(const char *word, fb_error *err)
     return fb_fail(err, "unknown command '%s' (`help` lists the commands)", shown);
 }
 
+/* Runs split words; on an error, *bad is the index of the word at fault (unlocated). */
+static int execute_words(fb_session *s, const fb_words *w, const fb_source *where, int *bad,
+                         fb_error *err)
+{
+    *bad = 0;
+    const fb_command *cmd = commands_find(w->word[0]);
+    if (!cmd)
+        return unknown_command(w->word[0], err);
+    if (s->in_at && (cmd->flags & FB_CMD_NOT_IN_AT))
+        return fb_fail(err, "'%s' cannot be scheduled with `at`", cmd->name);
+    char joined[FB_MAX_LINE];
+    if ((cmd->flags & FB_CMD_RECORDED) && lexer_join(w, 0, joined, sizeof joined))
+        return fb_fail(err, "the line is too long to be saved once quoted");
+    fb_call *call = calloc(1, sizeof *call);
+    if (!call)
+        return fb_fail(err, "out of memory");
+    call->words = w;
+    call->where = where;
+    const char *saved_dir = s->base_dir, *saved_root = s->write_root;
+    if (where && where->dir)
+        s->base_dir = where->dir;
+    s->write_root = where ? where->write_root : NULL;
+    int failed = cmd->exec(s, call, err);
+    s->base_dir = saved_dir;
+    s->write_root = saved_root;
+    if (failed)
+        *bad = call->bad_word < w->count ? call->bad_word : w->count - 1;
+    else if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
+        record_call(s, call);
+    free(call);
+    return failed ? -1 : 0;
+}
+
 int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err)
 {
     fb_words *w = malloc(sizeof *w);
-    fb_call *call = malloc(sizeof *call);
-    int rc = 0, bad_column = 1;
-    if (!w || !call) {
-        rc = fb_fail(err, "out of memory");
-        goto done;
-    }
-    if (lexer_split(line, w, &bad_column, err)) {
+    int rc = 0, bad_column = 1, bad = 0;
+    if (!w)
+        return fb_fail(err, "out of memory");
+    if (lexer_split(line, w, &bad_column, err))
         rc = located(err, where, bad_column);
-        goto done;
-    }
-    if (w->count == 0)
-        goto done;
-    const fb_command *cmd = commands_find(w->word[0]);
-    if (!cmd) {
-        unknown_command(w->word[0], err);
-        rc = located(err, where, w->column[0]);
-        goto done;
-    }
-    if (s->in_at && (cmd->flags & FB_CMD_NOT_IN_AT)) {
-        fb_fail(err, "'%s' cannot be scheduled with `at`", cmd->name);
-        rc = located(err, where, w->column[0]);
-        goto done;
-    }
-    memset(call, 0, sizeof *call);
-    call->words = w;
-    call->where = where;
-    const char *saved_dir = s->base_dir;
-    if (where && where->dir)
-        s->base_dir = where->dir;
-    int failed = cmd->exec(s, call, err);
-    s->base_dir = saved_dir;
-    if (failed) {
-        int i = call->bad_word < w->count ? call->bad_word : w->count - 1;
-        rc = located(err, where, w->column[i]);
-        goto done;
-    }
-    if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
-        record_call(s, call);
-done:
+    else if (w->count > 0 && execute_words(s, w, where, &bad, err))
+        rc = located(err, where, w->column[bad]);
     free(w);
-    free(call);
+    return rc;
+}
+
+/* A probe has the owner's settings, materials and kept values as they are now, prints and
+ * writes nothing, and keeps what earlier scheduled lines defined until the owner's change. */
+static fb_session *synced_probe(fb_session *s, fb_error *err)
+{
+    if (!s->probe) {
+        s->probe = session_create(err);
+        if (!s->probe)
+            return NULL;
+        s->probe->policy = s;
+        s->probe->no_writes = true;
+    }
+    fb_session *p = s->probe;
+    if (memcmp(session_config(p), session_config(s), sizeof(fb_config)) != 0 &&
+        session_apply_config(p, session_config(s), err))
+        return NULL;
+    if (memcmp(&p->materials, &s->materials, sizeof s->materials) != 0)
+        p->materials = s->materials;
+    p->keep_count = s->keep_count;
+    memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
+    p->screen_output = s->screen_output;
+    p->base_dir = s->base_dir;
+    return p;
+}
+
+int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad_word,
+                            fb_error *err)
+{
+    *bad_word = from;
+    fb_session *p = synced_probe(s, err);
+    fb_words *sub = p ? malloc(sizeof *sub) : NULL;
+    if (!sub)
+        return p ? fb_fail(err, "out of memory") : -1;
+    *sub = *w;
+    sub->count = w->count - from;
+    memmove(sub->word, w->word + from, sizeof sub->word[0] * (size_t)sub->count);
+    fb_source where = {NULL, 0, s->base_dir, false, s->write_root};
+    p->in_at++;
+    p->defer_runs = true;
+    int bad = 0, rc = execute_words(p, sub, &where, &bad, err);
+    p->in_at--;
+    free(sub);
+    *bad_word = from + bad;
     return rc;
 }
 
 /* ---- the `at` schedule and the run loop ---- */
 
+/* The one copy of a folder name that `at` entries share (scripts free theirs). */
+static const char *intern(fb_session *s, const char *name, bool *failed)
+{
+    if (!name)
+        return NULL;
+    for (int i = 0; i < s->name_count; i++)
+        if (strcmp(s->names[i], name) == 0)
+            return s->names[i];
+    char *copy = strdup(name);
+    if (!copy || array_reserve((void **)&s->names, &s->name_cap, s->name_count, sizeof *s->names,
+                               8)) {
+        free(copy);
+        *failed = true;
+        return NULL;
+    }
+    return s->names[s->name_count++] = copy;
+}
+
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err)
 {
-    if (array_reserve((void **)&s->pending, &s->pending_cap, s->pending_count, sizeof *s->pending,
-                      16))
-        return fb_fail(err, "out of memory for the schedule");
-    char *copy = strdup(text);
-    if (!copy)
-        return fb_fail(err, "out of memory for the schedule");
-    /* Keep the list sorted by time; equal times run in the order they were given. */
-    int i = s->pending_count;
-    while (i > 0 && s->pending[i - 1].t > t) {
-        s->pending[i] = s->pending[i - 1];
-        i--;
-    }
-    fb_pending *p = &s->pending[i];
-    p->t = t;
-    p->seq = s->pending_seq++;
-    p->text = copy;
+    bool failed = false;
+    fb_pending p = {.t = t, .seq = s->pending_seq++, .text = strdup(text)};
+    p.dir = intern(s, s->base_dir, &failed);
+    p.write_root = intern(s, s->write_root, &failed);
+    char source[FB_ERROR_LEN];
     if (where && where->line > 0)
-        snprintf(p->source, sizeof p->source, "%s:%d", where->name, where->line);
+        snprintf(source, sizeof source, "%s:%d", where->name, where->line);
     else
-        snprintf(p->source, sizeof p->source, "%s", where && where->name ? where->name : "at");
-    p->interactive = where && where->interactive;
-    s->pending_count++;
-    if (p->interactive)
+        snprintf(source, sizeof source, "%s", where && where->name ? where->name : "at");
+    p.source = strdup(source);
+    p.interactive = where && where->interactive;
+    if (!p.text || !p.source || failed || pending_push(s, &p)) {
+        free(p.text);
+        free(p.source);
+        return fb_fail(err, "out of memory for the schedule");
+    }
+    if (p.interactive)
         s->unsaved = true;
     return 0;
 }
@@ -321,14 +406,14 @@ static int run_due(fb_session *s, fb_error *err)
 {
     double now = sim_time(s->sim);
     while (s->pending_count > 0 && s->pending[0].t <= now + TIME_TOL_S) {
-        fb_pending p = s->pending[0];
-        memmove(s->pending, s->pending + 1, sizeof p * (size_t)(s->pending_count - 1));
-        s->pending_count--;
-        fb_source where = {p.source, 0, NULL, p.interactive};
+        fb_pending p;
+        pending_pop(s, &p);
+        fb_source where = {p.source, 0, p.dir, p.interactive, p.write_root};
         s->in_at++;
         int rc = session_execute(s, p.text, &where, err);
         s->in_at--;
         free(p.text);
+        free(p.source);
         if (rc)
             return -1;
     }
@@ -355,6 +440,9 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
     if (t_end - now > MAX_RUN_S)
         return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go", t_end - now,
                        MAX_RUN_S);
+    if (s->time_budget > 0.0 && t_end > s->time_budget)
+        return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",
+                       t_end, s->time_budget);
     s->run_started = true;
     for (;;) {
         if (cancel_raised(s->cancel))
@@ -415,12 +503,17 @@ int session_finish(fb_session *s, fb_error *err)
 
 int session_open_csv(fb_session *s, const char *path, fb_error *err)
 {
+    return session_open_trace(s, path, true, err);
+}
+
+int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *err)
+{
     fb_error close_err = {{0}, 0};
     fb_csv *old = s->csv;
     s->csv = NULL;
     int closed = csv_close(old, &close_err);
     if (path) {
-        s->csv = csv_open(path, err);
+        s->csv = csv_open(path, replace, err);
         if (!s->csv)
             return -1;
     }
@@ -456,7 +549,7 @@ int session_script_step(fb_session *s, fb_script *script, double *run_to, fb_err
             return fb_fail(err, "stopped before line %d of %d: cancelled", script->next + 1,
                            script->count);
         const fb_script_line *line = &script->lines[script->next++];
-        fb_source where = {line->file, line->line, line->dir, false};
+        fb_source where = {line->file, line->line, line->dir, false, line->write_root};
         int rc = session_execute_deferred(s, line->text, &where, run_to, err);
         if (rc != 0)
             return rc;
@@ -486,6 +579,7 @@ int session_run_text(fb_session *s, const char *body, const char *name, fb_error
     fb_script script;
     script_init(&script);
     script.cancel = s->cancel;
+    script.max_lines = s->max_lines;
     int rc = script_add_text(&script, body, name, s->base_dir ? s->base_dir : ".", err);
     if (rc == 0)
         rc = session_play(s, &script, err);
@@ -498,6 +592,7 @@ int session_run_file(fb_session *s, const char *path, fb_error *err)
     fb_script script;
     script_init(&script);
     script.cancel = s->cancel;
+    script.max_lines = s->max_lines;
     int rc = script_add_file(&script, path, err);
     if (rc == 0)
         rc = session_play(s, &script, err);

@@ -8,7 +8,7 @@
 #include "fingerbench/session.h"
 #include "fingerbench/units.h"
 
-enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48 };
+enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48, FB_ALLOW_MAX = 16 };
 
 /* A command line kept for `save`: in the settings log, or stamped with a model time. */
 typedef struct fb_record_line {
@@ -27,7 +27,9 @@ typedef struct fb_pending {
     double t;
     long seq;
     char *text;
-    char source[256]; /* where the `at` line was, for errors when it runs */
+    char *source;     /* where the `at` line was, for errors when it runs (owned) */
+    const char *dir;  /* its folder and write root (see fb_source), interned in the session */
+    const char *write_root;
     bool interactive;
 } fb_pending;
 
@@ -60,6 +62,17 @@ struct fb_session {
     fb_sample_sink observer;
     void *observer_user;
     fb_cancel_flag *cancel;
+    const char *write_root; /* of the line being run: see fb_source */
+    const fb_session *policy; /* whose --allow-write list applies: itself, or a probe's owner */
+    char *allowed[FB_ALLOW_MAX];
+    int allowed_count;
+    bool no_writes;      /* paths are checked, nothing is written (fuzzers, probes) */
+    bool screen_output;  /* standard output is the workbench's screen */
+    double time_budget;  /* most model time one session may run (0: no limit) */
+    long max_lines;      /* a scene's budget of lines, includes expanded (0: the default) */
+    fb_session *probe;   /* checks `at` lines in full on a copy of the settings */
+    char **names;        /* folder names that `at` entries point to */
+    int name_count, name_cap;
 };
 
 /* What a command's exec function gets: the words, and room to say what to record. */
@@ -90,6 +103,27 @@ double session_quantize_time(double t);
 /* Writes `text` to `path` whole or not at all (temporary file, fsync, rename); messages start
  * with `verb` ("save", "export"). */
 int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err);
+
+/* The agenda's heap (pending.c): push takes the text over; pop takes the earliest; the
+ * in-order view is for listing and saving (the caller frees it; NULL when out of memory). */
+int pending_push(fb_session *s, const fb_pending *p);
+void pending_pop(fb_session *s, fb_pending *out);
+const fb_pending **pending_in_order(const fb_session *s);
+
+/* The path a command may write for `word` (confine.c): resolved against the line's folder and,
+ * for a line from a scene file, confined to the scene's folder, the current one and the
+ * --allow-write folders. "-" is standard output (refused on the workbench's screen).
+ * Returns 0 to write `out`, 1 when this session writes no files (checked only), -1 refused. */
+int session_output_path(fb_session *s, const char *verb, const char *word, char *out,
+                        size_t outlen, fb_error *err);
+
+/* Runs the words of a scheduled command (from `from` on) on a probe that writes nothing, so
+ * that it is checked in full when given. On an error, *bad_word is the index at fault. */
+int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad_word,
+                            fb_error *err);
+
+/* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
+int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *err);
 
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err);

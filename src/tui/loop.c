@@ -221,13 +221,14 @@ static void publish(fb_loop *loop)
 static void run_typed(fb_loop *loop, const queued *q)
 {
     fb_error err = {{0}, 0};
-    fb_source where = {"command line", 0, NULL, q->interactive};
+    fb_source where = {"command line", 0, NULL, q->interactive, NULL};
     double before = sim_time(session_sim(loop->session)), target = 0.0;
     if (strncmp(q->line, "include ", 8) == 0 || strcmp(q->line, "include") == 0) {
         /* A scene typed at the command line plays live, as one given at start does. */
         fb_script next;
         script_init(&next);
         next.cancel = &loop->cancel;
+        next.max_lines = loop->script.max_lines;
         if (script_add_text(&next, q->line, "command line", ".", &err)) {
             script_free(&next);
             report_error(loop, &err);
@@ -420,7 +421,8 @@ static void *loop_main(void *arg)
     return NULL;
 }
 
-fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err)
+fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
+                    fb_error *err)
 {
     fb_loop *loop = calloc(1, sizeof *loop);
     if (!loop) {
@@ -441,8 +443,17 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err)
         fcntl(loop->pipe_fd[i], F_SETFL, O_NONBLOCK);
         fcntl(loop->pipe_fd[i], F_SETFD, FD_CLOEXEC);
     }
+    for (int i = 0; allow_write && allow_write[i]; i++)
+        if (session_allow_write(loop->session, allow_write[i], err)) {
+            session_destroy(loop->session);
+            close(loop->pipe_fd[0]);
+            close(loop->pipe_fd[1]);
+            free(loop);
+            return NULL;
+        }
     session_set_output(loop->session, on_output, loop);
     session_set_cancel(loop->session, &loop->cancel);
+    session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);

@@ -36,8 +36,10 @@ typedef struct fb_message {
 } fb_message;
 
 /* Starts the thread on a new session and the given script (taken over). With an
- * `autosave_path`, the scene is written there after every live change. */
-fb_loop *loop_start(fb_script *script, const char *autosave_path, fb_error *err);
+ * `autosave_path`, the scene is written there after every live change. `allow_write`
+ * (NULL-terminated, or NULL) lists the --allow-write folders. */
+fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
+                    fb_error *err);
 
 /* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
 void loop_stop(fb_loop *loop);

@@ -600,6 +600,7 @@ static int check_terminal(void)
 static int load_script(const fb_options *opts, fb_script *script, fb_error *err)
 {
     script_init(script);
+    script->max_lines = opts->max_lines;
     if (opts->input_count == 0)
         return script_add_text(script, fb_default_scene, "default scene", ".", err);
     for (int i = 0; i < opts->input_count; i++) {
@@ -676,7 +677,8 @@ int tui_run(const fb_options *opts)
     }
     if (sc->autosave_path[0])
         make_state_dir(sc->autosave_path);
-    sc->loop = loop_start(&script, sc->autosave_path[0] ? sc->autosave_path : NULL, &err);
+    sc->loop = loop_start(&script, sc->autosave_path[0] ? sc->autosave_path : NULL,
+                          opts->allow_write, &err);
     if (!sc->loop) {
         fprintf(stderr, "fingerbench: %s\n", err.msg);
         rc = 2;

@@ -23,7 +23,7 @@ static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *
     fb_error err = {{0}, 0};
     double t0 = bench_now();
     fb_sim *sim = sim_create(cfg, &err);
-    fb_csv *csv = csv_path ? csv_open(csv_path, &err) : NULL;
+    fb_csv *csv = csv_path ? csv_open(csv_path, true, &err) : NULL;
     if (!sim || (csv_path && !csv)) {
         fprintf(stderr, "bench_model: %s\n", err.msg);
         exit(1);

@@ -20,7 +20,7 @@ static void count_lines(void *user, fb_output_kind kind, const char *line)
 static void run(fb_session *s, const char *line)
 {
     fb_error err = {{0}, 0};
-    fb_source where = {"bench", 0, NULL, false};
+    fb_source where = {"bench", 0, NULL, false, NULL};
     if (session_execute(s, line, &where, &err)) {
         fprintf(stderr, "bench_sweep: %s\n", err.msg);
         exit(1);

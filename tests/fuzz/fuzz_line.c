@@ -14,7 +14,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!session && !(session = session_create(&err)))
         abort();
     char *text = fuzz_text(data, size, 0);
-    fb_source where = {"fuzz", 1, NULL, true};
+    fb_source where = {"fuzz", 1, NULL, true, NULL};
     session_execute(session, text, &where, &err);
     free(text);
     return 0;
