@@ -35,6 +35,7 @@ model_sources = files(
   'lang/report.c',
   'lang/cmd_files.c',
   'lang/cmd_control.c',
+  'lang/tune.c',
   'lang/rerun.c',
   'lang/spring_export.c',
   'lang/sweep.c',

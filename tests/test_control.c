@@ -248,6 +248,65 @@ static void summary_figures_and_expect(void **state)
     session_destroy(s);
 }
 
+typedef struct lines {
+    char text[16][512];
+    int count;
+} lines;
+
+static void keep_line(void *user, fb_output_kind kind, const char *line)
+{
+    (void)kind;
+    lines *l = user;
+    if (l->count < 16)
+        snprintf(l->text[l->count++], sizeof l->text[0], "%s", line);
+}
+
+/* ITAE by hand: the left Riemann sum of t |target - q1| over the 100 Hz samples. */
+static double itae_of(const trace *t)
+{
+    double sum = 0.0;
+    for (int i = 1; i < t->count; i++)
+        sum += t->s[i].t * fabs(t->s[i].target - t->s[i].q_deg[0]) * (t->s[i].t - t->s[i - 1].t);
+    return sum;
+}
+
+/* tune lowers the objective, prints what a run with its gains gives, and `apply` sets them. */
+static void tune_improves_itae(void **state)
+{
+    (void)state;
+    fb_error err;
+    fb_session *s = session_create(&err);
+    lines out = {.count = 0};
+    session_set_output(s, keep_line, &out);
+    if (session_run_text(s, "control q1 pid target 15deg\nrun 60s\ntune control for itae apply",
+                         "test", &err))
+        fail_msg("%s", err.msg);
+    double kp0, ki0, kd0, kp1, ki1, kd1, itae0 = 0.0, itae1 = 0.0;
+    for (int i = 0; i < out.count; i++) {
+        const char *b = strstr(out.text[i], "before: "), *a = strstr(out.text[i], "after : ");
+        if (b)
+            assert_int_equal(sscanf(b, "before: kp %lf ki %lf kd %lf", &kp0, &ki0, &kd0), 3);
+        if (a)
+            assert_int_equal(sscanf(a, "after : kp %lf ki %lf kd %lf", &kp1, &ki1, &kd1), 3);
+        const char *it = strstr(out.text[i], "itae ");
+        if (it)
+            *(b ? &itae0 : &itae1) = strtod(it + 5, NULL);
+    }
+    assert_true(itae1 > 0.0 && itae1 < 0.8 * itae0);
+    char scene[256];
+    snprintf(scene, sizeof scene, "control q1 pid kp %.4g ki %.4g kd 0 target 15deg\nrun 60s", kp1,
+             ki1);
+    trace t;
+    fb_session *check = run_scene(scene, &t);
+    assert_near(itae_of(&t), itae1, 0.01 * itae1); /* the gains were printed to 4 digits */
+    const fb_control_law *law = &sim_control(session_sim(s))->law;
+    assert_near(law->kp * M_PI / 180.0, kp1, 1e-3 * kp1);
+    assert_false(law->derived_gains);
+    free(t.s);
+    session_destroy(check);
+    session_destroy(s);
+}
+
 static void bad_control_lines_are_refused(void **state)
 {
     (void)state;
@@ -261,7 +320,11 @@ static void bad_control_lines_are_refused(void **state)
                          "control q1 pid rate 0Hz target 1deg",
                          "control q1 pid kp nan target 1deg",
                          "control target 5deg",
-                         "control q1 pid target 10deg extra"};
+                         "control q1 pid target 10deg extra",
+                         "control kp 1",
+                         "tune control",
+                         "tune",
+                         "tune gains"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
         if (session_execute(s, bad[i], NULL, &err) == 0)
             fail_msg("accepted: %s", bad[i]);
@@ -280,6 +343,7 @@ int main(void)
         cmocka_unit_test(anti_windup_keeps_the_integral_bounded),
         cmocka_unit_test(noise_is_seeded_and_replays_are_identical),
         cmocka_unit_test(summary_figures_and_expect),
+        cmocka_unit_test(tune_improves_itae),
         cmocka_unit_test(bad_control_lines_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -191,6 +191,28 @@ static void describe(fb_session *s)
                    l->derived_gains ? "derived" : "set", per, l->rate_hz, delay, l->pmax);
 }
 
+/* `control kp 1 ki 0.1`: options of the running law change, its target and state stay. */
+static int new_options(fb_session *s, fb_call *c, fb_error *err)
+{
+    const fb_controller *ctl = sim_control(s->sim);
+    if (!ctl->on)
+        return fb_fail(err, "control: no law is running (`control q1 pid target 20deg`)");
+    fb_control_law law = ctl->law;
+    bool gain_given[3] = {false, false, false};
+    for (int i = 1; i < c->words->count;) {
+        if (is_option(c->words->word[i]) < 0) {
+            c->bad_word = i;
+            return fb_fail(err, "control: '%s' is not kp, ki, kd, rate, delay, noise, seed or pmax",
+                           c->words->word[i]);
+        }
+        if (parse_option(c, &i, &law, gain_given, err))
+            return -1;
+    }
+    if (gain_given[0] || gain_given[1] || gain_given[2])
+        law.derived_gains = false;
+    return sim_set_control(s->sim, &law, &ctl->target, err);
+}
+
 static int new_target(fb_session *s, fb_call *c, fb_error *err)
 {
     const fb_controller *ctl = sim_control(s->sim);
@@ -219,8 +241,16 @@ int cmd_control(fb_session *s, fb_call *c, fb_error *err)
         sim_control_off(s->sim);
         return 0;
     }
-    if (is_target_form(what))
+    /* A change of the running law must not replace the line that started it in the record
+     * (the record keeps only the last line of a key at one moment). */
+    if (is_target_form(what)) {
+        snprintf(c->key, sizeof c->key, "control target");
         return new_target(s, c, err);
+    }
+    if (is_option(what) >= 0) {
+        lexer_join(c->words, 0, c->key, sizeof c->key);
+        return new_options(s, c, err);
+    }
     fb_control_law law;
     control_law_defaults(&law);
     int m = 0;
