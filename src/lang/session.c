@@ -334,6 +334,10 @@ static fb_session *synced_probe(fb_session *s, fb_error *err)
     memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
     p->screen_output = s->screen_output;
     p->base_dir = s->base_dir;
+    /* `at T control target ..` needs a law running, as it will be by then */
+    const fb_controller *law = sim_control(s->sim);
+    if (law->on && !sim_control(p->sim)->on)
+        sim_set_control(p->sim, &law->law, &law->target, NULL);
     return p;
 }
 
