@@ -1,13 +1,17 @@
 #include "headless.h"
 
 #include "fingerbench/cancel.h"
+#include "fingerbench/job.h"
 #include "fingerbench/session.h"
+#include "fingerbench/shard.h"
 
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 /* A signal asks the run to stop: the session notices within a step and the trace is closed
  * with the rows it has. Process-wide, as signals are. */
@@ -43,6 +47,32 @@ static void print_line(void *user, fb_output_kind kind, const char *line)
     if (p->quiet && kind == FB_OUTPUT_INFO)
         return;
     fprintf(p->out, "%s\n", line);
+}
+
+/* On a terminal's stderr, one line rewritten in place; cleared when the work is done. */
+static void show_progress(void *user, const char *what, long done, long total, double left)
+{
+    (void)user;
+    if (done >= total) {
+        fprintf(stderr, "\r\033[K");
+        return;
+    }
+    if (isnan(left))
+        fprintf(stderr, "\r%s: %ld of %ld cases\033[K", what, done, total);
+    else
+        fprintf(stderr, "\r%s: %ld of %ld cases, about %.0f s left\033[K", what, done, total,
+                ceil(left));
+    fflush(stderr);
+}
+
+int headless_merge(const fb_options *opts)
+{
+    fb_error err = {{0}, 0};
+    if (shard_merge(opts->merge_out, opts->merge_paths, opts->merge_count, &err)) {
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        return 2;
+    }
+    return 0;
 }
 
 /* -c takes several commands on one line, separated by ';' outside quotes. */
@@ -118,6 +148,10 @@ int headless_run(const fb_options *opts)
     session_set_output(s, print_line, &p);
     catch_stop_signals();
     session_set_cancel(s, &stop_requested);
+    if (isatty(STDERR_FILENO))
+        session_set_progress(s, show_progress, NULL);
+    if (opts->shard_n)
+        session_set_shard(s, opts->shard_k, opts->shard_n);
     int rc = apply_policy(s, opts, &err);
     if (rc == 0 && opts->csv_path && session_open_csv(s, opts->csv_path, &err))
         rc = -1;

@@ -7,4 +7,7 @@
 
 int headless_run(const fb_options *opts);
 
+/* --merge OUT SHARD...: 0 when the shards joined, 2 with a message otherwise. */
+int headless_merge(const fb_options *opts);
+
 #endif

@@ -1,4 +1,5 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "fingerbench/shard.h"
 #include "headless.h"
 #include "options.h"
 #include "tui/theme_choice.h"
@@ -17,6 +18,8 @@ static void usage(FILE *out)
     fprintf(out,
             "usage: fingerbench [SCENE...] [options]\n"
             "       fingerbench --headless [SCENE...] [--csv FILE|-] [-c 'COMMANDS'] [--quiet]\n"
+            "                   [--shard K/N]\n"
+            "       fingerbench --merge OUT.csv SHARD.csv...\n"
             "\n"
             "A workbench for a TCP-muscle, tendon-driven finger with 3D-printed spiral-spring\n"
             "joints. Without a scene it opens on the built-in default scene (the paper's setup).\n"
@@ -25,7 +28,11 @@ static void usage(FILE *out)
             "                  expectation failed, 2 on an error\n"
             "  --csv FILE      write the sampled trace as CSV (- for standard output)\n"
             "  -c COMMANDS     run commands (lines separated by ';' or newlines)\n"
-            "  --quiet         print only failed expectations and errors\n"
+            "  --quiet         print only results (solve, sweep rows), failed expectations\n"
+            "                  and errors\n"
+            "  --shard K/N     run only shard K (0-based) of N of every sweep's cases; a\n"
+            "                  sweep's `csv PATH` writes PATH.K-of-N\n"
+            "  --merge OUT SHARD...  join shard CSVs into the unsharded sweep's CSV\n"
             "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
             "                  their own folder and the current one)\n"
             "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
@@ -94,7 +101,8 @@ static int parse_options(int argc, char **argv, fb_options *o)
         else if (strcmp(a, "--ascii") == 0)
             o->ascii = true;
         else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0 ||
-                  strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0) &&
+                  strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0 ||
+                  strcmp(a, "--shard") == 0 || strcmp(a, "--merge") == 0) &&
                  i + 1 >= argc) {
             fprintf(stderr, "fingerbench: %s needs a value\n", a);
             return -1;
@@ -110,6 +118,17 @@ static int parse_options(int argc, char **argv, fb_options *o)
         } else if (strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0) {
             if (safety_option(o, a, argv[++i]))
                 return -1;
+        } else if (strcmp(a, "--shard") == 0) {
+            fb_error err;
+            if (shard_parse(argv[++i], &o->shard_k, &o->shard_n, &err)) {
+                fprintf(stderr, "fingerbench: %s\n", err.msg);
+                return -1;
+            }
+        } else if (strcmp(a, "--merge") == 0) {
+            o->merge_out = argv[i + 1];
+            o->merge_paths = (const char *const *)argv + i + 2;
+            o->merge_count = argc - i - 2;
+            return 0;
         } else if (strcmp(a, "-c") == 0) {
             if (add_input(o, argv[++i], true))
                 return -1;
@@ -129,7 +148,13 @@ int main(int argc, char **argv)
     int rc = parse_options(argc, argv, &opts);
     if (rc)
         return rc > 0 ? 0 : 2;
+    if (opts.merge_out)
+        return headless_merge(&opts);
     if (opts.headless)
         return headless_run(&opts);
+    if (opts.shard_n) {
+        fprintf(stderr, "fingerbench: --shard is for --headless runs\n");
+        return 2;
+    }
     return tui_run(&opts);
 }

@@ -38,6 +38,8 @@ model_sources = files(
   'lang/tune.c',
   'lang/rerun.c',
   'lang/spring_export.c',
+  'lang/job.c',
+  'lang/shard.c',
   'lang/sweep.c',
   'lang/solve.c',
   'lang/commands.c',

@@ -322,8 +322,11 @@ static void sweep_rows_equal_direct_runs(void **state)
     run(d, "at 20s power off");
     run(d, "run 45s");
     const fb_summary *sum = sim_summary(session_sim(d));
-    char want[160];
-    snprintf(want, sizeof want, "nylon           0.6   4.2822e-04 %10.5f %10.5f %10.5f %10.5f",
+    double k1 = 0.0;
+    config_joint_stiffness(session_config(d), 0, &k1, NULL);
+    char want[160], k1_s[32];
+    snprintf(k1_s, sizeof k1_s, "%.5g", k1 * M_PI / 180.0); /* N m/deg */
+    snprintf(want, sizeof want, "%12s %-10s %10s %11.5f %11.5f %11.5f %12.5f", "0.6", "nylon", k1_s,
              sum->q_peak[0], sum->q_peak[1], sum->q_peak[2], sum->defl_peak);
     assert_non_null(strstr(table, want));
     free(table);

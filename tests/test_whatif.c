@@ -1,9 +1,11 @@
 /* What-if numerics: `solve` against an independent bisection on a monotone case (peak q1 falls
- * as the springs thicken), its refusals, and the scene-rerun API it is built on. */
+ * as the springs thicken), its refusals, the scene-rerun API it is built on, and sweep shards:
+ * the split covers every case once, the merge gives the whole sweep's bytes or refuses. */
 #include "helpers.h"
 
 #include "fingerbench/rerun.h"
 #include "fingerbench/session.h"
+#include "fingerbench/shard.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -54,7 +56,10 @@ static double direct_peak_q1(double thickness_m)
     snprintf(line, sizeof line, "thickness %.17gm", thickness_m);
     run(s, line);
     run(s, "run 8s");
-    double q = sim_summary(session_sim(s))->q_peak[0];
+    fb_summary sum;
+    assert_int_equal(session_summary(s, &sum), 0);
+    double q = sum.q_peak[0];
+    summary_free(&sum);
     session_destroy(s);
     return q;
 }
@@ -125,16 +130,125 @@ static void rerun_equals_direct_run(void **state)
     assert_int_equal(knob_find("thickness", &knob, &err), 0);
     char overrides[128] = "";
     assert_int_equal(knob_line(&knob, 0.7e-3, overrides, sizeof overrides), 0);
-    fb_rerun how = {overrides, 8.0, NULL, NULL};
+    fb_rerun how = {overrides, 8.0, NULL, NULL, NULL};
     fb_session *child = session_rerun(s, &how, &err);
     assert_non_null(child);
     assert_near(sim_time(session_sim(child)), 8.0, 1e-12);
-    assert_true(sim_summary(session_sim(child))->q_peak[0] == direct_peak_q1(0.7e-3));
+    fb_summary sum;
+    assert_int_equal(session_summary(child, &sum), 0);
+    assert_true(sum.q_peak[0] == direct_peak_q1(0.7e-3));
+    summary_free(&sum);
     session_destroy(child);
     assert_int_equal(knob_find("power", &knob, &err), 0);
     assert_int_equal(knob.dim, FB_DIM_POWER);
     assert_int_equal(knob_find("material", &knob, &err), -1);
     session_destroy(s);
+}
+
+static void shards_cover_every_case_once(void **state)
+{
+    (void)state;
+    const long totals[] = {0, 1, 7, 22, 1000, 999999937};
+    const int counts[] = {1, 2, 3, 4, 7, 100};
+    for (size_t a = 0; a < sizeof totals / sizeof totals[0]; a++)
+        for (size_t b = 0; b < sizeof counts / sizeof counts[0]; b++) {
+            long next = 0, smallest = totals[a], largest = 0;
+            for (int k = 0; k < counts[b]; k++) {
+                long first, end;
+                shard_range(totals[a], k, counts[b], &first, &end);
+                assert_true(first == next && end >= first);
+                next = end;
+                smallest = end - first < smallest ? end - first : smallest;
+                largest = end - first > largest ? end - first : largest;
+            }
+            assert_true(next == totals[a]);
+            assert_true(largest - smallest <= 1);
+        }
+    int k, n;
+    fb_error err;
+    assert_int_equal(shard_parse("3/100", &k, &n, &err), 0);
+    assert_true(k == 3 && n == 100);
+    assert_int_equal(shard_parse("4/4", &k, &n, &err), -1);
+    assert_int_equal(shard_parse("1/2x", &k, &n, &err), -1);
+    assert_int_equal(shard_parse("-1/2", &k, &n, &err), -1);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        fail_msg("cannot read %s", path);
+    static char data[1 << 16];
+    size_t n = fread(data, 1, sizeof data - 1, f);
+    data[n] = '\0';
+    fclose(f);
+    return strdup(data);
+}
+
+/* The sweep of the test, run whole (k = -1) or as shard k of n, with `threads` threads. */
+static void sweep_to(const char *dir, int k, int n, int threads, const char *run_s)
+{
+    output out;
+    fb_session *s = new_session(&out);
+    char line[512];
+    if (k >= 0)
+        session_set_shard(s, k, n);
+    snprintf(line, sizeof line, "set threads %d", threads);
+    run(s, line);
+    run(s, "force 2N");
+    run(s, "at 3s force off");
+    snprintf(line, sizeof line,
+             "sweep thickness 0.3mm 0.8mm step 0.1mm x damping 1e-4 3e-4 step 1e-4 material "
+             "abs,nylon run %s columns peak_q1,t90_q1,final_q3 csv %s/sweep.csv",
+             run_s, dir);
+    run(s, line);
+    session_destroy(s);
+}
+
+static void merged_shards_equal_the_whole_sweep(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-whatif-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char whole[128], merged[128], shards[5][128];
+    snprintf(whole, sizeof whole, "%s/sweep.csv", dir);
+    snprintf(merged, sizeof merged, "%s/merged.csv", dir);
+    sweep_to(dir, -1, 0, 1, "4s");
+    char *want = slurp(whole);
+    sweep_to(dir, -1, 0, 3, "4s");
+    char *threaded = slurp(whole);
+    assert_string_equal(threaded, want);
+    /* 36 cases in 5 shards, given to the merge out of order */
+    const char *paths[5];
+    for (int k = 0; k < 5; k++) {
+        sweep_to(dir, k, 5, 2, "4s");
+        snprintf(shards[k], sizeof shards[k], "%s/sweep.csv.%d-of-5", dir, (k + 2) % 5);
+        paths[k] = shards[k];
+    }
+    fb_error err = {{0}, 0};
+    assert_int_equal(shard_merge(merged, paths, 5, &err), 0);
+    char *got = slurp(merged);
+    assert_string_equal(got, want);
+    assert_int_equal(shard_merge(merged, paths, 4, &err), -1);
+    assert_non_null(strstr(err.msg, "is missing"));
+    const char *twice[] = {paths[0], paths[1], paths[2], paths[3], paths[4], paths[0]};
+    assert_int_equal(shard_merge(merged, twice, 6, &err), -1);
+    assert_non_null(strstr(err.msg, "is given twice"));
+    sweep_to(dir, 1, 5, 2, "5s"); /* another sweep's shard 1 */
+    assert_int_equal(shard_merge(merged, paths, 5, &err), -1);
+    assert_non_null(strstr(err.msg, "shards of different sweeps"));
+    const char *plain[] = {whole};
+    assert_int_equal(shard_merge(merged, plain, 1, &err), -1);
+    assert_non_null(strstr(err.msg, "not a shard"));
+    char *after = slurp(merged);
+    assert_string_equal(after, want); /* a refused merge leaves the old file alone */
+    free(want);
+    free(threaded);
+    free(got);
+    free(after);
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    assert_int_equal(system(cmd), 0);
 }
 
 int main(void)
@@ -143,6 +257,8 @@ int main(void)
         cmocka_unit_test(solve_agrees_with_bisection),
         cmocka_unit_test(solve_refuses_what_it_cannot_do),
         cmocka_unit_test(rerun_equals_direct_run),
+        cmocka_unit_test(shards_cover_every_case_once),
+        cmocka_unit_test(merged_shards_equal_the_whole_sweep),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

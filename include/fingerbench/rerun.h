@@ -7,6 +7,7 @@
 #include "fingerbench/session.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 /* What a what-if command varies: a number parameter, or the level of a constant input. */
 typedef enum fb_knob_kind { FB_KNOB_PARAM, FB_KNOB_POWER, FB_KNOB_FORCE } fb_knob_kind;
@@ -32,10 +33,26 @@ typedef struct fb_rerun {
     double duration;         /* model seconds from t = 0; <= 0: session_rerun_duration() */
     fb_sample_sink observer; /* optional: sees every sample of the rerun */
     void *observer_user;
+    fb_cancel_flag *cancel; /* stops the rerun when raised; NULL: the session's */
 } fb_rerun;
 
 /* The current run's length if it has run, else the 45 s of the paper's experiments. */
 double session_rerun_duration(const fb_session *s);
+
+/* The current scene frozen as text, so reruns can go on (on other threads) while the session
+ * moves on or is gone. */
+typedef struct fb_scene_copy fb_scene_copy;
+
+fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *err);
+void scene_copy_free(fb_scene_copy *copy);
+double scene_copy_duration(const fb_scene_copy *copy);
+/* FNV-1a of the copy's text and duration, continuing from h: tells one sweep from another. */
+uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h);
+/* FNV-1a of len bytes, continuing from h (14695981039346656037 to start). */
+uint64_t fnv1a(const void *data, size_t len, uint64_t h);
+
+/* A rerun of the copy with these overrides (how->duration is ignored: the copy's holds). */
+fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_error *err);
 
 /* Replays the current scene (the settings, the overrides, its `at` schedule) from t = 0 for
  * the duration, in a new session that the caller reads and destroys. s is only read, so

@@ -48,18 +48,74 @@ double session_rerun_duration(const fb_session *s)
     return t > 0.0 ? t : DEFAULT_RUN_S;
 }
 
-fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *err)
+struct fb_scene_copy {
+    char *head, *tail;
+    double duration;
+    fb_cancel_flag *cancel; /* the session's */
+    double time_budget;     /* the session's */
+};
+
+fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *err)
 {
-    double duration = how->duration > 0.0 ? how->duration : session_rerun_duration(s);
-    char *scene = session_render_scene(s, how->overrides, duration);
+    fb_scene_copy *copy = calloc(1, sizeof *copy);
+    if (copy) {
+        copy->duration = duration > 0.0 ? duration : session_rerun_duration(s);
+        copy->cancel = s->cancel;
+        copy->time_budget = s->time_budget;
+        if (session_render_scene_split(s, copy->duration, &copy->head, &copy->tail) == 0)
+            return copy;
+        free(copy);
+    }
+    fb_fail(err, "out of memory for the scene");
+    return NULL;
+}
+
+void scene_copy_free(fb_scene_copy *copy)
+{
+    if (!copy)
+        return;
+    free(copy->head);
+    free(copy->tail);
+    free(copy);
+}
+
+double scene_copy_duration(const fb_scene_copy *copy)
+{
+    return copy->duration;
+}
+
+uint64_t fnv1a(const void *data, size_t len, uint64_t h)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < len; i++)
+        h = (h ^ p[i]) * 1099511628211ULL;
+    return h;
+}
+
+uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h)
+{
+    h = fnv1a(copy->head, strlen(copy->head), h);
+    h = fnv1a(copy->tail, strlen(copy->tail), h);
+    return fnv1a(&copy->duration, sizeof copy->duration, h);
+}
+
+fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_error *err)
+{
+    const char *overrides = how->overrides ? how->overrides : "";
+    size_t a = strlen(copy->head), b = strlen(overrides), c = strlen(copy->tail);
+    char *scene = malloc(a + b + c + 1);
     if (!scene) {
         fb_fail(err, "out of memory for the scene");
         return NULL;
     }
+    memcpy(scene, copy->head, a);
+    memcpy(scene + a, overrides, b);
+    memcpy(scene + a + b, copy->tail, c + 1);
     fb_session *child = session_create(err);
     if (child) {
-        session_set_cancel(child, s->cancel); /* a cancel of the caller stops its reruns */
-        session_set_time_budget(child, s->time_budget);
+        /* a cancel of the caller stops its reruns */
+        session_set_cancel(child, how->cancel ? how->cancel : copy->cancel);
+        session_set_time_budget(child, copy->time_budget);
         session_set_no_writes(child, true); /* a rerun is a measurement: its `at csv` is not */
     }
     if (child && how->observer)
@@ -69,5 +125,13 @@ fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *er
         child = NULL;
     }
     free(scene);
+    return child;
+}
+
+fb_session *session_rerun(const fb_session *s, const fb_rerun *how, fb_error *err)
+{
+    fb_scene_copy *copy = scene_copy_make(s, how->duration, err);
+    fb_session *child = copy ? scene_copy_rerun(copy, how, err) : NULL;
+    scene_copy_free(copy);
     return child;
 }

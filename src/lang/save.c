@@ -70,39 +70,75 @@ static void append_at(buffer *b, double t, const char *text)
     append(b, "%s\n", text);
 }
 
-char *session_render_scene(const fb_session *s, const char *overrides, double run_to)
+static void render_head(buffer *b, const fb_session *s)
 {
-    buffer b = {malloc(4096), 0, 4096, 0};
-    if (!b.data)
-        return NULL;
-    b.data[0] = '\0';
-    append_time(&b, "# fingerbench scene, saved at model time ", sim_time(s->sim), "\n");
+    append_time(b, "# fingerbench scene, saved at model time ", sim_time(s->sim), "\n");
     for (int i = 0; i < s->settings.count; i++)
-        append(&b, "%s\n", s->settings.lines[i].text);
-    if (overrides && *overrides)
-        append(&b, "%s", overrides);
+        append(b, "%s\n", s->settings.lines[i].text);
+}
+
+static void render_tail(buffer *b, const fb_session *s, double run_to)
+{
     for (int i = 0; i < s->timeline.count; i++)
         if (s->timeline.lines[i].text)
-            append_at(&b, s->timeline.lines[i].t, s->timeline.lines[i].text);
+            append_at(b, s->timeline.lines[i].t, s->timeline.lines[i].text);
     for (int i = 0; i < s->pending_count; i++)
-        append_at(&b, s->pending[i].t, s->pending[i].text);
+        append_at(b, s->pending[i].t, s->pending[i].text);
     if (run_to > 0.0) {
-        append_time(&b, "run to ", run_to, "\n");
+        append_time(b, "run to ", run_to, "\n");
     } else {
         double last_stop = 0.0;
         for (int i = 0; i < s->timeline.count; i++)
             if (!s->timeline.lines[i].text) {
                 last_stop = s->timeline.lines[i].t;
-                append_time(&b, "run to ", last_stop, "\n");
+                append_time(b, "run to ", last_stop, "\n");
             }
         if (sim_time(s->sim) > last_stop)
-            append_time(&b, "run to ", sim_time(s->sim), "\n");
+            append_time(b, "run to ", sim_time(s->sim), "\n");
     }
-    if (b.failed) {
-        free(b.data);
-        return NULL;
-    }
-    return b.data;
+}
+
+static char *finished(buffer *b)
+{
+    if (!b->failed)
+        return b->data;
+    free(b->data);
+    return NULL;
+}
+
+static buffer new_buffer(void)
+{
+    buffer b = {malloc(4096), 0, 4096, 0};
+    if (b.data)
+        b.data[0] = '\0';
+    else
+        b.failed = 1;
+    return b;
+}
+
+char *session_render_scene(const fb_session *s, const char *overrides, double run_to)
+{
+    buffer b = new_buffer();
+    render_head(&b, s);
+    if (overrides && *overrides)
+        append(&b, "%s", overrides);
+    render_tail(&b, s, run_to);
+    return finished(&b);
+}
+
+int session_render_scene_split(const fb_session *s, double run_to, char **head, char **tail)
+{
+    buffer h = new_buffer(), t = new_buffer();
+    render_head(&h, s);
+    render_tail(&t, s, run_to);
+    *head = finished(&h);
+    *tail = finished(&t);
+    if (*head && *tail)
+        return 0;
+    free(*head);
+    free(*tail);
+    *head = *tail = NULL;
+    return -1;
 }
 
 static int write_fully(int fd, const char *data, size_t len)

@@ -4,6 +4,7 @@
 #define FINGERBENCH_SESSION_INTERNAL_H
 
 #include "fingerbench/csv.h"
+#include "fingerbench/job.h"
 #include "fingerbench/lexer.h"
 #include "fingerbench/session.h"
 #include "fingerbench/units.h"
@@ -73,6 +74,11 @@ struct fb_session {
     fb_session *probe;   /* checks `at` lines in full on a copy of the settings */
     char **names;        /* folder names that `at` entries point to */
     int name_count, name_cap;
+    fb_job_runner job_runner; /* the front end's, for sweep and solve; NULL: inline */
+    void *job_runner_user;
+    void (*progress)(void *user, const char *what, long done, long total, double seconds_left);
+    void *progress_user;
+    int shard_index, shard_count; /* --shard K/N: a sweep runs only shard K's cases */
 };
 
 /* What a command's exec function gets: the words, and room to say what to record. */
@@ -135,6 +141,8 @@ void record_clear(fb_record *r);
 /* The scene text of the current run (save and sweep share it); the caller frees it.
  * `overrides` are lines placed after the settings; `run_to` > 0 replaces the final run. */
 char *session_render_scene(const fb_session *s, const char *overrides, double run_to);
+/* The same scene in two parts, before and after the place of the overrides; -1: no memory. */
+int session_render_scene_split(const fb_session *s, double run_to, char **head, char **tail);
 
 /* Word helpers for exec functions; on an error they set call->bad_word. */
 int call_need(fb_call *c, int i, const char *what, fb_error *err);

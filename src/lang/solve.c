@@ -4,6 +4,7 @@
 #include "cmd_solve.h"
 
 #include "fingerbench/rerun.h"
+#include "job_internal.h"
 #include "quantity.h"
 
 #include <gsl/gsl_errno.h>
@@ -22,13 +23,18 @@ typedef struct solve_plan {
     bool apply;
 } solve_plan;
 
+/* The job: a copy of the scene, the runs so far (cached) and, once run, the answer. */
 typedef struct solve_state {
-    const fb_session *s;
+    fb_job base;
+    fb_scene_copy *scene;
     const solve_plan *plan;
+    solve_plan plan_storage;
+    fb_cancel_flag *cancel;
     double x[MAX_RUNS], f[MAX_RUNS];
     int runs;
     bool failed;
     fb_error err;
+    double answer;
 } solve_state;
 
 static int keyword(fb_call *c, int i, const char *word, fb_error *err)
@@ -100,10 +106,15 @@ static double evaluate(double x, void *user)
             return st->f[i];
     if (st->failed || st->runs == MAX_RUNS)
         return NAN;
+    if (cancel_raised(st->cancel)) {
+        st->failed = true;
+        fb_fail(&st->err, "cancelled after %d runs", st->runs);
+        return NAN;
+    }
     char overrides[256] = "";
     knob_line(&st->plan->knob, x, overrides, sizeof overrides);
-    fb_rerun how = {overrides, st->plan->duration, NULL, NULL};
-    fb_session *child = session_rerun(st->s, &how, &st->err);
+    fb_rerun how = {overrides, 0.0, NULL, NULL, st->cancel};
+    fb_session *child = scene_copy_rerun(st->scene, &how, &st->err);
     double value = NAN;
     if (!child || measure_eval(child, &st->plan->what, &value, &st->err) || isnan(value)) {
         if (child && isnan(value) && !st->err.msg[0])
@@ -176,52 +187,75 @@ static int brent(solve_state *st, double *x, fb_error *err)
     return 0;
 }
 
-static int report(fb_session *s, fb_call *c, const solve_plan *plan, double x, double f, int runs,
-                  fb_error *err)
+static void report(const solve_state *st, const fb_job_io *io, double f)
 {
-    char knob[48], what[48], want[48];
-    show(plan, x, f, knob, what, sizeof knob);
+    const solve_plan *plan = st->plan;
+    char knob[48], what[48], want[48], line[512];
+    show(plan, st->answer, f, knob, what, sizeof knob);
     unit_format(plan->target, plan->what.dim, want, sizeof want);
-    session_print_result(s, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs)",
-                         plan->knob.name, x / unit_display_scale(plan->knob.dim),
-                         unit_display(plan->knob.dim), plan->what.label, what, want,
-                         fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", runs);
-    if (!plan->apply)
+    snprintf(line, sizeof line, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs)",
+             plan->knob.name, st->answer / unit_display_scale(plan->knob.dim),
+             unit_display(plan->knob.dim), plan->what.label, what, want,
+             fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs);
+    if (io->print)
+        io->print(io->print_user, FB_OUTPUT_RESULT, line);
+}
+
+static int solve_run(fb_job *base, const fb_job_io *io, fb_error *err)
+{
+    solve_state *st = (solve_state *)base;
+    const solve_plan *plan = st->plan;
+    st->cancel = io->cancel;
+    double f_lo = evaluate(plan->lo, st), f_hi = st->failed ? NAN : evaluate(plan->hi, st);
+    st->answer = fabs(f_lo) <= fabs(f_hi) ? plan->lo : plan->hi;
+    int rc = 0;
+    if (st->failed) {
+        *err = st->err;
+        fb_error_prefix(err, "solve: ");
+        rc = -1;
+    } else if (fabs(f_lo) <= plan->tol || fabs(f_hi) <= plan->tol) {
+        rc = 0;
+    } else if ((f_lo < 0.0) == (f_hi < 0.0)) {
+        rc = not_bracketed(plan, f_lo, f_hi, err);
+    } else {
+        rc = brent(st, &st->answer, err);
+    }
+    if (rc == 0)
+        report(st, io, evaluate(st->answer, st));
+    return rc;
+}
+
+/* `apply`: the answer set as if typed where the solve was. */
+static int solve_finish(fb_job *base, fb_session *s, fb_error *err)
+{
+    solve_state *st = (solve_state *)base;
+    if (!st->plan->apply)
         return 0;
     char line[256] = "";
-    knob_line(&plan->knob, x, line, sizeof line);
+    knob_line(&st->plan->knob, st->answer, line, sizeof line);
     line[strcspn(line, "\n")] = '\0';
-    return session_execute(s, line, c->where, err);
+    return session_execute(s, line, &st->base.where, err);
+}
+
+static void solve_destroy(fb_job *base)
+{
+    solve_state *st = (solve_state *)base;
+    scene_copy_free(st->scene);
+    free(st);
 }
 
 int cmd_solve(fb_session *s, fb_call *c, fb_error *err)
 {
-    solve_plan plan;
-    if (parse_plan(c, &plan, err))
-        return -1;
-    static const solve_state empty;
-    solve_state *st = malloc(sizeof *st);
+    solve_state *st = calloc(1, sizeof *st);
     if (!st)
         return fb_fail(err, "solve: out of memory");
-    *st = empty;
-    st->s = s;
-    st->plan = &plan;
-    c->bad_word = 0;
-    double f_lo = evaluate(plan.lo, st), f_hi = st->failed ? NAN : evaluate(plan.hi, st);
-    double x = fabs(f_lo) <= fabs(f_hi) ? plan.lo : plan.hi;
-    int rc = 0;
-    if (st->failed) {
-        *err = st->err;
-        rc = -1;
-    } else if (fabs(f_lo) <= plan.tol || fabs(f_hi) <= plan.tol) {
-        rc = 0;
-    } else if ((f_lo < 0.0) == (f_hi < 0.0)) {
-        rc = not_bracketed(&plan, f_lo, f_hi, err);
-    } else {
-        rc = brent(st, &x, err);
+    st->plan = &st->plan_storage;
+    st->base = (fb_job){"solve", solve_run, solve_finish, solve_destroy, {0}, ""};
+    if (parse_plan(c, &st->plan_storage, err) ||
+        !(st->scene = scene_copy_make(s, st->plan->duration, err))) {
+        solve_destroy(&st->base);
+        return -1;
     }
-    if (rc == 0)
-        rc = report(s, c, &plan, x, evaluate(x, st), st->runs, err);
-    free(st);
-    return rc;
+    c->bad_word = 0;
+    return session_start_job(s, &st->base, c, err);
 }

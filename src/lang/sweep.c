@@ -1,28 +1,55 @@
-/* sweep: one run per value (and per material) of the current run's recipe, a table row each.
- * A case is a rerun (rerun.h) with the swept settings, so a row equals a direct run. */
+/* sweep: one rerun (rerun.h) per case, a row each, so a row equals a direct run. Cases are
+ * materials x first axis x second axis, in that order. Worker threads take cases in order
+ * while the calling thread writes the rows in case order as they complete; a worker never
+ * runs more than a window ahead of the rows written, so memory is bounded whatever the count.
+ * The work reads only a copy of the scene, so it can run beside a live model (job.h). */
+#define _GNU_SOURCE /* sched_getaffinity */
 #include "cmd_sweep.h"
 
-#include "fingerbench/params.h"
 #include "fingerbench/rerun.h"
+#include "fingerbench/shard.h"
 #include "fingerbench/strutil.h"
+#include "job_internal.h"
+#include "quantity.h"
 
+#include <errno.h>
+#include <libgen.h>
 #include <math.h>
 #include <pthread.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
-enum { MAX_CASES = 10000, MAX_SWEEP_MATERIALS = 16 };
+enum { MAX_SWEEP_MATERIALS = 16, MAX_COLUMNS = 32, MAX_THREADS = 256, CELL = 32 };
+static const double MAX_CASES = 1e9;
+static const double PROGRESS_EVERY_S = 0.25;
 
-typedef struct sweep_plan {
+typedef struct axis {
     fb_knob knob;
     double from, step;
-    int count;
+    long count;
+} axis;
+
+typedef struct sweep_plan {
+    axis axes[2];
+    int axis_count;
     char materials[MAX_SWEEP_MATERIALS][FB_MATERIAL_NAME_LEN];
     int material_count;
+    char current_material[FB_MATERIAL_NAME_LEN];
     double duration;
+    fb_measure columns[MAX_COLUMNS];
+    int column_count;
+    char csv_path[1100]; /* "" for none; with the shard suffix */
+    int threads;         /* 0: as many as this process may use */
+    int shard_k, shard_n;
+    long first, end, total; /* the cases this run does, of all */
+    uint64_t id;            /* of the sweep: its words and its scene */
 } sweep_plan;
+
+/* ---- parsing ---- */
 
 static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
 {
@@ -40,198 +67,515 @@ static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, f
     return 0;
 }
 
+static int parse_columns(fb_call *c, int i, sweep_plan *plan, fb_error *err)
+{
+    char list[FB_MAX_LINE];
+    snprintf(list, sizeof list, "%s", c->words->word[i]);
+    c->bad_word = i;
+    plan->column_count = 0;
+    for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
+         name = strtok_r(NULL, ",", &save)) {
+        if (plan->column_count == MAX_COLUMNS)
+            return fb_fail(err, "sweep: at most %d columns", MAX_COLUMNS);
+        if (measure_parse_name(name, &plan->columns[plan->column_count++], err)) {
+            fb_error_prefix(err, "sweep columns: ");
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* NAME FROM TO step S, at words[*i]. */
+static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
+{
+    if (call_need(c, *i, "a parameter to sweep", err))
+        return -1;
+    c->bad_word = *i;
+    if (knob_find(c->words->word[(*i)++], &a->knob, err)) {
+        fb_error_prefix(err, "sweep: ");
+        return -1;
+    }
+    const fb_knob *k = &a->knob;
+    double to = 0.0;
+    if (call_value_in(c, i, k->dim, k->min_si, k->max_si, "from", &a->from, err) ||
+        call_value_in(c, i, k->dim, k->min_si, k->max_si, "to", &to, err))
+        return -1;
+    if (call_need(c, *i, "`step S`", err) || strcmp(c->words->word[*i], "step") != 0) {
+        c->bad_word = *i < c->words->count ? *i : c->words->count - 1;
+        return fb_fail(err, "sweep: expected `step S` after the range");
+    }
+    int step_at = ++*i;
+    if (call_value(c, i, k->dim, &a->step, err))
+        return -1;
+    double span = (to - a->from) / a->step;
+    c->bad_word = step_at;
+    if (!(a->step > 0.0) || !(span >= -1e-9) || span > MAX_CASES)
+        return fb_fail(err, "sweep: the step must be > 0 and give at most %.0f values", MAX_CASES);
+    a->count = (long)floor(span + 1e-9) + 1;
+    return 0;
+}
+
+static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_error *err)
+{
+    const char *key = c->words->word[(*i)++];
+    if (call_need(c, *i, "a value after it", err))
+        return -1;
+    if (strcmp(key, "x") == 0 && plan->axis_count == 1)
+        return parse_axis(c, i, &plan->axes[plan->axis_count++], err);
+    if (strcmp(key, "material") == 0)
+        return parse_materials(s, c, (*i)++, plan, err);
+    if (strcmp(key, "columns") == 0)
+        return parse_columns(c, (*i)++, plan, err);
+    if (strcmp(key, "run") == 0)
+        return call_value_in(c, i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err);
+    if (strcmp(key, "csv") == 0) {
+        session_resolve_path(s, c->words->word[(*i)++], plan->csv_path, sizeof plan->csv_path);
+        return 0;
+    }
+    c->bad_word = *i - 1;
+    return fb_fail(err,
+                   "sweep: expected `x NAME FROM TO step S`, `material a,b`, `run T`, "
+                   "`columns c1,c2` or `csv PATH`, got '%s'",
+                   key);
+}
+
+static void default_columns(sweep_plan *plan)
+{
+    static const char *const NAMES[] = {"k1", "peak_q1", "peak_q2", "peak_q3", "peak_defl"};
+    plan->column_count = 5;
+    for (int i = 0; i < 5; i++)
+        measure_parse_name(NAMES[i], &plan->columns[i], NULL);
+}
+
 static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
 {
     memset(plan, 0, sizeof *plan);
     plan->duration = 45.0;
-    if (call_need(c, 1, "a parameter to sweep", err))
+    default_columns(plan);
+    snprintf(plan->current_material, sizeof plan->current_material, "%s",
+             session_config(s)->material.name);
+    int i = 1;
+    if (parse_axis(c, &i, &plan->axes[0], err))
         return -1;
-    c->bad_word = 1;
-    if (knob_find(c->words->word[1], &plan->knob, err)) {
-        fb_error_prefix(err, "sweep: ");
-        return -1;
-    }
-    const fb_knob *p = &plan->knob;
-    double to = 0.0;
-    int i = 2;
-    if (call_value_in(c, &i, p->dim, p->min_si, p->max_si, "from", &plan->from, err) ||
-        call_value_in(c, &i, p->dim, p->min_si, p->max_si, "to", &to, err))
-        return -1;
-    if (call_need(c, i, "`step S`", err) || strcmp(c->words->word[i], "step") != 0) {
-        c->bad_word = i < c->words->count ? i : c->words->count - 1;
-        return fb_fail(err, "sweep: expected `step S` after the range");
-    }
-    i++;
-    int step_at = i;
-    if (call_value(c, &i, p->dim, &plan->step, err))
-        return -1;
-    double span = (to - plan->from) / plan->step;
-    c->bad_word = step_at;
-    if (!(plan->step > 0.0) || !(span >= -1e-9) || span > MAX_CASES)
-        return fb_fail(err, "sweep: the step must be > 0 and give at most %d values", MAX_CASES);
-    plan->count = (int)floor(span + 1e-9) + 1;
-    while (i < c->words->count) {
-        const char *key = c->words->word[i++];
-        if (call_need(c, i, "a value after it", err))
+    plan->axis_count = 1;
+    while (i < c->words->count)
+        if (parse_option(s, c, &i, plan, err))
             return -1;
-        if (strcmp(key, "material") == 0) {
-            if (parse_materials(s, c, i++, plan, err))
-                return -1;
-        } else if (strcmp(key, "run") == 0) {
-            if (call_value_in(c, &i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err))
-                return -1;
-        } else {
-            c->bad_word = i - 1;
-            return fb_fail(err, "sweep: expected `material a,b` or `run T`, got '%s'", key);
-        }
-    }
-    if ((long)plan->count * (plan->material_count ? plan->material_count : 1) > MAX_CASES) {
+    double total = (double)plan->axes[0].count * (plan->material_count ? plan->material_count : 1);
+    if (plan->axis_count == 2)
+        total *= (double)plan->axes[1].count;
+    if (total > MAX_CASES) {
         c->bad_word = 1;
-        return fb_fail(err, "sweep: more than %d cases", MAX_CASES);
+        return fb_fail(err, "sweep: %.0f cases, more than the %.0f allowed", total, MAX_CASES);
     }
+    plan->total = (long)total;
+    plan->threads = (int)session_config(s)->sweep_threads;
+    plan->shard_k = s->shard_index;
+    plan->shard_n = s->shard_count > 0 ? s->shard_count : 1;
+    shard_range(plan->total, plan->shard_k, plan->shard_n, &plan->first, &plan->end);
+    if (plan->csv_path[0] && s->shard_count > 0) {
+        size_t n = strlen(plan->csv_path);
+        snprintf(plan->csv_path + n, sizeof plan->csv_path - n, ".%d-of-%d", plan->shard_k,
+                 plan->shard_n);
+    }
+    char words[FB_MAX_LINE];
+    lexer_join(c->words, 0, words, sizeof words);
+    plan->id = fnv1a(words, strlen(words), 14695981039346656037ULL);
     return 0;
 }
 
-typedef struct sweep_row {
-    double value, k1;
-    double q_peak[3];
-    double defl_peak;
-} sweep_row;
+/* ---- cases and cells ---- */
 
-static int run_case(const fb_session *s, const sweep_plan *plan, const char *material, double value,
-                    sweep_row *row, fb_error *err)
+static void case_settings(const sweep_plan *plan, long index, double value[2],
+                          const char **material)
 {
-    char overrides[256] = "";
-    knob_line(&plan->knob, value, overrides, sizeof overrides);
-    if (material)
+    long rest = index;
+    for (int a = plan->axis_count - 1; a >= 0; a--) {
+        value[a] = plan->axes[a].from + (double)(rest % plan->axes[a].count) * plan->axes[a].step;
+        rest /= plan->axes[a].count;
+    }
+    *material = plan->material_count ? plan->materials[rest] : plan->current_material;
+}
+
+typedef struct row {
+    long index;
+    bool done, failed;
+    double values[MAX_COLUMNS];
+    fb_error err;
+} row;
+
+static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_cancel_flag *cancel,
+                     row *r)
+{
+    char overrides[512] = "";
+    double value[2];
+    const char *material = NULL;
+    case_settings(plan, r->index, value, &material);
+    for (int a = 0; a < plan->axis_count; a++)
+        knob_line(&plan->axes[a].knob, value[a], overrides, sizeof overrides);
+    if (plan->material_count)
         snprintf(overrides + strlen(overrides), sizeof overrides - strlen(overrides),
                  "material %s\n", material);
-    fb_rerun how = {overrides, plan->duration, NULL, NULL};
-    fb_session *child = session_rerun(s, &how, err);
-    if (!child)
-        return -1;
-    fb_summary sum;
-    int rc = session_summary(child, &sum) ? fb_fail(err, "sweep: out of memory") : 0;
-    if (rc == 0) {
-        row->value = value;
-        config_joint_stiffness(session_config(child), 0, &row->k1, NULL);
-        memcpy(row->q_peak, sum.q_peak, sizeof row->q_peak);
-        row->defl_peak = sum.defl_peak;
-        summary_free(&sum);
-    }
+    fb_rerun how = {overrides, 0.0, NULL, NULL, cancel};
+    fb_session *child = scene_copy_rerun(scene, &how, &r->err);
+    r->failed = !child;
+    for (int k = 0; child && k < plan->column_count; k++)
+        if (measure_eval(child, &plan->columns[k], &r->values[k], &r->err))
+            r->failed = true;
     session_destroy(child);
-    return rc;
 }
+
+/* The number a cell shows, the same on screen and in the CSV. */
+static void format_cell(double si, fb_dim dim, bool knob, char *out)
+{
+    double v = si / unit_display_scale(dim);
+    static const fb_dim FIXED[] = {FB_DIM_ANGLE, FB_DIM_LENGTH, FB_DIM_TIME, FB_DIM_ANGVEL,
+                                   FB_DIM_TEMP,  FB_DIM_POWER,  FB_DIM_FORCE};
+    bool fixed = false;
+    for (size_t i = 0; i < sizeof FIXED / sizeof FIXED[0]; i++)
+        fixed |= dim == FIXED[i];
+    if (isnan(si))
+        snprintf(out, CELL, "nan");
+    else
+        snprintf(out, CELL, knob ? "%.10g" : fixed ? "%.5f" : "%.5g", v);
+}
+
+typedef struct table {
+    int count;
+    char names[MAX_COLUMNS + 3][64];
+    int width[MAX_COLUMNS + 3];
+} table;
+
+static void table_layout(const sweep_plan *plan, table *t)
+{
+    t->count = 0;
+    for (int a = 0; a < plan->axis_count; a++)
+        unit_header(plan->axes[a].knob.name, plan->axes[a].knob.dim, t->names[t->count++], 64);
+    snprintf(t->names[t->count++], 64, "material");
+    for (int k = 0; k < plan->column_count; k++)
+        measure_header(&plan->columns[k], t->names[t->count++], 64);
+    for (int k = 0; k < t->count; k++) {
+        int len = (int)strlen(t->names[k]);
+        t->width[k] = len > 10 ? len : 10;
+    }
+}
+
+/* The cells of a case, as text; the table line and the CSV line from them. */
+static void row_lines(const sweep_plan *plan, const table *t, const row *r, char *screen, char *csv,
+                      size_t len)
+{
+    char cells[MAX_COLUMNS + 3][CELL];
+    double value[2];
+    const char *material = NULL;
+    case_settings(plan, r->index, value, &material);
+    int n = 0;
+    for (int a = 0; a < plan->axis_count; a++)
+        format_cell(value[a], plan->axes[a].knob.dim, true, cells[n++]);
+    snprintf(cells[n++], CELL, "%s", material);
+    for (int k = 0; k < plan->column_count; k++)
+        format_cell(r->values[k], plan->columns[k].dim, false, cells[n++]);
+    size_t s = 0, c = 0;
+    for (int k = 0; k < n; k++) {
+        bool left = k == plan->axis_count;
+        s += (size_t)snprintf(screen + s, len - s, left ? "%s%-*s" : "%s%*s", k ? " " : "",
+                              t->width[k], cells[k]);
+        c += (size_t)snprintf(csv + c, len - c, "%s%s", k ? "," : "", cells[k]);
+        s = s < len ? s : len - 1;
+        c = c < len ? c : len - 1;
+    }
+}
+
+/* ---- the job: workers and the writer ---- */
 
 typedef struct sweep_job {
-    const fb_session *s;
-    const sweep_plan *plan;
-    sweep_row *rows;
-    int *failed; /* per case: 0, or 1 with its message in errors */
-    fb_error *errors;
-    int count, next, stop;
+    fb_job base;
+    sweep_plan plan;
+    fb_scene_copy *scene;
+    table table;
+    /* shared by the threads, under lock */
     pthread_mutex_t lock;
+    pthread_cond_t row_done, room;
+    row *window;
+    long window_size, next, written;
+    int busy;
+    bool stop;
+    fb_cancel_flag *cancel;
 } sweep_job;
 
-static const char *case_material(const sweep_plan *plan, int i)
-{
-    return plan->material_count ? plan->materials[i / plan->count] : NULL;
-}
-
-static double case_value(const sweep_plan *plan, int i)
-{
-    return plan->from + (i % plan->count) * plan->step;
-}
-
-/* Each worker takes the next case; every case is its own session, so threads share no GSL
- * object and nothing else but this job's counter. */
 static void *sweep_worker(void *arg)
 {
     sweep_job *job = arg;
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int i = job->stop ? job->count : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (i >= job->count)
-            return NULL;
-        if (run_case(job->s, job->plan, case_material(job->plan, i), case_value(job->plan, i),
-                     &job->rows[i], &job->errors[i])) {
-            job->failed[i] = 1;
-            pthread_mutex_lock(&job->lock);
-            job->stop = 1;
-            pthread_mutex_unlock(&job->lock);
-        }
-    }
-}
-
-static int thread_count(const fb_session *s, int cases)
-{
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    int n = session_config(s)->sweep_threads > 0 ? (int)session_config(s)->sweep_threads
-                                                 : (int)(cores > 0 ? cores : 1);
-    return n < cases ? n : cases;
-}
-
-static int run_all(const fb_session *s, sweep_job *job, fb_error *err)
-{
-    enum { MAX_THREADS = 256 };
-    pthread_t threads[MAX_THREADS];
-    int n = thread_count(s, job->count), started = 0;
-    for (; started < n && started < MAX_THREADS; started++)
-        if (pthread_create(&threads[started], NULL, sweep_worker, job) != 0)
+    row *r = malloc(sizeof *r);
+    pthread_mutex_lock(&job->lock);
+    while (r) {
+        while (!job->stop && job->next < job->plan.end &&
+               job->next >= job->written + job->window_size)
+            pthread_cond_wait(&job->room, &job->lock);
+        if (job->stop || job->next >= job->plan.end)
             break;
-    if (started == 0)
-        sweep_worker(job);
-    for (int i = 0; i < started; i++)
-        pthread_join(threads[i], NULL);
-    for (int i = 0; i < job->count; i++)
-        if (job->failed[i]) {
-            const fb_knob *p = &job->plan->knob;
-            *err = job->errors[i];
-            fb_error_prefix(err, "sweep case %s = %g %s: ", p->name,
-                            case_value(job->plan, i) / unit_display_scale(p->dim),
-                            unit_display(p->dim));
-            return -1;
+        memset(r, 0, sizeof *r);
+        r->index = job->next++;
+        job->busy++;
+        pthread_mutex_unlock(&job->lock);
+        run_case(job->scene, &job->plan, job->cancel, r);
+        pthread_mutex_lock(&job->lock);
+        r->done = true;
+        job->window[r->index % job->window_size] = *r;
+        job->stop |= r->failed;
+        job->busy--;
+        pthread_cond_signal(&job->row_done);
+    }
+    if (!r)
+        job->stop = true;
+    pthread_cond_signal(&job->row_done);
+    pthread_mutex_unlock(&job->lock);
+    free(r);
+    return NULL;
+}
+
+static int thread_count(int wanted, long cases)
+{
+    int n = wanted;
+    cpu_set_t set;
+    if (n <= 0 && sched_getaffinity(0, sizeof set, &set) == 0)
+        n = CPU_COUNT(&set);
+    if (n <= 0) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        n = cores > 0 ? (int)cores : 1;
+    }
+    n = n < MAX_THREADS ? n : MAX_THREADS;
+    return cases < n ? (int)(cases > 0 ? cases : 1) : n;
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+typedef struct writer {
+    const fb_job_io *io;
+    FILE *csv;
+    char tmp_path[1200];
+    int csv_errno;
+    double started, reported;
+} writer;
+
+static void emit(sweep_job *job, writer *w, const row *r)
+{
+    char screen[2048], line[2048];
+    row_lines(&job->plan, &job->table, r, screen, line, sizeof line);
+    if (w->io->print)
+        w->io->print(w->io->print_user, FB_OUTPUT_RESULT, screen);
+    if (w->csv && w->csv_errno == 0 &&
+        (job->plan.shard_n > 1 ? fprintf(w->csv, "%ld,%s\n", r->index, line)
+                               : fprintf(w->csv, "%s\n", line)) < 0)
+        w->csv_errno = errno ? errno : EIO;
+}
+
+static void report_progress(sweep_job *job, writer *w, bool last)
+{
+    double now = wall_now();
+    if (!w->io->progress || (!last && now - w->reported < PROGRESS_EVERY_S))
+        return;
+    w->reported = now;
+    long done = job->written - job->plan.first, total = job->plan.end - job->plan.first;
+    double left = done > 0 ? (now - w->started) * (double)(total - done) / (double)done : NAN;
+    w->io->progress(w->io->progress_user, "sweep", done, total, last ? 0.0 : left);
+}
+
+/* Writes rows in case order as they complete, until all are written or the work stopped. */
+static void write_rows(sweep_job *job, writer *w)
+{
+    pthread_mutex_lock(&job->lock);
+    while (job->written < job->plan.end) {
+        row *slot = &job->window[job->written % job->window_size];
+        if (slot->done && slot->index == job->written && !slot->failed) {
+            row r = *slot;
+            slot->done = false;
+            job->written++;
+            pthread_cond_broadcast(&job->room);
+            pthread_mutex_unlock(&job->lock);
+            emit(job, w, &r);
+            report_progress(job, w, false);
+            pthread_mutex_lock(&job->lock);
+            continue;
         }
+        if (job->stop && job->busy == 0)
+            break;
+        if (cancel_raised(w->io->cancel)) {
+            job->stop = true;
+            pthread_cond_broadcast(&job->room);
+        }
+        struct timespec until;
+        clock_gettime(CLOCK_REALTIME, &until);
+        until.tv_nsec += 50 * 1000000L;
+        until.tv_sec += until.tv_nsec / 1000000000L;
+        until.tv_nsec %= 1000000000L;
+        pthread_cond_timedwait(&job->row_done, &job->lock, &until);
+    }
+    pthread_mutex_unlock(&job->lock);
+    report_progress(job, w, true);
+}
+
+static int open_csv(sweep_job *job, writer *w, fb_error *err)
+{
+    const sweep_plan *plan = &job->plan;
+    if (!plan->csv_path[0])
+        return 0;
+    char dir[1100];
+    snprintf(dir, sizeof dir, "%s", plan->csv_path);
+    snprintf(w->tmp_path, sizeof w->tmp_path, "%s/.fingerbench-sweep-XXXXXX", dirname(dir));
+    int fd = mkstemp(w->tmp_path);
+    w->csv = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!w->csv) {
+        if (fd >= 0)
+            close(fd);
+        return fb_fail(err, "sweep csv %s: cannot write in its folder: %s", plan->csv_path,
+                       strerror(errno));
+    }
+    if (plan->shard_n > 1) {
+        char first[256];
+        shard_format_header(first, sizeof first, plan->shard_k, plan->shard_n, plan->first,
+                            plan->end, plan->total, plan->id);
+        fprintf(w->csv, "%s\ncase,", first);
+    }
+    for (int k = 0; k < job->table.count; k++)
+        fprintf(w->csv, "%s%s", k ? "," : "", job->table.names[k]);
+    fputc('\n', w->csv);
     return 0;
 }
 
-static void print_rows(fb_session *s, const sweep_plan *plan, const sweep_row *rows, int count)
+/* The rows so far are kept whatever happened: the file is renamed into place in every case. */
+static int close_csv(const sweep_job *job, writer *w, fb_error *err)
 {
-    double scale = unit_display_scale(plan->knob.dim);
-    session_printf(s, "%-8s %10s %12s %10s %10s %10s %10s", "material", plan->knob.name,
-                   "k1 N m/deg", "peak q1", "peak q2", "peak q3", "defl mm");
-    for (int i = 0; i < count; i++) {
-        const char *material = case_material(plan, i);
-        session_printf(s, "%-8s %10.5g %12.4e %10.5f %10.5f %10.5f %10.5f",
-                       material ? material : session_config(s)->material.name,
-                       rows[i].value / scale, rows[i].k1 * M_PI / 180.0, rows[i].q_peak[0],
-                       rows[i].q_peak[1], rows[i].q_peak[2], rows[i].defl_peak);
+    if (!w->csv)
+        return 0;
+    int e = w->csv_errno;
+    if ((fflush(w->csv) != 0 || fsync(fileno(w->csv)) != 0) && !e)
+        e = errno;
+    if (fclose(w->csv) != 0 && !e)
+        e = errno;
+    if (!e && rename(w->tmp_path, job->plan.csv_path) != 0)
+        e = errno;
+    if (!e)
+        return 0;
+    unlink(w->tmp_path);
+    return fb_fail(err, "sweep csv %s: %s; nothing was written", job->plan.csv_path, strerror(e));
+}
+
+static void print_header(sweep_job *job, const fb_job_io *io)
+{
+    char line[2048];
+    size_t n = 0;
+    for (int k = 0; k < job->table.count && n < sizeof line; k++) {
+        bool left = k == job->plan.axis_count;
+        n += (size_t)snprintf(line + n, sizeof line - n, left ? "%s%-*s" : "%s%*s", k ? " " : "",
+                              job->table.width[k], job->table.names[k]);
     }
+    if (io->print)
+        io->print(io->print_user, FB_OUTPUT_RESULT, line);
+}
+
+/* Why the rows stopped short, if they did. */
+static int outcome(sweep_job *job, bool cancelled, fb_error *err)
+{
+    const sweep_plan *plan = &job->plan;
+    long done = job->written - plan->first, total = plan->end - plan->first;
+    char kept[1300] = "";
+    if (plan->csv_path[0])
+        snprintf(kept, sizeof kept, " (in %s)", plan->csv_path);
+    const row *failed = &job->window[job->written % job->window_size];
+    if (job->written < plan->end && failed->done && failed->failed) {
+        double value[2];
+        const char *material;
+        case_settings(plan, failed->index, value, &material);
+        *err = failed->err;
+        fb_error_prefix(err, "sweep case %ld (%s = %g %s, %s): ", failed->index,
+                        plan->axes[0].knob.name,
+                        value[0] / unit_display_scale(plan->axes[0].knob.dim),
+                        unit_display(plan->axes[0].knob.dim), material);
+        return -1;
+    }
+    if (job->written < plan->end)
+        return fb_fail(err, "sweep %s: %ld of %ld cases done; their rows are kept%s",
+                       cancelled ? "cancelled" : "stopped", done, total, kept);
+    return 0;
+}
+
+static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
+{
+    sweep_job *job = (sweep_job *)base;
+    int n = thread_count(job->plan.threads, job->plan.end - job->plan.first);
+    job->window_size = 4L * n;
+    job->window = calloc((size_t)job->window_size, sizeof *job->window);
+    if (!job->window)
+        return fb_fail(err, "sweep: out of memory");
+    job->next = job->written = job->plan.first;
+    job->cancel = io->cancel;
+    writer w = {io, NULL, "", 0, wall_now(), wall_now()};
+    if (open_csv(job, &w, err))
+        return -1;
+    print_header(job, io);
+    pthread_t threads[MAX_THREADS];
+    int started = 0;
+    for (; started < n; started++)
+        if (pthread_create(&threads[started], NULL, sweep_worker, job) != 0)
+            break;
+    if (started == 0) {
+        job->stop = true;
+        fb_fail(err, "sweep: cannot start a thread");
+    } else {
+        write_rows(job, &w);
+    }
+    pthread_mutex_lock(&job->lock);
+    job->stop = true;
+    pthread_cond_broadcast(&job->room);
+    pthread_mutex_unlock(&job->lock);
+    for (int i = 0; i < started; i++)
+        pthread_join(threads[i], NULL);
+    bool cancelled = cancel_raised(io->cancel);
+    int rc = started == 0 ? -1 : outcome(job, cancelled, err);
+    fb_error close_err = {{0}, 0};
+    if (close_csv(job, &w, &close_err) && rc == 0) {
+        *err = close_err;
+        rc = -1;
+    }
+    return rc;
+}
+
+static void sweep_destroy(fb_job *base)
+{
+    sweep_job *job = (sweep_job *)base;
+    scene_copy_free(job->scene);
+    free(job->window);
+    pthread_mutex_destroy(&job->lock);
+    pthread_cond_destroy(&job->row_done);
+    pthread_cond_destroy(&job->room);
+    free(job);
 }
 
 int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
 {
-    sweep_plan plan;
-    if (parse_plan(s, c, &plan, err))
+    sweep_job *job = calloc(1, sizeof *job);
+    if (!job)
+        return fb_fail(err, "sweep: out of memory");
+    if (parse_plan(s, c, &job->plan, err)) {
+        free(job);
         return -1;
-    int count = plan.count * (plan.material_count ? plan.material_count : 1);
-    sweep_job job = {s,
-                     &plan,
-                     calloc((size_t)count, sizeof(sweep_row)),
-                     calloc((size_t)count, sizeof(int)),
-                     calloc((size_t)count, sizeof(fb_error)),
-                     count,
-                     0,
-                     0,
-                     PTHREAD_MUTEX_INITIALIZER};
-    int rc = -1;
-    if (!job.rows || !job.failed || !job.errors)
-        fb_fail(err, "sweep: out of memory for %d cases", count);
-    else if ((rc = run_all(s, &job, err)) == 0)
-        print_rows(s, &plan, job.rows, count);
-    free(job.rows);
-    free(job.failed);
-    free(job.errors);
-    return rc;
+    }
+    job->base = (fb_job){"sweep", sweep_run, NULL, sweep_destroy, {0}, ""};
+    pthread_mutex_init(&job->lock, NULL);
+    pthread_cond_init(&job->row_done, NULL);
+    pthread_cond_init(&job->room, NULL);
+    job->scene = scene_copy_make(s, job->plan.duration, err);
+    if (!job->scene) {
+        sweep_destroy(&job->base);
+        return -1;
+    }
+    job->plan.id = scene_copy_hash(job->scene, job->plan.id);
+    table_layout(&job->plan, &job->table);
+    c->bad_word = 0;
+    return session_start_job(s, &job->base, c, err);
 }

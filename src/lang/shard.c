@@ -1,0 +1,188 @@
+/* Shard files: "# fingerbench sweep shard K of N: cases A to B of T; sweep ID", then the sweep's
+ * CSV header and rows, each prefixed with its case index. The merge streams them in shard order
+ * and checks every index, so memory stays small whatever the sweep's size. */
+#include "fingerbench/shard.h"
+
+#include "session_internal.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <libgen.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+enum { MAX_SHARDS = 100000 };
+
+void shard_range(long total, int k, int n, long *first, long *end)
+{
+    *first = (long)((long long)total * k / n);
+    *end = (long)((long long)total * (k + 1) / n);
+}
+
+int shard_parse(const char *text, int *k, int *n, fb_error *err)
+{
+    char tail;
+    if (sscanf(text, "%d/%d%c", k, n, &tail) != 2 || *n < 1 || *n > MAX_SHARDS || *k < 0 ||
+        *k >= *n)
+        return fb_fail(err, "--shard '%s': expected K/N with 0 <= K < N <= %d (e.g. 3/100)", text,
+                       MAX_SHARDS);
+    return 0;
+}
+
+void session_set_shard(fb_session *s, int k, int n)
+{
+    s->shard_index = k;
+    s->shard_count = n;
+}
+
+void shard_format_header(char *out, size_t len, int k, int n, long first, long end, long total,
+                         uint64_t sweep_id)
+{
+    snprintf(out, len,
+             "# fingerbench sweep shard %d of %d: cases %ld to %ld of %ld; sweep %016" PRIx64, k, n,
+             first, end, total, sweep_id);
+}
+
+typedef struct shard_file {
+    const char *path;
+    int k, n;
+    long first, end, total;
+    uint64_t id;
+} shard_file;
+
+static int read_shard_header(const char *path, shard_file *f, fb_error *err)
+{
+    FILE *in = fopen(path, "re");
+    if (!in)
+        return fb_fail(err, "--merge %s: %s", path, strerror(errno));
+    char line[256] = "";
+    int ok =
+        fgets(line, sizeof line, in) != NULL &&
+        sscanf(line, "# fingerbench sweep shard %d of %d: cases %ld to %ld of %ld; sweep %" SCNx64,
+               &f->k, &f->n, &f->first, &f->end, &f->total, &f->id) == 6;
+    fclose(in);
+    f->path = path;
+    long first = 0, end = 0;
+    if (ok && f->n > 0 && f->k >= 0 && f->k < f->n)
+        shard_range(f->total, f->k, f->n, &first, &end);
+    if (!ok || f->n <= 0 || first != f->first || end != f->end)
+        return fb_fail(err, "--merge %s: not a shard of a sweep (run with --shard K/N)", path);
+    return 0;
+}
+
+/* Every shard once, all of one sweep; order[k] gets shard k. */
+static int check_set(shard_file *files, int count, shard_file **order, fb_error *err)
+{
+    const shard_file *a = &files[0];
+    for (int i = 0; i < count; i++) {
+        const shard_file *f = &files[i];
+        if (f->n != a->n || f->total != a->total || f->id != a->id)
+            return fb_fail(err, "--merge: %s and %s are shards of different sweeps", a->path,
+                           f->path);
+        if (order[f->k])
+            return fb_fail(err, "--merge: shard %d of %d is given twice (%s and %s)", f->k, f->n,
+                           order[f->k]->path, f->path);
+        order[f->k] = &files[i];
+    }
+    for (int k = 0; k < a->n; k++)
+        if (!order[k])
+            return fb_fail(err, "--merge: shard %d of %d is missing", k, a->n);
+    return 0;
+}
+
+/* Copies one shard's rows, checking each case index, and its header against the first's. */
+static int copy_rows(const shard_file *f, FILE *out, char **header, fb_error *err)
+{
+    FILE *in = fopen(f->path, "re");
+    if (!in)
+        return fb_fail(err, "--merge %s: %s", f->path, strerror(errno));
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
+    long expected = f->first, lineno = 0;
+    int rc = 0;
+    while (rc == 0 && (len = getline(&line, &cap, in)) >= 0) {
+        lineno++;
+        char *comma = strchr(line, ',');
+        if (lineno == 1)
+            continue;
+        if (lineno == 2 && *header) {
+            if (strcmp(*header, line) != 0)
+                rc = fb_fail(err, "--merge %s: its columns differ from the other shards'", f->path);
+            continue;
+        }
+        if (lineno == 2) {
+            if (!(*header = strdup(line)))
+                rc = fb_fail(err, "--merge: out of memory");
+            else if (!comma || fputs(comma + 1, out) < 0)
+                rc = fb_fail(err, "--merge %s: no header line", f->path);
+            continue;
+        }
+        char *end = NULL;
+        long index = comma ? strtol(line, &end, 10) : -1;
+        if (!comma || end != comma || index != expected)
+            rc = fb_fail(err, "--merge %s:%ld: expected case %ld here", f->path, lineno, expected);
+        else if (fputs(comma + 1, out) < 0)
+            rc = fb_fail(err, "--merge: %s", strerror(errno));
+        expected++;
+    }
+    if (rc == 0 && expected != f->end)
+        rc = fb_fail(err,
+                     "--merge %s: its rows end before case %ld, the shard's end is case %ld: "
+                     "it is incomplete",
+                     f->path, expected, f->end);
+    free(line);
+    fclose(in);
+    return rc;
+}
+
+static int write_merged(const char *out_path, shard_file **order, int n, fb_error *err)
+{
+    char dir[1024], tmp[1100];
+    snprintf(dir, sizeof dir, "%s", out_path);
+    snprintf(tmp, sizeof tmp, "%s/.fingerbench-merge-XXXXXX", dirname(dir));
+    int fd = mkstemp(tmp);
+    FILE *out = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!out) {
+        if (fd >= 0)
+            close(fd);
+        return fb_fail(err, "--merge %s: cannot write in its folder: %s", out_path,
+                       strerror(errno));
+    }
+    char *header = NULL;
+    int rc = 0;
+    for (int k = 0; k < n && rc == 0; k++)
+        rc = copy_rows(order[k], out, &header, err);
+    free(header);
+    if ((fflush(out) != 0 || fsync(fileno(out)) != 0) && rc == 0)
+        rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
+    if (fclose(out) != 0 && rc == 0)
+        rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
+    if (rc == 0 && rename(tmp, out_path) != 0)
+        rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
+    if (rc)
+        unlink(tmp);
+    return rc;
+}
+
+int shard_merge(const char *out_path, const char *const *paths, int count, fb_error *err)
+{
+    if (count < 1)
+        return fb_fail(err, "--merge OUT SHARD...: no shard files given");
+    shard_file *files = calloc((size_t)count, sizeof *files);
+    shard_file **order = NULL;
+    int rc = files ? 0 : fb_fail(err, "--merge: out of memory");
+    for (int i = 0; i < count && rc == 0; i++)
+        rc = read_shard_header(paths[i], &files[i], err);
+    if (rc == 0 && !(order = calloc((size_t)files[0].n, sizeof *order)))
+        rc = fb_fail(err, "--merge: out of memory");
+    if (rc == 0)
+        rc = check_set(files, count, order, err);
+    if (rc == 0)
+        rc = write_merged(out_path, order, files[0].n, err);
+    free(order);
+    free(files);
+    return rc;
+}
