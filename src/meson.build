@@ -59,7 +59,7 @@ default_scene_c = custom_target('default_scene',
   output : 'default_scene.c',
   command : [embed, '@INPUT@', '@OUTPUT@', 'fb_default_scene'])
 
-loop_source = files('tui/loop.c')
+loop_source = files('tui/loop.c', 'tui/background.c')
 
 tui_sources = files(
   'tui/theme_choice.c',

@@ -62,6 +62,8 @@ if tmux.found()
     protocol : 'tap', timeout : 300, is_parallel : false)
 endif
 if tmux.found()
+  test('whatif_tui', find_program('whatif_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 120, is_parallel : false)
   test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 300, is_parallel : false)
 endif

@@ -130,13 +130,25 @@ static void rerun_equals_direct_run(void **state)
     assert_int_equal(knob_find("thickness", &knob, &err), 0);
     char overrides[128] = "";
     assert_int_equal(knob_line(&knob, 0.7e-3, overrides, sizeof overrides), 0);
-    fb_rerun how = {overrides, 8.0, NULL, NULL, NULL};
+    fb_rerun how = {NULL, 8.0, NULL, NULL, NULL, overrides};
     fb_session *child = session_rerun(s, &how, &err);
     assert_non_null(child);
     assert_near(sim_time(session_sim(child)), 8.0, 1e-12);
     fb_summary sum;
     assert_int_equal(session_summary(child, &sum), 0);
     assert_true(sum.q_peak[0] == direct_peak_q1(0.7e-3));
+    summary_free(&sum);
+    session_destroy(child);
+    /* a live change of the parameter during the run does not undo the held value */
+    run(s, "run 2s");
+    run(s, "thickness 0.5mm");
+    run(s, "run 1s");
+    how.duration = 8.0;
+    child = session_rerun(s, &how, &err);
+    assert_non_null(child);
+    assert_near(session_config(child)->thickness_m[0], 0.7e-3, 1e-15);
+    assert_int_equal(session_summary(child, &sum), 0);
+    assert_near(sum.q_peak[0], direct_peak_q1(0.7e-3), 1e-6);
     summary_free(&sum);
     session_destroy(child);
     assert_int_equal(knob_find("power", &knob, &err), 0);

@@ -6,6 +6,7 @@
 #include "fingerbench/params.h"
 #include "fingerbench/session.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -21,6 +22,8 @@ typedef struct fb_knob {
 } fb_knob;
 
 /* Any number parameter (`help set`), `power` or `force`. */
+/* A knob's line goes in fb_rerun.held for a parameter, in .overrides for an input level. */
+bool knob_is_held(const fb_knob *k);
 int knob_find(const char *name, fb_knob *out, fb_error *err);
 
 /* Appends the scene line that sets the knob to si exactly ("set thickness 0.0004m\n",
@@ -34,9 +37,14 @@ typedef struct fb_rerun {
     fb_sample_sink observer; /* optional: sees every sample of the rerun */
     void *observer_user;
     fb_cancel_flag *cancel; /* stops the rerun when raised; NULL: the session's */
+    /* Lines that hold for the whole run: placed with the overrides and again after every
+     * scheduled change (a live `thickness` press, an `at` line), so a swept parameter keeps its
+     * value. Input levels go in overrides instead: the schedule's `at 20s power off` stays. */
+    const char *held;
 } fb_rerun;
 
-/* The current run's length if it has run, else the 45 s of the paper's experiments. */
+/* The current run's planned length (the end of the latest `run` asked for, even one the
+ * workbench is still playing) if there is one, else the 45 s of the paper's experiments. */
 double session_rerun_duration(const fb_session *s);
 
 /* The current scene frozen as text, so reruns can go on (on other threads) while the session

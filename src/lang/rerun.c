@@ -5,6 +5,7 @@
 #include "fingerbench/strutil.h"
 #include "session_internal.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,7 +45,7 @@ int knob_line(const fb_knob *k, double si, char *out, size_t len)
 
 double session_rerun_duration(const fb_session *s)
 {
-    double t = sim_time(s->sim);
+    double t = fmax(sim_time(s->sim), s->planned_end);
     return t > 0.0 ? t : DEFAULT_RUN_S;
 }
 
@@ -99,18 +100,60 @@ uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h)
     return fnv1a(&copy->duration, sizeof copy->duration, h);
 }
 
+bool knob_is_held(const fb_knob *k)
+{
+    return k->kind == FB_KNOB_PARAM;
+}
+
+/* The tail with the held lines after each `at` line, at its time. */
+static void append_tail(char *out, size_t *n, const char *tail, const char *held)
+{
+    for (const char *line = tail; *line;) {
+        const char *nl = strchr(line, '\n');
+        size_t len = nl ? (size_t)(nl - line) + 1 : strlen(line);
+        memcpy(out + *n, line, len);
+        *n += len;
+        const char *when = line + 3, *space = strchr(when, ' ');
+        if (*held && strncmp(line, "at ", 3) == 0 && space && space < line + len)
+            for (const char *h = held; *h;) {
+                const char *hnl = strchr(h, '\n');
+                size_t hlen = hnl ? (size_t)(hnl - h) + 1 : strlen(h);
+                *n += (size_t)sprintf(out + *n, "at %.*s ", (int)(space - when), when);
+                memcpy(out + *n, h, hlen);
+                *n += hlen;
+                h += hlen;
+            }
+        line += len;
+    }
+    out[*n] = '\0';
+}
+
+static size_t count_lines(const char *text)
+{
+    size_t n = 1;
+    for (; *text; text++)
+        n += *text == '\n';
+    return n;
+}
+
 fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_error *err)
 {
     const char *overrides = how->overrides ? how->overrides : "";
-    size_t a = strlen(copy->head), b = strlen(overrides), c = strlen(copy->tail);
-    char *scene = malloc(a + b + c + 1);
+    const char *held = how->held ? how->held : "";
+    size_t a = strlen(copy->head), b = strlen(overrides), h = strlen(held), c = strlen(copy->tail);
+    /* each line of the tail may be followed by every held line, with "at TIME " before it */
+    size_t room = a + b + h + c + count_lines(copy->tail) * (h + count_lines(held) * 48) + 1;
+    char *scene = malloc(room);
     if (!scene) {
         fb_fail(err, "out of memory for the scene");
         return NULL;
     }
+    size_t n = 0;
     memcpy(scene, copy->head, a);
     memcpy(scene + a, overrides, b);
-    memcpy(scene + a + b, copy->tail, c + 1);
+    memcpy(scene + a + b, held, h);
+    n = a + b + h;
+    append_tail(scene, &n, copy->tail, held);
     fb_session *child = session_create(err);
     if (child) {
         /* a cancel of the caller stops its reruns */

@@ -448,6 +448,7 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
         return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",
                        t_end, s->time_budget);
     s->run_started = true;
+    s->planned_end = fmax(s->planned_end, t_end);
     for (;;) {
         if (cancel_raised(s->cancel))
             return fb_fail(err, "stopped at t = %g s: cancelled", sim_time(s->sim));
@@ -485,6 +486,7 @@ void session_reset_run(fb_session *s)
     s->settings.count = kept;
     clear_pending(s);
     s->run_started = false;
+    s->planned_end = 0.0;
     s->expect_failures = 0;
     /* The input restarts with the run: a ramp or PWM set at 10 s now starts at 0 s, as its line
      * in the settings log will when replayed. */
@@ -541,6 +543,7 @@ int session_execute_deferred(fb_session *s, const char *line, const fb_source *w
     if (rc == 0 && s->run_requested) {
         s->run_requested = false;
         *run_to = s->run_target;
+        s->planned_end = fmax(s->planned_end, s->run_target);
         return 1;
     }
     return rc;

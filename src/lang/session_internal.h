@@ -79,6 +79,7 @@ struct fb_session {
     void (*progress)(void *user, const char *what, long done, long total, double seconds_left);
     void *progress_user;
     int shard_index, shard_count; /* --shard K/N: a sweep runs only shard K's cases */
+    double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
 };
 
 /* What a command's exec function gets: the words, and room to say what to record. */

@@ -111,9 +111,10 @@ static double evaluate(double x, void *user)
         fb_fail(&st->err, "cancelled after %d runs", st->runs);
         return NAN;
     }
-    char overrides[256] = "";
-    knob_line(&st->plan->knob, x, overrides, sizeof overrides);
-    fb_rerun how = {overrides, 0.0, NULL, NULL, st->cancel};
+    char line[256] = "";
+    knob_line(&st->plan->knob, x, line, sizeof line);
+    bool held = knob_is_held(&st->plan->knob);
+    fb_rerun how = {held ? "" : line, 0.0, NULL, NULL, st->cancel, held ? line : ""};
     fb_session *child = scene_copy_rerun(st->scene, &how, &st->err);
     double value = NAN;
     if (!child || measure_eval(child, &st->plan->what, &value, &st->err) || isnan(value)) {

@@ -207,16 +207,17 @@ typedef struct row {
 static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_cancel_flag *cancel,
                      row *r)
 {
-    char overrides[512] = "";
+    char overrides[512] = "", held[512] = "";
     double value[2];
     const char *material = NULL;
     case_settings(plan, r->index, value, &material);
-    for (int a = 0; a < plan->axis_count; a++)
-        knob_line(&plan->axes[a].knob, value[a], overrides, sizeof overrides);
+    for (int a = 0; a < plan->axis_count; a++) {
+        const fb_knob *k = &plan->axes[a].knob;
+        knob_line(k, value[a], knob_is_held(k) ? held : overrides, sizeof held);
+    }
     if (plan->material_count)
-        snprintf(overrides + strlen(overrides), sizeof overrides - strlen(overrides),
-                 "material %s\n", material);
-    fb_rerun how = {overrides, 0.0, NULL, NULL, cancel};
+        snprintf(held + strlen(held), sizeof held - strlen(held), "material %s\n", material);
+    fb_rerun how = {overrides, 0.0, NULL, NULL, cancel, held};
     fb_session *child = scene_copy_rerun(scene, &how, &r->err);
     r->failed = !child;
     for (int k = 0; child && k < plan->column_count; k++)
@@ -377,7 +378,8 @@ static void emit(sweep_job *job, writer *w, const row *r)
 static void report_progress(sweep_job *job, writer *w, bool last)
 {
     double now = wall_now();
-    if (!w->io->progress || (!last && now - w->reported < PROGRESS_EVERY_S))
+    bool first = job->written == job->plan.first;
+    if (!w->io->progress || (!last && !first && now - w->reported < PROGRESS_EVERY_S))
         return;
     w->reported = now;
     long done = job->written - job->plan.first, total = job->plan.end - job->plan.first;
@@ -487,7 +489,7 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
     if (plan->csv_path[0])
         snprintf(kept, sizeof kept, " (in %s)", plan->csv_path);
     const row *failed = &job->window[job->written % job->window_size];
-    if (job->written < plan->end && failed->done && failed->failed) {
+    if (job->written < plan->end && failed->done && failed->failed && !cancelled) {
         double value[2];
         const char *material;
         case_settings(plan, failed->index, value, &material);
@@ -518,6 +520,7 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
     if (open_csv(job, &w, err))
         return -1;
     print_header(job, io);
+    report_progress(job, &w, false);
     pthread_t threads[MAX_THREADS];
     int started = 0;
     for (; started < n; started++)

@@ -16,6 +16,8 @@
  * Paused and idle, the loop sleeps on the condition variable: no timer, no wake-ups. */
 #include "loop.h"
 
+#include "background.h"
+
 #include "fingerbench/array.h"
 #include "fingerbench/cancel.h"
 #include "fingerbench/session.h"
@@ -82,6 +84,8 @@ struct fb_loop {
     double autosave_at;
     fb_message *outbox; /* this command's output, queued whole when it is done */
     int outbox_count, outbox_cap;
+    fb_background *background; /* sweeps and solves, beside the model */
+    char *document;            /* under lock: a finished job's output, for the pager */
 };
 
 static double wall_now(void)
@@ -206,6 +210,7 @@ static void publish(fb_loop *loop)
     st.lagging = loop->lagging;
     st.failed = loop->failed;
     st.unsaved = session_has_unsaved_changes(s);
+    background_progress(loop->background, st.job, sizeof st.job);
     /* Called after each slice or command only: paused and idle, the loop sleeps and nothing is
      * published, so every call is news for the UI. */
     pthread_mutex_lock(&loop->lock);
@@ -371,6 +376,47 @@ static void end_work(fb_loop *loop)
     pthread_mutex_unlock(&loop->lock);
 }
 
+/* From the job's thread: progress to show, or a job to collect. */
+static void wake_from_job(void *user)
+{
+    fb_loop *loop = user;
+    pthread_mutex_lock(&loop->lock);
+    pthread_cond_signal(&loop->wake);
+    pthread_mutex_unlock(&loop->lock);
+}
+
+static int run_in_background(void *user, fb_job *job, fb_error *err)
+{
+    fb_loop *loop = user;
+    return background_start(loop->background, job, err);
+}
+
+/* A finished job: one line of output goes to the message line, a table to the pager. */
+static void collect_job(fb_loop *loop)
+{
+    char *text = NULL, message[FB_ERROR_LEN];
+    bool failed = false;
+    if (!background_collect(loop->background, loop->session, &text, message, sizeof message,
+                            &failed))
+        return;
+    char *first_nl = text ? strchr(text, '\n') : NULL;
+    if (text && first_nl && first_nl[1] == '\0') {
+        *first_nl = '\0';
+        on_output(loop, FB_OUTPUT_RESULT, text);
+    } else if (text) {
+        on_output(loop, FB_OUTPUT_RESULT, message);
+        pthread_mutex_lock(&loop->lock);
+        free(loop->document);
+        loop->document = text;
+        text = NULL;
+        pthread_mutex_unlock(&loop->lock);
+    } else {
+        on_output(loop, failed ? FB_OUTPUT_FAILURE : FB_OUTPUT_INFO, message);
+    }
+    free(text);
+    loop->autosave_due = true; /* `solve ... apply` changed a setting */
+}
+
 static void *loop_main(void *arg)
 {
     fb_loop *loop = arg;
@@ -410,6 +456,7 @@ static void *loop_main(void *arg)
             step_script(loop); /* settings lines of a scene apply even while paused */
         }
         end_work(loop);
+        collect_job(loop);
         autosave(loop);
         publish(loop);
         pthread_mutex_lock(&loop->lock);
@@ -454,6 +501,9 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     session_set_output(loop->session, on_output, loop);
     session_set_cancel(loop->session, &loop->cancel);
     session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
+    loop->background = background_create(wake_from_job, loop);
+    if (loop->background)
+        session_set_job_runner(loop->session, run_in_background, loop);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);
@@ -486,6 +536,8 @@ void loop_stop(fb_loop *loop)
     pthread_cond_signal(&loop->wake);
     pthread_mutex_unlock(&loop->lock);
     pthread_join(loop->thread, NULL);
+    background_destroy(loop->background);
+    free(loop->document);
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
     else if (loop->autosave_path[0])
@@ -503,8 +555,19 @@ void loop_stop(fb_loop *loop)
     free(loop);
 }
 
+char *loop_take_document(fb_loop *loop)
+{
+    pthread_mutex_lock(&loop->lock);
+    char *text = loop->document;
+    loop->document = NULL;
+    pthread_mutex_unlock(&loop->lock);
+    return text;
+}
+
 bool loop_cancel(fb_loop *loop)
 {
+    if (loop->background && background_cancel(loop->background))
+        return true;
     double since = atomic_load(&loop->busy_since);
     if (since == 0.0 || wall_now() - since < CANCEL_AFTER_S)
         return false;

@@ -26,6 +26,7 @@ typedef struct fb_status {
     char script[FB_STATUS_TEXT]; /* what the scene is doing, "" when it is done */
     double stiffness[3];         /* N m/rad */
     char materials[320];         /* the material names, comma-separated, for m and completion */
+    char job[FB_STATUS_TEXT];    /* a sweep or solve in the background, its progress; "" */
     uint64_t version;            /* changes whenever anything here does */
     uint64_t commands_done;      /* commands from loop_submit run so far */
 } fb_status;
@@ -64,6 +65,10 @@ void loop_drain_wakeups(fb_loop *loop);
 int loop_read_samples(fb_loop *loop, uint64_t *cursor, fb_sample *out, int max);
 
 void loop_status(fb_loop *loop, fb_status *out);
+
+/* A finished sweep's table (lines joined by newlines) for the pager, or NULL; the caller
+ * frees it. */
+char *loop_take_document(fb_loop *loop);
 
 /* Takes the oldest queued output lines (at most max); returns how many. */
 int loop_take_messages(fb_loop *loop, fb_message *out, int max);

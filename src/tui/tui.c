@@ -206,11 +206,14 @@ static void draw_bars(screen *sc)
 {
     werase(sc->message_w);
     int attr = sc->message_error ? theme_attr(&sc->theme, INK_ERROR) : 0;
+    /* A sweep or solve in the background shows its progress here, unless an error is up. */
+    bool progress = sc->status.job[0] && !sc->message_error;
     wattron(sc->message_w, attr);
     /* Cut, a message says so and how to read it whole. */
     static const char MORE[] = " ... Enter: all";
-    int room = (int)strlen(sc->message) > COLS ? COLS - (int)sizeof MORE + 1 : COLS;
-    mvwaddnstr(sc->message_w, 0, 0, sc->message, room > 0 ? room : 0);
+    const char *text = progress ? sc->status.job : sc->message;
+    int room = (int)strlen(text) > COLS ? COLS - (int)sizeof MORE + 1 : COLS;
+    mvwaddnstr(sc->message_w, 0, 0, text, room > 0 ? room : 0);
     if (room < COLS)
         waddnstr(sc->message_w, MORE, COLS);
     wattroff(sc->message_w, attr);
@@ -312,6 +315,18 @@ static void take_messages(screen *sc)
     for (int i = 0; i < n; i++)
         show_in_pager(sc, batch[i].text);
     say(sc, batch[n - 1].error, batch[n - 1].error ? batch[n - 1].text : "");
+}
+
+/* A finished sweep's table opens in the pager, whole. */
+static void take_document(screen *sc)
+{
+    char *text = loop_take_document(sc->loop);
+    if (!text)
+        return;
+    pager_clear(&sc->pager);
+    show_in_pager(sc, text);
+    free(text);
+    sc->dirty = true;
 }
 
 static void take_samples(screen *sc)
@@ -553,6 +568,7 @@ static void run_ui(screen *sc)
             loop_drain_wakeups(sc->loop);
             take_samples(sc);
             take_messages(sc);
+            take_document(sc);
             draw_frame(sc);
             continue;
         }
