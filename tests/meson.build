@@ -48,6 +48,8 @@ if tmux.found()
     protocol : 'tap', timeout : 240, is_parallel : false)
 endif
 
+test('shard', find_program('shard_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 120)
 test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)

@@ -211,7 +211,7 @@ static void sweep_to(const char *dir, int k, int n, int threads, const char *run
     run(s, "at 3s force off");
     snprintf(line, sizeof line,
              "sweep thickness 0.3mm 0.8mm step 0.1mm x damping 1e-4 3e-4 step 1e-4 material "
-             "abs,nylon run %s columns peak_q1,t90_q1,final_q3 csv %s/sweep.csv",
+             "abs,nylon run %s columns peak_q1,t90_q1,final_q3 csv! %s/sweep.csv",
              run_s, dir);
     run(s, line);
     session_destroy(s);
@@ -225,11 +225,19 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     char whole[128], merged[128], shards[5][128];
     snprintf(whole, sizeof whole, "%s/sweep.csv", dir);
     snprintf(merged, sizeof merged, "%s/merged.csv", dir);
+    fb_error err = {{0}, 0};
     sweep_to(dir, -1, 0, 1, "4s");
     char *want = slurp(whole);
     sweep_to(dir, -1, 0, 3, "4s");
     char *threaded = slurp(whole);
     assert_string_equal(threaded, want);
+    output out;
+    fb_session *s = new_session(&out);
+    char line[256];
+    snprintf(line, sizeof line, "sweep thickness 0.3mm 0.4mm step 0.1mm run 1s csv %s", whole);
+    assert_int_equal(session_execute(s, line, &CMD, &err), -1);
+    assert_non_null(strstr(err.msg, "the file exists (`csv! PATH` replaces it)"));
+    session_destroy(s);
     /* 36 cases in 5 shards, given to the merge out of order */
     const char *paths[5];
     for (int k = 0; k < 5; k++) {
@@ -237,7 +245,6 @@ static void merged_shards_equal_the_whole_sweep(void **state)
         snprintf(shards[k], sizeof shards[k], "%s/sweep.csv.%d-of-5", dir, (k + 2) % 5);
         paths[k] = shards[k];
     }
-    fb_error err = {{0}, 0};
     assert_int_equal(shard_merge(merged, paths, 5, &err), 0);
     char *got = slurp(merged);
     assert_string_equal(got, want);

@@ -3,11 +3,12 @@
  * and checks every index, so memory stays small whatever the sweep's size. */
 #include "fingerbench/shard.h"
 
+#include "fingerbench/outfile.h"
 #include "session_internal.h"
 
 #include <errno.h>
 #include <inttypes.h>
-#include <libgen.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -140,16 +141,16 @@ static int copy_rows(const shard_file *f, FILE *out, char **header, fb_error *er
 
 static int write_merged(const char *out_path, shard_file **order, int n, fb_error *err)
 {
-    char dir[1024], tmp[1100];
-    snprintf(dir, sizeof dir, "%s", out_path);
-    snprintf(tmp, sizeof tmp, "%s/.fingerbench-merge-XXXXXX", dirname(dir));
-    int fd = mkstemp(tmp);
+    char tmp[PATH_MAX + 64];
+    int fd = outfile_create_beside("--merge", out_path, tmp, sizeof tmp, err);
     FILE *out = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!out) {
-        if (fd >= 0)
+        if (fd >= 0) {
             close(fd);
-        return fb_fail(err, "--merge %s: cannot write in its folder: %s", out_path,
-                       strerror(errno));
+            unlink(tmp);
+            fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
+        }
+        return -1;
     }
     char *header = NULL;
     int rc = 0;

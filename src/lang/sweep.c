@@ -6,6 +6,7 @@
 #define _GNU_SOURCE /* sched_getaffinity */
 #include "cmd_sweep.h"
 
+#include "fingerbench/outfile.h"
 #include "fingerbench/rerun.h"
 #include "fingerbench/shard.h"
 #include "fingerbench/strutil.h"
@@ -13,7 +14,7 @@
 #include "quantity.h"
 
 #include <errno.h>
-#include <libgen.h>
+#include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <sched.h>
@@ -42,7 +43,8 @@ typedef struct sweep_plan {
     double duration;
     fb_measure columns[MAX_COLUMNS];
     int column_count;
-    char csv_path[1100]; /* "" for none; with the shard suffix */
+    char csv_path[PATH_MAX + 32]; /* "" for none; with the shard suffix */
+    bool csv_replace;
     int threads;         /* 0: as many as this process may use */
     int shard_k, shard_n;
     long first, end, total; /* the cases this run does, of all */
@@ -115,6 +117,24 @@ static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
     return 0;
 }
 
+/* `csv PATH` (or `csv! PATH`, which may replace a file): where the scene may write (confine.c);
+ * a session that writes no files (a probe, a fuzzer) checks it and writes none. */
+static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
+{
+    c->bad_word = i;
+    plan->csv_replace = strcmp(c->words->word[i - 1], "csv!") == 0;
+    plan->csv_path[0] = '\0';
+    int may = session_output_path(s, "sweep csv", c->words->word[i], plan->csv_path,
+                                  sizeof plan->csv_path, err);
+    if (may < 0)
+        return -1;
+    if (may > 0)
+        plan->csv_path[0] = '\0';
+    else if (strcmp(plan->csv_path, "-") == 0)
+        return fb_fail(err, "sweep: the table is the output already; `csv` takes a file name");
+    return 0;
+}
+
 static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_error *err)
 {
     const char *key = c->words->word[(*i)++];
@@ -128,14 +148,12 @@ static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_
         return parse_columns(c, (*i)++, plan, err);
     if (strcmp(key, "run") == 0)
         return call_value_in(c, i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err);
-    if (strcmp(key, "csv") == 0) {
-        session_resolve_path(s, c->words->word[(*i)++], plan->csv_path, sizeof plan->csv_path);
-        return 0;
-    }
+    if (strcmp(key, "csv") == 0 || strcmp(key, "csv!") == 0)
+        return parse_csv(s, c, (*i)++, plan, err);
     c->bad_word = *i - 1;
     return fb_fail(err,
                    "sweep: expected `x NAME FROM TO step S`, `material a,b`, `run T`, "
-                   "`columns c1,c2` or `csv PATH`, got '%s'",
+                   "`columns c1,c2` or `csv PATH` (`csv! PATH` replaces), got '%s'",
                    key);
 }
 
@@ -177,6 +195,11 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
         size_t n = strlen(plan->csv_path);
         snprintf(plan->csv_path + n, sizeof plan->csv_path - n, ".%d-of-%d", plan->shard_k,
                  plan->shard_n);
+    }
+    if (plan->csv_path[0] && !plan->csv_replace && access(plan->csv_path, F_OK) == 0) {
+        c->bad_word = c->words->count - 1;
+        return fb_fail(err, "sweep csv %s: the file exists (`csv! PATH` replaces it)",
+                       plan->csv_path);
     }
     char words[FB_MAX_LINE];
     lexer_join(c->words, 0, words, sizeof words);
@@ -358,7 +381,7 @@ static double wall_now(void)
 typedef struct writer {
     const fb_job_io *io;
     FILE *csv;
-    char tmp_path[1200];
+    char tmp_path[PATH_MAX + 64];
     int csv_errno;
     double started, reported;
 } writer;
@@ -426,16 +449,16 @@ static int open_csv(sweep_job *job, writer *w, fb_error *err)
     const sweep_plan *plan = &job->plan;
     if (!plan->csv_path[0])
         return 0;
-    char dir[1100];
-    snprintf(dir, sizeof dir, "%s", plan->csv_path);
-    snprintf(w->tmp_path, sizeof w->tmp_path, "%s/.fingerbench-sweep-XXXXXX", dirname(dir));
-    int fd = mkstemp(w->tmp_path);
+    int fd =
+        outfile_create_beside("sweep csv", plan->csv_path, w->tmp_path, sizeof w->tmp_path, err);
     w->csv = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!w->csv) {
-        if (fd >= 0)
+        if (fd >= 0) {
             close(fd);
-        return fb_fail(err, "sweep csv %s: cannot write in its folder: %s", plan->csv_path,
-                       strerror(errno));
+            unlink(w->tmp_path);
+            fb_fail(err, "sweep csv %s: %s", plan->csv_path, strerror(errno));
+        }
+        return -1;
     }
     if (plan->shard_n > 1) {
         char first[256];
@@ -487,7 +510,7 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
     long done = job->written - plan->first, total = plan->end - plan->first;
     char kept[1300] = "";
     if (plan->csv_path[0])
-        snprintf(kept, sizeof kept, " (in %s)", plan->csv_path);
+        snprintf(kept, sizeof kept, " (in %.400s)", plan->csv_path);
     const row *failed = &job->window[job->written % job->window_size];
     if (job->written < plan->end && failed->done && failed->failed && !cancelled) {
         double value[2];
