@@ -75,28 +75,6 @@ int headless_merge(const fb_options *opts)
     return 0;
 }
 
-/* -c takes several commands on one line, separated by ';' outside quotes. */
-static int run_command_string(fb_session *s, const char *text, fb_error *err)
-{
-    size_t len = strlen(text);
-    char *lines = malloc(len + 1);
-    if (!lines)
-        return fb_fail(err, "out of memory");
-    bool quoted = false;
-    for (size_t i = 0; i <= len; i++) {
-        if (quoted && text[i] == '\\' && text[i + 1]) { /* \" stays inside the quotes */
-            lines[i] = text[i];
-            i++;
-        } else {
-            quoted ^= text[i] == '"';
-        }
-        lines[i] = (text[i] == ';' && !quoted) ? '\n' : text[i];
-    }
-    int rc = session_run_text(s, lines, "command line", err);
-    free(lines);
-    return rc;
-}
-
 /* --csv may replace a file, but never a scene this run reads. */
 static int csv_spares_inputs(const fb_options *opts, fb_error *err)
 {
@@ -126,7 +104,7 @@ static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
         return session_run_text(s, fb_default_scene, "default scene", err);
     for (int i = 0; i < opts->input_count; i++) {
         const fb_input_item *item = &opts->inputs[i];
-        int rc = item->is_commands ? run_command_string(s, item->text, err)
+        int rc = item->is_commands ? session_run_text(s, item->text, "command line", err)
                                    : session_run_file(s, item->text, err);
         if (rc)
             return -1;

@@ -5,6 +5,7 @@
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,28 +17,36 @@
 static void usage(FILE *out)
 {
     fprintf(out,
-            "usage: fingerbench [SCENE...] [options]\n"
-            "       fingerbench --headless [SCENE...] [--csv FILE|-] [-c 'COMMANDS'] [--quiet]\n"
+            "usage: fingerbench [SCENE...] [-c 'COMMANDS'] [--csv FILE] [options]\n"
+            "       fingerbench --headless [SCENE...] [-c 'COMMANDS'] [--csv FILE|-] [--quiet]\n"
             "                   [--shard K/N]\n"
             "       fingerbench --merge OUT.csv SHARD.csv...\n"
             "\n"
             "A workbench for a TCP-muscle, tendon-driven finger with 3D-printed spiral-spring\n"
-            "joints. Without a scene it opens on the built-in default scene (the paper's setup).\n"
+            "joints. Without a scene or -c it plays the built-in default scene (the paper's\n"
+            "setup). Scenes and -c commands, in the order given, start from the built-in\n"
+            "defaults (Table 2 finger, ABS springs 0.4 mm, no input): the same in both front\n"
+            "ends; the workbench plays them live.\n"
             "\n"
+            "both front ends:\n"
+            "  -c COMMANDS     run commands (separated by ';' outside quotes, or newlines)\n"
+            "  --csv FILE      write the sampled trace as CSV (headless: - for standard output;\n"
+            "                  the workbench records the live trace from t = 0)\n"
+            "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
+            "                  their own folder and the current one)\n"
+            "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
+            "headless only:\n"
             "  --headless      run without a terminal; exit 0 if all is well, 1 if an\n"
             "                  expectation failed, 2 on an error\n"
-            "  --csv FILE      write the sampled trace as CSV (- for standard output)\n"
-            "  -c COMMANDS     run commands (lines separated by ';' or newlines)\n"
             "  --quiet         print only results (solve, sweep rows), failed expectations\n"
             "                  and errors\n"
             "  --shard K/N     run only shard K (0-based) of N of every sweep's cases; a\n"
             "                  sweep's `csv PATH` writes PATH.K-of-N\n"
             "  --merge OUT SHARD...  join shard CSVs into the unsharded sweep's CSV\n"
-            "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
-            "                  their own folder and the current one)\n"
-            "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
+            "workbench only:\n"
             "  --no-color      draw without colour (so does NO_COLOR in the environment)\n"
             "  --ascii         draw with ASCII only, no braille or line drawing\n"
+            "  --restore       replay the latest autosave an earlier session left behind\n"
             "  --theme NAME    dark, light (nothing drawn in white) or mono; the default\n"
             "                  follows COLORFGBG, and is mono under NO_COLOR\n"
             "  --help, --version\n"
@@ -79,6 +88,21 @@ static int safety_option(fb_options *o, const char *name, const char *value)
     return 0;
 }
 
+/* -c takes several commands on one line, separated by ';' outside quotes: made into lines
+ * here, once, so that both front ends read the same scene text. argv is ours to change. */
+static void commands_to_lines(char *text)
+{
+    bool quoted = false;
+    for (char *p = text; *p; p++) {
+        if (quoted && *p == '\\' && p[1]) /* \" stays inside the quotes */
+            p++;
+        else if (*p == '"')
+            quoted = !quoted;
+        else if (*p == ';' && !quoted)
+            *p = '\n';
+    }
+}
+
 /* Returns -1 to exit with status 2, 1 to exit 0 (help, version), 0 to go on. */
 static int parse_options(int argc, char **argv, fb_options *o)
 {
@@ -100,6 +124,8 @@ static int parse_options(int argc, char **argv, fb_options *o)
             o->no_color = true;
         else if (strcmp(a, "--ascii") == 0)
             o->ascii = true;
+        else if (strcmp(a, "--restore") == 0)
+            o->restore = true;
         else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0 ||
                   strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0 ||
                   strcmp(a, "--shard") == 0 || strcmp(a, "--merge") == 0) &&
@@ -130,7 +156,8 @@ static int parse_options(int argc, char **argv, fb_options *o)
             o->merge_count = argc - i - 2;
             return 0;
         } else if (strcmp(a, "-c") == 0) {
-            if (add_input(o, argv[++i], true))
+            commands_to_lines(argv[++i]);
+            if (add_input(o, argv[i], true))
                 return -1;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "fingerbench: unknown option '%s' (see --help)\n", a);

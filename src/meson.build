@@ -73,6 +73,7 @@ tui_sources = files(
   'tui/keys.c',
   'tui/cmdline.c',
   'tui/pager.c',
+  'tui/autosave.c',
   'tui/tui.c',
 )
 

@@ -15,6 +15,7 @@ typedef struct fb_input_item {
 
 typedef struct fb_options {
     bool headless, quiet, no_color, ascii;
+    bool restore; /* the workbench replays the latest autosave left behind */
     const char *csv_path;
     const char *theme; /* dark, light, mono; NULL: from COLORFGBG and NO_COLOR */
     const char *allow_write[FB_MAX_ALLOW_WRITE + 1]; /* NULL-terminated: --allow-write DIR */

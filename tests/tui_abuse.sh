@@ -61,9 +61,9 @@ T send-keys -t fb ':' 'thickness 0.55mm' Enter
 sleep 1.5
 kill -KILL "$(pgrep -n -f "^$bin\$")"
 check "kill -9 after a live change leaves it in the autosave" \
-    'grep -q "thickness 0.55mm" $work/.local/state/fingerbench/autosave.scene'
+    'grep -q "thickness 0.55mm" $work/.local/state/fingerbench/autosave-*.scene'
 start 80 24 TERM=xterm-256color
-check "and the next start offers it back" 'wait_for "last session left unsaved changes"'
+check "and the next start offers it back" 'wait_for "[0-9]+ unsaved sessions? left \(latest [0-9:]+\): :restore replays it"'
 quit
 
 T kill-session -t fb 2>/dev/null

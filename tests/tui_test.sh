@@ -47,11 +47,11 @@ T send-keys -t fb q
 check "the second q exits with status 0" 'wait_exit && [ "$(cat $work/status)" = 0 ]'
 check "the alternate screen is left" '[ "$(T display -p -t fb "#{alternate_on}")" = 0 ]'
 check "the terminal modes are restored" 'grep -q " icanon" $work/stty && grep -q " echo " $work/stty'
-check "an autosave scene was kept" 'grep -q "thickness 0.7mm" $work/.local/state/fingerbench/autosave.scene'
+check "an autosave scene was kept" 'grep -q "thickness 0.7mm" $work/.local/state/fingerbench/autosave-*.scene'
 check "the history file was written" 'grep -q "material nylon" $work/.local/state/fingerbench/history'
 
 start 80 24 TERM=xterm-256color
-check "a later start offers the autosave" 'wait_for "last session left unsaved changes"'
+check "a later start offers the autosave" 'wait_for "[0-9]+ unsaved sessions? left \(latest [0-9:]+\): :restore replays it"'
 T send-keys -t fb ':' Up
 check "history is kept between sessions" 'wait_for "^:help"'
 T send-keys -t fb C-c

@@ -90,6 +90,10 @@ void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *u
  * time (the workbench) call this with grid times. */
 int session_run_to(fb_session *s, double t, fb_error *err);
 
+/* Back to the built-in defaults, as a new session starts: settings, materials, schedule,
+ * record and kept values; t = 0. Outputs (the CSV, the print function) stay. */
+int session_restart(fb_session *s, fb_error *err);
+
 /* Emits the last grid sample and closes the trace; call once when a front end is done. */
 int session_finish(fb_session *s, fb_error *err);
 
@@ -116,6 +120,8 @@ int session_summary(const fb_session *s, fb_summary *out);
 
 int session_expect_failures(const fb_session *s);
 bool session_has_unsaved_changes(const fb_session *s);
+/* A restored run is a live change again: nothing of it is saved but the autosave it came from. */
+void session_mark_unsaved(fb_session *s);
 
 /* Read-only views for front ends. */
 const fb_sim *session_sim(const fb_session *s);

@@ -19,6 +19,28 @@ int cmd_include(fb_session *s, fb_call *c, fb_error *err)
     return session_run_file(s, path, err);
 }
 
+/* Headless, `load` plays the scene at once; the workbench plays it live (its own handling). */
+int cmd_load(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
+        return -1;
+    char path[PATH_MAX];
+    session_resolve_path(s, c->words->word[1], path, sizeof path);
+    c->bad_word = 1;
+    if (session_restart(s, err))
+        return -1;
+    return session_run_file(s, path, err);
+}
+
+int cmd_restore(fb_session *s, fb_call *c, fb_error *err)
+{
+    (void)s;
+    return fb_fail(err,
+                   "%s: autosaves belong to the workbench; headless, `load FILE` replays "
+                   "a scene",
+                   c->words->word[0]);
+}
+
 int cmd_save(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_need(c, 1, "a file name", err) || call_end(c, 2, err))

@@ -499,6 +499,21 @@ void session_reset_run(fb_session *s)
     sim_reset(s->sim);
 }
 
+int session_restart(fb_session *s, fb_error *err)
+{
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_schedule off = schedule_constant(0.0);
+    if (sim_configure(s->sim, &cfg, err) || sim_set_input(s->sim, FB_INPUT_POWER, &off, err))
+        return -1;
+    materials_init(&s->materials);
+    session_reset_run(s);
+    record_clear(&s->settings);
+    s->keep_count = 0;
+    s->unsaved = false;
+    return 0;
+}
+
 int session_finish(fb_session *s, fb_error *err)
 {
     sim_flush(s->sim);
@@ -623,6 +638,11 @@ int session_summary(const fb_session *s, fb_summary *out)
 int session_expect_failures(const fb_session *s)
 {
     return s->expect_failures;
+}
+
+void session_mark_unsaved(fb_session *s)
+{
+    s->unsaved = true;
 }
 
 bool session_has_unsaved_changes(const fb_session *s)

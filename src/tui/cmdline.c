@@ -16,7 +16,7 @@
 #include <unistd.h>
 #include <wchar.h>
 
-enum { MAX_CANDIDATES = 256, LISTING_LEN = 1024 };
+enum { MAX_CANDIDATES = 256, LISTING_LEN = 1024, HISTORY_KEPT = 1000 };
 
 static struct {
     WINDOW *window;
@@ -30,6 +30,8 @@ static struct {
     const char *candidates[MAX_CANDIDATES];
     int candidate_count, candidate_next;
     char listing[LISTING_LEN];
+    char problem[1200]; /* a history write that failed, for the message line */
+    bool history_failed;
 } cl;
 
 static int read_key(FILE *unused)
@@ -125,10 +127,24 @@ static void redisplay(void)
     wnoutrefresh(cl.window);
 }
 
+/* Each line is appended as it is typed, so two workbenches on one account both keep theirs
+ * and a killed session loses nothing. A failure is said once. */
+static void keep_in_history(const char *line)
+{
+    add_history(line);
+    if (!cl.history_path[0])
+        return;
+    int rc = append_history(1, cl.history_path);
+    if (rc != 0 && !cl.history_failed)
+        snprintf(cl.problem, sizeof cl.problem, "history not kept: %s: %s", cl.history_path,
+                 strerror(rc));
+    cl.history_failed = rc != 0;
+}
+
 static void line_done(char *line)
 {
     if (line && *line)
-        add_history(line);
+        keep_in_history(line);
     cl.active = false;
     curs_set(0);
     if (cl.window) {
@@ -299,30 +315,30 @@ void cmdline_init(const char *history_path, fb_line_fn on_line, void *user)
     rl_readline_name = "fingerbench";
     rl_outstream = NULL;
     using_history();
-    stifle_history(1000);
-    if (cl.history_path[0])
+    stifle_history(HISTORY_KEPT);
+    if (cl.history_path[0]) {
         read_history(cl.history_path);
+        /* append_history needs the file to exist. */
+        int fd = open(cl.history_path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
+        if (fd >= 0)
+            close(fd);
+    }
     rl_callback_handler_install(":", line_done);
 }
 
 void cmdline_finish(void)
 {
     rl_callback_handler_remove();
-    if (!cl.history_path[0])
-        return;
-    /* Written beside it, synced, then renamed: a kill at any moment leaves the old history or
-     * the new one, never half of one. */
-    char tmp[1100];
-    snprintf(tmp, sizeof tmp, "%s.tmp", cl.history_path);
-    int fd = -1;
-    if (write_history(tmp) == 0 && (fd = open(tmp, O_RDONLY)) >= 0 && fsync(fd) == 0) {
-        close(fd);
-        rename(tmp, cl.history_path);
-        return;
-    }
-    if (fd >= 0)
-        close(fd);
-    remove(tmp);
+    if (cl.history_path[0] && !cl.history_failed)
+        history_truncate_file(cl.history_path, HISTORY_KEPT);
+}
+
+const char *cmdline_take_problem(void)
+{
+    static char taken[sizeof cl.problem];
+    snprintf(taken, sizeof taken, "%s", cl.problem);
+    cl.problem[0] = '\0';
+    return taken;
 }
 
 void cmdline_set_window(void *window)

@@ -1,5 +1,6 @@
 /* cmdline.h - the command line at the bottom: GNU readline in callback mode, drawn by us into a
- * curses window, with history kept in a file and completion from the command and parameter tables.
+ * curses window, with history appended to a file line by line and completion from the command and
+ * parameter tables.
  */
 #ifndef FINGERBENCH_TUI_CMDLINE_H
 #define FINGERBENCH_TUI_CMDLINE_H
@@ -12,8 +13,11 @@ typedef void (*fb_line_fn)(void *user, const char *line);
 /* Sets readline up for curses; reads the history file if there is one. */
 void cmdline_init(const char *history_path, fb_line_fn on_line, void *user);
 
-/* Saves the history atomically; leaves readline's handler removed. */
+/* Trims the history file to its last 1000 lines; leaves readline's handler removed. */
 void cmdline_finish(void);
+
+/* A history write that failed since the last call, or "". */
+const char *cmdline_take_problem(void);
 
 void cmdline_set_window(void *window);
 void cmdline_begin(void);

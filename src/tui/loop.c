@@ -42,9 +42,13 @@ static const double MAX_LAG_WALL_S = 0.25;
 /* Work shorter than this is a slice or a quick command: Ctrl-C then pauses as before. */
 static const double CANCEL_AFTER_S = 0.15;
 
+/* A command line, or (line NULL) a scene to play from the built-in defaults. */
 typedef struct queued {
     char *line;
     bool interactive;
+    fb_script *scene;
+    bool at_once;      /* play it through now (a restore), not live */
+    char *remove_path; /* a restored autosave: removed once its run is this session's */
 } queued;
 
 struct fb_loop {
@@ -74,13 +78,14 @@ struct fb_loop {
     fb_session *session;
     fb_script script;
     bool script_waiting, script_done;
+    bool script_ran; /* the scene has a `run`: its end is announced */
     double script_target;
     bool run_pending; /* a typed `run`: pause when it ends */
     double run_target;
     double anchor_wall, anchor_model;
     bool lagging, failed;
     char autosave_path[1024];
-    bool autosave_due;
+    bool autosave_due, autosave_failed;
     double autosave_at;
     fb_message *outbox; /* this command's output, queued whole when it is done */
     int outbox_count, outbox_cap;
@@ -211,6 +216,7 @@ static void publish(fb_loop *loop)
     st.failed = loop->failed;
     st.unsaved = session_has_unsaved_changes(s);
     background_progress(loop->background, st.job, sizeof st.job);
+    st.autosave_failed = loop->autosave_failed;
     /* Called after each slice or command only: paused and idle, the loop sleeps and nothing is
      * published, so every call is news for the UI. */
     pthread_mutex_lock(&loop->lock);
@@ -273,9 +279,14 @@ static void autosave(fb_loop *loop)
     loop->autosave_due = false;
     loop->autosave_at = now;
     fb_error err = {{0}, 0};
-    if (session_has_unsaved_changes(loop->session) &&
-        session_autosave(loop->session, loop->autosave_path, &err))
+    if (!session_has_unsaved_changes(loop->session))
+        return;
+    bool failed = session_autosave(loop->session, loop->autosave_path, &err) != 0;
+    if (failed && !loop->autosave_failed) {
+        fb_error_prefix(&err, "autosave failed, live changes are not kept: ");
         report_error(loop, &err);
+    }
+    loop->autosave_failed = failed;
 }
 
 static void step_script(fb_loop *loop)
@@ -287,12 +298,61 @@ static void step_script(fb_loop *loop)
     int rc = session_script_step(loop->session, &loop->script, &target, &err);
     if (rc == 1) {
         loop->script_waiting = true;
+        loop->script_ran = true;
         loop->script_target = target;
         return;
     }
     if (rc < 0)
         report_error(loop, &err);
+    else if (loop->script_ran) {
+        char note[128];
+        snprintf(note, sizeof note, "the scene ended at t = %g s: R replays it from t = 0",
+                 sim_time(session_sim(loop->session)));
+        on_output(loop, FB_OUTPUT_INFO, note);
+    }
     loop->script_done = true;
+}
+
+/* `load`, R and restore: the built-in defaults, then the scene from t = 0, live or at once. */
+static void play_scene(fb_loop *loop, const queued *q)
+{
+    fb_error err = {{0}, 0};
+    script_free(&loop->script);
+    loop->script = *q->scene;
+    loop->script.cancel = &loop->cancel;
+    loop->script_done = loop->script_waiting = loop->run_pending = false;
+    loop->script_ran = false;
+    loop->failed = false;
+    if (session_restart(loop->session, &err)) {
+        report_error(loop, &err);
+        loop->script_done = true;
+        return;
+    }
+    if (!q->at_once) {
+        pthread_mutex_lock(&loop->lock);
+        loop->paused = false;
+        pthread_mutex_unlock(&loop->lock);
+        return;
+    }
+    loop->script_done = true;
+    if (session_play(loop->session, &loop->script, &err)) {
+        report_error(loop, &err);
+        return;
+    }
+    session_mark_unsaved(loop->session);
+    loop->autosave_due = true;
+    loop->autosave_at = 0.0;
+    autosave(loop);
+    if (loop->autosave_failed)
+        return; /* the old autosave is all there is of that work: keep it */
+    char note[1200];
+    const char *name = strrchr(q->remove_path, '/');
+    snprintf(note, sizeof note, "restored %s to t = %g s (paused: space goes on)",
+             name ? name + 1 : q->remove_path, sim_time(session_sim(loop->session)));
+    on_output(loop, FB_OUTPUT_INFO, note);
+    pthread_mutex_lock(&loop->lock);
+    loop->paused = true;
+    pthread_mutex_unlock(&loop->lock);
 }
 
 /* The latest grid time the wall clock allows, clamped to what the scene or a typed run waits
@@ -430,9 +490,17 @@ static void *loop_main(void *arg)
             loop->queue_count--;
             pthread_mutex_unlock(&loop->lock);
             begin_work(loop);
-            run_typed(loop, &q);
+            if (q.scene)
+                play_scene(loop, &q);
+            else
+                run_typed(loop, &q);
             end_work(loop);
+            if (q.remove_path && !loop->autosave_failed &&
+                session_has_unsaved_changes(loop->session))
+                loop_remove_autosave(q.remove_path);
             free(q.line);
+            free(q.scene);
+            free(q.remove_path);
             anchor(loop);
             pthread_mutex_lock(&loop->lock);
             loop->commands_done++;
@@ -469,7 +537,7 @@ static void *loop_main(void *arg)
 }
 
 fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
-                    fb_error *err)
+                    const char *csv_path, fb_error *err)
 {
     fb_loop *loop = calloc(1, sizeof *loop);
     if (!loop) {
@@ -498,6 +566,14 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
             free(loop);
             return NULL;
         }
+    if (csv_path && session_open_csv(loop->session, csv_path, err)) {
+        fb_error_prefix(err, "--csv %s: ", csv_path);
+        session_destroy(loop->session);
+        close(loop->pipe_fd[0]);
+        close(loop->pipe_fd[1]);
+        free(loop);
+        return NULL;
+    }
     session_set_output(loop->session, on_output, loop);
     session_set_cancel(loop->session, &loop->cancel);
     session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
@@ -575,19 +651,58 @@ bool loop_cancel(fb_loop *loop)
     return true;
 }
 
-void loop_submit(fb_loop *loop, const char *line, bool interactive)
+/* A dropped command counts as done: the UI, which shows what the queued ones ask for until
+ * they are done, then shows the model's real state again. */
+static void enqueue(fb_loop *loop, queued q, bool made)
 {
-    char *copy = strdup(line);
     pthread_mutex_lock(&loop->lock);
-    if (!copy || loop->queue_count == QUEUE) {
+    if (!made || loop->queue_count == QUEUE) {
         push_message(loop, true, "too many commands queued; this one was dropped");
-        free(copy);
+        loop->commands_done++;
+        loop->status.commands_done = loop->commands_done;
+        loop->status.version++;
         wake_ui(loop);
+        free(q.line);
+        if (q.scene)
+            script_free(q.scene);
+        free(q.scene);
+        free(q.remove_path);
     } else {
-        loop->queue[(loop->queue_head + loop->queue_count++) % QUEUE] = (queued){copy, interactive};
+        loop->queue[(loop->queue_head + loop->queue_count++) % QUEUE] = q;
         pthread_cond_signal(&loop->wake);
     }
     pthread_mutex_unlock(&loop->lock);
+}
+
+void loop_submit(fb_loop *loop, const char *line, bool interactive)
+{
+    queued q = {strdup(line), interactive, NULL, false, NULL};
+    enqueue(loop, q, q.line != NULL);
+}
+
+void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path)
+{
+    queued q = {NULL, true, malloc(sizeof *scene), restored_path != NULL,
+                restored_path ? strdup(restored_path) : NULL};
+    bool made = q.scene && (!restored_path || q.remove_path);
+    if (q.scene)
+        *q.scene = *scene;
+    else
+        script_free(scene);
+    script_init(scene);
+    enqueue(loop, q, made);
+}
+
+void loop_remove_autosave(const char *path)
+{
+    char lock[1100];
+    snprintf(lock, sizeof lock, "%.1024s", path);
+    char *dot = strrchr(lock, '.');
+    if (dot && strcmp(dot, ".scene") == 0)
+        snprintf(dot, sizeof lock - (size_t)(dot - lock), ".lock");
+    unlink(path);
+    if (strcmp(lock, path) != 0)
+        unlink(lock);
 }
 
 /* Sets what the UI controls of the pacing (NULL: leave as is); the loop re-anchors. */

@@ -21,6 +21,7 @@ typedef struct fb_status {
     double peak_q[3], peak_defl;
     double speed;
     bool paused, lagging, failed, unsaved;
+    bool autosave_failed; /* the last autosave could not be written */
     bool power_mode;
     char input[FB_STATUS_TEXT];  /* the schedule, in words */
     char script[FB_STATUS_TEXT]; /* what the scene is doing, "" when it is done */
@@ -37,10 +38,11 @@ typedef struct fb_message {
 } fb_message;
 
 /* Starts the thread on a new session and the given script (taken over). With an
- * `autosave_path`, the scene is written there after every live change. `allow_write`
- * (NULL-terminated, or NULL) lists the --allow-write folders. */
+ * `autosave_path`, the scene is written there after every live change; with a `csv_path`,
+ * the trace is written there from t = 0. `allow_write` (NULL-terminated, or NULL) lists the
+ * --allow-write folders. */
 fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
-                    fb_error *err);
+                    const char *csv_path, fb_error *err);
 
 /* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
 void loop_stop(fb_loop *loop);
@@ -52,6 +54,13 @@ bool loop_cancel(fb_loop *loop);
 
 /* Queues a command line; `interactive` marks a user's live change for the record. */
 void loop_submit(fb_loop *loop, const char *line, bool interactive);
+
+/* Queues a scene (taken over) to play from the built-in defaults at t = 0: live, or, with the
+ * `restored_path` of an autosave, through at once, after which that autosave is removed. */
+void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path);
+
+/* Removes an autosave scene and its lock file beside it. */
+void loop_remove_autosave(const char *path);
 
 void loop_set_paused(fb_loop *loop, bool paused);
 void loop_set_speed(fb_loop *loop, double speed);

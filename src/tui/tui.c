@@ -3,9 +3,11 @@
  * made here, never from the stepping loop (loop.c) or from a handler. */
 #include "tui.h"
 
+#include "autosave.h"
 #include "cmdline.h"
 #include "figure.h"
 #include "fingerbench/help.h"
+#include "fingerbench/lexer.h"
 #include "history.h"
 #include "keys.h"
 #include "loop.h"
@@ -59,8 +61,10 @@ typedef struct screen {
     bool quit;
     long frames;
     FILE *frame_log;
-    char autosave_path[1024];
-    char restore_path[1100];
+    const fb_options *opts;
+    fb_autosave autosave;
+    char no_state[300];     /* why there is no autosave or history, or "" */
+    char loaded_path[1024]; /* the scene `load` gave, replayed by R; "": the start's */
 } screen;
 
 /* ---- signals: flags and a self-pipe ---- */
@@ -114,30 +118,6 @@ static void install_signals(void)
 }
 
 /* ---- paths ---- */
-
-static void state_path(const char *file, char *out, size_t len)
-{
-    const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
-    if (xdg && *xdg)
-        snprintf(out, len, "%s/fingerbench/%s", xdg, file);
-    else if (home && *home)
-        snprintf(out, len, "%s/.local/state/fingerbench/%s", home, file);
-    else
-        out[0] = '\0';
-}
-
-static void make_state_dir(const char *file)
-{
-    char dir[1024];
-    snprintf(dir, sizeof dir, "%s", file);
-    for (char *p = dir + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = '\0';
-        mkdir(dir, 0700);
-        *p = '/';
-    }
-}
 
 static double wall_now(void)
 {
@@ -363,10 +343,71 @@ static void submit(screen *sc, const char *line)
     sc->commands_sent++;
 }
 
+static int load_script(const fb_options *opts, fb_script *script, fb_error *err);
+
+/* `load`, R and restore all play a scene from the built-in defaults; a scene that does not
+ * read is refused here, before anything is reset. */
+static void play_file(screen *sc, const char *path, bool restore)
+{
+    fb_script script;
+    fb_error err = {{0}, 0};
+    script_init(&script);
+    int rc = path ? script_add_file(&script, path, &err) : load_script(sc->opts, &script, &err);
+    if (rc) {
+        say(sc, true, err.msg);
+        script_free(&script);
+        return;
+    }
+    if (path && !restore)
+        snprintf(sc->loaded_path, sizeof sc->loaded_path, "%s", path);
+    loop_play(sc->loop, &script, restore ? path : NULL);
+    sc->commands_sent++;
+    history_clear(&sc->history);
+}
+
+static void restore_list(screen *sc, const fb_orphan *o, int n)
+{
+    char line[1300], when[32];
+    pager_clear(&sc->pager);
+    show_in_pager(sc, "autosaves left by earlier sessions (restore N replays one):");
+    for (int i = 0; i < n; i++) {
+        strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", localtime(&o[i].when));
+        snprintf(line, sizeof line, "  %d  %s  %s", i + 1, when, o[i].path);
+        show_in_pager(sc, line);
+    }
+}
+
+/* `restore [N|list]`: the workbench's own command (the autosaves are its state). */
+static void restore(screen *sc, const fb_words *w)
+{
+    static fb_orphan found[FB_MAX_ORPHANS];
+    int n = autosave_orphans(&sc->autosave, found, FB_MAX_ORPHANS);
+    const char *arg = w->count > 1 ? w->word[1] : "1";
+    char *end = NULL;
+    long pick = strtol(arg, &end, 10);
+    if (w->count > 2)
+        say(sc, true, "restore: takes one word, N or list");
+    else if (n == 0)
+        say(sc, true, sc->no_state[0] ? sc->no_state : "restore: no autosave is left to restore");
+    else if (strcmp(arg, "list") == 0)
+        restore_list(sc, found, n);
+    else if (*end || pick < 1 || pick > n)
+        say(sc, true, "restore: give N from `restore list`, or nothing for the latest");
+    else
+        play_file(sc, found[pick - 1].path, true);
+}
+
 static void on_line(void *user, const char *line)
 {
     screen *sc = user;
-    if (*line)
+    static fb_words w;
+    int bad = 0;
+    bool parsed = lexer_split(line, &w, &bad, NULL) == 0 && w.count > 0;
+    if (parsed && strcmp(w.word[0], "restore") == 0)
+        restore(sc, &w);
+    else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2)
+        play_file(sc, w.word[1], false);
+    else if (*line)
         submit(sc, line);
     sc->dirty = true;
 }
@@ -374,12 +415,18 @@ static void on_line(void *user, const char *line)
 static void request_quit(screen *sc)
 {
     double now = wall_now();
-    if (!sc->status.unsaved || now - sc->quit_asked_at < CONFIRM_S) {
+    /* A command still queued is a live change the status does not show yet. */
+    bool unsaved = sc->status.unsaved || sc->status.commands_done < sc->commands_sent;
+    if (!unsaved || now - sc->quit_asked_at < CONFIRM_S) {
         sc->quit = true;
         return;
     }
     sc->quit_asked_at = now;
-    say(sc, true, "unsaved live changes: q again quits (an autosave is kept), or :save FILE");
+    if (sc->no_state[0] || sc->status.autosave_failed)
+        say(sc, true,
+            "unsaved live changes, no autosave: q again loses them; :save FILE keeps them");
+    else
+        say(sc, true, "unsaved live changes: q again quits (an autosave is kept), or :save FILE");
 }
 
 static void show_help(screen *sc)
@@ -433,6 +480,9 @@ static void handle_key(screen *sc, int key)
     }
     case '\t':
         plot_next_mode(&sc->plot);
+        break;
+    case 'R':
+        play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, false);
         break;
     case 'p':
         history_copy(&sc->ghost, &sc->history);
@@ -491,9 +541,11 @@ static void command_key(screen *sc, int key)
         key = next;
     }
     cmdline_feed(key);
-    const char *listing = cmdline_take_listing();
+    const char *listing = cmdline_take_listing(), *problem = cmdline_take_problem();
     if (listing[0])
         say(sc, false, listing);
+    if (problem[0])
+        say(sc, true, problem);
     sc->dirty = true;
 }
 
@@ -629,6 +681,28 @@ static int load_script(const fb_options *opts, fb_script *script, fb_error *err)
     return 0;
 }
 
+/* What start-up has to say: a missing state folder, the autosaves left behind (or, with
+ * --restore, the latest of them replayed). Each fits 80 columns. */
+static void start_messages(screen *sc)
+{
+    static fb_orphan found[FB_MAX_ORPHANS];
+    int n = autosave_orphans(&sc->autosave, found, FB_MAX_ORPHANS);
+    char offer[160], when[16];
+    if (sc->no_state[0]) {
+        say(sc, true, sc->no_state);
+    } else if (sc->opts->restore && n > 0) {
+        play_file(sc, found[0].path, true);
+    } else if (sc->opts->restore) {
+        say(sc, true, "--restore: no autosave is left to restore");
+    } else if (n > 0) {
+        strftime(when, sizeof when, "%H:%M", localtime(&found[0].when));
+        snprintf(offer, sizeof offer,
+                 "%d unsaved session%s left (latest %s): :restore replays it%s", n,
+                 n > 1 ? "s" : "", when, n > 1 ? ", :restore list" : "");
+        say(sc, true, offer);
+    }
+}
+
 static int start_curses(screen *sc, const fb_options *opts)
 {
     if (!newterm(NULL, stdout, stdin)) {
@@ -662,6 +736,11 @@ int tui_run(const fb_options *opts)
     setlocale(LC_ALL, "");
     if (check_terminal())
         return 2;
+    if (opts->csv_path && strcmp(opts->csv_path, "-") == 0) {
+        fprintf(stderr, "fingerbench: --csv -: the workbench draws on standard output; give a "
+                        "file, or use --headless\n");
+        return 2;
+    }
     fb_script script;
     fb_error err = {{0}, 0};
     if (load_script(opts, &script, &err)) {
@@ -680,34 +759,23 @@ int tui_run(const fb_options *opts)
     sc->speed = 1.0;
     const char *frame_log = getenv("FINGERBENCH_FRAME_LOG");
     sc->frame_log = frame_log && *frame_log ? fopen(frame_log, "a") : NULL;
-    state_path("autosave.scene", sc->autosave_path, sizeof sc->autosave_path);
-    char history_path[1024];
-    state_path("history", history_path, sizeof history_path);
+    sc->opts = opts;
+    char why[256], history_path[1100] = "";
+    if (autosave_claim(&sc->autosave, why, sizeof why))
+        snprintf(sc->no_state, sizeof sc->no_state, "no autosave or history: %s", why);
+    if (sc->autosave.dir[0])
+        snprintf(history_path, sizeof history_path, "%s/history", sc->autosave.dir);
     install_signals();
     int rc = 0;
-    bool had_autosave = sc->autosave_path[0] && access(sc->autosave_path, R_OK) == 0;
-    if (had_autosave) {
-        /* Keep last session's autosave aside, so this session's cannot overwrite it. */
-        snprintf(sc->restore_path, sizeof sc->restore_path, "%s.restore", sc->autosave_path);
-        rename(sc->autosave_path, sc->restore_path);
-    }
-    if (sc->autosave_path[0])
-        make_state_dir(sc->autosave_path);
-    sc->loop = loop_start(&script, sc->autosave_path[0] ? sc->autosave_path : NULL,
-                          opts->allow_write, &err);
+    sc->loop = loop_start(&script, sc->autosave.path[0] ? sc->autosave.path : NULL,
+                          opts->allow_write, opts->csv_path, &err);
     if (!sc->loop) {
         fprintf(stderr, "fingerbench: %s\n", err.msg);
         rc = 2;
     } else if (start_curses(sc, opts) == 0) {
         cmdline_init(history_path[0] ? history_path : NULL, on_line, sc);
         cmdline_set_window(sc->command_w);
-        if (had_autosave) {
-            char offer[1200];
-            snprintf(offer, sizeof offer,
-                     "last session left unsaved changes: `:include %s` restores them",
-                     sc->restore_path);
-            say(sc, false, offer);
-        }
+        start_messages(sc);
         sc->dirty = true;
         run_ui(sc);
         cmdline_finish();
@@ -717,6 +785,7 @@ int tui_run(const fb_options *opts)
         rc = 2;
     }
     loop_stop(sc->loop);
+    autosave_release(&sc->autosave);
     if (got_terminate && rc == 0)
         rc = 128 + got_terminate; /* as a shell reports a program that SIGTERM or SIGHUP ended */
     if (sc->frame_log)
