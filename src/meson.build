@@ -36,6 +36,7 @@ model_sources = files(
   'lang/cmd_files.c',
   'lang/cmd_control.c',
   'lang/tune.c',
+  'lang/fit.c',
   'lang/rerun.c',
   'lang/spring_export.c',
   'lang/job.c',

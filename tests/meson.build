@@ -3,7 +3,7 @@ cmocka_dep = dependency('cmocka')
 helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
-unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control']
+unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
 unit_tests += ['safety']
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -46,4 +46,9 @@ int muscle_poles(const fb_muscle_coeffs *c, double re[3], double im[3], fb_error
 double muscle_zero_tf1(const fb_muscle_coeffs *c);
 double muscle_zero_tf2(const fb_muscle_coeffs *c);
 
+/* The muscle alone, at rest at times[0], driven by power interpolated linearly between the
+ * samples (times strictly increasing): temperature rise and force at each sample time. */
+int muscle_response(const fb_muscle_coeffs *c, const double *times, const double *power, int n,
+                    double *temp, double *force, fb_error *err);
+
 #endif

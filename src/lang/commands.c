@@ -2,6 +2,7 @@
 #include "fingerbench/commands.h"
 
 #include "cmd_control.h"
+#include "cmd_fit.h"
 #include "cmd_tune.h"
 #include "cmd_files.h"
 #include "cmd_input.h"
@@ -30,6 +31,7 @@ static const fb_command TABLE[] = {
     {"force", "force VALUE|off|pwm ..|sine ..|ramp ..|steps ..|file PATH", "tendon force input, N (the paper's FIS mode)", REC, cmd_force},
     {"control", "control q1|q2|q3|defl pid [kp K] [ki K] [kd K] [rate R] [delay D] [noise N] [seed S] [pmax P] target V|steps T V ..|ramp A B over T|sine O A F | control TARGET | control OPTIONS | control off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
     {"tune", "tune control [for itae|ise|overshoot] [run D] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
+    {"fit", "fit NAME[,NAME..]|muscle to FILE.csv [columns q1,q2,q3] [weights W,..] [from T0] [to T1] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
     {"initial", "initial [q1 A] [q2 A] [q3 A] [w1 V] ..", "joint angles and speeds now (others 0)", REC, cmd_initial},
     {"run", "run DURATION | run to TIME", "advance model time", NOAT, cmd_run},
     {"at", "at TIME|+DURATION COMMAND", "run COMMAND at a model time", NOAT, cmd_at},

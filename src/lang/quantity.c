@@ -55,6 +55,16 @@ static double column_value(const column *col, const fb_sample *s)
     return *(const double *)((const char *)s + col->offset) * col->to_si;
 }
 
+int sample_column_find(const char *name)
+{
+    return find_column(name);
+}
+
+double sample_column_display(int column, const fb_sample *s)
+{
+    return *(const double *)((const char *)s + COLUMNS[column].offset);
+}
+
 static const char *const STAT_WORDS[] = {"", "peak", "min", "final", "t90", "maxabs"};
 enum { STAT_WORD_COUNT = sizeof STAT_WORDS / sizeof STAT_WORDS[0] };
 

@@ -49,6 +49,11 @@ void measure_header(const fb_measure *m, char *out, size_t len);
 /* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
 void unit_header(const char *name, fb_dim dim, char *out, size_t len);
 
+/* A sample column by name (t, q1, force, defl ...), or -1; and its value in a sample in the
+ * unit the CSV trace writes (deg, mm, N ...): what `fit` compares with a measured file. */
+int sample_column_find(const char *name);
+double sample_column_display(int column, const fb_sample *s);
+
 /* Reads WHAT at words[*i] in the session now: measure_parse, then measure_eval. */
 int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err);
 

@@ -1,6 +1,7 @@
 #include "fingerbench/muscle.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_poly.h>
 #include <math.h>
 #include <string.h>
@@ -122,4 +123,51 @@ double muscle_zero_tf1(const fb_muscle_coeffs *c)
 double muscle_zero_tf2(const fb_muscle_coeffs *c)
 {
     return first_order_zero(c->tf2_n1, c->tf2_n0);
+}
+
+typedef struct driven {
+    fb_muscle_ss ss;
+    double t0, t1, p0, p1; /* the power's linear piece */
+} driven;
+
+static int driven_rhs(double t, const double x[], double dx[], void *user)
+{
+    const driven *d = user;
+    double power = d->p0 + (d->p1 - d->p0) * (t - d->t0) / (d->t1 - d->t0);
+    muscle_derivative(&d->ss, x, power, dx);
+    return GSL_SUCCESS;
+}
+
+int muscle_response(const fb_muscle_coeffs *c, const double *times, const double *power, int n,
+                    double *temp, double *force, fb_error *err)
+{
+    if (muscle_check(c, err))
+        return -1;
+    fb_gsl_errors_returned();
+    driven d;
+    muscle_realise(c, &d.ss);
+    gsl_odeiv2_system sys = {driven_rhs, NULL, 3, &d};
+    gsl_odeiv2_driver *drv =
+        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 1e-11);
+    if (!drv)
+        return fb_fail(err, "out of memory for the muscle's solver");
+    double x[3] = {0.0, 0.0, 0.0};
+    int status = GSL_SUCCESS;
+    for (int i = 0; i < n; i++) {
+        if (i > 0) {
+            /* each piece is smooth: the solver restarts at every sample */
+            d = (driven){d.ss, times[i - 1], times[i], power[i - 1], power[i]};
+            double t = times[i - 1];
+            gsl_odeiv2_driver_reset(drv);
+            status = gsl_odeiv2_driver_apply(drv, &t, times[i], x);
+            if (status != GSL_SUCCESS)
+                break;
+        }
+        temp[i] = muscle_temperature(&d.ss, x);
+        force[i] = muscle_force(&d.ss, x);
+    }
+    gsl_odeiv2_driver_free(drv);
+    if (status != GSL_SUCCESS)
+        return fb_fail(err, "the muscle's response failed: %s", gsl_strerror(status));
+    return 0;
 }
