@@ -347,7 +347,8 @@ static int simulate_scene(fit_state *st, const double *si)
     double last = cell(st->m, st->rows[st->nrows - 1], st->plan->time_col);
     double hz = session_config(st->s)->sample_hz;
     st->nsamples = 0;
-    fb_rerun how = {overrides, last + 2.0 / hz, collect, st};
+    /* held: the parameters keep their values past any scheduled change of the scene */
+    fb_rerun how = {"", last + 2.0 / hz, collect, st, NULL, overrides};
     fb_session *child = session_rerun(st->s, &how, &st->err);
     if (!child || st->nsamples < 2) {
         if (child)
@@ -369,7 +370,7 @@ static int simulate_scene(fit_state *st, const double *si)
 static int simulate_muscle(fit_state *st, const double *si)
 {
     const measured *m = st->m;
-    fb_muscle_coeffs c;
+    fb_muscle_coeffs c = {0};
     double *v[] = {&c.tf1_n1, &c.tf1_n0, &c.tf1_d1, &c.tf1_d0, &c.tf2_n1, &c.tf2_n0, &c.tf2_d0};
     for (int k = 0; k < 7; k++)
         *v[k] = si[k];
