@@ -190,6 +190,8 @@ int record_append(fb_record *r, double t, const char *text, const char *key, boo
             return -1;
         free(last->text);
         last->text = copy;
+        if (r->changed_from > r->count - 1)
+            r->changed_from = r->count - 1;
         return 0;
     }
     if (array_reserve((void **)&r->lines, &r->cap, r->count, sizeof *r->lines, 32))
@@ -210,6 +212,7 @@ void record_clear(fb_record *r)
     for (int i = 0; i < r->count; i++)
         free(r->lines[i].text);
     r->count = 0;
+    r->changed_from = 0;
 }
 
 static void default_key(const fb_words *w, char *key, size_t len)
@@ -313,23 +316,47 @@ int session_execute(fb_session *s, const char *line, const fb_source *where, fb_
     return rc;
 }
 
-/* A probe has the owner's settings, materials and kept values as they are now, prints and
- * writes nothing, and keeps what earlier scheduled lines defined until the owner's change. */
+/* Runs the record's lines the probe has not seen (a replaced line again: it overrides). */
+static void probe_catch_up(fb_session *p, fb_record *r, int *seen)
+{
+    fb_error ignored;
+    fb_source where = {"record", 0, NULL, false, NULL};
+    for (int i = *seen < r->changed_from ? *seen : r->changed_from; i < r->count; i++)
+        if (r->lines[i].text)
+            session_execute(p, r->lines[i].text, &where, &ignored);
+    *seen = r->changed_from = r->count;
+}
+
+/* A probe is a session that prints and writes nothing, on which the owner's record has been
+ * replayed (no runs) and the `at` lines given so far run: what a scheduled line will meet. */
 static fb_session *synced_probe(fb_session *s, fb_error *err)
 {
+    if (s->probe && s->probe_stale) {
+        session_destroy(s->probe);
+        s->probe = NULL;
+    }
+    s->probe_stale = false;
     if (!s->probe) {
         s->probe = session_create(err);
         if (!s->probe)
             return NULL;
         s->probe->policy = s;
         s->probe->no_writes = true;
+        s->probe_settings_seen = s->probe_timeline_seen = 0;
+        s->settings.changed_from = s->timeline.changed_from = 0;
+        probe_catch_up(s->probe, &s->settings, &s->probe_settings_seen);
+        const fb_pending **order = pending_in_order(s);
+        s->probe->in_at++;
+        for (int i = 0; order && i < s->pending_count; i++) {
+            fb_error ignored;
+            session_execute(s->probe, order[i]->text, NULL, &ignored);
+        }
+        s->probe->in_at--;
+        free(order);
     }
     fb_session *p = s->probe;
-    if (memcmp(session_config(p), session_config(s), sizeof(fb_config)) != 0 &&
-        session_apply_config(p, session_config(s), err))
-        return NULL;
-    if (memcmp(&p->materials, &s->materials, sizeof s->materials) != 0)
-        p->materials = s->materials;
+    probe_catch_up(p, &s->settings, &s->probe_settings_seen);
+    probe_catch_up(p, &s->timeline, &s->probe_timeline_seen);
     p->keep_count = s->keep_count;
     memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
     p->screen_output = s->screen_output;
@@ -484,6 +511,7 @@ void session_reset_run(fb_session *s)
             s->settings.lines[kept++] = s->settings.lines[i];
     }
     s->settings.count = kept;
+    s->probe_stale = true;
     clear_pending(s);
     s->run_started = false;
     s->planned_end = 0.0;

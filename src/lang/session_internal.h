@@ -22,6 +22,7 @@ typedef struct fb_record_line {
 typedef struct fb_record {
     fb_record_line *lines;
     int count, cap;
+    int changed_from; /* lines from here on are new or replaced since the probe last looked */
 } fb_record;
 
 typedef struct fb_pending {
@@ -71,7 +72,9 @@ struct fb_session {
     bool screen_output;  /* standard output is the workbench's screen */
     double time_budget;  /* most model time one session may run (0: no limit) */
     long max_lines;      /* a scene's budget of lines, includes expanded (0: the default) */
-    fb_session *probe;   /* checks `at` lines in full on a copy of the settings */
+    fb_session *probe;   /* checks `at` lines in full on a replay of the record */
+    int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
+    bool probe_stale;    /* the record was rebuilt (reset): the probe starts again */
     char **names;        /* folder names that `at` entries point to */
     int name_count, name_cap;
     fb_job_runner job_runner; /* the front end's, for sweep and solve; NULL: inline */
