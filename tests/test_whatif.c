@@ -1,6 +1,7 @@
 /* What-if numerics: `solve` against an independent bisection on a monotone case (peak q1 falls
  * as the springs thicken), its refusals, the scene-rerun API it is built on, and sweep shards:
- * the split covers every case once, the merge gives the whole sweep's bytes or refuses. */
+ * the split covers every case once, the merge gives the whole sweep's bytes or refuses; and
+ * `expect trace` against a stored curve. */
 #include "helpers.h"
 
 #include "fingerbench/rerun.h"
@@ -11,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 typedef struct output {
     char text[16384];
@@ -270,6 +272,56 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* A run checked against its own trace passes to the last digit; a changed run fails, naming the
+ * worst column and time; columns other than angles check in their own unit. */
+static void expect_trace_compares_whole_curves(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/fb-trace-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    output out;
+    fb_session *s = new_session(&out);
+    char line[256];
+    snprintf(line, sizeof line, "csv! %s", path);
+    run(s, line);
+    run(s, "force 2N");
+    run(s, "at 3s force off");
+    run(s, "run 6s");
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_finish(s, &err), 0);
+    session_destroy(s);
+    const char *thickness[] = {"0.4mm", "0.45mm"};
+    for (int k = 0; k < 2; k++) {
+        s = new_session(&out);
+        snprintf(line, sizeof line, "thickness %s", thickness[k]);
+        run(s, line);
+        run(s, "force 2N");
+        run(s, "at 3s force off");
+        run(s, "run 2s");
+        run(s, "run 2s"); /* the run so far: stopped twice, replayed as it ran */
+        snprintf(line, sizeof line, "expect trace %s within 1e-9deg", path);
+        run(s, line);
+        snprintf(line, sizeof line, "expect trace %s within 1e-9mm columns defl,x,y", path);
+        run(s, line);
+        assert_int_equal(session_expect_failures(s), 2 * k);
+        if (k) {
+            assert_non_null(strstr(out.text, "expect failed: trace "));
+            assert_non_null(strstr(out.text, " deg off at t = "));
+            assert_non_null(strstr(out.text, "(within 1e-09 deg; 401 samples compared)"));
+        }
+        session_destroy(s);
+    }
+    s = new_session(&out);
+    run(s, "run 1s");
+    snprintf(line, sizeof line, "expect trace %s within 1deg columns q1,defl", path);
+    assert_int_equal(session_execute(s, line, &CMD, &err), -1);
+    assert_non_null(strstr(err.msg, "different units"));
+    session_destroy(s);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -278,6 +330,7 @@ int main(void)
         cmocka_unit_test(rerun_equals_direct_run),
         cmocka_unit_test(shards_cover_every_case_once),
         cmocka_unit_test(merged_shards_equal_the_whole_sweep),
+        cmocka_unit_test(expect_trace_compares_whole_curves),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -33,7 +33,9 @@ int knob_line(const fb_knob *k, double si, char *out, size_t len);
 /* How a rerun differs from the current scene. */
 typedef struct fb_rerun {
     const char *overrides;   /* scene lines placed after the settings log; NULL for none */
-    double duration;         /* model seconds from t = 0; <= 0: session_rerun_duration() */
+    /* model seconds from t = 0; 0: session_rerun_duration(); < 0: the run so far exactly,
+     * stopping where it stopped (a replay: its samples equal the original's) */
+    double duration;
     fb_sample_sink observer; /* optional: sees every sample of the rerun */
     void *observer_user;
     fb_cancel_flag *cancel; /* stops the rerun when raised; NULL: the session's */

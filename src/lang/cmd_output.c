@@ -6,6 +6,7 @@
 #include "fingerbench/params.h"
 #include "fingerbench/strutil.h"
 #include "quantity.h"
+#include "trace_check.h"
 
 #include <limits.h>
 #include <math.h>
@@ -120,6 +121,8 @@ static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q
 
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
 {
+    if (c->words->count > 1 && strcmp(c->words->word[1], "trace") == 0)
+        return cmd_expect_trace(s, c, err);
     int i = 1;
     fb_quantity q;
     op o = OP_EQ;

@@ -1,5 +1,5 @@
-/* cmd_sweep.h - the exec function of `sweep NAME FROM TO step S [material a,b] [run T]`,
- * for the command table. */
+/* cmd_sweep.h - the exec function of `sweep NAME FROM TO step S [x NAME2 ..] [material a,b]
+ * [run T] [columns ..] [csv PATH]`, for the command table. */
 #ifndef FINGERBENCH_CMD_SWEEP_H
 #define FINGERBENCH_CMD_SWEEP_H
 

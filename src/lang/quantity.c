@@ -238,6 +238,11 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
     return rc;
 }
 
+double measure_sample_value(const fb_measure *m, const fb_sample *s)
+{
+    return column_value(&COLUMNS[m->column], s);
+}
+
 void unit_header(const char *name, fb_dim dim, char *out, size_t len)
 {
     const char *unit = unit_display(dim);

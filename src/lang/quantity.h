@@ -43,6 +43,9 @@ int measure_parse_name(const char *name, fb_measure *out, fb_error *err);
 /* The measure's value in s now, SI; -1 when a summary has no samples yet. */
 int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err);
 
+/* The measure's column in one sample, SI (for a measure of a sample column). */
+double measure_sample_value(const fb_measure *m, const fb_sample *s);
+
 /* A column name with its display unit, for CSV headers: "peak_q1_deg", "t90_q1_s". */
 void measure_header(const fb_measure *m, char *out, size_t len);
 

@@ -60,10 +60,13 @@ fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *e
 {
     fb_scene_copy *copy = calloc(1, sizeof *copy);
     if (copy) {
-        copy->duration = duration > 0.0 ? duration : session_rerun_duration(s);
+        copy->duration = duration > 0.0   ? duration
+                         : duration < 0.0 ? sim_time(s->sim)
+                                          : session_rerun_duration(s);
         copy->cancel = s->cancel;
         copy->time_budget = s->time_budget;
-        if (session_render_scene_split(s, copy->duration, &copy->head, &copy->tail) == 0)
+        double run_to = duration < 0.0 ? 0.0 : copy->duration; /* 0: as recorded */
+        if (session_render_scene_split(s, run_to, &copy->head, &copy->tail) == 0)
             return copy;
         free(copy);
     }
