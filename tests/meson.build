@@ -11,8 +11,9 @@ foreach name : unit_tests
   test(name, exe, timeout : 120)
 endforeach
 
-# The workbench's curses-free drawing decisions (figure zoom, themes).
-view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c')
+# The workbench's curses-free drawing decisions (figure zoom, themes, plot axes, pins).
+view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c',
+  '../src/tui/plot_view.c', '../src/tui/pins.c', '../src/tui/history.c')
 test('view', executable('test_view', 'test_view.c', view_sources,
   include_directories : include_directories('../src/tui'),
   link_with : helpers, dependencies : [fb_dep, cmocka_dep]), timeout : 120)

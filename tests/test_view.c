@@ -1,14 +1,17 @@
 /* The curses-free parts of the workbench's drawing: where the finger figure goes in its pane
  * (checked on poses from the library's own kinematics), and which theme and glyphs a terminal
- * gets. */
+ * gets, the plot's time window and round ticks, pinned traces. */
 #include "helpers.h"
 
 #include "figure_fit.h"
+#include "pins.h"
+#include "plot_view.h"
 #include "theme_choice.h"
 
 #include "fingerbench/finger.h"
 
 #include <math.h>
+#include <string.h>
 
 static const double DEG = M_PI / 180.0;
 
@@ -140,6 +143,161 @@ static void unicode_only_where_braille_renders(void **state)
     assert_false(theme_unicode_ok(NULL, "xterm", false));
 }
 
+/* Every tick a multiple of the step, the step 1, 2 or 5 times a power of ten. */
+static void assert_round(const fb_axis *a)
+{
+    double mag = pow(10.0, floor(log10(a->step) + 1e-9)), f = a->step / mag;
+    assert_true(fabs(f - 1.0) < 1e-9 || fabs(f - 2.0) < 1e-9 || fabs(f - 5.0) < 1e-9);
+    for (int k = 0; k < a->ticks; k++) {
+        double r = a->tick[k] / a->step;
+        assert_near(r, nearbyint(r), 1e-6);
+    }
+}
+
+static void time_ticks_are_round(void **state)
+{
+    (void)state;
+    fb_axis a;
+    /* A window paged on by quarters of 45 s starts at 213.75 s: its ticks are still round. */
+    axis_ticks(213.75, 258.75, 6, &a);
+    assert_round(&a);
+    assert_near(a.step, 10.0, 0.0);
+    assert_int_equal(a.ticks, 4);
+    assert_near(a.tick[0], 220.0, 1e-9);
+    assert_near(a.tick[3], 250.0, 1e-9);
+    axis_ticks(0.0, 45.0, 6, &a);
+    assert_int_equal(a.ticks, 5); /* 0 10 20 30 40 */
+    axis_ticks(0.0, 1.0, 6, &a);
+    assert_near(a.step, 0.2, 1e-12);
+    assert_round(&a);
+    assert_near(a.tick[0], 0.0, 0.0);
+}
+
+static void y_axis_fits_with_ticks_at_both_ends(void **state)
+{
+    (void)state;
+    const double cases[][2] = {{-0.3, 9.2}, {0.01, 0.73}, {88.4, 90.6},  {-12.0, -3.0},
+                               {5.0, 5.0},  {0.0, 0.0},   {-1e-7, 2e-7}, {0.1, 1234.0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        for (int max = 3; max <= 6; max++) {
+            fb_axis a;
+            axis_fit(cases[i][0], cases[i][1], max, &a);
+            assert_true(a.lo <= cases[i][0] && a.hi >= cases[i][1] && a.hi > a.lo);
+            assert_round(&a);
+            assert_true(a.ticks >= 2 && a.ticks <= max);
+            assert_near(a.tick[0], a.lo, a.step * 1e-6);
+            assert_near(a.tick[a.ticks - 1], a.hi, a.step * 1e-6);
+        }
+    fb_axis a;
+    axis_fit(NAN, INFINITY, 6, &a);
+    assert_true(isfinite(a.lo) && isfinite(a.hi) && a.hi > a.lo);
+}
+
+/* A history of n samples 0.01 s apart, q1 = 10 sin t. */
+static void fill(fb_history *h, int n)
+{
+    history_init(h, n > 0 ? n : 1);
+    for (int i = 0; i < n; i++) {
+        fb_sample s = {.t = i * 0.01};
+        s.q_deg[0] = 10.0 * sin(s.t);
+        s.q_deg[1] = s.q_deg[0] + 0.5;
+        s.q_deg[2] = s.q_deg[0] - 0.5;
+        history_push(h, &s);
+    }
+}
+
+static void window_follows_zooms_and_shows_all(void **state)
+{
+    (void)state;
+    fb_history h;
+    fill(&h, 10001); /* 0 .. 100 s */
+    fb_plot_view v;
+    plot_view_init(&v, 45.0);
+    plot_view_update(&v, &h, NULL, 0, 16);
+    assert_true(v.x.lo <= 100.0 && v.x.hi >= 100.0 && v.x.hi - v.x.lo == 45.0);
+    plot_view_zoom(&v, true, &h);
+    assert_near(v.window_s, 22.5, 0.0);
+    plot_view_update(&v, &h, NULL, 0, 16);
+    assert_true(v.x.hi >= 100.0 && v.x.hi - v.x.lo == 22.5);
+    plot_view_zoom(&v, false, &h);
+    plot_view_zoom(&v, false, &h); /* 90 s < 100 s kept */
+    assert_false(v.show_all);
+    plot_view_zoom(&v, false, &h);
+    assert_true(v.show_all);
+    plot_view_update(&v, &h, NULL, 0, 16);
+    assert_near(v.x.lo, 0.0, 0.0);
+    assert_near(v.x.hi, 100.0, 1e-9);
+    /* The y axis fits what is shown: all of 10 sin t +- 0.5, with round ends. */
+    assert_true(v.y[0].lo <= -10.5 && v.y[0].hi >= 10.5 && v.y[0].hi - v.y[0].lo <= 42.0);
+    plot_view_zoom(&v, true, &h); /* from all: half of what was shown */
+    assert_near(v.window_s, 50.0, 1e-9);
+    plot_view_set_window(&v, 1e9);
+    assert_near(v.window_s, PLOT_MAX_WINDOW_S, 0.0);
+    plot_view_set_window(&v, 0.0);
+    assert_near(v.window_s, PLOT_MIN_WINDOW_S, 0.0);
+    history_free(&h);
+}
+
+static void stacked_mode_gives_each_joint_its_axis(void **state)
+{
+    (void)state;
+    fb_history h;
+    fill(&h, 301);
+    fb_plot_view v;
+    plot_view_init(&v, 45.0);
+    while (v.mode != PLOT_ANGLES_STACKED)
+        plot_view_next_mode(&v);
+    assert_int_equal(plot_view_panels(&v), 3);
+    assert_int_equal(plot_view_panel_of(&v, 2), 2);
+    plot_view_update(&v, &h, NULL, 0, 5);
+    for (int k = 0; k < 3; k++)
+        assert_true(v.y[k].ticks <= 4 && v.y[k].ticks >= 3);
+    assert_true(v.y[1].hi >= 10.0 * sin(3.0) + 0.5);
+    plot_view_next_mode(&v);
+    assert_int_equal(plot_view_panels(&v), 1);
+    history_free(&h);
+}
+
+static void pins_keep_four_labelled_traces(void **state)
+{
+    (void)state;
+    fb_config cfg;
+    config_defaults(&cfg);
+    fb_history h;
+    fill(&h, 100);
+    fb_pins p = {0};
+    char msg[160], label[PIN_LABEL_LEN];
+    pins_default_label(&cfg, label, sizeof label);
+    assert_string_equal(label, "abs 0.4mm");
+    assert_int_equal(pins_add(&p, NULL, &cfg, &h, msg, sizeof msg), 0);
+    assert_int_equal(pins_add(&p, "", &cfg, &h, msg, sizeof msg), 1);
+    assert_string_equal(p.slot[1].label, "abs 0.4mm #2");
+    cfg.thickness_m[1] = 0.6e-3;
+    pins_default_label(&cfg, label, sizeof label);
+    assert_string_equal(label, "abs 0.4/0.6/0.4mm");
+    assert_int_equal(pins_add(&p, "stiff", &cfg, &h, msg, sizeof msg), 2);
+    assert_int_equal(pins_add(&p, "soft", &cfg, &h, msg, sizeof msg), 3);
+    assert_int_equal(pins_add(&p, "fifth", &cfg, &h, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "all 4 pins are in use"));
+    /* A label in use is replaced in its own slot (its style stays). */
+    assert_int_equal(pins_add(&p, "stiff", &cfg, &h, msg, sizeof msg), 2);
+    assert_int_equal(pins_newest(&p), 2);
+    assert_int_equal(pins_add(&p, "all", &cfg, &h, msg, sizeof msg), -1);
+    assert_int_equal(pins_add(&p, "a\tb", &cfg, &h, msg, sizeof msg), -1);
+    assert_int_equal(pins_remove(&p, "abs 0.4mm"), 1);
+    assert_int_equal(pins_count(&p), 3);
+    const fb_history *traces[PINS_MAX];
+    int slots[PINS_MAX];
+    assert_int_equal(pins_traces(&p, traces, slots), 3);
+    assert_int_equal(slots[0], 1);
+    assert_int_equal(traces[0]->count, 100);
+    assert_int_equal(pins_remove(&p, "nothing"), 0);
+    assert_int_equal(pins_remove(&p, "all"), 3);
+    assert_int_equal(pins_newest(&p), -1);
+    pins_free(&p);
+    history_free(&h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -150,6 +308,11 @@ int main(void)
         cmocka_unit_test(empty_or_point_boxes_stay_finite),
         cmocka_unit_test(theme_follows_colorfgbg_and_no_color),
         cmocka_unit_test(unicode_only_where_braille_renders),
+        cmocka_unit_test(time_ticks_are_round),
+        cmocka_unit_test(y_axis_fits_with_ticks_at_both_ends),
+        cmocka_unit_test(window_follows_zooms_and_shows_all),
+        cmocka_unit_test(stacked_mode_gives_each_joint_its_axis),
+        cmocka_unit_test(pins_keep_four_labelled_traces),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -199,6 +199,14 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
     return session_open_trace(s, path, strcmp(c->words->word[0], "csv!") == 0, err);
 }
 
+int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
+{
+    (void)err;
+    session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
+                   c->words->word[0]);
+    return 0;
+}
+
 int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
 {
     (void)err;

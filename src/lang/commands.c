@@ -51,6 +51,10 @@ static const fb_command TABLE[] = {
     {"sweep", "sweep NAME FROM TO step S [x NAME2 FROM2 TO2 step S2] [material a,b] [run T] [columns C,..] [csv PATH]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
     {"solve", "solve NAME for WHAT = VALUE in LO HI [run D] [tol T] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
     {"echo", "echo TEXT", "print a line", 0, cmd_echo},
+    {"theme", "theme [dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
+    {"window", "window [DURATION|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
+    {"pin", "pin [LABEL]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
+    {"unpin", "unpin LABEL|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
     {"help", "help [COMMAND|PARAMETER]", "this list, or one entry", 0, cmd_help},
 };
 

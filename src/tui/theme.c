@@ -5,7 +5,7 @@
 #include <string.h>
 
 /* Without braille each ink keeps a glyph of its own, as the legends show. */
-static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!";
+static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!T";
 
 /* -1 is the terminal's own foreground: links and base then show on any background. */
 static const short PALETTE[2][INK_COUNT] = {
@@ -14,14 +14,16 @@ static const short PALETTE[2][INK_COUNT] = {
                     [INK_PIN3] = COLOR_MAGENTA, [INK_PIN4] = COLOR_RED, [INK_LINK] = -1,
                     [INK_JOINT] = COLOR_YELLOW, [INK_STOP] = COLOR_RED,
                     [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
-                    [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED},
+                    [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED,
+                    [INK_TARGET] = -1},
     /* On white, yellow and cyan are hard to see and white is invisible. */
     [THEME_LIGHT] = {[INK_SERIES1] = COLOR_BLUE, [INK_SERIES2] = COLOR_RED,
                      [INK_SERIES3] = COLOR_GREEN, [INK_PIN1] = -1, [INK_PIN2] = COLOR_MAGENTA,
                      [INK_PIN3] = COLOR_CYAN, [INK_PIN4] = COLOR_YELLOW, [INK_LINK] = -1,
                      [INK_JOINT] = COLOR_BLUE, [INK_STOP] = COLOR_RED,
                      [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_GREEN,
-                     [INK_TRAIL_OLD] = COLOR_CYAN, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED},
+                     [INK_TRAIL_OLD] = COLOR_CYAN, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED,
+                     [INK_TARGET] = -1},
 };
 
 static void set_attrs(fb_theme *t)
@@ -33,6 +35,7 @@ static void set_attrs(fb_theme *t)
     t->attr[INK_LINK] = A_BOLD;
     t->attr[INK_STOP] = A_BOLD;
     t->attr[INK_ERROR] = A_BOLD;
+    t->attr[INK_TARGET] = A_BOLD;
 }
 
 static void set_samples(fb_theme *t)
@@ -52,6 +55,7 @@ static void set_samples(fb_theme *t)
         [INK_JOINT] = "\u25cf",         [INK_STOP] = "\u25a0",
         [INK_TENDON] = "\u2802\u2802",  [INK_TRAIL_NEW] = "\u2801",
         [INK_TRAIL_OLD] = "\u2801",     [INK_BASE] = "\u2847",
+        [INK_TARGET] = "\u2812\u2812",
     };
     for (int i = 0; i < INK_COUNT; i++)
         if (BRAILLE[i])

@@ -25,6 +25,7 @@ enum fb_ink {
     INK_TRAIL_OLD,
     INK_BASE,
     INK_ERROR,
+    INK_TARGET, /* the control target on the plot */
     INK_COUNT
 };
 

@@ -15,6 +15,7 @@
 #include "panel.h"
 #include "plot.h"
 #include "theme.h"
+#include "view_cmds.h"
 
 #include <curses.h>
 #include <errno.h>
@@ -47,7 +48,8 @@ typedef struct screen {
     bool wide, too_small;
     fb_plot plot;
     fb_figure figure;
-    fb_history history, ghost;
+    fb_history history;
+    fb_pins pins;
     uint64_t cursor;
     fb_status status;
     uint64_t commands_sent; /* to the loop; while it has done fewer, knob values are ours */
@@ -167,7 +169,7 @@ static void layout(screen *sc)
     sc->command_w = newwin(1, cols, rows - 2, 0);
     sc->keys_w = newwin(1, cols, rows - 1, 0);
     cmdline_set_window(sc->command_w);
-    sc->plot.scaled = false;
+    plot_view_rescale(&sc->plot.view);
 }
 
 /* ---- drawing ---- */
@@ -219,7 +221,7 @@ static void draw_frame(screen *sc)
         WINDOW *order[] = {sc->plot_w, sc->figure_w, sc->panel_w, sc->message_w, sc->keys_w};
         bool paged = pager_is_open(&sc->pager);
         if (!paged) {
-            plot_draw(&sc->plot, sc->plot_w, &sc->history, &sc->ghost, &sc->theme);
+            plot_draw(&sc->plot, sc->plot_w, &sc->history, &sc->pins, &sc->theme);
             figure_draw(sc->figure_w, &sc->figure, &sc->status, &sc->history, &sc->theme);
         }
         for (int i = paged ? 2 : 0; i < 5; i++)
@@ -397,18 +399,30 @@ static void restore(screen *sc, const fb_words *w)
         play_file(sc, found[pick - 1].path, true);
 }
 
+static fb_view_targets view_targets(screen *sc)
+{
+    return (fb_view_targets){&sc->theme, &sc->plot.view, &sc->pins, &sc->history, &sc->status.cfg};
+}
+
 static void on_line(void *user, const char *line)
 {
     screen *sc = user;
     static fb_words w;
     int bad = 0;
+    char msg[256];
+    fb_view_targets targets = view_targets(sc);
     bool parsed = lexer_split(line, &w, &bad, NULL) == 0 && w.count > 0;
-    if (parsed && strcmp(w.word[0], "restore") == 0)
+    int viewed = 0;
+    if (parsed && strcmp(w.word[0], "restore") == 0) {
         restore(sc, &w);
-    else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2)
+    } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
         play_file(sc, w.word[1], false);
-    else if (*line)
+    } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {
+        say(sc, viewed < 0, msg);
+        clearok(curscr, TRUE); /* a new theme repaints every cell */
+    } else if (*line) {
         submit(sc, line);
+    }
     sc->dirty = true;
 }
 
@@ -455,6 +469,24 @@ static void pager_key_pressed(screen *sc, int key)
     sc->dirty = true;
 }
 
+/* p pins, P drops the newest pin, z and Z zoom the plot's time axis in and out. */
+static void view_key(screen *sc, int key)
+{
+    char msg[256], what[96];
+    bool error = false;
+    fb_view_targets targets = view_targets(sc);
+    if (key == 'p') {
+        view_pin_now(&targets, msg, sizeof msg, &error);
+    } else if (key == 'P') {
+        view_unpin_newest(&targets, msg, sizeof msg);
+    } else {
+        plot_view_zoom(&sc->plot.view, key == 'z', &sc->history);
+        plot_view_describe(&sc->plot.view, what, sizeof what);
+        snprintf(msg, sizeof msg, "window: %s (z/Z zoom, :window all|follow|DURATION)", what);
+    }
+    say(sc, error, msg);
+}
+
 static void handle_key(screen *sc, int key)
 {
     if (pager_is_open(&sc->pager) && key != KEY_RESIZE && key != KEY_F(10)) {
@@ -479,17 +511,16 @@ static void handle_key(screen *sc, int key)
         break;
     }
     case '\t':
-        plot_next_mode(&sc->plot);
+        plot_view_next_mode(&sc->plot.view);
         break;
     case 'R':
         play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, false);
         break;
     case 'p':
-        history_copy(&sc->ghost, &sc->history);
-        say(sc, false, "pinned this trace as a ghost (P drops it)");
-        break;
     case 'P':
-        history_clear(&sc->ghost);
+    case 'z':
+    case 'Z':
+        view_key(sc, key);
         break;
     case '?':
     case 'h':
@@ -794,7 +825,7 @@ int tui_run(const fb_options *opts)
     figure_free(&sc->figure);
     pager_free(&sc->pager);
     history_free(&sc->history);
-    history_free(&sc->ghost);
+    pins_free(&sc->pins);
     free(sc);
     script_free(&script);
     return rc;

@@ -1,0 +1,88 @@
+/* plot_view.h - what the plot shows, apart from how it is drawn: the quantity, the time window
+ * (following the newest sample, or all of it), one panel or a panel per series, and the axes
+ * with round ticks. No curses here: any front end (a terminal, an SVG export) can read it. */
+#ifndef FINGERBENCH_TUI_PLOT_VIEW_H
+#define FINGERBENCH_TUI_PLOT_VIEW_H
+
+#include "history.h"
+
+#include <stdbool.h>
+
+typedef enum fb_plot_mode {
+    PLOT_ANGLES,
+    PLOT_ANGLES_STACKED, /* the three joint angles, each in a panel of its own */
+    PLOT_VELOCITIES,
+    PLOT_FORCES,
+    PLOT_TEMPERATURE,
+    PLOT_POWER,
+    PLOT_DEFLECTION,
+    PLOT_MODE_COUNT
+} fb_plot_mode;
+
+/* Series -1 is the control target, shown where the plot has what the controller holds. */
+enum { PLOT_MAX_SERIES = 3, AXIS_MAX_TICKS = 12, PLOT_SERIES_TARGET = -1 };
+
+typedef struct fb_plot_mode_info {
+    const char *title;
+    int series;
+    const char *names[PLOT_MAX_SERIES];
+    bool stacked;
+} fb_plot_mode_info;
+
+/* An axis from lo to hi with ticks at the multiples of step (1, 2 or 5 times a power of ten)
+ * that lie within it. */
+typedef struct fb_axis {
+    double lo, hi, step;
+    int ticks;
+    double tick[AXIS_MAX_TICKS];
+} fb_axis;
+
+typedef struct fb_plot_view {
+    fb_plot_mode mode;
+    bool show_all; /* the whole history, else a window of window_s following the newest */
+    double window_s;
+    double t_left; /* the following window's left edge: it pages forward by a quarter */
+    fb_axis y[PLOT_MAX_SERIES]; /* per panel (one unless stacked); kept while data fit */
+    bool y_set[PLOT_MAX_SERIES];
+    fb_axis x;
+} fb_plot_view;
+
+enum { PLOT_MIN_WINDOW_S = 1, PLOT_MAX_WINDOW_S = 3600 };
+
+void plot_view_init(fb_plot_view *v, double window_s);
+const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode);
+double plot_series_value(fb_plot_mode mode, int series, const fb_sample *s);
+
+/* Whether this sample's control target is drawn, and in which panel. */
+bool plot_view_shows_target(const fb_plot_view *v, const fb_sample *s);
+int plot_view_target_panel(const fb_plot_view *v, const fb_sample *s);
+void plot_view_next_mode(fb_plot_view *v);
+/* Forgets the y scales (after a resize): the next update fits them afresh. */
+void plot_view_rescale(fb_plot_view *v);
+
+/* Follows the newest sample with a window of `seconds` (clamped to the limits above). */
+void plot_view_set_window(fb_plot_view *v, double seconds);
+void plot_view_show_all(fb_plot_view *v);
+void plot_view_follow(fb_plot_view *v);
+/* Halves (in) or doubles the window; zooming out past all the history shows all of it. */
+void plot_view_zoom(fb_plot_view *v, bool in, const fb_history *h);
+
+/* "45 s, following" or "all 130 s". */
+void plot_view_describe(const fb_plot_view *v, char *out, int len);
+
+/* Sets the x axis from the history, then each panel's y axis from the samples (of h and of the
+ * ghosts) inside it; `panel_rows` is a panel's height in text rows, for the tick count. */
+void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *const *ghosts,
+                      int ghost_count, int panel_rows);
+
+/* The panel series k is drawn in, and how many panels there are. */
+int plot_view_panels(const fb_plot_view *v);
+int plot_view_panel_of(const fb_plot_view *v, int series);
+
+/* Round ticks for [lo, hi]: at most max_ticks of them, the step 1, 2 or 5 x 10^n. */
+void axis_ticks(double lo, double hi, int max_ticks, fb_axis *out);
+
+/* Like axis_ticks, but the ends widened out to ticks (for a y axis). */
+void axis_fit(double lo, double hi, int max_ticks, fb_axis *out);
+
+#endif

@@ -1,0 +1,132 @@
+#include "view_cmds.h"
+
+#include "fingerbench/lexer.h"
+#include "fingerbench/units.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static int refuse(char *msg, size_t len, const char *text)
+{
+    snprintf(msg, len, "%s", text);
+    return -1;
+}
+
+static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    if (w->count == 1) {
+        snprintf(msg, len, "theme %s (themes: dark, light, mono)", theme_name(t->theme->name));
+        return 1;
+    }
+    int name = theme_by_name(w->word[1]);
+    if (w->count > 2 || name < 0)
+        return refuse(msg, len, "usage: theme dark|light|mono");
+    theme_set(t->theme, (fb_theme_name)name);
+    snprintf(msg, len, "theme %s%s", theme_name(t->theme->name),
+             name != THEME_MONO && !t->theme->can_color ? " (this terminal has no colour)" : "");
+    return 1;
+}
+
+static int window_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    static const char USAGE[] = "usage: window DURATION|all|follow (e.g. window 20s)";
+    if (w->count > 3)
+        return refuse(msg, len, USAGE);
+    if (w->count == 1) {
+        char what[96];
+        plot_view_describe(t->plot, what, sizeof what);
+        snprintf(msg, len, "window: %s", what);
+        return 1;
+    }
+    const char *arg = w->word[1];
+    if (w->count == 2 && strcmp(arg, "all") == 0) {
+        plot_view_show_all(t->plot);
+    } else if (w->count == 2 && strcmp(arg, "follow") == 0) {
+        plot_view_follow(t->plot);
+    } else {
+        double s;
+        fb_error err;
+        if (unit_parse(arg, w->count == 3 ? w->word[2] : NULL, FB_DIM_TIME, &s, &err)) {
+            snprintf(msg, len, "window: %s", err.msg);
+            return -1;
+        }
+        if (!(s >= PLOT_MIN_WINDOW_S && s <= PLOT_MAX_WINDOW_S)) {
+            snprintf(msg, len, "window: %g s is outside %d .. %d s", s, PLOT_MIN_WINDOW_S,
+                     PLOT_MAX_WINDOW_S);
+            return -1;
+        }
+        plot_view_set_window(t->plot, s);
+    }
+    char what[96];
+    plot_view_describe(t->plot, what, sizeof what);
+    snprintf(msg, len, "window: %s", what);
+    return 1;
+}
+
+static int pin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    char label[FB_MAX_LINE];
+    lexer_join(w, 1, label, sizeof label);
+    if (t->history->count == 0)
+        return refuse(msg, len, "pin: there is no trace yet");
+    char why[160];
+    int slot = pins_add(t->pins, label, t->cfg, t->history, why, sizeof why);
+    if (slot < 0)
+        return refuse(msg, len, why);
+    snprintf(msg, len, "pinned '%s' (%d of %d; unpin LABEL|all drops)", t->pins->slot[slot].label,
+             pins_count(t->pins), PINS_MAX);
+    return 1;
+}
+
+static int unpin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    char label[FB_MAX_LINE];
+    lexer_join(w, 1, label, sizeof label);
+    if (!label[0])
+        return refuse(msg, len, "usage: unpin LABEL|all");
+    int n = pins_remove(t->pins, label);
+    if (n == 0 && strcmp(label, "all") != 0) {
+        snprintf(msg, len, "unpin: no pin '%.60s'", label);
+        return -1;
+    }
+    snprintf(msg, len, "unpinned %d; %d left", n, pins_count(t->pins));
+    return 1;
+}
+
+int view_command(const fb_view_targets *t, const char *line, char *msg, size_t len)
+{
+    fb_words w;
+    int bad;
+    fb_error err;
+    if (lexer_split(line, &w, &bad, &err) || w.count == 0)
+        return 0;
+    const char *name = w.word[0];
+    if (strcmp(name, "theme") == 0)
+        return theme_cmd(t, &w, msg, len);
+    if (strcmp(name, "window") == 0)
+        return window_cmd(t, &w, msg, len);
+    if (strcmp(name, "pin") == 0)
+        return pin_cmd(t, &w, msg, len);
+    if (strcmp(name, "unpin") == 0)
+        return unpin_cmd(t, &w, msg, len);
+    return 0;
+}
+
+void view_pin_now(const fb_view_targets *t, char *msg, size_t len, bool *error)
+{
+    static fb_words none = {.count = 1};
+    *error = pin_cmd(t, &none, msg, len) < 0;
+}
+
+void view_unpin_newest(const fb_view_targets *t, char *msg, size_t len)
+{
+    int slot = pins_newest(t->pins);
+    if (slot < 0) {
+        snprintf(msg, len, "no pins to drop");
+        return;
+    }
+    char label[PIN_LABEL_LEN];
+    snprintf(label, sizeof label, "%s", t->pins->slot[slot].label);
+    pins_remove(t->pins, label);
+    snprintf(msg, len, "unpinned '%s'; %d left", label, pins_count(t->pins));
+}

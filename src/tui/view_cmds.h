@@ -1,0 +1,30 @@
+/* view_cmds.h - the workbench's own commands, which change only what is shown and never the
+ * run: theme, window, pin, unpin. Typed at the command line; the rest goes to the session. */
+#ifndef FINGERBENCH_TUI_VIEW_CMDS_H
+#define FINGERBENCH_TUI_VIEW_CMDS_H
+
+#include "fingerbench/config.h"
+#include "history.h"
+#include "pins.h"
+#include "plot_view.h"
+#include "theme.h"
+
+#include <stddef.h>
+
+typedef struct fb_view_targets {
+    fb_theme *theme;
+    fb_plot_view *plot;
+    fb_pins *pins;
+    const fb_history *history; /* the live trace, for pin */
+    const fb_config *cfg;      /* for pin's default label */
+} fb_view_targets;
+
+/* Returns 0 when `line` is not a view command (msg untouched), 1 when it was carried out and
+ * -1 when it was refused; either way msg then says what happened. */
+int view_command(const fb_view_targets *t, const char *line, char *msg, size_t len);
+
+/* The p and P keys: pin with the default label; unpin the newest pin. */
+void view_pin_now(const fb_view_targets *t, char *msg, size_t len, bool *error);
+void view_unpin_newest(const fb_view_targets *t, char *msg, size_t len);
+
+#endif
