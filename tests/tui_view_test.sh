@@ -176,6 +176,15 @@ check "each panel has its own axis and name" \
 T send-keys -t fb q q
 wait_exit
 
+start 80 24 TERM=xterm-256color
+wait_for "scene: running to 45 s"
+T send-keys -t fb : 'control q2 pid target 30deg' Enter
+check "a control target is drawn and named in the plot's legend" 'wait_for "q3  ⠒⠒target"'
+T send-keys -t fb Tab
+check "and in the per-joint panels" 'wait_for "per joint" && [ "$(screen | grep -cE "^ +q[123] ")" = 3 ]'
+T send-keys -t fb q q
+wait_exit
+
 # ---- pinned traces ----
 pins_line() { screen | sed -n 2,3p | tr '\n' ' '; }
 start 80 24 TERM=xterm-256color

@@ -140,7 +140,7 @@ static void draw_panel_names(const fb_plot *p, WINDOW *w, const area *a, const f
     for (int k = 0; k < m->series; k++) {
         int row = a->top + k * a->panel_rows + 1;
         for (int r = row; r < row + a->panel_rows - 1; r++)
-            if ((mvwinch(w, r, AXIS_WIDTH - 2) & A_CHARTEXT) == ' ') {
+            if ((mvwinch(w, r, AXIS_WIDTH - 1) & A_CHARTEXT) == ' ') {
                 row = r;
                 break;
             }
