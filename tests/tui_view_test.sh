@@ -60,7 +60,9 @@ wait_exit
 start 80 24 TERM=xterm-256color -- "$work/curl.scene"
 check "a joint on its stop is named in the title" 'wait_for "q[123].* on stop"'
 check "and drawn with the stop mark" 'eventually "[ \$(count ■) -ge 1 ]"'
-curl_fills() { [ "$(span "●■⠛⠶⣤⠿⣿⡇⢸⠉⣀⠞⡴⠋⣠")" -ge 14 ] && [ "$(rows_used)" -ge 12 ]; }
+# Zoomed to its extent: three quarters of the pane's rows or columns, the other side legible too.
+curl_fills() { local c r; c=$(span "●■⠛⠶⣤⠿⣿⡇⢸⠉⣀⠞⡴⠋⣠"); r=$(rows_used)
+    [ "$c" -ge 12 ] && [ "$r" -ge 8 ] && { [ "$r" -ge 12 ] || [ "$c" -ge 25 ]; }; }
 check "the full curl is zoomed to fill the pane, not a knot" 'eventually curl_fills'
 T send-keys -t fb q q
 wait_exit
@@ -116,15 +118,6 @@ T kill-session -t fb
 T -f /dev/null new-session -d -s fb -x 80 -y 24 "$bin --theme pink; echo rc=\$?; sleep 60"
 check "an unknown --theme exits 2 naming the themes" 'wait_for "the themes are dark, light, mono" && wait_for "rc=2"'
 
-start 80 24 TERM=xterm-256color -- --ascii
-wait_for "scene: running to 45 s"
-sleep 1
-plot_area() { screen | head -17 | tail -16 | perl -CSD -ne 'print substr($_, 8, 36), "\n"'; }
-check "--ascii with colour: the legend shows the glyphs the plot draws" \
-    'screen | head -1 | grep -q "1q1  2q2  3q3" && plot_area | grep -q "[123]"'
-T send-keys -t fb q q
-wait_exit
-
 # ---- the plot's window and axes ----
 x_labels() { screen | sed -n 18p | perl -CSD -ne 'print substr($_, 0, 46)' | grep -oE '[0-9.]+s'; }
 # Every time label a multiple of 1, 2 or 5 times a power of ten, as the axis steps go.
@@ -160,7 +153,7 @@ wait_exit
 
 start 80 24 TERM=xterm-256color
 wait_for "scene: running to 45 s"
-sleep 4
+sleep 1.5
 T send-keys -t fb ' '
 T send-keys -t fb : 'window all' Enter
 wait_for "window: all"
@@ -173,11 +166,7 @@ T send-keys -t fb Tab
 check "Tab gives the joint angles one panel each" 'wait_for "joint angles, deg, per joint"'
 check "each panel has its own axis and name" \
     '[ "$(screen | grep -cE "^ +q[123] ")" = 3 ] && [ "$(y_labels | wc -l)" -ge 6 ]'
-T send-keys -t fb q q
-wait_exit
-
-start 80 24 TERM=xterm-256color
-wait_for "scene: running to 45 s"
+T send-keys -t fb Tab Tab Tab Tab Tab Tab ' '
 T send-keys -t fb : 'control q2 pid target 30deg' Enter
 check "a control target is drawn and named in the plot's legend" 'wait_for "q3  ⠒⠒target"'
 T send-keys -t fb Tab
@@ -215,11 +204,14 @@ check "unpin all drops every pin and the legend line" 'wait_for "unpinned 2; 0 l
 T send-keys -t fb q q q
 wait_exit
 
+plot_area() { screen | head -17 | tail -16 | perl -CSD -ne 'print substr($_, 8, 36), "\n"'; }
 start 80 24 TERM=xterm-256color -- --ascii
 wait_for "scene: running to 45 s"
-sleep 2
+sleep 0.7
+check "--ascii with colour: the legend shows the glyphs the plot draws" \
+    'screen | head -1 | grep -q "1q1  2q2  3q3" && plot_area | grep -q "[123]"'
 T send-keys -t fb p r
-sleep 1
+sleep 0.5
 check "ASCII: a pinned trace is drawn with its legend's glyph" \
     'pins_line | grep -q "^a abs 0.4mm" && plot_area | grep -q a'
 T send-keys -t fb q q

@@ -4,7 +4,7 @@
 
 static const double MARGIN = 0.02;  /* of the box's larger side, all round */
 static const double MIN_SIDE = 4.0; /* mm: a box never thinner than this */
-static const double SHRINK = 0.6;
+static const double SHRINK = 0.75;
 
 fb_box box_empty(void)
 {

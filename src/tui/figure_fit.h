@@ -24,7 +24,7 @@ void box_add(fb_box *b, double x, double y);
  * `aspect` is a dot's height over its width (1 for braille, 2 for a plain cell). */
 void figure_view_fit(fb_figure_view *v, const fb_box *box, int width, int height, double aspect);
 
-/* Refits only when the box leaves the view, or has shrunk to under 60% of it: the scale then
+/* Refits only when the box leaves the view, or has shrunk to under 75% of it: the scale then
  * stays put through small movements. Returns true when it refitted. */
 bool figure_view_follow(fb_figure_view *v, const fb_box *box, int width, int height, double aspect);
 
