@@ -4,7 +4,9 @@
 #include "fingerbench/job.h"
 #include "fingerbench/session.h"
 #include "fingerbench/shard.h"
+#include "fingerbench/strutil.h"
 
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -39,14 +41,28 @@ static void catch_stop_signals(void)
 typedef struct printer {
     FILE *out;
     bool quiet;
+    bool terminal; /* control characters from a scene are shown escaped, not obeyed */
 } printer;
+
+/* Prints a line; on a terminal, escape sequences a scene could hide in it (ESC]52 to the
+ * clipboard, ESC[2J) are shown as \x1B. */
+static void print_safely(FILE *out, bool terminal, const char *line)
+{
+    if (!terminal) {
+        fprintf(out, "%s\n", line);
+        return;
+    }
+    char shown[FB_ERROR_LEN * 4];
+    str_printable(line, shown, sizeof shown);
+    fprintf(out, "%s\n", shown);
+}
 
 static void print_line(void *user, fb_output_kind kind, const char *line)
 {
     const printer *p = user;
     if (p->quiet && kind == FB_OUTPUT_INFO)
         return;
-    fprintf(p->out, "%s\n", line);
+    print_safely(p->out, p->terminal, line);
 }
 
 /* On a terminal's stderr, one line rewritten in place; cleared when the work is done. */
@@ -63,6 +79,25 @@ static void show_progress(void *user, const char *what, long done, long total, d
         fprintf(stderr, "\r%s: %ld of %ld cases, about %.0f s left\033[K", what, done, total,
                 ceil(left));
     fflush(stderr);
+}
+
+static void report(const char *msg)
+{
+    char line[FB_ERROR_LEN + 16];
+    snprintf(line, sizeof line, "fingerbench: %s", msg);
+    print_safely(stderr, isatty(STDERR_FILENO), line);
+}
+
+/* A write error on standard output or error (a full disk, a closed pipe) fails the run:
+ * what was asked for was not all delivered. */
+static bool output_failed(void)
+{
+    bool out = fflush(stdout) != 0 || ferror(stdout);
+    int e = errno;
+    bool err = fflush(stderr) != 0 || ferror(stderr);
+    if (out && !err)
+        fprintf(stderr, "fingerbench: standard output: %s\n", strerror(e ? e : EIO));
+    return out || err;
 }
 
 int headless_merge(const fb_options *opts)
@@ -122,7 +157,8 @@ int headless_run(const fb_options *opts)
     }
     /* With the trace on standard output, everything else goes to standard error. */
     bool csv_on_stdout = opts->csv_path && strcmp(opts->csv_path, "-") == 0;
-    printer p = {csv_on_stdout ? stderr : stdout, opts->quiet};
+    printer p = {csv_on_stdout ? stderr : stdout, opts->quiet,
+                 isatty(csv_on_stdout ? STDERR_FILENO : STDOUT_FILENO)};
     session_set_output(s, print_line, &p);
     catch_stop_signals();
     session_set_cancel(s, &stop_requested);
@@ -139,14 +175,16 @@ int headless_run(const fb_options *opts)
         fprintf(stderr, "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
                         "up to there\n", (int)stop_signal, sim_time(session_sim(s)));
     else if (rc)
-        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        report(err.msg);
     fb_error finish_err = {{0}, 0};
     if (session_finish(s, &finish_err)) {
-        fprintf(stderr, "fingerbench: %s\n", finish_err.msg);
+        report(finish_err.msg);
         rc = -1;
     }
     if (rc == 0 && !opts->quiet && !stop_signal)
         session_print_summary(s);
+    if (rc == 0 && output_failed())
+        rc = -1;
     int failures = session_expect_failures(s);
     session_destroy(s);
     if (stop_signal)

@@ -6,9 +6,12 @@
 #include "tui/tui.h"
 
 #include <stdbool.h>
+#include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #ifndef FB_VERSION
 #define FB_VERSION "unknown"
@@ -168,8 +171,23 @@ static int parse_options(int argc, char **argv, fb_options *o)
     return 0;
 }
 
+/* A descriptor 0, 1 or 2 closed by the caller (`>&-`) would be the next file opened, and the
+ * help text would land in the CSV: each is held on /dev/null first. */
+static void hold_standard_descriptors(void)
+{
+    for (int fd = 0; fd <= 2; fd++)
+        if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+            int null = open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+            if (null >= 0 && null != fd) {
+                dup2(null, fd);
+                close(null);
+            }
+        }
+}
+
 int main(int argc, char **argv)
 {
+    hold_standard_descriptors();
     fb_options opts;
     memset(&opts, 0, sizeof opts);
     int rc = parse_options(argc, argv, &opts);

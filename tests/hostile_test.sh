@@ -26,9 +26,9 @@ run "an empty scene is fine" 0 "" empty.scene
 head -c 4096 /dev/urandom > garbage.scene
 run "binary garbage is refused as not text or as bad words" 2 "garbage.scene:" garbage.scene
 printf 'set damping 1e-3\nthick\0ness 0.4mm\n' > nul.scene
-run "a NUL byte mid-line" 2 "nul.scene: line 2 holds a NUL byte" nul.scene
+run "a NUL byte mid-line" 2 "nul.scene:2: line 2 holds a NUL byte" nul.scene
 { printf 'echo '; head -c 1048576 /dev/zero | tr '\0' 'x'; printf '\n'; } > long.scene
-run "a 1 MB line" 2 "long.scene: line 1 is 1048581 bytes long; the most is 4096" long.scene
+run "a 1 MB line" 2 "long.scene:1: line 1 is 1048581 bytes long; the most is 4096" long.scene
 for i in $(seq 100000); do echo "set damping 1e-3"; done > many.scene
 run "100 000 lines" 0 "" many.scene
 printf 'thickness 0.6mm\r\nrun 1s\r\nexpect k1 > 0Nm/rad\r\n' > crlf.scene

@@ -124,4 +124,21 @@ chmod 604 m.csv m.scene
 "$bin" --headless --quiet --csv m.csv -c 'save! m.scene' -c 'run 0.1s'
 check "a replaced file keeps its mode" '[ "$(stat -c %a m.csv)" = 604 ] && [ "$(stat -c %a m.scene)" = 604 ]'
 
+# ---- 6. headless output ----
+rm -f closed.csv
+"$bin" --headless --csv closed.csv -c help -c 'run 0.05s' >&- 2>/dev/null
+got=$?
+check "with stdout closed the help text never lands in the CSV" \
+    '[ "$got" = 0 ] && [ "$(head -1 closed.csv | cut -c1-5)" = "t_s,p" ] && well_formed closed.csv'
+"$bin" --headless -c 'echo hello' >/dev/full 2>err
+got=$?
+check "a write error on stdout ends with status 2 and says so" \
+    '[ "$got" = 2 ] && grep -q "standard output: No space left" err'
+printf 'echo \033]52;c;aGk=\007 \033[2J done\n' > esc.scene
+script -qec "$bin --headless esc.scene" /dev/null > tty.out 2>&1
+check "on a terminal a scene's escape sequences are shown, not obeyed" \
+    'grep -q "x1B]52;c;aGk=.x07 .x1B\[2J done" tty.out && ! grep -q "$(printf "\033")\]52" tty.out'
+"$bin" --headless esc.scene > pipe.out 2>&1
+check "into a file they pass as they are" 'grep -q "$(printf "\033")\]52" pipe.out'
+
 finish

@@ -160,7 +160,7 @@ int script_add_text(fb_script *sc, const char *body, const char *name, const cha
 {
     fb_text text;
     if (text_from_string(body, FB_MAX_LINE, &text, err)) {
-        fb_error_prefix(err, "%s: ", name);
+        fb_error_prefix(err, "%s:", name);
         return -1;
     }
     const char *file = keep_name(sc, name), *kept_dir = keep_name(sc, dir);

@@ -29,14 +29,15 @@ static int split_lines(char *data, size_t len, int max_line, fb_text *out, fb_er
     for (size_t i = start; i < len; i++) {
         if (data[i] == '\0') {
             text_free(out);
-            return fb_fail(err, "line %d holds a NUL byte: this is not a text file", lines);
+            return fb_fail(err, "%d: line %d holds a NUL byte: this is not a text file", lines,
+                           lines);
         }
         lines += data[i] == '\n';
     }
     out->lines = malloc(sizeof(char *) * (size_t)lines);
     if (!out->lines) {
         text_free(out);
-        return fb_fail(err, "out of memory for %d lines", lines);
+        return fb_fail(err, " out of memory for %d lines", lines);
     }
     char *line = data + start;
     for (size_t i = start; i <= len; i++) {
@@ -49,7 +50,8 @@ static int split_lines(char *data, size_t len, int max_line, fb_text *out, fb_er
         if ((long)n > max_line) {
             int at = out->count + 1;
             text_free(out);
-            return fb_fail(err, "line %d is %zu bytes long; the most is %d", at, n, max_line);
+            return fb_fail(err, "%d: line %d is %zu bytes long; the most is %d", at, at, n,
+                           max_line);
         }
         out->lines[out->count++] = line;
         line = data + i + 1;
@@ -117,8 +119,8 @@ int text_load(const char *path, int max_line, fb_text *out, fb_error *err)
     close(fd);
     if (rc)
         return -1;
-    if (split_lines(data, len, max_line, out, err)) {
-        fb_error_prefix(err, "%s: ", path);
+    if (split_lines(data, len, max_line, out, err)) { /* its message starts "LINE: " */
+        fb_error_prefix(err, "%s:", path);
         return -1;
     }
     return 0;
