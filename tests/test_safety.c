@@ -177,6 +177,30 @@ static void fifty_thousand_at_lines_in_reverse_are_quick(void **state)
     session_destroy(s);
 }
 
+/* The fuzzers' setting: every writer checks its path and writes nothing. */
+static void a_session_without_writes_writes_nothing(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fingerbench-nowrite-XXXXXX", old[4096];
+    assert_non_null(mkdtemp(dir));
+    assert_non_null(getcwd(old, sizeof old));
+    assert_int_equal(chdir(dir), 0);
+    fb_session *s = new_session();
+    session_set_no_writes(s, true);
+    session_set_time_budget(s, 1.0);
+    static const char *const LINES[] = {"csv a.csv", "at 0.05s csv! d.csv", "run 0.1s",
+                                        "save! b.scene", "export spring c.stl", "csv\v-"};
+    for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++)
+        must(s, LINES[i]);
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_execute(s, "run\f1e5", &CMD, &err), -1);
+    assert_non_null(strstr(err.msg, "budget"));
+    assert_int_equal(session_finish(s, &err), 0);
+    session_destroy(s);
+    assert_int_equal(rmdir(dir), 0); /* only an empty folder can be removed */
+    assert_int_equal(chdir(old), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -185,6 +209,7 @@ int main(void)
         cmocka_unit_test(saved_scenes_replay_byte_for_byte),
         cmocka_unit_test(an_at_line_is_checked_in_full_when_given),
         cmocka_unit_test(fifty_thousand_at_lines_in_reverse_are_quick),
+        cmocka_unit_test(a_session_without_writes_writes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -17,46 +17,20 @@ void fuzz_enter_scratch(void)
     abort();
 }
 
-static int starts_with_word(const char *line, const char *word)
+char *fuzz_text(const uint8_t *data, size_t size)
 {
-    while (*line == ' ' || *line == '\t')
-        line++;
-    size_t n = strlen(word);
-    return strncmp(line, word, n) == 0 &&
-           (line[n] == '\0' || line[n] == ' ' || line[n] == '\t' || line[n] == '!');
-}
-
-static int dropped(const char *line, int keep_runs)
-{
-    static const char *const WRITERS[] = {"save", "csv", "sweep"};
-    for (size_t i = 0; i < sizeof WRITERS / sizeof WRITERS[0]; i++)
-        if (starts_with_word(line, WRITERS[i]))
-            return 1;
-    return !keep_runs && starts_with_word(line, "run");
-}
-
-char *fuzz_text(const uint8_t *data, size_t size, int keep_runs)
-{
-    char *raw = malloc(size + 1), *out = malloc(size + 2);
-    if (!raw || !out)
+    char *text = malloc(size + 1);
+    if (!text)
         abort();
     for (size_t i = 0; i < size; i++)
-        raw[i] = data[i] ? (char)data[i] : ' ';
-    raw[size] = '\0';
-    size_t used = 0;
-    for (char *line = raw; line;) {
-        char *nl = strchr(line, '\n');
-        if (nl)
-            *nl = '\0';
-        if (!dropped(line, keep_runs)) {
-            size_t n = strlen(line);
-            memcpy(out + used, line, n);
-            used += n;
-            out[used++] = '\n';
-        }
-        line = nl ? nl + 1 : NULL;
-    }
-    out[used] = '\0';
-    free(raw);
-    return out;
+        text[i] = data[i] ? (char)data[i] : ' ';
+    text[size] = '\0';
+    return text;
+}
+
+void fuzz_limit(fb_session *s)
+{
+    session_set_no_writes(s, true);
+    session_set_time_budget(s, sim_time(session_sim(s)) + FUZZ_MODEL_TIME_S);
+    session_set_line_budget(s, 100000);
 }

@@ -13,7 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fb_error err;
     if (!session && !(session = session_create(&err)))
         abort();
-    char *text = fuzz_text(data, size, 0);
+    fuzz_limit(session);
+    char *text = fuzz_text(data, size);
     fb_source where = {"fuzz", 1, NULL, true, NULL};
     session_execute(session, text, &where, &err);
     free(text);

@@ -1,5 +1,5 @@
 /* Fuzz target: a whole scene file, includes resolved in the scratch folder, every `run`
- * clamped to a tenth of a second so an input cannot ask for hours of model time. */
+ * clamped to a tenth of a second (and the session's budget caps the rest: sweeps, at). */
 #include "fuzz_common.h"
 
 #include "fingerbench/session.h"
@@ -14,7 +14,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fb_session *s = session_create(&err);
     if (!s)
         abort();
-    char *text = fuzz_text(data, size, 1);
+    fuzz_limit(s);
+    char *text = fuzz_text(data, size);
     fb_script script;
     script_init(&script);
     if (script_add_text(&script, text, "fuzz.scene", ".", &err) == 0) {

@@ -9,7 +9,7 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *text = fuzz_text(data, size, 1);
+    char *text = fuzz_text(data, size);
     char *space = strchr(text, ' ');
     const char *unit = NULL;
     if (space) {
