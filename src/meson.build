@@ -44,6 +44,7 @@ model_sources = files(
   'lang/sweep.c',
   'lang/solve.c',
   'lang/trace_check.c',
+  'lang/figure_export.c',
   'lang/commands.c',
   'lang/help.c',
 )

@@ -2,6 +2,8 @@
  * export. */
 #include "cmd_files.h"
 
+#include "figure_export.h"
+
 #include "fingerbench/spring_export.h"
 
 #include <limits.h>
@@ -99,8 +101,11 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 1, "what to export (spring)", err))
         return -1;
     c->bad_word = 1;
+    if (strcmp(w->word[1], "plot") == 0 || strcmp(w->word[1], "finger") == 0 ||
+        strcmp(w->word[1], "gnuplot") == 0)
+        return export_figure(s, c, err);
     if (strcmp(w->word[1], "spring") != 0)
-        return fb_fail(err, "export: only `export spring [JOINT] FILE.stl|FILE.scad` exists");
+        return fb_fail(err, "export: spring, plot, finger or gnuplot (see `help export`)");
     int joint = 0, at = 2;
     if (w->count == 4) {
         c->bad_word = 2;

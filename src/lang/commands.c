@@ -47,7 +47,7 @@ static const fb_command TABLE[] = {
     {"include", "include PATH", "run another scene (relative to this one)", NOAT, cmd_include},
     {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
     {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},
-    {"export", "export spring [JOINT] FILE.stl|FILE.scad", "write joint 1..3's spring as a printable STL mesh or OpenSCAD file", 0, cmd_export},
+    {"export", "export spring [JOINT] FILE.stl|FILE.scad | plot FILE.svg [MODE] | finger FILE.svg | gnuplot FILE.gp [MODE]", "a printable spring (STL, OpenSCAD), or a figure of the run so far (SVG, gnuplot script and CSV)", 0, cmd_export},
     {"sweep", "sweep NAME FROM TO step S [x NAME2 FROM2 TO2 step S2] [material a,b] [run T] [columns C,..] [csv PATH]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
     {"solve", "solve NAME for WHAT = VALUE in LO HI [run D] [tol T] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
     {"echo", "echo TEXT", "print a line", 0, cmd_echo},
