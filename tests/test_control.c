@@ -328,6 +328,11 @@ static void bad_control_lines_are_refused(void **state)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
         if (session_execute(s, bad[i], NULL, &err) == 0)
             fail_msg("accepted: %s", bad[i]);
+    assert_int_equal(session_run_text(s, "run 1s\ncontrol q1 pid target 5deg\nrun 1s", "x", &err),
+                     0);
+    assert_int_equal(session_execute(s, "tune control", NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "during the run"));
+    assert_int_equal(session_execute(s, "control off", NULL, &err), 0);
     assert_int_equal(session_execute(s, "force 1N", NULL, &err), 0);
     assert_int_equal(session_execute(s, "control q1 pid target 10deg", NULL, &err), -1);
     session_destroy(s);

@@ -134,11 +134,14 @@ static int search(tune_state *st, double *gain, int *iterations, fb_error *err)
 static void show_figures(fb_session *s, const char *when, const double *gain, int dims,
                          const figures *f, const char *unit)
 {
+    char settle[32] = "not within 2 %";
+    if (!isnan(f->settle))
+        snprintf(settle, sizeof settle, "%.3f s", f->settle);
     session_print_result(s,
                          "  %s: kp %.4g ki %.4g kd %.4g; rise %.3f s, overshoot %.2f %%, settle "
-                         "%.3f s, sserr %.4f %s, itae %.4g, ise %.4g",
+                         "%s, sserr %.4f %s, itae %.4g, ise %.4g",
                          when, gain[0], gain[1], dims > 2 ? gain[2] : 0.0, f->rise,
-                         100.0 * f->overshoot, f->settle, f->sserr, unit, f->itae, f->ise);
+                         100.0 * f->overshoot, settle, f->sserr, unit, f->itae, f->ise);
 }
 
 static int parse_tune(fb_call *c, tune_state *st, bool *apply, fb_error *err)
@@ -176,6 +179,19 @@ static int parse_tune(fb_call *c, tune_state *st, bool *apply, fb_error *err)
     return 0;
 }
 
+/* The reruns override the gains after the settings: the law must be among them, not started
+ * during the run. */
+static bool law_in_settings(const fb_session *s)
+{
+    for (int i = 0; i < s->settings.count; i++) {
+        const char *t = s->settings.lines[i].text;
+        if (t && strncmp(t, "control ", 8) == 0 &&
+            (strncmp(t + 8, "q", 1) == 0 || strncmp(t + 8, "defl", 4) == 0))
+            return true;
+    }
+    return false;
+}
+
 int cmd_tune(fb_session *s, fb_call *c, fb_error *err)
 {
     tune_state st;
@@ -188,6 +204,10 @@ int cmd_tune(fb_session *s, fb_call *c, fb_error *err)
     const fb_controller *ctl = sim_control(s->sim);
     if (!ctl->on)
         return fb_fail(err, "tune control: no control law is running (`control q1 pid ..`)");
+    if (!law_in_settings(s))
+        return fb_fail(err, "tune control: the law was switched on during the run; tuning reruns "
+                            "the scene with the law from the start: `reset` (it keeps the law), "
+                            "then tune");
     double unit = ctl->law.measure == FB_CONTROL_DEFL ? 1e-3 : M_PI / 180.0;
     const char *unit_name = ctl->law.measure == FB_CONTROL_DEFL ? "mm" : "deg";
     double before[3] = {ctl->law.kp * unit, ctl->law.ki * unit, ctl->law.kd * unit};
