@@ -48,4 +48,14 @@ check "a bare stiffness is read in N m/deg, the unit shown" \
     '"$bin" --headless -c "set k1 1.714e-4; get k1; set k2 0.01Nm/rad; get k2" >out 2>err && grep -q "^k1 = 0.0001714 N m/deg" out && grep -q "^k2 = 0.000174533 N m/deg" out'
 check "help set gives stiffness ranges in N m/deg" \
     '"$bin" --headless -c "help k1" >out 2>err && grep -q "valid 1e-11 .. 2 N m/deg" out'
+# Help that teaches: usage, each argument with its unit and range, an example; keys, units.
+check "help CMD gives the usage, the arguments with units and ranges, an example" \
+    '"$bin" --headless -c "help thickness" >out 2>err && grep -q "^usage: thickness \[JOINT\] VALUE" out && grep -q "VALUE  a length, mm by default, 0.05 .. 5 mm" out && grep -q "^example: thickness 0.6mm" out'
+check "every command has its help entry with an example" \
+    '"$bin" --headless -c "help" >out 2>err && names=$(sed -n "s/^  \([a-z!]*\) .*/\1/p" out) && [ "$(echo "$names" | wc -l)" -gt 25 ] && [ -z "$(for c in $names; do "$bin" --headless -c "help $c" 2>/dev/null | grep -q "^example: " || echo "$c"; done)" ]'
+check "help summary says what t90 and peak mean" \
+    '"$bin" --headless -c "help summary" >out 2>err && grep -q "t90 .*90 % of its peak" out && grep -q "peak .*largest value" out'
+check "help keys lists the workbench keys" '"$bin" --headless -c "help keys" >out 2>err && grep -q "R .*replay" out && grep -q "F10" out'
+check "help units gives each kind's unit and the units it takes" \
+    '"$bin" --headless -c "help units" >out 2>err && grep -q "stiffness .*shown in N m/deg .*Nm/rad" out'
 finish

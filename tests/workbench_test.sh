@@ -48,6 +48,12 @@ check "/ finds a line" 'wait_for "^stop_k "'
 T send-keys -t fb Escape
 check "Esc closes the pager" 'for _ in $(seq 30); do screen | grep -q "Esc Enter close" || break; sleep 0.1; done; ! screen | grep -q "Esc Enter close"'
 
+# 15. Help that teaches, paged like the other overlays.
+T send-keys -t fb ':' 'help power' Enter
+check "help CMD in the pager: usage, arguments with units, an example" \
+    'wait_for "^usage: power " && wait_for "VALUE  W/cm, 0 .. 50" && wait_for "^example: power 3.4W/cm" && wait_for "q Esc Enter close"'
+T send-keys -t fb q
+
 # 2. No stale cells: the screen after the pager closes equals a full repaint (Ctrl-L).
 T send-keys -t fb ':' 'info' Enter
 wait_for "q Esc Enter close"

@@ -3,6 +3,7 @@
 #include "cmd_output.h"
 
 #include "fingerbench/commands.h"
+#include "fingerbench/help.h"
 #include "fingerbench/params.h"
 #include "fingerbench/strutil.h"
 #include "quantity.h"
@@ -233,6 +234,56 @@ static void help_param(fb_session *s, const fb_param *p)
     }
 }
 
+/* Usage, what it does, each argument with its unit and range, an example. */
+static void help_command(fb_session *s, const fb_command *cmd)
+{
+    const fb_command_help *h = help_for_command(cmd->name);
+    session_printf(s, "usage: %s", cmd->usage);
+    session_printf(s, "  %s", cmd->summary);
+    if (!h)
+        return;
+    for (const char *line = h->arguments; line && *line;) {
+        const char *nl = strchr(line, '\n');
+        int len = nl ? (int)(nl - line) : (int)strlen(line);
+        session_printf(s, "  %.*s", len, line);
+        line = nl ? nl + 1 : NULL;
+    }
+    session_printf(s, "example: %s", h->example);
+}
+
+/* Every dimension: the unit a bare number is read in (and shown in), and the units taken. */
+static void help_units(fb_session *s)
+{
+    static const char *const NAMES[FB_DIM_COUNT] = {
+        [FB_DIM_LENGTH] = "length",
+        [FB_DIM_ANGLE] = "angle",
+        [FB_DIM_MASS] = "mass",
+        [FB_DIM_INERTIA] = "inertia",
+        [FB_DIM_STIFFNESS] = "stiffness",
+        [FB_DIM_ROT_DAMPING] = "damping",
+        [FB_DIM_ACCEL] = "acceleration",
+        [FB_DIM_MODULUS] = "modulus",
+        [FB_DIM_DENSITY] = "density",
+        [FB_DIM_TIME] = "time",
+        [FB_DIM_FREQ] = "frequency",
+        [FB_DIM_POWER] = "power",
+        [FB_DIM_FORCE] = "force",
+        [FB_DIM_RATIO] = "ratio",
+        [FB_DIM_ANGVEL] = "angular speed",
+        [FB_DIM_TEMP] = "temperature",
+        [FB_DIM_TORQUE] = "torque",
+    };
+    session_printf(s, "units: a bare number is in the unit shown; another unit of the same kind "
+                      "is converted (0.4mm, 0.4 mm, 4e-4m)");
+    for (int d = 1; d < FB_DIM_COUNT; d++) {
+        char list[256];
+        unit_list((fb_dim)d, list, sizeof list);
+        const char *shown = unit_display((fb_dim)d);
+        session_printf(s, "  %-14s shown in %-10s takes %s", NAMES[d] ? NAMES[d] : "",
+                       *shown ? shown : "-", list);
+    }
+}
+
 int cmd_help(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_end(c, 2, err))
@@ -240,16 +291,26 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     int n = 0;
     if (c->words->count == 1) {
         const fb_command *table = commands_table(&n);
-        session_printf(s, "commands (help COMMAND for one, help set for the parameters):");
+        session_printf(s, "commands (help COMMAND for one, help set for the parameters, help keys, "
+                          "help units):");
         for (int i = 0; i < n; i++)
             session_printf(s, "  %-44s %s", table[i].usage, table[i].summary);
         return 0;
     }
     const char *what = c->words->word[1];
+    if (strcmp(what, "keys") == 0) {
+        for (const char *const *line = help_key_lines(); *line; line++)
+            session_printf(s, "%s", *line);
+        return 0;
+    }
+    if (strcmp(what, "units") == 0) {
+        help_units(s);
+        return 0;
+    }
     const fb_command *cmd = commands_find(what);
     const fb_param *p = params_find(what);
     if (cmd) {
-        session_printf(s, "%s\n  %s", cmd->usage, cmd->summary);
+        help_command(s, cmd);
         if (strcmp(cmd->name, "set") == 0) {
             const fb_param *table = params_table(&n);
             for (int i = 0; i < n; i++)
@@ -260,7 +321,8 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         help_param(s, p);
     if (!cmd && !p) {
         c->bad_word = 1;
-        return fb_fail(err, "help: no command or parameter '%s'", what);
+        return fb_fail(err, "help: no command or parameter '%s' (also: help keys, help units)",
+                       what);
     }
     return 0;
 }

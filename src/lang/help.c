@@ -1,6 +1,7 @@
 #include "fingerbench/help.h"
 
 #include <stddef.h>
+#include <string.h>
 
 /* The README's key table says the same. */
 static const char *const KEY_LINES[] = {
@@ -31,4 +32,118 @@ static const char *const KEY_LINES[] = {
 const char *const *help_key_lines(void)
 {
     return KEY_LINES;
+}
+
+/* One entry a command: its arguments (unit and range each) and an example, beside the usage
+ * and summary of the command table. Numbers without a unit are read in the unit shown. */
+static const fb_command_help COMMAND_HELP[] = {
+    {"set",
+     "NAME   a parameter (help set lists them all)\n"
+     "VALUE  a number in the parameter's unit (shown by get NAME), or with another unit\n"
+     "       of the same kind, which is converted; on/off, or a word, for the others",
+     "set damping 2e-3    set k1 1.714e-4 (N m/deg)    set gravity off"},
+    {"get", "NAME  a parameter", "get thickness"},
+    {"material",
+     "NAME    abs, nylon, pla, petg, tpu, or one defined\n"
+     "define  E=MODULUS (GPa, 0 .. 1000) rho=DENSITY (g/cm3): a new material",
+     "material nylon    material define soft E=0.05GPa rho=1.1"},
+    {"thickness",
+     "JOINT  1, 2 or 3 (optional: all three)\n"
+     "VALUE  a length, mm by default, 0.05 .. 5 mm",
+     "thickness 0.6mm    thickness 2 0.8"},
+    {"stiffness",
+     "JOINT  1, 2 or 3 (optional: all three)\n"
+     "paper: E t^4/(12 x 20 mm) in N m/deg; geometry: from the spiral (Eq. 2, 5);\n"
+     "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2",
+     "stiffness geometry    stiffness 1 2e-4"},
+    {"model", "full: the whole Euler-Lagrange model; paper: its diagonal inertia, no Coriolis",
+     "model paper"},
+    {"preset", "default: Table 2 finger with stops; paper: no joint limits; physical: I = m l^2/12",
+     "preset physical"},
+    {"power",
+     "VALUE  W/cm, 0 .. 50 (off = 0)\n"
+     "pwm L period T duty D   L W/cm, T s, D 0 .. 1 (or %)\n"
+     "sine O A F              offset and amplitude W/cm, F Hz\n"
+     "ramp A B over T         from A to B W/cm in T s\n"
+     "steps T V ..            V W/cm from time T s on\n"
+     "file PATH               two columns, t s and W/cm, interpolated",
+     "power 3.4W/cm    power pwm 4 period 2s duty 50%    power ramp 0 4 over 10s"},
+    {"force", "the forms of power, in N (0 .. 50): the force straight on the tendon",
+     "force 2N    force sine 2 1 0.2Hz"},
+    {"control",
+     "q1|q2|q3|defl  what is held; kp ki kd  gains (W/cm per deg, per deg s, deg/s)\n"
+     "rate R Hz, delay D s, noise N (deg), seed S, pmax P W/cm (default 10)\n"
+     "target V deg (or mm for defl), or steps / ramp as for power",
+     "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
+    {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
+     "tune control for itae run 60s apply"},
+    {"initial", "q1 q2 q3  angles, deg, -180 .. 180; w1 w2 w3  speeds, deg/s (unnamed ones 0)",
+     "initial q1 30deg q2 10deg"},
+    {"run", "DURATION  s (or ms, min), up to 1e5 s in one go; to TIME  until model time TIME",
+     "run 45s    run to 60s"},
+    {"at", "TIME  model time, s (+DURATION: from now); COMMAND  any command but run, at, include",
+     "at 20s power off    at +5s thickness 0.6mm"},
+    {"reset", "no arguments: the rest state at t = 0, the settings kept, the schedule cleared",
+     "reset"},
+    {"expect",
+     "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, or a number\n"
+     "      parameter (k1); OP  < <= > >= ==; VALUE in WHAT's unit or $NAME;\n"
+     "tol T (same unit) or P% (== needs one)",
+     "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s"},
+    {"keep", "NAME  a word; WHAT  as in expect", "keep abs peak q1    expect peak q1 > $abs"},
+    {"summary",
+     "clear: restart the summary from now\n"
+     "peak   the largest value of each angle and speed over the run; min the smallest\n"
+     "t90    the first time an angle reached 90 % of its peak (its rise time)\n"
+     "final  the value now; peak defl: the fingertip's largest distance from rest",
+     "summary    summary clear"},
+    {"info", "no arguments: every setting with its unit and where it comes from", "info"},
+    {"csv", "PATH  a new file (csv! replaces one); - standard output (headless); off stops",
+     "csv trace.csv    csv off"},
+    {"csv!", "PATH  a file, replaced if it exists", "csv! trace.csv"},
+    {"load", "PATH  a scene file; it starts from the built-in defaults at t = 0",
+     "load scenes/fig7.scene"},
+    {"restore",
+     "N     the autosave numbered N in restore list (default: the latest)\n"
+     "list  the autosaves left by earlier sessions, with their times",
+     "restore list    restore 2"},
+    {"include", "PATH  a scene file, relative to the scene that includes it",
+     "include paper_case.inc"},
+    {"save", "PATH  a new file (save! replaces one): a scene that replays this run exactly",
+     "save mine.scene"},
+    {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
+    {"export", "JOINT  1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)",
+     "export spring 1 joint1.stl"},
+    {"sweep",
+     "NAME  a number parameter (or power, force); FROM TO step S in its unit;\n"
+     "material a,b  each case for each material; run T s (default: the planned run)",
+     "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s"},
+    {"solve",
+     "NAME  a number parameter (or power, force); WHAT  as in expect;\n"
+     "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",
+     "solve power for peak q1 = 20deg in 1 10 run 45s"},
+    {"fit", "NAME,..  number parameters to fit (muscle: the TF1/TF2 coefficients); FILE.csv\n"
+            "         a measured trace with t_s and the columns; columns q1,q2,q3 to compare;\n"
+            "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
+     "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
+    {"theme", "dark, light (nothing drawn in white) or mono; none: show the one in use",
+     "theme light"},
+    {"window", "DURATION  s of model time shown, following the newest; all: the whole run;\n"
+               "follow: back to following with the span kept",
+     "window 60s    window all"},
+    {"pin", "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm);\n"
+            "up to four traces are kept, each in its own style",
+     "pin    pin stiff"},
+    {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
+    {"echo", "TEXT  any words", "echo fig. 7 starts here"},
+    {"help", "COMMAND or PARAMETER, or keys (the workbench's), units, summary",
+     "help power    help keys    help units"},
+};
+
+const fb_command_help *help_for_command(const char *name)
+{
+    for (size_t i = 0; i < sizeof COMMAND_HELP / sizeof COMMAND_HELP[0]; i++)
+        if (strcmp(COMMAND_HELP[i].name, name) == 0)
+            return &COMMAND_HELP[i];
+    return NULL;
 }
