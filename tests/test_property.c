@@ -1,10 +1,12 @@
-/* Random but valid parameter sets (within the parameter table's ranges, both presets, both
- * steppers), a few model seconds each: every sample is finite, the energy balance holds
+/* Random but valid parameter sets (within the parameter table's ranges, both presets, rkf45,
+ * msbdf and rodas4), a few model seconds each: every sample is finite, the energy balance holds
  * (energy gained <= work done by the tendon), and a case too stiff for its stepper ends in a
  * clear message, never a hang or a crash. */
 #include "helpers.h"
 
 #include "fingerbench/params.h"
+
+#include "random_cases.h"
 
 #include <math.h>
 #include <string.h>
@@ -32,36 +34,6 @@ static void check_sample(const fb_sample *s, void *user)
         c->last_q[i] = q;
     }
     c->samples++;
-}
-
-/* A small deterministic generator, so a failure can be replayed from its case number. */
-static double uniform(unsigned long long *state)
-{
-    *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return (double)(*state >> 11) / 9007199254740992.0;
-}
-
-static double log_between(unsigned long long *rng, double lo, double hi)
-{
-    return exp(log(lo) + uniform(rng) * (log(hi) - log(lo)));
-}
-
-static void random_config(fb_config *cfg, unsigned long long *rng, int k)
-{
-    config_defaults(cfg);
-    config_apply_preset(cfg, k % 3 == 0 ? FB_PRESET_PHYSICAL : FB_PRESET_PAPER);
-    cfg->stepper = k % 2 ? FB_STEPPER_RKF45 : FB_STEPPER_MSBDF;
-    for (int i = 0; i < 3; i++) {
-        cfg->thickness_m[i] = log_between(rng, 0.1e-3, 2e-3);
-        cfg->mass_kg[i] = log_between(rng, 1e-4, 5e-3);
-        cfg->length_m[i] = log_between(rng, 5e-3, 40e-3);
-        if (!cfg->inertia_from_links)
-            cfg->inertia_kgm2[i] = log_between(rng, 1e-8, 1e-5);
-    }
-    cfg->damping = log_between(rng, 1e-5, 1e-2);
-    cfg->phi0_rad = (uniform(rng) - 0.5) * 2.0 * M_PI;
-    cfg->variant = uniform(rng) < 0.5 ? FB_VARIANT_FULL : FB_VARIANT_PAPER;
-    cfg->limits_on = uniform(rng) < 0.5;
 }
 
 static void random_parameter_sets_stay_finite_and_balanced(void **state)

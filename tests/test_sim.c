@@ -175,7 +175,7 @@ static void live_change_keeps_state(void **state)
      * step's interpolant, the one after it the step taken again to exactly 10 s. */
     for (int i = 0; i < 3; i++)
         assert_near(after.q_deg[i], before.q_deg[i], 1e-6);
-    assert_near(after.force, before.force, 1e-9);
+    assert_near(after.force, before.force, 1e-7);
     assert_int_equal(sim_advance_to(sim, 40.0, &err), 0);
     sim_sample_now(sim, &after);
     assert_true(after.q_deg[0] < before.q_deg[0]); /* stiffer now */

@@ -19,6 +19,7 @@ typedef struct fb_finger {
     double damping;
     double length[3];
     double phi0;
+    double rest_tip[2]; /* the fingertip of the straight finger, q = 0 */
     bool limits_on;
     double q_min[3], q_max[3];
     double stop_stiffness, stop_damping;

@@ -33,10 +33,18 @@ static void on_sample(const fb_sample *sample, void *user)
         s->observer(sample, s->observer_user);
 }
 
+/* Samples go through the session only when something reads their columns; otherwise the
+ * sim computes just what the summary needs. */
+static void update_sink(fb_session *s)
+{
+    sim_set_sink(s->sim, s->csv || s->observer ? on_sample : NULL, s);
+}
+
 void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user)
 {
     s->observer = observer;
     s->observer_user = user;
+    update_sink(s);
 }
 
 fb_session *session_create(fb_error *err)
@@ -54,7 +62,7 @@ fb_session *session_create(fb_error *err)
         free(s);
         return NULL;
     }
-    sim_set_sink(s->sim, on_sample, s);
+    update_sink(s);
     s->base_dir = ".";
     return s;
 }
@@ -547,6 +555,7 @@ int session_finish(fb_session *s, fb_error *err)
     sim_flush(s->sim);
     fb_csv *csv = s->csv;
     s->csv = NULL;
+    update_sink(s);
     return csv_close(csv, err);
 }
 
@@ -561,11 +570,11 @@ int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *
     fb_csv *old = s->csv;
     s->csv = NULL;
     int closed = csv_close(old, &close_err);
-    if (path) {
+    if (path)
         s->csv = csv_open(path, replace, err);
-        if (!s->csv)
-            return -1;
-    }
+    update_sink(s);
+    if (path && !s->csv)
+        return -1;
     if (closed) {
         *err = close_err;
         return -1;

@@ -68,9 +68,11 @@ void config_defaults(fb_config *cfg)
     cfg->phi0_rad = 0.0;
     cfg->variant = FB_VARIANT_FULL;
     cfg->muscle = muscle_coeffs_paper();
-    cfg->stepper = FB_STEPPER_RKF45;
-    cfg->rtol = 1e-8;
-    cfg->atol = 1e-10;
+    /* Measured by bench_accuracy: within 2.1e-6 deg of rk8pd at rtol 1e-12 over the shipped
+     * scenes, the benchmark sweep and the property test's random sets. */
+    cfg->stepper = FB_STEPPER_RODAS4;
+    cfg->rtol = 1e-7;
+    cfg->atol = 1e-8;
     cfg->sample_hz = 100.0;
     cfg->fixed_step_s = 0.0;
     cfg->max_steps_per_s = 2e5;

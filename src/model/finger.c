@@ -38,6 +38,9 @@ int finger_build(const fb_config *cfg, fb_finger *f, fb_error *err)
     f->damping = cfg->damping;
     memcpy(f->length, l, sizeof f->length);
     f->phi0 = cfg->phi0_rad;
+    double reach = l[0] + l[1] + l[2];
+    f->rest_tip[0] = reach * cos(f->phi0);
+    f->rest_tip[1] = reach * sin(f->phi0);
     f->limits_on = cfg->limits_on;
     memcpy(f->q_min, cfg->q_min_rad, sizeof f->q_min);
     memcpy(f->q_max, cfg->q_max_rad, sizeof f->q_max);
@@ -90,23 +93,23 @@ static void inertia_from(const fb_finger *f, const trig *t, double d[3][3])
 }
 
 /* The parts of D that vary, as the sine factors of its derivatives: with sb = b sin q2,
- * sa = a sin(q2 + q3) and sc = c sin q3, p = -dD/dq2 and r = -dD/dq3 (dD/dq1 = 0). */
+ * sa = a sin(q2 + q3) and sc = c sin q3, p = -dD/dq2 and r = -dD/dq3 (dD/dq1 = 0). Both are
+ * symmetric and sparse: p is zero outside its first row and column, r at [2][2]. */
 typedef struct dd_terms {
-    double p[3][3], r[3][3];
+    double p00, p01, p02;
+    double r00, r01, r02, r11, r12;
 } dd_terms;
 
 static dd_terms dd_terms_of(double sb, double sa, double sc)
 {
-    dd_terms m = {{{0}}, {{0}}};
-    m.p[0][0] = 2.0 * (sb + sa);
-    m.p[0][1] = m.p[1][0] = sb + sa;
-    m.p[0][2] = m.p[2][0] = sa;
-    m.r[0][0] = 2.0 * (sc + sa);
-    m.r[0][1] = m.r[1][0] = 2.0 * sc + sa;
-    m.r[0][2] = m.r[2][0] = sa + sc;
-    m.r[1][1] = 2.0 * sc;
-    m.r[1][2] = m.r[2][1] = sc;
-    return m;
+    return (dd_terms){.p00 = 2.0 * (sb + sa),
+                      .p01 = sb + sa,
+                      .p02 = sa,
+                      .r00 = 2.0 * (sc + sa),
+                      .r01 = 2.0 * sc + sa,
+                      .r02 = sa + sc,
+                      .r11 = 2.0 * sc,
+                      .r12 = sc};
 }
 
 static dd_terms dd_sines(const fb_finger *f, const trig *t)
@@ -114,11 +117,18 @@ static dd_terms dd_sines(const fb_finger *f, const trig *t)
     return dd_terms_of(f->coef_c2 * t->s2, f->coef_c23 * t->s23, f->coef_c3 * t->s3);
 }
 
-/* m is a 3x3 matrix by rows. */
-static void mat3_vec(const double *m, const double v[3], double out[3])
+static void p_times(const dd_terms *m, const double v[3], double out[3])
 {
-    for (int i = 0; i < 3; i++)
-        out[i] = m[3 * i] * v[0] + m[3 * i + 1] * v[1] + m[3 * i + 2] * v[2];
+    out[0] = m->p00 * v[0] + m->p01 * v[1] + m->p02 * v[2];
+    out[1] = m->p01 * v[0];
+    out[2] = m->p02 * v[0];
+}
+
+static void r_times(const dd_terms *m, const double v[3], double out[3])
+{
+    out[0] = m->r00 * v[0] + m->r01 * v[1] + m->r02 * v[2];
+    out[1] = m->r01 * v[0] + m->r11 * v[1] + m->r12 * v[2];
+    out[2] = m->r02 * v[0] + m->r12 * v[1];
 }
 
 static double dot3(const double a[3], const double b[3])
@@ -132,8 +142,8 @@ static double dot3(const double a[3], const double b[3])
 static void coriolis_with(const dd_terms *m, const double w[3], double h[3])
 {
     double pw[3], rw[3];
-    mat3_vec(&m->p[0][0], w, pw);
-    mat3_vec(&m->r[0][0], w, rw);
+    p_times(m, w, pw);
+    r_times(m, w, rw);
     for (int i = 0; i < 3; i++)
         h[i] = -(w[1] * pw[i] + w[2] * rw[i]);
     h[1] += 0.5 * dot3(w, pw);
@@ -143,12 +153,15 @@ static void coriolis_with(const dd_terms *m, const double w[3], double h[3])
 /* dh/dw of the above, entry [i][k] = dh_i / dw_k. */
 static void coriolis_by_w(const dd_terms *m, const double w[3], double out[3][3])
 {
+    const double p[3][3] = {{m->p00, m->p01, m->p02}, {m->p01, 0, 0}, {m->p02, 0, 0}};
+    const double r[3][3] = {
+        {m->r00, m->r01, m->r02}, {m->r01, m->r11, m->r12}, {m->r02, m->r12, 0}};
     double pw[3], rw[3];
-    mat3_vec(&m->p[0][0], w, pw);
-    mat3_vec(&m->r[0][0], w, rw);
+    p_times(m, w, pw);
+    r_times(m, w, rw);
     for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++)
-            out[i][k] = -(w[1] * m->p[i][k] + w[2] * m->r[i][k]);
+            out[i][k] = -(w[1] * p[i][k] + w[2] * r[i][k]);
     for (int i = 0; i < 3; i++) {
         out[i][1] -= pw[i];
         out[i][2] -= rw[i];
@@ -318,12 +331,7 @@ static void inertial_partials(const fb_finger *f, const trig *t, const double qd
     dd_terms m = dd_sines(f, t);
     if (f->paper_variant) {
         /* Only the diagonal of D is kept, and no Coriolis terms. */
-        dd_terms diag = {{{0}}, {{0}}};
-        for (int i = 0; i < 3; i++) {
-            diag.p[i][i] = m.p[i][i];
-            diag.r[i][i] = m.r[i][i];
-        }
-        m = diag;
+        m.p01 = m.p02 = m.r01 = m.r02 = m.r12 = 0.0;
     } else {
         dd_terms by_q2 = dd_terms_of(f->coef_c2 * t->c2, f->coef_c23 * t->c23, 0.0);
         dd_terms by_q3 = dd_terms_of(0.0, f->coef_c23 * t->c23, f->coef_c3 * t->c3);
@@ -339,8 +347,8 @@ static void inertial_partials(const fb_finger *f, const trig *t, const double qd
         }
     }
     double pa[3], ra[3]; /* -dD/dq2 qdd and -dD/dq3 qdd */
-    mat3_vec(&m.p[0][0], qdd, pa);
-    mat3_vec(&m.r[0][0], qdd, ra);
+    p_times(&m, qdd, pa);
+    r_times(&m, qdd, ra);
     for (int i = 0; i < 3; i++) {
         by_q[i][1] += pa[i];
         by_q[i][2] += ra[i];
@@ -407,8 +415,8 @@ void finger_positions(const fb_finger *f, const double q[3], double xy[4][2])
 
 double finger_tip_deflection(const fb_finger *f, const double tip[2])
 {
-    double reach = f->length[0] + f->length[1] + f->length[2];
-    return hypot(tip[0] - reach * cos(f->phi0), tip[1] - reach * sin(f->phi0));
+    double dx = tip[0] - f->rest_tip[0], dy = tip[1] - f->rest_tip[1];
+    return sqrt(dx * dx + dy * dy); /* lengths of a finger: no overflow for hypot to guard */
 }
 
 void finger_tendon_torques(const fb_finger *f, double tendon_force, double tau[3])

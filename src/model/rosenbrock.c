@@ -15,6 +15,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -131,6 +132,13 @@ static int solve(ros_state *s, double b[])
     return gsl_linalg_LU_svx(s->w, s->perm, &v.vector);
 }
 
+/* v += c u, the one vector operation of a step (loops the compiler vectorises). */
+static void add_scaled(size_t n, double *v, double c, const double *u)
+{
+    for (size_t m = 0; m < n; m++)
+        v[m] += c * u[m];
+}
+
 /* Stage i's right-hand side f(arg) + d_i h df/dt + sum_j (C_ij / h) k_j, solved in place. */
 static int stage(ros_state *s, int i, double t, double h, const double y[], const double *f0,
                  const gsl_odeiv2_system *sys)
@@ -140,23 +148,33 @@ static int stage(ros_state *s, int i, double t, double h, const double y[], cons
     if (i == 0) {
         memcpy(b, f0, n * sizeof(double));
     } else {
-        for (size_t m = 0; m < n; m++) {
-            double a = y[m];
-            for (int j = 0; j < i; j++)
-                a += A[i][j] * s->k[j][m];
-            s->arg[m] = a;
-        }
+        memcpy(s->arg, y, n * sizeof(double));
+        for (int j = 0; j < i; j++)
+            add_scaled(n, s->arg, A[i][j], s->k[j]);
         int status = GSL_ODEIV_FN_EVAL(sys, t + C_NODE[i] * h, s->arg, b);
         if (status != GSL_SUCCESS)
             return status;
     }
-    for (size_t m = 0; m < n; m++) {
-        double v = b[m] + D_TIME[i] * h * s->dfdt[m];
-        for (int j = 0; j < i; j++)
-            v += C[i][j] / h * s->k[j][m];
-        b[m] = v;
-    }
+    if (D_TIME[i] != 0.0)
+        add_scaled(n, b, D_TIME[i] * h, s->dfdt);
+    for (int j = 0; j < i; j++)
+        add_scaled(n, b, C[i][j] / h, s->k[j]);
     return solve(s, b);
+}
+
+/* The dense output has an error of its own, which k_6 does not see and which grows faster
+ * with h than the step's. The cubic Hermite interpolant on the step's ends and slopes is a
+ * second order-3 interpolant, so the two differ at the midpoint by about the error of either:
+ * where that exceeds k_6 it becomes the estimate, and the control keeps the samples taken
+ * inside a step as accurate as the step's end. */
+static void interpolation_error(const ros_state *s, double h, const double *f0, const double *f1,
+                                double yerr[])
+{
+    for (size_t m = 0; m < s->dim; m++) {
+        double diff = 0.25 * s->e1[m] + 0.125 * s->e2[m] - 0.125 * h * (f0[m] - f1[m]);
+        if (fabs(diff) > fabs(yerr[m]))
+            yerr[m] = diff;
+    }
 }
 
 static int ros_apply(void *vstate, size_t dim, double t, double h, double y[], double yerr[],
@@ -176,20 +194,21 @@ static int ros_apply(void *vstate, size_t dim, double t, double h, double y[], d
         if ((status = stage(s, i, t, h, y, f0, sys)) != GSL_SUCCESS)
             return status;
     /* Stage 6's argument is y0 + sum a_6j k_j, the embedded solution; y1 adds k_6. */
-    for (size_t m = 0; m < dim; m++) {
-        double e1 = 0.0, e2 = 0.0;
-        for (int j = 0; j < STAGES - 1; j++) {
-            e1 += DENSE[0][j] * s->k[j][m];
-            e2 += DENSE[1][j] * s->k[j][m];
-        }
-        s->e1[m] = e1;
-        s->e2[m] = e2;
-        s->y0[m] = y[m];
-        s->y1[m] = s->arg[m] + s->k[STAGES - 1][m];
-        yerr[m] = s->k[STAGES - 1][m];
+    memset(s->e1, 0, dim * sizeof(double));
+    memset(s->e2, 0, dim * sizeof(double));
+    for (int j = 0; j < STAGES - 1; j++) {
+        add_scaled(dim, s->e1, DENSE[0][j], s->k[j]);
+        add_scaled(dim, s->e2, DENSE[1][j], s->k[j]);
     }
-    if (dydt_out && (status = GSL_ODEIV_FN_EVAL(sys, t + h, s->y1, dydt_out)) != GSL_SUCCESS)
-        return status;
+    memcpy(s->y0, y, dim * sizeof(double));
+    memcpy(s->y1, s->arg, dim * sizeof(double));
+    add_scaled(dim, s->y1, 1.0, s->k[STAGES - 1]);
+    memcpy(yerr, s->k[STAGES - 1], dim * sizeof(double));
+    if (dydt_out) {
+        if ((status = GSL_ODEIV_FN_EVAL(sys, t + h, s->y1, dydt_out)) != GSL_SUCCESS)
+            return status;
+        interpolation_error(s, h, f0, dydt_out, yerr);
+    }
     memcpy(y, s->y1, dim * sizeof(double));
     s->t0 = t;
     s->h = h;

@@ -53,6 +53,8 @@ struct fb_sim {
     fb_stop_times stop_times;
     void *stop_user;
     fb_summary summary;
+    int final_due; /* the summary's final sample still lacks the columns below */
+    double final_t, final_y[NSTATE];
     fb_sim_stats stats;
     fb_sample_sink sink;
     void *sink_user;
@@ -407,6 +409,7 @@ void sim_reset(fb_sim *sim)
     sim->next_sample = 0;
     sim->h = 1e-4;
     summary_free(&sim->summary);
+    sim->final_due = 0;
     memset(&sim->stats, 0, sizeof sim->stats);
     control_reset(&sim->control);
     sim->control_t = sim->power_before = 0.0;
@@ -417,6 +420,7 @@ void sim_reset(fb_sim *sim)
 void sim_clear_summary(fb_sim *sim)
 {
     summary_free(&sim->summary);
+    sim->final_due = 0;
 }
 
 int sim_set_joints(fb_sim *sim, const double q[3], const double qd[3], fb_error *err)
@@ -631,11 +635,11 @@ static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_e
     if (cancel_raised(sim->cancel))
         return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
     if (sim->stats.steps > budget)
-        return fb_fail(
-            err,
-            "at t = %.6g s the %s stepper needed more than %lu steps: the system "
-            "is too stiff for it (try `set stepper msbdf` or `rodas4`, or a smaller step)",
-            sim->t_int, config_stepper_name(sim->cfg.stepper), budget);
+        return fb_fail(err,
+                       "at t = %.6g s the %s stepper needed more than %lu steps: the system "
+                       "is too stiff for it (try `set stepper msbdf`%s, or a smaller step)",
+                       sim->t_int, config_stepper_name(sim->cfg.stepper), budget,
+                       sim->dense ? "" : " or `rodas4`");
     sim->step_t0 = t0;
     memcpy(sim->step_y0, y0, sizeof y0);
     fb_regime next = regime_of(sim, sim->t_int, sim->y_int);
@@ -663,6 +667,55 @@ static void move_present(fb_sim *sim, double t)
     sim->t = t;
 }
 
+/* The columns the summary folds (time, angles, velocities, positions, deflection). */
+static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sample *s)
+{
+    double xy[4][2];
+    finger_positions(&sim->dyn.finger, y + 3, xy);
+    s->t = t;
+    for (int i = 0; i < 3; i++) {
+        s->q_deg[i] = y[3 + i] * DEG;
+        s->w_degs[i] = y[6 + i] * DEG;
+    }
+    for (int j = 0; j < 4; j++) {
+        s->joint_mm[j][0] = xy[j][0] * 1e3;
+        s->joint_mm[j][1] = xy[j][1] * 1e3;
+    }
+    s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
+}
+
+static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)
+{
+    fb_piece piece = schedule_piece_at(&sim->input, t);
+    memset(s, 0, sizeof *s);
+    sample_motion(sim, t, y, s);
+    if (sim->mode == FB_INPUT_POWER) {
+        s->power = piece_value(&piece, t);
+        if (sim->control.on)
+            s->power = t >= sim->control_t ? sim->control.power : sim->power_before;
+        s->temp = muscle_temperature(&sim->dyn.muscle, y);
+    }
+    s->force = input_force(sim, &piece, t, y);
+    s->tendon = fmax(s->force, 0.0);
+    finger_tendon_torques(&sim->dyn.finger, s->tendon, s->tau);
+    fb_stop_state stops = finger_stop_state(&sim->dyn.finger, y + 3);
+    for (int i = 0; i < 3; i++)
+        s->on_stop[i] = stops.side[i];
+    if (sim->control.on) {
+        double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
+        s->control_on = 1;
+        s->control_measure = (int)sim->control.law.measure;
+        s->saturated = t >= sim->control_t ? sim->control.saturated : sim->saturated_before;
+        s->target = control_target(&sim->control, t) * display;
+        s->measured = control_measured(sim, y) * display;
+    }
+}
+
+void sim_sample_now(const fb_sim *sim, fb_sample *s)
+{
+    sample_at(sim, sim->t, sim->y, s);
+}
+
 static double grid_time(const fb_sim *sim, long k)
 {
     return (double)k / sim->cfg.sample_hz;
@@ -675,13 +728,30 @@ static double snap_to_grid(const fb_sim *sim, double t)
     return fabs(t - tg) < GRID_SNAP_S ? tg : t;
 }
 
+/* With no sink, a sample is only what the summary folds; the summary's final sample, which
+ * can be asked for any column, is made whole when the caller gets control back. */
 static void emit(fb_sim *sim)
 {
     fb_sample s;
-    sim_sample_now(sim, &s);
-    summary_add(&sim->summary, &s);
-    if (sim->sink)
+    if (sim->sink) {
+        sim_sample_now(sim, &s);
+        summary_add(&sim->summary, &s);
         sim->sink(&s, sim->sink_user);
+        return;
+    }
+    memset(&s, 0, sizeof s);
+    sample_motion(sim, sim->t, sim->y, &s);
+    summary_add(&sim->summary, &s);
+    sim->final_due = 1;
+    sim->final_t = sim->t;
+    memcpy(sim->final_y, sim->y, sizeof sim->y);
+}
+
+static void complete_final(fb_sim *sim)
+{
+    if (sim->final_due && sim->summary.count > 0)
+        sample_at(sim, sim->final_t, sim->final_y, &sim->summary.final);
+    sim->final_due = 0;
 }
 
 static void emit_due(fb_sim *sim)
@@ -701,26 +771,30 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
     t_end = snap_to_grid(sim, t_end);
     double allowed = fmax(MIN_STEP_BUDGET, sim->cfg.max_steps_per_s * (t_end - sim->t));
     unsigned long budget = sim->stats.steps + (unsigned long)allowed;
-    while (sim->t < t_end) {
+    int rc = 0;
+    while (sim->t < t_end && !rc) {
         emit_due(sim);
         /* The present stops at the controller's times too, and the controller runs only
          * there, where the integrator is: its update never sees a state that a change at an
          * earlier present would undo. */
         double target = fmin(fmin(t_end, grid_time(sim, sim->next_sample)),
                              control_next_time(&sim->control));
-        while (sim->t_int < target)
-            if (integrator_step(sim, sim->dense ? INFINITY : target, budget, err))
-                return -1;
+        while (sim->t_int < target && !rc)
+            rc = integrator_step(sim, sim->dense ? INFINITY : target, budget, err);
+        if (rc)
+            break;
         move_present(sim, target);
         if (sim->t == sim->t_int)
             run_controller_if_due(sim);
     }
-    return 0;
+    complete_final(sim);
+    return rc;
 }
 
 void sim_flush(fb_sim *sim)
 {
     emit_due(sim);
+    complete_final(sim);
 }
 
 bool sim_sample_due(const fb_sim *sim)
@@ -731,44 +805,6 @@ bool sim_sample_due(const fb_sim *sim)
 double sim_time(const fb_sim *sim)
 {
     return sim->t;
-}
-
-void sim_sample_now(const fb_sim *sim, fb_sample *s)
-{
-    const double *y = sim->y;
-    fb_piece piece = schedule_piece_at(&sim->input, sim->t);
-    memset(s, 0, sizeof *s);
-    s->t = sim->t;
-    if (sim->mode == FB_INPUT_POWER) {
-        s->power = piece_value(&piece, sim->t);
-        if (sim->control.on)
-            s->power = sim->t >= sim->control_t ? sim->control.power : sim->power_before;
-        s->temp = muscle_temperature(&sim->dyn.muscle, y);
-    }
-    s->force = input_force(sim, &piece, sim->t, y);
-    s->tendon = fmax(s->force, 0.0);
-    finger_tendon_torques(&sim->dyn.finger, s->tendon, s->tau);
-    double xy[4][2];
-    finger_positions(&sim->dyn.finger, y + 3, xy);
-    fb_stop_state stops = finger_stop_state(&sim->dyn.finger, y + 3);
-    for (int i = 0; i < 3; i++) {
-        s->q_deg[i] = y[3 + i] * DEG;
-        s->w_degs[i] = y[6 + i] * DEG;
-        s->on_stop[i] = stops.side[i];
-    }
-    for (int j = 0; j < 4; j++) {
-        s->joint_mm[j][0] = xy[j][0] * 1e3;
-        s->joint_mm[j][1] = xy[j][1] * 1e3;
-    }
-    s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
-    if (sim->control.on) {
-        double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
-        s->control_on = 1;
-        s->control_measure = (int)sim->control.law.measure;
-        s->saturated = sim->t >= sim->control_t ? sim->control.saturated : sim->saturated_before;
-        s->target = control_target(&sim->control, sim->t) * display;
-        s->measured = control_measured(sim, y) * display;
-    }
 }
 
 double sim_energy(const fb_sim *sim)

@@ -1,7 +1,9 @@
-/* bench_model: the default scene's 45 s run (Table 2, ABS 0.4 mm, 3.4 W/cm for 20 s, full model,
- * rtol 1e-8) in-process, repeated: median wall time per run and its spread, RHS evaluations,
- * steps, model seconds per wall second; summaries only, then with the 100 Hz CSV to a file and
- * to /dev/null; then each stepper. Usage: bench_model [REPEATS] */
+/* bench_model: the default scene's 45 s run (Table 2, ABS 0.4 mm, 3.4 W/cm for 20 s, full model)
+ * in-process, repeated: median wall time per run and its spread, RHS evaluations, steps, model
+ * seconds per wall second, for the default solver and for rkf45 at rtol 1e-8 (the scheme before
+ * rodas4, printed as the ratio against it); summaries only, then with the 100 Hz CSV to
+ * /dev/null and to a file; then each stepper at the default tolerances.
+ * Usage: bench_model [REPEATS] */
 #include "fingerbench/csv.h"
 #include "fingerbench/sim.h"
 
@@ -9,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "bench_util.h"
 
@@ -37,7 +40,9 @@ static double one_run(const fb_config *cfg, const char *csv_path, fb_sim_stats *
     return bench_now() - t0;
 }
 
-static void report(const char *label, const fb_config *cfg, const char *csv_path, int repeats)
+/* Prints one row and returns its median; with a baseline, also how many times faster. */
+static double report(const char *label, const fb_config *cfg, const char *csv_path, int repeats,
+                     double baseline)
 {
     double *t = malloc(sizeof(double) * (size_t)repeats);
     fb_sim_stats st = {0};
@@ -45,11 +50,15 @@ static void report(const char *label, const fb_config *cfg, const char *csv_path
         t[i] = one_run(cfg, csv_path, &st);
     bench_sort(t, repeats);
     double median = t[repeats / 2];
-    printf("%-32s median %7.3f ms (min %6.3f, p10 %6.3f, p90 %6.3f)  rhs %6lu  accepted %5lu"
-           " (+%lu rejected)  %6.0f model-s/s\n",
+    printf("%-34s median %7.3f ms (min %6.3f, p10 %6.3f, p90 %6.3f)  rhs %6lu  accepted %5lu"
+           " (+%lu rejected)  %6.0f model-s/s",
            label, median * 1e3, t[0] * 1e3, t[repeats / 10] * 1e3, t[repeats * 9 / 10] * 1e3,
            st.rhs_evals, st.steps - st.rejected, st.rejected, 45.0 / median);
+    if (baseline > 0.0)
+        printf("  x%.1f faster than rkf45", baseline / median);
+    printf("\n");
     free(t);
+    return median;
 }
 
 int main(int argc, char **argv)
@@ -59,13 +68,21 @@ int main(int argc, char **argv)
         repeats = 3;
     fb_config cfg;
     config_defaults(&cfg);
-    printf("default 45 s run, %d repeats each\n", repeats);
-    report("rkf45, summaries only", &cfg, NULL, repeats);
-    report("rkf45, CSV to /dev/null", &cfg, "/dev/null", repeats);
+    fb_config old = cfg;
+    old.stepper = FB_STEPPER_RKF45;
+    old.rtol = 1e-8;
+    old.atol = 1e-10;
+    printf("default 45 s run, %d repeats each; default solver %s, rtol %g, atol %g\n", repeats,
+           config_stepper_name(cfg.stepper), cfg.rtol, cfg.atol);
+    double base = report("rkf45 1e-8, summaries only", &old, NULL, repeats, 0.0);
+    report("default, summaries only", &cfg, NULL, repeats, base);
+    base = report("rkf45 1e-8, CSV to /dev/null", &old, "/dev/null", repeats, 0.0);
+    report("default, CSV to /dev/null", &cfg, "/dev/null", repeats, base);
     char path[] = "/tmp/bench_model_XXXXXX";
     int fd = mkstemp(path);
     if (fd >= 0) {
-        report("rkf45, CSV to a file", &cfg, path, repeats);
+        close(fd);
+        report("default, CSV to a file", &cfg, path, repeats, 0.0);
         remove(path);
     }
     for (int s = 0; s < FB_STEPPER_COUNT; s++) {
@@ -76,7 +93,7 @@ int main(int argc, char **argv)
         char label[64];
         snprintf(label, sizeof label, "%s%s, summaries only", config_stepper_name(c.stepper),
                  c.fixed_step_s > 0 ? " (fixed 1 ms)" : "");
-        report(label, &c, NULL, repeats > 11 ? 11 : repeats);
+        report(label, &c, NULL, repeats > 11 ? 11 : repeats, 0.0);
     }
     return 0;
 }

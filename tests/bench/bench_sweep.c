@@ -1,6 +1,8 @@
 /* bench_sweep: 1001 cases (thickness 0.30 .. 1.20 mm in 0.01 mm steps x 11 materials, 45 s
- * each, summaries only) through the `sweep` command, on 1 .. N threads: wall time, cases per
- * second and the speed-up over one thread. Usage: bench_sweep [REPEATS] */
+ * each, summaries only) through the `sweep` command: under rkf45 at rtol 1e-8 (the scheme
+ * before rodas4) on every core, then under the default solver on 1 .. N threads: wall time,
+ * cases per second, the speed-up over one thread and the ratio against rkf45.
+ * Usage: bench_sweep [REPEATS] */
 #include "fingerbench/session.h"
 
 #include <stdio.h>
@@ -27,6 +29,28 @@ static void run(fb_session *s, const char *line)
     }
 }
 
+/* The sweep `repeats` times on the session's settings: its median and minimum wall time. */
+static double time_sweep(fb_session *s, int repeats, int *lines, double *min)
+{
+    const char *sweep = "sweep thickness 0.30mm 1.20mm step 0.01mm "
+                        "material abs,nylon,pla,petg,tpu,m1,m2,m3,m4,m5,m6 run 45s";
+    double t[16];
+    int n = repeats < 16 ? repeats : 16;
+    for (int r = 0; r < n; r++) {
+        *lines = 0;
+        double t0 = bench_now();
+        run(s, sweep);
+        t[r] = bench_now() - t0;
+        if (*lines != 1002) {
+            fprintf(stderr, "bench_sweep: %d table lines, expected 1002\n", *lines);
+            exit(1);
+        }
+    }
+    bench_sort(t, n);
+    *min = t[0];
+    return t[n / 2];
+}
+
 int main(int argc, char **argv)
 {
     int repeats = argc > 1 ? atoi(argv[1]) : 3;
@@ -36,42 +60,45 @@ int main(int argc, char **argv)
     fb_session *s = session_create(&err);
     int lines = 0;
     session_set_output(s, count_lines, &lines);
-    /* Six more materials beside the five built in, spread over the printable range. */
-    const char *extra[] = {
-        "material define m1 E=0.5GPa rho=1.1g/cm3", "material define m2 E=1.0GPa rho=1.1g/cm3",
-        "material define m3 E=1.3GPa rho=1.1g/cm3", "material define m4 E=2.5GPa rho=1.2g/cm3",
-        "material define m5 E=3.0GPa rho=1.2g/cm3", "material define m6 E=4.0GPa rho=1.3g/cm3"};
-    for (size_t i = 0; i < sizeof extra / sizeof extra[0]; i++)
-        run(s, extra[i]);
+    for (size_t i = 0; i < BENCH_EXTRA_MATERIALS; i++)
+        run(s, bench_extra_materials[i]);
     run(s, "power 3.4W/cm");
     run(s, "at 20s power off");
-    const char *sweep = "sweep thickness 0.30mm 1.20mm step 0.01mm "
-                        "material abs,nylon,pla,petg,tpu,m1,m2,m3,m4,m5,m6 run 45s";
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    double one_thread = 0.0;
+    if (cores < 1)
+        cores = 1;
     printf("sweep of 1001 cases (91 thicknesses x 11 materials, 45 s each), %d repeats\n", repeats);
-    for (long threads = 1; threads <= (cores > 1 ? cores : 1); threads++) {
-        char set[32];
+    /* The scheme before rodas4 first, on every core, for the ratio. */
+    fb_config d;
+    config_defaults(&d);
+    char set[96];
+    snprintf(set, sizeof set, "set threads %ld", cores);
+    run(s, set);
+    run(s, "set stepper rkf45");
+    run(s, "set rtol 1e-8");
+    run(s, "set atol 1e-10");
+    double min, rkf45 = time_sweep(s, repeats, &lines, &min);
+    printf("rkf45 1e-8, %2ld thread%s  median %6.3f s (min %6.3f)  %7.1f cases/s\n", cores,
+           cores > 1 ? "s" : " ", rkf45, min, 1001.0 / rkf45);
+    snprintf(set, sizeof set, "set stepper %s", config_stepper_name(d.stepper));
+    run(s, set);
+    snprintf(set, sizeof set, "set rtol %.17g", d.rtol);
+    run(s, set);
+    snprintf(set, sizeof set, "set atol %.17g", d.atol);
+    run(s, set);
+    double one_thread = 0.0;
+    for (long threads = 1; threads <= cores; threads++) {
         snprintf(set, sizeof set, "set threads %ld", threads);
         run(s, set);
-        double t[16];
-        for (int r = 0; r < repeats && r < 16; r++) {
-            lines = 0;
-            double t0 = bench_now();
-            run(s, sweep);
-            t[r] = bench_now() - t0;
-            if (lines != 1002) {
-                fprintf(stderr, "bench_sweep: %d table lines, expected 1002\n", lines);
-                return 1;
-            }
-        }
-        bench_sort(t, repeats < 16 ? repeats : 16);
-        double median = t[(repeats < 16 ? repeats : 16) / 2];
+        double median = time_sweep(s, repeats, &lines, &min);
         if (threads == 1)
             one_thread = median;
-        printf("%2ld thread%s  median %6.3f s (min %6.3f)  %7.1f cases/s  speed-up x%.2f\n",
-               threads, threads > 1 ? "s" : " ", median, t[0], 1001.0 / median,
-               one_thread / median);
+        printf("%-6s %2ld thread%s  median %6.3f s (min %6.3f)  %7.1f cases/s  speed-up x%.2f",
+               config_stepper_name(d.stepper), threads, threads > 1 ? "s" : " ", median, min,
+               1001.0 / median, one_thread / median);
+        if (threads == cores)
+            printf("  x%.1f faster than rkf45", rkf45 / median);
+        printf("\n");
     }
     session_destroy(s);
     return 0;

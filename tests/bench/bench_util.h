@@ -28,6 +28,14 @@ static inline void bench_sort(double *t, int n)
     qsort(t, (size_t)n, sizeof(double), bench_compare);
 }
 
+/* Six more materials beside the five built in, spread over the printable range: the
+ * benchmark sweep's, which bench_accuracy checks case by case. */
+enum { BENCH_EXTRA_MATERIALS = 6 };
+static const char *const bench_extra_materials[BENCH_EXTRA_MATERIALS] = {
+    "material define m1 E=0.5GPa rho=1.1g/cm3", "material define m2 E=1.0GPa rho=1.1g/cm3",
+    "material define m3 E=1.3GPa rho=1.1g/cm3", "material define m4 E=2.5GPa rho=1.2g/cm3",
+    "material define m5 E=3.0GPa rho=1.2g/cm3", "material define m6 E=4.0GPa rho=1.3g/cm3"};
+
 /* The default scene on a sim that is already created (3.4 W/cm for 20 s, then off, to 45 s,
  * then the last sample); exits with the message on any error, as a benchmark cannot go on. */
 static inline void bench_default_scene(fb_sim *sim, const char *who)
