@@ -12,7 +12,7 @@ model_time() { screen | grep -o ' t [0-9.]* s ' | head -1; }
 
 start 80 24 TERM=xterm-256color
 wait_for "q quit"
-T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm run 400s' Enter
+T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm run 20000s' Enter
 check "the sweep's progress shows on the status line" 'wait_for "sweep: [0-9]+ of 7 cases"'
 a=$(model_time); sleep 0.5; b=$(model_time)
 check "the model keeps running during the sweep ($a, $b)" '[ -n "$a" ] && [ "$a" != "$b" ]'
