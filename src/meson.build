@@ -43,6 +43,7 @@ model_sources = files(
   'lang/shard.c',
   'lang/sweep.c',
   'lang/solve.c',
+  'lang/trace_file.c',
   'lang/trace_check.c',
   'lang/figure_export.c',
   'lang/commands.c',

@@ -322,6 +322,50 @@ static void expect_trace_compares_whole_curves(void **state)
     unlink(path);
 }
 
+static void keep_ghost(void *user, const char *label, fb_trace *trace)
+{
+    fb_trace *kept = user;
+    assert_string_equal(label, "mine");
+    *kept = *trace;
+}
+
+/* `ghost FILE LABEL` reads a trace this program wrote back into its samples, for the front end. */
+static void ghost_reads_a_written_trace_back(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/fb-ghost-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    output out;
+    fb_session *s = new_session(&out);
+    char line[256];
+    snprintf(line, sizeof line, "csv! %s", path);
+    run(s, line);
+    run(s, "force 2N");
+    run(s, "run 2s");
+    fb_sample now;
+    sim_sample_now(session_sim(s), &now);
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_finish(s, &err), 0);
+    fb_trace kept = {0};
+    session_set_ghost_sink(s, keep_ghost, &kept);
+    snprintf(line, sizeof line, "ghost %s mine", path);
+    run(s, line);
+    assert_int_equal(kept.count, 201);
+    const fb_sample *last = &kept.samples[200];
+    assert_near(last->t, 2.0, 1e-12);
+    assert_near(last->q_deg[1], now.q_deg[1], 1e-9);
+    assert_near(last->defl_mm, now.defl_mm, 1e-9);
+    assert_near(last->joint_mm[3][0], now.joint_mm[3][0], 1e-9);
+    trace_free(&kept);
+    snprintf(line, sizeof line, "ghost %s.missing", path);
+    assert_int_equal(session_execute(s, line, &CMD, &err), -1);
+    assert_non_null(strstr(err.msg, "No such file"));
+    session_destroy(s);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -331,6 +375,7 @@ int main(void)
         cmocka_unit_test(shards_cover_every_case_once),
         cmocka_unit_test(merged_shards_equal_the_whole_sweep),
         cmocka_unit_test(expect_trace_compares_whole_curves),
+        cmocka_unit_test(ghost_reads_a_written_trace_back),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # What-if in the workbench, in tmux: a sweep runs in the background with its progress on the
 # status line while the model, the screen and the knobs go on; its table opens in the overlay;
-# Esc cancels one and says so; `solve ... apply` answers and sets the value.
+# Esc cancels one and says so; `solve ... apply` answers and sets the value; `ghost FILE LABEL`
+# pins a stored trace under its label.
 # Prints TAP. Usage: whatif_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,6 +30,10 @@ check "and the workbench goes on" 'alive'
 T send-keys -t fb ':' 'solve thickness for peak q1 = 5deg in 0.3mm 1mm apply' Enter
 check "solve answers on the message line" 'wait_for "solve: thickness = 0.4[0-9]* mm gives peak q1 = 5.0000. deg"'
 check "and apply sets it" 'wait_for "thick 0.4[0-9]/0.4[0-9]/0.4[0-9] mm"'
+"$bin" --headless --quiet --csv "$work/nylon.csv" -c 'material nylon; power 3.4W/cm; run 10s'
+T send-keys -t fb ':' "ghost $work/nylon.csv nylon10" Enter
+check "ghost FILE LABEL loads a stored trace" 'wait_for "ghost nylon10: 1001 samples, 0 .. 10 s"'
+check "and the plot's legend names it" 'screen | head -3 | grep -q "nylon10"'
 T send-keys -t fb q q
 wait_exit
 check "it quits" '[ "$(cat "$work/status")" = 0 ]'

@@ -8,6 +8,7 @@
 #include "fingerbench/materials.h"
 #include "fingerbench/script.h"
 #include "fingerbench/sim.h"
+#include "fingerbench/trace_file.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -60,6 +61,11 @@ void session_set_screen_output(fb_session *s, bool screen);
 void session_set_time_budget(fb_session *s, double seconds);
 /* The flag is raised: a failure just returned was the cancel. */
 bool session_cancelled(const fb_session *s);
+
+/* Receives the trace of `ghost FILE [LABEL]` (taken over: trace_free it) to show beside the
+ * run; without one, `ghost` only reads and checks the file. */
+typedef void (*fb_ghost_fn)(void *user, const char *label, fb_trace *trace);
+void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user);
 
 /* Runs one command line. On an error returns -1 with the message prefixed by the source and
  * column; nothing of the failed command is applied. */

@@ -119,3 +119,44 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     c->bad_word = at;
     return export_spring_to(s, joint, w->word[at], err);
 }
+
+void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
+{
+    s->ghost_sink = sink;
+    s->ghost_user = user;
+}
+
+/* The label: the one given, else the file's name without its folder and ".csv". */
+static void ghost_label(const fb_call *c, char *out, size_t len)
+{
+    const char *given = c->words->count > 2 ? c->words->word[2] : NULL;
+    const char *name = strrchr(c->words->word[1], '/');
+    name = name ? name + 1 : c->words->word[1];
+    size_t n = strlen(name);
+    if (!given && n > 4 && strcmp(name + n - 4, ".csv") == 0)
+        n -= 4;
+    snprintf(out, len, "%.*s", given ? (int)strlen(given) : (int)n, given ? given : name);
+}
+
+int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_need(c, 1, "a trace file (FILE.csv)", err) || call_end(c, 3, err))
+        return -1;
+    char path[PATH_MAX], label[32];
+    session_resolve_path(s, c->words->word[1], path, sizeof path);
+    c->bad_word = 1;
+    fb_trace trace;
+    if (trace_file_read(path, &trace, err)) {
+        fb_error_prefix(err, "ghost ");
+        return -1;
+    }
+    ghost_label(c, label, sizeof label);
+    session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
+                   trace.samples[trace.count - 1].t,
+                   s->ghost_sink ? " (P drops it)" : " (shown in the workbench)");
+    if (s->ghost_sink)
+        s->ghost_sink(s->ghost_user, label, &trace);
+    else
+        trace_free(&trace);
+    return 0;
+}

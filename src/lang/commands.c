@@ -50,6 +50,7 @@ static const fb_command TABLE[] = {
     {"export", "export spring [JOINT] FILE.stl|FILE.scad | plot FILE.svg [MODE] | finger FILE.svg | gnuplot FILE.gp [MODE]", "a printable spring (STL, OpenSCAD), or a figure of the run so far (SVG, gnuplot script and CSV)", 0, cmd_export},
     {"sweep", "sweep NAME FROM TO step S [x NAME2 FROM2 TO2 step S2] [material a,b] [run T] [columns C,..] [csv PATH]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
     {"solve", "solve NAME for WHAT = VALUE in LO HI [run D] [tol T] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
+    {"ghost", "ghost FILE.csv [LABEL]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost},
     {"echo", "echo TEXT", "print a line", 0, cmd_echo},
     {"theme", "theme [dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
     {"window", "window [DURATION|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},

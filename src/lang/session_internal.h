@@ -83,6 +83,8 @@ struct fb_session {
     void *progress_user;
     int shard_index, shard_count; /* --shard K/N: a sweep runs only shard K's cases */
     double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
+    fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
+    void *ghost_user;
 };
 
 /* What a command's exec function gets: the words, and room to say what to record. */

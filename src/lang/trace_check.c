@@ -1,30 +1,24 @@
 /* The run so far is replayed (rerun.h: a replay's samples equal the original's) with an
  * observer that compares each sample with the stored trace, linearly interpolated at its time;
- * only times inside the stored trace count. The stored trace is read whole: its columns only. */
+ * only times inside the stored trace count. The stored trace is read whole (trace_file.h). */
 #include "trace_check.h"
 
 #include "fingerbench/rerun.h"
+#include "fingerbench/trace_file.h"
 #include "quantity.h"
 
-#include <errno.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 enum { MAX_TRACE_COLUMNS = 16 };
-
-typedef struct stored {
-    double *t, *v[MAX_TRACE_COLUMNS]; /* SI */
-    long count, cap;
-} stored;
 
 typedef struct check {
     fb_measure columns[MAX_TRACE_COLUMNS];
     int column_count;
-    stored trace;
+    fb_trace trace;
     long cursor, compared;
     double worst, worst_t;
     int worst_column;
@@ -54,133 +48,40 @@ static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
     return 0;
 }
 
-/* Where each wanted column is in the header ("q1_deg"; "tip_x_mm" for x, y). */
-static int map_header(check *k, char *header, int *time_at, int *at, const char *path,
-                      fb_error *err)
-{
-    char names[MAX_TRACE_COLUMNS][64];
-    for (int j = 0; j < k->column_count; j++) {
-        unit_header(k->columns[j].label + 6, k->columns[j].dim, names[j], sizeof names[j]);
-        at[j] = -1;
-    }
-    *time_at = -1;
-    header[strcspn(header, "\r\n")] = '\0';
-    int field = 0;
-    for (char *save = NULL, *name = strtok_r(header, ",", &save); name;
-         name = strtok_r(NULL, ",", &save), field++) {
-        if (strcmp(name, "t_s") == 0)
-            *time_at = field;
-        for (int j = 0; j < k->column_count; j++)
-            if (strcmp(name, names[j]) == 0 ||
-                (strncmp(name, "tip_", 4) == 0 && strcmp(name + 4, names[j]) == 0))
-                at[j] = field;
-    }
-    if (*time_at < 0)
-        return fb_fail(err, "expect trace %s: no t_s column (is it a trace this program wrote?)",
-                       path);
-    for (int j = 0; j < k->column_count; j++)
-        if (at[j] < 0)
-            return fb_fail(err, "expect trace %s: no %s column", path, names[j]);
-    return 0;
-}
-
-static int grow(stored *st, int columns)
-{
-    if (st->count < st->cap)
-        return 0;
-    long cap = st->cap ? st->cap * 2 : 1024;
-    double *t = realloc(st->t, sizeof *t * (size_t)cap);
-    if (!t)
-        return -1;
-    st->t = t;
-    for (int j = 0; j < columns; j++) {
-        double *v = realloc(st->v[j], sizeof *v * (size_t)cap);
-        if (!v)
-            return -1;
-        st->v[j] = v;
-    }
-    st->cap = cap;
-    return 0;
-}
-
-/* One data row into the arrays, in SI; -1 with the message when it is not numbers. */
-static int add_row(check *k, char *line, int time_at, const int *at, fb_error *err)
-{
-    stored *st = &k->trace;
-    if (grow(st, k->column_count))
-        return fb_fail(err, "out of memory for the trace");
-    int field = 0, found = 0;
-    for (char *p = line; p && found <= k->column_count; field++) {
-        char *end = NULL;
-        errno = 0;
-        double v = strtod(p, &end);
-        bool number = end != p && errno == 0 && isfinite(v);
-        if (field == time_at) {
-            if (!number || (st->count > 0 && !(v > st->t[st->count - 1])))
-                return fb_fail(err, "times must be numbers, rising");
-            st->t[st->count] = v;
-            found++;
-        }
-        for (int j = 0; j < k->column_count; j++)
-            if (field == at[j]) {
-                if (!number)
-                    return fb_fail(err, "not a number in column %d", field + 1);
-                st->v[j][st->count] = v * unit_display_scale(k->columns[j].dim);
-                found++;
-            }
-        p = strchr(p, ',');
-        p = p ? p + 1 : NULL;
-    }
-    if (found != k->column_count + 1)
-        return fb_fail(err, "the row is short");
-    st->count++;
-    return 0;
-}
-
+/* Each wanted column in the file ("q1_deg"; "tip_x_mm" for x and y). */
 static int load_trace(check *k, const char *path, fb_error *err)
 {
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) /* a FIFO would hang the open */
-        return fb_fail(err, "expect trace %s: not a regular file", path);
-    FILE *in = fopen(path, "re");
-    if (!in)
-        return fb_fail(err, "expect trace %s: %s", path, strerror(errno));
-    char *line = NULL;
-    size_t cap = 0;
-    int time_at = -1, at[MAX_TRACE_COLUMNS], rc = 0;
-    long lineno = 0;
-    while (rc == 0 && getline(&line, &cap, in) >= 0) {
-        lineno++;
-        if (line[0] == '#' || line[strspn(line, " \t\r\n")] == '\0')
-            continue;
-        if (time_at < 0)
-            rc = map_header(k, line, &time_at, at, path, err);
-        else if (add_row(k, line, time_at, at, err)) {
-            fb_error_prefix(err, "expect trace %s:%ld: ", path, lineno);
-            rc = -1;
-        }
+    if (trace_file_read(path, &k->trace, err)) {
+        fb_error_prefix(err, "expect trace ");
+        return -1;
     }
-    free(line);
-    fclose(in);
-    if (rc == 0 && k->trace.count < 2)
-        rc = fb_fail(err, "expect trace %s: fewer than two rows of data", path);
-    return rc;
+    for (int j = 0; j < k->column_count; j++) {
+        char name[64], tip[72];
+        unit_header(k->columns[j].label + 6, k->columns[j].dim, name, sizeof name);
+        snprintf(tip, sizeof tip, "tip_%s", name);
+        if (!trace_has(&k->trace, name) && !trace_has(&k->trace, tip))
+            return fb_fail(err, "expect trace %s: no %s column", path, name);
+    }
+    return 0;
 }
 
 static void compare(const fb_sample *sample, void *user)
 {
     check *k = user;
-    const stored *st = &k->trace;
+    const fb_sample *st = k->trace.samples;
+    long count = k->trace.count;
     double t = sample->t;
-    if (t < st->t[0] - 1e-9 || t > st->t[st->count - 1] + 1e-9)
+    if (t < st[0].t - 1e-9 || t > st[count - 1].t + 1e-9)
         return;
-    while (k->cursor + 2 < st->count && st->t[k->cursor + 1] <= t)
+    while (k->cursor + 2 < count && st[k->cursor + 1].t <= t)
         k->cursor++;
     long a = k->cursor;
-    double w = (t - st->t[a]) / (st->t[a + 1] - st->t[a]);
+    double w = (t - st[a].t) / (st[a + 1].t - st[a].t);
     w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
     for (int j = 0; j < k->column_count; j++) {
-        double want = st->v[j][a] + w * (st->v[j][a + 1] - st->v[j][a]);
+        double lo = measure_sample_value(&k->columns[j], &st[a]),
+               hi = measure_sample_value(&k->columns[j], &st[a + 1]);
+        double want = lo + w * (hi - lo);
         double off = fabs(measure_sample_value(&k->columns[j], sample) - want);
         if (!(off <= k->worst)) { /* NaN counts as worst */
             k->worst = isnan(off) ? INFINITY : off;
@@ -221,9 +122,7 @@ static int parse(fb_session *s, fb_call *c, check *k, char *path, double *tol, f
 
 static void free_check(check *k)
 {
-    free(k->trace.t);
-    for (int j = 0; j < MAX_TRACE_COLUMNS; j++)
-        free(k->trace.v[j]);
+    trace_free(&k->trace);
     free(k);
 }
 

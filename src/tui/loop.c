@@ -91,6 +91,8 @@ struct fb_loop {
     int outbox_count, outbox_cap;
     fb_background *background; /* sweeps and solves, beside the model */
     char *document;            /* under lock: a finished job's output, for the pager */
+    fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
+    char ghost_label[32];
 };
 
 static double wall_now(void)
@@ -445,6 +447,16 @@ static void wake_from_job(void *user)
     pthread_mutex_unlock(&loop->lock);
 }
 
+static void take_ghost(void *user, const char *label, fb_trace *trace)
+{
+    fb_loop *loop = user;
+    pthread_mutex_lock(&loop->lock);
+    trace_free(&loop->ghost);
+    loop->ghost = *trace;
+    snprintf(loop->ghost_label, sizeof loop->ghost_label, "%s", label);
+    pthread_mutex_unlock(&loop->lock);
+}
+
 static int run_in_background(void *user, fb_job *job, fb_error *err)
 {
     fb_loop *loop = user;
@@ -580,6 +592,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     loop->background = background_create(wake_from_job, loop);
     if (loop->background)
         session_set_job_runner(loop->session, run_in_background, loop);
+    session_set_ghost_sink(loop->session, take_ghost, loop);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);
@@ -614,6 +627,7 @@ void loop_stop(fb_loop *loop)
     pthread_join(loop->thread, NULL);
     background_destroy(loop->background);
     free(loop->document);
+    trace_free(&loop->ghost);
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
     else if (loop->autosave_path[0])
@@ -629,6 +643,19 @@ void loop_stop(fb_loop *loop)
     pthread_mutex_destroy(&loop->lock);
     pthread_cond_destroy(&loop->wake);
     free(loop);
+}
+
+bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len)
+{
+    pthread_mutex_lock(&loop->lock);
+    bool some = loop->ghost.count > 0;
+    if (some) {
+        *out = loop->ghost;
+        memset(&loop->ghost, 0, sizeof loop->ghost);
+        snprintf(label, len, "%s", loop->ghost_label);
+    }
+    pthread_mutex_unlock(&loop->lock);
+    return some;
 }
 
 char *loop_take_document(fb_loop *loop)

@@ -6,6 +6,7 @@
 #include "fingerbench/config.h"
 #include "fingerbench/sample.h"
 #include "fingerbench/script.h"
+#include "fingerbench/trace_file.h"
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -78,6 +79,9 @@ void loop_status(fb_loop *loop, fb_status *out);
 /* A finished sweep's table (lines joined by newlines) for the pager, or NULL; the caller
  * frees it. */
 char *loop_take_document(fb_loop *loop);
+
+/* A trace loaded by `ghost FILE [LABEL]` (taken over: trace_free it), or false. */
+bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len);
 
 /* Takes the oldest queued output lines (at most max); returns how many. */
 int loop_take_messages(fb_loop *loop, fb_message *out, int max);

@@ -299,6 +299,28 @@ static void take_messages(screen *sc)
     say(sc, batch[n - 1].error, batch[n - 1].error ? batch[n - 1].text : "");
 }
 
+/* A trace from `ghost FILE [LABEL]` becomes a pin under its label. */
+static void take_ghost(screen *sc)
+{
+    fb_trace trace;
+    char label[32], msg[160] = "";
+    if (!loop_take_ghost(sc->loop, &trace, label, sizeof label))
+        return;
+    fb_history h = {0};
+    int cap = trace.count < HISTORY_SAMPLES ? (int)trace.count : HISTORY_SAMPLES;
+    if (history_init(&h, cap) == 0) {
+        for (long i = trace.count - cap; i < trace.count; i++)
+            history_push(&h, &trace.samples[i]);
+        if (pins_add(&sc->pins, label, &sc->status.cfg, &h, msg, sizeof msg) < 0)
+            say(sc, true, msg);
+    } else {
+        say(sc, true, "ghost: out of memory");
+    }
+    history_free(&h);
+    trace_free(&trace);
+    sc->dirty = true;
+}
+
 /* A finished sweep's table opens in the pager, whole. */
 static void take_document(screen *sc)
 {
@@ -652,6 +674,7 @@ static void run_ui(screen *sc)
             take_samples(sc);
             take_messages(sc);
             take_document(sc);
+            take_ghost(sc);
             draw_frame(sc);
             continue;
         }

@@ -1,0 +1,159 @@
+/* The header names the columns; each known one fills its field of fb_sample, in the units the
+ * trace is written in (deg, mm, as fb_sample keeps them). */
+#include "fingerbench/trace_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+typedef struct field {
+    const char *header;
+    size_t offset;
+} field;
+
+#define F(h, member)                                                                               \
+    {                                                                                              \
+        h, offsetof(fb_sample, member)                                                             \
+    }
+
+static const field FIELDS[] = {
+    F("t_s", t),
+    F("power_Wcm", power),
+    F("temp_K", temp),
+    F("force_N", force),
+    F("tendon_N", tendon),
+    F("tau1_Nm", tau[0]),
+    F("tau2_Nm", tau[1]),
+    F("tau3_Nm", tau[2]),
+    F("q1_deg", q_deg[0]),
+    F("q2_deg", q_deg[1]),
+    F("q3_deg", q_deg[2]),
+    F("w1_degs", w_degs[0]),
+    F("w2_degs", w_degs[1]),
+    F("w3_degs", w_degs[2]),
+    F("tip_x_mm", joint_mm[3][0]),
+    F("tip_y_mm", joint_mm[3][1]),
+    F("defl_mm", defl_mm),
+    F("pip_x_mm", joint_mm[1][0]),
+    F("pip_y_mm", joint_mm[1][1]),
+    F("dip_x_mm", joint_mm[2][0]),
+    F("dip_y_mm", joint_mm[2][1]),
+};
+
+enum { FIELD_COUNT = sizeof FIELDS / sizeof FIELDS[0], MAX_FIELDS = 64 };
+
+static int field_of(const char *name)
+{
+    for (int k = 0; k < FIELD_COUNT; k++)
+        if (strcmp(FIELDS[k].header, name) == 0)
+            return k;
+    return -1;
+}
+
+/* which[i]: the field of column i, or -1. */
+static int read_header(char *line, int *which, unsigned long *present)
+{
+    line[strcspn(line, "\r\n")] = '\0';
+    int n = 0;
+    for (char *save = NULL, *name = strtok_r(line, ",", &save); name && n < MAX_FIELDS;
+         name = strtok_r(NULL, ",", &save)) {
+        which[n] = field_of(name);
+        if (which[n] >= 0)
+            *present |= 1UL << which[n];
+        n++;
+    }
+    return n;
+}
+
+static int add_row(fb_trace *t, long *cap, char *line, const int *which, int n)
+{
+    if (t->count == *cap) {
+        long grown_cap = *cap ? *cap * 2 : 4096;
+        fb_sample *grown = realloc(t->samples, sizeof *grown * (size_t)grown_cap);
+        if (!grown)
+            return -1;
+        t->samples = grown;
+        *cap = grown_cap;
+    }
+    fb_sample *s = &t->samples[t->count];
+    memset(s, 0, sizeof *s);
+    char *p = line;
+    for (int i = 0; i < n && p; i++) {
+        char *end = NULL;
+        errno = 0;
+        double v = strtod(p, &end);
+        if (which[i] >= 0) {
+            if (end == p || errno != 0 || !isfinite(v))
+                return 1;
+            *(double *)((char *)s + FIELDS[which[i]].offset) = v;
+        }
+        p = strchr(p, ',');
+        p = p ? p + 1 : NULL;
+    }
+    if (t->count > 0 && !(s->t > t->samples[t->count - 1].t))
+        return 2;
+    t->count++;
+    return 0;
+}
+
+static int read_rows(FILE *in, const char *path, fb_trace *t, fb_error *err)
+{
+    char *line = NULL;
+    size_t len = 0;
+    int which[MAX_FIELDS], n = 0, rc = 0;
+    long lineno = 0, cap = 0;
+    while (rc == 0 && getline(&line, &len, in) >= 0) {
+        lineno++;
+        if (line[0] == '#' || line[strspn(line, " \t\r\n")] == '\0')
+            continue;
+        if (n == 0) {
+            n = read_header(line, which, &t->present);
+            if (!(t->present & 1UL))
+                rc = fb_fail(err, "%s:%ld: no t_s column (is it a trace this program wrote?)", path,
+                             lineno);
+            continue;
+        }
+        int bad = add_row(t, &cap, line, which, n);
+        if (bad < 0)
+            rc = fb_fail(err, "%s: out of memory", path);
+        else if (bad)
+            rc = fb_fail(err, "%s:%ld: %s", path, lineno,
+                         bad == 1 ? "not a number where one belongs" : "times must rise");
+    }
+    free(line);
+    return rc;
+}
+
+int trace_file_read(const char *path, fb_trace *out, fb_error *err)
+{
+    memset(out, 0, sizeof *out);
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) /* a FIFO would hang the open */
+        return fb_fail(err, "%s: not a regular file", path);
+    FILE *in = fopen(path, "re");
+    if (!in)
+        return fb_fail(err, "%s: %s", path, strerror(errno));
+    int rc = read_rows(in, path, out, err);
+    fclose(in);
+    if (rc == 0 && out->count < 2)
+        rc = fb_fail(err, "%s: fewer than two rows of data", path);
+    if (rc)
+        trace_free(out);
+    return rc;
+}
+
+void trace_free(fb_trace *t)
+{
+    free(t->samples);
+    memset(t, 0, sizeof *t);
+}
+
+bool trace_has(const fb_trace *t, const char *header)
+{
+    int k = field_of(header);
+    return k >= 0 && (t->present & (1UL << k));
+}
