@@ -127,6 +127,7 @@ static int csv_spares_inputs(const fb_options *opts, fb_error *err)
 static int apply_policy(fb_session *s, const fb_options *opts, fb_error *err)
 {
     session_set_line_budget(s, opts->max_lines);
+    session_set_csv_budget(s, opts->csv_max);
     for (int i = 0; opts->allow_write[i]; i++)
         if (session_allow_write(s, opts->allow_write[i], err))
             return -1;

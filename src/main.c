@@ -38,6 +38,7 @@ static void usage(FILE *out)
             "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
             "                  their own folder and the current one)\n"
             "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
+            "  --csv-max BYTES refuse a run whose CSV would grow past this (1e9)\n"
             "headless only:\n"
             "  --headless      run without a terminal; exit 0 if all is well, 1 if an\n"
             "                  expectation failed, 2 on an error\n"
@@ -67,17 +68,28 @@ static int add_input(fb_options *o, const char *text, bool commands)
     return 0;
 }
 
-/* --allow-write DIR (repeatable) and --max-lines N. */
+static bool is_safety_option(const char *a)
+{
+    return strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0 ||
+           strcmp(a, "--csv-max") == 0;
+}
+
+/* --allow-write DIR (repeatable), --max-lines N and --csv-max BYTES. */
 static int safety_option(fb_options *o, const char *name, const char *value)
 {
-    if (strcmp(name, "--max-lines") == 0) {
+    if (strcmp(name, "--allow-write") != 0) {
+        bool lines = strcmp(name, "--max-lines") == 0;
         char *end = NULL;
         double n = strtod(value, &end);
-        if (end == value || *end || !(n >= 1 && n <= 1e9)) {
-            fprintf(stderr, "fingerbench: --max-lines takes a number of lines, 1 to 1e9\n");
+        if (end == value || *end || !(n >= 1 && n <= (lines ? 1e9 : 1e15))) {
+            fprintf(stderr, "fingerbench: %s takes a number, 1 to %s\n", name,
+                    lines ? "1e9 lines" : "1e15 bytes");
             return -1;
         }
-        o->max_lines = (long)n;
+        if (lines)
+            o->max_lines = (long)n;
+        else
+            o->csv_max = n;
         return 0;
     }
     int n = 0;
@@ -130,8 +142,7 @@ static int parse_options(int argc, char **argv, fb_options *o)
         else if (strcmp(a, "--restore") == 0)
             o->restore = true;
         else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0 ||
-                  strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0 ||
-                  strcmp(a, "--shard") == 0 || strcmp(a, "--merge") == 0) &&
+                  is_safety_option(a) || strcmp(a, "--shard") == 0 || strcmp(a, "--merge") == 0) &&
                  i + 1 >= argc) {
             fprintf(stderr, "fingerbench: %s needs a value\n", a);
             return -1;
@@ -144,7 +155,7 @@ static int parse_options(int argc, char **argv, fb_options *o)
                         o->theme);
                 return -1;
             }
-        } else if (strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0) {
+        } else if (is_safety_option(a)) {
             if (safety_option(o, a, argv[++i]))
                 return -1;
         } else if (strcmp(a, "--shard") == 0) {

@@ -20,6 +20,7 @@ typedef struct fb_options {
     const char *theme; /* dark, light, mono; NULL: from COLORFGBG and NO_COLOR */
     const char *allow_write[FB_MAX_ALLOW_WRITE + 1]; /* NULL-terminated: --allow-write DIR */
     long max_lines;                                  /* --max-lines N; 0: the default */
+    double csv_max;                                  /* --csv-max BYTES; 0: the default */
     int shard_k, shard_n;  /* --shard K/N; n = 0 when not given */
     const char *merge_out; /* --merge OUT SHARD...: the rest of the arguments are shards */
     const char *const *merge_paths;

@@ -141,4 +141,22 @@ check "on a terminal a scene's escape sequences are shown, not obeyed" \
 "$bin" --headless esc.scene > pipe.out 2>&1
 check "into a file they pass as they are" 'grep -q "$(printf "\033")\]52" pipe.out'
 
+# ---- 4. bounded work ----
+mkdir -p bomb
+echo 'set damping 1e-3' > bomb/f9.scene
+for i in 8 7 6 5 4 3 2 1; do
+    for _ in $(seq 10); do echo "include f$((i + 1)).scene"; done > "bomb/f$i.scene"
+done
+start=$(now_ms)
+run "9 small files that expand to 10^8 lines are refused" 2 \
+    "the scene expands to more than 1000000 lines with its includes \(--max-lines" bomb/f1.scene
+check "quickly ($(($(now_ms) - start)) ms)" '[ $(($(now_ms) - start)) -lt 20000 ]'
+run "--max-lines sets the budget" 2 "more than 500 lines" --max-lines 500 bomb/f1.scene
+run "a CSV past its 1 GB budget is refused before the run" 2 \
+    "command line:1:5: the trace would grow to about 1.7e\+03 MB, past its budget of 1e\+03 MB" \
+    --csv big.csv -c 'run 1e5s'
+check "and no row past t = 0 was written" '[ "$(wc -l < big.csv)" -le 2 ]'
+run "--csv-max sets the budget" 2 "past its budget of 0.1 MB" --csv big.csv --csv-max 1e5 -c 'run 10s'
+run "a sweep keeps its maximum of cases" 2 "at most 1000000000 values" -c 'sweep thickness 0.3mm 0.6mm step 1e-11mm'
+
 finish

@@ -20,6 +20,9 @@ int csv_close(fb_csv *csv, fb_error *err);
 
 const char *csv_header(void);
 
+/* Bytes written so far, for the size budget. */
+long long csv_bytes(const fb_csv *csv);
+
 /* Formats one row (no newline) into out; returns its length. Used by the writer and tests. */
 int csv_format_row(const fb_sample *s, char *out, int outlen);
 

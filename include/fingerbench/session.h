@@ -51,6 +51,11 @@ int session_allow_write(fb_session *s, const char *dir, fb_error *err);
 /* --max-lines: scenes run later may expand to at most `lines` lines (0: FB_SCRIPT_MAX_LINES). */
 void session_set_line_budget(fb_session *s, long lines);
 
+/* --csv-max: a run whose CSV would grow past `bytes` is refused before it starts (0: the
+ * default, FB_CSV_BUDGET_BYTES). */
+#define FB_CSV_BUDGET_BYTES 1e9
+void session_set_csv_budget(fb_session *s, double bytes);
+
 /* The session checks every path but writes no file (for fuzzing). */
 void session_set_no_writes(fb_session *s, bool no_writes);
 

@@ -28,6 +28,8 @@ int cmd_run(fb_session *s, fb_call *c, fb_error *err)
     if (target - now > MAX_TIME_S)
         return fb_fail(err, "run: %g s is more than the %g s one run may take", target - now,
                        MAX_TIME_S);
+    if (session_check_trace_budget(s, target, err))
+        return -1;
     if (s->defer_runs) {
         s->run_requested = true;
         s->run_target = target;

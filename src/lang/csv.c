@@ -20,6 +20,7 @@ struct fb_csv {
     FILE *out;
     int own;
     int write_errno;
+    long long bytes;
     char path[PATH_MAX]; /* the file named, written at close */
     char tmp[PATH_MAX];  /* where the rows go until then */
 };
@@ -165,6 +166,12 @@ void csv_write(fb_csv *csv, const fb_sample *s)
     row[n++] = '\n';
     if (csv->write_errno == 0 && fwrite(row, 1, (size_t)n, csv->out) != (size_t)n)
         csv->write_errno = errno ? errno : EIO;
+    csv->bytes += n;
+}
+
+long long csv_bytes(const fb_csv *csv)
+{
+    return csv->bytes;
 }
 
 int csv_close(fb_csv *csv, fb_error *err)

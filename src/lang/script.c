@@ -15,11 +15,61 @@
 
 enum { INCLUDE_DEPTH = 8 };
 
+/* A file read once per expansion, however often it is included. */
+typedef struct loaded_file {
+    char *path;
+    dev_t dev;
+    ino_t ino;
+    fb_text text;
+} loaded_file;
+
 typedef struct include_chain {
     dev_t dev[INCLUDE_DEPTH + 1];
     ino_t ino[INCLUDE_DEPTH + 1];
     int depth;
+    loaded_file **loaded;
+    int loaded_count, loaded_cap;
 } include_chain;
+
+static const loaded_file *load_once(include_chain *chain, const char *path, fb_error *err)
+{
+    for (int i = 0; i < chain->loaded_count; i++)
+        if (strcmp(chain->loaded[i]->path, path) == 0)
+            return chain->loaded[i];
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        fb_fail(err, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    loaded_file *f = calloc(1, sizeof *f);
+    if (!f || !(f->path = strdup(path)) ||
+        array_reserve((void **)&chain->loaded, &chain->loaded_cap, chain->loaded_count,
+                      sizeof *chain->loaded, 8)) {
+        if (f)
+            free(f->path);
+        free(f);
+        fb_fail(err, "out of memory");
+        return NULL;
+    }
+    if (text_load(path, FB_MAX_LINE, &f->text, err)) {
+        free(f->path);
+        free(f);
+        return NULL;
+    }
+    f->dev = st.st_dev;
+    f->ino = st.st_ino;
+    return chain->loaded[chain->loaded_count++] = f;
+}
+
+static void chain_free(include_chain *chain)
+{
+    for (int i = 0; i < chain->loaded_count; i++) {
+        text_free(&chain->loaded[i]->text);
+        free(chain->loaded[i]->path);
+        free(chain->loaded[i]);
+    }
+    free(chain->loaded);
+}
 
 void script_init(fb_script *sc)
 {
@@ -122,17 +172,14 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
 static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
                     fb_error *err)
 {
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return fb_fail(err, "%s: %s", path, strerror(errno));
+    const loaded_file *f = load_once(chain, path, err);
+    if (!f)
+        return -1;
     for (int i = 0; i < chain->depth; i++)
-        if (chain->dev[i] == st.st_dev && chain->ino[i] == st.st_ino)
+        if (chain->dev[i] == f->dev && chain->ino[i] == f->ino)
             return fb_fail(err, "%s includes itself (an include cycle)", path);
     if (chain->depth > INCLUDE_DEPTH)
         return fb_fail(err, "%s: includes nest deeper than %d", path, INCLUDE_DEPTH);
-    fb_text text;
-    if (text_load(path, FB_MAX_LINE, &text, err))
-        return -1;
     char dir_copy[PATH_MAX];
     snprintf(dir_copy, sizeof dir_copy, "%s", path);
     const char *file = keep_name(sc, path), *dir = keep_name(sc, dirname(dir_copy));
@@ -140,19 +187,20 @@ static int add_file(fb_script *sc, const char *path, const char *root, include_c
     if (!file || !dir)
         fb_fail(err, "out of memory");
     else {
-        chain->dev[chain->depth] = st.st_dev;
-        chain->ino[chain->depth++] = st.st_ino;
-        rc = add_lines(sc, &text, file, dir, root ? root : dir, chain, err);
+        chain->dev[chain->depth] = f->dev;
+        chain->ino[chain->depth++] = f->ino;
+        rc = add_lines(sc, &f->text, file, dir, root ? root : dir, chain, err);
         chain->depth--;
     }
-    text_free(&text);
     return rc;
 }
 
 int script_add_file(fb_script *sc, const char *path, fb_error *err)
 {
     include_chain chain = {.depth = 0};
-    return add_file(sc, path, NULL, &chain, err);
+    int rc = add_file(sc, path, NULL, &chain, err);
+    chain_free(&chain);
+    return rc;
 }
 
 int script_add_text(fb_script *sc, const char *body, const char *name, const char *dir,
@@ -167,6 +215,7 @@ int script_add_text(fb_script *sc, const char *body, const char *name, const cha
     include_chain chain = {.depth = 0};
     int rc = file && kept_dir ? add_lines(sc, &text, file, kept_dir, NULL, &chain, err)
                               : fb_fail(err, "out of memory");
+    chain_free(&chain);
     text_free(&text);
     return rc;
 }

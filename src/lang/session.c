@@ -118,6 +118,29 @@ void session_set_line_budget(fb_session *s, long lines)
     s->max_lines = lines;
 }
 
+void session_set_csv_budget(fb_session *s, double bytes)
+{
+    s->csv_budget = bytes;
+}
+
+/* A row of a moving finger is about 170 bytes (measured on the default scene's trace). */
+static const double CSV_ROW_BYTES = 170.0;
+
+int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err)
+{
+    if (!s->csv)
+        return 0;
+    double budget = s->csv_budget > 0.0 ? s->csv_budget : FB_CSV_BUDGET_BYTES;
+    double rows = (t_end - sim_time(s->sim)) * session_config(s)->sample_hz;
+    double bytes = (double)csv_bytes(s->csv) + rows * CSV_ROW_BYTES;
+    if (bytes <= budget)
+        return 0;
+    return fb_fail(err,
+                   "the trace would grow to about %.3g MB, past its budget of %.3g MB (a lower "
+                   "`set rate`, a shorter run, `csv off`, or --csv-max BYTES)",
+                   bytes / 1e6, budget / 1e6);
+}
+
 void session_set_no_writes(fb_session *s, bool no_writes)
 {
     s->no_writes = no_writes;
@@ -479,6 +502,8 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
     if (t_end - now > MAX_RUN_S)
         return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go", t_end - now,
                        MAX_RUN_S);
+    if (session_check_trace_budget(s, t_end, err))
+        return -1;
     if (s->time_budget > 0.0 && t_end > s->time_budget)
         return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",
                        t_end, s->time_budget);

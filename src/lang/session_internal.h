@@ -72,6 +72,7 @@ struct fb_session {
     bool screen_output;  /* standard output is the workbench's screen */
     double time_budget;  /* most model time one session may run (0: no limit) */
     long max_lines;      /* a scene's budget of lines, includes expanded (0: the default) */
+    double csv_budget;   /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
     fb_session *probe;   /* checks `at` lines in full on a replay of the record */
     int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
     bool probe_stale;    /* the record was rebuilt (reset): the probe starts again */
@@ -136,6 +137,9 @@ int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad
 
 /* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
 int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *err);
+
+/* Refuses a run to `t_end` whose trace would pass the CSV size budget, before it starts. */
+int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err);
 
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err);
