@@ -55,4 +55,13 @@ sleep 0.5
 T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'
 ended_by "and it quits" 0 quit_keys
+
+start 100 24 TERM=xterm-256color
+wait_for "q quit"
+T send-keys -t fb ':' 'csv -' Enter
+check "csv - is refused in the workbench (it would write over the screen)" \
+    'wait_for "standard output is the workbench.s screen"'
+T send-keys -t fb ':' 'csv /dev/tty' Enter
+check "so is /dev/tty" 'wait_for "csv /dev/tty: not a regular file"'
+ended_by "and it quits" 0 quit_keys
 finish
