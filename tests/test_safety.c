@@ -149,7 +149,7 @@ static void an_at_line_is_checked_in_full_when_given(void **state)
     fb_session *s = new_session();
     static const char *const BAD[] = {"at 5s set k1 banana", "at 5s material unobtainium",
                                       "at 5s thickness 9mm", "at 5s power ramp 0 3 over",
-                                      "at 5s expect q1 <", "at 5s run 1s"};
+                                      "at 5s expect q1 <",   "at 5s run 1s"};
     for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
         fb_error err = {{0}, 0};
         assert_int_equal(session_execute(s, BAD[i], &CMD, &err), -1);
@@ -188,7 +188,7 @@ static void a_session_without_writes_writes_nothing(void **state)
     fb_session *s = new_session();
     session_set_no_writes(s, true);
     session_set_time_budget(s, 1.0);
-    static const char *const LINES[] = {"csv a.csv", "at 0.05s csv! d.csv", "run 0.1s",
+    static const char *const LINES[] = {"csv a.csv",     "at 0.05s csv! d.csv", "run 0.1s",
                                         "save! b.scene", "export spring c.stl", "csv\v-"};
     for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++)
         must(s, LINES[i]);

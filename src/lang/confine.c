@@ -76,8 +76,8 @@ static int real_target(const char *path, char *out)
     return n < PATH_MAX ? 0 : -1;
 }
 
-static int check_confined(const fb_session *s, const char *verb, const char *word,
-                          const char *path, fb_error *err)
+static int check_confined(const fb_session *s, const char *verb, const char *word, const char *path,
+                          fb_error *err)
 {
     const fb_session *policy = s->policy ? s->policy : s;
     char real[PATH_MAX];
@@ -98,8 +98,8 @@ static int check_confined(const fb_session *s, const char *verb, const char *wor
                    verb, shown);
 }
 
-int session_output_path(fb_session *s, const char *verb, const char *word, char *out,
-                        size_t outlen, fb_error *err)
+int session_output_path(fb_session *s, const char *verb, const char *word, char *out, size_t outlen,
+                        fb_error *err)
 {
     if (strcmp(word, "-") == 0) {
         if (s->screen_output)
