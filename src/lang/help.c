@@ -88,8 +88,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"expect",
      "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, or a number\n"
      "      parameter (k1); OP  < <= > >= ==; VALUE in WHAT's unit or $NAME;\n"
-     "tol T (same unit) or P% (== needs one)",
-     "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s"},
+     "tol T (same unit) or P% (== needs one);\n"
+     "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
+     "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
+     "0.01deg"},
     {"keep", "NAME  a word; WHAT  as in expect", "keep abs peak q1    expect peak q1 > $abs"},
     {"summary",
      "clear: restart the summary from now\n"
@@ -112,27 +114,37 @@ static const fb_command_help COMMAND_HELP[] = {
     {"save", "PATH  a new file (save! replaces one): a scene that replays this run exactly",
      "save mine.scene"},
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
-    {"export", "JOINT  1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)",
-     "export spring 1 joint1.stl"},
+    {"export",
+     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
+     "plot FILE.svg MODE  the run so far (angles, velocities, forces, temperature, power,\n"
+     "                    deflection); finger FILE.svg  the finger now and its tip's trail;\n"
+     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png",
+     "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
     {"sweep",
      "NAME  a number parameter (or power, force); FROM TO step S in its unit;\n"
-     "material a,b  each case for each material; run T s (default: the planned run)",
-     "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s"},
+     "x NAME2 FROM2 TO2 step S2  a second axis; material a,b  each case for each material;\n"
+     "run T s (default: the planned run); columns peak_q1,t90_q1,..; csv PATH (csv! replaces)",
+     "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
+    {"ghost", "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend",
+     "ghost yesterday.csv before"},
     {"solve",
      "NAME  a number parameter (or power, force); WHAT  as in expect;\n"
      "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",
      "solve power for peak q1 = 20deg in 1 10 run 45s"},
-    {"fit", "NAME,..  number parameters to fit (muscle: the TF1/TF2 coefficients); FILE.csv\n"
-            "         a measured trace with t_s and the columns; columns q1,q2,q3 to compare;\n"
-            "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
+    {"fit",
+     "NAME,..  number parameters to fit (muscle: the TF1/TF2 coefficients); FILE.csv\n"
+     "         a measured trace with t_s and the columns; columns q1,q2,q3 to compare;\n"
+     "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
      "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
     {"theme", "dark, light (nothing drawn in white) or mono; none: show the one in use",
      "theme light"},
-    {"window", "DURATION  s of model time shown, following the newest; all: the whole run;\n"
-               "follow: back to following with the span kept",
+    {"window",
+     "DURATION  s of model time shown, following the newest; all: the whole run;\n"
+     "follow: back to following with the span kept",
      "window 60s    window all"},
-    {"pin", "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm);\n"
-            "up to four traces are kept, each in its own style",
+    {"pin",
+     "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm);\n"
+     "up to four traces are kept, each in its own style",
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
     {"echo", "TEXT  any words", "echo fig. 7 starts here"},

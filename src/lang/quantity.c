@@ -212,6 +212,21 @@ int measure_parse_name(const char *name, fb_measure *out, fb_error *err)
     return 0;
 }
 
+int measure_parse_list(const char *list, fb_measure *out, int max, int *count, fb_error *err)
+{
+    char copy[FB_MAX_LINE];
+    snprintf(copy, sizeof copy, "%s", list);
+    *count = 0;
+    for (char *save = NULL, *name = strtok_r(copy, ",", &save); name;
+         name = strtok_r(NULL, ",", &save)) {
+        if (*count == max)
+            return fb_fail(err, "at most %d columns", max);
+        if (measure_parse_name(name, &out[(*count)++], err))
+            return -1;
+    }
+    return 0;
+}
+
 int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err)
 {
     if (m->stat == FB_STAT_PARAM) {

@@ -40,6 +40,10 @@ int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err);
 /* Parses the one-word form of sweep columns: "peak_q1", "t90_q2", "final_q3", "k1". */
 int measure_parse_name(const char *name, fb_measure *out, fb_error *err);
 
+/* A comma-separated list of those names ("peak_q1,t90_q1"): at most max into out, *count of them.
+ */
+int measure_parse_list(const char *list, fb_measure *out, int max, int *count, fb_error *err);
+
 /* The measure's value in s now, SI; -1 when a summary has no samples yet. */
 int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err);
 

@@ -71,20 +71,12 @@ static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, f
 
 static int parse_columns(fb_call *c, int i, sweep_plan *plan, fb_error *err)
 {
-    char list[FB_MAX_LINE];
-    snprintf(list, sizeof list, "%s", c->words->word[i]);
     c->bad_word = i;
-    plan->column_count = 0;
-    for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
-         name = strtok_r(NULL, ",", &save)) {
-        if (plan->column_count == MAX_COLUMNS)
-            return fb_fail(err, "sweep: at most %d columns", MAX_COLUMNS);
-        if (measure_parse_name(name, &plan->columns[plan->column_count++], err)) {
-            fb_error_prefix(err, "sweep columns: ");
-            return -1;
-        }
-    }
-    return 0;
+    if (measure_parse_list(c->words->word[i], plan->columns, MAX_COLUMNS, &plan->column_count,
+                           err) == 0)
+        return 0;
+    fb_error_prefix(err, "sweep columns: ");
+    return -1;
 }
 
 /* NAME FROM TO step S, at words[*i]. */
@@ -167,8 +159,7 @@ static void default_columns(sweep_plan *plan)
 
 static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
 {
-    memset(plan, 0, sizeof *plan);
-    plan->duration = 45.0;
+    memset(plan, 0, sizeof *plan); /* duration 0: the planned run (rerun.h) */
     default_columns(plan);
     snprintf(plan->current_material, sizeof plan->current_material, "%s",
              session_config(s)->material.name);

@@ -26,24 +26,22 @@ typedef struct check {
 
 static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
 {
-    char list[FB_MAX_LINE];
-    snprintf(list, sizeof list, "%s", c->words->word[i]);
     c->bad_word = i;
-    k->column_count = 0;
-    for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
-         name = strtok_r(NULL, ",", &save)) {
-        fb_measure *m = &k->columns[k->column_count];
-        if (k->column_count == MAX_TRACE_COLUMNS)
-            return fb_fail(err, "expect trace: at most %d columns", MAX_TRACE_COLUMNS);
-        if (measure_parse_name(name, m, err) || m->stat != FB_STAT_FINAL || strchr(name, '_'))
+    if (measure_parse_list(c->words->word[i], k->columns, MAX_TRACE_COLUMNS, &k->column_count,
+                           err)) {
+        fb_error_prefix(err, "expect trace: ");
+        return -1;
+    }
+    for (int j = 0; j < k->column_count; j++) {
+        const fb_measure *m = &k->columns[j];
+        if (m->stat != FB_STAT_FINAL)
             return fb_fail(err, "expect trace: '%s' is not a sample column (q1, w2, defl ...)",
-                           name);
+                           m->label);
         if (m->dim != k->columns[0].dim)
             return fb_fail(err,
                            "expect trace: %s and %s have different units: one `expect "
                            "trace` per unit",
-                           k->columns[0].label + 6, name);
-        k->column_count++;
+                           k->columns[0].label + 6, m->label + 6);
     }
     return 0;
 }
