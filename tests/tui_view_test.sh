@@ -102,18 +102,17 @@ check "an unknown theme is refused with the choices" 'wait_for "usage: theme dar
 T send-keys -t fb q q
 wait_exit
 
-start 80 24 TERM=xterm-256color "COLORFGBG='0;15'"
-wait_for "scene: running to 45 s"
-sleep 0.5
-check "COLORFGBG with a light background picks the light theme" 'has_sgr 34 && no_white && ! has_sgr 33'
-T send-keys -t fb q q
-wait_exit
-start 80 24 TERM=xterm-256color "COLORFGBG='15;0'"
-wait_for "scene: running to 45 s"
-sleep 0.5
-check "COLORFGBG with a dark background picks the dark theme" 'has_sgr 33 && has_sgr 32'
-T send-keys -t fb q q
-wait_exit
+light_theme() { has_sgr 34 && no_white && ! has_sgr 33; }
+dark_theme() { has_sgr 33 && has_sgr 32; }
+for case in "0;15 light" "15;0 dark"; do
+    set -- $case
+    start 80 24 TERM=xterm-256color "COLORFGBG='$1'"
+    wait_for "scene: running to 45 s"
+    sleep 0.5
+    check "COLORFGBG=$1 picks the $2 theme" "${2}_theme"
+    T send-keys -t fb q q
+    wait_exit
+done
 T kill-session -t fb
 T -f /dev/null new-session -d -s fb -x 80 -y 24 "$bin --theme pink; echo rc=\$?; sleep 60"
 check "an unknown --theme exits 2 naming the themes" 'wait_for "the themes are dark, light, mono" && wait_for "rc=2"'
