@@ -21,7 +21,12 @@ int canvas_resize(fb_canvas *c, int cols, int rows, bool braille)
         return -1;
     }
     canvas_free(c);
-    *c = (fb_canvas){cols, rows, braille, bits, ink, mark};
+    c->cols = cols;
+    c->rows = rows;
+    c->braille = braille;
+    c->bits = bits;
+    c->ink = ink;
+    c->mark = mark;
     return 0;
 }
 

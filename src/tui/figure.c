@@ -116,7 +116,7 @@ static void stop_note(WINDOW *w, int cols, const fb_sample *s, const fb_theme *t
             snprintf(note + strlen(note), sizeof note - strlen(note), "q%d ", i + 1);
     if (!note[0])
         return;
-    strcat(note, "on stop");
+    snprintf(note + strlen(note), sizeof note - strlen(note), "on stop");
     int len = (int)strlen(note);
     if (len + 8 > cols)
         return;
