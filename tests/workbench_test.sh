@@ -157,6 +157,13 @@ bench "" --restore
 check "--restore at start replays the latest autosave" 'wait_for "restored autosave-" && wait_for "thick 0.65/0.65/0.65 mm"'
 T send-keys -t fb q q
 wait_exit
+bench "" ""
+wait_for "1 unsaved session left"
+T send-keys -t fb ':' 'restore remove 1' Enter
+check "restore remove N deletes one without replaying it" \
+    'wait_for "removed that autosave" && [ "$(ls $state/autosave-*.scene 2>/dev/null | wc -l)" = 0 ]'
+T send-keys -t fb q q
+wait_exit
 
 # 8. One options path: -c splits on ; in the workbench too, --csv records the live trace.
 bench "" "-c 'material nylon; power 3W/cm' --csv $work/live.csv"

@@ -43,7 +43,7 @@ static const fb_command TABLE[] = {
     {"csv", "csv PATH|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv},
     {"csv!", "csv! PATH", "csv, replacing an existing file", 0, cmd_csv},
     {"load", "load PATH", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load},
-    {"restore", "restore [N|list]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
+    {"restore", "restore [N|list|remove N]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
     {"include", "include PATH", "run another scene (relative to this one)", NOAT, cmd_include},
     {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
     {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},

@@ -406,18 +406,22 @@ static void restore(screen *sc, const fb_words *w)
 {
     static fb_orphan found[FB_MAX_ORPHANS];
     int n = autosave_orphans(&sc->autosave, found, FB_MAX_ORPHANS);
-    const char *arg = w->count > 1 ? w->word[1] : "1";
+    bool drop = w->count > 1 && strcmp(w->word[1], "remove") == 0;
+    const char *arg = w->count > 1 + drop ? w->word[1 + drop] : "1";
     char *end = NULL;
     long pick = strtol(arg, &end, 10);
-    if (w->count > 2)
-        say(sc, true, "restore: takes one word, N or list");
+    if (w->count > 2 + drop)
+        say(sc, true, "restore: takes N, list, or remove N");
     else if (n == 0)
         say(sc, true, sc->no_state[0] ? sc->no_state : "restore: no autosave is left to restore");
     else if (strcmp(arg, "list") == 0)
         restore_list(sc, found, n);
     else if (*end || pick < 1 || pick > n)
         say(sc, true, "restore: give N from `restore list`, or nothing for the latest");
-    else
+    else if (drop) {
+        loop_remove_autosave(found[pick - 1].path);
+        say(sc, false, "removed that autosave; restore list shows the others");
+    } else
         play_file(sc, found[pick - 1].path, true);
 }
 
