@@ -296,7 +296,9 @@ static void take_messages(screen *sc)
     pager_clear(&sc->pager);
     for (int i = 0; i < n; i++)
         show_in_pager(sc, batch[i].text);
-    say(sc, batch[n - 1].error, batch[n - 1].error ? batch[n - 1].text : "");
+    /* The last line (often the outcome: "cancelled ...", a failure) shows on the message line
+     * too, whatever the pager is scrolled to. */
+    say(sc, batch[n - 1].error, batch[n - 1].text);
 }
 
 /* A trace from `ghost FILE [LABEL]` becomes a pin under its label. */
