@@ -2,6 +2,7 @@
 #include "fingerbench/shard.h"
 #include "headless.h"
 #include "options.h"
+#include "revision.h"
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 
@@ -128,7 +129,7 @@ static int parse_options(int argc, char **argv, fb_options *o)
             return 1;
         }
         if (strcmp(a, "--version") == 0) {
-            printf("fingerbench %s\n", FB_VERSION);
+            printf("fingerbench %s (git %s)\n", FB_VERSION, FB_REVISION);
             return 1;
         }
         if (strcmp(a, "--headless") == 0)

@@ -1,3 +1,21 @@
+# Where the shipped scenes are installed, for src/lang/scene_path.c: at the prefix, and relative
+# to the program (tried first, so that a staged or moved install finds its own). Project-wide,
+# because the tests and fuzzers compile the library's sources themselves.
+scene_dir_rel = ''
+if not get_option('bindir').startswith('/') and not get_option('datadir').startswith('/')
+  up = []
+  foreach part : get_option('bindir').split('/')
+    if part not in ['', '.']
+      up += '..'
+    endif
+  endforeach
+  scene_dir_rel = '/'.join(up + [get_option('datadir'), 'fingerbench', 'scenes'])
+endif
+add_project_arguments(
+  '-DFB_SCENE_DIR="' + (get_option('prefix') / get_option('datadir') / 'fingerbench' / 'scenes') + '"',
+  '-DFB_SCENE_DIR_FROM_BIN="' + scene_dir_rel + '"',
+  language : 'c')
+
 model_sources = files(
   'model/error.c',
   'model/array.c',
@@ -18,6 +36,7 @@ model_sources = files(
   'lang/strutil.c',
   'lang/lexer.c',
   'lang/textfile.c',
+  'lang/scene_path.c',
   'lang/samples_file.c',
   'lang/csv.c',
   'lang/script.c',
@@ -84,9 +103,16 @@ tui_sources = files(
   'tui/tui.c',
 )
 
+# For --version: `git describe` of the source tree, -dirty when it has uncommitted changes.
+revision_h = vcs_tag(input : 'revision.h.in', output : 'revision.h', fallback : 'unknown',
+  command : ['git', '-C', meson.project_source_root(), 'describe', '--always', '--dirty',
+             '--abbrev=12'])
+
 fingerbench_exe = executable('fingerbench',
-  'main.c', 'headless.c', default_scene_c, tui_sources, loop_source,
+  'main.c', 'headless.c', default_scene_c, revision_h, tui_sources, loop_source,
   include_directories : [inc, include_directories('.')],
   c_args : ['-DFB_VERSION="' + meson.project_version() + '"'],
   dependencies : [fb_dep, ncurses_dep, readline_dep, threads_dep],
   install : true)
+
+subdir('doc')

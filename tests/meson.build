@@ -80,3 +80,16 @@ if get_option('b_sanitize') == 'none'
     args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
     protocol : 'tap', timeout : 600)
 endif
+
+# meson install into a temporary --destdir, the installed program run by scene name, the man
+# page checked with groff.
+meson_prog = find_program('meson', required : false)
+groff = find_program('groff', required : false)
+if meson_prog.found() and groff.found()
+  test('install', find_program('install_test.sh'),
+    args : [meson_prog.full_path(), meson.project_build_root(), get_option('prefix'), get_option('bindir'),
+            get_option('datadir'), get_option('mandir'), meson.project_source_root()],
+    protocol : 'tap', timeout : 120)
+else
+  message('the install test needs meson and groff on PATH: skipped')
+endif

@@ -31,7 +31,8 @@ enum { FB_SCRIPT_MAX_LINES = 1000000 };
 void script_init(fb_script *sc);
 void script_free(fb_script *sc);
 
-/* Appends a scene file, expanding `include` lines; errors give file and line. */
+/* Appends a scene file, expanding `include` lines; errors give file and line. The file and
+ * what it includes are found by name as scene_find() says. */
 int script_add_file(fb_script *sc, const char *path, fb_error *err);
 
 /* Appends text held in memory (the embedded default scene, -c), named `name`; includes in it

@@ -4,6 +4,7 @@
 
 #include "figure_export.h"
 
+#include "fingerbench/scene_path.h"
 #include "fingerbench/spring_export.h"
 
 #include <limits.h>
@@ -16,7 +17,7 @@ int cmd_include(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
         return -1;
     char path[PATH_MAX];
-    session_resolve_path(s, c->words->word[1], path, sizeof path);
+    scene_find(c->words->word[1], s->base_dir, path, sizeof path);
     c->bad_word = 1;
     return session_run_file(s, path, err);
 }
@@ -27,7 +28,7 @@ int cmd_load(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
         return -1;
     char path[PATH_MAX];
-    session_resolve_path(s, c->words->word[1], path, sizeof path);
+    scene_find(c->words->word[1], s->base_dir, path, sizeof path);
     c->bad_word = 1;
     if (session_restart(s, err))
         return -1;
@@ -41,6 +42,49 @@ int cmd_restore(fb_session *s, fb_call *c, fb_error *err)
                    "%s: autosaves belong to the workbench; headless, `load FILE` replays "
                    "a scene",
                    c->words->word[0]);
+}
+
+typedef struct scene_printer {
+    fb_session *session;
+    char dir[PATH_MAX]; /* the folder whose heading was printed last */
+} scene_printer;
+
+/* One line a scene, under a heading per folder; NAME.scene is shown as the NAME that finds it. */
+static void print_scene(void *user, const char *dir, const char *what, const char *file,
+                        const char *title)
+{
+    scene_printer *p = user;
+    if (strcmp(p->dir, dir) != 0) {
+        snprintf(p->dir, sizeof p->dir, "%s", dir);
+        session_printf(p->session, "%s (%s):", what, dir);
+    }
+    static const char SCENE[] = ".scene";
+    size_t n = strlen(file), k = sizeof SCENE - 1;
+    int shown = n > k && strcmp(file + n - k, SCENE) == 0 ? (int)(n - k) : (int)n;
+    enum { TITLE_WIDTH = 80 - 4 - 22 - 1 };
+    int cut = (int)strlen(title);
+    if (cut > TITLE_WIDTH) {
+        cut = TITLE_WIDTH - 3;
+        while (cut > 0 && title[cut] != ' ')
+            cut--;
+    }
+    session_printf(p->session, "    %-22.*s %.*s%s", shown, file, cut, title,
+                   title[cut] ? "..." : "");
+}
+
+int cmd_help_scenes(fb_session *s, fb_error *err)
+{
+    fb_scene_dirs dirs;
+    scene_dirs(&dirs);
+    session_printf(s, "a scene named without its folder (fingerbench NAME, include NAME) is");
+    session_printf(s, "looked for in the including scene's folder, then in:");
+    for (int i = 0; i < dirs.count; i++)
+        session_printf(s, "  %-15s %s", dirs.what[i], dirs.dir[i]);
+    if (dirs.count == 1)
+        session_printf(s, "(no scene folder is installed: `meson install` puts the shipped scenes "
+                          "in one)");
+    scene_printer p = {s, ""};
+    return scene_list(print_scene, &p, err) < 0 ? -1 : 0;
 }
 
 int cmd_save(fb_session *s, fb_call *c, fb_error *err)

@@ -1,6 +1,7 @@
 /* Commands that report: expect, keep, summary, info, csv, echo, help. They change nothing
  * in the run, so none is recorded. */
 #include "cmd_output.h"
+#include "cmd_files.h"
 
 #include "fingerbench/commands.h"
 #include "fingerbench/help.h"
@@ -307,6 +308,8 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         help_units(s);
         return 0;
     }
+    if (strcmp(what, "scenes") == 0)
+        return cmd_help_scenes(s, err);
     const fb_command *cmd = commands_find(what);
     const fb_param *p = params_find(what);
     if (cmd) {

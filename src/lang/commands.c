@@ -44,7 +44,7 @@ static const fb_command TABLE[] = {
     {"csv!", "csv! PATH", "csv, replacing an existing file", 0, cmd_csv},
     {"load", "load PATH", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load},
     {"restore", "restore [N|list|remove N]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
-    {"include", "include PATH", "run another scene (relative to this one)", NOAT, cmd_include},
+    {"include", "include PATH", "run another scene (found by name: `help scenes`)", NOAT, cmd_include},
     {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
     {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},
     {"export", "export spring [JOINT] FILE.stl|FILE.scad | plot FILE.svg [MODE] | finger FILE.svg | gnuplot FILE.gp [MODE]", "a printable spring (STL, OpenSCAD), or a figure of the run so far (SVG, gnuplot script and CSV)", 0, cmd_export},
@@ -56,7 +56,7 @@ static const fb_command TABLE[] = {
     {"window", "window [DURATION|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
     {"pin", "pin [LABEL]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
     {"unpin", "unpin LABEL|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
-    {"help", "help [COMMAND|PARAMETER]", "this list, or one entry", 0, cmd_help},
+    {"help", "help [COMMAND|PARAMETER|keys|units|scenes]", "this list, one entry, the keys, the units, or the scenes found by name", 0, cmd_help},
 };
 
 /* clang-format on */

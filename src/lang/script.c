@@ -3,6 +3,7 @@
 #include "fingerbench/array.h"
 
 #include "fingerbench/lexer.h"
+#include "fingerbench/scene_path.h"
 #include "fingerbench/textfile.h"
 
 #include <errno.h>
@@ -152,10 +153,7 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
             break;
         }
         char path[PATH_MAX];
-        if (target[0] == '/' || strcmp(dir, ".") == 0)
-            snprintf(path, sizeof path, "%s", target);
-        else
-            snprintf(path, sizeof path, "%s/%s", dir, target);
+        scene_find(target, dir, path, sizeof path);
         if (add_file(sc, path, root, chain, err)) {
             if (!err || !err->located)
                 fb_error_prefix(err, "%s:%d:9: ", file, i + 1);
@@ -198,7 +196,9 @@ static int add_file(fb_script *sc, const char *path, const char *root, include_c
 int script_add_file(fb_script *sc, const char *path, fb_error *err)
 {
     include_chain chain = {.depth = 0};
-    int rc = add_file(sc, path, NULL, &chain, err);
+    char found[PATH_MAX];
+    scene_find(path, NULL, found, sizeof found);
+    int rc = add_file(sc, found, NULL, &chain, err);
     chain_free(&chain);
     return rc;
 }
