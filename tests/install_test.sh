@@ -70,12 +70,12 @@ if command -v man >/dev/null; then
 fi
 options=$("$bin" --help | grep -oE -- '(^|[ ,])--?[a-zA-Z][a-zA-Z-]*' | tr -d ' ,' | sort -u)
 manual=$(groff -man -Tascii -P-cbou "$man" 2>/dev/null)
-missing=$(for o in $options; do grep -qE -- "(^|[^-a-zA-Z])$o([^-a-zA-Z]|$)" <<<"$manual" || echo "$o"; done)
+missing=$(for o in $options; do grep -qE -- "(^|[^-a-zA-Z])$o([^-a-zA-Z]|$)" <<<"$manual" || echo "$o"; done | xargs)
 check "the man page documents every option of --help (missing: ${missing:-none})" \
     '[ -n "$options" ] && [ -z "$missing" ]'
 commands=$("$bin" --headless -c help | sed -n 's/^  \([a-z!]*\) .*/\1/p' | sort -u)
 section=$(sed -n '/^COMMANDS/,/^[A-Z]/p' <<<"$manual")
-missing=$(for c in $commands; do grep -qE -- "(^|[^-a-z])$c([^-a-z]|$)" <<<"$section" || echo "$c"; done)
+missing=$(for c in $commands; do grep -qE -- "(^|[^-a-z])$c([^-a-z]|$)" <<<"$section" || echo "$c"; done | xargs)
 check "the man page's COMMANDS has every command of help (missing: ${missing:-none})" \
     '[ -n "$commands" ] && [ -z "$missing" ]'
 
