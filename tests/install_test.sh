@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `meson install` as a user meets it: installed into a temporary --destdir, the program run
 # from another folder finds the installed scenes by name (and the current folder's and the
-# user's before them), --version names the git revision, the man page formats without a
+# user's before them) and writes into the current folder, --version names the git revision, the man page formats without a
 # warning and documents every option and command the program has, and the bash completion
 # offers the options and the installed scenes. Prints TAP.
 # Usage: install_test.sh MESON BUILD_DIR PREFIX BINDIR DATADIR MANDIR SOURCE_DIR
@@ -47,6 +47,14 @@ check "the user's scene comes before the installed one of the same name" \
 printf 'echo the current folder wins\n' >table3.scene
 check "a scene in the current folder comes before both" \
     'run --headless table3 && grep -q "^the current folder wins" "$work/out"'
+check "an installed scene writes into the current folder, not the installed one" \
+    'run --headless --quiet demo_spring_export && [ -f demo_spring_mcp.stl ] &&
+     [ -z "$(ls "$share/fingerbench/scenes" | grep -v -e "\.scene$" -e "\.inc$")" ]'
+printf 'csv mine.csv\nrun 0.1s\n' >"$work/xdg/fingerbench/scenes/writes.scene"
+check "so does one from \$XDG_DATA_HOME/fingerbench/scenes, and include NAME of one" \
+    'run --headless --quiet writes && [ -f mine.csv ] && rm mine.csv &&
+     run --headless --quiet -c "include writes" && [ -f mine.csv ] &&
+     [ ! -e "$work/xdg/fingerbench/scenes/mine.csv" ]'
 check "a name found nowhere is an error that names it" \
     '! run --headless nowhere && grep -q "nowhere: No such file" "$work/err"'
 check "help scenes lists the folders and the installed scenes" \

@@ -98,6 +98,21 @@ static int check_confined(const fb_session *s, const char *verb, const char *wor
                    verb, shown);
 }
 
+/* From the line's own folder, unless that lies outside the folder the line may write to (a
+ * shared scene, whose root is the current folder: scene_path.h; or an include from elsewhere):
+ * then from that folder, where the write is allowed, not from one where it would be refused. */
+static void resolve_output(const fb_session *s, const char *word, char *out, size_t outlen)
+{
+    char *from =
+        word[0] != '/' && s->write_root && s->base_dir ? realpath(s->base_dir, NULL) : NULL;
+    bool elsewhere = from && !inside_dir(from, s->write_root);
+    free(from);
+    if (elsewhere)
+        snprintf(out, outlen, "%s/%s", s->write_root, word);
+    else
+        session_resolve_path(s, word, out, outlen);
+}
+
 int session_output_path(fb_session *s, const char *verb, const char *word, char *out, size_t outlen,
                         fb_error *err)
 {
@@ -107,7 +122,7 @@ int session_output_path(fb_session *s, const char *verb, const char *word, char 
                            verb);
         snprintf(out, outlen, "-");
     } else {
-        session_resolve_path(s, word, out, outlen);
+        resolve_output(s, word, out, outlen);
         if (s->write_root && check_confined(s, verb, word, out, err))
             return -1;
     }

@@ -118,7 +118,7 @@ int scene_find(const char *name, const char *own_dir, char *out, size_t out_size
     for (int i = 0; i < dirs.count; i++) {
         const char *dir = strcmp(dirs.dir[i], ".") == 0 ? NULL : dirs.dir[i];
         if ((own || dir) && found_in(dir, name, out, out_size))
-            return 0;
+            return dir ? 1 : 0;
     }
     join(out, out_size, own, name, "");
     return -1;

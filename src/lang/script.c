@@ -153,8 +153,8 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
             break;
         }
         char path[PATH_MAX];
-        scene_find(target, dir, path, sizeof path);
-        if (add_file(sc, path, root, chain, err)) {
+        int shared = scene_find(target, dir, path, sizeof path) == 1;
+        if (add_file(sc, path, shared && !root ? "." : root, chain, err)) {
             if (!err || !err->located)
                 fb_error_prefix(err, "%s:%d:9: ", file, i + 1);
             if (err)
@@ -166,7 +166,8 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
     return rc;
 }
 
-/* `root`: the folder writes are confined to, the top scene file's; NULL makes this file top. */
+/* `root`: the folder writes are confined to, the top scene file's ("." for a shared scene:
+ * scene_path.h); NULL makes this file top. */
 static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
                     fb_error *err)
 {
@@ -197,8 +198,8 @@ int script_add_file(fb_script *sc, const char *path, fb_error *err)
 {
     include_chain chain = {.depth = 0};
     char found[PATH_MAX];
-    scene_find(path, NULL, found, sizeof found);
-    int rc = add_file(sc, found, NULL, &chain, err);
+    int shared = scene_find(path, NULL, found, sizeof found) == 1;
+    int rc = add_file(sc, found, shared ? "." : NULL, &chain, err);
     chain_free(&chain);
     return rc;
 }

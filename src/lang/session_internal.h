@@ -123,7 +123,8 @@ int pending_push(fb_session *s, const fb_pending *p);
 void pending_pop(fb_session *s, fb_pending *out);
 const fb_pending **pending_in_order(const fb_session *s);
 
-/* The path a command may write for `word` (confine.c): resolved against the line's folder and,
+/* The path a command may write for `word` (confine.c): resolved against the line's folder (or
+ * its write root when the folder lies outside it, as a shared scene's does) and,
  * for a line from a scene file, confined to the scene's folder, the current one and the
  * --allow-write folders. "-" is standard output (refused on the workbench's screen).
  * Returns 0 to write `out`, 1 when this session writes no files (checked only), -1 refused. */
