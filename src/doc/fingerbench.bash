@@ -1,11 +1,11 @@
-# bash completion for fingerbench(1): its options (read from `fingerbench --help`, so they stay
-# the program's own), the themes, files for --csv and --allow-write, and scene files or the
-# names of installed scenes for the rest.
+# bash completion for fingerbench(1): its options (read from `fingerbench --help`, so they
+# stay the program's own), the themes, files for --csv, --merge and --allow-write, and scene
+# files or the names of installed scenes for the rest.
 _fingerbench() {
     local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]}
     COMPREPLY=()
     case $prev in
-    --csv)
+    --csv | --merge)
         compopt -o filenames 2>/dev/null
         COMPREPLY=($(compgen -f -- "$cur") $(compgen -W "-" -- "$cur"))
         return ;;
@@ -16,7 +16,7 @@ _fingerbench() {
     --theme)
         COMPREPLY=($(compgen -W "dark light mono" -- "$cur"))
         return ;;
-    -c | --max-lines)
+    -c | --max-lines | --shard)
         return ;;
     esac
     if [[ $cur == -* ]]; then
