@@ -54,7 +54,9 @@ static void usage(FILE *out)
             "  --restore       replay the latest autosave an earlier session left behind\n"
             "  --theme NAME    dark, light (nothing drawn in white) or mono; the default\n"
             "                  follows COLORFGBG, and is mono under NO_COLOR\n"
-            "  --help, --version\n"
+            "on its own:\n"
+            "  --help          this text\n"
+            "  --version       the version and the git revision it was built from\n"
             "\n"
             "Inside, `help` lists the commands; scenes are files of the same commands.\n");
 }

@@ -50,6 +50,11 @@ check "a scene in the current folder comes before both" \
 check "an installed scene writes into the current folder, not the installed one" \
     'run --headless --quiet demo_spring_export && [ -f demo_spring_mcp.stl ] &&
      [ -z "$(ls "$share/fingerbench/scenes" | grep -v -e "\.scene$" -e "\.inc$")" ]'
+check "so it does when named by its installed path, or loaded by name with load" \
+    'rm -f demo_spring_* && run --headless --quiet "$share/fingerbench/scenes/demo_spring_export.scene" &&
+     [ -f demo_spring_mcp.stl ] && rm -f demo_spring_* &&
+     run --headless --quiet -c "load demo_spring_export" && [ -f demo_spring_mcp.stl ] &&
+     [ -z "$(ls "$share/fingerbench/scenes" | grep -v -e "\.scene$" -e "\.inc$")" ]'
 printf 'csv mine.csv\nrun 0.1s\n' >"$work/xdg/fingerbench/scenes/writes.scene"
 check "so does one from \$XDG_DATA_HOME/fingerbench/scenes, and include NAME of one" \
     'run --headless --quiet writes && [ -f mine.csv ] && rm mine.csv &&

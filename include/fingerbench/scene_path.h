@@ -24,7 +24,7 @@ void scene_dirs(fb_scene_dirs *out);
 
 /* Where `name` is. An absolute name is taken as it is; any other is looked for under
  * `own_dir` (NULL: the current folder) and then the folders above, each time as given and
- * then with ".scene" added. Returns 0 with the path found in `out`, 1 if it was found in the
+ * then with ".scene" added. Returns 0 with the path found in `out`, 1 if that lies in the
  * user's or the installed folder (a shared scene: what it writes goes to the current folder),
  * or -1 with `out` holding the name under `own_dir`, for the error message to name what was
  * meant. */

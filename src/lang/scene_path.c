@@ -7,6 +7,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <libgen.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,21 +105,40 @@ static bool found_in(const char *dir, const char *name, char *out, size_t size)
     return !ends_with(name, ".scene") && join(out, size, dir, name, ".scene") && exists(out);
 }
 
+/* Whether the file at `path` lies in the user's or the installed scene folder. */
+static bool in_shared_dir(const char *path, const fb_scene_dirs *dirs)
+{
+    char copy[PATH_MAX], folder[PATH_MAX], shared[PATH_MAX];
+    snprintf(copy, sizeof copy, "%s", path);
+    if (!realpath(dirname(copy), folder))
+        return false;
+    for (int i = 1; i < dirs->count; i++)
+        if (realpath(dirs->dir[i], shared) && strcmp(folder, shared) == 0)
+            return true;
+    return false;
+}
+
+/* 0 or 1 for a file found, as scene_find says. */
+static int found(const char *path, const fb_scene_dirs *dirs)
+{
+    return in_shared_dir(path, dirs) ? 1 : 0;
+}
+
 int scene_find(const char *name, const char *own_dir, char *out, size_t out_size)
 {
     const char *own = own_dir && strcmp(own_dir, ".") != 0 ? own_dir : NULL;
-    if (name[0] == '/' || !name[0]) {
-        snprintf(out, out_size, "%s", name);
-        return exists(out) ? 0 : -1;
-    }
-    if (found_in(own, name, out, out_size))
-        return 0;
     fb_scene_dirs dirs;
     scene_dirs(&dirs);
+    if (name[0] == '/' || !name[0]) {
+        snprintf(out, out_size, "%s", name);
+        return exists(out) ? found(out, &dirs) : -1;
+    }
+    if (found_in(own, name, out, out_size))
+        return found(out, &dirs);
     for (int i = 0; i < dirs.count; i++) {
         const char *dir = strcmp(dirs.dir[i], ".") == 0 ? NULL : dirs.dir[i];
         if ((own || dir) && found_in(dir, name, out, out_size))
-            return dir ? 1 : 0;
+            return found(out, &dirs);
     }
     join(out, out_size, own, name, "");
     return -1;
