@@ -24,7 +24,10 @@ man=$(under "$mandir")/man1/fingerbench.1
 completion=$share/bash-completion/completions/fingerbench
 check "the program, the man page, the completion and the README are installed" \
     '[ -x "$bin" ] && [ -f "$man" ] && [ -f "$completion" ] && [ -f "$share/doc/fingerbench/README.md" ]'
-shipped=$(cd "$source/scenes" && ls ./*.scene ./*.inc | sed 's|^\./||' | sort)
+# What git has in scenes/ (the demo export's output beside it is not shipped); without git,
+# what is there less that output.
+shipped=$(git -C "$source" ls-files scenes 2>/dev/null | sed 's|^scenes/||' | sort)
+[ -n "$shipped" ] || shipped=$(cd "$source/scenes" && ls | grep -v '^demo_spring_.*\.s[tc]' | sort)
 check "the shipped scenes, and only they, are in \$datadir/fingerbench/scenes" \
     '[ "$(cd "$share/fingerbench/scenes" && ls | sort)" = "$shipped" ]'
 
@@ -49,12 +52,12 @@ check "a scene in the current folder comes before both" \
     'run --headless table3 && grep -q "^the current folder wins" "$work/out"'
 check "an installed scene writes into the current folder, not the installed one" \
     'run --headless --quiet demo_spring_export && [ -f demo_spring_mcp.stl ] &&
-     [ -z "$(ls "$share/fingerbench/scenes" | grep -v -e "\.scene$" -e "\.inc$")" ]'
+     ! ls "$share/fingerbench/scenes" | grep -q -e "\.stl$" -e "\.scad$"'
 check "so it does when named by its installed path, or loaded by name with load" \
     'rm -f demo_spring_* && run --headless --quiet "$share/fingerbench/scenes/demo_spring_export.scene" &&
      [ -f demo_spring_mcp.stl ] && rm -f demo_spring_* &&
      run --headless --quiet -c "load demo_spring_export" && [ -f demo_spring_mcp.stl ] &&
-     [ -z "$(ls "$share/fingerbench/scenes" | grep -v -e "\.scene$" -e "\.inc$")" ]'
+     ! ls "$share/fingerbench/scenes" | grep -q -e "\.stl$" -e "\.scad$"'
 printf 'csv mine.csv\nrun 0.1s\n' >"$work/xdg/fingerbench/scenes/writes.scene"
 check "so does one from \$XDG_DATA_HOME/fingerbench/scenes, and include NAME of one" \
     'run --headless --quiet writes && [ -f mine.csv ] && rm mine.csv &&
