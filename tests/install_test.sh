@@ -94,6 +94,13 @@ section=$(sed -n '/^COMMANDS/,/^[A-Z]/p' <<<"$manual")
 missing=$(for c in $commands; do grep -qE -- "(^|[^-a-z])$c([^-a-z]|$)" <<<"$section" || echo "$c"; done | xargs)
 check "the man page's COMMANDS has every command of help (missing: ${missing:-none})" \
     '[ -n "$commands" ] && [ -z "$missing" ]'
+keys=$("$bin" --headless -c "help keys" | sed -n '2,/^long output/p' | sed -n 's/^  \(.[^ ]*\( [/,]\? \?[^ ]\+\)*\)  .*/\1/p' |
+    sed 's| / |\n|g; s|, |\n|g' | sort -u)
+tags=$(sed -n '/^KEYS/,/^COMMANDS/p' <<<"$manual" | cut -c8-19 | sed 's/ *$//; s| / |\n|g; s|, |\n|g' |
+    sed 's/ .*//' | sort -u)
+missing=$(comm -23 <(echo "$keys") <(echo "$tags") | xargs)
+check "the man page's KEYS has every key of help keys (missing: ${missing:-none})" \
+    '[ "$(echo "$keys" | wc -l)" -ge 15 ] && [ -z "$missing" ]'
 
 complete_words() {
     bash -c '. "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _fingerbench
