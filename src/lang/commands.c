@@ -56,7 +56,7 @@ static const fb_command TABLE[] = {
     {"window", "window [DURATION|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
     {"pin", "pin [LABEL]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
     {"unpin", "unpin LABEL|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
-    {"help", "help [COMMAND|PARAMETER|keys|units|scenes]", "this list, one entry, the keys, the units, or the scenes found by name", 0, cmd_help},
+    {"help", "help [COMMAND|PARAMETER|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", 0, cmd_help},
 };
 
 /* clang-format on */

@@ -103,13 +103,13 @@ static const fb_command_help COMMAND_HELP[] = {
     {"csv", "PATH  a new file (csv! replaces one); - standard output (headless); off stops",
      "csv trace.csv    csv off"},
     {"csv!", "PATH  a file, replaced if it exists", "csv! trace.csv"},
-    {"load", "PATH  a scene file; it starts from the built-in defaults at t = 0",
-     "load scenes/fig7.scene"},
+    {"load", "PATH  a scene file, found by name (help scenes), played from the defaults at 0",
+     "load scenes/fig7.scene    load fig7"},
     {"restore",
      "N     the autosave numbered N in restore list (default: the latest)\n"
      "list  the autosaves left by earlier sessions, with their times",
      "restore list    restore 2"},
-    {"include", "PATH  a scene file, relative to the scene that includes it",
+    {"include", "PATH  a scene file: beside the including one, else found by name (help scenes)",
      "include paper_case.inc"},
     {"save", "PATH  a new file (save! replaces one): a scene that replays this run exactly",
      "save mine.scene"},
@@ -150,8 +150,8 @@ static const fb_command_help COMMAND_HELP[] = {
     {"ghost", "FILE.csv  a trace this program wrote (csv); LABEL  its name in the legend",
      "ghost run1.csv first"},
     {"echo", "TEXT  any words", "echo fig. 7 starts here"},
-    {"help", "COMMAND or PARAMETER, or keys (the workbench's), units, summary",
-     "help power    help keys    help units"},
+    {"help", "COMMAND or PARAMETER, or keys (the workbench's), units, summary, scenes",
+     "help power    help keys    help scenes"},
 };
 
 const fb_command_help *help_for_command(const char *name)
