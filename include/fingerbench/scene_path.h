@@ -6,6 +6,7 @@
 #include "fingerbench/error.h"
 
 #include <limits.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 enum { FB_SCENE_DIRS = 4 };
@@ -24,11 +25,13 @@ void scene_dirs(fb_scene_dirs *out);
 
 /* Where `name` is. An absolute name is taken as it is; any other is looked for under
  * `own_dir` (NULL: the current folder) and then the folders above, each time as given and
- * then with ".scene" added. Returns 0 with the path found in `out`, 1 if that lies in the
- * user's or the installed folder (a shared scene: what it writes goes to the current folder),
- * or -1 with `out` holding the name under `own_dir`, for the error message to name what was
- * meant. */
+ * then with ".scene" added. Returns 0 with the path found in `out`, or -1 with `out` holding
+ * the name under `own_dir`, for the error message to name what was meant. */
 int scene_find(const char *name, const char *own_dir, char *out, size_t out_size);
+
+/* Whether the file lies in the user's or the installed folder: a shared scene, whose writes
+ * go to the current folder. */
+bool scene_in_shared_dir(const char *path);
 
 /* Calls `each` for every *.scene and *.inc file in the user's and the installed folders,
  * sorted by name within a folder, with the folder, the file name and the scene's first

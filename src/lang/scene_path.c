@@ -118,27 +118,28 @@ static bool in_shared_dir(const char *path, const fb_scene_dirs *dirs)
     return false;
 }
 
-/* 0 or 1 for a file found, as scene_find says. */
-static int found(const char *path, const fb_scene_dirs *dirs)
+bool scene_in_shared_dir(const char *path)
 {
-    return in_shared_dir(path, dirs) ? 1 : 0;
+    fb_scene_dirs dirs;
+    scene_dirs(&dirs);
+    return in_shared_dir(path, &dirs);
 }
 
 int scene_find(const char *name, const char *own_dir, char *out, size_t out_size)
 {
     const char *own = own_dir && strcmp(own_dir, ".") != 0 ? own_dir : NULL;
-    fb_scene_dirs dirs;
-    scene_dirs(&dirs);
     if (name[0] == '/' || !name[0]) {
         snprintf(out, out_size, "%s", name);
-        return exists(out) ? found(out, &dirs) : -1;
+        return exists(out) ? 0 : -1;
     }
     if (found_in(own, name, out, out_size))
-        return found(out, &dirs);
+        return 0;
+    fb_scene_dirs dirs;
+    scene_dirs(&dirs);
     for (int i = 0; i < dirs.count; i++) {
         const char *dir = strcmp(dirs.dir[i], ".") == 0 ? NULL : dirs.dir[i];
         if ((own || dir) && found_in(dir, name, out, out_size))
-            return found(out, &dirs);
+            return 0;
     }
     join(out, out_size, own, name, "");
     return -1;

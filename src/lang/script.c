@@ -153,8 +153,9 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
             break;
         }
         char path[PATH_MAX];
-        int shared = scene_find(target, dir, path, sizeof path) == 1;
-        if (add_file(sc, path, shared && !root ? "." : root, chain, err)) {
+        scene_find(target, dir, path, sizeof path);
+        const char *top = root || !scene_in_shared_dir(path) ? root : ".";
+        if (add_file(sc, path, top, chain, err)) {
             if (!err || !err->located)
                 fb_error_prefix(err, "%s:%d:9: ", file, i + 1);
             if (err)
@@ -198,8 +199,8 @@ int script_add_file(fb_script *sc, const char *path, fb_error *err)
 {
     include_chain chain = {.depth = 0};
     char found[PATH_MAX];
-    int shared = scene_find(path, NULL, found, sizeof found) == 1;
-    int rc = add_file(sc, found, shared ? "." : NULL, &chain, err);
+    scene_find(path, NULL, found, sizeof found);
+    int rc = add_file(sc, found, scene_in_shared_dir(found) ? "." : NULL, &chain, err);
     chain_free(&chain);
     return rc;
 }
