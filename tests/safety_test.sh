@@ -34,6 +34,14 @@ stopped() {
     "$bin" --headless --quiet --csv t.csv "$@" >out 2>err </dev/null &
     local pid=$!
     sleep 0.5
+    # With rows_first set, wait (up to 10 s, as a sanitizer build is slow) until rows are in the
+    # temporary file beside t.csv, so that the signal lands after some.
+    local tries=0
+    while [ -n "${rows_first:-}" ] && [ "$tries" -lt 200 ] &&
+        [ "$(cat .fingerbench-csv-* 2>/dev/null | wc -l)" -le 2 ]; do
+        sleep 0.05
+        tries=$((tries + 1))
+    done
     local start
     start=$(now_ms)
     kill -"$sig" "$pid"
@@ -51,7 +59,7 @@ stopped() {
 stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.01mm run 2000s'
 stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' -c 'run 100s'
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
-stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'
+rows_first=1 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'
 check "the rows so far are there" '[ "$(wc -l < t.csv)" -gt 2 ]'
 
 # ---- 1. a scene file is data, not a program ----

@@ -161,20 +161,30 @@ static void an_at_line_is_checked_in_full_when_given(void **state)
     session_destroy(s);
 }
 
-static void fifty_thousand_at_lines_in_reverse_are_quick(void **state)
+/* Seconds to give n `at` lines in reverse order (each lands at the head of the agenda). */
+static double at_lines_in_reverse(int n)
 {
-    (void)state;
     fb_session *s = new_session();
     double start = wall_now();
-    for (int i = 50000; i > 0; i--) {
+    for (int i = n; i > 0; i--) {
         char line[64];
         snprintf(line, sizeof line, "at %ds power 1W/cm", i);
         must(s, line);
     }
     double took = wall_now() - start;
-    printf("# 50000 at lines in reverse order: %.3f s\n", took);
-    assert_true(took < 5.0); /* generous; was 17 s as a sorted array */
     session_destroy(s);
+    return took;
+}
+
+/* Judged by growth, not by a wall-clock figure that a sanitizer build or a loaded machine
+ * would miss: ten times the lines in O(n log n) cost about 13 times the time; a sorted array
+ * (the old agenda, 17 s for 50 000) costs 100 times. */
+static void fifty_thousand_at_lines_in_reverse_are_quick(void **state)
+{
+    (void)state;
+    double small = at_lines_in_reverse(5000), large = at_lines_in_reverse(50000);
+    printf("# at lines in reverse order: 5000 in %.3f s, 50000 in %.3f s\n", small, large);
+    assert_true(large < 40.0 * small + 0.05);
 }
 
 /* The fuzzers' setting: every writer checks its path and writes nothing. */

@@ -112,9 +112,9 @@ int autosave_orphans(const fb_autosave *a, fb_orphan *out, int max)
             !(ends_with(e->d_name, ".scene") || ends_with(e->d_name, ".scene.restore")))
             continue;
         fb_orphan *o = &out[n];
-        snprintf(o->path, sizeof o->path, "%s/%s", a->dir, e->d_name);
         struct stat st;
-        if (strcmp(o->path, a->path) == 0 || stat(o->path, &st) != 0 || !S_ISREG(st.st_mode) ||
+        if (snprintf(o->path, sizeof o->path, "%s/%s", a->dir, e->d_name) >= (int)sizeof o->path ||
+            strcmp(o->path, a->path) == 0 || stat(o->path, &st) != 0 || !S_ISREG(st.st_mode) ||
             !left_behind(o->path))
             continue;
         o->when = st.st_mtime;

@@ -134,7 +134,9 @@ static void on_output(void *user, fb_output_kind kind, const char *line)
         return;
     fb_message *m = &loop->outbox[loop->outbox_count++];
     m->error = kind == FB_OUTPUT_FAILURE;
-    snprintf(m->text, sizeof m->text, "%s", line);
+    /* A line wider than a message (a very wide table row) is cut visibly, never silently. */
+    if (snprintf(m->text, sizeof m->text, "%s", line) >= (int)sizeof m->text)
+        memcpy(m->text + sizeof m->text - 4, "...", 4);
 }
 
 /* Queues the outbox in one go, so the UI never shows half of one command's output. */

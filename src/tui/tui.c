@@ -398,8 +398,8 @@ static void restore_list(screen *sc, const fb_orphan *o, int n)
     show_in_pager(sc, "autosaves left by earlier sessions (restore N replays one):");
     for (int i = 0; i < n; i++) {
         strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", localtime(&o[i].when));
-        snprintf(line, sizeof line, "  %d  %s  %s", i + 1, when, o[i].path);
-        show_in_pager(sc, line);
+        if (snprintf(line, sizeof line, "  %d  %s  %s", i + 1, when, o[i].path) < (int)sizeof line)
+            show_in_pager(sc, line);
     }
 }
 
