@@ -18,8 +18,6 @@ fb_csv *csv_open(const char *path, bool replace, fb_error *err);
 void csv_write(fb_csv *csv, const fb_sample *s);
 int csv_close(fb_csv *csv, fb_error *err);
 
-const char *csv_header(void);
-
 /* Bytes written so far, for the size budget. */
 long long csv_bytes(const fb_csv *csv);
 

@@ -25,11 +25,6 @@ struct fb_csv {
     char tmp[PATH_MAX];  /* where the rows go until then */
 };
 
-const char *csv_header(void)
-{
-    return HEADER;
-}
-
 /* The rows go to a temporary file beside the target until csv_close. */
 static int open_beside(fb_csv *csv, const char *path, bool replace, fb_error *err)
 {
