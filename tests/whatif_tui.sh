@@ -17,13 +17,15 @@ T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm run 20000s' Enter
 check "the sweep's progress shows on the status line" 'wait_for "sweep: [0-9]+ of 7 cases"'
 a=$(model_time); sleep 0.5; b=$(model_time)
 check "the model keeps running during the sweep ($a, $b)" '[ -n "$a" ] && [ "$a" != "$b" ]'
-T send-keys -t fb '+'
-check "a knob works during the sweep" 'wait_for "thick 0.45/0.45/0.45 mm"'
 check "the table opens when the sweep is done" 'wait_for "thickness_mm material" && wait_for "^ +0.6 abs"'
 check "with every row" '[ "$(screen | grep -c "^ *0\.[3-6][05]* abs ")" = 7 ]'
 T send-keys -t fb q
-T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.01mm run 3000s' Enter
+T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.01mm run 20000s' Enter
 wait_for "sweep: 0 of 31 cases"
+# The knob is tried on this sweep, which is cancelled below: the first one may be done (and its
+# table open, taking keys) before a key arrives on a quiet machine.
+T send-keys -t fb '+'
+check "a knob works during the sweep" 'wait_for "thick 0.45/0.45/0.45 mm"'
 T send-keys -t fb Escape
 check "Esc cancels the sweep and says what was kept" 'wait_for "sweep cancelled: [0-9]+ of 31 cases done; their rows are kept"'
 check "and the workbench goes on" 'alive'

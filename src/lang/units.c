@@ -164,15 +164,16 @@ int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_
     const char *word = *attached ? attached : unit;
     if (!word || !*word) {
         *si = v * unit_display_scale(dim);
-        return 0;
+    } else {
+        const unit_word *u = find_unit(word);
+        if (!u || u->dim != dim) {
+            char allowed[256];
+            unit_list(dim, allowed, sizeof allowed);
+            return fb_fail(err, "'%s' is not a unit for this value (use %s)", word, allowed);
+        }
+        *si = v * u->to_si;
     }
-    const unit_word *u = find_unit(word);
-    if (!u || u->dim != dim) {
-        char allowed[256];
-        unit_list(dim, allowed, sizeof allowed);
-        return fb_fail(err, "'%s' is not a unit for this value (use %s)", word, allowed);
-    }
-    *si = v * u->to_si;
+    /* A bare number is scaled too (it is in the display unit), so it can overflow as well. */
     if (!isfinite(*si))
         return fb_fail(err, "'%s%s' is too large", number, unit ? unit : "");
     return 0;
