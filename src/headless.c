@@ -1,10 +1,10 @@
 #include "headless.h"
 
-#include "fingerbench/cancel.h"
-#include "fingerbench/job.h"
-#include "fingerbench/session.h"
-#include "fingerbench/shard.h"
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/cancel.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/job.h"
+#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/shard.h"
 
 #include <errno.h>
 #include <math.h>

@@ -1,5 +1,5 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
-#include "fingerbench/shard.h"
+#include "fingerbench/lang/shard.h"
 #include "headless.h"
 #include "options.h"
 #include "revision.h"

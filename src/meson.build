@@ -16,9 +16,15 @@ add_project_arguments(
   '-DFB_SCENE_DIR_FROM_BIN="' + scene_dir_rel + '"',
   language : 'c')
 
+# The library, one list per layer (see README, Layout): base needs nothing of ours, the model
+# needs base, the language needs both.
+base_sources = files(
+  'base/error.c',
+  'base/array.c',
+  'base/strutil.c',
+  'base/textfile.c',
+)
 model_sources = files(
-  'model/error.c',
-  'model/array.c',
   'model/materials.c',
   'model/spring.c',
   'model/spring_mesh.c',
@@ -31,11 +37,11 @@ model_sources = files(
   'model/summary.c',
   'model/control.c',
   'model/sim.c',
+)
+lang_sources = files(
   'lang/units.c',
   'lang/params.c',
-  'lang/strutil.c',
   'lang/lexer.c',
-  'lang/textfile.c',
   'lang/scene_path.c',
   'lang/samples_file.c',
   'lang/csv.c',
@@ -54,22 +60,23 @@ model_sources = files(
   'lang/report.c',
   'lang/cmd_files.c',
   'lang/cmd_control.c',
-  'lang/tune.c',
-  'lang/fit.c',
+  'lang/cmd_tune.c',
+  'lang/cmd_fit.c',
   'lang/rerun.c',
   'lang/spring_export.c',
   'lang/job.c',
   'lang/shard.c',
-  'lang/sweep.c',
-  'lang/solve.c',
+  'lang/cmd_sweep.c',
+  'lang/cmd_solve.c',
   'lang/trace_file.c',
   'lang/trace_check.c',
   'lang/figure_export.c',
   'lang/commands.c',
   'lang/help.c',
 )
+library_sources = [base_sources, model_sources, lang_sources]
 
-fb_lib = static_library('fingerbench', model_sources,
+fb_lib = static_library('fingerbench', library_sources,
   include_directories : inc,
   dependencies : [gsl_dep, m_dep, threads_dep])
 

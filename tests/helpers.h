@@ -10,7 +10,7 @@
 
 #include <cmocka.h>
 
-#include "fingerbench/sim.h"
+#include "fingerbench/model/sim.h"
 
 /* Asserts |actual - expected| <= tol, printing both on failure. */
 #define assert_near(actual, expected, tol)                                                         \

@@ -5,8 +5,10 @@ helpers = static_library('testhelpers', 'helpers.c',
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
 unit_tests += ['safety']
+# fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
+    include_directories : name == 'fastmath' ? include_directories('../src/model') : [],
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
   test(name, exe, timeout : 120)
 endforeach
@@ -20,7 +22,7 @@ test('view', executable('test_view', 'test_view.c', view_sources,
 
 # The stepping loop, and the same under ThreadSanitizer (library sources compiled in, so
 # that every access is instrumented).
-loop_test_sources = ['test_loop.c', 'helpers.c', model_sources, loop_source]
+loop_test_sources = ['test_loop.c', 'helpers.c', library_sources, loop_source]
 loop_inc = [inc, include_directories('../src/tui'), include_directories('../src')]
 test('loop', executable('test_loop', loop_test_sources,
   include_directories : loop_inc,
@@ -73,6 +75,9 @@ if tmux.found()
     protocol : 'tap', timeout : 300, is_parallel : false)
 endif
 subdir('fuzz')
+
+test('layers', find_program('layers_test.sh'), args : [meson.project_source_root()],
+  protocol : 'tap', timeout : 30)
 
 # valgrind cannot run a program built with a sanitizer.
 if get_option('b_sanitize') == 'none'

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_RANDOM_CASES_H
 #define FINGERBENCH_RANDOM_CASES_H
 
-#include "fingerbench/config.h"
+#include "fingerbench/model/config.h"
 
 #include <math.h>
 

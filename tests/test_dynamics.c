@@ -4,7 +4,7 @@
  * full matrix. */
 #include "helpers.h"
 
-#include "fingerbench/dynamics.h"
+#include "fingerbench/model/dynamics.h"
 
 #include <math.h>
 #include <string.h>

@@ -3,8 +3,8 @@
  * rendered by OpenSCAD where it is installed. */
 #include "helpers.h"
 
-#include "fingerbench/session.h"
-#include "fingerbench/spring.h"
+#include "fingerbench/lang/session.h"
+#include "fingerbench/model/spring.h"
 
 #include <math.h>
 #include <stdio.h>

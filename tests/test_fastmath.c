@@ -1,7 +1,7 @@
 /* fast_sincos against libm: within 1e-15 over the angles a finger takes and far beyond. */
 #include "helpers.h"
 
-#include "fingerbench/fastmath.h"
+#include "fastmath.h"
 
 #include <math.h>
 

@@ -3,7 +3,7 @@
  * statics. */
 #include "helpers.h"
 
-#include "fingerbench/finger.h"
+#include "fingerbench/model/finger.h"
 
 #include <math.h>
 #include <string.h>

@@ -3,8 +3,8 @@
  * muscle's seven coefficients likewise; and the errors (columns, ranges, singular sets). */
 #include "helpers.h"
 
-#include "fingerbench/params.h"
-#include "fingerbench/session.h"
+#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/session.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>

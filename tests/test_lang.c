@@ -2,7 +2,7 @@
  * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
 #include "helpers.h"
 
-#include "fingerbench/session.h"
+#include "fingerbench/lang/session.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
  * of T, the tendon's slack. */
 #include "helpers.h"
 
-#include "fingerbench/muscle.h"
+#include "fingerbench/model/muscle.h"
 
 #include <math.h>
 

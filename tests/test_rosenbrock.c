@@ -3,7 +3,7 @@
  * and GSL's evolve and control driving it to a tolerance. */
 #include "helpers.h"
 
-#include "fingerbench/rosenbrock.h"
+#include "fingerbench/model/rosenbrock.h"
 
 #include <gsl/gsl_errno.h>
 #include <math.h>

@@ -2,8 +2,8 @@
  * include expansion at once; scheduled lines are checked and saved in a form that replays. */
 #include "helpers.h"
 
-#include "fingerbench/cancel.h"
-#include "fingerbench/session.h"
+#include "fingerbench/base/cancel.h"
+#include "fingerbench/lang/session.h"
 
 #include <pthread.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
  * and the sim's restart at every edge, so a step lands exactly on its sample. */
 #include "helpers.h"
 
-#include "fingerbench/schedule.h"
+#include "fingerbench/model/schedule.h"
 
 #include <math.h>
 

@@ -1,8 +1,8 @@
 /* The spiral spring of README, The model: Springs: length, Table 3, the two conventions. */
 #include "helpers.h"
 
-#include "fingerbench/materials.h"
-#include "fingerbench/spring.h"
+#include "fingerbench/model/materials.h"
+#include "fingerbench/model/spring.h"
 
 #include <math.h>
 #include <string.h>

@@ -8,7 +8,7 @@
 #include "plot_view.h"
 #include "theme_choice.h"
 
-#include "fingerbench/finger.h"
+#include "fingerbench/model/finger.h"
 
 #include <math.h>
 #include <string.h>

@@ -4,9 +4,9 @@
  * `expect trace` against a stored curve. */
 #include "helpers.h"
 
-#include "fingerbench/rerun.h"
-#include "fingerbench/session.h"
-#include "fingerbench/shard.h"
+#include "fingerbench/lang/rerun.h"
+#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/shard.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_CONTROL_H
 #define FINGERBENCH_CMD_CONTROL_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_control(fb_session *s, fb_call *c, fb_error *err);
 

@@ -4,8 +4,8 @@
 
 #include "figure_export.h"
 
-#include "fingerbench/scene_path.h"
-#include "fingerbench/spring_export.h"
+#include "fingerbench/lang/scene_path.h"
+#include "fingerbench/lang/spring_export.h"
 
 #include <limits.h>
 #include <stdio.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_FILES_H
 #define FINGERBENCH_CMD_FILES_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_include(fb_session *s, fb_call *c, fb_error *err);
 int cmd_load(fb_session *s, fb_call *c, fb_error *err);

@@ -2,7 +2,7 @@
  * (constant, off, pwm, sine, ramp, steps, file) in their own unit and range. */
 #include "cmd_input.h"
 
-#include "fingerbench/samples_file.h"
+#include "fingerbench/lang/samples_file.h"
 
 #include <limits.h>
 #include <stdio.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_INPUT_H
 #define FINGERBENCH_CMD_INPUT_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_power(fb_session *s, fb_call *c, fb_error *err);
 int cmd_force(fb_session *s, fb_call *c, fb_error *err);

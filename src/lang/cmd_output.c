@@ -3,10 +3,10 @@
 #include "cmd_output.h"
 #include "cmd_files.h"
 
-#include "fingerbench/commands.h"
-#include "fingerbench/help.h"
-#include "fingerbench/params.h"
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/help.h"
+#include "fingerbench/lang/params.h"
 #include "quantity.h"
 #include "trace_check.h"
 

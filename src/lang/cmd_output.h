@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_OUTPUT_H
 #define FINGERBENCH_CMD_OUTPUT_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err);
 int cmd_keep(fb_session *s, fb_call *c, fb_error *err);

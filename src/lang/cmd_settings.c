@@ -2,8 +2,8 @@
  * initial. Each builds a new config and applies it whole, or reports why not. */
 #include "cmd_settings.h"
 
-#include "fingerbench/params.h"
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/params.h"
 
 #include <math.h>
 #include <stdio.h>

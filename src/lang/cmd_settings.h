@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_SETTINGS_H
 #define FINGERBENCH_CMD_SETTINGS_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_set(fb_session *s, fb_call *c, fb_error *err);
 int cmd_get(fb_session *s, fb_call *c, fb_error *err);

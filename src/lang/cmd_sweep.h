@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_SWEEP_H
 #define FINGERBENCH_CMD_SWEEP_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_sweep(fb_session *s, fb_call *c, fb_error *err);
 

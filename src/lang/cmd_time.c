@@ -1,7 +1,7 @@
 /* Commands that move model time or schedule against it: run, at, reset. */
 #include "cmd_time.h"
 
-#include "fingerbench/commands.h"
+#include "fingerbench/lang/commands.h"
 
 #include <math.h>
 #include <stdio.h>

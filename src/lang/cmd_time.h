@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_CMD_TIME_H
 #define FINGERBENCH_CMD_TIME_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_run(fb_session *s, fb_call *c, fb_error *err);
 int cmd_at(fb_session *s, fb_call *c, fb_error *err);

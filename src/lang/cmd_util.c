@@ -1,6 +1,6 @@
-#include "session_internal.h"
+#include "cmd_util.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 
 #include <string.h>
 

@@ -1,17 +1,17 @@
 /* The command table: one entry per command, as tmux keeps its cmd-*.c entries. */
-#include "fingerbench/commands.h"
+#include "fingerbench/lang/commands.h"
 
 #include "cmd_control.h"
-#include "cmd_fit.h"
-#include "cmd_tune.h"
 #include "cmd_files.h"
+#include "cmd_fit.h"
 #include "cmd_input.h"
 #include "cmd_output.h"
 #include "cmd_settings.h"
 #include "cmd_solve.h"
 #include "cmd_sweep.h"
 #include "cmd_time.h"
-#include "fingerbench/strutil.h"
+#include "cmd_tune.h"
+#include "fingerbench/base/strutil.h"
 
 #include <string.h>
 

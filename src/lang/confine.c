@@ -3,7 +3,7 @@
  * the current folder or an --allow-write folder. Typed lines and -c are the user's own. */
 #include "session_internal.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 
 #include <errno.h>
 #include <libgen.h>

@@ -1,6 +1,6 @@
-#include "fingerbench/csv.h"
+#include "fingerbench/lang/csv.h"
 
-#include "fingerbench/outfile.h"
+#include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
 #include <limits.h>

@@ -4,7 +4,7 @@
  * write confinement (confine.c) and are written whole or not at all. */
 #include "figure_export.h"
 
-#include "fingerbench/rerun.h"
+#include "fingerbench/lang/rerun.h"
 
 #include <limits.h>
 #include <math.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_FIGURE_EXPORT_H
 #define FINGERBENCH_FIGURE_EXPORT_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 /* words[1] is plot, finger or gnuplot; the rest as above. */
 int export_figure(fb_session *s, fb_call *c, fb_error *err);

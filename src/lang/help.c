@@ -1,4 +1,4 @@
-#include "fingerbench/help.h"
+#include "fingerbench/lang/help.h"
 
 #include <stddef.h>
 #include <string.h>

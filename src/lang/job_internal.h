@@ -3,8 +3,8 @@
 #ifndef FINGERBENCH_JOB_INTERNAL_H
 #define FINGERBENCH_JOB_INTERNAL_H
 
-#include "fingerbench/job.h"
-#include "session_internal.h"
+#include "cmd_util.h"
+#include "fingerbench/lang/job.h"
 
 struct fb_job {
     const char *name;

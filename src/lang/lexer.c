@@ -1,4 +1,4 @@
-#include "fingerbench/lexer.h"
+#include "fingerbench/lang/lexer.h"
 
 #include <ctype.h>
 #include <stdbool.h>

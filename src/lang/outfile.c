@@ -1,4 +1,4 @@
-#include "fingerbench/outfile.h"
+#include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
 #include <fcntl.h>

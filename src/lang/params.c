@@ -1,6 +1,6 @@
-#include "fingerbench/params.h"
+#include "fingerbench/lang/params.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 
 #include <math.h>
 #include <stdbool.h>

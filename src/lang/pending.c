@@ -2,7 +2,7 @@
  * entries costs O(n log n) in any order (50 000 given in reverse took 17 s as a sorted array). */
 #include "session_internal.h"
 
-#include "fingerbench/array.h"
+#include "fingerbench/base/array.h"
 
 #include <stdlib.h>
 

@@ -4,9 +4,9 @@
 #ifndef FINGERBENCH_QUANTITY_H
 #define FINGERBENCH_QUANTITY_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
-#include "fingerbench/params.h"
+#include "fingerbench/lang/params.h"
 
 typedef struct fb_quantity {
     double value; /* SI; NAN where undefined (t90 of a peak that is not positive) */

@@ -1,7 +1,7 @@
 /* The two longer reports: the run summary and `info`, the settings with units and sources. */
 #include "cmd_output.h"
 
-#include "fingerbench/params.h"
+#include "fingerbench/lang/params.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,8 +1,8 @@
 /* A rerun is the scene `save` would write, with the changes placed after the settings log,
  * replayed in a fresh session: the same path as any scene, so a rerun equals a direct run. */
-#include "fingerbench/rerun.h"
+#include "fingerbench/lang/rerun.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 #include "session_internal.h"
 
 #include <math.h>

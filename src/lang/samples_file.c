@@ -1,6 +1,6 @@
-#include "fingerbench/samples_file.h"
+#include "fingerbench/lang/samples_file.h"
 
-#include "fingerbench/textfile.h"
+#include "fingerbench/base/textfile.h"
 
 #include <errno.h>
 #include <math.h>

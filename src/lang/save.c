@@ -1,8 +1,8 @@
 /* Turning the record back into a scene, and writing it atomically. */
 #include "session_internal.h"
 
-#include "fingerbench/outfile.h"
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
 #include <limits.h>

@@ -1,9 +1,9 @@
 /* The installed folder's place comes from meson (src/meson.build): absolute at the configured
  * prefix, and relative to the program's own folder, which is tried first so that a copy
  * installed with --destdir or moved elsewhere reads its own scenes, not another version's. */
-#include "fingerbench/scene_path.h"
+#include "fingerbench/lang/scene_path.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 
 #include <dirent.h>
 #include <errno.h>

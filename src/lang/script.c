@@ -1,10 +1,10 @@
-#include "fingerbench/script.h"
+#include "fingerbench/lang/script.h"
 
-#include "fingerbench/array.h"
+#include "fingerbench/base/array.h"
 
-#include "fingerbench/lexer.h"
-#include "fingerbench/scene_path.h"
-#include "fingerbench/textfile.h"
+#include "fingerbench/base/textfile.h"
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/scene_path.h"
 
 #include <errno.h>
 #include <libgen.h>

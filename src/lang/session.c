@@ -1,4 +1,8 @@
 /* DESIGN
+ * Layer: language (include/fingerbench/lang, src/lang). It includes the model and base, never a
+ * front end: the workbench and the headless runner reach it through session.h, and it reaches
+ * them only through the callbacks they register (print, observer, job runner, progress).
+ *
  * A session owns the settings (fb_config), the material table and the sim, and keeps the record
  * that `save` turns back into a scene:
  *   - the settings log: state-changing commands applied before the run started, in order;
@@ -7,12 +11,12 @@
  * Replaying the settings log, then the timeline as `at` lines, stops the integrator at exactly
  * the same model times as the original run, so the replayed trace is bit-identical.
  * `reset` folds the timeline into the settings log (the settings are kept) and starts a new run. */
-#include "session_internal.h"
+#include "cmd_util.h"
 
-#include "fingerbench/array.h"
-#include "fingerbench/commands.h"
-#include "fingerbench/strutil.h"
-#include "fingerbench/textfile.h"
+#include "fingerbench/base/array.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/base/textfile.h"
+#include "fingerbench/lang/commands.h"
 
 #include <errno.h>
 #include <math.h>

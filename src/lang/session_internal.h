@@ -3,11 +3,11 @@
 #ifndef FINGERBENCH_SESSION_INTERNAL_H
 #define FINGERBENCH_SESSION_INTERNAL_H
 
-#include "fingerbench/csv.h"
-#include "fingerbench/job.h"
-#include "fingerbench/lexer.h"
-#include "fingerbench/session.h"
-#include "fingerbench/units.h"
+#include "fingerbench/lang/csv.h"
+#include "fingerbench/lang/job.h"
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/units.h"
 
 enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48, FB_ALLOW_MAX = 16 };
 
@@ -88,16 +88,6 @@ struct fb_session {
     void *ghost_user;
 };
 
-/* What a command's exec function gets: the words, and room to say what to record. */
-typedef struct fb_call {
-    const fb_words *words;
-    const fb_source *where;
-    int bad_word;                /* index of the word at fault, for the column in errors */
-    char canonical[FB_MAX_LINE]; /* the line to record, if not the words as typed */
-    char key[FB_KEY_LEN];        /* overrides the default record key */
-    bool no_record;              /* this use of a recorded command changed nothing */
-} fb_call;
-
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
@@ -154,14 +144,5 @@ void record_clear(fb_record *r);
 char *session_render_scene(const fb_session *s, const char *overrides, double run_to);
 /* The same scene in two parts, before and after the place of the overrides; -1: no memory. */
 int session_render_scene_split(const fb_session *s, double run_to, char **head, char **tail);
-
-/* Word helpers for exec functions; on an error they set call->bad_word. */
-int call_need(fb_call *c, int i, const char *what, fb_error *err);
-int call_end(fb_call *c, int i, fb_error *err);
-/* Reads a value at words[*i] (with its unit attached, or as the next word) and moves *i on. */
-int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
-/* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
-int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
-                  double *si, fb_error *err);
 
 #endif

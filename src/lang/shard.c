@@ -1,9 +1,9 @@
 /* Shard files: "# fingerbench sweep shard K of N: cases A to B of T; sweep ID", then the sweep's
  * CSV header and rows, each prefixed with its case index. The merge streams them in shard order
  * and checks every index, so memory stays small whatever the sweep's size. */
-#include "fingerbench/shard.h"
+#include "fingerbench/lang/shard.h"
 
-#include "fingerbench/outfile.h"
+#include "fingerbench/lang/outfile.h"
 #include "session_internal.h"
 
 #include <errno.h>

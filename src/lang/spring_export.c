@@ -1,6 +1,6 @@
 /* Text writers of the printable spring: ASCII STL from the library's mesh, and OpenSCAD source
  * that rebuilds the same outline from named variables. */
-#include "fingerbench/spring_export.h"
+#include "fingerbench/lang/spring_export.h"
 
 #include <math.h>
 #include <string.h>

@@ -3,8 +3,8 @@
  * only times inside the stored trace count. The stored trace is read whole (trace_file.h). */
 #include "trace_check.h"
 
-#include "fingerbench/rerun.h"
-#include "fingerbench/trace_file.h"
+#include "fingerbench/lang/rerun.h"
+#include "fingerbench/lang/trace_file.h"
 #include "quantity.h"
 
 #include <limits.h>

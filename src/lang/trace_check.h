@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TRACE_CHECK_H
 #define FINGERBENCH_TRACE_CHECK_H
 
-#include "session_internal.h"
+#include "cmd_util.h"
 
 int cmd_expect_trace(fb_session *s, fb_call *c, fb_error *err);
 

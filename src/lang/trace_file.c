@@ -1,6 +1,6 @@
 /* The header names the columns; each known one fills its field of fb_sample, in the units the
  * trace is written in (deg, mm, as fb_sample keeps them). */
-#include "fingerbench/trace_file.h"
+#include "fingerbench/lang/trace_file.h"
 
 #include <errno.h>
 #include <math.h>

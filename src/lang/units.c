@@ -1,4 +1,4 @@
-#include "fingerbench/units.h"
+#include "fingerbench/lang/units.h"
 
 #include <errno.h>
 #include <gsl/gsl_math.h>

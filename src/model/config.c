@@ -1,4 +1,4 @@
-#include "fingerbench/config.h"
+#include "fingerbench/model/config.h"
 
 #include <gsl/gsl_math.h>
 #include <math.h>

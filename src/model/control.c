@@ -7,9 +7,9 @@
  * The law is a PID with the derivative on the measurement (no kick when the target moves) and
  * anti-windup by clamping: the integral stops growing while the output is saturated and the
  * error pushes further into the saturation. */
-#include "fingerbench/control.h"
+#include "fingerbench/model/control.h"
 
-#include "fingerbench/muscle.h"
+#include "fingerbench/model/muscle.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>

@@ -5,7 +5,7 @@
  * factorisation of D serves qddot and every column. The same blocks make W = lambda I - J
  * cheap to solve: the muscle rows stand alone, and eliminating the angles through
  * k_q = (b_q + k_w) / lambda leaves one 3x3 system for the velocities. */
-#include "fingerbench/dynamics.h"
+#include "fingerbench/model/dynamics.h"
 
 #include <math.h>
 #include <string.h>

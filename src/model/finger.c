@@ -1,6 +1,6 @@
-#include "fingerbench/finger.h"
+#include "fingerbench/model/finger.h"
 
-#include "fingerbench/fastmath.h"
+#include "fastmath.h"
 
 #include <math.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-#include "fingerbench/materials.h"
+#include "fingerbench/model/materials.h"
 
 #include <ctype.h>
 #include <math.h>

@@ -1,4 +1,4 @@
-#include "fingerbench/muscle.h"
+#include "fingerbench/model/muscle.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

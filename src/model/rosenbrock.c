@@ -11,7 +11,7 @@
  * step evolve last returned. It hands each step f(t0, y0) (can_use_dydt_in), and from the
  * second step on takes that from the previous step's dydt_out, so dydt_out must be the exact
  * f(t1, y1): one evaluation, which the next step then does not spend. */
-#include "fingerbench/rosenbrock.h"
+#include "fingerbench/model/rosenbrock.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>

@@ -1,4 +1,4 @@
-#include "fingerbench/schedule.h"
+#include "fingerbench/model/schedule.h"
 
 #include <math.h>
 #include <stdio.h>

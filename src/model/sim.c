@@ -1,4 +1,7 @@
 /* DESIGN
+ * Layer: model (include/fingerbench/model, src/model). It includes only base and knows no words,
+ * units or files: the language layer turns text into an fb_config, and the front ends draw.
+ *
  * The state is y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3). Two times are kept: the present
  * (samples, reports and changes happen there) and the integrator's, which is at or ahead of
  * it. GSL's steppers are made to stop at every grid sample and at the caller's end, so the two
@@ -15,10 +18,10 @@
  * the step's interpolant, or for GSL's steppers by integrating the step again to each probe),
  * the step is taken again to the crossing, and the side of that event is taken from the
  * step's end, where the state is past the kink. So no step ever straddles a kink or an edge. */
-#include "fingerbench/sim.h"
+#include "fingerbench/model/sim.h"
 
-#include "fingerbench/dynamics.h"
-#include "fingerbench/rosenbrock.h"
+#include "fingerbench/model/dynamics.h"
+#include "fingerbench/model/rosenbrock.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

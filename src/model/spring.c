@@ -1,4 +1,4 @@
-#include "fingerbench/spring.h"
+#include "fingerbench/model/spring.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>

@@ -10,9 +10,9 @@
  * The boundary of the plane triangulation is every directed edge without its reverse; each gets
  * a wall of two triangles. The edge sort that finds them also proves every interior edge is
  * shared by exactly two triangles of opposite winding. */
-#include "fingerbench/spring_mesh.h"
+#include "fingerbench/model/spring_mesh.h"
 
-#include "fingerbench/array.h"
+#include "fingerbench/base/array.h"
 
 #include <math.h>
 #include <stdlib.h>

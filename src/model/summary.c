@@ -1,6 +1,6 @@
-#include "fingerbench/summary.h"
+#include "fingerbench/model/summary.h"
 
-#include "fingerbench/array.h"
+#include "fingerbench/base/array.h"
 
 #include <math.h>
 #include <stdlib.h>

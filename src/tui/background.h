@@ -4,7 +4,7 @@
 #ifndef FINGERBENCH_TUI_BACKGROUND_H
 #define FINGERBENCH_TUI_BACKGROUND_H
 
-#include "fingerbench/job.h"
+#include "fingerbench/lang/job.h"
 
 #include <stdbool.h>
 #include <stddef.h>

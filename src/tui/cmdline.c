@@ -2,9 +2,9 @@
  * one command line of the process in a file-static struct. All calls come from the UI thread. */
 #include "cmdline.h"
 
-#include "fingerbench/commands.h"
-#include "fingerbench/lexer.h"
-#include "fingerbench/params.h"
+#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/params.h"
 
 #include <curses.h>
 #include <fcntl.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TUI_HISTORY_H
 #define FINGERBENCH_TUI_HISTORY_H
 
-#include "fingerbench/sample.h"
+#include "fingerbench/model/sample.h"
 
 typedef struct fb_history {
     fb_sample *items;

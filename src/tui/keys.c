@@ -1,7 +1,7 @@
 #include "keys.h"
 
-#include "fingerbench/params.h"
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/params.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -18,9 +18,9 @@
 
 #include "background.h"
 
-#include "fingerbench/array.h"
-#include "fingerbench/cancel.h"
-#include "fingerbench/session.h"
+#include "fingerbench/base/array.h"
+#include "fingerbench/base/cancel.h"
+#include "fingerbench/lang/session.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -3,10 +3,10 @@
 #ifndef FINGERBENCH_TUI_LOOP_H
 #define FINGERBENCH_TUI_LOOP_H
 
-#include "fingerbench/config.h"
-#include "fingerbench/sample.h"
-#include "fingerbench/script.h"
-#include "fingerbench/trace_file.h"
+#include "fingerbench/lang/script.h"
+#include "fingerbench/lang/trace_file.h"
+#include "fingerbench/model/config.h"
+#include "fingerbench/model/sample.h"
 
 #include <stdbool.h>
 #include <stdint.h>

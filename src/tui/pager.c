@@ -2,7 +2,7 @@
  * them as they are (the bar and the page size follow the new window). */
 #include "pager.h"
 
-#include "fingerbench/array.h"
+#include "fingerbench/base/array.h"
 
 #include <curses.h>
 #include <stdio.h>

@@ -1,6 +1,6 @@
 #include "panel.h"
 
-#include "fingerbench/spring.h"
+#include "fingerbench/model/spring.h"
 
 #include <curses.h>
 #include <math.h>

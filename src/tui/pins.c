@@ -1,6 +1,6 @@
 #include "pins.h"
 
-#include "fingerbench/strutil.h"
+#include "fingerbench/base/strutil.h"
 
 #include <stdio.h>
 #include <string.h>

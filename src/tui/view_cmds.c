@@ -1,7 +1,7 @@
 #include "view_cmds.h"
 
-#include "fingerbench/lexer.h"
-#include "fingerbench/units.h"
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/units.h"
 
 #include <stdio.h>
 #include <string.h>

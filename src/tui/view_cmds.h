@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TUI_VIEW_CMDS_H
 #define FINGERBENCH_TUI_VIEW_CMDS_H
 
-#include "fingerbench/config.h"
+#include "fingerbench/model/config.h"
 #include "history.h"
 #include "pins.h"
 #include "plot_view.h"

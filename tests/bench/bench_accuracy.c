@@ -3,8 +3,8 @@
  * per run, so that the default tolerance is a measured choice; then, under the default
  * settings, the worst case over every shipped scene, the benchmark sweep's 1001 cases and the
  * property test's random parameter sets. Usage: bench_accuracy [REPEATS [SCENES_DIR]] */
-#include "fingerbench/session.h"
-#include "fingerbench/sim.h"
+#include "fingerbench/lang/session.h"
+#include "fingerbench/model/sim.h"
 
 #include <dirent.h>
 #include <math.h>

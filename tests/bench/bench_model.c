@@ -4,8 +4,8 @@
  * rodas4, printed as the ratio against it); summaries only, then with the 100 Hz CSV to
  * /dev/null and to a file; then each stepper at the default tolerances.
  * Usage: bench_model [REPEATS] */
-#include "fingerbench/csv.h"
-#include "fingerbench/sim.h"
+#include "fingerbench/lang/csv.h"
+#include "fingerbench/model/sim.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -3,7 +3,7 @@
  * before rodas4) on every core, then under the default solver on 1 .. N threads: wall time,
  * cases per second, the speed-up over one thread and the ratio against rkf45.
  * Usage: bench_sweep [REPEATS] */
-#include "fingerbench/session.h"
+#include "fingerbench/lang/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>

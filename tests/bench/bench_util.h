@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_BENCH_UTIL_H
 #define FINGERBENCH_BENCH_UTIL_H
 
-#include "fingerbench/sim.h"
+#include "fingerbench/model/sim.h"
 
 #include <stdio.h>
 #include <stdlib.h>

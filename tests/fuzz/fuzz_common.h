@@ -4,7 +4,7 @@
 #ifndef FINGERBENCH_FUZZ_COMMON_H
 #define FINGERBENCH_FUZZ_COMMON_H
 
-#include "fingerbench/session.h"
+#include "fingerbench/lang/session.h"
 
 #include <stddef.h>
 #include <stdint.h>

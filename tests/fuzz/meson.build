@@ -14,7 +14,7 @@ if get_option('fuzz')
   fuzz_flags = ['-fsanitize=fuzzer,address,undefined', '-fno-sanitize-recover=all', '-g']
   foreach name : fuzz_targets
     executable('fuzz_' + name,
-      'fuzz_' + name + '.c', 'fuzz_common.c', model_sources,
+      'fuzz_' + name + '.c', 'fuzz_common.c', library_sources,
       include_directories : inc,
       c_args : fuzz_flags, link_args : fuzz_flags,
       dependencies : [gsl_dep, m_dep, threads_dep])

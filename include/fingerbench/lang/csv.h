@@ -1,0 +1,27 @@
+/* csv.h - writes the sampled trace as CSV: one header line, the columns of README, The model:
+ * Outputs first.
+ * Write errors (a full disk) are kept and reported once, at close. */
+#ifndef FINGERBENCH_CSV_H
+#define FINGERBENCH_CSV_H
+
+#include "fingerbench/base/error.h"
+#include "fingerbench/model/sample.h"
+
+#include <stdbool.h>
+
+typedef struct fb_csv fb_csv;
+
+/* "-" writes to standard output. A path must be a regular file or none (a FIFO or device is
+ * refused at once); it exists only with `replace`, and is written whole at csv_close, through
+ * a temporary file beside it (the umask's mode for a new file, the old one's otherwise). */
+fb_csv *csv_open(const char *path, bool replace, fb_error *err);
+void csv_write(fb_csv *csv, const fb_sample *s);
+int csv_close(fb_csv *csv, fb_error *err);
+
+/* Bytes written so far, for the size budget. */
+long long csv_bytes(const fb_csv *csv);
+
+/* Formats one row (no newline) into out; returns its length. Used by the writer and tests. */
+int csv_format_row(const fb_sample *s, char *out, int outlen);
+
+#endif

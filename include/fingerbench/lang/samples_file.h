@@ -1,0 +1,11 @@
+/* samples_file.h - reads an input schedule from a two-column text file (time in s, value).
+ * Space, tab or comma separated; '#' comments; one header line allowed; times strictly rising. */
+#ifndef FINGERBENCH_SAMPLES_FILE_H
+#define FINGERBENCH_SAMPLES_FILE_H
+
+#include "fingerbench/base/error.h"
+#include "fingerbench/model/schedule.h"
+
+int samples_file_read(const char *path, fb_schedule *out, fb_error *err);
+
+#endif

@@ -1,0 +1,43 @@
+/* script.h - a scene loaded as a flat list of lines, includes expanded (depth 8, no cycles),
+ * each line knowing its file, line number and folder; front ends step through it. */
+#ifndef FINGERBENCH_SCRIPT_H
+#define FINGERBENCH_SCRIPT_H
+
+#include "fingerbench/base/cancel.h"
+#include "fingerbench/base/error.h"
+
+typedef struct fb_script_line {
+    char *text;
+    const char *file; /* owned by the script's name list */
+    const char *dir;  /* folder for relative paths in this line */
+    int line;
+    const char *write_root; /* see fb_source: the top scene file's folder; NULL for -c text */
+} fb_script_line;
+
+typedef struct fb_script {
+    fb_script_line *lines;
+    int count, cap;
+    char **names; /* file and folder names, freed with the script */
+    int name_count, name_cap;
+    int next; /* the first line not yet run */
+    /* Expansion stops when this is raised (NULL: never), or after max_lines lines read,
+     * includes counted (0: FB_SCRIPT_MAX_LINES): nine small files can ask for 10^8. */
+    fb_cancel_flag *cancel;
+    long max_lines, lines_read;
+} fb_script;
+
+enum { FB_SCRIPT_MAX_LINES = 1000000 };
+
+void script_init(fb_script *sc);
+void script_free(fb_script *sc);
+
+/* Appends a scene file, expanding `include` lines; errors give file and line. The file and
+ * what it includes are found by name as scene_find() says. */
+int script_add_file(fb_script *sc, const char *path, fb_error *err);
+
+/* Appends text held in memory (the embedded default scene, -c), named `name`; includes in it
+ * resolve against `dir`. */
+int script_add_text(fb_script *sc, const char *text, const char *name, const char *dir,
+                    fb_error *err);
+
+#endif

@@ -1,0 +1,24 @@
+/* trace_file.h - reads a trace CSV back into samples: one this program wrote, or any with a t_s
+ * column and some of its column names (q1_deg, defl_mm ...); the columns it lacks stay 0. */
+#ifndef FINGERBENCH_TRACE_FILE_H
+#define FINGERBENCH_TRACE_FILE_H
+
+#include "fingerbench/base/error.h"
+#include "fingerbench/model/sample.h"
+
+#include <stdbool.h>
+
+typedef struct fb_trace {
+    fb_sample *samples; /* times rising */
+    long count;
+    unsigned long present; /* a bit per known column found in the header */
+} fb_trace;
+
+/* The whole file, or -1 with "PATH:LINE: what" (not a regular file, no t_s, a bad number). */
+int trace_file_read(const char *path, fb_trace *out, fb_error *err);
+void trace_free(fb_trace *t);
+
+/* Whether the file had this column ("q1_deg", "tip_x_mm"). */
+bool trace_has(const fb_trace *t, const char *header);
+
+#endif

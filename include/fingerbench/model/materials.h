@@ -1,0 +1,38 @@
+/* materials.h - the printable spring materials: Young's modulus and density.
+ * ABS and Nylon come from the paper; the others are typical FDM values; users may add more. */
+#ifndef FINGERBENCH_MATERIALS_H
+#define FINGERBENCH_MATERIALS_H
+
+#include "fingerbench/base/error.h"
+
+#include <stdbool.h>
+
+enum { FB_MATERIAL_NAME_LEN = 32, FB_MATERIALS_MAX = 32 };
+
+typedef struct fb_material {
+    char name[FB_MATERIAL_NAME_LEN];
+    double youngs_pa;    /* E, Pa */
+    double density_kgm3; /* rho, kg/m^3 */
+    const char *source;  /* where the numbers come from, for display */
+} fb_material;
+
+/* The built-in table plus whatever the user defined; owned by the caller. */
+typedef struct fb_material_table {
+    fb_material items[FB_MATERIALS_MAX];
+    int count;
+} fb_material_table;
+
+/* Fills the table with the built-in materials (abs, nylon, pla, petg, tpu). */
+void materials_init(fb_material_table *table);
+
+/* Finds a material by name, case-insensitively; NULL if there is none. */
+const fb_material *materials_find(const fb_material_table *table, const char *name);
+
+/* Adds or replaces a user material; refuses bad names and out-of-range values. */
+int materials_define(fb_material_table *table, const char *name, double youngs_pa,
+                     double density_kgm3, fb_error *err);
+
+/* Writes the comma-separated list of names, for error messages and help. */
+void materials_list_names(const fb_material_table *table, char *out, int outlen);
+
+#endif

@@ -1,0 +1,72 @@
+/* schedule.h - input schedules over model time: constant, steps, ramp, PWM, sine, file samples.
+ * A schedule is cut into smooth pieces so the integrator can restart exactly at every edge. */
+#ifndef FINGERBENCH_SCHEDULE_H
+#define FINGERBENCH_SCHEDULE_H
+
+#include "fingerbench/base/error.h"
+
+#include <stddef.h>
+
+typedef enum fb_schedule_kind {
+    FB_SCHEDULE_CONSTANT,
+    FB_SCHEDULE_STEPS,  /* value v_i from time t_i on; 0 before the first */
+    FB_SCHEDULE_RAMP,   /* from -> to, linearly over a duration that starts at `origin` */
+    FB_SCHEDULE_PWM,    /* level for duty*period, then 0, repeating from `origin` */
+    FB_SCHEDULE_SINE,   /* offset + amplitude sin(2 pi f (t - origin)) */
+    FB_SCHEDULE_SAMPLES /* (t_i, v_i) interpolated linearly, held flat outside */
+} fb_schedule_kind;
+
+enum { FB_SCHEDULE_PATH_LEN = 512, FB_SCHEDULE_MAX_POINTS = 1000000 };
+
+typedef struct fb_schedule {
+    fb_schedule_kind kind;
+    double origin_s; /* model time the schedule was started at */
+    double level;    /* constant, PWM on-level */
+    double from, to, duration_s;
+    double period_s, duty;
+    double offset, amplitude, frequency_hz;
+    int count; /* steps and samples: points owned by the schedule */
+    double *times;
+    double *values;
+    char path[FB_SCHEDULE_PATH_LEN]; /* samples: the file they came from */
+} fb_schedule;
+
+/* One smooth stretch [start, end): value(t) = base + slope (t - start) + amp sin(omega (t -
+ * origin)). */
+typedef struct fb_piece {
+    double start, end;
+    double base, slope;
+    double amp, omega, origin;
+} fb_piece;
+
+fb_schedule schedule_constant(double value);
+fb_schedule schedule_ramp(double origin_s, double from, double to, double duration_s);
+fb_schedule schedule_pwm(double origin_s, double level, double period_s, double duty);
+fb_schedule schedule_sine(double origin_s, double offset, double amplitude, double frequency_hz);
+
+/* Steps and samples copy the points; times must be finite and strictly increasing. */
+int schedule_steps(fb_schedule *out, const double *times, const double *values, int count,
+                   fb_error *err);
+int schedule_samples(fb_schedule *out, const double *times, const double *values, int count,
+                     fb_error *err);
+
+/* Checks a schedule's numbers (finite, durations and periods > 0, duty in [0, 1]) and that
+ * its values stay within [lo, hi]. */
+int schedule_check_range(const fb_schedule *s, double lo, double hi, fb_error *err);
+
+/* Deep copy and release of the owned points. */
+int schedule_copy(fb_schedule *dst, const fb_schedule *src, fb_error *err);
+void schedule_free(fb_schedule *s);
+
+/* The piece that holds t; inputs are right-continuous, so t on an edge gets the later piece. */
+fb_piece schedule_piece_at(const fb_schedule *s, double t);
+double piece_value(const fb_piece *p, double t);
+/* d value / dt within the piece. */
+double piece_rate(const fb_piece *p, double t);
+double schedule_value(const fb_schedule *s, double t);
+
+/* Writes the schedule in the command language's words, e.g. "pwm 3.4 period 2 duty 40%";
+ * `unit` is appended to levels. */
+void schedule_describe(const fb_schedule *s, const char *unit, char *out, size_t outlen);
+
+#endif

@@ -1,0 +1,92 @@
+#include "fingerbench/base/strutil.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int str_edit_distance(const char *a, const char *b)
+{
+    enum { MAXLEN = 32 };
+    size_t la = strlen(a), lb = strlen(b);
+    if (la >= MAXLEN || lb >= MAXLEN)
+        return MAXLEN;
+    int row[MAXLEN + 1];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= lb; j++) {
+            int up = row[j];
+            int cost = (a[i - 1] | 32) == (b[j - 1] | 32) ? 0 : 1;
+            int best = diag + cost;
+            if (up + 1 < best)
+                best = up + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+const char *str_closest(const char *word, const void *names, int count, size_t stride)
+{
+    const char *best = NULL;
+    int best_d = 3;
+    for (int i = 0; i < count; i++) {
+        const char *name = *(const char *const *)((const char *)names + (size_t)i * stride);
+        int d = str_edit_distance(word, name);
+        if (d < best_d) {
+            best_d = d;
+            best = name;
+        }
+    }
+    return best;
+}
+
+void format_exact(double v, char *out, size_t outlen)
+{
+    char text[40] = "";
+    for (int precision = 1; precision <= 17; precision++) {
+        snprintf(text, sizeof text, "%.*g", precision, v);
+        if (strtod(text, NULL) == v)
+            break;
+    }
+    snprintf(out, outlen, "%s", text);
+}
+
+/* Length of the valid UTF-8 sequence at s, or 0. */
+static int utf8_length(const unsigned char *s)
+{
+    int n = s[0] < 0x80         ? 1
+            : (s[0] >> 5) == 6  ? 2
+            : (s[0] >> 4) == 14 ? 3
+            : (s[0] >> 3) == 30 ? 4
+                                : 0;
+    for (int i = 1; i < n; i++)
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+    return n;
+}
+
+void str_printable(const char *s, char *out, size_t outlen)
+{
+    size_t used = 0;
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p && used + 5 < outlen) {
+        int n = utf8_length(p);
+        if (n == 0 || (n == 1 && (*p < 0x20 || *p == 0x7F))) {
+            used += (size_t)snprintf(out + used, outlen - used, "\\x%02X", *p);
+            p++;
+            continue;
+        }
+        if (used + (size_t)n >= outlen)
+            break;
+        memcpy(out + used, p, (size_t)n);
+        used += (size_t)n;
+        p += n;
+    }
+    out[used] = '\0';
+}

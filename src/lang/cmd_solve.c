@@ -1,0 +1,262 @@
+/* solve: GSL's Brent bracketing solver on f(x) = WHAT of a rerun with NAME = x, minus the target.
+ * Each evaluation is a whole rerun, so they are cached (Brent asks for both ends again when it
+ * starts) and counted; the count is bounded, so a solve always ends. */
+#include "cmd_solve.h"
+
+#include "fingerbench/lang/rerun.h"
+#include "job_internal.h"
+#include "quantity.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_RUNS = 60 };
+
+typedef struct solve_plan {
+    fb_knob knob;
+    fb_measure what;
+    double target, lo, hi, tol, duration;
+    bool apply;
+} solve_plan;
+
+/* The job: a copy of the scene, the runs so far (cached) and, once run, the answer. */
+typedef struct solve_state {
+    fb_job base;
+    fb_scene_copy *scene;
+    const solve_plan *plan;
+    solve_plan plan_storage;
+    fb_cancel_flag *cancel;
+    double x[MAX_RUNS], f[MAX_RUNS];
+    int runs;
+    bool failed;
+    fb_error err;
+    double answer;
+} solve_state;
+
+static int keyword(fb_call *c, int i, const char *word, fb_error *err)
+{
+    if (call_need(c, i, word, err))
+        return -1;
+    if (strcmp(c->words->word[i], word) == 0)
+        return 0;
+    c->bad_word = i;
+    return fb_fail(err, "solve: expected '%s' here, got '%s'", word, c->words->word[i]);
+}
+
+static int parse_options(fb_call *c, int i, solve_plan *plan, fb_error *err)
+{
+    while (i < c->words->count) {
+        const char *key = c->words->word[i++];
+        if (strcmp(key, "apply") == 0) {
+            plan->apply = true;
+            continue;
+        }
+        if (strcmp(key, "run") != 0 && strcmp(key, "tol") != 0) {
+            c->bad_word = i - 1;
+            return fb_fail(err, "solve: expected `run D`, `tol T` or `apply`, got '%s'", key);
+        }
+        if (call_need(c, i, "a value after it", err))
+            return -1;
+        if (key[0] == 'r' &&
+            call_value_in(c, &i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err))
+            return -1;
+        if (key[0] == 't' && call_value_in(c, &i, plan->what.dim, 1e-300, HUGE_VAL, "the tolerance",
+                                           &plan->tol, err))
+            return -1;
+    }
+    return 0;
+}
+
+static int parse_plan(fb_call *c, solve_plan *plan, fb_error *err)
+{
+    memset(plan, 0, sizeof *plan);
+    if (call_need(c, 1, "a parameter to solve for (`help set`, power or force)", err))
+        return -1;
+    c->bad_word = 1;
+    if (knob_find(c->words->word[1], &plan->knob, err))
+        return -1;
+    int i = 3;
+    if (keyword(c, 2, "for", err) || measure_parse(c, &i, &plan->what, err) ||
+        keyword(c, i++, "=", err) || call_value(c, &i, plan->what.dim, &plan->target, err))
+        return -1;
+    plan->tol = 1e-4 * unit_display_scale(plan->what.dim);
+    const fb_knob *k = &plan->knob;
+    int range_at = i + 1;
+    if (keyword(c, i++, "in", err) ||
+        call_value_in(c, &i, k->dim, k->min_si, k->max_si, "the low end", &plan->lo, err) ||
+        call_value_in(c, &i, k->dim, k->min_si, k->max_si, "the high end", &plan->hi, err))
+        return -1;
+    if (!(plan->lo < plan->hi)) {
+        c->bad_word = range_at;
+        return fb_fail(err, "solve: the range LO HI must have LO < HI");
+    }
+    return parse_options(c, i, plan, err);
+}
+
+/* One rerun at x: the quantity minus the target, NAN (and the reason kept) on a failure. */
+static double evaluate(double x, void *user)
+{
+    solve_state *st = user;
+    for (int i = 0; i < st->runs; i++)
+        if (st->x[i] == x)
+            return st->f[i];
+    if (st->failed || st->runs == MAX_RUNS)
+        return NAN;
+    if (cancel_raised(st->cancel)) {
+        st->failed = true;
+        fb_fail(&st->err, "cancelled after %d runs", st->runs);
+        return NAN;
+    }
+    char line[256] = "";
+    knob_line(&st->plan->knob, x, line, sizeof line);
+    bool held = knob_is_held(&st->plan->knob);
+    fb_rerun how = {held ? "" : line, 0.0, NULL, NULL, st->cancel, held ? line : ""};
+    fb_session *child = scene_copy_rerun(st->scene, &how, &st->err);
+    double value = NAN;
+    if (!child || measure_eval(child, &st->plan->what, &value, &st->err) || isnan(value)) {
+        if (child && isnan(value) && !st->err.msg[0])
+            fb_fail(&st->err, "%s is undefined there", st->plan->what.label);
+        st->failed = true;
+        session_destroy(child);
+        return NAN;
+    }
+    session_destroy(child);
+    st->x[st->runs] = x;
+    st->f[st->runs++] = value - st->plan->target;
+    return value - st->plan->target;
+}
+
+/* The knob %g-short, the quantity to one digit below the tolerance ("20.00000 deg"). */
+static void show(const solve_plan *plan, double x, double f, char *knob, char *what, size_t len)
+{
+    unit_format(x, plan->knob.dim, knob, len);
+    double scale = unit_display_scale(plan->what.dim);
+    int digits = (int)ceil(-log10(plan->tol / scale)) + 1;
+    snprintf(what, len, "%.*f %s",
+             digits < 0    ? 0
+             : digits > 12 ? 12
+                           : digits,
+             (f + plan->target) / scale, unit_display(plan->what.dim));
+}
+
+static int not_bracketed(const solve_plan *plan, double f_lo, double f_hi, fb_error *err)
+{
+    char lo[48], hi[48], at_lo[48], at_hi[48], want[48];
+    show(plan, plan->lo, f_lo, lo, at_lo, sizeof lo);
+    show(plan, plan->hi, f_hi, hi, at_hi, sizeof hi);
+    unit_format(plan->target, plan->what.dim, want, sizeof want);
+    return fb_fail(err,
+                   "solve: %s .. %s does not bracket %s = %s: it is %s at %s = %s and %s at %s "
+                   "(if it is not monotonic in %s, a `sweep %s` over the range shows where it "
+                   "goes)",
+                   lo, hi, plan->what.label, want, at_lo, plan->knob.name, lo, at_hi, hi,
+                   plan->knob.name, plan->knob.name);
+}
+
+/* Brent from a bracket [lo, hi] with f(lo), f(hi) of opposite signs; *x gets the best root. */
+static int brent(solve_state *st, double *x, fb_error *err)
+{
+    gsl_function fn = {evaluate, st};
+    gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!solver)
+        return fb_fail(err, "solve: out of memory");
+    int status = gsl_root_fsolver_set(solver, &fn, st->plan->lo, st->plan->hi);
+    while (status == GSL_SUCCESS) {
+        status = gsl_root_fsolver_iterate(solver);
+        *x = gsl_root_fsolver_root(solver);
+        double lo = gsl_root_fsolver_x_lower(solver), hi = gsl_root_fsolver_x_upper(solver);
+        if (status != GSL_SUCCESS || fabs(evaluate(*x, st)) <= st->plan->tol ||
+            gsl_root_test_interval(lo, hi, 0.0, 1e-12) == GSL_SUCCESS)
+            break;
+    }
+    gsl_root_fsolver_free(solver);
+    if (st->failed) {
+        *err = st->err;
+        fb_error_prefix(err, "solve: a run at %s = %g %s failed: ", st->plan->knob.name,
+                        *x / unit_display_scale(st->plan->knob.dim),
+                        unit_display(st->plan->knob.dim));
+        return -1;
+    }
+    if (status != GSL_SUCCESS && st->runs == MAX_RUNS)
+        return fb_fail(err, "solve: no answer within %d runs", MAX_RUNS);
+    if (status != GSL_SUCCESS)
+        return fb_fail(err, "solve: the root finder failed (%s)", gsl_strerror(status));
+    return 0;
+}
+
+static void report(const solve_state *st, const fb_job_io *io, double f)
+{
+    const solve_plan *plan = st->plan;
+    char knob[48], what[48], want[48], line[512];
+    show(plan, st->answer, f, knob, what, sizeof knob);
+    unit_format(plan->target, plan->what.dim, want, sizeof want);
+    snprintf(line, sizeof line, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs)",
+             plan->knob.name, st->answer / unit_display_scale(plan->knob.dim),
+             unit_display(plan->knob.dim), plan->what.label, what, want,
+             fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs);
+    if (io->print)
+        io->print(io->print_user, FB_OUTPUT_RESULT, line);
+}
+
+static int solve_run(fb_job *base, const fb_job_io *io, fb_error *err)
+{
+    solve_state *st = (solve_state *)base;
+    const solve_plan *plan = st->plan;
+    st->cancel = io->cancel;
+    double f_lo = evaluate(plan->lo, st), f_hi = st->failed ? NAN : evaluate(plan->hi, st);
+    st->answer = fabs(f_lo) <= fabs(f_hi) ? plan->lo : plan->hi;
+    int rc = 0;
+    if (st->failed) {
+        *err = st->err;
+        fb_error_prefix(err, "solve: ");
+        rc = -1;
+    } else if (fabs(f_lo) <= plan->tol || fabs(f_hi) <= plan->tol) {
+        rc = 0;
+    } else if ((f_lo < 0.0) == (f_hi < 0.0)) {
+        rc = not_bracketed(plan, f_lo, f_hi, err);
+    } else {
+        rc = brent(st, &st->answer, err);
+    }
+    if (rc == 0)
+        report(st, io, evaluate(st->answer, st));
+    return rc;
+}
+
+/* `apply`: the answer set as if typed where the solve was. */
+static int solve_finish(fb_job *base, fb_session *s, fb_error *err)
+{
+    solve_state *st = (solve_state *)base;
+    if (!st->plan->apply)
+        return 0;
+    char line[256] = "";
+    knob_line(&st->plan->knob, st->answer, line, sizeof line);
+    line[strcspn(line, "\n")] = '\0';
+    return session_execute(s, line, &st->base.where, err);
+}
+
+static void solve_destroy(fb_job *base)
+{
+    solve_state *st = (solve_state *)base;
+    scene_copy_free(st->scene);
+    free(st);
+}
+
+int cmd_solve(fb_session *s, fb_call *c, fb_error *err)
+{
+    solve_state *st = calloc(1, sizeof *st);
+    if (!st)
+        return fb_fail(err, "solve: out of memory");
+    st->plan = &st->plan_storage;
+    st->base = (fb_job){"solve", solve_run, solve_finish, solve_destroy, {0}, ""};
+    if (parse_plan(c, &st->plan_storage, err) ||
+        !(st->scene = scene_copy_make(s, st->plan->duration, err))) {
+        solve_destroy(&st->base);
+        return -1;
+    }
+    c->bad_word = 0;
+    return session_start_job(s, &st->base, c, err);
+}

@@ -1,0 +1,29 @@
+/* cmd_util.h - what a command's exec function gets (fb_call) and the word helpers it reads its
+ * arguments with: a missing word, a stray word, a value with its unit, a value within a range. */
+#ifndef FINGERBENCH_CMD_UTIL_H
+#define FINGERBENCH_CMD_UTIL_H
+
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/units.h"
+#include "session_internal.h"
+
+/* What a command's exec function gets: the words, and room to say what to record. */
+typedef struct fb_call {
+    const fb_words *words;
+    const fb_source *where;
+    int bad_word;                /* index of the word at fault, for the column in errors */
+    char canonical[FB_MAX_LINE]; /* the line to record, if not the words as typed */
+    char key[FB_KEY_LEN];        /* overrides the default record key */
+    bool no_record;              /* this use of a recorded command changed nothing */
+} fb_call;
+
+/* Word helpers for exec functions; on an error they set call->bad_word. */
+int call_need(fb_call *c, int i, const char *what, fb_error *err);
+int call_end(fb_call *c, int i, fb_error *err);
+/* Reads a value at words[*i] (with its unit attached, or as the next word) and moves *i on. */
+int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
+/* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
+int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
+                  double *si, fb_error *err);
+
+#endif
