@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -211,6 +212,47 @@ static void a_session_without_writes_writes_nothing(void **state)
     assert_int_equal(chdir(old), 0);
 }
 
+static void refused(fb_session *s, const char *line, const char *why)
+{
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_execute(s, line, &CMD, &err), -1);
+    if (!strstr(err.msg, why))
+        fail_msg("'%s': %s", line, err.msg);
+}
+
+/* /dev/null takes every output whole and stays the null device; other special files, and
+ * paths that only look like it, are refused. */
+static void dev_null_is_a_sink_and_other_devices_are_refused(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fingerbench-sink-XXXXXX", old[4096], fifo[64];
+    assert_non_null(mkdtemp(dir));
+    assert_non_null(getcwd(old, sizeof old));
+    assert_int_equal(chdir(dir), 0);
+    fb_session *s = new_session();
+    static const char *const LINES[] = {"csv /dev/null", "run 0.2s",
+                                        "csv /dev/null", /* no `csv!` needed: nothing kept */
+                                        "run 0.1s",      "save /dev/null",
+                                        "export plot /dev/null", "export gnuplot /dev/null"};
+    for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++)
+        must(s, LINES[i]);
+    refused(s, "csv /dev/zero", "not a regular file");
+    refused(s, "save! /dev/zero", "not a regular file");
+    snprintf(fifo, sizeof fifo, "%s/fifo", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    refused(s, "csv fifo", "not a regular file");
+    refused(s, "export plot fifo", "not a regular file");
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_finish(s, &err), 0);
+    session_destroy(s);
+    struct stat st;
+    assert_int_equal(stat("/dev/null", &st), 0);
+    assert_true(S_ISCHR(st.st_mode));
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(rmdir(dir), 0); /* nothing was left behind */
+    assert_int_equal(chdir(old), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -220,6 +262,7 @@ int main(void)
         cmocka_unit_test(an_at_line_is_checked_in_full_when_given),
         cmocka_unit_test(fifty_thousand_at_lines_in_reverse_are_quick),
         cmocka_unit_test(a_session_without_writes_writes_nothing),
+        cmocka_unit_test(dev_null_is_a_sink_and_other_devices_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

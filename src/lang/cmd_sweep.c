@@ -469,11 +469,11 @@ static int close_csv(const sweep_job *job, writer *w, fb_error *err)
     if (!w->csv)
         return 0;
     int e = w->csv_errno;
-    if ((fflush(w->csv) != 0 || fsync(fileno(w->csv)) != 0) && !e)
+    if ((fflush(w->csv) != 0 || outfile_sync(fileno(w->csv)) != 0) && !e)
         e = errno;
     if (fclose(w->csv) != 0 && !e)
         e = errno;
-    if (!e && rename(w->tmp_path, job->plan.csv_path) != 0)
+    if (!e && outfile_commit(w->tmp_path, job->plan.csv_path) != 0)
         e = errno;
     if (!e)
         return 0;

@@ -4,6 +4,7 @@
 #include "session_internal.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
 #include <libgen.h>
@@ -80,6 +81,8 @@ static int check_confined(const fb_session *s, const char *verb, const char *wor
                           fb_error *err)
 {
     const fb_session *policy = s->policy ? s->policy : s;
+    if (outfile_is_null_sink(path))
+        return 0; /* what is written there is gone: no place is reached */
     char real[PATH_MAX];
     bool ok = !sneaky(word) && real_target(path, real) == 0;
     if (ok) {

@@ -29,7 +29,7 @@ struct fb_csv {
 static int open_beside(fb_csv *csv, const char *path, bool replace, fb_error *err)
 {
     struct stat st;
-    bool exists = stat(path, &st) == 0;
+    bool exists = stat(path, &st) == 0 && !outfile_is_null_sink(path); /* nothing to keep */
     if (exists && !S_ISREG(st.st_mode))
         return fb_fail(err, "csv %s: not a regular file (a trace goes to a file, or - headless)",
                        path);
@@ -179,7 +179,7 @@ int csv_close(fb_csv *csv, fb_error *err)
     if (csv->own && fclose(csv->out) != 0 && e == 0)
         e = errno;
     /* Whole rows only reach the file, and all at once: another run's trace never mixes in. */
-    if (csv->own && e == 0 && rename(csv->tmp, csv->path) != 0)
+    if (csv->own && e == 0 && outfile_commit(csv->tmp, csv->path) != 0)
         e = errno;
     if (csv->own && e)
         unlink(csv->tmp);

@@ -20,10 +20,42 @@ static mode_t mode_for(const char *path)
     return 0666 & ~mask;
 }
 
+static const char NULL_SINK[] = "/dev/null";
+
+bool outfile_is_null_sink(const char *path)
+{
+    struct stat st;
+    return strcmp(path, NULL_SINK) == 0 && stat(path, &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+int outfile_sync(int fd)
+{
+    struct stat st;
+    if (fsync(fd) == 0)
+        return 0;
+    int e = errno;
+    if (e == EINVAL && fstat(fd, &st) == 0 && S_ISCHR(st.st_mode))
+        return 0;
+    errno = e;
+    return -1;
+}
+
+int outfile_commit(const char *tmp, const char *path)
+{
+    return tmp[0] ? rename(tmp, path) : 0;
+}
+
 int outfile_create_beside(const char *verb, const char *path, char *tmp, size_t tmplen,
                           fb_error *err)
 {
     struct stat st;
+    if (outfile_is_null_sink(path) && tmplen > 0) {
+        tmp[0] = '\0';
+        int fd = open(NULL_SINK, O_WRONLY | O_CLOEXEC);
+        if (fd < 0)
+            return fb_fail(err, "%s %s: %s", verb, path, strerror(errno));
+        return fd;
+    }
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
         return fb_fail(err, "%s %s: that is a folder", verb, path);
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))

@@ -162,13 +162,13 @@ int session_write_atomically(const char *verb, const char *path, const char *tex
     int fd = outfile_create_beside(verb, path, tmp, sizeof tmp, err);
     if (fd < 0)
         return -1;
-    int failed = write_fully(fd, text, strlen(text)) || fsync(fd) != 0;
+    int failed = write_fully(fd, text, strlen(text)) || outfile_sync(fd) != 0;
     int e = errno;
     if (close(fd) != 0 && !failed) {
         failed = 1;
         e = errno;
     }
-    if (!failed && rename(tmp, path) != 0) {
+    if (!failed && outfile_commit(tmp, path) != 0) {
         failed = 1;
         e = errno;
     }

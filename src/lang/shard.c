@@ -157,11 +157,11 @@ static int write_merged(const char *out_path, shard_file **order, int n, fb_erro
     for (int k = 0; k < n && rc == 0; k++)
         rc = copy_rows(order[k], out, &header, err);
     free(header);
-    if ((fflush(out) != 0 || fsync(fileno(out)) != 0) && rc == 0)
+    if ((fflush(out) != 0 || outfile_sync(fileno(out)) != 0) && rc == 0)
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
     if (fclose(out) != 0 && rc == 0)
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
-    if (rc == 0 && rename(tmp, out_path) != 0)
+    if (rc == 0 && outfile_commit(tmp, out_path) != 0)
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
     if (rc)
         unlink(tmp);

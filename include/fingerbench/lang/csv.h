@@ -11,9 +11,10 @@
 
 typedef struct fb_csv fb_csv;
 
-/* "-" writes to standard output. A path must be a regular file or none (a FIFO or device is
- * refused at once); it exists only with `replace`, and is written whole at csv_close, through
- * a temporary file beside it (the umask's mode for a new file, the old one's otherwise). */
+/* "-" writes to standard output. A path must be a regular file, none, or /dev/null (another
+ * device or a FIFO is refused at once); it exists only with `replace`, and is written whole at
+ * csv_close, through a temporary file beside it (the umask's mode for a new file, the old one's
+ * otherwise). */
 fb_csv *csv_open(const char *path, bool replace, fb_error *err);
 void csv_write(fb_csv *csv, const fb_sample *s);
 int csv_close(fb_csv *csv, fb_error *err);
