@@ -55,6 +55,7 @@ lang_sources = files(
   'lang/quantity.c',
   'lang/cmd_settings.c',
   'lang/cmd_input.c',
+  'lang/input_forms.c',
   'lang/cmd_time.c',
   'lang/cmd_output.c',
   'lang/report.c',

@@ -2,6 +2,7 @@
  * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
 #include "helpers.h"
 
+#include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/session.h"
 
 #include <math.h>
@@ -354,6 +355,81 @@ static void expectations_count_failures(void **state)
     session_destroy(s);
 }
 
+/* Fills the line for one form from its own usage: each symbol becomes a sample in its role
+ * (levels 2, then 1; times 3 s; 0.5 Hz; a duty of 0.25), PATH the given file, ".." nothing. */
+static void line_from_usage(const fb_schedule_class *k, const char *path, char *line, size_t len)
+{
+    char usage[128], *save = NULL;
+    input_form_usage(k, usage, sizeof usage);
+    int levels = 0;
+    snprintf(line, len, "power");
+    for (char *w = strtok_r(usage, " ", &save); w; w = strtok_r(NULL, " ", &save)) {
+        const char *put = w;
+        for (int i = 0; i < k->param_count; i++)
+            if (strcmp(w, k->params[i].symbol) == 0) {
+                static const char *const BY_ROLE[] = {
+                    [FB_ROLE_TIME] = "3", [FB_ROLE_FREQ] = "0.5", [FB_ROLE_RATIO] = "0.25"};
+                fb_schedule_role role = k->params[i].role;
+                put = role == FB_ROLE_LEVEL ? (levels++ ? "1" : "2") : BY_ROLE[role];
+            }
+        if (strcmp(w, "PATH") == 0)
+            put = path;
+        if (strcmp(w, "..") != 0)
+            snprintf(line + strlen(line), len - strlen(line), " %s", put);
+    }
+}
+
+/* Every form of the schedule table parses back from its own usage and gives the schedule the
+ * commands gave before the table (the lines and the schedules below are those of that code). */
+static void every_input_form_parses_from_its_usage(void **state)
+{
+    (void)state;
+    char usage[512];
+    input_forms_usage(usage, sizeof usage);
+    assert_string_equal(usage, "VALUE|off|pwm L period T duty D|sine O A F|ramp A B over T|"
+                               "steps T V ..|file PATH");
+    const char *const WORDS[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
+    for (int i = 0; WORDS[i] || input_form_word(i); i++)
+        assert_string_equal(input_form_word(i) ? input_form_word(i) : "(end)",
+                            WORDS[i] ? WORDS[i] : "(end)");
+    char path[] = "/tmp/fb-forms-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    assert_int_equal(write(fd, "0 2\n3 1\n", 8), 8);
+    close(fd);
+    const double T[] = {0.0, 3.0}, V[] = {2.0, 1.0}, STEP_T[] = {3.0}, STEP_V[] = {2.0};
+    fb_schedule old[FB_SCHEDULE_KIND_COUNT] = {
+        [FB_SCHEDULE_CONSTANT] = schedule_constant(2.0),
+        [FB_SCHEDULE_PWM] = schedule_pwm(0.0, 2.0, 3.0, 0.25),
+        [FB_SCHEDULE_SINE] = schedule_sine(0.0, 2.0, 1.0, 0.5),
+        [FB_SCHEDULE_RAMP] = schedule_ramp(0.0, 2.0, 1.0, 3.0)};
+    fb_error err;
+    assert_int_equal(schedule_steps(&old[FB_SCHEDULE_STEPS], STEP_T, STEP_V, 1, &err), 0);
+    assert_int_equal(schedule_samples(&old[FB_SCHEDULE_SAMPLES], T, V, 2, &err), 0);
+    char file_line[64];
+    snprintf(file_line, sizeof file_line, "power file %s", path);
+    const char *const OLD_LINES[FB_SCHEDULE_KIND_COUNT] = {
+        "power 2", "power pwm 2 period 3 duty 0.25", "power sine 2 1 0.5", "power ramp 2 1 over 3",
+        "power steps 3 2", file_line};
+    int count = 0;
+    const fb_schedule_class *kinds = schedule_kinds(&count);
+    for (int k = 0; k < count; k++) {
+        char line[256];
+        line_from_usage(&kinds[k], path, line, sizeof line);
+        assert_string_equal(line, OLD_LINES[k]);
+        output out;
+        fb_session *s = new_session(&out);
+        run(s, line);
+        const fb_schedule *got = sim_input(session_sim(s));
+        assert_int_equal(got->kind, k);
+        for (double t = 0.0; t < 8.0; t += 0.125)
+            assert_near(schedule_value(got, t), schedule_value(&old[k], t), 0.0);
+        session_destroy(s);
+        schedule_free(&old[k]);
+    }
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -366,6 +442,7 @@ int main(void)
         cmocka_unit_test(save_is_atomic_and_keeps_what_exists),
         cmocka_unit_test(sweep_rows_equal_direct_runs),
         cmocka_unit_test(expectations_count_failures),
+        cmocka_unit_test(every_input_form_parses_from_its_usage),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -5,6 +5,7 @@
 #include "fingerbench/model/schedule.h"
 
 #include <math.h>
+#include <string.h>
 
 static const double EPS = 1e-9;
 
@@ -123,12 +124,91 @@ static void sim_lands_on_edges(void **state)
     sim_destroy(sim);
 }
 
+/* Every row of the kind table is whole: a word (but the constant's), parameters with a symbol,
+ * a role and, for all but levels, a range; help; and each behaviour the sim and language call. */
+static void kind_table_rows_are_whole(void **state)
+{
+    (void)state;
+    int count = 0;
+    const fb_schedule_class *kinds = schedule_kinds(&count);
+    assert_int_equal(count, FB_SCHEDULE_KIND_COUNT);
+    for (int k = 0; k < count; k++) {
+        const fb_schedule_class *c = &kinds[k];
+        assert_ptr_equal(schedule_class_of((fb_schedule_kind)k), c);
+        assert_true((c->word == NULL) == (k == FB_SCHEDULE_CONSTANT));
+        assert_non_null(c->help);
+        assert_non_null(c->piece_at);
+        assert_non_null(c->extremes);
+        assert_non_null(c->describe);
+        assert_true((c->make == NULL) == (c->shape == FB_SHAPE_FILE));
+        assert_in_range(c->param_count, 0, FB_SCHEDULE_MAX_PARAMS);
+        for (int i = 0; i < c->param_count; i++) {
+            const fb_schedule_param *p = &c->params[i];
+            assert_non_null(p->symbol);
+            assert_non_null(p->what);
+            assert_true(p->offset + sizeof(double) <= sizeof(fb_schedule));
+            if (p->role != FB_ROLE_LEVEL)
+                assert_true(p->lo < p->hi);
+        }
+    }
+}
+
+/* A schedule made through its row is the one its own constructor makes: same kind, same
+ * values on and around the edges. */
+static void table_constructors_match_the_direct_ones(void **state)
+{
+    (void)state;
+    const double p[] = {2.0, 0.5, 0.25};
+    fb_schedule direct[] = {schedule_constant(2.0), schedule_pwm(1.0, 2.0, 0.5, 0.25),
+                            schedule_sine(1.0, 2.0, 0.5, 0.25), schedule_ramp(1.0, 2.0, 0.5, 0.25)};
+    const fb_schedule_kind kinds[] = {FB_SCHEDULE_CONSTANT, FB_SCHEDULE_PWM, FB_SCHEDULE_SINE,
+                                      FB_SCHEDULE_RAMP};
+    fb_error err;
+    for (int k = 0; k < 4; k++) {
+        fb_schedule made;
+        assert_int_equal(schedule_class_of(kinds[k])->make(&made, 1.0, p, 1, &err), 0);
+        assert_int_equal(made.kind, kinds[k]);
+        for (double t = 0.0; t < 3.0; t += 0.0625)
+            assert_near(schedule_value(&made, t), schedule_value(&direct[k], t), 0.0);
+    }
+    const double pairs[] = {1.0, 3.0, 2.0, 0.5}, times[] = {1.0, 2.0}, values[] = {3.0, 0.5};
+    fb_schedule made, steps;
+    assert_int_equal(schedule_class_of(FB_SCHEDULE_STEPS)->make(&made, 0.0, pairs, 2, &err), 0);
+    assert_int_equal(schedule_steps(&steps, times, values, 2, &err), 0);
+    assert_int_equal(made.kind, FB_SCHEDULE_STEPS);
+    for (double t = 0.0; t < 3.0; t += 0.125)
+        assert_near(schedule_value(&made, t), schedule_value(&steps, t), 0.0);
+    assert_int_equal(schedule_class_of(FB_SCHEDULE_STEPS)->make(&made, 0.0, pairs, 0, &err), -1);
+    schedule_free(&made);
+    schedule_free(&steps);
+}
+
+/* The range check reads each row's parameter ranges; a level is left to the caller's range. */
+static void shape_check_uses_the_rows_ranges(void **state)
+{
+    (void)state;
+    fb_error err;
+    fb_schedule short_period = schedule_pwm(0.0, 1.0, 1e-4, 0.5);
+    assert_int_equal(schedule_check_range(&short_period, 0, 10, &err), -1);
+    assert_non_null(strstr(err.msg, "pwm: the period must be 0.001 .. 10000 s"));
+    fb_schedule slow = schedule_sine(0.0, 2.0, 1.0, 1e-5), ramp = schedule_ramp(0, 0, 1, 0);
+    assert_int_equal(schedule_check_range(&slow, 0, 10, &err), -1);
+    assert_int_equal(schedule_check_range(&ramp, 0, 10, &err), -1);
+    fb_schedule nan_level = schedule_constant(NAN);
+    assert_int_equal(schedule_check_range(&nan_level, 0, 10, &err), -1);
+    fb_schedule fine = schedule_pwm(0.0, 1.0, 2.0, 1.0);
+    assert_int_equal(schedule_check_range(&fine, 0, 10, &err), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(constant_and_ramp),  cmocka_unit_test(pwm_edges),
         cmocka_unit_test(sine_values),        cmocka_unit_test(steps_and_samples),
         cmocka_unit_test(sim_lands_on_edges),
+        cmocka_unit_test(kind_table_rows_are_whole),
+        cmocka_unit_test(table_constructors_match_the_direct_ones),
+        cmocka_unit_test(shape_check_uses_the_rows_ranges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -130,7 +130,7 @@ static int parse_option(fb_call *c, int *i, fb_control_law *law, bool *gain_give
         law->seed = (unsigned long)v;
         return 0;
     default:
-        return call_value_in(c, i, FB_DIM_POWER, 1e-3, 50.0, "pmax", &law->pmax, err);
+        return call_value_in(c, i, FB_DIM_POWER, 1e-3, FB_INPUT_MAX, "pmax", &law->pmax, err);
     }
 }
 

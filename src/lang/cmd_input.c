@@ -2,6 +2,7 @@
  * (constant, off, pwm, sine, ramp, steps, file) in their own unit and range. */
 #include "cmd_input.h"
 
+#include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/samples_file.h"
 
 #include <limits.h>
@@ -15,13 +16,8 @@ typedef struct input_kind {
     double max;
 } input_kind;
 
-static const input_kind POWER = {FB_INPUT_POWER, FB_DIM_POWER, 50.0};
-static const input_kind FORCE = {FB_INPUT_FORCE, FB_DIM_FORCE, 50.0};
-
-static int level(fb_call *c, int *i, const input_kind *k, double *v, fb_error *err)
-{
-    return call_value_in(c, i, k->dim, 0.0, k->max, "the level", v, err);
-}
+static const input_kind POWER = {FB_INPUT_POWER, FB_DIM_POWER, FB_INPUT_MAX};
+static const input_kind FORCE = {FB_INPUT_FORCE, FB_DIM_FORCE, FB_INPUT_MAX};
 
 static int keyword(fb_call *c, int i, const char *word, fb_error *err)
 {
@@ -34,66 +30,47 @@ static int keyword(fb_call *c, int i, const char *word, fb_error *err)
                    c->words->word[i]);
 }
 
-static int parse_pwm(fb_call *c, const input_kind *k, double now, fb_schedule *out, fb_error *err)
+/* A parameter at words[*i], after its keyword if it has one, in its unit and range. */
+static int read_param(fb_call *c, int *i, const fb_schedule_param *p, const input_kind *k,
+                      double *v, fb_error *err)
 {
-    int i = 2;
-    double lvl = 0.0, period = 0.0, duty = 0.0;
-    if (level(c, &i, k, &lvl, err) || keyword(c, i++, "period", err) ||
-        call_value_in(c, &i, FB_DIM_TIME, 1e-3, 1e4, "the period", &period, err) ||
-        keyword(c, i++, "duty", err) ||
-        call_value_in(c, &i, FB_DIM_RATIO, 0.0, 1.0, "the duty", &duty, err) || call_end(c, i, err))
+    if (p->keyword && keyword(c, (*i)++, p->keyword, err))
         return -1;
-    *out = schedule_pwm(now, lvl, period, duty);
-    return 0;
+    fb_dim dim = input_param_dim(p, k->dim);
+    if (p->role == FB_ROLE_LEVEL)
+        return call_value_in(c, i, dim, 0.0, k->max, p->what, v, err);
+    return call_value_in(c, i, dim, p->lo, p->hi, p->what, v, err);
 }
 
-static int parse_sine(fb_call *c, const input_kind *k, double now, fb_schedule *out, fb_error *err)
+/* A fixed list of numbers, or repeated pairs up to the end of the line. */
+static int parse_numbers(fb_call *c, int i, const fb_schedule_class *kind, const input_kind *k,
+                         double now, fb_schedule *out, fb_error *err)
 {
-    int i = 2;
-    double offset = 0.0, amplitude = 0.0, freq = 0.0;
-    if (level(c, &i, k, &offset, err) ||
-        call_value_in(c, &i, k->dim, 0.0, k->max, "the amplitude", &amplitude, err) ||
-        call_value_in(c, &i, FB_DIM_FREQ, 1e-4, 1e3, "the frequency", &freq, err) ||
-        call_end(c, i, err))
+    double p[FB_MAX_WORDS];
+    int n = 0, first = i;
+    bool pairs = kind->shape == FB_SHAPE_PAIRS;
+    if (pairs && call_need(c, i, "a time and a value", err))
         return -1;
-    if (amplitude > offset) {
-        c->bad_word = 3;
-        return fb_fail(err, "%s sine: an amplitude above the offset would go below 0",
-                       c->words->word[0]);
-    }
-    *out = schedule_sine(now, offset, amplitude, freq);
-    return 0;
-}
-
-static int parse_ramp(fb_call *c, const input_kind *k, double now, fb_schedule *out, fb_error *err)
-{
-    int i = 2;
-    double from = 0.0, to = 0.0, over = 0.0;
-    if (level(c, &i, k, &from, err) || level(c, &i, k, &to, err) || keyword(c, i++, "over", err) ||
-        call_value_in(c, &i, FB_DIM_TIME, 1e-6, 1e5, "the ramp time", &over, err) ||
-        call_end(c, i, err))
-        return -1;
-    *out = schedule_ramp(now, from, to, over);
-    return 0;
-}
-
-static int parse_steps(fb_call *c, const input_kind *k, fb_schedule *out, fb_error *err)
-{
-    enum { MAX_STEPS = FB_MAX_WORDS / 2 };
-    double t[MAX_STEPS], v[MAX_STEPS];
-    int n = 0, i = 2;
-    if (call_need(c, i, "a time and a value", err))
-        return -1;
-    while (i < c->words->count && n < MAX_STEPS) {
-        if (call_value_in(c, &i, FB_DIM_TIME, 0.0, 1e5, "the step time", &t[n], err) ||
-            level(c, &i, k, &v[n], err))
-            return -1;
+    do {
+        for (int j = 0; j < kind->param_count; j++)
+            if (read_param(c, &i, &kind->params[j], k, &p[n * kind->param_count + j], err))
+                return -1;
         n++;
-    }
+    } while (pairs && i < c->words->count);
     if (call_end(c, i, err))
         return -1;
-    c->bad_word = 2;
-    return schedule_steps(out, t, v, n, err);
+    c->bad_word = first - 1;
+    if (kind->make(out, now, p, n, err))
+        return -1;
+    double lo = 0.0, hi = 0.0;
+    kind->extremes(out, &lo, &hi);
+    if (lo < 0.0) {
+        schedule_free(out);
+        return fb_fail(err, "%s %s: it would go below 0 (down to %g %s)", c->words->word[0],
+                       c->words->word[first - 1], lo / unit_display_scale(k->dim),
+                       unit_display(k->dim));
+    }
+    return 0;
 }
 
 static int parse_file(fb_session *s, fb_call *c, const input_kind *k, fb_schedule *out,
@@ -119,33 +96,25 @@ static int parse_file(fb_session *s, fb_call *c, const input_kind *k, fb_schedul
     return 0;
 }
 
+/* words[1] names a form of the schedule table ("off" the constant 0), or is the constant. */
 static int parse_schedule(fb_session *s, fb_call *c, const input_kind *k, fb_schedule *out,
                           fb_error *err)
 {
-    double now = sim_time(s->sim);
-    if (call_need(c, 1, "a value, off, pwm, sine, ramp, steps or file", err))
+    char forms[FB_MAX_LINE];
+    input_forms_usage(forms, sizeof forms);
+    if (call_need(c, 1, forms, err))
         return -1;
     const char *form = c->words->word[1];
     if (strcmp(form, "off") == 0) {
         *out = schedule_constant(0.0);
         return call_end(c, 2, err);
     }
-    if (strcmp(form, "pwm") == 0)
-        return parse_pwm(c, k, now, out, err);
-    if (strcmp(form, "sine") == 0)
-        return parse_sine(c, k, now, out, err);
-    if (strcmp(form, "ramp") == 0)
-        return parse_ramp(c, k, now, out, err);
-    if (strcmp(form, "steps") == 0)
-        return parse_steps(c, k, out, err);
-    if (strcmp(form, "file") == 0)
+    const fb_schedule_class *kind = input_form_find(form);
+    if (kind && kind->shape == FB_SHAPE_FILE)
         return parse_file(s, c, k, out, err);
-    int i = 1;
-    double v = 0.0;
-    if (level(c, &i, k, &v, err) || call_end(c, i, err))
-        return -1;
-    *out = schedule_constant(v);
-    return 0;
+    if (kind)
+        return parse_numbers(c, 2, kind, k, sim_time(s->sim), out, err);
+    return parse_numbers(c, 1, schedule_class_of(FB_SCHEDULE_CONSTANT), k, 0.0, out, err);
 }
 
 static int set_input(fb_session *s, fb_call *c, const input_kind *k, fb_error *err)
@@ -167,4 +136,12 @@ int cmd_power(fb_session *s, fb_call *c, fb_error *err)
 int cmd_force(fb_session *s, fb_call *c, fb_error *err)
 {
     return set_input(s, c, &FORCE, err);
+}
+
+void input_help(fb_session *s, const char *command)
+{
+    const input_kind *k = strcmp(command, "force") == 0 ? &FORCE : &POWER;
+    char line[256];
+    for (int i = 0; input_forms_help_line(i, k->dim, k->max, line, sizeof line) == 0; i++)
+        session_printf(s, "  %s", line);
 }

@@ -2,6 +2,7 @@
  * in the run, so none is recorded. */
 #include "cmd_output.h"
 #include "cmd_files.h"
+#include "cmd_input.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
@@ -239,8 +240,12 @@ static void help_param(fb_session *s, const fb_param *p)
 static void help_command(fb_session *s, const fb_command *cmd)
 {
     const fb_command_help *h = help_for_command(cmd->name);
-    session_printf(s, "usage: %s", cmd->usage);
+    char usage[1024];
+    commands_usage(cmd, usage, sizeof usage);
+    session_printf(s, "usage: %s", usage);
     session_printf(s, "  %s", cmd->summary);
+    if (cmd->flags & FB_CMD_INPUT)
+        input_help(s, cmd->name);
     if (!h)
         return;
     for (const char *line = h->arguments; line && *line;) {
@@ -294,8 +299,11 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         const fb_command *table = commands_table(&n);
         session_printf(s, "commands (help COMMAND for one, help set for the parameters, help keys, "
                           "help units):");
-        for (int i = 0; i < n; i++)
-            session_printf(s, "  %-44s %s", table[i].usage, table[i].summary);
+        for (int i = 0; i < n; i++) {
+            char usage[1024];
+            commands_usage(&table[i], usage, sizeof usage);
+            session_printf(s, "  %-44s %s", usage, table[i].summary);
+        }
         return 0;
     }
     const char *what = c->words->word[1];

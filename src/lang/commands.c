@@ -12,10 +12,12 @@
 #include "cmd_time.h"
 #include "cmd_tune.h"
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/input_forms.h"
 
+#include <stdio.h>
 #include <string.h>
 
-enum { REC = FB_CMD_RECORDED, NOAT = FB_CMD_NOT_IN_AT };
+enum { REC = FB_CMD_RECORDED, NOAT = FB_CMD_NOT_IN_AT, INPUT = FB_CMD_INPUT };
 
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
@@ -27,8 +29,8 @@ static const fb_command TABLE[] = {
     {"stiffness", "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE", "where the spring stiffness comes from", REC, cmd_stiffness},
     {"model", "model full|paper", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model},
     {"preset", "preset default|paper|physical", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset},
-    {"power", "power VALUE|off|pwm L period T duty D|sine O A F|ramp A B over T|steps T V ..|file PATH", "muscle input power, W/cm", REC, cmd_power},
-    {"force", "force VALUE|off|pwm ..|sine ..|ramp ..|steps ..|file PATH", "tendon force input, N (the paper's FIS mode)", REC, cmd_force},
+    {"power", "power", "muscle input power, W/cm", REC | INPUT, cmd_power},
+    {"force", "force", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force},
     {"control", "control q1|q2|q3|defl pid [kp K] [ki K] [kd K] [rate R] [delay D] [noise N] [seed S] [pmax P] target V|steps T V ..|ramp A B over T|sine O A F | control TARGET | control OPTIONS | control off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
     {"tune", "tune control [for itae|ise|overshoot] [run D] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
     {"fit", "fit NAME[,NAME..]|muscle to FILE.csv [columns q1,q2,q3] [weights W,..] [from T0] [to T1] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
@@ -66,6 +68,14 @@ const fb_command *commands_table(int *count)
 {
     *count = TABLE_COUNT;
     return TABLE;
+}
+
+void commands_usage(const fb_command *cmd, char *out, size_t outlen)
+{
+    char forms[512] = "";
+    if (cmd->flags & FB_CMD_INPUT)
+        input_forms_usage(forms, sizeof forms);
+    snprintf(out, outlen, "%s%s%s", cmd->usage, *forms ? " " : "", forms);
 }
 
 const fb_command *commands_find(const char *name)

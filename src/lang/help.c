@@ -60,16 +60,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "model paper"},
     {"preset", "default: Table 2 finger with stops; paper: no joint limits; physical: I = m l^2/12",
      "preset physical"},
-    {"power",
-     "VALUE  W/cm, 0 .. 50 (off = 0)\n"
-     "pwm L period T duty D   L W/cm, T s, D 0 .. 1 (or %)\n"
-     "sine O A F              offset and amplitude W/cm, F Hz\n"
-     "ramp A B over T         from A to B W/cm in T s\n"
-     "steps T V ..            V W/cm from time T s on\n"
-     "file PATH               two columns, t s and W/cm, interpolated",
-     "power 3.4W/cm    power pwm 4 period 2s duty 50%    power ramp 0 4 over 10s"},
-    {"force", "the forms of power, in N (0 .. 50): the force straight on the tendon",
-     "force 2N    force sine 2 1 0.2Hz"},
+    {"power", NULL, "power 3.4W/cm    power pwm 4 period 2s duty 50%    power ramp 0 4 over 10s"},
+    {"force", NULL, "force 2N    force sine 2 1 0.2Hz"},
     {"control",
      "q1|q2|q3|defl  what is held; kp ki kd  gains (W/cm per deg, per deg s, deg/s)\n"
      "rate R Hz, delay D s, noise N (deg), seed S, pmax P W/cm (default 10)\n"

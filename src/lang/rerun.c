@@ -17,7 +17,7 @@ int knob_find(const char *name, fb_knob *out, fb_error *err)
     if (strcmp(name, "power") == 0 || strcmp(name, "force") == 0) {
         bool power = name[0] == 'p';
         *out = (fb_knob){power ? FB_KNOB_POWER : FB_KNOB_FORCE, NULL, power ? "power" : "force",
-                         power ? FB_DIM_POWER : FB_DIM_FORCE,   0.0,  50.0};
+                         power ? FB_DIM_POWER : FB_DIM_FORCE,   0.0,  FB_INPUT_MAX};
         return 0;
     }
     const fb_param *p = params_find(name);

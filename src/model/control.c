@@ -129,8 +129,8 @@ static int check_law(const fb_control_law *law, fb_error *err)
         return fb_fail(err, "control: the delay must be 0 .. 10 s");
     if (!(law->delay_s * law->rate_hz <= 100000.0))
         return fb_fail(err, "control: a delay of more than 100000 samples");
-    if (!(law->pmax > 0.0 && law->pmax <= 50.0))
-        return fb_fail(err, "control: pmax must be above 0 and at most 50 W/cm");
+    if (!(law->pmax > 0.0 && law->pmax <= FB_INPUT_MAX))
+        return fb_fail(err, "control: pmax must be above 0 and at most %d W/cm", FB_INPUT_MAX);
     if (!isfinite(law->kp + law->ki + law->kd) || !(law->noise >= 0.0) || !isfinite(law->noise))
         return fb_fail(err, "control: gains and noise must be finite (noise >= 0)");
     return 0;

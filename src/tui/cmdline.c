@@ -3,6 +3,7 @@
 #include "cmdline.h"
 
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/params.h"
 
@@ -216,6 +217,12 @@ static void offer_commands(void)
         offer(table[i].name);
 }
 
+static void offer_input_forms(void)
+{
+    for (int i = 0; input_form_word(i); i++)
+        offer(input_form_word(i));
+}
+
 static void offer_values_of(const char *param)
 {
     static const char *const SWITCH[] = {"on", "off", NULL};
@@ -234,7 +241,6 @@ static void offer_values_of(const char *param)
  * Returns true where file names fit instead. */
 static bool collect(const fb_words *w, int first, int n)
 {
-    static const char *const INPUT_FORMS[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
     static const char *const SOURCES[] = {"paper", "geometry", "measured", "theoretical", NULL};
     static const char *const PRESETS[] = {"default", "paper", "physical", NULL};
     static const char *const MODELS[] = {"full", "paper", NULL};
@@ -270,7 +276,7 @@ static bool collect(const fb_words *w, int first, int n)
     else if (strcmp(cmd, "stiffness") == 0 && arg <= 2)
         offer_list(SOURCES);
     else if ((strcmp(cmd, "power") == 0 || strcmp(cmd, "force") == 0) && arg == 1)
-        offer_list(INPUT_FORMS);
+        offer_input_forms();
     else if (strcmp(cmd, "summary") == 0 && arg == 1)
         offer("clear");
     return false;

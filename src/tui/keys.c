@@ -2,6 +2,7 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/model/schedule.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -54,9 +55,9 @@ static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *no
     const char *unit = st->power_mode ? "W/cm" : "N";
     double now = st->power_mode ? st->now.power : st->now.force;
     double v = tidy(now + dir * INPUT_STEP);
-    if (v < 0.0 || v > 50.0) {
-        snprintf(note, notelen, "%s stays at %g %s: the range is 0 .. 50 %s", what, now, unit,
-                 unit);
+    if (v < 0.0 || v > FB_INPUT_MAX) {
+        snprintf(note, notelen, "%s stays at %g %s: the range is 0 .. %d %s", what, now, unit,
+                 FB_INPUT_MAX, unit);
         return 1;
     }
     char num[32];

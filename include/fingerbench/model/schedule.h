@@ -7,16 +7,22 @@
 
 #include <stddef.h>
 
+/* The kinds, in the order the command language lists them; each has its row in the table of
+ * schedule_kinds() (schedule.c), which is all a new waveform needs besides its functions. */
 typedef enum fb_schedule_kind {
     FB_SCHEDULE_CONSTANT,
-    FB_SCHEDULE_STEPS,  /* value v_i from time t_i on; 0 before the first */
-    FB_SCHEDULE_RAMP,   /* from -> to, linearly over a duration that starts at `origin` */
-    FB_SCHEDULE_PWM,    /* level for duty*period, then 0, repeating from `origin` */
-    FB_SCHEDULE_SINE,   /* offset + amplitude sin(2 pi f (t - origin)) */
-    FB_SCHEDULE_SAMPLES /* (t_i, v_i) interpolated linearly, held flat outside */
+    FB_SCHEDULE_PWM,     /* level for duty*period, then 0, repeating from `origin` */
+    FB_SCHEDULE_SINE,    /* offset + amplitude sin(2 pi f (t - origin)) */
+    FB_SCHEDULE_RAMP,    /* from -> to, linearly over a duration that starts at `origin` */
+    FB_SCHEDULE_STEPS,   /* value v_i from time t_i on; 0 before the first */
+    FB_SCHEDULE_SAMPLES, /* (t_i, v_i) interpolated linearly, held flat outside */
+    FB_SCHEDULE_KIND_COUNT
 } fb_schedule_kind;
 
 enum { FB_SCHEDULE_PATH_LEN = 512, FB_SCHEDULE_MAX_POINTS = 1000000 };
+
+/* The largest level an input takes, in its own unit: 50 W/cm of power, 50 N of force. */
+enum { FB_INPUT_MAX = 50 };
 
 typedef struct fb_schedule {
     fb_schedule_kind kind;
@@ -38,6 +44,47 @@ typedef struct fb_piece {
     double base, slope;
     double amp, omega, origin;
 } fb_piece;
+
+/* What a parameter measures: the input's own level (W/cm or N: the user of the schedule gives
+ * its range), a time in s, a frequency in Hz or a fraction 0 .. 1. */
+typedef enum fb_schedule_role {
+    FB_ROLE_LEVEL,
+    FB_ROLE_TIME,
+    FB_ROLE_FREQ,
+    FB_ROLE_RATIO
+} fb_schedule_role;
+
+typedef struct fb_schedule_param {
+    const char *symbol;  /* its place holder in the usage line: "T" */
+    const char *keyword; /* the word typed before it ("period"), or NULL */
+    const char *what;    /* "the period", for errors and help */
+    fb_schedule_role role;
+    double lo, hi; /* valid range in SI; levels take the range their user gives */
+    size_t offset; /* where it lives in fb_schedule (offsetof), for the generic checks */
+} fb_schedule_param;
+
+/* How a kind is written: a fixed list of numbers, repeated (time, value) pairs, or a file. */
+typedef enum fb_schedule_shape { FB_SHAPE_NUMBERS, FB_SHAPE_PAIRS, FB_SHAPE_FILE } fb_schedule_shape;
+
+enum { FB_SCHEDULE_MAX_PARAMS = 4 };
+
+/* One row per kind: its word, parameters and behaviour. */
+typedef struct fb_schedule_class {
+    const char *word; /* the command language's word; NULL for the constant, a bare value */
+    fb_schedule_shape shape;
+    int param_count; /* pairs: 2 (a time, then a level) */
+    fb_schedule_param params[FB_SCHEDULE_MAX_PARAMS];
+    const char *help; /* what it does, in its usage's symbols: "V from time T on" */
+    /* Numbers: p[0 .. param_count-1]. Pairs: count (time, value) pairs in p. Files: NULL. */
+    int (*make)(fb_schedule *out, double origin_s, const double *p, int count, fb_error *err);
+    fb_piece (*piece_at)(const fb_schedule *s, double t);
+    void (*extremes)(const fb_schedule *s, double *lo, double *hi);
+    void (*describe)(const fb_schedule *s, const char *unit, char *out, size_t outlen);
+} fb_schedule_class;
+
+/* The table, indexed by fb_schedule_kind. */
+const fb_schedule_class *schedule_kinds(int *count);
+const fb_schedule_class *schedule_class_of(fb_schedule_kind kind);
 
 fb_schedule schedule_constant(double value);
 fb_schedule schedule_ramp(double origin_s, double from, double to, double duration_s);
