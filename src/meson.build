@@ -73,6 +73,7 @@ lang_sources = files(
   'lang/trace_check.c',
   'lang/figure_export.c',
   'lang/commands.c',
+  'lang/grammar.c',
   'lang/help.c',
 )
 library_sources = [base_sources, model_sources, lang_sources]

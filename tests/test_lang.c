@@ -2,8 +2,13 @@
  * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
 #include "helpers.h"
 
+#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/input_forms.h"
+#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/params.h"
 #include "fingerbench/lang/session.h"
+#include "fingerbench/model/config.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -386,8 +391,8 @@ static void every_input_form_parses_from_its_usage(void **state)
     (void)state;
     char usage[512];
     input_forms_usage(usage, sizeof usage);
-    assert_string_equal(usage, "VALUE|off|pwm L period T duty D|sine O A F|ramp A B over T|"
-                               "steps T V ..|file PATH");
+    assert_string_equal(usage, "VALUE | off | pwm L period T duty D | sine O A F | ramp A B over "
+                               "T | steps T V .. | file PATH");
     const char *const WORDS[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
     for (int i = 0; WORDS[i] || input_form_word(i); i++)
         assert_string_equal(input_form_word(i) ? input_form_word(i) : "(end)",
@@ -430,6 +435,130 @@ static void every_input_form_parses_from_its_usage(void **state)
     unlink(path);
 }
 
+/* The candidates for the word after `line` (all of whose words are typed). */
+static fb_candidates *candidates_after(const char *line)
+{
+    static fb_words w;
+    static fb_candidates c;
+    int bad = 0;
+    assert_int_equal(lexer_split(line, &w, &bad, NULL), 0);
+    grammar_candidates(&w, w.count, "abs, nylon, pla, petg, tpu, soft", &c);
+    return &c;
+}
+
+static bool has(const fb_candidates *c, const char *word)
+{
+    for (int i = 0; i < c->count; i++)
+        if (strcmp(c->word[i], word) == 0)
+            return true;
+    return false;
+}
+
+static void offers(const char *line, const char *const *words)
+{
+    const fb_candidates *c = candidates_after(line);
+    for (int i = 0; words[i]; i++)
+        if (!has(c, words[i]))
+            fail_msg("'%s' does not offer '%s' next (%d candidates)", line, words[i], c->count);
+}
+
+static void offers_none_of(const char *line, const char *const *words)
+{
+    const fb_candidates *c = candidates_after(line);
+    for (int i = 0; words[i]; i++)
+        if (has(c, words[i]))
+            fail_msg("'%s' offers '%s' next", line, words[i]);
+}
+
+/* Completion reads each command's grammar and the tables its words come from. */
+static void completion_comes_from_the_command_table(void **state)
+{
+    (void)state;
+    int n = 0;
+    const fb_command *table = commands_table(&n);
+    for (int i = 0; i < n; i++) {
+        fb_error err = {{0}, 0};
+        char grammar[FB_GRAMMAR_LEN];
+        commands_grammar(&table[i], grammar, sizeof grammar);
+        if (grammar_check(grammar, &err))
+            fail_msg("%s: %s", table[i].name, err.msg);
+    }
+    assert_int_equal(candidates_after("")->count, n);
+    offers("", (const char *const[]){"set", "material", "help", NULL});
+    const fb_param *params = params_table(&n);
+    const fb_candidates *c = candidates_after("set ");
+    assert_int_equal(c->count, n);
+    for (int i = 0; i < n; i++)
+        assert_string_equal(c->word[i], params[i].name);
+    offers("set material ", (const char *const[]){"abs", "nylon", "soft", NULL});
+    offers("set stepper ", config_stepper_names);
+    offers("set model ", config_variant_names);
+    offers("set gravity ", (const char *const[]){"on", "off", NULL});
+    offers("material ", (const char *const[]){"list", "define", "abs", "soft", NULL});
+    const char *const forms[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
+    offers("power ", forms);
+    offers("force ", forms);
+    offers("at 5s power ", forms);
+    offers("power pwm 4 ", (const char *const[]){"period", NULL});
+    offers("power pwm 4 W/cm period 2 s ", (const char *const[]){"duty", NULL});
+    offers("preset ", config_preset_names);
+    offers("model ", config_variant_names);
+    const char *const sources[] = {"paper", "geometry", "measured", "theoretical", NULL};
+    offers("stiffness ", sources);
+    offers("stiffness 2 ", sources);
+    offers("control q1 pid kp 0.5 ", (const char *const[]){"ki", "kd", "target", "steps", NULL});
+    offers("help ", (const char *const[]){"power", "damping", "keys", "units", "scenes", NULL});
+    offers("sweep thickness 0.4mm 0.8mm step 0.2mm material ",
+           (const char *const[]){"abs", "nylon", NULL});
+    offers("summary ", (const char *const[]){"clear", NULL});
+    offers_none_of("thickness 0.4mm ", sources);
+    offers_none_of("power 3 ", forms);
+    assert_true(candidates_after("include ")->paths);
+    assert_true(candidates_after("power file ")->paths);
+    assert_false(candidates_after("power ")->paths);
+    assert_int_equal(candidates_after("bogus ")->count, 0);
+}
+
+/* `help CMD` shows the usage built from the entry's grammar; a list type shows its words. */
+static void help_usage_comes_from_the_grammar(void **state)
+{
+    (void)state;
+    char usage[512];
+    commands_usage(commands_find("stiffness"), usage, sizeof usage);
+    assert_string_equal(usage, "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE");
+    commands_usage(commands_find("power"), usage, sizeof usage);
+    assert_string_equal(usage, "power VALUE | off | pwm L period T duty D | sine O A F | ramp A B "
+                               "over T | steps T V .. | file PATH");
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "help preset");
+    assert_non_null(strstr(out.text, "usage: preset default|paper|physical\n"));
+    run(s, "help thickness");
+    assert_non_null(strstr(out.text, "usage: thickness [JOINT] VALUE\n"));
+    run(s, "help");
+    assert_non_null(strstr(out.text, "  model full|paper "));
+    session_destroy(s);
+}
+
+/* A refused word close to one the grammar takes there is named. */
+static void did_you_mean_comes_from_the_grammar(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    refused(s, "preset physcal", "(did you mean 'physical'?)");
+    refused(s, "stiffness 2 geomtry", "(did you mean 'geometry'?)");
+    refused(s, "model ful", "(did you mean 'full'?)");
+    refused(s, "power pwm 4 perod 2 duty 0.5", "(did you mean 'period'?)");
+    refused(s, "set stepper rodas", "(did you mean 'rodas4'?)");
+    refused(s, "at 5s preset phsical", "(did you mean 'physical'?)");
+    refused(s, "thickness 9mm", "0.05 .. 5 mm");
+    fb_error err = {{0}, 0};
+    session_execute(s, "thickness 9mm", &CMD, &err);
+    assert_null(strstr(err.msg, "did you mean"));
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -443,6 +572,9 @@ int main(void)
         cmocka_unit_test(sweep_rows_equal_direct_runs),
         cmocka_unit_test(expectations_count_failures),
         cmocka_unit_test(every_input_form_parses_from_its_usage),
+        cmocka_unit_test(completion_comes_from_the_command_table),
+        cmocka_unit_test(help_usage_comes_from_the_grammar),
+        cmocka_unit_test(did_you_mean_comes_from_the_grammar),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -28,6 +28,10 @@ check "and the program goes on" 'wait_for "thick 0.70/0.70/0.70 mm"'
 
 T send-keys -t fb ':' 'mat' Tab
 check "Tab completes a command" 'wait_for "^:material"'
+T send-keys -t fb C-u 'set stepper rod' Tab
+check "Tab completes a parameter's value from the tables" 'wait_for "^:set stepper rodas4"'
+T send-keys -t fb C-u 'at 5s power pw' Tab
+check "Tab completes an input form after at TIME" 'wait_for "^:at 5s power pwm"'
 T send-keys -t fb C-u 'help' Enter
 check "help lists the commands over the plot" 'wait_for "set NAME VALUE +set a parameter"'
 T send-keys -t fb q
@@ -61,6 +65,11 @@ check "SIGHUP exits cleanly, with the status 129 a shell expects" 'wait_exit && 
 
 start 80 24 TERM=xterm-256color
 check "the workbench is up again" 'wait_for "q quit"'
+T send-keys -t fb ':' 'reset' Enter
+T send-keys -t fb ':' " include $here/../scenes/demo_pwm.scene" Enter
+# Live: the scene's pwm is on while model time is still early in its 60 s run.
+check "an include typed after a space plays live" \
+    'wait_for "power pwm 3.4 W/cm" && screen | grep -qE "^t [0-9]\.[0-9]+ s x1 running"'
 for _ in 1 2 3 4 5 6 7 8; do T send-keys -t fb '>'; done
 check "speed stops at 64x and says so" 'wait_for "x64 running" && wait_for "speed stays at its end"'
 kill -TERM "$(pgrep -n -f "^$bin\$")"

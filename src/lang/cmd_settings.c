@@ -166,17 +166,12 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
     const char *word = c->words->word[i];
     fb_config cfg = *session_config(s);
     c->bad_word = i;
-    if (strcmp(word, "paper") == 0)
-        set_stiffness_source(&cfg, joint, FB_STIFFNESS_PAPER, 0, "");
-    else if (strcmp(word, "geometry") == 0)
-        set_stiffness_source(&cfg, joint, FB_STIFFNESS_GEOMETRY, 0, "");
-    else if (strcmp(word, "measured") == 0)
-        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, config_table2_stiffness_measured(),
-                             "Table 2 measured");
-    else if (strcmp(word, "theoretical") == 0)
-        set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, config_table2_stiffness_theoretical(),
-                             "Table 2 theoretical");
-    else {
+    const fb_stiffness_choice *choice = config_stiffness_choices;
+    while (choice->name && strcmp(choice->name, word) != 0)
+        choice++;
+    if (choice->name) {
+        set_stiffness_source(&cfg, joint, choice->source, choice->fixed_nm_per_rad, choice->label);
+    } else {
         double k = 0.0;
         const fb_param *p = params_find("k1");
         if (call_value_in(c, &i, FB_DIM_STIFFNESS, p->min_si, p->max_si, "stiffness", &k, err))
@@ -196,11 +191,10 @@ int cmd_model(fb_session *s, fb_call *c, fb_error *err)
 
 int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
 {
-    static const char *const NAMES[] = {"default", "paper", "physical"};
     if (call_need(c, 1, "a preset: default, paper or physical", err) || call_end(c, 2, err))
         return -1;
-    for (int i = 0; i < 3; i++)
-        if (strcmp(c->words->word[1], NAMES[i]) == 0) {
+    for (int i = 0; config_preset_names[i]; i++)
+        if (strcmp(c->words->word[1], config_preset_names[i]) == 0) {
             fb_config cfg = *session_config(s);
             config_apply_preset(&cfg, (fb_preset)i);
             return session_apply_config(s, &cfg, err);

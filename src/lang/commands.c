@@ -12,53 +12,68 @@
 #include "cmd_time.h"
 #include "cmd_tune.h"
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/input_forms.h"
+#include "fingerbench/lang/lexer.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-enum { REC = FB_CMD_RECORDED, NOAT = FB_CMD_NOT_IN_AT, INPUT = FB_CMD_INPUT };
+enum {
+    REC = FB_CMD_RECORDED,
+    NOAT = FB_CMD_NOT_IN_AT,
+    INPUT = FB_CMD_INPUT,
+    SCENE = FB_CMD_PLAYS_SCENE
+};
+
+#define CONTROL_OPTIONS                                                                            \
+    "[kp K:number] [ki K:number] [kd K:number] [rate R:freq] [delay D:time] [noise N:number] "     \
+    "[seed S:number] [pmax P:power] .."
+#define TARGET_FORMS                                                                               \
+    "target V:number | steps T:time V:number .. | ramp A:number B:number over T:time | sine "      \
+    "O:number A:number F:freq"
 
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
 static const fb_command TABLE[] = {
-    {"set", "set NAME VALUE", "set a parameter (`help set` lists them, with units and ranges)", REC, cmd_set},
-    {"get", "get NAME", "show a parameter, its range and source", 0, cmd_get},
-    {"material", "material NAME | list | define NAME E=.. rho=..", "choose, list or define a spring material", REC, cmd_material},
-    {"thickness", "thickness [JOINT] VALUE", "spring thickness, all joints or joint 1..3", REC, cmd_thickness},
-    {"stiffness", "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE", "where the spring stiffness comes from", REC, cmd_stiffness},
-    {"model", "model full|paper", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model},
-    {"preset", "preset default|paper|physical", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset},
-    {"power", "power", "muscle input power, W/cm", REC | INPUT, cmd_power},
-    {"force", "force", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force},
-    {"control", "control q1|q2|q3|defl pid [kp K] [ki K] [kd K] [rate R] [delay D] [noise N] [seed S] [pmax P] target V|steps T V ..|ramp A B over T|sine O A F | control TARGET | control OPTIONS | control off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
-    {"tune", "tune control [for itae|ise|overshoot] [run D] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
-    {"fit", "fit NAME[,NAME..]|muscle to FILE.csv [columns q1,q2,q3] [weights W,..] [from T0] [to T1] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
-    {"initial", "initial [q1 A] [q2 A] [q3 A] [w1 V] ..", "joint angles and speeds now (others 0)", REC, cmd_initial},
-    {"run", "run DURATION | run to TIME", "advance model time", NOAT, cmd_run},
-    {"at", "at TIME|+DURATION COMMAND", "run COMMAND at a model time", NOAT, cmd_at},
-    {"reset", "reset", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset},
-    {"expect", "expect WHAT OP VALUE [tol T|P%] | expect trace FILE within TOL [columns q1,..]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect},
-    {"keep", "keep NAME WHAT", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep},
-    {"summary", "summary [clear]", "print the run summary, or restart it from now", 0, cmd_summary},
-    {"info", "info", "what is set now, with units and sources", 0, cmd_info},
-    {"csv", "csv PATH|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv},
-    {"csv!", "csv! PATH", "csv, replacing an existing file", 0, cmd_csv},
-    {"load", "load PATH", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load},
-    {"restore", "restore [N|list|remove N]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
-    {"include", "include PATH", "run another scene (found by name: `help scenes`)", NOAT, cmd_include},
-    {"save", "save PATH", "write a scene that replays this run", 0, cmd_save},
-    {"save!", "save! PATH", "save, replacing an existing file", 0, cmd_save},
-    {"export", "export spring [JOINT] FILE.stl|FILE.scad | plot FILE.svg [MODE] | finger FILE.svg | gnuplot FILE.gp [MODE]", "a printable spring (STL, OpenSCAD), or a figure of the run so far (SVG, gnuplot script and CSV)", 0, cmd_export},
-    {"sweep", "sweep NAME FROM TO step S [x NAME2 FROM2 TO2 step S2] [material a,b] [run T] [columns C,..] [csv PATH]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
-    {"solve", "solve NAME for WHAT = VALUE in LO HI [run D] [tol T] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
-    {"ghost", "ghost FILE.csv [LABEL]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost},
-    {"echo", "echo TEXT", "print a line", 0, cmd_echo},
-    {"theme", "theme [dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
-    {"window", "window [DURATION|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
-    {"pin", "pin [LABEL]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
-    {"unpin", "unpin LABEL|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
-    {"help", "help [COMMAND|PARAMETER|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", 0, cmd_help},
+    {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC, cmd_set},
+    {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get},
+    {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word", "choose, list or define a spring material", REC, cmd_material},
+    {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness},
+    {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness},
+    {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model},
+    {"preset", ":preset", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset},
+    {"power", "", "muscle input power, W/cm", REC | INPUT, cmd_power},
+    {"force", "", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force},
+    {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
+    {"tune", "control [for itae|ise|overshoot] [run D:time] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
+    {"fit", "NAME,..:params|muscle to FILE.csv:path [columns q1,q2,q3:word] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
+    {"initial", "[q1 A:angle] [q2 A:angle] [q3 A:angle] [w1 V:angvel] [w2 V:angvel] [w3 V:angvel] ..", "joint angles and speeds now (others 0)", REC, cmd_initial},
+    {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run},
+    {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at},
+    {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset},
+    {"expect", "WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:word]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect},
+    {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep},
+    {"summary", "[clear]", "print the run summary, or restart it from now", 0, cmd_summary},
+    {"info", "", "what is set now, with units and sources", 0, cmd_info},
+    {"csv", "PATH:path|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv},
+    {"csv!", "PATH:path", "csv, replacing an existing file", 0, cmd_csv},
+    {"load", "PATH:path", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load},
+    {"restore", "[N:number | list | remove N:number]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
+    {"include", "PATH:path", "run another scene (found by name: `help scenes`)", NOAT | SCENE, cmd_include},
+    {"save", "PATH:path", "write a scene that replays this run", 0, cmd_save},
+    {"save!", "PATH:path", "save, replacing an existing file", 0, cmd_save},
+    {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:word] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:word]", "a printable spring (STL, OpenSCAD), or a figure of the run so far (SVG, gnuplot script and CSV)", 0, cmd_export},
+    {"sweep", "NAME:param FROM:number TO:number step S:number [x NAME2:param FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
+    {"solve", "NAME:param for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
+    {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost},
+    {"echo", "TEXT:text", "print a line", 0, cmd_echo},
+    {"theme", "[dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
+    {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
+    {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
+    {"unpin", "LABEL:word|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
+    {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", 0, cmd_help},
 };
 
 /* clang-format on */
@@ -70,12 +85,19 @@ const fb_command *commands_table(int *count)
     return TABLE;
 }
 
+void commands_grammar(const fb_command *cmd, char *out, size_t outlen)
+{
+    if (cmd->flags & FB_CMD_INPUT)
+        input_forms_grammar(cmd->name, out, outlen);
+    else
+        snprintf(out, outlen, "%s", cmd->grammar);
+}
+
 void commands_usage(const fb_command *cmd, char *out, size_t outlen)
 {
-    char forms[512] = "";
-    if (cmd->flags & FB_CMD_INPUT)
-        input_forms_usage(forms, sizeof forms);
-    snprintf(out, outlen, "%s%s%s", cmd->usage, *forms ? " " : "", forms);
+    char grammar[FB_GRAMMAR_LEN];
+    commands_grammar(cmd, grammar, sizeof grammar);
+    grammar_usage(cmd->name, grammar, out, outlen);
 }
 
 const fb_command *commands_find(const char *name)
@@ -84,6 +106,17 @@ const fb_command *commands_find(const char *name)
         if (strcmp(TABLE[i].name, name) == 0)
             return &TABLE[i];
     return NULL;
+}
+
+const fb_command *commands_of_line(const char *line)
+{
+    fb_words *w = malloc(sizeof *w);
+    int bad = 0;
+    const fb_command *cmd = NULL;
+    if (w && lexer_split(line, w, &bad, NULL) == 0 && w->count > 0)
+        cmd = commands_find(w->word[0]);
+    free(w);
+    return cmd;
 }
 
 const char *commands_closest(const char *name)

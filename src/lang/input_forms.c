@@ -2,6 +2,8 @@
  * that a new kind shows up in usage, help and completion without an edit here. */
 #include "fingerbench/lang/input_forms.h"
 
+#include "fingerbench/lang/grammar.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -39,38 +41,57 @@ static void append(char *out, size_t outlen, const char *text)
         snprintf(out + used, outlen - used, "%s", text);
 }
 
-void input_form_usage(const fb_schedule_class *k, char *out, size_t outlen)
+static const char *const ROLE_TYPE[] = {
+    [FB_ROLE_TIME] = "time", [FB_ROLE_FREQ] = "freq", [FB_ROLE_RATIO] = "ratio"};
+
+/* One kind in the grammar of grammar.h: "pwm L:power period T:time duty D:ratio". */
+static void form_grammar(const fb_schedule_class *k, const char *level_type, char *out,
+                         size_t outlen)
 {
-    snprintf(out, outlen, "%s", k->word ? k->word : "");
+    append(out, outlen, k->word ? k->word : "");
     if (k->shape == FB_SHAPE_FILE)
-        append(out, outlen, " PATH");
+        append(out, outlen, " PATH:path");
     for (int i = 0; i < k->param_count; i++) {
         const fb_schedule_param *p = &k->params[i];
-        if (*out)
+        if (k->word || i)
             append(out, outlen, " ");
         if (p->keyword) {
             append(out, outlen, p->keyword);
             append(out, outlen, " ");
         }
         append(out, outlen, p->symbol);
+        append(out, outlen, ":");
+        append(out, outlen, p->role == FB_ROLE_LEVEL ? level_type : ROLE_TYPE[p->role]);
     }
     if (k->shape == FB_SHAPE_PAIRS)
         append(out, outlen, " ..");
 }
 
+void input_form_usage(const fb_schedule_class *k, char *out, size_t outlen)
+{
+    char grammar[256] = "";
+    form_grammar(k, "number", grammar, sizeof grammar);
+    grammar_usage("", grammar, out, outlen);
+}
+
 void input_forms_usage(char *out, size_t outlen)
+{
+    char grammar[FB_GRAMMAR_LEN];
+    input_forms_grammar("number", grammar, sizeof grammar);
+    grammar_usage("", grammar, out, outlen);
+}
+
+void input_forms_grammar(const char *level_type, char *out, size_t outlen)
 {
     int count = 0;
     const fb_schedule_class *kinds = schedule_kinds(&count);
-    char one[96];
     *out = '\0';
     for (int k = 0; k < count; k++) {
-        input_form_usage(&kinds[k], one, sizeof one);
         if (*out)
-            append(out, outlen, "|");
-        append(out, outlen, one);
+            append(out, outlen, " | ");
+        form_grammar(&kinds[k], level_type, out, outlen);
         if (!kinds[k].word) {
-            append(out, outlen, "|");
+            append(out, outlen, " | ");
             append(out, outlen, OFF);
         }
     }

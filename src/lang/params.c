@@ -11,10 +11,6 @@
 #define DEG (M_PI / 180.0)
 #define FIELD(member) offsetof(fb_config, member)
 
-static const char *const VARIANT_WORDS[] = {"full", "paper", NULL};
-static const char *const STEPPER_WORDS[] = {"rkf45", "rkck",   "rk8pd", "rk4",    "rk2",
-                                            "msbdf", "rk4imp", "bsimp", "rodas4", NULL};
-
 static double *field_of(fb_config *cfg, const fb_param *p)
 {
     return (double *)((char *)cfg + p->offset) + p->index;
@@ -178,7 +174,7 @@ static const fb_param TABLE[] = {
     PER_JOINT(QMAX_, "qmax"),
     NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / DEG, stop_stiffness, 0, "our choice (the paper has none)", "stiffness of a joint stop"),
     NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (the paper has none)", "damping of a joint stop"),
-    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, VARIANT_WORDS, get_variant, put_variant},
+    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, config_variant_names, get_variant, put_variant},
     TF_("tf1_n1", tf1_n1, -1e6, "TF1 numerator, s coefficient"),
     TF_("tf1_n0", tf1_n0, -1e6, "TF1 numerator, constant"),
     TF_("tf1_d1", tf1_d1, 0.0, "TF1 denominator, s coefficient"),
@@ -186,7 +182,7 @@ static const fb_param TABLE[] = {
     TF_("tf2_n1", tf2_n1, -1e6, "TF2 numerator, s coefficient"),
     TF_("tf2_n0", tf2_n0, -1e6, "TF2 numerator, constant"),
     TF_("tf2_d0", tf2_d0, 1e-9, "TF2 pole magnitude (> 0)"),
-    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 8, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, STEPPER_WORDS, get_stepper, put_stepper},
+    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, FB_STEPPER_COUNT - 1, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, config_stepper_names, get_stepper, put_stepper},
     NUM("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, 0, "our choice", "solver relative tolerance"),
     NUM("atol", FB_DIM_NONE, 1e-16, 1.0, atol, 0, "our choice", "solver absolute tolerance"),
     NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "our choice (100 Hz)", "output sample rate"),

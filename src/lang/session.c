@@ -17,6 +17,7 @@
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 
 #include <errno.h>
 #include <math.h>
@@ -304,6 +305,17 @@ static int unknown_command(const char *word, fb_error *err)
     return fb_fail(err, "unknown command '%s' (`help` lists the commands)", shown);
 }
 
+/* A refused word that is close to one the command's grammar takes there: say which. */
+static void suggest_word(const fb_session *s, const fb_words *w, int bad, fb_error *err)
+{
+    char materials[512], close[64];
+    materials_list_names(&s->materials, materials, (int)sizeof materials);
+    size_t used = strlen(err->msg);
+    if (bad > 0 && !strstr(err->msg, "did you mean") &&
+        grammar_suggest(w, bad, materials, close, sizeof close))
+        snprintf(err->msg + used, sizeof err->msg - used, " (did you mean '%s'?)", close);
+}
+
 /* Runs split words; on an error, *bad is the index of the word at fault (unlocated). */
 static int execute_words(fb_session *s, const fb_words *w, const fb_source *where, int *bad,
                          fb_error *err)
@@ -329,9 +341,10 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     int failed = cmd->exec(s, call, err);
     s->base_dir = saved_dir;
     s->write_root = saved_root;
-    if (failed)
+    if (failed) {
         *bad = call->bad_word < w->count ? call->bad_word : w->count - 1;
-    else if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
+        suggest_word(s, w, call->bad_word, err);
+    } else if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
         record_call(s, call);
     free(call);
     return failed ? -1 : 0;

@@ -7,8 +7,22 @@
 
 static const double DEG = M_PI / 180.0;
 
-static const char *const STEPPER_NAMES[FB_STEPPER_COUNT] = {
-    "rkf45", "rkck", "rk8pd", "rk4", "rk2", "msbdf", "rk4imp", "bsimp", "rodas4",
+/* Table 2's measured mean and theoretical spring constants, N m/deg there, N m/rad here. */
+#define TABLE2_MEASURED (6.12e-4 / (M_PI / 180.0))
+#define TABLE2_THEORETICAL (5.23e-4 / (M_PI / 180.0))
+
+const char *const config_stepper_names[FB_STEPPER_COUNT + 1] = {
+    "rkf45", "rkck", "rk8pd", "rk4", "rk2", "msbdf", "rk4imp", "bsimp", "rodas4", NULL,
+};
+const char *const config_variant_names[] = {"full", "paper", NULL};
+const char *const config_preset_names[] = {"default", "paper", "physical", NULL};
+
+const fb_stiffness_choice config_stiffness_choices[] = {
+    {"paper", FB_STIFFNESS_PAPER, 0.0, ""},
+    {"geometry", FB_STIFFNESS_GEOMETRY, 0.0, ""},
+    {"measured", FB_STIFFNESS_FIXED, TABLE2_MEASURED, "Table 2 measured"},
+    {"theoretical", FB_STIFFNESS_FIXED, TABLE2_THEORETICAL, "Table 2 theoretical"},
+    {NULL, FB_STIFFNESS_PAPER, 0.0, NULL},
 };
 
 static void table2_finger(fb_config *cfg)
@@ -52,7 +66,7 @@ void config_defaults(fb_config *cfg)
     for (int i = 0; i < 3; i++) {
         cfg->thickness_m[i] = 0.4e-3;
         cfg->stiffness_source[i] = FB_STIFFNESS_PAPER;
-        cfg->stiffness_fixed[i] = config_table2_stiffness_measured();
+        cfg->stiffness_fixed[i] = TABLE2_MEASURED;
         snprintf(cfg->stiffness_label[i], sizeof cfg->stiffness_label[i], "Table 2 measured");
     }
     /* The Fig. 1 test spring; the width h is ours, the paper does not give one. */
@@ -139,20 +153,10 @@ int config_check(const fb_config *cfg, fb_error *err)
 
 const char *config_stepper_name(fb_stepper stepper)
 {
-    return stepper < FB_STEPPER_COUNT ? STEPPER_NAMES[stepper] : "?";
+    return stepper < FB_STEPPER_COUNT ? config_stepper_names[stepper] : "?";
 }
 
 const char *config_variant_name(fb_variant variant)
 {
-    return variant == FB_VARIANT_PAPER ? "paper" : "full";
-}
-
-double config_table2_stiffness_measured(void)
-{
-    return 6.12e-4 / DEG;
-}
-
-double config_table2_stiffness_theoretical(void)
-{
-    return 5.23e-4 / DEG;
+    return config_variant_names[variant == FB_VARIANT_PAPER ? FB_VARIANT_PAPER : FB_VARIANT_FULL];
 }

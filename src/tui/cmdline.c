@@ -2,10 +2,8 @@
  * one command line of the process in a file-static struct. All calls come from the UI thread. */
 #include "cmdline.h"
 
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/input_forms.h"
+#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/params.h"
 
 #include <curses.h>
 #include <fcntl.h>
@@ -17,7 +15,7 @@
 #include <unistd.h>
 #include <wchar.h>
 
-enum { MAX_CANDIDATES = 256, LISTING_LEN = 1024, HISTORY_KEPT = 1000 };
+enum { LISTING_LEN = 1024, HISTORY_KEPT = 1000 };
 
 static struct {
     WINDOW *window;
@@ -28,8 +26,8 @@ static struct {
     void *user;
     char history_path[1024];
     char materials[512];
-    const char *candidates[MAX_CANDIDATES];
-    int candidate_count, candidate_next;
+    fb_candidates candidates; /* for the word being completed, from the command table */
+    int candidate_next;
     char listing[LISTING_LEN];
     char problem[1200]; /* a history write that failed, for the message line */
     bool history_failed;
@@ -173,113 +171,12 @@ static char *next_candidate(const char *text, int state)
     if (state == 0)
         cl.candidate_next = 0;
     size_t len = strlen(text);
-    while (cl.candidate_next < cl.candidate_count) {
-        const char *c = cl.candidates[cl.candidate_next++];
+    while (cl.candidate_next < cl.candidates.count) {
+        const char *c = cl.candidates.word[cl.candidate_next++];
         if (strncmp(c, text, len) == 0)
             return strdup(c);
     }
     return NULL;
-}
-
-static void offer(const char *word)
-{
-    if (cl.candidate_count < MAX_CANDIDATES)
-        cl.candidates[cl.candidate_count++] = word;
-}
-
-static void offer_list(const char *const *words)
-{
-    for (int i = 0; words[i]; i++)
-        offer(words[i]);
-}
-
-static void offer_materials(void)
-{
-    static char names[512];
-    snprintf(names, sizeof names, "%s", cl.materials);
-    for (char *save = NULL, *n = strtok_r(names, ", ", &save); n; n = strtok_r(NULL, ", ", &save))
-        offer(n);
-}
-
-static void offer_params(void)
-{
-    int n = 0;
-    const fb_param *table = params_table(&n);
-    for (int i = 0; i < n; i++)
-        offer(table[i].name);
-}
-
-static void offer_commands(void)
-{
-    int n = 0;
-    const fb_command *table = commands_table(&n);
-    for (int i = 0; i < n; i++)
-        offer(table[i].name);
-}
-
-static void offer_input_forms(void)
-{
-    for (int i = 0; input_form_word(i); i++)
-        offer(input_form_word(i));
-}
-
-static void offer_values_of(const char *param)
-{
-    static const char *const SWITCH[] = {"on", "off", NULL};
-    const fb_param *p = params_find(param);
-    if (!p)
-        return;
-    if (p->kind == FB_PARAM_SWITCH)
-        offer_list(SWITCH);
-    else if (p->kind == FB_PARAM_CHOICE)
-        offer_list(p->choices);
-    else if (p->kind == FB_PARAM_MATERIAL)
-        offer_materials();
-}
-
-/* Fills the candidates for word number n of a line whose earlier words are w[0..n-1].
- * Returns true where file names fit instead. */
-static bool collect(const fb_words *w, int first, int n)
-{
-    static const char *const SOURCES[] = {"paper", "geometry", "measured", "theoretical", NULL};
-    static const char *const PRESETS[] = {"default", "paper", "physical", NULL};
-    static const char *const MODELS[] = {"full", "paper", NULL};
-    if (n == first) {
-        offer_commands();
-        return false;
-    }
-    const char *cmd = w->word[first], *prev = w->word[n - 1];
-    int arg = n - first; /* 1 for the word right after the command */
-    if (strcmp(cmd, "at") == 0)
-        return arg >= 2 && collect(w, first + 2, n);
-    if (strcmp(cmd, "include") == 0 || strcmp(cmd, "save") == 0 || strcmp(cmd, "save!") == 0 ||
-        strcmp(cmd, "csv") == 0 || strcmp(prev, "file") == 0)
-        return true;
-    if ((strcmp(cmd, "set") == 0 || strcmp(cmd, "get") == 0 || strcmp(cmd, "sweep") == 0) &&
-        arg == 1)
-        offer_params();
-    else if (strcmp(cmd, "set") == 0 && arg == 2)
-        offer_values_of(w->word[first + 1]);
-    else if (strcmp(cmd, "help") == 0 && arg == 1) {
-        offer_commands();
-        offer_params();
-    } else if (strcmp(cmd, "material") == 0 && arg == 1) {
-        offer("list");
-        offer("define");
-        offer_materials();
-    } else if (strcmp(prev, "material") == 0)
-        offer_materials();
-    else if (strcmp(cmd, "model") == 0 && arg == 1)
-        offer_list(MODELS);
-    else if (strcmp(cmd, "preset") == 0 && arg == 1)
-        offer_list(PRESETS);
-    else if (strcmp(cmd, "stiffness") == 0 && arg <= 2)
-        offer_list(SOURCES);
-    else if ((strcmp(cmd, "power") == 0 || strcmp(cmd, "force") == 0) && arg == 1)
-        offer_input_forms();
-    else if (strcmp(cmd, "summary") == 0 && arg == 1)
-        offer("clear");
-    return false;
 }
 
 static char **complete(const char *text, int start, int end)
@@ -289,13 +186,13 @@ static char **complete(const char *text, int start, int end)
     snprintf(before, sizeof before, "%.*s", start, rl_line_buffer);
     fb_words *w = malloc(sizeof *w);
     int bad = 0;
-    cl.candidate_count = 0;
+    cl.candidates.count = 0;
+    cl.candidates.paths = false;
     rl_attempted_completion_over = 1;
-    bool files = false;
     if (w && lexer_split(before, w, &bad, NULL) == 0)
-        files = collect(w, 0, w->count);
+        grammar_candidates(w, w->count, cl.materials, &cl.candidates);
     free(w);
-    if (files)
+    if (cl.candidates.paths)
         return rl_completion_matches(text, rl_filename_completion_function);
     return rl_completion_matches(text, next_candidate);
 }

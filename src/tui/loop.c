@@ -20,6 +20,7 @@
 
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/session.h"
 
 #include <errno.h>
@@ -238,7 +239,8 @@ static void run_typed(fb_loop *loop, const queued *q)
     fb_error err = {{0}, 0};
     fb_source where = {"command line", 0, NULL, q->interactive, NULL};
     double before = sim_time(session_sim(loop->session)), target = 0.0;
-    if (strncmp(q->line, "include ", 8) == 0 || strcmp(q->line, "include") == 0) {
+    const fb_command *cmd = commands_of_line(q->line);
+    if (cmd && (cmd->flags & FB_CMD_PLAYS_SCENE)) {
         /* A scene typed at the command line plays live, as one given at start does. */
         fb_script next;
         script_init(&next);

@@ -68,7 +68,7 @@ static void collect(items *it, const fb_status *st)
     add(it, INK_NONE, "thick %.2f/%.2f/%.2f mm", cfg->thickness_m[0] * 1e3,
         cfg->thickness_m[1] * 1e3, cfg->thickness_m[2] * 1e3);
     stiffness_item(it, st);
-    add(it, INK_NONE, "model %s%s%s", cfg->variant == FB_VARIANT_PAPER ? "paper" : "full",
+    add(it, INK_NONE, "model %s%s%s", config_variant_name(cfg->variant),
         cfg->inertia_from_links ? ", physical I" : "", cfg->limits_on ? ", stops" : "");
     input_item(it, st);
     const char *state = st->failed ? "STOPPED (error)" : st->paused ? "PAUSED" : "running";

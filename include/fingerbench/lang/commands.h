@@ -1,5 +1,5 @@
-/* commands.h - the command language's one table: name, usage, summary and the function that runs
- * it. Parsing, help and completion all read this table. */
+/* commands.h - the command language's one table: name, grammar (grammar.h), summary, flags and
+ * the function that runs it. Parsing, usage, help, completion and suggestions all read it. */
 #ifndef FINGERBENCH_COMMANDS_H
 #define FINGERBENCH_COMMANDS_H
 
@@ -9,24 +9,32 @@
 typedef struct fb_call fb_call;
 
 enum {
-    FB_CMD_RECORDED = 1, /* changes the run: kept in the record that `save` writes */
-    FB_CMD_NOT_IN_AT = 2, /* makes no sense at a scheduled time (run, include ...) */
-    FB_CMD_INPUT = 4      /* takes an input schedule: usage lists the schedule table's forms */
+    FB_CMD_RECORDED = 1,   /* changes the run: kept in the record that `save` writes */
+    FB_CMD_NOT_IN_AT = 2,  /* makes no sense at a scheduled time (run, include ...) */
+    FB_CMD_INPUT = 4,      /* takes an input schedule: its grammar is the forms of input_forms.h,
+                              levels in the dimension its name says (power, force) */
+    FB_CMD_PLAYS_SCENE = 8 /* reads a scene: a front end that plays scenes live plays it so */
 };
 
 typedef struct fb_command {
     const char *name;
-    const char *usage;
+    const char *grammar; /* its words after the name, with their types: see grammar.h */
     const char *summary;
     unsigned flags;
     int (*exec)(fb_session *s, fb_call *call, fb_error *err);
 } fb_command;
 
 const fb_command *commands_table(int *count);
-
-/* The usage line: the entry's, followed for FB_CMD_INPUT by the forms of input_forms.h. */
-void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 const fb_command *commands_find(const char *name);
+
+/* The whole grammar of a command (its entry's, with the input forms for FB_CMD_INPUT). */
+void commands_grammar(const fb_command *cmd, char *out, size_t outlen);
+
+/* The usage line, from the grammar: "thickness [JOINT] VALUE". */
+void commands_usage(const fb_command *cmd, char *out, size_t outlen);
+
+/* The command a line starts with (read as the language reads it), or NULL. */
+const fb_command *commands_of_line(const char *line);
 
 /* The command name closest to a misspelt one, or NULL. */
 const char *commands_closest(const char *name);

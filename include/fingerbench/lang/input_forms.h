@@ -18,8 +18,13 @@ const fb_schedule_class *input_form_find(const char *word);
 /* One kind's usage: "pwm L period T duty D", "steps T V ..", "file PATH", "VALUE". */
 void input_form_usage(const fb_schedule_class *k, char *out, size_t outlen);
 
-/* All forms, as a command's usage shows them: "VALUE|off|pwm L period T duty D|..|file PATH". */
+/* All forms, as a command's usage shows them: "VALUE | off | pwm L period T duty D | .. |
+ * file PATH". */
 void input_forms_usage(char *out, size_t outlen);
+
+/* All forms as a grammar (grammar.h), levels typed `level_type` ("power", "force"):
+ * "VALUE:power | off | pwm L:power period T:time duty D:ratio | .. | file PATH:path". */
+void input_forms_grammar(const char *level_type, char *out, size_t outlen);
 
 /* The dimension a parameter is typed in: the input's own for levels, else time, Hz, ratio. */
 fb_dim input_param_dim(const fb_schedule_param *p, fb_dim level_dim);

@@ -81,8 +81,20 @@ int config_check(const fb_config *cfg, fb_error *err);
 const char *config_stepper_name(fb_stepper stepper);
 const char *config_variant_name(fb_variant variant);
 
-/* The paper's measured mean and theoretical spring constants, Table 2, in N m/rad. */
-double config_table2_stiffness_measured(void);
-double config_table2_stiffness_theoretical(void);
+/* The words for the steppers, variants and presets, in enum order and NULL-ended: the one list
+ * that `set`, the commands, help and completion read. */
+extern const char *const config_stepper_names[FB_STEPPER_COUNT + 1];
+extern const char *const config_variant_names[];
+extern const char *const config_preset_names[];
+
+/* The words that choose a joint's spring stiffness: the two computed sources, and the paper's
+ * Table 2 values, which fix it. NULL-ended. */
+typedef struct fb_stiffness_choice {
+    const char *name;
+    fb_stiffness_source source;
+    double fixed_nm_per_rad; /* the value, for FB_STIFFNESS_FIXED */
+    const char *label;       /* what a fixed value is called on screen */
+} fb_stiffness_choice;
+extern const fb_stiffness_choice config_stiffness_choices[];
 
 #endif

@@ -1,0 +1,49 @@
+/* grammar.h - what words a command takes, read from the grammar its table entry carries: the
+ * usage line people see, the words that may come next (completion), the word a misspelt one meant.
+ *
+ * A grammar is the usage line with a type on each placeholder:
+ *   thickness:  "[JOINT:joint] VALUE:length"        usage "thickness [JOINT] VALUE"
+ *   stiffness:  "[JOINT:joint] :source|VALUE:stiffness"
+ * - a word without ':' is itself (a keyword); `LABEL:TYPE` is a slot shown as LABEL, or, for a
+ *   list type (source, preset, variant) without a label, as the list's words joined by '|';
+ * - `a|b` (no spaces) is one word of several; ` | ` (spaced) separates whole alternatives, up to
+ *   the enclosing brackets; `[..]` is optional, `(..)` a group;
+ * - `..` repeats the optional items just before it, or else the items since the last keyword.
+ * Types: number length angle angvel time freq power force ratio stiffness (a number, a unit may
+ * follow as its own word), joint, param (a name), params (names joined by commas), value (of the
+ * parameter named just before), material, materials, path, word, what (one word or two: peak
+ * q1), cmdname, command (a whole command follows), text (the rest of the line), and the lists
+ * source, preset, variant. */
+#ifndef FINGERBENCH_GRAMMAR_H
+#define FINGERBENCH_GRAMMAR_H
+
+#include "fingerbench/base/error.h"
+#include "fingerbench/lang/lexer.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+enum { FB_MAX_CANDIDATES = 256, FB_CANDIDATE_STORE = 4096, FB_GRAMMAR_LEN = 1024 };
+
+typedef struct fb_candidates {
+    int count;
+    const char *word[FB_MAX_CANDIDATES]; /* each once, in the grammar's order */
+    bool paths;                          /* a file name may come here */
+    char store[FB_CANDIDATE_STORE];
+} fb_candidates;
+
+/* The words that may come as word n of a line whose words 0..n-1 are w's (the command first).
+ * Material names are taken from `materials` ("abs, nylon, .."), which may be NULL. */
+void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out);
+
+/* If word n of w is not one the grammar takes there but a word it offers is close to it (edit
+ * distance <= 2), that word into out; else false. */
+bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len);
+
+/* The usage line: the command's name (if any) and its grammar as people read it. */
+void grammar_usage(const char *name, const char *grammar, char *out, size_t len);
+
+/* Checks that a grammar reads: brackets balance, types are known, keywords are lower case. */
+int grammar_check(const char *grammar, fb_error *err);
+
+#endif

@@ -1,0 +1,593 @@
+/* A command's grammar (grammar.h) is read into a small tree, then walked word by word: every way
+ * the typed words can be read is followed, and where one runs out of words, what it would take
+ * next is offered. */
+#include "fingerbench/lang/grammar.h"
+
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/units.h"
+#include "fingerbench/model/config.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum slot_kind {
+    SLOT_NUMBER,       /* a unit may follow as its own word */
+    SLOT_JOINT,        /* 1, 2 or 3 */
+    SLOT_LIST,         /* one word of a list kept by its owner */
+    SLOT_PARAM,        /* a parameter's name (params: several, joined by commas) */
+    SLOT_VALUE,        /* a value of the parameter named by the word before */
+    SLOT_MATERIAL,     /* a material's name (materials: several, joined by commas) */
+    SLOT_PATH,         /* a file */
+    SLOT_WORD,         /* any one word */
+    SLOT_WHAT,         /* a value to measure: one word, or two (peak q1) */
+    SLOT_COMMAND_NAME, /* a command's name */
+    SLOT_COMMAND,      /* a whole command follows */
+    SLOT_TEXT          /* the rest of the line */
+} slot_kind;
+
+typedef struct slot_type {
+    const char *name;
+    slot_kind kind;
+    bool several;     /* names joined by commas: taken as they come */
+    const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
+    size_t stride;
+} slot_type;
+
+#define WORDS(list) (list), sizeof(list)[0]
+
+static const slot_type TYPES[] = {
+    {"number", SLOT_NUMBER, false, NULL, 0},
+    {"length", SLOT_NUMBER, false, NULL, 0},
+    {"angle", SLOT_NUMBER, false, NULL, 0},
+    {"angvel", SLOT_NUMBER, false, NULL, 0},
+    {"time", SLOT_NUMBER, false, NULL, 0},
+    {"freq", SLOT_NUMBER, false, NULL, 0},
+    {"power", SLOT_NUMBER, false, NULL, 0},
+    {"force", SLOT_NUMBER, false, NULL, 0},
+    {"ratio", SLOT_NUMBER, false, NULL, 0},
+    {"stiffness", SLOT_NUMBER, false, NULL, 0},
+    {"joint", SLOT_JOINT, false, NULL, 0},
+    {"param", SLOT_PARAM, false, NULL, 0},
+    {"params", SLOT_PARAM, true, NULL, 0},
+    {"value", SLOT_VALUE, false, NULL, 0},
+    {"material", SLOT_MATERIAL, false, NULL, 0},
+    {"materials", SLOT_MATERIAL, true, NULL, 0},
+    {"path", SLOT_PATH, false, NULL, 0},
+    {"word", SLOT_WORD, false, NULL, 0},
+    {"what", SLOT_WHAT, false, NULL, 0},
+    {"cmdname", SLOT_COMMAND_NAME, false, NULL, 0},
+    {"command", SLOT_COMMAND, false, NULL, 0},
+    {"text", SLOT_TEXT, false, NULL, 0},
+    {"source", SLOT_LIST, false, WORDS(config_stiffness_choices)},
+    {"preset", SLOT_LIST, false, WORDS(config_preset_names)},
+    {"variant", SLOT_LIST, false, WORDS(config_variant_names)},
+};
+enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
+
+static const char *list_word(const slot_type *type, int i)
+{
+    return *(const char *const *)((const char *)type->list + (size_t)i * type->stride);
+}
+
+/* ---- the tree ---- */
+
+typedef enum node_kind {
+    NODE_KEYWORD,
+    NODE_SLOT,
+    NODE_SEQ,
+    NODE_ALT,
+    NODE_OPT,
+    NODE_PLUS
+} node_kind;
+
+typedef struct node {
+    node_kind kind;
+    const char *text; /* a keyword, or a slot's label */
+    int len;
+    const slot_type *type;
+    int first, count; /* children, in tree.kid */
+} node;
+
+enum { MAX_NODES = 192, MAX_KIDS = 256, MAX_ITEMS = 48 };
+
+typedef struct tree {
+    node node[MAX_NODES];
+    int kid[MAX_KIDS];
+    int nodes, kids;
+    char text[FB_GRAMMAR_LEN]; /* a grammar built for the walk (commands_grammar) */
+    const char *p;             /* the parser's place in the grammar */
+    const char *fault;
+} tree;
+
+static int add_node(tree *t, node_kind kind, const int *kids, int count)
+{
+    if (t->nodes >= MAX_NODES || t->kids + count > MAX_KIDS) {
+        t->fault = "too long";
+        return 0;
+    }
+    node *n = &t->node[t->nodes];
+    memset(n, 0, sizeof *n);
+    n->kind = kind;
+    n->first = t->kids;
+    n->count = count;
+    memcpy(&t->kid[t->kids], kids, (size_t)count * sizeof *kids);
+    t->kids += count;
+    return t->nodes++;
+}
+
+static bool ends_piece(char c)
+{
+    return c == '\0' || c == ' ' || c == '|' || c == '[' || c == ']' || c == '(' || c == ')';
+}
+
+static const slot_type *type_named(const char *name, int len)
+{
+    for (int i = 0; i < TYPE_COUNT; i++)
+        if ((int)strlen(TYPES[i].name) == len && strncmp(TYPES[i].name, name, (size_t)len) == 0)
+            return &TYPES[i];
+    return NULL;
+}
+
+/* One keyword or slot. */
+static int parse_piece(tree *t)
+{
+    const char *start = t->p, *colon = NULL;
+    while (!ends_piece(*t->p)) {
+        if (*t->p == ':' && !colon)
+            colon = t->p;
+        t->p++;
+    }
+    int id = add_node(t, colon ? NODE_SLOT : NODE_KEYWORD, NULL, 0);
+    node *n = &t->node[id];
+    n->text = start;
+    n->len = (int)((colon ? colon : t->p) - start);
+    if (t->p == start)
+        t->fault = "an empty word";
+    if (colon && !(n->type = type_named(colon + 1, (int)(t->p - colon - 1))))
+        t->fault = "an unknown type";
+    for (int i = 0; !colon && i < n->len; i++)
+        if (isupper((unsigned char)start[i]))
+            t->fault = "a keyword in capitals (a placeholder needs its :type)";
+    return id;
+}
+
+/* Words joined by '|' without spaces: one word of several. */
+static int parse_word_choice(tree *t)
+{
+    int items[MAX_ITEMS], n = 0;
+    items[n++] = parse_piece(t);
+    while (*t->p == '|' && !ends_piece(t->p[1]) && n < MAX_ITEMS) {
+        t->p++;
+        items[n++] = parse_piece(t);
+    }
+    return n == 1 ? items[0] : add_node(t, NODE_ALT, items, n);
+}
+
+static int parse_alternatives(tree *t);
+
+static bool at_repeat(const char *p)
+{
+    return p[0] == '.' && p[1] == '.' && ends_piece(p[2]);
+}
+
+/* `..`: the optional items just before repeat, or else those since the last keyword. */
+static int wrap_repeat(tree *t, int *items, const bool *optional, int n)
+{
+    int start = n;
+    if (n > 0 && optional[n - 1])
+        while (start > 0 && optional[start - 1])
+            start--;
+    else
+        while (start > 0 && t->node[items[start - 1]].kind != NODE_KEYWORD)
+            start--;
+    if (start == n) {
+        t->fault = "'..' with nothing to repeat";
+        return n;
+    }
+    int seq = add_node(t, NODE_SEQ, items + start, n - start);
+    items[start] = add_node(t, NODE_PLUS, &seq, 1);
+    return start + 1;
+}
+
+static int parse_group(tree *t, bool *optional)
+{
+    char open = *t->p++;
+    int inner = parse_alternatives(t);
+    char close = open == '[' ? ']' : ')';
+    if (*t->p != close)
+        t->fault = "an unclosed bracket";
+    else
+        t->p++;
+    *optional = open == '[';
+    return *optional ? add_node(t, NODE_OPT, &inner, 1) : inner;
+}
+
+static int parse_sequence(tree *t)
+{
+    int items[MAX_ITEMS], n = 0;
+    bool optional[MAX_ITEMS];
+    while (!t->fault && n < MAX_ITEMS) {
+        while (*t->p == ' ')
+            t->p++;
+        char c = *t->p;
+        if (c == '\0' || c == '|' || c == ']' || c == ')')
+            break;
+        optional[n] = false;
+        if (at_repeat(t->p)) {
+            t->p += 2;
+            n = wrap_repeat(t, items, optional, n);
+            continue;
+        }
+        items[n] = c == '[' || c == '(' ? parse_group(t, &optional[n]) : parse_word_choice(t);
+        n++;
+    }
+    return add_node(t, NODE_SEQ, items, n);
+}
+
+static int parse_alternatives(tree *t)
+{
+    int items[MAX_ITEMS], n = 0;
+    items[n++] = parse_sequence(t);
+    while (!t->fault && *t->p == '|' && n < MAX_ITEMS) {
+        t->p++;
+        items[n++] = parse_sequence(t);
+    }
+    return n == 1 ? items[0] : add_node(t, NODE_ALT, items, n);
+}
+
+/* The root's index, or -1 with t->fault saying what is wrong. */
+static int parse(tree *t, const char *grammar)
+{
+    t->nodes = t->kids = 0;
+    t->fault = NULL;
+    t->p = grammar;
+    int root = parse_alternatives(t);
+    if (!t->fault && *t->p)
+        t->fault = "a closing bracket too many";
+    return t->fault ? -1 : root;
+}
+
+/* ---- what may come next ---- */
+
+enum { MAX_TODO = 64, STEP_BUDGET = 20000 };
+
+typedef struct step {
+    int node;
+    int since; /* >= 0: the end of one round of a repeat begun at this word */
+} step;
+
+typedef struct walker {
+    const fb_words *w;
+    int n; /* the words typed before the one asked about */
+    const char *materials;
+    fb_candidates *out;
+    int steps;
+} walker;
+
+static void offer_text(fb_candidates *out, const char *text, int len)
+{
+    for (int i = 0; i < out->count; i++)
+        if ((int)strlen(out->word[i]) == len && strncmp(out->word[i], text, (size_t)len) == 0)
+            return;
+    size_t used = 0;
+    if (out->count > 0)
+        used = (size_t)(out->word[out->count - 1] - out->store) +
+               strlen(out->word[out->count - 1]) + 1;
+    if (out->count >= FB_MAX_CANDIDATES || used + (size_t)len + 1 > sizeof out->store)
+        return;
+    memcpy(out->store + used, text, (size_t)len);
+    out->store[used + (size_t)len] = '\0';
+    out->word[out->count++] = out->store + used;
+}
+
+static void offer(fb_candidates *out, const char *word)
+{
+    offer_text(out, word, (int)strlen(word));
+}
+
+static void offer_materials(walker *k)
+{
+    const char *m = k->materials ? k->materials : "";
+    while (*m) {
+        size_t len = strcspn(m, ", ");
+        if (len)
+            offer_text(k->out, m, (int)len);
+        m += len;
+        m += strspn(m, ", ");
+    }
+}
+
+static void offer_params(fb_candidates *out)
+{
+    int n = 0;
+    const fb_param *table = params_table(&n);
+    for (int i = 0; i < n; i++)
+        offer(out, table[i].name);
+}
+
+static void offer_commands(fb_candidates *out)
+{
+    int n = 0;
+    const fb_command *table = commands_table(&n);
+    for (int i = 0; i < n; i++)
+        offer(out, table[i].name);
+}
+
+static void offer_values_of(walker *k, const char *name)
+{
+    const fb_param *p = params_find(name);
+    if (!p)
+        return;
+    if (p->kind == FB_PARAM_SWITCH) {
+        offer(k->out, "on");
+        offer(k->out, "off");
+    }
+    for (int i = 0; p->kind == FB_PARAM_CHOICE && p->choices[i]; i++)
+        offer(k->out, p->choices[i]);
+    if (p->kind == FB_PARAM_MATERIAL)
+        offer_materials(k);
+}
+
+static void offer_slot(walker *k, const node *nd, int i)
+{
+    switch (nd->type->kind) {
+    case SLOT_LIST:
+        for (int j = 0; list_word(nd->type, j); j++)
+            offer(k->out, list_word(nd->type, j));
+        break;
+    case SLOT_PARAM:
+        offer_params(k->out);
+        break;
+    case SLOT_VALUE:
+        offer_values_of(k, k->w->word[i - 1]);
+        break;
+    case SLOT_MATERIAL:
+        offer_materials(k);
+        break;
+    case SLOT_PATH:
+        k->out->paths = true;
+        break;
+    case SLOT_COMMAND_NAME:
+    case SLOT_COMMAND:
+        offer_commands(k->out);
+        break;
+    default:
+        break;
+    }
+}
+
+static bool looks_numeric(const char *word)
+{
+    char *end = NULL;
+    strtod(word, &end);
+    return end != word || word[0] == '$';
+}
+
+static bool in_list(const slot_type *type, const char *word)
+{
+    for (int j = 0; list_word(type, j); j++)
+        if (strcmp(list_word(type, j), word) == 0)
+            return true;
+    return false;
+}
+
+static void walk(walker *k, const tree *t, const step *todo, int count, int i);
+
+/* Follows the nodes `first` (then, if mark.node >= 0, the end-of-round mark), then the rest. */
+static void then(walker *k, const tree *t, const int *first, int firsts, step mark,
+                 const step *rest, int count, int i)
+{
+    step next[MAX_TODO];
+    int n = 0;
+    if (firsts + 1 + count > MAX_TODO)
+        return;
+    for (int j = 0; j < firsts; j++)
+        next[n++] = (step){first[j], -1};
+    if (mark.node >= 0)
+        next[n++] = mark;
+    memcpy(next + n, rest, (size_t)count * sizeof *next);
+    walk(k, t, next, n + count, i);
+}
+
+static void walk_command(walker *k, int i)
+{
+    const fb_command *cmd = commands_find(k->w->word[i]);
+    tree *sub = malloc(sizeof *sub);
+    int root = -1;
+    if (cmd && sub) {
+        commands_grammar(cmd, sub->text, sizeof sub->text);
+        root = parse(sub, sub->text);
+    }
+    if (root >= 0) {
+        step start = {root, -1};
+        walk(k, sub, &start, 1, i + 1);
+    }
+    free(sub);
+}
+
+/* Word i read as the slot: each way it can be taken, followed by the rest. */
+static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
+{
+    const char *word = k->w->word[i];
+    bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
+    switch (nd->type->kind) {
+    case SLOT_NUMBER:
+        if (!looks_numeric(word))
+            return;
+        /* fall through */
+    case SLOT_VALUE:
+        if (unit_next)
+            walk(k, t, rest, count, i + 2);
+        break;
+    case SLOT_WHAT:
+        if (i + 1 < k->n)
+            walk(k, t, rest, count, i + 2);
+        break;
+    case SLOT_JOINT:
+        if (!(word[0] >= '1' && word[0] <= '3' && word[1] == '\0'))
+            return;
+        break;
+    case SLOT_LIST:
+        if (!in_list(nd->type, word))
+            return;
+        break;
+    case SLOT_PARAM:
+        if (!nd->type->several && !params_find(word))
+            return;
+        break;
+    case SLOT_COMMAND_NAME:
+        if (!commands_find(word))
+            return;
+        break;
+    case SLOT_COMMAND:
+        walk_command(k, i);
+        return;
+    case SLOT_TEXT:
+        return;
+    default:
+        break;
+    }
+    walk(k, t, rest, count, i + 1);
+}
+
+static void walk_word(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
+{
+    if (i == k->n) {
+        if (nd->kind == NODE_KEYWORD)
+            offer_text(k->out, nd->text, nd->len);
+        else
+            offer_slot(k, nd, i);
+        return;
+    }
+    if (nd->kind == NODE_SLOT)
+        take_slot(k, t, nd, rest, count, i);
+    else if ((int)strlen(k->w->word[i]) == nd->len &&
+             strncmp(k->w->word[i], nd->text, (size_t)nd->len) == 0)
+        walk(k, t, rest, count, i + 1);
+}
+
+static void walk(walker *k, const tree *t, const step *todo, int count, int i)
+{
+    if (count == 0 || i > k->n || ++k->steps > STEP_BUDGET)
+        return;
+    step s = *todo++;
+    count--;
+    const node *nd = &t->node[s.node];
+    const int *kid = &t->kid[nd->first];
+    const step none = {-1, -1}, round = {s.node, i};
+    if (s.since >= 0) { /* one round of a repeat done: on, or (if it took words) again */
+        walk(k, t, todo, count, i);
+        if (i > s.since)
+            then(k, t, kid, 1, round, todo, count, i);
+        return;
+    }
+    switch (nd->kind) {
+    case NODE_SEQ:
+        then(k, t, kid, nd->count, none, todo, count, i);
+        break;
+    case NODE_ALT:
+        for (int j = 0; j < nd->count; j++)
+            then(k, t, &kid[j], 1, none, todo, count, i);
+        break;
+    case NODE_OPT:
+        walk(k, t, todo, count, i);
+        then(k, t, kid, 1, none, todo, count, i);
+        break;
+    case NODE_PLUS:
+        then(k, t, kid, 1, round, todo, count, i);
+        break;
+    default:
+        walk_word(k, t, nd, todo, count, i);
+    }
+}
+
+void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out)
+{
+    memset(out, 0, sizeof *out);
+    if (n == 0) {
+        offer_commands(out);
+        return;
+    }
+    walker k = {w, n, materials, out, 0};
+    walk_command(&k, 0);
+}
+
+bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len)
+{
+    fb_candidates *c = malloc(sizeof *c);
+    if (!c || n >= w->count) {
+        free(c);
+        return false;
+    }
+    grammar_candidates(w, n, materials, c);
+    const char *close = NULL;
+    bool taken = false;
+    for (int i = 0; i < c->count; i++)
+        taken = taken || strcmp(c->word[i], w->word[n]) == 0;
+    if (!taken)
+        close = str_closest(w->word[n], c->word, c->count, sizeof c->word[0]);
+    if (close)
+        snprintf(out, len, "%s", close);
+    free(c);
+    return close != NULL;
+}
+
+/* ---- usage ---- */
+
+static size_t put_text(char *out, size_t len, size_t used, const char *text, int n)
+{
+    if (used + 1 < len)
+        used += (size_t)snprintf(out + used, len - used, "%.*s", n, text);
+    return used < len ? used : len - 1;
+}
+
+/* A list slot without a label shows its words: "paper|geometry|..". */
+static size_t put_list(char *out, size_t len, size_t used, const slot_type *type)
+{
+    for (int j = 0; list_word(type, j); j++) {
+        if (j)
+            used = put_text(out, len, used, "|", 1);
+        used = put_text(out, len, used, list_word(type, j), (int)strlen(list_word(type, j)));
+    }
+    return used;
+}
+
+void grammar_usage(const char *name, const char *grammar, char *out, size_t len)
+{
+    size_t used = put_text(out, len, 0, name, (int)strlen(name));
+    if (*name && *grammar)
+        used = put_text(out, len, used, " ", 1);
+    for (const char *p = grammar; *p;) {
+        const char *start = p;
+        while (!ends_piece(*p))
+            p++;
+        if (p == start) {
+            used = put_text(out, len, used, p++, 1);
+            continue;
+        }
+        const char *colon = memchr(start, ':', (size_t)(p - start));
+        const slot_type *type = colon ? type_named(colon + 1, (int)(p - colon - 1)) : NULL;
+        if (type && type->kind == SLOT_LIST && colon == start)
+            used = put_list(out, len, used, type);
+        else
+            used = put_text(out, len, used, start, (int)((colon ? colon : p) - start));
+    }
+}
+
+int grammar_check(const char *grammar, fb_error *err)
+{
+    tree *t = malloc(sizeof *t);
+    if (!t)
+        return fb_fail(err, "out of memory");
+    int root = parse(t, grammar);
+    int column = (int)(t->p - grammar) + 1;
+    const char *fault = t->fault;
+    free(t);
+    if (root < 0)
+        return fb_fail(err, "grammar \"%s\", column %d: %s", grammar, column, fault);
+    return 0;
+}
