@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What-if in the workbench, in tmux: a sweep runs in the background with its progress on the
 # status line while the model, the screen and the knobs go on; its table opens in the overlay;
-# Esc cancels one and says so; `solve ... apply` answers and sets the value; `ghost FILE LABEL`
-# pins a stored trace under its label.
+# Esc cancels one and says so, its rows in the overlay; `solve ... apply` answers and sets the
+# value; `ghost FILE LABEL` pins a stored trace under its label.
 # Prints TAP. Usage: whatif_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -26,9 +26,13 @@ wait_for "sweep: 0 of 31 cases"
 # table open, taking keys) before a key arrives on a quiet machine.
 T send-keys -t fb '+'
 check "a knob works during the sweep" 'wait_for "thick 0.45/0.45/0.45 mm"'
+wait_for "sweep: [1-9][0-9]* of 31 cases"
 T send-keys -t fb Escape
 check "Esc cancels the sweep and says what was kept" 'wait_for "sweep cancelled: [0-9]+ of 31 cases done; their rows are kept"'
-check "and the workbench goes on" 'alive'
+check "the cancelled sweep's rows open in the overlay like a finished one's" \
+    'wait_for "thickness_mm material" && wait_for "^ +0.3 abs" && wait_for "^sweep cancelled: [1-9][0-9]* of 31 cases done"'
+T send-keys -t fb Escape
+check "and the workbench goes on" 'alive && wait_for "q quit"'
 T send-keys -t fb ':' 'solve thickness for peak q1 = 5deg in 0.3mm 1mm apply' Enter
 check "solve answers on the message line" 'wait_for "solve: thickness = 0.4[0-9]* mm gives peak q1 = 5.0000. deg"'
 check "and apply sets it" 'wait_for "thick 0.4[0-9]/0.4[0-9]/0.4[0-9] mm"'

@@ -179,16 +179,23 @@ static void outcome(fb_background *bg, fb_session *s, char **text, char *message
     bool cancelled = cancel_raised(&bg->cancel);
     *failed = rc != 0 && !cancelled;
     *text = NULL;
-    if (rc != 0) {
+    /* A cancelled job's rows are kept: shown like a finished one's, under a line that says so. */
+    bool rows = bg->lines > 1;
+    if (rc != 0 && !(cancelled && rows)) {
         snprintf(message, len, "%s", err.msg);
         return;
     }
     if (bg->dropped)
         append_line(bg, "(further rows are not shown here: `csv PATH` keeps them all)");
+    if (rc != 0)
+        append_line(bg, err.msg);
     *text = bg->text;
     bg->text = NULL;
     bg->text_len = bg->text_cap = 0;
-    snprintf(message, len, "%s done", job_name(bg->job));
+    if (rc != 0)
+        snprintf(message, len, "%s", err.msg);
+    else
+        snprintf(message, len, "%s done", job_name(bg->job));
 }
 
 int background_collect(fb_background *bg, fb_session *s, char **text, char *message, size_t len,

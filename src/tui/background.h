@@ -24,7 +24,8 @@ int background_start(fb_background *bg, fb_job *job, fb_error *err);
 bool background_cancel(fb_background *bg);
 
 /* On the session's thread: if a job has ended, applies it (job_finish) and returns 1 with its
- * output lines joined by newlines in *text (the caller frees it; NULL when it ended short) and
+ * output lines joined by newlines in *text (the caller frees it; NULL when it failed, or was
+ * cancelled before a row: a cancelled job's rows end with the line that says so) and
  * *message: the outcome in one line, *failed when it is an error. 0 when none has ended. */
 int background_collect(fb_background *bg, fb_session *s, char **text, char *message, size_t len,
                        bool *failed);
