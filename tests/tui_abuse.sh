@@ -52,6 +52,41 @@ T send-keys -t fb C-z
 check "Ctrl-Z stops it and gives the shell back" 'wait_for "shell> " && grep -q "^State:.*T" /proc/$pid/status'
 T send-keys -t fb "fg" Enter
 check "fg (SIGCONT) brings the screen back" 'wait_for "q quit" && alive'
+
+# 3000 SIGTSTP and 3000 SIGCONT, in pairs and in bursts, some from two senders at once: curses'
+# own handler nested one stop per signal and took up to 16 fg's to recover. The shell is held
+# still meanwhile, as a busy one may be, so that the storm finds the workbench in the foreground.
+storm() {
+    local i
+    for i in $(seq 1000); do kill -TSTP "$pid"; kill -CONT "$pid"; done
+    for i in $(seq 20); do
+        for _ in $(seq 50); do kill -TSTP "$pid"; done
+        for _ in $(seq 50); do kill -CONT "$pid"; done
+    done
+    for i in 1 2; do (for _ in $(seq 500); do kill -TSTP "$pid"; done) & done
+    (for _ in $(seq 999); do kill -CONT "$pid"; done) &
+    wait
+    kill -CONT "$pid"
+}
+stopped() { grep -q "^State:.*T" "/proc/$pid/status"; }
+shell=$(T display -p -t fb '#{pane_pid}')
+kill -STOP "$shell"
+storm 2>/dev/null
+kill -CONT "$shell"
+sleep 0.5
+fgs=0
+while stopped && [ $fgs -lt 4 ]; do
+    T send-keys -t fb "fg" Enter
+    fgs=$((fgs + 1))
+    sleep 0.5
+done
+check "after a SIGTSTP/SIGCONT storm one fg at most brings it back (took $fgs)" \
+    '[ $fgs -le 1 ] && ! stopped && wait_for "q quit"'
+T send-keys -t fb ' '
+T send-keys -t fb ':' 'echo back after the storm' Enter
+check "and it answers a key and a command" 'wait_for "PAUSED" && wait_for "back after the storm"'
+sleep 1
+check "and a second later it has not stopped itself again" '! stopped && wait_for "q quit"'
 kill -INT "$pid"; sleep 0.2; kill -INT "$pid"
 check "SIGINT twice quits cleanly" 'for _ in $(seq 50); do alive || break; sleep 0.1; done; ! alive && wait_for "shell> "'
 

@@ -71,7 +71,7 @@ typedef struct screen {
 
 /* ---- signals: flags and a self-pipe ---- */
 
-static volatile sig_atomic_t got_interrupt, got_terminate, got_resize;
+static volatile sig_atomic_t got_interrupt, got_terminate, got_resize, got_suspend;
 static int signal_pipe[2] = {-1, -1};
 
 static void on_signal(int sig)
@@ -79,9 +79,16 @@ static void on_signal(int sig)
     int saved = errno;
     if (sig == SIGINT)
         got_interrupt = 1;
+    else if (sig == SIGTSTP)
+        got_suspend = 1;
     else if (sig == SIGWINCH)
         got_resize = 1;
-    else
+    else if (sig == SIGCONT) {
+        /* As the kernel discards a pending stop when SIGCONT comes, a stop asked for before
+         * the last SIGCONT is void; after a stop the screen may hold anything, at any size. */
+        got_suspend = 0;
+        got_resize = 1;
+    } else
         got_terminate = sig;
     char byte = 1;
     ssize_t n = write(signal_pipe[1], &byte, 1);
@@ -113,6 +120,12 @@ static void install_signals(void)
     /* Our own SIGWINCH, not curses': a resize that lands while we draw (not in poll) must
      * still wake the loop, and the self-pipe does that. */
     sigaction(SIGWINCH, &sa, NULL);
+    /* Our own SIGTSTP too (installed before curses starts, so curses leaves it alone): curses'
+     * handler stops the program from inside itself with SIGTSTP unblocked, so a storm of them
+     * nests one handler per signal, and each resumes only to stop the program again (up to 16 `fg`s
+     * after 3000 SIGTSTP and SIGCONT). A flag makes any number of them one stop. */
+    sigaction(SIGTSTP, &sa, NULL);
+    sigaction(SIGCONT, &sa, NULL);
     const int crashes[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
     for (size_t i = 0; i < sizeof crashes / sizeof crashes[0]; i++)
         signal(crashes[i], on_crash);
@@ -633,11 +646,41 @@ static void resize(screen *sc)
     sc->dirty = true;
 }
 
+/* Stops the program as SIGTSTP's default would, with the terminal given back to the shell
+ * meanwhile. The stop is held pending while SIGTSTP is blocked, so that a SIGCONT sent since
+ * it was asked for (while endwin waited in the background, say) discards it, as the kernel
+ * does with a default stop; the kernel drops it too in an orphaned process group, where
+ * nobody could continue the program. */
+static void suspend(screen *sc)
+{
+    endwin();
+    sigset_t tstp, old;
+    sigemptyset(&tstp);
+    sigaddset(&tstp, SIGTSTP);
+    struct sigaction stop, ours;
+    memset(&stop, 0, sizeof stop);
+    stop.sa_handler = SIG_DFL;
+    sigemptyset(&stop.sa_mask);
+    sigprocmask(SIG_BLOCK, &tstp, &old);
+    sigaction(SIGTSTP, &stop, &ours);
+    raise(SIGTSTP);
+    if (!got_suspend) { /* answered by a SIGCONT already */
+        const struct timespec now = {0, 0};
+        sigtimedwait(&tstp, NULL, &now);
+    }
+    got_suspend = 0;
+    sigprocmask(SIG_SETMASK, &old, NULL); /* stops here */
+    sigaction(SIGTSTP, &ours, NULL);
+    resize(sc);
+}
+
 static void handle_signals(screen *sc)
 {
     char buf[16];
     while (read(signal_pipe[0], buf, sizeof buf) > 0)
         ;
+    if (got_suspend && !got_terminate)
+        suspend(sc);
     if (got_resize) {
         got_resize = 0;
         resize(sc);
@@ -692,7 +735,7 @@ static void run_ui(screen *sc)
         int rc = poll(fds, 3, wait < 0.0 ? -1 : (int)(wait * 1000.0) + 1);
         if (rc < 0 && errno != EINTR)
             break;
-        if (fds[1].revents & POLLIN || got_interrupt || got_terminate || got_resize)
+        if (fds[1].revents & POLLIN || got_interrupt || got_terminate || got_resize || got_suspend)
             handle_signals(sc);
         if (fds[2].revents & POLLIN)
             sc->dirty = true; /* news from the loop: fetched when the frame is drawn */
