@@ -44,6 +44,7 @@ lang_sources = files(
   'lang/lexer.c',
   'lang/scene_path.c',
   'lang/samples_file.c',
+  'lang/columns.c',
   'lang/csv.c',
   'lang/script.c',
   'lang/session.c',

@@ -4,12 +4,16 @@
 
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/grammar.h"
+#include "fingerbench/lang/columns.h"
+#include "fingerbench/lang/csv.h"
 #include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/model/config.h"
+#include "fingerbench/lang/trace_file.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -413,9 +417,12 @@ static void every_input_form_parses_from_its_usage(void **state)
     assert_int_equal(schedule_samples(&old[FB_SCHEDULE_SAMPLES], T, V, 2, &err), 0);
     char file_line[64];
     snprintf(file_line, sizeof file_line, "power file %s", path);
-    const char *const OLD_LINES[FB_SCHEDULE_KIND_COUNT] = {
-        "power 2", "power pwm 2 period 3 duty 0.25", "power sine 2 1 0.5", "power ramp 2 1 over 3",
-        "power steps 3 2", file_line};
+    const char *const OLD_LINES[FB_SCHEDULE_KIND_COUNT] = {"power 2",
+                                                           "power pwm 2 period 3 duty 0.25",
+                                                           "power sine 2 1 0.5",
+                                                           "power ramp 2 1 over 3",
+                                                           "power steps 3 2",
+                                                           file_line};
     int count = 0;
     const fb_schedule_class *kinds = schedule_kinds(&count);
     for (int k = 0; k < count; k++) {
@@ -559,6 +566,93 @@ static void did_you_mean_comes_from_the_grammar(void **state)
     session_destroy(s);
 }
 
+/* A sample whose every field of the column table holds its own value: column i holds i + 0.25
+ * (ints: i % 3 - 1). */
+static fb_sample sample_of_distinct_values(void)
+{
+    fb_sample x;
+    memset(&x, 0, sizeof x);
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
+    for (int i = 0; i < count; i++)
+        column_store(&cols[i], &x, cols[i].type == FB_COLUMN_INT ? i % 3 - 1 : i + 0.25);
+    return x;
+}
+
+/* The trace's header and each row come from the column table: the fixed columns of README,
+ * The model: Outputs first, each header the column's name and unit, each cell its accessor's
+ * value; the trace reader and `keep`/`expect` know every column by the same table. */
+static void csv_columns_come_from_the_table(void **state)
+{
+    (void)state;
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
+    char header[1024] = "";
+    for (int i = 0; i < count; i++) {
+        const fb_column *c = &cols[i];
+        assert_string_equal(c->unit, unit_display(c->dim));
+        char suffix[32] = "";
+        for (const char *u = c->unit, *first = u; *u; u++)
+            if (isalnum((unsigned char)*u))
+                snprintf(suffix + strlen(suffix), sizeof suffix - strlen(suffix), "%s%c",
+                         u == first ? "_" : "", *u);
+        size_t hl = strlen(c->header), sl = strlen(suffix), nl = strlen(c->name);
+        assert_true(hl >= sl + nl);
+        assert_string_equal(c->header + hl - sl, suffix);
+        assert_memory_equal(c->header + hl - sl - nl, c->name, nl);
+        assert_int_equal(column_find(c->name), i);
+        assert_int_equal(column_find_header(c->header), i);
+        snprintf(header + strlen(header), sizeof header - strlen(header), "%s%s", i ? "," : "",
+                 c->header);
+    }
+    const char FIXED[] = "t_s,power_Wcm,temp_K,force_N,tendon_N,tau1_Nm,tau2_Nm,tau3_Nm,"
+                         "q1_deg,q2_deg,q3_deg,w1_degs,w2_degs,w3_degs,tip_x_mm,tip_y_mm,defl_mm,";
+    assert_memory_equal(header, FIXED, strlen(FIXED));
+
+    char path[] = "/tmp/fb-columns-XXXXXX";
+    close(mkstemp(path));
+    fb_error err = {{0}, 0};
+    fb_csv *csv = csv_open(path, true, &err);
+    assert_non_null(csv);
+    fb_sample x = sample_of_distinct_values(), later = x;
+    later.t += 1.0;
+    csv_write(csv, &x);
+    csv_write(csv, &later);
+    assert_int_equal(csv_close(csv, &err), 0);
+    FILE *in = fopen(path, "r");
+    char line[2048];
+    assert_non_null(fgets(line, sizeof line, in));
+    line[strcspn(line, "\n")] = '\0';
+    assert_string_equal(line, header);
+    assert_non_null(fgets(line, sizeof line, in));
+    fclose(in);
+    char *save = NULL, *cell = strtok_r(line, ",\n", &save);
+    for (int i = 0; i < count; i++, cell = strtok_r(NULL, ",\n", &save)) {
+        assert_non_null(cell);
+        assert_near(strtod(cell, NULL), column_value(&cols[i], &x), 0.0);
+    }
+    assert_null(cell);
+
+    fb_trace back;
+    assert_int_equal(trace_file_read(path, &back, &err), 0);
+    assert_int_equal(back.count, 2);
+    for (int i = 0; i < count; i++) {
+        assert_true(trace_has(&back, cols[i].header));
+        assert_near(column_value(&cols[i], &back.samples[0]), column_value(&cols[i], &x), 0.0);
+    }
+    trace_free(&back);
+    unlink(path);
+
+    output out;
+    fb_session *s = new_session(&out);
+    for (int i = 0; i < count; i++) {
+        char keep[64];
+        snprintf(keep, sizeof keep, "keep v%d %s", i, cols[i].name);
+        run(s, keep);
+    }
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -575,6 +669,7 @@ int main(void)
         cmocka_unit_test(completion_comes_from_the_command_table),
         cmocka_unit_test(help_usage_comes_from_the_grammar),
         cmocka_unit_test(did_you_mean_comes_from_the_grammar),
+        cmocka_unit_test(csv_columns_come_from_the_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

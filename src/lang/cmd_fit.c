@@ -13,6 +13,7 @@
 #include "cmd_fit.h"
 
 #include "fingerbench/base/textfile.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/rerun.h"
 #include "quantity.h"
 
@@ -266,7 +267,7 @@ static int match_columns(fit_plan *plan, const measured *m, fb_error *err)
     if (plan->muscle && (plan->power_col = file_column(m, "power")) < 0)
         return missing_column(m, plan, "power", err);
     for (int k = 0; k < plan->columns; k++) {
-        plan->sample_col[k] = sample_column_find(plan->column[k]);
+        plan->sample_col[k] = column_find(plan->column[k]);
         if (plan->sample_col[k] < 0 || strcmp(plan->column[k], "t") == 0)
             return fb_fail(err, "fit: '%s' is not a trace column (q1, force, defl ...)",
                            plan->column[k]);
@@ -318,7 +319,9 @@ static double interpolate(const fit_state *st, int column, double t)
             hi = mid;
     }
     const fb_sample *a = &st->samples[lo], *b = &st->samples[hi];
-    double va = sample_column_display(column, a), vb = sample_column_display(column, b);
+    int count = 0;
+    const fb_column *col = &columns_table(&count)[column];
+    double va = column_value(col, a), vb = column_value(col, b);
     if (b->t <= a->t)
         return va;
     return va + (vb - va) * (fmin(fmax(t, a->t), b->t) - a->t) / (b->t - a->t);

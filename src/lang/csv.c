@@ -1,5 +1,6 @@
 #include "fingerbench/lang/csv.h"
 
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
@@ -10,11 +11,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-static const char HEADER[] =
-    "t_s,power_Wcm,temp_K,force_N,tendon_N,tau1_Nm,tau2_Nm,tau3_Nm,"
-    "q1_deg,q2_deg,q3_deg,w1_degs,w2_degs,w3_degs,tip_x_mm,tip_y_mm,defl_mm,"
-    "pip_x_mm,pip_y_mm,dip_x_mm,dip_y_mm,stop1,stop2,stop3";
 
 struct fb_csv {
     FILE *out;
@@ -51,6 +47,17 @@ static int open_beside(fb_csv *csv, const char *path, bool replace, fb_error *er
     return 0;
 }
 
+/* The column table's headers, in its order. */
+static int write_header(FILE *out)
+{
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
+    for (int i = 0; i < count; i++)
+        if (fprintf(out, "%s%c", cols[i].header, i + 1 < count ? ',' : '\n') < 0)
+            return -1;
+    return 0;
+}
+
 fb_csv *csv_open(const char *path, bool replace, fb_error *err)
 {
     fb_csv *csv = calloc(1, sizeof *csv);
@@ -65,7 +72,7 @@ fb_csv *csv_open(const char *path, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
-    if (fprintf(csv->out, "%s\n", HEADER) < 0)
+    if (write_header(csv->out) < 0)
         csv->write_errno = errno;
     return csv;
 }
@@ -115,41 +122,14 @@ static char *put_number(char *p, double v)
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    const double values[] = {s->t,
-                             s->power,
-                             s->temp,
-                             s->force,
-                             s->tendon,
-                             s->tau[0],
-                             s->tau[1],
-                             s->tau[2],
-                             s->q_deg[0],
-                             s->q_deg[1],
-                             s->q_deg[2],
-                             s->w_degs[0],
-                             s->w_degs[1],
-                             s->w_degs[2],
-                             s->joint_mm[3][0],
-                             s->joint_mm[3][1],
-                             s->defl_mm,
-                             s->joint_mm[1][0],
-                             s->joint_mm[1][1],
-                             s->joint_mm[2][0],
-                             s->joint_mm[2][1]};
-    enum { COUNT = sizeof values / sizeof values[0], WORST = COUNT * 24 + 3 * 3 };
-    if (outlen < WORST)
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
+    if (outlen < count * 25)
         return snprintf(out, (size_t)outlen, "row buffer too small");
     char *p = out;
-    for (int i = 0; i < COUNT; i++) {
-        p = put_number(p, values[i]);
-        *p++ = ',';
-    }
-    for (int i = 0; i < 3; i++) {
-        int stop = s->on_stop[i];
-        if (stop < 0)
-            *p++ = '-';
-        *p++ = (char)('0' + (stop < 0 ? -stop : stop));
-        *p++ = i < 2 ? ',' : '\0';
+    for (int i = 0; i < count; i++) {
+        p = put_number(p, column_value(&cols[i], s));
+        *p++ = i + 1 < count ? ',' : '\0';
     }
     return (int)(p - out - 1);
 }

@@ -44,7 +44,7 @@ static const fb_command_help COMMAND_HELP[] = {
      "set damping 2e-3    set k1 1.714e-4 (N m/deg)    set gravity off"},
     {"get", "NAME  a parameter", "get thickness"},
     {"material",
-     "NAME    abs, nylon, pla, petg, tpu, or one defined\n"
+     "NAME    a built-in one (material list shows them, with E and rho), or one defined\n"
      "define  E=MODULUS (GPa, 0 .. 1000) rho=DENSITY (g/cm3): a new material",
      "material nylon    material define soft E=0.05GPa rho=1.1"},
     {"thickness",

@@ -146,7 +146,7 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
 #define TF_(n, member, lo, desc) NUM(n, FB_DIM_NONE, lo, 1e6, muscle.member, 0, "paper Eq. 6", desc)
 
 static const fb_param TABLE[] = {
-    {"material", FB_PARAM_MATERIAL, FB_DIM_NONE, 0, 0, "spring material (abs, nylon, pla, petg, tpu or defined)", "paper Table 1 / typical", 0, 0, NULL, NULL, NULL},
+    {"material", FB_PARAM_MATERIAL, FB_DIM_NONE, 0, 0, "spring material (built-in: `material list`; or defined)", "paper Table 1 / typical", 0, 0, NULL, NULL, NULL},
     CUSTOM("thickness", FB_DIM_LENGTH, 0.05e-3, 5e-3, 0, get_thickness, put_all_thickness, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of all three joints"),
     PER_JOINT(T_, "t"),
     PER_JOINT(K_, "k"),

@@ -1,5 +1,7 @@
 #include "quantity.h"
 
+#include "fingerbench/lang/columns.h"
+
 #include <ctype.h>
 #include <math.h>
 #include <stdbool.h>
@@ -8,68 +10,17 @@
 
 #define DEG (M_PI / 180.0)
 
-typedef struct column {
-    const char *name;
-    fb_dim dim;
-    size_t offset; /* of a double in fb_sample */
-    double to_si;
-} column;
-
-#define COL(n, d, member, scale)                                                                   \
-    {                                                                                              \
-        n, d, offsetof(fb_sample, member), scale                                                   \
-    }
-
-static const column COLUMNS[] = {
-    COL("t", FB_DIM_TIME, t, 1.0),
-    COL("power", FB_DIM_POWER, power, 1.0),
-    COL("temp", FB_DIM_TEMP, temp, 1.0),
-    COL("force", FB_DIM_FORCE, force, 1.0),
-    COL("tendon", FB_DIM_FORCE, tendon, 1.0),
-    COL("tau1", FB_DIM_TORQUE, tau[0], 1.0),
-    COL("tau2", FB_DIM_TORQUE, tau[1], 1.0),
-    COL("tau3", FB_DIM_TORQUE, tau[2], 1.0),
-    COL("q1", FB_DIM_ANGLE, q_deg[0], DEG),
-    COL("q2", FB_DIM_ANGLE, q_deg[1], DEG),
-    COL("q3", FB_DIM_ANGLE, q_deg[2], DEG),
-    COL("w1", FB_DIM_ANGVEL, w_degs[0], DEG),
-    COL("w2", FB_DIM_ANGVEL, w_degs[1], DEG),
-    COL("w3", FB_DIM_ANGVEL, w_degs[2], DEG),
-    COL("x", FB_DIM_LENGTH, joint_mm[3][0], 1e-3),
-    COL("y", FB_DIM_LENGTH, joint_mm[3][1], 1e-3),
-    COL("defl", FB_DIM_LENGTH, defl_mm, 1e-3),
-};
-
-enum { COLUMN_COUNT = sizeof COLUMNS / sizeof COLUMNS[0] };
-
-static int find_column(const char *name)
+static const fb_column *column_at(int i)
 {
-    for (int i = 0; i < COLUMN_COUNT; i++)
-        if (strcmp(COLUMNS[i].name, name) == 0)
-            return i;
-    return -1;
-}
-
-static double column_value(const column *col, const fb_sample *s)
-{
-    return *(const double *)((const char *)s + col->offset) * col->to_si;
-}
-
-int sample_column_find(const char *name)
-{
-    return find_column(name);
-}
-
-double sample_column_display(int column, const fb_sample *s)
-{
-    return *(const double *)((const char *)s + COLUMNS[column].offset);
+    int count = 0;
+    return &columns_table(&count)[i];
 }
 
 static const char *const STAT_WORDS[] = {"", "peak", "min", "final", "t90", "maxabs"};
 enum { STAT_WORD_COUNT = sizeof STAT_WORDS / sizeof STAT_WORDS[0] };
 
 /* peak / min / maxabs of q and w, peak of defl, t90 of q: what the summary keeps. */
-static bool summary_kept(fb_stat stat, const column *col)
+static bool summary_kept(fb_stat stat, const fb_column *col)
 {
     bool angle = col->name[0] == 'q' && col->name[2] == '\0';
     bool speed = col->name[0] == 'w' && col->name[2] == '\0';
@@ -81,7 +32,7 @@ static bool summary_kept(fb_stat stat, const column *col)
            (angle || speed);
 }
 
-static double summary_value(const fb_summary *sum, fb_stat stat, const column *col)
+static double summary_value(const fb_summary *sum, fb_stat stat, const fb_column *col)
 {
     int joint = col->name[1] - '1';
     bool angle = col->name[0] == 'q';
@@ -98,12 +49,14 @@ static double summary_value(const fb_summary *sum, fb_stat stat, const column *c
 static int param_measure(const char *name, fb_measure *out, fb_error *err)
 {
     const fb_param *p = params_find(name);
-    if (!p || p->kind != FB_PARAM_NUMBER)
+    if (!p || p->kind != FB_PARAM_NUMBER) {
+        char names[512];
+        columns_list(names, sizeof names);
         return fb_fail(err,
-                       "'%s' is not a sample column (t, power, temp, force, tendon, "
-                       "tau1..3, q1..3, w1..3, x, y, defl), a summary (peak, min, final, "
-                       "t90 ...) or a number parameter",
-                       name);
+                       "'%s' is not a sample column (%s), a summary (peak, min, final, t90 ...) "
+                       "or a number parameter",
+                       name, names);
+    }
     *out = (fb_measure){FB_STAT_PARAM, -1, p, p->dim, ""};
     snprintf(out->label, sizeof out->label, "%s", p->name);
     return 0;
@@ -111,15 +64,16 @@ static int param_measure(const char *name, fb_measure *out, fb_error *err)
 
 static int stat_measure(fb_stat stat, const char *name, fb_measure *out, fb_error *err)
 {
-    int col = find_column(name);
+    int col = column_find(name);
     if (col < 0)
         return fb_fail(err, "%s: no column '%s'", STAT_WORDS[stat], name);
-    if (stat != FB_STAT_FINAL && !summary_kept(stat, &COLUMNS[col]))
+    if (stat != FB_STAT_FINAL && !summary_kept(stat, column_at(col)))
         return fb_fail(err,
                        "%s %s: no such summary (peak, min, maxabs of q1..3 and w1..3, t90 of "
                        "q1..3, peak defl, final of any column)",
                        STAT_WORDS[stat], name);
-    *out = (fb_measure){stat, col, NULL, stat == FB_STAT_T90 ? FB_DIM_TIME : COLUMNS[col].dim, ""};
+    *out =
+        (fb_measure){stat, col, NULL, stat == FB_STAT_T90 ? FB_DIM_TIME : column_at(col)->dim, ""};
     snprintf(out->label, sizeof out->label, "%s %s", STAT_WORDS[stat], name);
     return 0;
 }
@@ -180,12 +134,12 @@ int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
         *i += 1;
         return 0;
     }
-    int col = find_column(first);
+    int col = column_find(first);
     c->bad_word = *i;
     if (col < 0 && param_measure(first, out, err))
         return -1;
     if (col >= 0) {
-        *out = (fb_measure){FB_STAT_NOW, col, NULL, COLUMNS[col].dim, ""};
+        *out = (fb_measure){FB_STAT_NOW, col, NULL, column_at(col)->dim, ""};
         snprintf(out->label, sizeof out->label, "%s", first);
     }
     *i += 1;
@@ -204,10 +158,10 @@ int measure_parse_name(const char *name, fb_measure *out, fb_error *err)
     }
     if (control_measure(name, out))
         return 0;
-    int col = find_column(name);
+    int col = column_find(name);
     if (col < 0)
         return param_measure(name, out, err);
-    *out = (fb_measure){FB_STAT_FINAL, col, NULL, COLUMNS[col].dim, ""};
+    *out = (fb_measure){FB_STAT_FINAL, col, NULL, column_at(col)->dim, ""};
     snprintf(out->label, sizeof out->label, "final %s", name);
     return 0;
 }
@@ -233,11 +187,11 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
         *value = params_get(session_config(s), m->param);
         return 0;
     }
-    const column *col = m->stat == FB_STAT_CONTROL ? NULL : &COLUMNS[m->column];
+    const fb_column *col = m->stat == FB_STAT_CONTROL ? NULL : column_at(m->column);
     if (m->stat == FB_STAT_NOW || m->stat == FB_STAT_FINAL) {
         fb_sample now;
         sim_sample_now(session_sim(s), &now);
-        *value = column_value(col, &now);
+        *value = column_value_si(col, &now);
         return 0;
     }
     /* The sample at the present time counts: `run 45s; expect peak q1 ..` sees t = 45 s. */
@@ -255,7 +209,7 @@ int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_err
 
 double measure_sample_value(const fb_measure *m, const fb_sample *s)
 {
-    return column_value(&COLUMNS[m->column], s);
+    return column_value_si(column_at(m->column), s);
 }
 
 void unit_header(const char *name, fb_dim dim, char *out, size_t len)

@@ -28,7 +28,7 @@ typedef enum fb_stat {
 /* What to read: a statistic of a sample column, or a number parameter. */
 typedef struct fb_measure {
     fb_stat stat;
-    int column;            /* index into the sample columns, unless a parameter */
+    int column;            /* index into the column table (columns.h), unless a parameter */
     const fb_param *param; /* for FB_STAT_PARAM */
     fb_dim dim;
     char label[48]; /* "peak q1", "k1" */
@@ -55,11 +55,6 @@ void measure_header(const fb_measure *m, char *out, size_t len);
 
 /* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
 void unit_header(const char *name, fb_dim dim, char *out, size_t len);
-
-/* A sample column by name (t, q1, force, defl ...), or -1; and its value in a sample in the
- * unit the CSV trace writes (deg, mm, N ...): what `fit` compares with a measured file. */
-int sample_column_find(const char *name);
-double sample_column_display(int column, const fb_sample *s);
 
 /* Reads WHAT at words[*i] in the session now: measure_parse, then measure_eval. */
 int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err);

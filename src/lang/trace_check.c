@@ -3,6 +3,7 @@
  * only times inside the stored trace count. The stored trace is read whole (trace_file.h). */
 #include "trace_check.h"
 
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/trace_file.h"
 #include "quantity.h"
@@ -46,19 +47,19 @@ static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
     return 0;
 }
 
-/* Each wanted column in the file ("q1_deg"; "tip_x_mm" for x and y). */
+/* Each wanted column in the file, under its header of the column table ("q1_deg", "tip_x_mm"). */
 static int load_trace(check *k, const char *path, fb_error *err)
 {
     if (trace_file_read(path, &k->trace, err)) {
         fb_error_prefix(err, "expect trace ");
         return -1;
     }
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
     for (int j = 0; j < k->column_count; j++) {
-        char name[64], tip[72];
-        unit_header(k->columns[j].label + 6, k->columns[j].dim, name, sizeof name);
-        snprintf(tip, sizeof tip, "tip_%s", name);
-        if (!trace_has(&k->trace, name) && !trace_has(&k->trace, tip))
-            return fb_fail(err, "expect trace %s: no %s column", path, name);
+        const char *header = cols[k->columns[j].column].header;
+        if (!trace_has(&k->trace, header))
+            return fb_fail(err, "expect trace %s: no %s column", path, header);
     }
     return 0;
 }

@@ -1,6 +1,8 @@
-/* The header names the columns; each known one fills its field of fb_sample, in the units the
- * trace is written in (deg, mm, as fb_sample keeps them). */
+/* The header names the columns; each one of the column table fills its field of fb_sample, in
+ * the units the trace is written in (deg, mm, as fb_sample keeps them). */
 #include "fingerbench/lang/trace_file.h"
+
+#include "fingerbench/lang/columns.h"
 
 #include <errno.h>
 #include <math.h>
@@ -10,49 +12,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-typedef struct field {
-    const char *header;
-    size_t offset;
-} field;
-
-#define F(h, member)                                                                               \
-    {                                                                                              \
-        h, offsetof(fb_sample, member)                                                             \
-    }
-
-static const field FIELDS[] = {
-    F("t_s", t),
-    F("power_Wcm", power),
-    F("temp_K", temp),
-    F("force_N", force),
-    F("tendon_N", tendon),
-    F("tau1_Nm", tau[0]),
-    F("tau2_Nm", tau[1]),
-    F("tau3_Nm", tau[2]),
-    F("q1_deg", q_deg[0]),
-    F("q2_deg", q_deg[1]),
-    F("q3_deg", q_deg[2]),
-    F("w1_degs", w_degs[0]),
-    F("w2_degs", w_degs[1]),
-    F("w3_degs", w_degs[2]),
-    F("tip_x_mm", joint_mm[3][0]),
-    F("tip_y_mm", joint_mm[3][1]),
-    F("defl_mm", defl_mm),
-    F("pip_x_mm", joint_mm[1][0]),
-    F("pip_y_mm", joint_mm[1][1]),
-    F("dip_x_mm", joint_mm[2][0]),
-    F("dip_y_mm", joint_mm[2][1]),
-};
-
-enum { FIELD_COUNT = sizeof FIELDS / sizeof FIELDS[0], MAX_FIELDS = 64 };
-
-static int field_of(const char *name)
-{
-    for (int k = 0; k < FIELD_COUNT; k++)
-        if (strcmp(FIELDS[k].header, name) == 0)
-            return k;
-    return -1;
-}
+enum { MAX_FIELDS = 64 };
 
 /* which[i]: the field of column i, or -1. */
 static int read_header(char *line, int *which, unsigned long *present)
@@ -61,7 +21,7 @@ static int read_header(char *line, int *which, unsigned long *present)
     int n = 0;
     for (char *save = NULL, *name = strtok_r(line, ",", &save); name && n < MAX_FIELDS;
          name = strtok_r(NULL, ",", &save)) {
-        which[n] = field_of(name);
+        which[n] = column_find_header(name);
         if (which[n] >= 0)
             *present |= 1UL << which[n];
         n++;
@@ -79,6 +39,8 @@ static int add_row(fb_trace *t, long *cap, char *line, const int *which, int n)
         t->samples = grown;
         *cap = grown_cap;
     }
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
     fb_sample *s = &t->samples[t->count];
     memset(s, 0, sizeof *s);
     char *p = line;
@@ -89,7 +51,7 @@ static int add_row(fb_trace *t, long *cap, char *line, const int *which, int n)
         if (which[i] >= 0) {
             if (end == p || errno != 0 || !isfinite(v))
                 return 1;
-            *(double *)((char *)s + FIELDS[which[i]].offset) = v;
+            column_store(&cols[which[i]], s, v);
         }
         p = strchr(p, ',');
         p = p ? p + 1 : NULL;
@@ -154,6 +116,6 @@ void trace_free(fb_trace *t)
 
 bool trace_has(const fb_trace *t, const char *header)
 {
-    int k = field_of(header);
+    int k = column_find_header(header);
     return k >= 0 && (t->present & (1UL << k));
 }

@@ -1,5 +1,5 @@
 /* sample.h - one row of output: the state and everything derived from it at one model time.
- * These are the columns of README, The model: Outputs, in display units (deg, mm). */
+ * In display units (deg, mm); the column table (lang/columns.h) names and writes each field. */
 #ifndef FINGERBENCH_SAMPLE_H
 #define FINGERBENCH_SAMPLE_H
 

@@ -1,0 +1,38 @@
+/* columns.h - the one table of sample columns: each column's name (as expect, sweep, fit and the
+ * plots name it), CSV header, unit, dimension and where it lives in an fb_sample. */
+#ifndef FINGERBENCH_COLUMNS_H
+#define FINGERBENCH_COLUMNS_H
+
+#include "fingerbench/lang/units.h"
+#include "fingerbench/model/sample.h"
+
+#include <stddef.h>
+
+typedef enum fb_column_type { FB_COLUMN_DOUBLE, FB_COLUMN_INT } fb_column_type;
+
+typedef struct fb_column {
+    const char *name;   /* "q1", "x", "stop1" */
+    const char *header; /* in the CSV trace: "q1_deg", "tip_x_mm", "stop1" */
+    const char *unit;   /* the unit fb_sample keeps it in, unit_display(dim): "deg", "" */
+    fb_dim dim;
+    fb_column_type type;
+    size_t offset; /* of the double (or int) in fb_sample */
+} fb_column;
+
+/* In the order of the CSV trace (README, The model: Outputs). */
+const fb_column *columns_table(int *count);
+
+/* The column of that name, or of that CSV header; -1 if none. */
+int column_find(const char *name);
+int column_find_header(const char *header);
+
+/* A column's value in a sample, in the column's unit (deg, mm ...), and in SI. */
+double column_value(const fb_column *c, const fb_sample *s);
+double column_value_si(const fb_column *c, const fb_sample *s);
+/* Stores v (in the column's unit) into the sample; an int column takes it rounded. */
+void column_store(const fb_column *c, fb_sample *s, double v);
+
+/* "t, power, temp, ..., stop3": the names, for messages and help. */
+void columns_list(char *out, size_t outlen);
+
+#endif

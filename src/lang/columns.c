@@ -1,0 +1,103 @@
+/* The sample columns, once: the CSV writer and reader, `expect`, sweep and fit columns and the
+ * plots all read this table, so a new column is one row (and its field in fb_sample). */
+#include "fingerbench/lang/columns.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define D(name, header, unit, dim, member)                                                         \
+    {                                                                                              \
+        name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member)                     \
+    }
+#define I(name, member)                                                                            \
+    {                                                                                              \
+        name, name, "", FB_DIM_NONE, FB_COLUMN_INT, offsetof(fb_sample, member)                    \
+    }
+
+/* The first 17 are the trace's fixed columns; more may only follow them. */
+/* clang-format off */
+static const fb_column COLUMNS[] = {
+    D("t", "t_s", "s", FB_DIM_TIME, t),
+    D("power", "power_Wcm", "W/cm", FB_DIM_POWER, power),
+    D("temp", "temp_K", "K", FB_DIM_TEMP, temp),
+    D("force", "force_N", "N", FB_DIM_FORCE, force),
+    D("tendon", "tendon_N", "N", FB_DIM_FORCE, tendon),
+    D("tau1", "tau1_Nm", "N m", FB_DIM_TORQUE, tau[0]),
+    D("tau2", "tau2_Nm", "N m", FB_DIM_TORQUE, tau[1]),
+    D("tau3", "tau3_Nm", "N m", FB_DIM_TORQUE, tau[2]),
+    D("q1", "q1_deg", "deg", FB_DIM_ANGLE, q_deg[0]),
+    D("q2", "q2_deg", "deg", FB_DIM_ANGLE, q_deg[1]),
+    D("q3", "q3_deg", "deg", FB_DIM_ANGLE, q_deg[2]),
+    D("w1", "w1_degs", "deg/s", FB_DIM_ANGVEL, w_degs[0]),
+    D("w2", "w2_degs", "deg/s", FB_DIM_ANGVEL, w_degs[1]),
+    D("w3", "w3_degs", "deg/s", FB_DIM_ANGVEL, w_degs[2]),
+    D("x", "tip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[3][0]),
+    D("y", "tip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[3][1]),
+    D("defl", "defl_mm", "mm", FB_DIM_LENGTH, defl_mm),
+    D("pip_x", "pip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[1][0]),
+    D("pip_y", "pip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[1][1]),
+    D("dip_x", "dip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[2][0]),
+    D("dip_y", "dip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[2][1]),
+    I("stop1", on_stop[0]),
+    I("stop2", on_stop[1]),
+    I("stop3", on_stop[2]),
+};
+/* clang-format on */
+
+#undef D
+#undef I
+
+enum { COLUMN_COUNT = sizeof COLUMNS / sizeof COLUMNS[0] };
+
+const fb_column *columns_table(int *count)
+{
+    *count = COLUMN_COUNT;
+    return COLUMNS;
+}
+
+int column_find(const char *name)
+{
+    for (int i = 0; i < COLUMN_COUNT; i++)
+        if (strcmp(COLUMNS[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+int column_find_header(const char *header)
+{
+    for (int i = 0; i < COLUMN_COUNT; i++)
+        if (strcmp(COLUMNS[i].header, header) == 0)
+            return i;
+    return -1;
+}
+
+double column_value(const fb_column *c, const fb_sample *s)
+{
+    const char *at = (const char *)s + c->offset;
+    return c->type == FB_COLUMN_INT ? (double)*(const int *)at : *(const double *)at;
+}
+
+double column_value_si(const fb_column *c, const fb_sample *s)
+{
+    return column_value(c, s) * unit_display_scale(c->dim);
+}
+
+void column_store(const fb_column *c, fb_sample *s, double v)
+{
+    char *at = (char *)s + c->offset;
+    if (c->type == FB_COLUMN_INT)
+        *(int *)at = (int)lround(v);
+    else
+        *(double *)at = v;
+}
+
+void columns_list(char *out, size_t outlen)
+{
+    size_t used = 0;
+    *out = '\0';
+    for (int i = 0; i < COLUMN_COUNT && used + 1 < outlen; i++) {
+        int n = snprintf(out + used, outlen - used, "%s%s", i ? ", " : "", COLUMNS[i].name);
+        used += n > 0 ? (size_t)n : 0;
+    }
+}
