@@ -2,13 +2,15 @@
  * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
 #include "helpers.h"
 
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/columns.h"
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/csv.h"
+#include "fingerbench/lang/grammar.h"
+#include "fingerbench/lang/help.h"
 #include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/model/config.h"
 #include "fingerbench/lang/trace_file.h"
@@ -397,10 +399,6 @@ static void every_input_form_parses_from_its_usage(void **state)
     input_forms_usage(usage, sizeof usage);
     assert_string_equal(usage, "VALUE | off | pwm L period T duty D | sine O A F | ramp A B over "
                                "T | steps T V .. | file PATH");
-    const char *const WORDS[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
-    for (int i = 0; WORDS[i] || input_form_word(i); i++)
-        assert_string_equal(input_form_word(i) ? input_form_word(i) : "(end)",
-                            WORDS[i] ? WORDS[i] : "(end)");
     char path[] = "/tmp/fb-forms-XXXXXX";
     int fd = mkstemp(path);
     assert_true(fd >= 0);
@@ -502,8 +500,12 @@ static void completion_comes_from_the_command_table(void **state)
     offers("set model ", config_variant_names);
     offers("set gravity ", (const char *const[]){"on", "off", NULL});
     offers("material ", (const char *const[]){"list", "define", "abs", "soft", NULL});
+    /* exactly the forms of the schedule table, in its order (a bare value has no word) */
     const char *const forms[] = {"off", "pwm", "sine", "ramp", "steps", "file", NULL};
-    offers("power ", forms);
+    c = candidates_after("power ");
+    assert_int_equal(c->count, 6);
+    for (int i = 0; forms[i]; i++)
+        assert_string_equal(c->word[i], forms[i]);
     offers("force ", forms);
     offers("at 5s power ", forms);
     offers("power pwm 4 ", (const char *const[]){"period", NULL});
@@ -544,6 +546,11 @@ static void help_usage_comes_from_the_grammar(void **state)
     assert_non_null(strstr(out.text, "usage: thickness [JOINT] VALUE\n"));
     run(s, "help");
     assert_non_null(strstr(out.text, "  model full|paper "));
+    int n = 0;
+    const fb_command *table = commands_table(&n);
+    for (int i = 0; i < n; i++)
+        if (!help_for_command(table[i].name))
+            fail_msg("`help %s` has no arguments and example", table[i].name);
     session_destroy(s);
 }
 
@@ -560,6 +567,11 @@ static void did_you_mean_comes_from_the_grammar(void **state)
     refused(s, "set stepper rodas", "(did you mean 'rodas4'?)");
     refused(s, "at 5s preset phsical", "(did you mean 'physical'?)");
     refused(s, "thickness 9mm", "0.05 .. 5 mm");
+    /* the lists in messages are the model's */
+    refused(s, "preset", "preset: missing a preset: default, paper or physical");
+    refused(s, "preset soft", "no preset 'soft' (default, paper or physical)");
+    refused(s, "stiffness", "missing paper, geometry, measured, theoretical or a value");
+    refused(s, "set model x", "model takes one of full, paper, not 'x'");
     fb_error err = {{0}, 0};
     session_execute(s, "thickness 9mm", &CMD, &err);
     assert_null(strstr(err.msg, "did you mean"));
@@ -653,6 +665,30 @@ static void csv_columns_come_from_the_table(void **state)
     session_destroy(s);
 }
 
+/* A knob's range is checked by knob_in_range: sweep and solve refuse alike at its ends. */
+static void knob_ranges_are_checked_in_one_place(void **state)
+{
+    (void)state;
+    fb_knob thickness, power;
+    fb_error err = {{0}, 0};
+    assert_int_equal(knob_find("thickness", &thickness, &err), 0);
+    assert_int_equal(knob_find("power", &power, &err), 0);
+    assert_true(knob_in_range(&thickness, 0.05e-3) && knob_in_range(&thickness, 5e-3));
+    assert_false(knob_in_range(&thickness, 0.04e-3) || knob_in_range(&thickness, 5.1e-3));
+    assert_true(knob_in_range(&power, 0.0) && knob_in_range(&power, FB_INPUT_MAX));
+    assert_false(knob_in_range(&power, -0.1) || knob_in_range(&power, FB_INPUT_MAX + 0.1));
+    output out;
+    fb_session *s = new_session(&out);
+    refused(s, "sweep thickness 0.01mm 0.8mm step 0.1mm",
+            "from 0.01 mm is out of range (valid: 0.05 mm .. 5 mm)");
+    refused(s, "sweep power 1 60 step 10", "to 60 W/cm is out of range (valid: 0 W/cm .. 50 W/cm)");
+    refused(s, "solve thickness for peak q1 = 20deg in 0.01mm 1mm",
+            "the low end 0.01 mm is out of range (valid: 0.05 mm .. 5 mm)");
+    refused(s, "solve power for peak q1 = 20deg in 1 60",
+            "the high end 60 W/cm is out of range (valid: 0 W/cm .. 50 W/cm)");
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -670,6 +706,7 @@ int main(void)
         cmocka_unit_test(help_usage_comes_from_the_grammar),
         cmocka_unit_test(did_you_mean_comes_from_the_grammar),
         cmocka_unit_test(csv_columns_come_from_the_table),
+        cmocka_unit_test(knob_ranges_are_checked_in_one_place),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -46,6 +46,19 @@ const char *str_closest(const char *word, const void *names, int count, size_t s
     return best;
 }
 
+void str_join_words(const void *list, size_t stride, const char *last, char *out, size_t outlen)
+{
+    const char *const *word = list;
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; *word && used + 1 < outlen; i++) {
+        const char *const *next = (const void *)((const char *)word + stride);
+        used += (size_t)snprintf(out + used, outlen - used, "%s%s", i ? (*next ? ", " : last) : "",
+                                 *word);
+        word = next;
+    }
+}
+
 void format_exact(double v, char *out, size_t outlen)
 {
     char text[40] = "";

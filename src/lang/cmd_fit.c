@@ -406,7 +406,7 @@ static int residuals(const gsl_vector *x, void *user, gsl_vector *f)
         return GSL_EFAILED;
     for (int k = 0; k < plan->params; k++) {
         si[k] = gsl_vector_get(x, (size_t)k) * (plan->start[k] != 0.0 ? plan->start[k] : 1.0);
-        if (!(si[k] >= plan->knob[k].min_si && si[k] <= plan->knob[k].max_si))
+        if (!knob_in_range(&plan->knob[k], si[k]))
             return out_of_range(st, k, si[k]) ? GSL_EDOM : GSL_EDOM;
     }
     if (st->runs++ >= MAX_RUNS) {

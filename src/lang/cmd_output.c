@@ -322,7 +322,7 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     const fb_param *p = params_find(what);
     if (cmd) {
         help_command(s, cmd);
-        if (strcmp(cmd->name, "set") == 0) {
+        if (cmd->flags & FB_CMD_HELP_PARAMS) {
             const fb_param *table = params_table(&n);
             for (int i = 0; i < n; i++)
                 help_param(s, &table[i]);

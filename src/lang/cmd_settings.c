@@ -161,7 +161,11 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
     int joint = joint_word(c, 1), i = joint ? 2 : 1;
     if (joint)
         snprintf(c->key, sizeof c->key, "stiffness %d", joint);
-    if (call_need(c, i, "paper, geometry, measured, theoretical or a value", err))
+    char sources[128];
+    str_join_words(config_stiffness_choices, sizeof config_stiffness_choices[0], ", ", sources,
+                   sizeof sources);
+    snprintf(sources + strlen(sources), sizeof sources - strlen(sources), " or a value");
+    if (call_need(c, i, sources, err))
         return -1;
     const char *word = c->words->word[i];
     fb_config cfg = *session_config(s);
@@ -191,7 +195,11 @@ int cmd_model(fb_session *s, fb_call *c, fb_error *err)
 
 int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a preset: default, paper or physical", err) || call_end(c, 2, err))
+    char presets[96], need[128];
+    str_join_words(config_preset_names, sizeof config_preset_names[0], " or ", presets,
+                   sizeof presets);
+    snprintf(need, sizeof need, "a preset: %s", presets);
+    if (call_need(c, 1, need, err) || call_end(c, 2, err))
         return -1;
     for (int i = 0; config_preset_names[i]; i++)
         if (strcmp(c->words->word[1], config_preset_names[i]) == 0) {
@@ -200,7 +208,7 @@ int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
             return session_apply_config(s, &cfg, err);
         }
     c->bad_word = 1;
-    return fb_fail(err, "no preset '%s' (default, paper or physical)", c->words->word[1]);
+    return fb_fail(err, "no preset '%s' (%s)", c->words->word[1], presets);
 }
 
 int cmd_initial(fb_session *s, fb_call *c, fb_error *err)

@@ -86,9 +86,8 @@ static int parse_plan(fb_call *c, solve_plan *plan, fb_error *err)
     plan->tol = 1e-4 * unit_display_scale(plan->what.dim);
     const fb_knob *k = &plan->knob;
     int range_at = i + 1;
-    if (keyword(c, i++, "in", err) ||
-        call_value_in(c, &i, k->dim, k->min_si, k->max_si, "the low end", &plan->lo, err) ||
-        call_value_in(c, &i, k->dim, k->min_si, k->max_si, "the high end", &plan->hi, err))
+    if (keyword(c, i++, "in", err) || call_knob_value(c, &i, k, "the low end", &plan->lo, err) ||
+        call_knob_value(c, &i, k, "the high end", &plan->hi, err))
         return -1;
     if (!(plan->lo < plan->hi)) {
         c->bad_word = range_at;

@@ -91,8 +91,7 @@ static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
     }
     const fb_knob *k = &a->knob;
     double to = 0.0;
-    if (call_value_in(c, i, k->dim, k->min_si, k->max_si, "from", &a->from, err) ||
-        call_value_in(c, i, k->dim, k->min_si, k->max_si, "to", &to, err))
+    if (call_knob_value(c, i, k, "from", &a->from, err) || call_knob_value(c, i, k, "to", &to, err))
         return -1;
     if (call_need(c, *i, "`step S`", err) || strcmp(c->words->word[*i], "step") != 0) {
         c->bad_word = *i < c->words->count ? *i : c->words->count - 1;

@@ -38,6 +38,16 @@ int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err)
     return 0;
 }
 
+static int out_of_range(double si, fb_dim dim, double lo, double hi, const char *what,
+                        fb_error *err)
+{
+    char shown[48], lo_s[48], hi_s[48];
+    unit_format(si, dim, shown, sizeof shown);
+    unit_format(lo, dim, lo_s, sizeof lo_s);
+    unit_format(hi, dim, hi_s, sizeof hi_s);
+    return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
+}
+
 int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
                   double *si, fb_error *err)
 {
@@ -47,9 +57,17 @@ int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const ch
     if (*si >= lo && *si <= hi)
         return 0;
     c->bad_word = at;
-    char shown[48], lo_s[48], hi_s[48];
-    unit_format(*si, dim, shown, sizeof shown);
-    unit_format(lo, dim, lo_s, sizeof lo_s);
-    unit_format(hi, dim, hi_s, sizeof hi_s);
-    return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
+    return out_of_range(*si, dim, lo, hi, what, err);
+}
+
+int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, double *si,
+                    fb_error *err)
+{
+    int at = *i;
+    if (call_value(c, i, k->dim, si, err))
+        return -1;
+    if (knob_in_range(k, *si))
+        return 0;
+    c->bad_word = at;
+    return out_of_range(*si, k->dim, k->min_si, k->max_si, what, err);
 }

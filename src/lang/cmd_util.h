@@ -4,6 +4,7 @@
 #define FINGERBENCH_CMD_UTIL_H
 
 #include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "session_internal.h"
 
@@ -25,5 +26,9 @@ int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
 /* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
 int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
                   double *si, fb_error *err);
+
+/* A value of a knob (rerun.h) at words[*i], in its unit, within its range. */
+int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, double *si,
+                    fb_error *err);
 
 #endif

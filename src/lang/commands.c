@@ -24,7 +24,10 @@ enum {
     REC = FB_CMD_RECORDED,
     NOAT = FB_CMD_NOT_IN_AT,
     INPUT = FB_CMD_INPUT,
-    SCENE = FB_CMD_PLAYS_SCENE
+    SCENE = FB_CMD_PLAYS_SCENE,
+    BY_ARG = FB_CMD_KEYED_BY_ARG,
+    START = FB_CMD_INITIAL_STATE,
+    PARAMS = FB_CMD_HELP_PARAMS
 };
 
 #define CONTROL_OPTIONS                                                                            \
@@ -37,7 +40,7 @@ enum {
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
 static const fb_command TABLE[] = {
-    {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC, cmd_set},
+    {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC | BY_ARG | PARAMS, cmd_set},
     {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get},
     {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word", "choose, list or define a spring material", REC, cmd_material},
     {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness},
@@ -49,7 +52,7 @@ static const fb_command TABLE[] = {
     {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
     {"tune", "control [for itae|ise|overshoot] [run D:time] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
     {"fit", "NAME,..:params|muscle to FILE.csv:path [columns q1,q2,q3:word] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
-    {"initial", "[q1 A:angle] [q2 A:angle] [q3 A:angle] [w1 V:angvel] [w2 V:angvel] [w3 V:angvel] ..", "joint angles and speeds now (others 0)", REC, cmd_initial},
+    {"initial", "[q1 A:angle] [q2 A:angle] [q3 A:angle] [w1 V:angvel] [w2 V:angvel] [w3 V:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset},

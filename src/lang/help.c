@@ -139,8 +139,6 @@ static const fb_command_help COMMAND_HELP[] = {
      "up to four traces are kept, each in its own style",
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
-    {"ghost", "FILE.csv  a trace this program wrote (csv); LABEL  its name in the legend",
-     "ghost run1.csv first"},
     {"echo", "TEXT  any words", "echo fig. 7 starts here"},
     {"help", "COMMAND or PARAMETER, or keys (the workbench's), units, summary, scenes",
      "help power    help keys    help scenes"},

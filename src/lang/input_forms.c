@@ -9,18 +9,6 @@
 
 static const char OFF[] = "off";
 
-const char *input_form_word(int i)
-{
-    if (i == 0)
-        return OFF;
-    int count = 0, seen = 0;
-    const fb_schedule_class *kinds = schedule_kinds(&count);
-    for (int k = 0; k < count; k++)
-        if (kinds[k].word && ++seen == i)
-            return kinds[k].word;
-    return NULL;
-}
-
 const fb_schedule_class *input_form_find(const char *word)
 {
     if (strcmp(word, OFF) == 0)

@@ -265,14 +265,6 @@ static int switch_value(const char *word)
     return word_index(OFF, word) >= 0 ? 0 : -1;
 }
 
-static void join_words(const char *const *words, char *out, size_t outlen)
-{
-    size_t used = 0;
-    out[0] = '\0';
-    for (int i = 0; words[i] && used < outlen; i++)
-        used += (size_t)snprintf(out + used, outlen - used, "%s%s", i ? ", " : "", words[i]);
-}
-
 int params_set_word(fb_config *cfg, const fb_param *p, const char *word,
                     const fb_material_table *materials, fb_error *err)
 {
@@ -287,7 +279,7 @@ int params_set_word(fb_config *cfg, const fb_param *p, const char *word,
         int i = word_index(p->choices, word);
         if (i < 0) {
             char list[160];
-            join_words(p->choices, list, sizeof list);
+            str_join_words(p->choices, sizeof p->choices[0], ", ", list, sizeof list);
             return fb_fail(err, "%s takes one of %s, not '%s'", p->name, list, word);
         }
         p->put(cfg, p, i);

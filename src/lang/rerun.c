@@ -31,6 +31,11 @@ int knob_find(const char *name, fb_knob *out, fb_error *err)
     return 0;
 }
 
+bool knob_in_range(const fb_knob *k, double si)
+{
+    return si >= k->min_si && si <= k->max_si;
+}
+
 int knob_line(const fb_knob *k, double si, char *out, size_t len)
 {
     char number[32];

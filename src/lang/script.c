@@ -3,6 +3,7 @@
 #include "fingerbench/base/array.h"
 
 #include "fingerbench/base/textfile.h"
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/scene_path.h"
 
@@ -117,7 +118,10 @@ static int add_file(fb_script *sc, const char *path, const char *root, include_c
 static const char *include_target(const char *line, fb_words *w)
 {
     int bad = 0;
-    if (lexer_split(line, w, &bad, NULL) || w->count < 1 || strcmp(w->word[0], "include") != 0)
+    if (lexer_split(line, w, &bad, NULL) || w->count < 1)
+        return NULL;
+    const fb_command *cmd = commands_find(w->word[0]);
+    if (!cmd || !(cmd->flags & FB_CMD_PLAYS_SCENE))
         return NULL;
     return w->count == 2 ? w->word[1] : "";
 }

@@ -251,15 +251,15 @@ void record_clear(fb_record *r)
     r->changed_from = 0;
 }
 
-static void default_key(const fb_words *w, char *key, size_t len)
+static void default_key(const fb_command *cmd, const fb_words *w, char *key, size_t len)
 {
-    if (w->count >= 2 && strcmp(w->word[0], "set") == 0)
-        snprintf(key, len, "set %s", w->word[1]);
+    if (w->count >= 2 && (cmd->flags & FB_CMD_KEYED_BY_ARG))
+        snprintf(key, len, "%s %s", w->word[0], w->word[1]);
     else
         snprintf(key, len, "%s", w->word[0]);
 }
 
-static void record_call(fb_session *s, const fb_call *call)
+static void record_call(fb_session *s, const fb_command *cmd, const fb_call *call)
 {
     char joined[FB_MAX_LINE], key[FB_KEY_LEN];
     const char *text = call->canonical;
@@ -270,8 +270,8 @@ static void record_call(fb_session *s, const fb_call *call)
     if (call->key[0])
         snprintf(key, sizeof key, "%s", call->key);
     else
-        default_key(call->words, key, sizeof key);
-    bool initial = strcmp(call->words->word[0], "initial") == 0;
+        default_key(cmd, call->words, key, sizeof key);
+    bool initial = (cmd->flags & FB_CMD_INITIAL_STATE) != 0;
     if (s->run_started)
         record_append(&s->timeline, sim_time(s->sim), text, key, initial);
     else
@@ -345,7 +345,7 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
         *bad = call->bad_word < w->count ? call->bad_word : w->count - 1;
         suggest_word(s, w, call->bad_word, err);
     } else if ((cmd->flags & FB_CMD_RECORDED) && !call->no_record)
-        record_call(s, call);
+        record_call(s, cmd, call);
     free(call);
     return failed ? -1 : 0;
 }

@@ -12,6 +12,10 @@ int str_edit_distance(const char *a, const char *b);
  * as `count` records of `stride` bytes whose first member is a `const char *`. */
 const char *str_closest(const char *word, const void *names, int count, size_t stride);
 
+/* The words of `list` (records of `stride` bytes whose first member is a `const char *`, up to
+ * a NULL one) joined by ", ", with `last` before the last: "default, paper or physical". */
+void str_join_words(const void *list, size_t stride, const char *last, char *out, size_t outlen);
+
 /* The shortest %g form that strtod reads back as the same double. */
 void format_exact(double v, char *out, size_t outlen);
 

@@ -9,11 +9,14 @@
 typedef struct fb_call fb_call;
 
 enum {
-    FB_CMD_RECORDED = 1,   /* changes the run: kept in the record that `save` writes */
-    FB_CMD_NOT_IN_AT = 2,  /* makes no sense at a scheduled time (run, include ...) */
-    FB_CMD_INPUT = 4,      /* takes an input schedule: its grammar is the forms of input_forms.h,
-                              levels in the dimension its name says (power, force) */
-    FB_CMD_PLAYS_SCENE = 8 /* reads a scene: a front end that plays scenes live plays it so */
+    FB_CMD_RECORDED = 1,      /* changes the run: kept in the record that `save` writes */
+    FB_CMD_NOT_IN_AT = 2,     /* makes no sense at a scheduled time (run, include ...) */
+    FB_CMD_INPUT = 4,         /* takes an input schedule: its grammar is the forms of input_forms.h,
+                                 levels in the dimension its name says (power, force) */
+    FB_CMD_PLAYS_SCENE = 8,   /* reads a scene: a front end that plays scenes live plays it so */
+    FB_CMD_KEYED_BY_ARG = 16, /* the record keeps one line per first argument (set NAME) */
+    FB_CMD_INITIAL_STATE = 32, /* sets the state the run starts from (saved apart) */
+    FB_CMD_HELP_PARAMS = 64    /* `help` of it lists the parameter table too */
 };
 
 typedef struct fb_command {

@@ -1,5 +1,5 @@
 /* input_forms.h - the command language's forms of an input schedule (power, force), read from
- * the model's table of schedule kinds: the words to complete, the usage and the help lines. */
+ * the model's table of schedule kinds: the grammar (what completion offers), usage, help lines. */
 #ifndef FINGERBENCH_INPUT_FORMS_H
 #define FINGERBENCH_INPUT_FORMS_H
 
@@ -7,10 +7,6 @@
 #include "fingerbench/model/schedule.h"
 
 #include <stddef.h>
-
-/* The word of form i: "off", then each kind's word ("pwm" .. "file"); NULL past the last. The
- * constant has no word (a bare value), so completion offers exactly these. */
-const char *input_form_word(int i);
 
 /* The kind a form word names ("off" is the constant), or NULL. */
 const fb_schedule_class *input_form_find(const char *word);

@@ -26,6 +26,9 @@ typedef struct fb_knob {
 bool knob_is_held(const fb_knob *k);
 int knob_find(const char *name, fb_knob *out, fb_error *err);
 
+/* Whether si lies in the knob's range: the one check of it, for every command that turns one. */
+bool knob_in_range(const fb_knob *k, double si);
+
 /* Appends the scene line that sets the knob to si exactly ("set thickness 0.0004m\n",
  * "power 3.4W/cm\n") to out; returns -1 if it does not fit. */
 int knob_line(const fb_knob *k, double si, char *out, size_t len);
