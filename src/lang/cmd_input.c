@@ -100,10 +100,11 @@ static int parse_file(fb_session *s, fb_call *c, const input_kind *k, fb_schedul
 static int parse_schedule(fb_session *s, fb_call *c, const input_kind *k, fb_schedule *out,
                           fb_error *err)
 {
-    char forms[FB_MAX_LINE];
-    input_forms_usage(forms, sizeof forms);
-    if (call_need(c, 1, forms, err))
-        return -1;
+    if (c->words->count < 2) { /* the forms' text only when it is shown: it costs 30 us */
+        char forms[FB_MAX_LINE];
+        input_forms_usage(forms, sizeof forms);
+        return call_need(c, 1, forms, err);
+    }
     const char *form = c->words->word[1];
     if (strcmp(form, "off") == 0) {
         *out = schedule_constant(0.0);

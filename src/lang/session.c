@@ -329,11 +329,15 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     char joined[FB_MAX_LINE];
     if ((cmd->flags & FB_CMD_RECORDED) && lexer_join(w, 0, joined, sizeof joined))
         return fb_fail(err, "the line is too long to be saved once quoted");
-    fb_call *call = calloc(1, sizeof *call);
+    /* Not calloc: clearing its two line buffers was a tenth of an `at` line's cost. */
+    fb_call *call = malloc(sizeof *call);
     if (!call)
         return fb_fail(err, "out of memory");
     call->words = w;
     call->where = where;
+    call->bad_word = 0;
+    call->canonical[0] = call->key[0] = '\0';
+    call->no_record = false;
     const char *saved_dir = s->base_dir, *saved_root = s->write_root;
     if (where && where->dir)
         s->base_dir = where->dir;

@@ -52,8 +52,9 @@ enum { UNIT_COUNT = sizeof UNITS / sizeof UNITS[0] };
 
 static const unit_word *find_unit(const char *word)
 {
+    /* The first letter first: every number a line gives asks, and its next word too. */
     for (int i = 0; i < UNIT_COUNT; i++)
-        if (strcmp(UNITS[i].word, word) == 0)
+        if (UNITS[i].word[0] == word[0] && strcmp(UNITS[i].word, word) == 0)
             return &UNITS[i];
     return NULL;
 }

@@ -12,3 +12,5 @@ bench_process = executable('bench_process', 'bench_process.c', dependencies : [f
 benchmark('process', bench_process,
   args : [fingerbench_exe, '101', meson.project_source_root() / 'scenes' / 'default.scene'],
   timeout : 600)
+bench_agenda = executable('bench_agenda', 'bench_agenda.c', dependencies : [fb_dep])
+benchmark('agenda', bench_agenda, args : ['50000', '5'], timeout : 600)
