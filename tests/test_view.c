@@ -1,6 +1,7 @@
 /* The curses-free parts of the workbench's drawing: where the finger figure goes in its pane
  * (checked on poses from the library's own kinematics), and which theme and glyphs a terminal
- * gets, the plot's time window and round ticks, pinned traces. */
+ * gets, the plot's time window and round ticks, pinned traces, and the chart `export plot`
+ * gets of what the plot shows. */
 #include "helpers.h"
 
 #include "figure_fit.h"
@@ -11,6 +12,8 @@
 #include "fingerbench/model/finger.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const double DEG = M_PI / 180.0;
@@ -298,6 +301,63 @@ static void pins_keep_four_labelled_traces(void **state)
     history_free(&h);
 }
 
+/* Samples in [lo, hi] of a trace. */
+static long inside(const fb_history *h, double lo, double hi)
+{
+    long n = 0;
+    for (int i = 0; i < h->count; i++)
+        n += history_at(h, i)->t >= lo && history_at(h, i)->t <= hi;
+    return n;
+}
+
+/* What `export plot` writes in the workbench is what the plot shows: the window (after a zoom,
+ * paged on past the first), its axes, the live series and each pin's, in the window only. */
+static void export_chart_is_the_plot_as_shown(void **state)
+{
+    (void)state;
+    fb_history h, old;
+    fill(&h, 6001); /* 0 .. 60 s */
+    fill(&old, 3001);
+    fb_pins pins = {0};
+    char msg[160];
+    assert_int_equal(pins_add(&pins, "before", NULL, &old, msg, sizeof msg), 0);
+    fb_plot_view v;
+    plot_view_init(&v, 45.0);
+    plot_view_zoom(&v, true, &h); /* 22.5 s, paged on to hold 60 s */
+    const fb_history *ghosts[PINS_MAX];
+    int slots[PINS_MAX], n = pins_traces(&pins, ghosts, slots);
+    plot_view_update(&v, &h, ghosts, n, 16);
+    assert_true(v.x.lo > 30.0 && v.x.hi >= 60.0);
+    fb_chart c;
+    assert_int_equal(plot_view_chart(&v, &h, &pins, &c), 0);
+    assert_true(c.x.lo == v.x.lo && c.x.hi == v.x.hi && c.x.ticks == v.x.ticks);
+    assert_true(c.y[0].lo == v.y[0].lo && c.y[0].hi == v.y[0].hi);
+    assert_string_equal(c.ylabel[0], "joint angles (deg)");
+    assert_string_equal(c.xlabel, "t (s)");
+    assert_int_equal(c.count, 6); /* the pin's three, dashed, then q1 q2 q3 */
+    assert_string_equal(c.series[0].id, "pin1-q1");
+    assert_string_equal(c.series[0].label, "before");
+    assert_int_equal(c.series[0].style, CHART_DASHED);
+    assert_string_equal(c.series[1].label, ""); /* one legend entry per pin */
+    assert_int_equal(c.series[0].count, inside(&old, v.x.lo, v.x.hi));
+    assert_string_equal(c.series[4].label, "q2");
+    assert_int_equal(c.series[4].count, inside(&h, v.x.lo, v.x.hi));
+    for (long k = 0; k < c.series[4].count; k++)
+        assert_true(c.series[4].x[k] >= v.x.lo && c.series[4].x[k] <= v.x.hi);
+    chart_free(&c);
+    while (v.mode != PLOT_ANGLES_STACKED)
+        plot_view_next_mode(&v);
+    plot_view_update(&v, &h, ghosts, n, 5);
+    assert_int_equal(plot_view_chart(&v, &h, &pins, &c), 0);
+    assert_int_equal(c.panels, 3);
+    assert_string_equal(c.ylabel[2], "q3 (deg)");
+    assert_int_equal(c.series[5].panel, 2);
+    chart_free(&c);
+    pins_free(&pins);
+    history_free(&h);
+    history_free(&old);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -313,6 +373,7 @@ int main(void)
         cmocka_unit_test(window_follows_zooms_and_shows_all),
         cmocka_unit_test(stacked_mode_gives_each_joint_its_axis),
         cmocka_unit_test(pins_keep_four_labelled_traces),
+        cmocka_unit_test(export_chart_is_the_plot_as_shown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

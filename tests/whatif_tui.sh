@@ -2,7 +2,8 @@
 # What-if in the workbench, in tmux: a sweep runs in the background with its progress on the
 # status line while the model, the screen and the knobs go on; its table opens in the overlay;
 # Esc cancels one and says so, its rows in the overlay; `solve ... apply` answers and sets the
-# value; `ghost FILE LABEL` pins a stored trace under its label.
+# value; `ghost FILE LABEL` pins a stored trace under its label; `export plot` writes the plot as
+# the screen shows it (window, ticks, pins).
 # Prints TAP. Usage: whatif_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -40,6 +41,26 @@ check "and apply sets it" 'wait_for "thick 0.4[0-9]/0.4[0-9]/0.4[0-9] mm"'
 T send-keys -t fb ':' "ghost $work/nylon.csv nylon10" Enter
 check "ghost FILE LABEL loads a stored trace" 'wait_for "ghost nylon10: 1001 samples, 0 .. 10 s"'
 check "and the plot's legend names it" 'screen | head -3 | grep -q "nylon10"'
+
+# export plot writes what the plot shows: after a zoom the window has paged on, and the SVG's
+# ticks are the screen's (x on the plot's last row, y at the left), with the ghost's series.
+T send-keys -t fb ':' 'window 2s' Enter
+for _ in $(seq 100); do
+    t=$(model_time | tr -dc '0-9.'); [ -n "$t" ] && awk "BEGIN{exit !($t > 4)}" && break; sleep 0.1
+done
+T send-keys -t fb ' '
+wait_for "paused"
+T send-keys -t fb ':' "export plot $work/shown.svg" Enter
+check "export plot writes the plot as shown" 'wait_for "wrote .*shown.svg .the plot as shown."'
+svg_ticks() { xmllint --xpath "//*[@class='$1']/*[@class='tick']/text()" "$work/shown.svg" | sort -n | tr '\n' ' '; }
+screen_x=$(screen | sed -n 18p | cut -c1-45 | grep -oE -- '-?[0-9.]+s' | tr -d s | sort -n | tr '\n' ' ')
+screen_y=$(screen | sed -n 2,17p | grep -oE -- '^ *-?[0-9.]+ .' | tr -dc -- '-0-9.\n ' | awk '{print $1}' | sort -n | tr '\n' ' ')
+check "its time axis has the screen's ticks ($screen_x)" \
+    'xmllint --noout "$work/shown.svg" && [ -n "$screen_x" ] && [ "$(svg_ticks x-axis)" = "$screen_x" ] && ! echo "$screen_x" | grep -q "^0 "'
+check "its y axis too ($screen_y)" '[ -n "$screen_y" ] && [ "$(svg_ticks panel)" = "$screen_y" ]'
+check "the ghost is in it, labelled, beside q1 q2 q3" \
+    'grep -q "id=\"pin1-q1\"" "$work/shown.svg" && grep -q ">nylon10</text>" "$work/shown.svg" && grep -q ">q3</text>" "$work/shown.svg"'
+T send-keys -t fb ' '
 T send-keys -t fb q q
 wait_exit
 check "it quits" '[ "$(cat "$work/status")" = 0 ]'

@@ -1,9 +1,11 @@
-/* Figures are drawn from a replay of the run so far (rerun.h), so they hold every sample and
- * need nothing from a front end. SVG is written by hand (a few elements: no dependency for
- * that); the axes get round ticks (1, 2 or 5 times a power of ten). Files go through the
- * write confinement (confine.c) and are written whole or not at all. */
+/* A figure is a chart (chart.h): the one the front end shows when it offers one (the
+ * workbench's plot: its mode, window, pins), else drawn from a replay of the run so far
+ * (rerun.h), which holds every sample. Files go through the write confinement (confine.c) and
+ * are written whole or not at all. */
 #include "figure_export.h"
 
+#include "fingerbench/lang/chart.h"
+#include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
 
 #include <limits.h>
@@ -11,57 +13,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-enum { W = 800, H = 500, LEFT = 80, RIGHT = 30, TOP = 50, BOTTOM = 60, MAX_SERIES = 3 };
-
-typedef struct mode {
-    const char *name, *title, *unit;
-    int count;
-    const char *series[MAX_SERIES];
-    double (*value)(const fb_sample *s, int i);
-} mode;
-
-static double angle(const fb_sample *s, int i)
-{
-    return s->q_deg[i];
-}
-static double speed(const fb_sample *s, int i)
-{
-    return s->w_degs[i];
-}
-static double forces(const fb_sample *s, int i)
-{
-    return i == 0 ? s->force : s->tendon;
-}
-static double temperature(const fb_sample *s, int i)
-{
-    (void)i;
-    return s->temp;
-}
-static double power(const fb_sample *s, int i)
-{
-    (void)i;
-    return s->power;
-}
-static double deflection(const fb_sample *s, int i)
-{
-    (void)i;
-    return s->defl_mm;
-}
-
-/* One entry a line reads better than reflowed. */
-/* clang-format off */
-static const mode MODES[] = {
-    {"angles", "joint angles", "deg", 3, {"q1", "q2", "q3"}, angle},
-    {"velocities", "joint speeds", "deg/s", 3, {"w1", "w2", "w3"}, speed},
-    {"forces", "muscle and tendon force", "N", 2, {"force", "tendon"}, forces},
-    {"temperature", "muscle temperature above ambient", "K", 1, {"temp"}, temperature},
-    {"power", "heating power", "W/cm", 1, {"power"}, power},
-    {"deflection", "fingertip deflection", "mm", 1, {"defl"}, deflection},
-};
-/* clang-format on */
-enum { MODE_COUNT = sizeof MODES / sizeof MODES[0] };
-static const char *const INKS[] = {"#1f77b4", "#d62728", "#2ca02c"};
 
 typedef struct samples {
     fb_sample *s;
@@ -102,210 +53,114 @@ static int replay(fb_session *s, samples *set, fb_error *err)
     return set->failed ? fb_fail(err, "export: out of memory for the samples") : 0;
 }
 
-typedef struct axis {
-    double lo, hi, step;
-} axis;
-
-/* lo..hi widened to round ticks, about five of them. */
-static axis round_axis(double lo, double hi)
+/* The run so far in one mode, against time from 0. */
+static int replay_chart(const samples *set, fb_plot_mode mode, fb_chart *out, fb_error *err)
 {
-    if (!(hi > lo)) {
-        lo -= 1.0;
-        hi += 1.0;
-    }
-    double raw = (hi - lo) / 5.0, mag = pow(10.0, floor(log10(raw))), f = raw / mag;
-    double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-    return (axis){floor(lo / step + 1e-9) * step, ceil(hi / step - 1e-9) * step, step};
-}
-
-static double px(const axis *a, double v, double from, double to)
-{
-    return from + (v - a->lo) / (a->hi - a->lo) * (to - from);
-}
-
-static void svg_axes(FILE *out, const axis *x, const axis *y, const char *xlabel,
-                     const char *ylabel, const char *title)
-{
-    fprintf(out,
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 "
-            "%d %d\" font-family=\"sans-serif\" font-size=\"14\">\n"
-            "<title>%s</title>\n<rect width=\"%d\" height=\"%d\" fill=\"white\"/>\n"
-            "<text x=\"%d\" y=\"30\" text-anchor=\"middle\" font-size=\"18\">%s</text>\n",
-            W, H, W, H, title, W, H, W / 2, title);
-    fprintf(out,
-            "<g class=\"axes\" stroke=\"black\" fill=\"none\">\n<rect x=\"%d\" y=\"%d\" "
-            "width=\"%d\" height=\"%d\"/>\n",
-            LEFT, TOP, W - LEFT - RIGHT, H - TOP - BOTTOM);
-    for (double v = x->lo; v <= x->hi + x->step * 1e-6; v += x->step) {
-        double p = px(x, v, LEFT, W - RIGHT);
-        fprintf(out, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\"/>\n", p, H - BOTTOM, p,
-                H - BOTTOM + 6);
-        fprintf(out,
-                "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\" stroke=\"none\" "
-                "fill=\"black\">%g</text>\n",
-                p, H - BOTTOM + 22, fabs(v) < x->step * 1e-6 ? 0.0 : v);
-    }
-    for (double v = y->lo; v <= y->hi + y->step * 1e-6; v += y->step) {
-        double p = px(y, v, H - BOTTOM, TOP);
-        fprintf(out, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\"/>\n", LEFT - 6, p, LEFT, p);
-        fprintf(out,
-                "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\" stroke=\"none\" "
-                "fill=\"black\">%g</text>\n",
-                LEFT - 10, p + 5, fabs(v) < y->step * 1e-6 ? 0.0 : v);
-    }
-    fprintf(out, "</g>\n<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">%s</text>\n", W / 2, H - 15,
-            xlabel);
-    fprintf(out,
-            "<text x=\"20\" y=\"%d\" text-anchor=\"middle\" transform=\"rotate(-90 20 %d)\">"
-            "%s</text>\n",
-            H / 2, H / 2, ylabel);
-}
-
-static void svg_series(FILE *out, const samples *set, const mode *m, int i, const axis *x,
-                       const axis *y)
-{
-    fprintf(out,
-            "<polyline class=\"series\" id=\"%s\" fill=\"none\" stroke=\"%s\" "
-            "stroke-width=\"2\" points=\"",
-            m->series[i], INKS[i]);
-    for (long k = 0; k < set->count; k++)
-        fprintf(out, "%s%.2f,%.2f", k ? " " : "", px(x, set->s[k].t, LEFT, W - RIGHT),
-                px(y, m->value(&set->s[k], i), H - BOTTOM, TOP));
-    fprintf(out, "\"/>\n");
-    int ly = TOP + 20 + 20 * i;
-    fprintf(out,
-            "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"/>"
-            "<text x=\"%d\" y=\"%d\">%s</text>\n",
-            W - RIGHT - 90, ly, W - RIGHT - 60, ly, INKS[i], W - RIGHT - 52, ly + 5, m->series[i]);
-}
-
-static void value_range(const samples *set, const mode *m, double *lo, double *hi)
-{
-    *lo = INFINITY;
-    *hi = -INFINITY;
-    for (long k = 0; k < set->count; k++)
-        for (int i = 0; i < m->count; i++) {
-            double v = m->value(&set->s[k], i);
-            *lo = fmin(*lo, v);
-            *hi = fmax(*hi, v);
+    const fb_plot_mode_info *m = plot_mode_info(mode);
+    plot_mode_chart(mode, out);
+    for (int k = 0; k < m->series; k++) {
+        fb_chart_series *series =
+            chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, CHART_LINE);
+        for (long i = 0; series && i < set->count; i++)
+            if (chart_push(series, set->s[i].t, plot_series_value(mode, k, &set->s[i])))
+                series = NULL;
+        if (!series) {
+            chart_free(out);
+            return fb_fail(err, "export: out of memory for the figure");
         }
-}
-
-static void write_plot_svg(FILE *out, const samples *set, const mode *m)
-{
-    double lo, hi;
-    value_range(set, m, &lo, &hi);
-    axis x = round_axis(0.0, set->s[set->count - 1].t), y = round_axis(lo, hi);
-    char ylabel[64], title[96];
-    snprintf(ylabel, sizeof ylabel, "%s (%s)", m->title, m->unit);
-    snprintf(title, sizeof title, "fingerbench: %s", m->title);
-    svg_axes(out, &x, &y, "t (s)", ylabel, title);
-    for (int i = 0; i < m->count; i++)
-        svg_series(out, set, m, i, &x, &y);
-    fprintf(out, "</svg>\n");
+    }
+    axis_ticks(0.0, fmax(set->s[set->count - 1].t, 1e-3), 8, &out->x);
+    chart_fit_y(out, 6);
+    return 0;
 }
 
 /* The finger now (links and joints) over the fingertip's trail, in mm, one scale both ways. */
-static void write_finger_svg(FILE *out, const samples *set)
+static int finger_chart(const samples *set, fb_chart *out, fb_error *err)
 {
+    chart_init(out, "fingerbench: the finger and its fingertip's trail", "x (mm)");
+    snprintf(out->ylabel[0], sizeof out->ylabel[0], "y (mm)");
+    out->equal_scale = true;
+    const fb_sample *now = &set->s[set->count - 1];
+    snprintf(out->note, sizeof out->note, "t = %g s", now->t);
     double lo = INFINITY, hi = -INFINITY;
-    for (long k = 0; k < set->count; k++)
+    fb_chart_series *trail = chart_add_series(out, "trail", "", 0, CHART_INKS - 1, CHART_TRAIL);
+    for (long k = 0; trail && k < set->count; k++) {
         for (int j = 0; j < 4; j++)
             for (int d = 0; d < 2; d++) {
                 lo = fmin(lo, set->s[k].joint_mm[j][d]);
                 hi = fmax(hi, set->s[k].joint_mm[j][d]);
             }
-    axis a = round_axis(lo, hi), x = a;
-    /* one scale both ways: x spans more millimetres, as the area is wider than tall */
-    x.hi = a.lo + (a.hi - a.lo) * (double)(W - LEFT - RIGHT) / (double)(H - TOP - BOTTOM);
-    svg_axes(out, &x, &a, "x (mm)", "y (mm)", "fingerbench: the finger and its fingertip's trail");
-    fprintf(out, "<g class=\"trail\"><polyline id=\"trail\" fill=\"none\" stroke=\"#999999\" "
-                 "stroke-dasharray=\"4 3\" points=\"");
-    for (long k = 0; k < set->count; k++)
-        fprintf(out, "%s%.2f,%.2f", k ? " " : "", px(&x, set->s[k].joint_mm[3][0], LEFT, W - RIGHT),
-                px(&a, set->s[k].joint_mm[3][1], H - BOTTOM, TOP));
-    fprintf(out, "\"/></g>\n<g class=\"finger\" stroke=\"#1f77b4\" stroke-width=\"6\" "
-                 "stroke-linecap=\"round\">\n<polyline id=\"finger\" fill=\"none\" points=\"");
-    const fb_sample *now = &set->s[set->count - 1];
-    for (int j = 0; j < 4; j++)
-        fprintf(out, "%s%.2f,%.2f", j ? " " : "", px(&x, now->joint_mm[j][0], LEFT, W - RIGHT),
-                px(&a, now->joint_mm[j][1], H - BOTTOM, TOP));
-    fprintf(out, "\"/>\n");
-    for (int j = 0; j < 4; j++)
-        fprintf(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5\" fill=\"black\" stroke=\"none\"/>\n",
-                px(&x, now->joint_mm[j][0], LEFT, W - RIGHT),
-                px(&a, now->joint_mm[j][1], H - BOTTOM, TOP));
-    fprintf(out, "</g>\n<text x=\"%d\" y=\"%d\" text-anchor=\"end\">t = %g s</text>\n</svg>\n",
-            W - RIGHT, TOP - 8, now->t);
+        if (chart_push(trail, set->s[k].joint_mm[3][0], set->s[k].joint_mm[3][1]))
+            trail = NULL;
+    }
+    fb_chart_series *finger =
+        trail ? chart_add_series(out, "finger", "", 0, 0, CHART_JOINTS) : NULL;
+    for (int j = 0; finger && j < 4; j++)
+        if (chart_push(finger, now->joint_mm[j][0], now->joint_mm[j][1]))
+            finger = NULL;
+    if (!finger) {
+        chart_free(out);
+        return fb_fail(err, "export: out of memory for the figure");
+    }
+    axis_fit(lo, hi, 6, &out->y[0]);
+    out->x = out->y[0];
+    return 0;
 }
 
 /* A CSV of the series (display units) and a script that plots it to FILE.png. */
-static void write_gnuplot(FILE *script, FILE *data, const samples *set, const mode *m,
+static void write_gnuplot(FILE *script, FILE *data, const samples *set, fb_plot_mode mode,
                           const char *data_name, const char *png_name)
 {
+    const fb_plot_mode_info *m = plot_mode_info(mode);
     fprintf(data, "t_s");
-    for (int i = 0; i < m->count; i++)
-        fprintf(data, ",%s", m->series[i]);
+    for (int i = 0; i < m->series; i++)
+        fprintf(data, ",%s", m->names[i]);
     fputc('\n', data);
     for (long k = 0; k < set->count; k++) {
         fprintf(data, "%.10g", set->s[k].t);
-        for (int i = 0; i < m->count; i++)
-            fprintf(data, ",%.10g", m->value(&set->s[k], i));
+        for (int i = 0; i < m->series; i++)
+            fprintf(data, ",%.10g", plot_series_value(mode, i, &set->s[k]));
         fputc('\n', data);
     }
     fprintf(script,
             "# fingerbench: %s of the run; `gnuplot FILE.gp` in this folder writes %s\n"
-            "set datafile separator ','\nset terminal png size %d,%d\nset output '%s'\n"
+            "set datafile separator ','\nset terminal png size 800,500\nset output '%s'\n"
             "set title 'fingerbench: %s'\nset xlabel 't (s)'\nset ylabel '%s (%s)'\n"
             "set key top right\nset grid\nplot ",
-            m->title, png_name, W, H, png_name, m->title, m->title, m->unit);
-    for (int i = 0; i < m->count; i++)
+            m->quantity, png_name, png_name, m->quantity, m->quantity, m->unit);
+    for (int i = 0; i < m->series; i++)
         fprintf(script, "%s'%s' using 1:%d skip 1 with lines lw 2 lc rgb '%s' title '%s'",
-                i ? ", " : "", data_name, i + 2, INKS[i], m->series[i]);
+                i ? ", " : "", data_name, i + 2, chart_ink_color(i), m->names[i]);
     fprintf(script, "\n");
 }
 
-static const mode *find_mode(fb_call *c, int i, fb_error *err)
+/* MODE at words[i], or angles when none is given. */
+static int find_mode(fb_call *c, int i, fb_error *err)
 {
     if (i >= c->words->count)
-        return &MODES[0];
-    for (int k = 0; k < MODE_COUNT; k++)
-        if (strcmp(c->words->word[i], MODES[k].name) == 0)
-            return &MODES[k];
+        return PLOT_ANGLES;
+    int mode = plot_mode_by_name(c->words->word[i]);
+    if (mode >= 0)
+        return mode;
+    char names[200];
+    plot_mode_list(names, sizeof names);
     c->bad_word = i;
-    fb_fail(err,
-            "export: no plot '%s' (angles, velocities, forces, temperature, power, "
-            "deflection)",
-            c->words->word[i]);
-    return NULL;
+    return fb_fail(err, "export: no plot '%s' (%s)", c->words->word[i], names);
 }
 
-/* Renders into memory with `draw`, then writes the file whole. */
-static int write_text(const char *path, void (*draw)(FILE *, const samples *, const mode *),
-                      const samples *set, const mode *m, fb_error *err)
+/* Writes the chart's SVG to the file, whole. */
+static int write_chart(const char *path, const fb_chart *chart, fb_error *err)
 {
     char *text = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&text, &len);
     if (!out)
         return fb_fail(err, "export: out of memory");
-    draw(out, set, m);
+    chart_write_svg(chart, out);
     int rc = fclose(out) != 0 ? fb_fail(err, "export: out of memory")
                               : session_write_atomically("export", path, text, err);
     free(text);
     return rc;
-}
-
-static void draw_plot(FILE *out, const samples *set, const mode *m)
-{
-    write_plot_svg(out, set, m);
-}
-
-static void draw_finger(FILE *out, const samples *set, const mode *m)
-{
-    (void)m;
-    write_finger_svg(out, set);
 }
 
 static const char *base_name(const char *path)
@@ -315,8 +170,7 @@ static const char *base_name(const char *path)
 }
 
 /* FILE.gp, and beside it FILE.csv (its data) and the name of FILE.png (its output). */
-static int export_gnuplot(fb_session *s, const char *path, const samples *set, const mode *m,
-                          fb_error *err)
+static int export_gnuplot(const char *path, const samples *set, fb_plot_mode mode, fb_error *err)
 {
     char stem[PATH_MAX], data_path[PATH_MAX + 8], png[PATH_MAX + 8];
     snprintf(stem, sizeof stem, "%s", path);
@@ -330,18 +184,39 @@ static int export_gnuplot(fb_session *s, const char *path, const samples *set, c
     FILE *a = open_memstream(&script, &script_len), *b = open_memstream(&data, &data_len);
     int rc = a && b ? 0 : fb_fail(err, "export: out of memory");
     if (rc == 0)
-        write_gnuplot(a, b, set, m, base_name(data_path), png);
+        write_gnuplot(a, b, set, mode, base_name(data_path), png);
     if (a)
         fclose(a);
     if (b)
         fclose(b);
-    (void)s;
     if (rc == 0)
         rc = session_write_atomically("export", data_path, data, err);
     if (rc == 0)
         rc = session_write_atomically("export", path, script, err);
     free(script);
     free(data);
+    return rc;
+}
+
+/* A figure of the run so far: replayed, in `mode` (or of the finger). */
+static int export_replay(fb_session *s, const char *what, const char *path, int mode, fb_error *err)
+{
+    samples set = {NULL, 0, 0, 0};
+    int rc = replay(s, &set, err);
+    if (rc == 0 && set.count == 0)
+        rc = fb_fail(err, "export: no samples yet");
+    fb_chart chart;
+    if (rc == 0 && strcmp(what, "gnuplot") == 0)
+        rc = export_gnuplot(path, &set, (fb_plot_mode)mode, err);
+    else if (rc == 0) {
+        rc = strcmp(what, "finger") == 0 ? finger_chart(&set, &chart, err)
+                                         : replay_chart(&set, (fb_plot_mode)mode, &chart, err);
+        if (rc == 0) {
+            rc = write_chart(path, &chart, err);
+            chart_free(&chart);
+        }
+    }
+    free(set.s);
     return rc;
 }
 
@@ -352,8 +227,8 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 2, gnuplot ? "a file name (FILE.gp)" : "a file name (FILE.svg)", err) ||
         call_end(c, finger ? 3 : 4, err))
         return -1;
-    const mode *m = finger ? &MODES[0] : find_mode(c, 3, err);
-    if (!m)
+    int mode = finger ? PLOT_ANGLES : find_mode(c, 3, err);
+    if (mode < 0)
         return -1;
     c->bad_word = 2;
     char path[PATH_MAX];
@@ -362,15 +237,14 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
         return may < 0 ? -1 : 0;
     if (strcmp(path, "-") == 0)
         return fb_fail(err, "export: give a file name");
-    samples set = {NULL, 0, 0, 0};
-    int rc = replay(s, &set, err);
-    if (rc == 0 && set.count == 0)
-        rc = fb_fail(err, "export: no samples yet");
+    bool shown = !finger && !gnuplot && c->words->count == 3 && s->shown;
+    int rc = shown ? write_chart(path, s->shown, err) : export_replay(s, what, path, mode, err);
     if (rc == 0)
-        rc = gnuplot ? export_gnuplot(s, path, &set, m, err)
-                     : write_text(path, finger ? draw_finger : draw_plot, &set, m, err);
-    free(set.s);
-    if (rc == 0)
-        session_printf(s, "export: wrote %s", path);
+        session_printf(s, "export: wrote %s%s", path, shown ? " (the plot as shown)" : "");
     return rc;
+}
+
+void session_show_chart(fb_session *s, const fb_chart *chart)
+{
+    s->shown = chart;
 }

@@ -1,5 +1,6 @@
 /* figure_export.h - `export plot FILE.svg [MODE]`, `export finger FILE.svg` and `export gnuplot
- * FILE.gp [MODE]`: figures of the run so far for slides, drawn from a replay of it. */
+ * FILE.gp [MODE]`: figures for slides, of the plot as the front end shows it, or of a replay of
+ * the run so far. */
 #ifndef FINGERBENCH_FIGURE_EXPORT_H
 #define FINGERBENCH_FIGURE_EXPORT_H
 

@@ -108,8 +108,9 @@ static const fb_command_help COMMAND_HELP[] = {
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
      "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
-     "plot FILE.svg MODE  the run so far (angles, velocities, forces, temperature, power,\n"
-     "                    deflection); finger FILE.svg  the finger now and its tip's trail;\n"
+     "plot FILE.svg  the plot as shown (mode, window, pins); with MODE (angles, stacked,\n"
+     "               velocities, forces, temperature, power, deflection) the run so far\n"
+     "               replayed; finger FILE.svg  the finger now and its tip's trail;\n"
      "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png",
      "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
     {"sweep",

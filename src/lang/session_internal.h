@@ -86,6 +86,7 @@ struct fb_session {
     double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
     fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
     void *ghost_user;
+    const struct fb_chart *shown; /* what the front end shows, for `export plot FILE` */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

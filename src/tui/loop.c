@@ -50,6 +50,7 @@ typedef struct queued {
     fb_script *scene;
     bool at_once;      /* play it through now (a restore), not live */
     char *remove_path; /* a restored autosave: removed once its run is this session's */
+    fb_chart *chart;   /* what the screen showed, for `export plot FILE` */
 } queued;
 
 struct fb_loop {
@@ -95,6 +96,13 @@ struct fb_loop {
     fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
     char ghost_label[32];
 };
+
+static void free_chart(fb_chart *chart)
+{
+    if (chart)
+        chart_free(chart);
+    free(chart);
+}
 
 static double wall_now(void)
 {
@@ -256,7 +264,9 @@ static void run_typed(fb_loop *loop, const queued *q)
         loop->script_done = loop->script_waiting = false;
         return;
     }
+    session_show_chart(loop->session, q->chart);
     int rc = session_execute_deferred(loop->session, q->line, &where, &target, &err);
+    session_show_chart(loop->session, NULL);
     if (rc < 0)
         report_error(loop, &err);
     if (rc == 1) {
@@ -517,6 +527,7 @@ static void *loop_main(void *arg)
             free(q.line);
             free(q.scene);
             free(q.remove_path);
+            free_chart(q.chart);
             anchor(loop);
             pthread_mutex_lock(&loop->lock);
             loop->commands_done++;
@@ -637,8 +648,10 @@ void loop_stop(fb_loop *loop)
     else if (loop->autosave_path[0])
         session_autosave(loop->session, loop->autosave_path, NULL);
     session_finish(loop->session, NULL);
-    for (int i = 0; i < loop->queue_count; i++)
+    for (int i = 0; i < loop->queue_count; i++) {
         free(loop->queue[(loop->queue_head + i) % QUEUE].line);
+        free_chart(loop->queue[(loop->queue_head + i) % QUEUE].chart);
+    }
     script_free(&loop->script);
     free(loop->outbox);
     session_destroy(loop->session);
@@ -698,6 +711,7 @@ static void enqueue(fb_loop *loop, queued q, bool made)
             script_free(q.scene);
         free(q.scene);
         free(q.remove_path);
+        free_chart(q.chart);
     } else {
         loop->queue[(loop->queue_head + loop->queue_count++) % QUEUE] = q;
         pthread_cond_signal(&loop->wake);
@@ -707,14 +721,20 @@ static void enqueue(fb_loop *loop, queued q, bool made)
 
 void loop_submit(fb_loop *loop, const char *line, bool interactive)
 {
-    queued q = {strdup(line), interactive, NULL, false, NULL};
+    queued q = {strdup(line), interactive, NULL, false, NULL, NULL};
+    enqueue(loop, q, q.line != NULL);
+}
+
+void loop_submit_chart(fb_loop *loop, const char *line, fb_chart *chart)
+{
+    queued q = {strdup(line), true, NULL, false, NULL, chart};
     enqueue(loop, q, q.line != NULL);
 }
 
 void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path)
 {
     queued q = {NULL, true, malloc(sizeof *scene), restored_path != NULL,
-                restored_path ? strdup(restored_path) : NULL};
+                restored_path ? strdup(restored_path) : NULL, NULL};
     bool made = q.scene && (!restored_path || q.remove_path);
     if (q.scene)
         *q.scene = *scene;

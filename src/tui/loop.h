@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_TUI_LOOP_H
 #define FINGERBENCH_TUI_LOOP_H
 
+#include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/script.h"
 #include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/config.h"
@@ -55,6 +56,9 @@ bool loop_cancel(fb_loop *loop);
 
 /* Queues a command line; `interactive` marks a user's live change for the record. */
 void loop_submit(fb_loop *loop, const char *line, bool interactive);
+
+/* Queues `export plot FILE` with the chart the screen shows (taken over: freed after it ran). */
+void loop_submit_chart(fb_loop *loop, const char *line, fb_chart *chart);
 
 /* Queues a scene (taken over) to play from the built-in defaults at t = 0: live, or, with the
  * `restored_path` of an autosave, through at once, after which that autosave is removed. */

@@ -23,40 +23,45 @@ void plot_free(fb_plot *p)
     canvas_free(&p->canvas);
 }
 
-/* Decimals enough for the step: 0.2 -> 1, 5 -> 0, 0.05 -> 2. */
-static int decimals(double step)
+/* A pen drawing a line through points (x, y) on these axes, in a panel of ht dots from top:
+ * lifted, its next point is a dot; down, a line from the last. */
+typedef struct pen {
+    fb_canvas *canvas;
+    const fb_axis *x, *y;
+    int top, ht, at_x, at_y;
+    bool down;
+    uint8_t ink;
+} pen;
+
+static void pen_to(pen *p, double x, double y)
 {
-    int d = (int)ceil(-log10(step) - 1e-9);
-    return d < 0 ? 0 : d > 6 ? 6 : d;
+    int dx = (int)lround((x - p->x->lo) / (p->x->hi - p->x->lo) * (canvas_width(p->canvas) - 1));
+    int dy = p->top + (int)lround((p->y->hi - y) / (p->y->hi - p->y->lo) * (p->ht - 1));
+    if (p->down)
+        canvas_line(p->canvas, p->at_x, p->at_y, dx, dy, p->ink);
+    else
+        canvas_dot(p->canvas, dx, dy, p->ink);
+    p->at_x = dx;
+    p->at_y = dy;
+    p->down = true;
 }
 
 static void plot_series(fb_plot *p, const area *a, const fb_history *h, int series, uint8_t ink)
 {
-    fb_canvas *c = &p->canvas;
     const fb_plot_view *v = &p->view;
-    int w = canvas_width(c), dots = canvas_height(c) / a->rows, ht = a->panel_rows * dots;
-    int px = 0, py = 0;
-    bool have = false;
+    int ht = a->panel_rows * (canvas_height(&p->canvas) / a->rows);
+    pen line = {.canvas = &p->canvas, .x = &v->x, .ht = ht, .ink = ink};
     for (int i = 0; i < h->count; i++) {
         const fb_sample *s = history_at(h, i);
         bool target = series == PLOT_SERIES_TARGET;
         if (s->t < v->x.lo || s->t > v->x.hi || (target && !plot_view_shows_target(v, s))) {
-            have = false;
+            line.down = false;
             continue;
         }
         int panel = target ? plot_view_target_panel(v, s) : plot_view_panel_of(v, series);
-        int top = panel * ht;
-        const fb_axis *y = &v->y[panel];
-        double value = plot_series_value(v->mode, series, s);
-        int x = (int)lround((s->t - v->x.lo) / (v->x.hi - v->x.lo) * (w - 1));
-        int yy = top + (int)lround((y->hi - value) / (y->hi - y->lo) * (ht - 1));
-        if (have)
-            canvas_line(c, px, py, x, yy, ink);
-        else
-            canvas_dot(c, x, yy, ink);
-        px = x;
-        py = yy;
-        have = true;
+        line.y = &v->y[panel];
+        line.top = panel * ht;
+        pen_to(&line, s->t, plot_series_value(v->mode, series, s));
     }
 }
 
@@ -115,7 +120,7 @@ static int pins_legend(WINDOW *w, int row, int width, const fb_pins *pins, const
 static void draw_y_axis(const fb_plot *p, WINDOW *w, const area *a, int panel, bool unicode)
 {
     const fb_axis *y = &p->view.y[panel];
-    int d = decimals(y->step), top = a->top + panel * a->panel_rows, last = -1;
+    int d = axis_decimals(y->step), top = a->top + panel * a->panel_rows, last = -1;
     for (int k = y->ticks - 1; k >= 0; k--) {
         double v = y->tick[k];
         int row = top + (int)lround((y->hi - v) / (y->hi - y->lo) * (a->panel_rows - 1));
@@ -153,7 +158,7 @@ static void draw_panel_names(const fb_plot *p, WINDOW *w, const area *a, const f
 static void draw_x_axis(const fb_plot *p, WINDOW *w, int row, int width)
 {
     const fb_axis *x = &p->view.x;
-    int cols = width - AXIS_WIDTH, d = decimals(x->step), next_free = AXIS_WIDTH;
+    int cols = width - AXIS_WIDTH, d = axis_decimals(x->step), next_free = AXIS_WIDTH;
     for (int k = 0; k < x->ticks; k++) {
         char label[32];
         int n = snprintf(label, sizeof label, "%.*fs", d, x->tick[k]);

@@ -1,41 +1,16 @@
 /* plot_view.h - what the plot shows, apart from how it is drawn: the quantity, the time window
  * (following the newest sample, or all of it), one panel or a panel per series, and the axes
- * with round ticks. No curses here: any front end (a terminal, an SVG export) can read it. */
+ * with round ticks. No curses here: `export plot` gets it as a chart. */
 #ifndef FINGERBENCH_TUI_PLOT_VIEW_H
 #define FINGERBENCH_TUI_PLOT_VIEW_H
 
+#include "fingerbench/lang/chart.h"
+#include "fingerbench/lang/plot_axis.h"
+#include "fingerbench/lang/plot_modes.h"
 #include "history.h"
+#include "pins.h"
 
 #include <stdbool.h>
-
-typedef enum fb_plot_mode {
-    PLOT_ANGLES,
-    PLOT_ANGLES_STACKED, /* the three joint angles, each in a panel of its own */
-    PLOT_VELOCITIES,
-    PLOT_FORCES,
-    PLOT_TEMPERATURE,
-    PLOT_POWER,
-    PLOT_DEFLECTION,
-    PLOT_MODE_COUNT
-} fb_plot_mode;
-
-/* Series -1 is the control target, shown where the plot has what the controller holds. */
-enum { PLOT_MAX_SERIES = 3, AXIS_MAX_TICKS = 12, PLOT_SERIES_TARGET = -1 };
-
-typedef struct fb_plot_mode_info {
-    const char *title;
-    int series;
-    const char *names[PLOT_MAX_SERIES];
-    bool stacked;
-} fb_plot_mode_info;
-
-/* An axis from lo to hi with ticks at the multiples of step (1, 2 or 5 times a power of ten)
- * that lie within it. */
-typedef struct fb_axis {
-    double lo, hi, step;
-    int ticks;
-    double tick[AXIS_MAX_TICKS];
-} fb_axis;
 
 typedef struct fb_plot_view {
     fb_plot_mode mode;
@@ -47,11 +22,7 @@ typedef struct fb_plot_view {
     fb_axis x;
 } fb_plot_view;
 
-enum { PLOT_MIN_WINDOW_S = 1, PLOT_MAX_WINDOW_S = 3600 };
-
 void plot_view_init(fb_plot_view *v, double window_s);
-const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode);
-double plot_series_value(fb_plot_mode mode, int series, const fb_sample *s);
 
 /* Whether this sample's control target is drawn, and in which panel. */
 bool plot_view_shows_target(const fb_plot_view *v, const fb_sample *s);
@@ -79,10 +50,9 @@ void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *co
 int plot_view_panels(const fb_plot_view *v);
 int plot_view_panel_of(const fb_plot_view *v, int series);
 
-/* Round ticks for [lo, hi]: at most max_ticks of them, the step 1, 2 or 5 x 10^n. */
-void axis_ticks(double lo, double hi, int max_ticks, fb_axis *out);
-
-/* Like axis_ticks, but the ends widened out to ticks (for a y axis). */
-void axis_fit(double lo, double hi, int max_ticks, fb_axis *out);
+/* What the plot shows now as a chart, for `export plot`: the view's mode, window and axes (as
+ * the last update set them), the live trace and the pins inside the window, the target. -1 when
+ * out of memory. */
+int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *pins, fb_chart *out);
 
 #endif

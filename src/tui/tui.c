@@ -445,6 +445,19 @@ static fb_view_targets view_targets(screen *sc)
     return (fb_view_targets){&sc->theme, &sc->plot.view, &sc->pins, &sc->history, &sc->status.cfg};
 }
 
+/* `export plot FILE`: the chart of what the plot shows goes with the command to the loop. */
+static void export_shown(screen *sc, const char *line)
+{
+    fb_chart *chart = malloc(sizeof *chart);
+    if (!chart || plot_view_chart(&sc->plot.view, &sc->history, &sc->pins, chart)) {
+        free(chart);
+        say(sc, true, "export: out of memory for the figure");
+        return;
+    }
+    loop_submit_chart(sc->loop, line, chart);
+    sc->commands_sent++;
+}
+
 static void on_line(void *user, const char *line)
 {
     screen *sc = user;
@@ -458,6 +471,9 @@ static void on_line(void *user, const char *line)
         restore(sc, &w);
     } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
         play_file(sc, w.word[1], false);
+    } else if (parsed && w.count == 3 && strcmp(w.word[0], "export") == 0 &&
+               strcmp(w.word[1], "plot") == 0) {
+        export_shown(sc, line);
     } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {
         say(sc, viewed < 0, msg);
         clearok(curscr, TRUE); /* a new theme repaints every cell */

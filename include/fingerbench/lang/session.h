@@ -72,6 +72,11 @@ bool session_cancelled(const fb_session *s);
 typedef void (*fb_ghost_fn)(void *user, const char *label, fb_trace *trace);
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user);
 
+/* What the front end shows as a chart (the workbench's plot) while the next command runs, for
+ * `export plot FILE` to write; NULL: none (a replay is drawn). The caller keeps it. */
+struct fb_chart;
+void session_show_chart(fb_session *s, const struct fb_chart *chart);
+
 /* Runs one command line. On an error returns -1 with the message prefixed by the source and
  * column; nothing of the failed command is applied. */
 int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err);
