@@ -12,8 +12,8 @@
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/session.h"
-#include "fingerbench/model/config.h"
 #include "fingerbench/lang/trace_file.h"
+#include "fingerbench/model/config.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -368,12 +368,13 @@ static void expectations_count_failures(void **state)
 
 /* Fills the line for one form from its own usage: each symbol becomes a sample in its role
  * (levels 2, then 1; times 3 s; 0.5 Hz; a duty of 0.25), PATH the given file, ".." nothing. */
-static void line_from_usage(const fb_schedule_class *k, const char *path, char *line, size_t len)
+static void line_from_usage(const char *command, const fb_schedule_class *k, const char *path,
+                            char *line, size_t len)
 {
     char usage[128], *save = NULL;
     input_form_usage(k, usage, sizeof usage);
     int levels = 0;
-    snprintf(line, len, "power");
+    snprintf(line, len, "%s", command);
     for (char *w = strtok_r(usage, " ", &save); w; w = strtok_r(NULL, " ", &save)) {
         const char *put = w;
         for (int i = 0; i < k->param_count; i++)
@@ -425,7 +426,7 @@ static void every_input_form_parses_from_its_usage(void **state)
     const fb_schedule_class *kinds = schedule_kinds(&count);
     for (int k = 0; k < count; k++) {
         char line[256];
-        line_from_usage(&kinds[k], path, line, sizeof line);
+        line_from_usage("power", &kinds[k], path, line, sizeof line);
         assert_string_equal(line, OLD_LINES[k]);
         output out;
         fb_session *s = new_session(&out);
@@ -434,6 +435,20 @@ static void every_input_form_parses_from_its_usage(void **state)
         assert_int_equal(got->kind, k);
         for (double t = 0.0; t < 8.0; t += 0.125)
             assert_near(schedule_value(got, t), schedule_value(&old[k], t), 0.0);
+        if (kinds[k].shape != FB_SHAPE_FILE) { /* the same forms, in deg, as a control target */
+            line_from_usage(k ? "control q1 pid" : "control q1 pid target", &kinds[k], path, line,
+                            sizeof line);
+            run(s, line);
+            const fb_schedule *target = &sim_control(session_sim(s))->target;
+            assert_int_equal(target->kind, k);
+            for (double t = 0.0; t < 8.0; t += 0.125)
+                assert_near(schedule_value(target, t), schedule_value(&old[k], t) * M_PI / 180.0,
+                            1e-15);
+            char usage[1024], one[128];
+            commands_usage(commands_find("control"), usage, sizeof usage);
+            input_form_usage(&kinds[k], one, sizeof one);
+            assert_non_null(strstr(usage, one));
+        }
         session_destroy(s);
         schedule_free(&old[k]);
     }

@@ -2,6 +2,9 @@
  * law) and `control off`. Gains are typed per display unit (W/cm per deg or per mm). */
 #include "cmd_control.h"
 
+#include "cmd_input.h"
+#include "fingerbench/lang/input_forms.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,11 +40,6 @@ static double target_max(fb_control_measure m)
     return m == FB_CONTROL_DEFL ? 0.2 : M_PI;
 }
 
-static int target_value(fb_call *c, int *i, fb_control_measure m, double *v, fb_error *err)
-{
-    return call_value_in(c, i, measure_dim(m), 0.0, target_max(m), "the target", v, err);
-}
-
 static int expect_word(fb_call *c, int i, const char *word, fb_error *err)
 {
     if (call_need(c, i, word, err))
@@ -52,56 +50,40 @@ static int expect_word(fb_call *c, int i, const char *word, fb_error *err)
                : fb_fail(err, "control: expected '%s' here, got '%s'", word, c->words->word[i]);
 }
 
-static int parse_steps(fb_call *c, int *i, fb_control_measure m, fb_schedule *out, fb_error *err)
+static int is_option_word(const char *w)
 {
-    enum { MAX_STEPS = FB_MAX_WORDS / 2 };
-    double t[MAX_STEPS], v[MAX_STEPS];
-    int n = 0, at = *i;
-    while (*i < c->words->count && is_option(c->words->word[*i]) < 0 && n < MAX_STEPS) {
-        if (call_value_in(c, i, FB_DIM_TIME, 0.0, 1e5, "the step time", &t[n], err) ||
-            target_value(c, i, m, &v[n], err))
-            return -1;
-        n++;
-    }
-    c->bad_word = at;
-    if (n == 0)
-        return fb_fail(err, "control steps: give time, target pairs");
-    return schedule_steps(out, t, v, n, err);
+    return is_option(w) >= 0;
 }
 
-/* target V | steps T V .. | ramp A B over T | sine O A F, starting at words[*i]. */
+/* A target is a schedule of the table in deg (or mm), 0 .. the measure's limit, a constant
+ * after `target`; its steps end at an option. */
+static fb_level_rule target_rule(fb_control_measure m)
+{
+    return (fb_level_rule){measure_dim(m), target_max(m), "target", "the target", is_option_word};
+}
+
+static bool is_target_form(const char *w)
+{
+    fb_level_rule any = target_rule(FB_CONTROL_Q1);
+    return input_is_form(&any, w);
+}
+
+/* "target, pwm, sine, ramp, steps": the words a target starts with, for messages. */
+static void target_words(char *out, size_t len)
+{
+    int count = 0;
+    const fb_schedule_class *kinds = schedule_kinds(&count);
+    snprintf(out, len, "target");
+    for (int k = 0; k < count; k++)
+        if (kinds[k].word && is_target_form(kinds[k].word))
+            snprintf(out + strlen(out), len - strlen(out), ", %s", kinds[k].word);
+}
+
 static int parse_target(fb_session *s, fb_call *c, int *i, fb_control_measure m, fb_schedule *out,
                         fb_error *err)
 {
-    const char *form = c->words->word[(*i)++];
-    double a = 0.0, b = 0.0, d = 0.0, now = sim_time(s->sim);
-    if (strcmp(form, "target") == 0) {
-        if (target_value(c, i, m, &a, err))
-            return -1;
-        *out = schedule_constant(a);
-    } else if (strcmp(form, "steps") == 0) {
-        return parse_steps(c, i, m, out, err);
-    } else if (strcmp(form, "ramp") == 0) {
-        if (target_value(c, i, m, &a, err) || target_value(c, i, m, &b, err) ||
-            expect_word(c, (*i)++, "over", err) ||
-            call_value_in(c, i, FB_DIM_TIME, 1e-6, 1e5, "the ramp time", &d, err))
-            return -1;
-        *out = schedule_ramp(now, a, b, d);
-    } else {
-        if (target_value(c, i, m, &a, err) || target_value(c, i, m, &b, err) ||
-            call_value_in(c, i, FB_DIM_FREQ, 1e-4, 1e3, "the frequency", &d, err))
-            return -1;
-        if (b > a)
-            return fb_fail(err, "control sine: an amplitude above the offset would go below 0");
-        *out = schedule_sine(now, a, b, d);
-    }
-    return 0;
-}
-
-static int is_target_form(const char *w)
-{
-    return strcmp(w, "target") == 0 || strcmp(w, "steps") == 0 || strcmp(w, "ramp") == 0 ||
-           strcmp(w, "sine") == 0;
+    fb_level_rule rule = target_rule(m);
+    return input_parse_form(c, i, &rule, sim_time(s->sim), out, err);
 }
 
 static int parse_option(fb_call *c, int *i, fb_control_law *law, bool *gain_given, fb_error *err)
@@ -150,16 +132,20 @@ static int parse_law(fb_session *s, fb_call *c, fb_control_law *law, fb_schedule
                 return -1;
             have_target = true;
         } else {
+            char forms[128];
+            target_words(forms, sizeof forms);
             c->bad_word = at;
             return fb_fail(err,
                            "control: '%s' is not kp, ki, kd, rate, delay, noise, seed, pmax "
-                           "or a target (target, steps, ramp, sine)",
-                           w);
+                           "or a target (%s)",
+                           w, forms);
         }
     }
     if (!have_target) {
+        char forms[128];
+        target_words(forms, sizeof forms);
         c->bad_word = c->words->count - 1;
-        return fb_fail(err, "control: missing the target (target V, steps T V .., ramp, sine)");
+        return fb_fail(err, "control: missing the target (%s)", forms);
     }
     fb_control_law derived = *law;
     if (control_derive_gains(session_config(s), law->measure, &derived, err)) {

@@ -72,12 +72,6 @@ int column_find_header(const char *header)
     return -1;
 }
 
-double column_value(const fb_column *c, const fb_sample *s)
-{
-    const char *at = (const char *)s + c->offset;
-    return c->type == FB_COLUMN_INT ? (double)*(const int *)at : *(const double *)at;
-}
-
 double column_value_si(const fb_column *c, const fb_sample *s)
 {
     return column_value(c, s) * unit_display_scale(c->dim);

@@ -33,9 +33,8 @@ enum {
 #define CONTROL_OPTIONS                                                                            \
     "[kp K:number] [ki K:number] [kd K:number] [rate R:freq] [delay D:time] [noise N:number] "     \
     "[seed S:number] [pmax P:power] .."
-#define TARGET_FORMS                                                                               \
-    "target V:number | steps T:time V:number .. | ramp A:number B:number over T:time | sine "      \
-    "O:number A:number F:freq"
+/* Stands for the control target's forms, written from the schedule table. */
+#define TARGET_FORMS "{target}"
 
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
@@ -90,10 +89,20 @@ const fb_command *commands_table(int *count)
 
 void commands_grammar(const fb_command *cmd, char *out, size_t outlen)
 {
-    if (cmd->flags & FB_CMD_INPUT)
+    if (cmd->flags & FB_CMD_INPUT) {
         input_forms_grammar(cmd->name, out, outlen);
-    else
-        snprintf(out, outlen, "%s", cmd->grammar);
+        return;
+    }
+    char targets[FB_GRAMMAR_LEN];
+    input_target_grammar("target", "number", targets, sizeof targets);
+    const char *g = cmd->grammar;
+    *out = '\0';
+    for (const char *mark; (mark = strstr(g, TARGET_FORMS)); g = mark + strlen(TARGET_FORMS)) {
+        size_t used = strlen(out);
+        snprintf(out + used, outlen - used, "%.*s%s", (int)(mark - g), g, targets);
+    }
+    size_t used = strlen(out);
+    snprintf(out + used, outlen - used, "%s", g);
 }
 
 void commands_usage(const fb_command *cmd, char *out, size_t outlen)

@@ -65,7 +65,7 @@ static const fb_command_help COMMAND_HELP[] = {
     {"control",
      "q1|q2|q3|defl  what is held; kp ki kd  gains (W/cm per deg, per deg s, deg/s)\n"
      "rate R Hz, delay D s, noise N (deg), seed S, pmax P W/cm (default 10)\n"
-     "target V deg (or mm for defl), or steps / ramp as for power",
+     "target V deg (or mm for defl), or pwm, sine, ramp, steps as for power",
      "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
     {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
      "tune control for itae run 60s apply"},

@@ -85,6 +85,20 @@ void input_forms_grammar(const char *level_type, char *out, size_t outlen)
     }
 }
 
+void input_target_grammar(const char *constant, const char *level_type, char *out, size_t outlen)
+{
+    int count = 0;
+    const fb_schedule_class *kinds = schedule_kinds(&count);
+    snprintf(out, outlen, "%s ", constant);
+    for (int k = 0; k < count; k++) {
+        if (kinds[k].shape == FB_SHAPE_FILE)
+            continue;
+        if (kinds[k].word)
+            append(out, outlen, " | ");
+        form_grammar(&kinds[k], level_type, out, outlen);
+    }
+}
+
 static const fb_dim ROLE_DIM[] = {[FB_ROLE_LEVEL] = FB_DIM_NONE,
                                   [FB_ROLE_TIME] = FB_DIM_TIME,
                                   [FB_ROLE_FREQ] = FB_DIM_FREQ,

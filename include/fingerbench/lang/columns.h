@@ -26,8 +26,13 @@ const fb_column *columns_table(int *count);
 int column_find(const char *name);
 int column_find_header(const char *header);
 
-/* A column's value in a sample, in the column's unit (deg, mm ...), and in SI. */
-double column_value(const fb_column *c, const fb_sample *s);
+/* A column's value in a sample, in the column's unit (deg, mm ...), and in SI. Inline: the CSV
+ * writer reads every column of every sample. */
+static inline double column_value(const fb_column *c, const fb_sample *s)
+{
+    const char *at = (const char *)s + c->offset;
+    return c->type == FB_COLUMN_INT ? (double)*(const int *)at : *(const double *)at;
+}
 double column_value_si(const fb_column *c, const fb_sample *s);
 /* Stores v (in the column's unit) into the sample; an int column takes it rounded. */
 void column_store(const fb_column *c, fb_sample *s, double v);

@@ -22,6 +22,10 @@ void input_forms_usage(char *out, size_t outlen);
  * "VALUE:power | off | pwm L:power period T:time duty D:ratio | .. | file PATH:path". */
 void input_forms_grammar(const char *level_type, char *out, size_t outlen);
 
+/* The forms a control target takes, a constant after the word `constant`, no file:
+ * "target V:number | pwm L:number period T:time duty D:ratio | .. | steps T:time V:number ..". */
+void input_target_grammar(const char *constant, const char *level_type, char *out, size_t outlen);
+
 /* The dimension a parameter is typed in: the input's own for levels, else time, Hz, ratio. */
 fb_dim input_param_dim(const fb_schedule_param *p, fb_dim level_dim);
 
