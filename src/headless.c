@@ -5,6 +5,7 @@
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
+#include "tui/keys.h"
 
 #include <errno.h>
 #include <math.h>
@@ -161,6 +162,7 @@ int headless_run(const fb_options *opts)
     printer p = {csv_on_stdout ? stderr : stdout, opts->quiet,
                  isatty(csv_on_stdout ? STDERR_FILENO : STDOUT_FILENO)};
     session_set_output(s, print_line, &p);
+    session_set_key_help(s, keys_help_text); /* the workbench's, for the README and man page */
     catch_stop_signals();
     session_set_cancel(s, &stop_requested);
     if (isatty(STDERR_FILENO))

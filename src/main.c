@@ -3,6 +3,7 @@
 #include "headless.h"
 #include "options.h"
 #include "revision.h"
+#include "tui/keys.h"
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 
@@ -57,6 +58,7 @@ static void usage(FILE *out)
             "on its own:\n"
             "  --help          this text\n"
             "  --version       the version and the git revision it was built from\n"
+            "  --keys          the workbench's keys, as a Markdown table (the README's)\n"
             "\n"
             "Inside, `help` lists the commands; scenes are files of the same commands.\n");
 }
@@ -128,6 +130,10 @@ static int parse_options(int argc, char **argv, fb_options *o)
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
+            return 1;
+        }
+        if (strcmp(a, "--keys") == 0) {
+            keys_print_markdown(stdout);
             return 1;
         }
         if (strcmp(a, "--version") == 0) {

@@ -95,7 +95,8 @@ default_scene_c = custom_target('default_scene',
   output : 'default_scene.c',
   command : [embed, '@INPUT@', '@OUTPUT@', 'fb_default_scene'])
 
-loop_source = files('tui/loop.c', 'tui/background.c')
+# keys.c: the loop's session answers `help keys` from the key table.
+loop_source = files('tui/loop.c', 'tui/background.c', 'tui/keys.c')
 
 tui_sources = files(
   'tui/theme_choice.c',
@@ -109,7 +110,6 @@ tui_sources = files(
   'tui/view_cmds.c',
   'tui/figure.c',
   'tui/panel.c',
-  'tui/keys.c',
   'tui/cmdline.c',
   'tui/pager.c',
   'tui/autosave.c',

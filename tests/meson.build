@@ -20,6 +20,16 @@ test('view', executable('test_view', 'test_view.c', view_sources,
   include_directories : include_directories('../src/tui'),
   link_with : helpers, dependencies : [fb_dep, cmocka_dep]), timeout : 120)
 
+# The workbench's key table (curses' key codes are macros: its header only).
+test('keys', executable('test_keys', 'test_keys.c', '../src/tui/keys.c',
+  include_directories : include_directories('../src/tui'),
+  link_with : helpers,
+  dependencies : [fb_dep, cmocka_dep, ncurses_dep.partial_dependency(compile_args : true)]),
+  timeout : 30)
+test('readme_keys', find_program('readme_keys_test.sh'),
+  args : [fingerbench_exe, meson.project_source_root() / 'README.md'], protocol : 'tap',
+  timeout : 30)
+
 # The stepping loop, and the same under ThreadSanitizer (library sources compiled in, so
 # that every access is instrumented).
 loop_test_sources = ['test_loop.c', 'helpers.c', library_sources, loop_source]

@@ -290,6 +290,23 @@ static void help_units(fb_session *s)
     }
 }
 
+/* The front end's keys, a line each (headless too, so the README and man page can be checked). */
+static int help_keys(fb_session *s, fb_error *err)
+{
+    if (!s->key_help)
+        return fb_fail(err, "help keys: this front end has no keys");
+    char text[4096];
+    if (s->key_help(text, sizeof text) >= (int)sizeof text)
+        return fb_fail(err, "help keys: the key help is longer than %zu bytes", sizeof text);
+    for (char *line = text, *next; line; line = next) {
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        session_printf(s, "%s", line);
+    }
+    return 0;
+}
+
 int cmd_help(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_end(c, 2, err))
@@ -307,11 +324,8 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         return 0;
     }
     const char *what = c->words->word[1];
-    if (strcmp(what, "keys") == 0) {
-        for (const char *const *line = help_key_lines(); *line; line++)
-            session_printf(s, "%s", *line);
-        return 0;
-    }
+    if (strcmp(what, "keys") == 0)
+        return help_keys(s, err);
     if (strcmp(what, "units") == 0) {
         help_units(s);
         return 0;

@@ -156,6 +156,11 @@ void session_set_screen_output(fb_session *s, bool screen)
     s->screen_output = screen;
 }
 
+void session_set_key_help(fb_session *s, fb_text_fn write)
+{
+    s->key_help = write;
+}
+
 void session_set_time_budget(fb_session *s, double seconds)
 {
     s->time_budget = seconds;

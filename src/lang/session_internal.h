@@ -87,6 +87,7 @@ struct fb_session {
     fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
     void *ghost_user;
     const struct fb_chart *shown; /* what the front end shows, for `export plot FILE` */
+    fb_text_fn key_help;          /* the workbench's keys, for `help keys` */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

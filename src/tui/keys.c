@@ -1,10 +1,15 @@
+/* The one table of the workbench's keys (KEYS below) and what is made from it: the key found
+ * for a code, the knobs' commands, the key bar, the help and the README's table. To add a key,
+ * add its row; a new kind of action also needs its function in tui.c's KEY_ACTIONS. */
 #include "keys.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/model/schedule.h"
 
+#include <curses.h> /* the codes curses reads (KEY_F, KEY_ENTER ...): macros, no calls */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -17,26 +22,25 @@ static double tidy(double v)
     return nearbyint(v * 1e9) / 1e9;
 }
 
-static int thickness_command(int dir, fb_status *st, char *cmd, size_t len, char *note,
-                             size_t notelen)
+static void thickness_knob(int dir, fb_status *st, char *cmd, size_t len, char *note,
+                           size_t notelen)
 {
     const fb_param *p = params_find("thickness");
     double t = tidy(st->cfg.thickness_m[0] + dir * THICKNESS_STEP_M);
     if (t < p->min_si - 1e-12 || t > p->max_si + 1e-12) {
         snprintf(note, notelen, "thickness stays at %g mm: the range is %g .. %g mm",
                  st->cfg.thickness_m[0] * 1e3, p->min_si * 1e3, p->max_si * 1e3);
-        return 1;
+        return;
     }
     char num[32];
     format_exact(tidy(t * 1e3), num, sizeof num);
     snprintf(cmd, len, "thickness %smm", num);
     for (int i = 0; i < 3; i++)
         st->cfg.thickness_m[i] = t;
-    return 1;
 }
 
 /* With control on, ] and [ move its target instead: 1 deg, or 0.5 mm of deflection. */
-static int target_command(int dir, fb_status *st, char *cmd, size_t len)
+static void target_command(int dir, fb_status *st, char *cmd, size_t len)
 {
     bool defl = st->now.control_measure == 3;
     double v = fmax(0.0, tidy(st->now.target + dir * (defl ? 0.5 : 1.0)));
@@ -44,13 +48,14 @@ static int target_command(int dir, fb_status *st, char *cmd, size_t len)
     format_exact(v, num, sizeof num);
     snprintf(cmd, len, "control target %s%s", num, defl ? "mm" : "deg");
     st->now.target = v;
-    return 1;
 }
 
-static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *note, size_t notelen)
+static void input_knob(int dir, fb_status *st, char *cmd, size_t len, char *note, size_t notelen)
 {
-    if (st->now.control_on)
-        return target_command(dir, st, cmd, len);
+    if (st->now.control_on) {
+        target_command(dir, st, cmd, len);
+        return;
+    }
     const char *what = st->power_mode ? "power" : "force";
     const char *unit = st->power_mode ? "W/cm" : "N";
     double now = st->power_mode ? st->now.power : st->now.force;
@@ -58,17 +63,18 @@ static int input_command(int dir, fb_status *st, char *cmd, size_t len, char *no
     if (v < 0.0 || v > FB_INPUT_MAX) {
         snprintf(note, notelen, "%s stays at %g %s: the range is 0 .. %d %s", what, now, unit,
                  FB_INPUT_MAX, unit);
-        return 1;
+        return;
     }
     char num[32];
     format_exact(v, num, sizeof num);
     snprintf(cmd, len, "%s %s%s", what, num, unit);
     *(st->power_mode ? &st->now.power : &st->now.force) = v;
-    return 1;
 }
 
-static int material_command(fb_status *st, char *cmd, size_t len)
+/* Every step is to the next material, whichever the key. */
+static void material_knob(int dir, fb_status *st, char *cmd, size_t len, char *note, size_t notelen)
 {
+    (void)dir, (void)note, (void)notelen;
     char names[sizeof st->materials];
     snprintf(names, sizeof names, "%s", st->materials);
     const char *first = NULL, *next = NULL;
@@ -83,60 +89,198 @@ static int material_command(fb_status *st, char *cmd, size_t len)
     const char *chosen = next ? next : first ? first : "abs";
     snprintf(cmd, len, "material %s", chosen);
     snprintf(st->cfg.material.name, sizeof st->cfg.material.name, "%s", chosen);
-    return 1;
 }
 
-int keys_knob_command(int key, fb_status *st, char *cmd, size_t cmdlen, char *note, size_t notelen)
+#define PART(field)                                                                                \
+    {                                                                                              \
+        offsetof(fb_status, field), sizeof((fb_status *)0)->field                                  \
+    }
+
+/* Every key of the workbench. The order is the bar's, the help's and the README's. */
+static const fb_key KEYS[] = {
+    {.codes = {'q', KEY_F(10)},
+     .over_pager = KEY_F(10),
+     .label = "q, F10",
+     .note = "quit (asks first when live changes are not saved)",
+     .bar_wide = "q quit",
+     .bar_narrow = "q quit",
+     .action = FB_ACT_QUIT},
+    {.codes = {' '},
+     .label = "space",
+     .note = "pause / resume",
+     .bar_wide = "spc pause",
+     .bar_narrow = "spc pause",
+     .bar_drop = 7,
+     .action = FB_ACT_PAUSE},
+    {.codes = {'m'},
+     .label = "m",
+     .note = "next material",
+     .bar_wide = "m material",
+     .bar_narrow = "m mat",
+     .bar_drop = 6,
+     .action = FB_ACT_KNOB,
+     .knob = material_knob,
+     .sets = {PART(cfg.material)}},
+    {.codes = {'+', '=', '-'},
+     .down = '-',
+     .label = "+ / -",
+     .note = "spring thickness of all joints +/- 0.05 mm",
+     .bar_wide = "+/- thickness",
+     .bar_narrow = "+- thk",
+     .bar_drop = 5,
+     .action = FB_ACT_KNOB,
+     .knob = thickness_knob,
+     .sets = {PART(cfg.thickness_m)}},
+    {.codes = {']', '['},
+     .down = '[',
+     .label = "] / [",
+     .note = "power +/- 0.1 W/cm (force 0.1 N; control on: target 1 deg, 0.5 mm)",
+     .bar_wide = "]/[ power",
+     .bar_narrow = "][ pwr",
+     .bar_drop = 4,
+     .action = FB_ACT_KNOB,
+     .knob = input_knob,
+     .sets = {PART(now.power), PART(now.force), PART(now.target)}},
+    {.codes = {'>', '<'},
+     .down = '<',
+     .label = "> / <",
+     .note = "speed x2 / /2 (0.25x .. 64x real time)",
+     .bar_wide = ">/< speed",
+     .bar_narrow = ">< spd",
+     .bar_drop = 3,
+     .action = FB_ACT_SPEED},
+    {.codes = {'\t'},
+     .label = "Tab",
+     .note = "next plot: angles, per joint, speeds, forces, temp, power, defl",
+     .bar_wide = "Tab plot",
+     .bar_narrow = "Tab plot",
+     .bar_drop = 2,
+     .action = FB_ACT_PLOT_MODE},
+    {.codes = {'z', 'Z'},
+     .down = 'Z',
+     .label = "z / Z",
+     .note = "zoom the plot's time axis in / out (see :window)",
+     .action = FB_ACT_ZOOM},
+    {.codes = {'p', 'P'},
+     .down = 'P',
+     .label = "p / P",
+     .note = "pin the trace (up to 4; :pin LABEL) / drop the newest pin",
+     .bar_wide = "p pin",
+     .bar_narrow = "p pin",
+     .bar_drop = 9,
+     .action = FB_ACT_PIN},
+    {.codes = {'r'},
+     .label = "r",
+     .note = "reset: rest state, t = 0, settings kept",
+     .bar_wide = "r reset",
+     .bar_narrow = "r rst",
+     .bar_drop = 8,
+     .action = FB_ACT_SEND,
+     .command = "reset"},
+    {.codes = {'R'},
+     .label = "R",
+     .note = "replay the loaded scene from t = 0 (built-in defaults first)",
+     .bar_wide = "R replay",
+     .bar_narrow = "R rpl",
+     .bar_drop = 1,
+     .action = FB_ACT_REPLAY},
+    {.codes = {':'},
+     .label = ":",
+     .note = "type a command (Tab completes, Up/Down history, Esc/Ctrl-C cancel)",
+     .bar_wide = ": command",
+     .bar_narrow = ": cmd",
+     .action = FB_ACT_COMMAND_LINE},
+    {.codes = {'?', 'h', KEY_F(1)},
+     .label = "?, h, F1",
+     .note = "this help, in the pager (:help lists the commands)",
+     .bar_wide = "? help",
+     .bar_narrow = "? help",
+     .action = FB_ACT_HELP},
+    {.codes = {'\r', '\n', KEY_ENTER},
+     .label = "Enter",
+     .note = "the last message whole (a long one is cut on the message line)",
+     .action = FB_ACT_LAST_MESSAGE},
+    {.codes = {12},
+     .label = "Ctrl-L",
+     .note = "repaint the whole screen",
+     .action = FB_ACT_REPAINT},
+    {.codes = {27},
+     .label = "Esc",
+     .note = "cancel the work in progress (a long run, sweep or solve)",
+     .action = FB_ACT_CANCEL},
+    {.label = "Ctrl-C", .note = "pause (or cancel the work in progress); again within 4 s quits"},
+    {.codes = {KEY_RESIZE}, .over_pager = KEY_RESIZE, .action = FB_ACT_RESIZE},
+};
+enum { KEY_COUNT = sizeof KEYS / sizeof KEYS[0] };
+
+/* The pager's own keys (pager.c reads them), after the table in the help. */
+static const char PAGER_HELP[] =
+    "long output opens here, in the pager:\n"
+    "  Space, PgDn / PgUp   page    Up / Down   line    g / G   top / end\n"
+    "  /TEXT Enter          find    n           next    q, Esc, Enter   close\n"
+    "  :                    close and type a command\n"
+    "commands: help lists them, help COMMAND explains one, help set the parameters";
+
+const fb_key *keys_table(int *count)
+{
+    *count = KEY_COUNT;
+    return KEYS;
+}
+
+const fb_key *keys_find(int code)
+{
+    for (int i = 0; i < KEY_COUNT; i++)
+        for (int j = 0; j < 4 && KEYS[i].codes[j]; j++)
+            if (KEYS[i].codes[j] == code)
+                return &KEYS[i];
+    return NULL;
+}
+
+int keys_direction(const fb_key *k, int code)
+{
+    return k->down && code == k->down ? -1 : 1;
+}
+
+bool keys_over_pager(const fb_key *k, int code)
+{
+    return k && k->over_pager && code == k->over_pager;
+}
+
+void keys_command(const fb_key *k, int dir, fb_status *st, char *cmd, size_t cmdlen, char *note,
+                  size_t notelen)
 {
     cmd[0] = note[0] = '\0';
-    switch (key) {
-    case 'm':
-        return material_command(st, cmd, cmdlen);
-    case '+':
-    case '=':
-        return thickness_command(1, st, cmd, cmdlen, note, notelen);
-    case '-':
-        return thickness_command(-1, st, cmd, cmdlen, note, notelen);
-    case ']':
-        return input_command(1, st, cmd, cmdlen, note, notelen);
-    case '[':
-        return input_command(-1, st, cmd, cmdlen, note, notelen);
-    case 'r':
-        snprintf(cmd, cmdlen, "reset");
-        return 1;
-    default:
-        return 0;
-    }
+    if (k->action == FB_ACT_SEND)
+        snprintf(cmd, cmdlen, "%s", k->command);
+    else if (k->action == FB_ACT_KNOB)
+        k->knob(dir, st, cmd, cmdlen, note, notelen);
 }
 
-double keys_next_speed(int key, double speed)
+void keys_keep_knobs(fb_status *fresh, const fb_status *ours)
 {
-    double next = key == '>' ? speed * 2.0 : speed / 2.0;
+    for (int i = 0; i < KEY_COUNT; i++)
+        for (int j = 0; j < 3 && KEYS[i].sets[j].size; j++)
+            memcpy((char *)fresh + KEYS[i].sets[j].at, (const char *)ours + KEYS[i].sets[j].at,
+                   KEYS[i].sets[j].size);
+}
+
+double keys_next_speed(int dir, double speed)
+{
+    double next = dir > 0 ? speed * 2.0 : speed / 2.0;
     return fmin(64.0, fmax(0.25, next));
 }
-
-/* Each key's label, long and short, and the order labels are dropped in when even the short
- * ones do not fit (0: never): `q quit`, `: cmd` and `? help` always stay. */
-static const struct {
-    const char *wide, *narrow;
-    int drop;
-} BAR[] = {
-    {"q quit", "q quit", 0},        {"spc pause", "spc pause", 7}, {"m material", "m mat", 6},
-    {"+/- thickness", "+- thk", 5}, {"]/[ power", "][ pwr", 4},    {">/< speed", ">< spd", 3},
-    {"Tab plot", "Tab plot", 2},    {"p pin", "p pin", 9},         {"r reset", "r rst", 8},
-    {"R replay", "R rpl", 1},       {": command", ": cmd", 0},     {"? help", "? help", 0},
-};
-enum { BAR_COUNT = sizeof BAR / sizeof BAR[0] };
 
 static int bar_text(bool wide, int dropped, char *out, size_t len)
 {
     size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < BAR_COUNT; i++)
-        if (BAR[i].drop == 0 || BAR[i].drop > dropped)
+    for (int i = 0; i < KEY_COUNT; i++) {
+        const fb_key *k = &KEYS[i];
+        if (k->bar_wide && (k->bar_drop == 0 || k->bar_drop > dropped))
             used +=
                 (size_t)snprintf(out + used, len - used, "%s%s", used ? (wide ? "  " : " ") : "",
-                                 wide ? BAR[i].wide : BAR[i].narrow);
+                                 wide ? k->bar_wide : k->bar_narrow);
+    }
     return (int)used;
 }
 
@@ -145,8 +289,45 @@ const char *keys_bar(int width)
     static char bar[256];
     if (bar_text(true, 0, bar, sizeof bar) <= width)
         return bar;
-    for (int dropped = 0; dropped < BAR_COUNT; dropped++)
+    for (int dropped = 0; dropped < KEY_COUNT; dropped++)
         if (bar_text(false, dropped, bar, sizeof bar) <= width)
             break;
     return bar;
+}
+
+int keys_help_text(char *out, size_t len)
+{
+    size_t used = (size_t)snprintf(out, len, "keys (the workbench)");
+    for (int i = 0; i < KEY_COUNT; i++)
+        if (KEYS[i].label)
+            used += (size_t)snprintf(out + (used < len ? used : len), used < len ? len - used : 0,
+                                     "\n  %-10s %s", KEYS[i].label, KEYS[i].note);
+    used += (size_t)snprintf(out + (used < len ? used : len), used < len ? len - used : 0, "\n%s",
+                             PAGER_HELP);
+    return (int)used;
+}
+
+/* "q, F10" -> "`q`, F10": a key that is one character is code, a named one is not. */
+static void print_markdown_label(FILE *out, const char *label)
+{
+    while (*label) {
+        size_t word = strcspn(label, " ,/");
+        fprintf(out, word == 1 ? "`%.*s`" : "%.*s", (int)word, label);
+        label += word;
+        size_t gap = strspn(label, " ,/");
+        fprintf(out, "%.*s", (int)gap, label);
+        label += gap;
+    }
+}
+
+void keys_print_markdown(FILE *out)
+{
+    fprintf(out, "| key | does |\n|---|---|\n");
+    for (int i = 0; i < KEY_COUNT; i++) {
+        if (!KEYS[i].label)
+            continue;
+        fprintf(out, "| ");
+        print_markdown_label(out, KEYS[i].label);
+        fprintf(out, " | %s |\n", KEYS[i].note);
+    }
 }

@@ -17,6 +17,7 @@
 #include "loop.h"
 
 #include "background.h"
+#include "keys.h"
 
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
@@ -608,6 +609,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     if (loop->background)
         session_set_job_runner(loop->session, run_in_background, loop);
     session_set_ghost_sink(loop->session, take_ghost, loop);
+    session_set_key_help(loop->session, keys_help_text);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);

@@ -6,7 +6,6 @@
 #include "autosave.h"
 #include "cmdline.h"
 #include "figure.h"
-#include "fingerbench/lang/help.h"
 #include "fingerbench/lang/lexer.h"
 #include "history.h"
 #include "keys.h"
@@ -360,14 +359,8 @@ static void take_samples(screen *sc)
     fb_status st;
     loop_status(sc->loop, &st);
     if (st.version != sc->status.version) {
-        if (st.commands_done < sc->commands_sent) {
-            /* Older than the knob presses still queued: keep what they asked for. */
-            memcpy(st.cfg.thickness_m, sc->status.cfg.thickness_m, sizeof st.cfg.thickness_m);
-            st.cfg.material = sc->status.cfg.material;
-            st.now.power = sc->status.now.power;
-            st.now.force = sc->status.now.force;
-            st.now.target = sc->status.now.target;
-        }
+        if (st.commands_done < sc->commands_sent)
+            keys_keep_knobs(&st, &sc->status); /* older than the knob presses still queued */
         sc->status = st;
         cmdline_set_materials(st.materials);
         sc->dirty = true;
@@ -502,20 +495,10 @@ static void request_quit(screen *sc)
 
 static void show_help(screen *sc)
 {
+    char text[4096];
+    keys_help_text(text, sizeof text);
     pager_clear(&sc->pager);
-    for (const char *const *line = help_key_lines(); *line; line++)
-        show_in_pager(sc, *line);
-}
-
-static void knob(screen *sc, int key)
-{
-    char cmd[128], note[160];
-    if (!keys_knob_command(key, &sc->status, cmd, sizeof cmd, note, sizeof note))
-        return;
-    if (cmd[0])
-        submit(sc, cmd);
-    if (note[0])
-        say(sc, true, note);
+    show_in_pager(sc, text);
 }
 
 /* Keys while the pager is up: it takes them all (none is a knob), except a resize and F10. */
@@ -526,86 +509,134 @@ static void pager_key_pressed(screen *sc, int key)
     sc->dirty = true;
 }
 
-/* p pins, P drops the newest pin, z and Z zoom the plot's time axis in and out. */
-static void view_key(screen *sc, int key)
+/* ---- what the keys of keys.c do: one function for each kind of action ---- */
+
+/* A knob, or a key that sends a fixed command: the loop runs it, as if typed. */
+static void key_send(screen *sc, const fb_key *k, int dir)
 {
+    char cmd[128], note[160];
+    keys_command(k, dir, &sc->status, cmd, sizeof cmd, note, sizeof note);
+    if (cmd[0])
+        submit(sc, cmd);
+    if (note[0])
+        say(sc, true, note);
+}
+
+static void key_quit(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    request_quit(sc);
+}
+
+static void key_pause(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    loop_set_paused(sc->loop, !sc->status.paused);
+}
+
+static void key_speed(screen *sc, const fb_key *k, int dir)
+{
+    (void)k;
+    double speed = keys_next_speed(dir, sc->speed);
+    if (speed == sc->speed)
+        say(sc, true, "speed stays at its end: 0.25x .. 64x real time");
+    sc->speed = speed;
+    loop_set_speed(sc->loop, speed);
+}
+
+static void key_plot_mode(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    plot_view_next_mode(&sc->plot.view);
+}
+
+static void key_zoom(screen *sc, const fb_key *k, int dir)
+{
+    (void)k;
     char msg[256], what[96];
+    plot_view_zoom(&sc->plot.view, dir > 0, &sc->history);
+    plot_view_describe(&sc->plot.view, what, sizeof what);
+    snprintf(msg, sizeof msg, "window: %s (z/Z zoom, :window all|follow|DURATION)", what);
+    say(sc, false, msg);
+}
+
+static void key_pin(screen *sc, const fb_key *k, int dir)
+{
+    (void)k;
+    char msg[256];
     bool error = false;
     fb_view_targets targets = view_targets(sc);
-    if (key == 'p') {
+    if (dir > 0)
         view_pin_now(&targets, msg, sizeof msg, &error);
-    } else if (key == 'P') {
+    else
         view_unpin_newest(&targets, msg, sizeof msg);
-    } else {
-        plot_view_zoom(&sc->plot.view, key == 'z', &sc->history);
-        plot_view_describe(&sc->plot.view, what, sizeof what);
-        snprintf(msg, sizeof msg, "window: %s (z/Z zoom, :window all|follow|DURATION)", what);
-    }
     say(sc, error, msg);
 }
 
-static void handle_key(screen *sc, int key)
+static void key_replay(screen *sc, const fb_key *k, int dir)
 {
-    if (pager_is_open(&sc->pager) && key != KEY_RESIZE && key != KEY_F(10)) {
-        pager_key_pressed(sc, key);
+    (void)k, (void)dir;
+    play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, false);
+}
+
+static void key_command_line(screen *sc, const fb_key *k, int dir)
+{
+    (void)sc, (void)k, (void)dir;
+    cmdline_begin();
+}
+
+static void key_help(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    show_help(sc);
+}
+
+static void key_last_message(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    show_last_message(sc);
+}
+
+static void key_repaint(screen *sc, const fb_key *k, int dir)
+{
+    (void)sc, (void)k, (void)dir;
+    clearok(curscr, TRUE);
+}
+
+static void key_cancel(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    if (loop_cancel(sc->loop))
+        say(sc, false, "cancelling the work in progress...");
+}
+
+static void key_resize(screen *sc, const fb_key *k, int dir)
+{
+    (void)k, (void)dir;
+    layout(sc);
+}
+
+static void (*const KEY_ACTIONS[FB_ACT_COUNT])(screen *, const fb_key *, int) = {
+    [FB_ACT_SEND] = key_send,       [FB_ACT_KNOB] = key_send,
+    [FB_ACT_QUIT] = key_quit,       [FB_ACT_PAUSE] = key_pause,
+    [FB_ACT_SPEED] = key_speed,     [FB_ACT_PLOT_MODE] = key_plot_mode,
+    [FB_ACT_ZOOM] = key_zoom,       [FB_ACT_PIN] = key_pin,
+    [FB_ACT_REPLAY] = key_replay,   [FB_ACT_COMMAND_LINE] = key_command_line,
+    [FB_ACT_HELP] = key_help,       [FB_ACT_LAST_MESSAGE] = key_last_message,
+    [FB_ACT_REPAINT] = key_repaint, [FB_ACT_CANCEL] = key_cancel,
+    [FB_ACT_RESIZE] = key_resize,
+};
+
+/* A key outside the command line: the pager's while it is open, else its row in keys.c. */
+static void handle_key(screen *sc, int code)
+{
+    const fb_key *k = keys_find(code);
+    if (pager_is_open(&sc->pager) && !keys_over_pager(k, code)) {
+        pager_key_pressed(sc, code);
         return;
     }
-    switch (key) {
-    case 'q':
-    case KEY_F(10):
-        request_quit(sc);
-        break;
-    case ' ':
-        loop_set_paused(sc->loop, !sc->status.paused);
-        break;
-    case '>':
-    case '<': {
-        double speed = keys_next_speed(key, sc->speed);
-        if (speed == sc->speed)
-            say(sc, true, "speed stays at its end: 0.25x .. 64x real time");
-        sc->speed = speed;
-        loop_set_speed(sc->loop, speed);
-        break;
-    }
-    case '\t':
-        plot_view_next_mode(&sc->plot.view);
-        break;
-    case 'R':
-        play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, false);
-        break;
-    case 'p':
-    case 'P':
-    case 'z':
-    case 'Z':
-        view_key(sc, key);
-        break;
-    case '?':
-    case 'h':
-    case KEY_F(1):
-        show_help(sc);
-        break;
-    case ':':
-        cmdline_begin();
-        break;
-    case '\r':
-    case '\n':
-    case KEY_ENTER:
-        show_last_message(sc);
-        break;
-    case 12: /* Ctrl-L */
-        clearok(curscr, TRUE);
-        break;
-    case KEY_RESIZE:
-        layout(sc);
-        break;
-    case 27:
-        if (loop_cancel(sc->loop))
-            say(sc, false, "cancelling the work in progress...");
-        break;
-    default:
-        knob(sc, key);
-        break;
-    }
+    if (k && KEY_ACTIONS[k->action])
+        KEY_ACTIONS[k->action](sc, k, keys_direction(k, code));
     sc->dirty = true;
 }
 

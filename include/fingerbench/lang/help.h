@@ -1,10 +1,7 @@
-/* help.h - the help texts that are not rows of the command or parameter table: the workbench
- * keys, the units, what the summary's figures mean. Shared by `help` and the workbench's `?`. */
+/* help.h - the help texts that are not rows of the command or parameter table: each command's
+ * arguments and example. (The workbench's keys are its own table, src/tui/keys.c.) */
 #ifndef FINGERBENCH_HELP_H
 #define FINGERBENCH_HELP_H
-
-/* NULL-terminated lists of lines. */
-const char *const *help_key_lines(void);
 
 /* The teaching part of `help COMMAND`: each argument with its unit and range, an example. */
 typedef struct fb_command_help {

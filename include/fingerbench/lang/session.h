@@ -77,6 +77,11 @@ void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user);
 struct fb_chart;
 void session_show_chart(fb_session *s, const struct fb_chart *chart);
 
+/* Writes a text into out as snprintf does (lines joined by '\n'); returns the length needed. */
+typedef int (*fb_text_fn)(char *out, size_t len);
+/* The workbench's keys, for `help keys` (the keys are the front end's, not the language's). */
+void session_set_key_help(fb_session *s, fb_text_fn write);
+
 /* Runs one command line. On an error returns -1 with the message prefixed by the source and
  * column; nothing of the failed command is applied. */
 int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err);
