@@ -57,6 +57,13 @@ T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'
 ended_by "and it quits" 0 quit_keys
 
+start 100 24 TERM=xterm-256color -- --csv "$work/trace.csv" --csv-max 1e5 -c "'run 10s'"
+check "--csv-max holds in the workbench too: a run of a bigger CSV is refused" \
+    'wait_for "about 0.17 MB, past its budget of 0.1 MB" && wait_for "q quit"'
+T send-keys -t fb ':' 'run 20s' Enter
+check "a typed one as well" 'wait_for "about 0\.3[0-9]* MB, past its budget of 0.1 MB"'
+ended_by "and it quits" 0 quit_keys
+
 start 100 24 TERM=xterm-256color
 wait_for "q quit"
 T send-keys -t fb ':' 'csv -' Enter

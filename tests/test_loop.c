@@ -23,7 +23,7 @@ static fb_loop *start(const char *scene)
     fb_error err = {{0}, 0};
     if (script_add_text(&script, scene, "test", ".", &err))
         fail_msg("%s", err.msg);
-    fb_loop *loop = loop_start(&script, NULL, NULL, NULL, &err);
+    fb_loop *loop = loop_start(&script, NULL, NULL, NULL, 0.0, &err);
     if (!loop)
         fail_msg("%s", err.msg);
     return loop;

@@ -565,7 +565,7 @@ static void *loop_main(void *arg)
 }
 
 fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
-                    const char *csv_path, fb_error *err)
+                    const char *csv_path, double csv_max, fb_error *err)
 {
     fb_loop *loop = calloc(1, sizeof *loop);
     if (!loop) {
@@ -605,6 +605,8 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     session_set_output(loop->session, on_output, loop);
     session_set_cancel(loop->session, &loop->cancel);
     session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
+    session_set_csv_budget(loop->session, csv_max);
+    session_set_line_budget(loop->session, script->max_lines);
     loop->background = background_create(wake_from_job, loop);
     if (loop->background)
         session_set_job_runner(loop->session, run_in_background, loop);

@@ -41,10 +41,11 @@ typedef struct fb_message {
 
 /* Starts the thread on a new session and the given script (taken over). With an
  * `autosave_path`, the scene is written there after every live change; with a `csv_path`,
- * the trace is written there from t = 0. `allow_write` (NULL-terminated, or NULL) lists the
- * --allow-write folders. */
+ * the trace is written there from t = 0, within `csv_max` bytes (--csv-max; 0: the default).
+ * `allow_write` (NULL-terminated, or NULL) lists the --allow-write folders; the script's line
+ * budget holds for the scenes the session itself plays too (a sweep's cases). */
 fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
-                    const char *csv_path, fb_error *err);
+                    const char *csv_path, double csv_max, fb_error *err);
 
 /* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
 void loop_stop(fb_loop *loop);

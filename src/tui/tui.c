@@ -918,7 +918,7 @@ int tui_run(const fb_options *opts)
     install_signals();
     int rc = 0;
     sc->loop = loop_start(&script, sc->autosave.path[0] ? sc->autosave.path : NULL,
-                          opts->allow_write, opts->csv_path, &err);
+                          opts->allow_write, opts->csv_path, opts->csv_max, &err);
     if (!sc->loop) {
         fprintf(stderr, "fingerbench: %s\n", err.msg);
         rc = 2;
