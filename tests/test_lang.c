@@ -10,6 +10,7 @@
 #include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/trace_file.h"
@@ -704,6 +705,25 @@ static void knob_ranges_are_checked_in_one_place(void **state)
     session_destroy(s);
 }
 
+/* Each plot mode's series is a column of the table: its value, and the mode's unit, are the
+ * column's; the column table's ids index it. */
+static void plot_series_come_from_the_column_table(void **state)
+{
+    (void)state;
+    for (int id = 0; id < FB_COLUMN_COUNT; id++)
+        assert_int_equal(column_find(column_of((fb_column_id)id)->name), id);
+    fb_sample x = sample_of_distinct_values();
+    for (int mode = 0; mode < PLOT_MODE_COUNT; mode++) {
+        const fb_plot_mode_info *m = plot_mode_info((fb_plot_mode)mode);
+        assert_in_range(m->series, 1, PLOT_MAX_SERIES);
+        for (int k = 0; k < m->series; k++) {
+            const fb_column *c = column_of(m->columns[k]);
+            assert_string_equal(c->unit, m->unit);
+            assert_near(plot_series_value((fb_plot_mode)mode, k, &x), column_value(c, &x), 0.0);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -721,6 +741,7 @@ int main(void)
         cmocka_unit_test(help_usage_comes_from_the_grammar),
         cmocka_unit_test(did_you_mean_comes_from_the_grammar),
         cmocka_unit_test(csv_columns_come_from_the_table),
+        cmocka_unit_test(plot_series_come_from_the_column_table),
         cmocka_unit_test(knob_ranges_are_checked_in_one_place),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -17,43 +17,48 @@
 
 /* The first 17 are the trace's fixed columns; more may only follow them. */
 /* clang-format off */
-static const fb_column COLUMNS[] = {
-    D("t", "t_s", "s", FB_DIM_TIME, t),
-    D("power", "power_Wcm", "W/cm", FB_DIM_POWER, power),
-    D("temp", "temp_K", "K", FB_DIM_TEMP, temp),
-    D("force", "force_N", "N", FB_DIM_FORCE, force),
-    D("tendon", "tendon_N", "N", FB_DIM_FORCE, tendon),
-    D("tau1", "tau1_Nm", "N m", FB_DIM_TORQUE, tau[0]),
-    D("tau2", "tau2_Nm", "N m", FB_DIM_TORQUE, tau[1]),
-    D("tau3", "tau3_Nm", "N m", FB_DIM_TORQUE, tau[2]),
-    D("q1", "q1_deg", "deg", FB_DIM_ANGLE, q_deg[0]),
-    D("q2", "q2_deg", "deg", FB_DIM_ANGLE, q_deg[1]),
-    D("q3", "q3_deg", "deg", FB_DIM_ANGLE, q_deg[2]),
-    D("w1", "w1_degs", "deg/s", FB_DIM_ANGVEL, w_degs[0]),
-    D("w2", "w2_degs", "deg/s", FB_DIM_ANGVEL, w_degs[1]),
-    D("w3", "w3_degs", "deg/s", FB_DIM_ANGVEL, w_degs[2]),
-    D("x", "tip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[3][0]),
-    D("y", "tip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[3][1]),
-    D("defl", "defl_mm", "mm", FB_DIM_LENGTH, defl_mm),
-    D("pip_x", "pip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[1][0]),
-    D("pip_y", "pip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[1][1]),
-    D("dip_x", "dip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[2][0]),
-    D("dip_y", "dip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[2][1]),
-    I("stop1", on_stop[0]),
-    I("stop2", on_stop[1]),
-    I("stop3", on_stop[2]),
+static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
+    [FB_COL_T] = D("t", "t_s", "s", FB_DIM_TIME, t),
+    [FB_COL_POWER] = D("power", "power_Wcm", "W/cm", FB_DIM_POWER, power),
+    [FB_COL_TEMP] = D("temp", "temp_K", "K", FB_DIM_TEMP, temp),
+    [FB_COL_FORCE] = D("force", "force_N", "N", FB_DIM_FORCE, force),
+    [FB_COL_TENDON] = D("tendon", "tendon_N", "N", FB_DIM_FORCE, tendon),
+    [FB_COL_TAU1] = D("tau1", "tau1_Nm", "N m", FB_DIM_TORQUE, tau[0]),
+    [FB_COL_TAU2] = D("tau2", "tau2_Nm", "N m", FB_DIM_TORQUE, tau[1]),
+    [FB_COL_TAU3] = D("tau3", "tau3_Nm", "N m", FB_DIM_TORQUE, tau[2]),
+    [FB_COL_Q1] = D("q1", "q1_deg", "deg", FB_DIM_ANGLE, q_deg[0]),
+    [FB_COL_Q2] = D("q2", "q2_deg", "deg", FB_DIM_ANGLE, q_deg[1]),
+    [FB_COL_Q3] = D("q3", "q3_deg", "deg", FB_DIM_ANGLE, q_deg[2]),
+    [FB_COL_W1] = D("w1", "w1_degs", "deg/s", FB_DIM_ANGVEL, w_degs[0]),
+    [FB_COL_W2] = D("w2", "w2_degs", "deg/s", FB_DIM_ANGVEL, w_degs[1]),
+    [FB_COL_W3] = D("w3", "w3_degs", "deg/s", FB_DIM_ANGVEL, w_degs[2]),
+    [FB_COL_TIP_X] = D("x", "tip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[3][0]),
+    [FB_COL_TIP_Y] = D("y", "tip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[3][1]),
+    [FB_COL_DEFL] = D("defl", "defl_mm", "mm", FB_DIM_LENGTH, defl_mm),
+    [FB_COL_PIP_X] = D("pip_x", "pip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[1][0]),
+    [FB_COL_PIP_Y] = D("pip_y", "pip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[1][1]),
+    [FB_COL_DIP_X] = D("dip_x", "dip_x_mm", "mm", FB_DIM_LENGTH, joint_mm[2][0]),
+    [FB_COL_DIP_Y] = D("dip_y", "dip_y_mm", "mm", FB_DIM_LENGTH, joint_mm[2][1]),
+    [FB_COL_STOP1] = I("stop1", on_stop[0]),
+    [FB_COL_STOP2] = I("stop2", on_stop[1]),
+    [FB_COL_STOP3] = I("stop3", on_stop[2]),
 };
 /* clang-format on */
 
 #undef D
 #undef I
 
-enum { COLUMN_COUNT = sizeof COLUMNS / sizeof COLUMNS[0] };
+enum { COLUMN_COUNT = FB_COLUMN_COUNT };
 
 const fb_column *columns_table(int *count)
 {
     *count = COLUMN_COUNT;
     return COLUMNS;
+}
+
+const fb_column *column_of(fb_column_id id)
+{
+    return &COLUMNS[id];
 }
 
 int column_find(const char *name)

@@ -7,13 +7,13 @@
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
 static const fb_plot_mode_info MODES[PLOT_MODE_COUNT] = {
-    [PLOT_ANGLES] = {"angles", "joint angles, deg", "joint angles", "deg", 3, {"q1", "q2", "q3"}, false},
-    [PLOT_ANGLES_STACKED] = {"stacked", "joint angles, deg, per joint", "joint angles", "deg", 3, {"q1", "q2", "q3"}, true},
-    [PLOT_VELOCITIES] = {"velocities", "joint speeds, deg/s", "joint speeds", "deg/s", 3, {"w1", "w2", "w3"}, false},
-    [PLOT_FORCES] = {"forces", "muscle and tendon force, N", "muscle and tendon force", "N", 2, {"F", "Ft"}, false},
-    [PLOT_TEMPERATURE] = {"temperature", "muscle temperature rise, K", "muscle temperature rise", "K", 1, {"T"}, false},
-    [PLOT_POWER] = {"power", "input power, W/cm", "input power", "W/cm", 1, {"P"}, false},
-    [PLOT_DEFLECTION] = {"deflection", "fingertip deflection, mm", "fingertip deflection", "mm", 1, {"defl"}, false},
+    [PLOT_ANGLES] = {"angles", "joint angles, deg", "joint angles", "deg", 3, {"q1", "q2", "q3"}, false, {FB_COL_Q1, FB_COL_Q2, FB_COL_Q3}},
+    [PLOT_ANGLES_STACKED] = {"stacked", "joint angles, deg, per joint", "joint angles", "deg", 3, {"q1", "q2", "q3"}, true, {FB_COL_Q1, FB_COL_Q2, FB_COL_Q3}},
+    [PLOT_VELOCITIES] = {"velocities", "joint speeds, deg/s", "joint speeds", "deg/s", 3, {"w1", "w2", "w3"}, false, {FB_COL_W1, FB_COL_W2, FB_COL_W3}},
+    [PLOT_FORCES] = {"forces", "muscle and tendon force, N", "muscle and tendon force", "N", 2, {"F", "Ft"}, false, {FB_COL_FORCE, FB_COL_TENDON}},
+    [PLOT_TEMPERATURE] = {"temperature", "muscle temperature rise, K", "muscle temperature rise", "K", 1, {"T"}, false, {FB_COL_TEMP}},
+    [PLOT_POWER] = {"power", "input power, W/cm", "input power", "W/cm", 1, {"P"}, false, {FB_COL_POWER}},
+    [PLOT_DEFLECTION] = {"deflection", "fingertip deflection, mm", "fingertip deflection", "mm", 1, {"defl"}, false, {FB_COL_DEFL}},
 };
 /* clang-format on */
 
@@ -42,24 +42,10 @@ double plot_series_value(fb_plot_mode mode, int series, const fb_sample *s)
 {
     if (series == PLOT_SERIES_TARGET)
         return s->target;
-    switch (mode) {
-    case PLOT_ANGLES:
-    case PLOT_ANGLES_STACKED:
-        return s->q_deg[series];
-    case PLOT_VELOCITIES:
-        return s->w_degs[series];
-    case PLOT_FORCES:
-        return series == 0 ? s->force : s->tendon;
-    case PLOT_TEMPERATURE:
-        return s->temp;
-    case PLOT_POWER:
-        return s->power;
-    case PLOT_DEFLECTION:
-        return s->defl_mm;
-    case PLOT_MODE_COUNT:
-        break;
-    }
-    return NAN;
+    const fb_plot_mode_info *m = plot_mode_info(mode);
+    if (series < 0 || series >= m->series)
+        return NAN;
+    return column_value(column_of(m->columns[series]), s);
 }
 
 void plot_mode_chart(fb_plot_mode mode, fb_chart *out)

@@ -8,6 +8,35 @@
 
 #include <stddef.h>
 
+/* The columns in the order of the CSV trace (README, The model: Outputs): the table's index. */
+typedef enum fb_column_id {
+    FB_COL_T,
+    FB_COL_POWER,
+    FB_COL_TEMP,
+    FB_COL_FORCE,
+    FB_COL_TENDON,
+    FB_COL_TAU1,
+    FB_COL_TAU2,
+    FB_COL_TAU3,
+    FB_COL_Q1,
+    FB_COL_Q2,
+    FB_COL_Q3,
+    FB_COL_W1,
+    FB_COL_W2,
+    FB_COL_W3,
+    FB_COL_TIP_X,
+    FB_COL_TIP_Y,
+    FB_COL_DEFL,
+    FB_COL_PIP_X,
+    FB_COL_PIP_Y,
+    FB_COL_DIP_X,
+    FB_COL_DIP_Y,
+    FB_COL_STOP1,
+    FB_COL_STOP2,
+    FB_COL_STOP3,
+    FB_COLUMN_COUNT
+} fb_column_id;
+
 typedef enum fb_column_type { FB_COLUMN_DOUBLE, FB_COLUMN_INT } fb_column_type;
 
 typedef struct fb_column {
@@ -19,8 +48,9 @@ typedef struct fb_column {
     size_t offset; /* of the double (or int) in fb_sample */
 } fb_column;
 
-/* In the order of the CSV trace (README, The model: Outputs). */
+/* Indexed by fb_column_id. */
 const fb_column *columns_table(int *count);
+const fb_column *column_of(fb_column_id id);
 
 /* The column of that name, or of that CSV header; -1 if none. */
 int column_find(const char *name);

@@ -4,6 +4,7 @@
 #define FINGERBENCH_PLOT_MODES_H
 
 #include "fingerbench/lang/chart.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/model/sample.h"
 
 #include <stdbool.h>
@@ -29,8 +30,9 @@ typedef struct fb_plot_mode_info {
     const char *quantity; /* "joint angles" */
     const char *unit;     /* "deg" */
     int series;
-    const char *names[PLOT_MAX_SERIES];
+    const char *names[PLOT_MAX_SERIES]; /* legend labels */
     bool stacked;
+    fb_column_id columns[PLOT_MAX_SERIES]; /* each series' column of the column table */
 } fb_plot_mode_info;
 
 const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode);
