@@ -4,13 +4,7 @@
 # and the legend; the gnuplot script must draw its PNG when gnuplot is installed.
 # Prints TAP. Usage: export_test.sh FINGERBENCH
 set -u
-here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-. "$here/tap.sh"
-dump() { cat out err 2>/dev/null | tail -20; }
+. "$(dirname "$0")/scratch.sh"
 points() { xmllint --xpath "string(//*[local-name()='polyline'][@id='$2']/@points)" "$1" | wc -w; }
 
 "$bin" --headless --quiet -c 'power 3.4W/cm; at 20s power off; run 45s; export plot p.svg;

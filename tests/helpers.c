@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 void assert_near_at(double actual, double expected, double tol, const char *what, const char *file,
                     int line)
@@ -22,4 +23,32 @@ fb_sim *run_constant(const fb_config *cfg, fb_input_mode mode, double level, dou
     if (sim_set_input(sim, mode, &input, &err) || sim_advance_to(sim, t_end, &err))
         fail_msg("run: %s", err.msg);
     return sim;
+}
+
+static void capture(void *user, fb_output_kind kind, const char *line)
+{
+    output *o = user;
+    (void)kind;
+    size_t used = strlen(o->text);
+    snprintf(o->text + used, sizeof o->text - used, "%s\n", line);
+    o->lines++;
+}
+
+fb_session *new_session(output *out)
+{
+    fb_error err = {{0}, 0};
+    fb_session *s = session_create(&err);
+    if (!s)
+        fail_msg("%s", err.msg);
+    memset(out, 0, sizeof *out);
+    session_set_output(s, capture, out);
+    return s;
+}
+
+void run(fb_session *s, const char *line)
+{
+    const fb_source typed = {"command line", 0, NULL, false, NULL};
+    fb_error err = {{0}, 0};
+    if (session_execute(s, line, &typed, &err))
+        fail_msg("'%s': %s", line, err.msg);
 }

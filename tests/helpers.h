@@ -1,5 +1,6 @@
-/* helpers.h - what the test programs share: cmocka, and a sim run to a time with one input.
- * Kept small on purpose; each test file says what it checks. */
+/* helpers.h - what the test programs share: cmocka, a sim run to a time with one input, and a
+ * session whose printed lines are kept. Kept small on purpose; each test file says what it checks.
+ */
 #ifndef FINGERBENCH_TEST_HELPERS_H
 #define FINGERBENCH_TEST_HELPERS_H
 
@@ -10,6 +11,7 @@
 
 #include <cmocka.h>
 
+#include "fingerbench/lang/session.h"
 #include "fingerbench/model/sim.h"
 
 /* Asserts |actual - expected| <= tol, printing both on failure. */
@@ -21,5 +23,17 @@ void assert_near_at(double actual, double expected, double tol, const char *what
 
 /* A sim on cfg with a constant input, run to t_end; fails the test on any error. */
 fb_sim *run_constant(const fb_config *cfg, fb_input_mode mode, double level, double t_end);
+
+/* What a session printed, a line after a line, and how many lines. */
+typedef struct output {
+    char text[16384];
+    int lines;
+} output;
+
+/* A new session printing into *out (cleared); fails the test if it cannot be made. */
+fb_session *new_session(output *out);
+
+/* Runs a line as typed at the command line; fails the test with its message if it fails. */
+void run(fb_session *s, const char *line);
 
 #endif

@@ -3,23 +3,8 @@
 # that says where and what (exit 2), or be read correctly (exit 0), never a crash or a hang.
 # Prints TAP. Usage: hostile_test.sh FINGERBENCH
 set -u
-here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
-trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
-cd "$work" || exit 1
-. "$here/tap.sh"
+. "$(dirname "$0")/scratch.sh"
 dump() { head -c 600 err; }
-
-# run NAME EXPECTED_STATUS PATTERN ARGS...: the status, and PATTERN in the output.
-run() {
-    local name=$1 want=$2 pattern=$3
-    shift 3
-    timeout 30 "$bin" --headless --quiet "$@" >out 2>err </dev/null
-    got=$?
-    check "$name" '[ "$got" = "$want" ] && { [ -z "$pattern" ] || grep -q -E -- "$pattern" out err; }'
-}
-line() { printf '%s\n' "$@" > s.scene; }
 
 : > empty.scene
 run "an empty scene is fine" 0 "" empty.scene

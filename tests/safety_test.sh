@@ -3,24 +3,10 @@
 # headless output stays well-formed. Each case was a reproducer of a hole. Prints TAP.
 # Usage: safety_test.sh FINGERBENCH
 set -u
-here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
+. "$(dirname "$0")/scratch.sh"
 outside=$(mktemp -d) # neither the scenes' folder nor the current one
 trap 'chmod -R u+w "$work"; rm -rf "$work" "$outside"' EXIT
-cd "$work" || exit 1
-. "$here/tap.sh"
 dump() { head -c 600 err; }
-
-# run NAME EXPECTED_STATUS PATTERN ARGS...: the status, and PATTERN in the output.
-run() {
-    local name=$1 want=$2 pattern=$3
-    shift 3
-    timeout 30 "$bin" --headless --quiet "$@" >out 2>err </dev/null
-    got=$?
-    check "$name" '[ "$got" = "$want" ] && { [ -z "$pattern" ] || grep -q -E -- "$pattern" out err; }'
-}
-line() { printf '%s\n' "$@" > s.scene; }
 now_ms() { date +%s%3N; }
 # Every row of a CSV has the header's 24 fields.
 well_formed() { awk -F, 'NF != 24 { bad = 1 } END { exit bad || NR < 1 }' "$1"; }

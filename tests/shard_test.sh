@@ -4,13 +4,7 @@
 # --quiet; a scene's sweep csv is confined like its other writes. Prints TAP.
 # Usage: shard_test.sh FINGERBENCH
 set -u
-here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-. "$here/tap.sh"
-dump() { cat out err 2>/dev/null | tail -20; }
+. "$(dirname "$0")/scratch.sh"
 
 cat > sweep.scene <<'SCENE'
 power 3.4W/cm

@@ -107,6 +107,16 @@ static int run_fit(const char *setup, const char *fit, estimate *est, int max, f
     return rc ? -1 : n;
 }
 
+/* run_fit that must succeed: how many estimates it gave. */
+static int fit_ok(const char *setup, const char *fit, estimate *est, int max)
+{
+    fb_error err;
+    int n = run_fit(setup, fit, est, max, &err);
+    if (n < 0)
+        fail_msg("%s", err.msg);
+    return n;
+}
+
 static const char *const SCENE = "power 3.4W/cm\nset damping 1.5e-3\nset alpha 0.27\nrun 10s";
 
 static void noise_free_trace_is_fitted_exactly(void **state)
@@ -116,11 +126,7 @@ static void noise_free_trace_is_fitted_exactly(void **state)
     make_trace(SCENE, path);
     snprintf(line, sizeof line, "fit damping,alpha to %s", path);
     estimate est[4];
-    fb_error err;
-    int n = run_fit("power 3.4W/cm", line, est, 4, &err);
-    if (n < 0)
-        fail_msg("%s", err.msg);
-    assert_int_equal(n, 2);
+    assert_int_equal(fit_ok("power 3.4W/cm", line, est, 4), 2);
     assert_string_equal(est[0].name, "damping");
     assert_near(est[0].value, 1.5e-3, 1e-6 * 1.5e-3);
     assert_near(est[1].value, 0.27, 1e-6 * 0.27);
@@ -137,11 +143,7 @@ static void noisy_trace_is_fitted_within_two_standard_errors(void **state)
     add_noise(clean, noisy, cols, sigma, 3, 42);
     snprintf(line, sizeof line, "fit damping,alpha to %s columns q1,q2,q3 from 0.5s", noisy);
     estimate est[4];
-    fb_error err;
-    int n = run_fit("power 3.4W/cm", line, est, 4, &err);
-    if (n < 0)
-        fail_msg("%s", err.msg);
-    assert_int_equal(n, 2);
+    assert_int_equal(fit_ok("power 3.4W/cm", line, est, 4), 2);
     const double truth[] = {1.5e-3, 0.27};
     for (int k = 0; k < 2; k++) {
         print_message("%s = %.8g +- %.3g (true %g)\n", est[k].name, est[k].value, est[k].se,
@@ -164,21 +166,15 @@ static void muscle_is_identified(void **state)
     char *clean = temp_path("muscle.csv"), *noisy = temp_path("muscle-noisy.csv"), line[512];
     make_trace(MUSCLE_SCENE, clean);
     estimate est[8];
-    fb_error err;
     snprintf(line, sizeof line, "fit muscle to %s", clean);
-    int n = run_fit(MUSCLE_START, line, est, 8, &err);
-    if (n < 0)
-        fail_msg("%s", err.msg);
-    assert_int_equal(n, 7);
+    assert_int_equal(fit_ok(MUSCLE_START, line, est, 8), 7);
     for (int k = 0; k < 7; k++)
         assert_near(est[k].value, MUSCLE_TRUTH[k], 1e-6 * fabs(MUSCLE_TRUTH[k]));
     const char *cols[] = {"temp", "force"};
     const double sigma[] = {0.5, 0.005};
     add_noise(clean, noisy, cols, sigma, 2, 7);
     snprintf(line, sizeof line, "fit muscle to %s", noisy);
-    n = run_fit(MUSCLE_START, line, est, 8, &err);
-    if (n < 0)
-        fail_msg("%s", err.msg);
+    fit_ok(MUSCLE_START, line, est, 8);
     for (int k = 0; k < 7; k++) {
         print_message("%s = %.8g +- %.3g (true %g)\n", est[k].name, est[k].value, est[k].se,
                       MUSCLE_TRUTH[k]);

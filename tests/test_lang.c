@@ -24,31 +24,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-typedef struct output {
-    char text[16384];
-    int lines;
-} output;
-
-static void capture(void *user, fb_output_kind kind, const char *line)
-{
-    output *o = user;
-    (void)kind;
-    size_t used = strlen(o->text);
-    snprintf(o->text + used, sizeof o->text - used, "%s\n", line);
-    o->lines++;
-}
-
-static fb_session *new_session(output *out)
-{
-    fb_error err = {{0}, 0};
-    fb_session *s = session_create(&err);
-    if (!s)
-        fail_msg("%s", err.msg);
-    memset(out, 0, sizeof *out);
-    session_set_output(s, capture, out);
-    return s;
-}
-
 static const fb_source CMD = {"command line", 0, NULL, false, NULL};
 static const fb_source SCENE = {"x.scene", 12, NULL, false, NULL};
 
@@ -60,13 +35,6 @@ static void refused(fb_session *s, const char *line, const char *want)
         fail_msg("'%s' was accepted", line);
     if (!strstr(err.msg, want))
         fail_msg("'%s' said \"%s\", not \"%s\"", line, err.msg, want);
-}
-
-static void run(fb_session *s, const char *line)
-{
-    fb_error err = {{0}, 0};
-    if (session_execute(s, line, &CMD, &err))
-        fail_msg("'%s': %s", line, err.msg);
 }
 
 static void bad_lines_say_where_and_what(void **state)

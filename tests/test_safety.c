@@ -22,7 +22,7 @@ static double wall_now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static fb_session *new_session(void)
+static fb_session *plain_session(void)
 {
     fb_error err = {{0}, 0};
     fb_session *s = session_create(&err);
@@ -72,7 +72,7 @@ static double time_to_cancel(fb_session *s, const char *line, fb_error *err)
 static void a_raised_flag_stops_a_tiny_step_run(void **state)
 {
     (void)state;
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     must(s, "set hfixed 1e-9");
     fb_error err = {{0}, 0};
     double late = time_to_cancel(s, "run 100s", &err);
@@ -85,7 +85,7 @@ static void a_raised_flag_stops_a_tiny_step_run(void **state)
 static void a_raised_flag_stops_a_sweep_of_long_runs(void **state)
 {
     (void)state;
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     must(s, "set threads 2");
     fb_error err = {{0}, 0};
     double late = time_to_cancel(s, "sweep thickness 0.3mm 0.6mm step 0.01mm run 2000s", &err);
@@ -122,12 +122,12 @@ static void saved_scenes_replay_byte_for_byte(void **state)
         {"at 1s expect q1 < 90deg", "at 2s keep k q1", "at 3s echo tab\there"},
     };
     for (size_t f = 0; f < sizeof FORMS / sizeof FORMS[0]; f++) {
-        fb_session *a = new_session();
+        fb_session *a = plain_session();
         session_set_no_writes(a, true);
         for (int i = 0; i < 3 && FORMS[f][i]; i++)
             must(a, FORMS[f][i]);
         char *first = render(a);
-        fb_session *b = new_session();
+        fb_session *b = plain_session();
         session_set_no_writes(b, true);
         fb_error err = {{0}, 0};
         if (session_run_text(b, first, "saved.scene", &err))
@@ -147,7 +147,7 @@ static void saved_scenes_replay_byte_for_byte(void **state)
 static void an_at_line_is_checked_in_full_when_given(void **state)
 {
     (void)state;
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     static const char *const BAD[] = {"at 5s set k1 banana", "at 5s material unobtainium",
                                       "at 5s thickness 9mm", "at 5s power ramp 0 3 over",
                                       "at 5s expect q1 <",   "at 5s run 1s"};
@@ -165,7 +165,7 @@ static void an_at_line_is_checked_in_full_when_given(void **state)
 /* Seconds to give n `at` lines in reverse order (each lands at the head of the agenda). */
 static double at_lines_in_reverse(int n)
 {
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     double start = wall_now();
     for (int i = n; i > 0; i--) {
         char line[64];
@@ -196,7 +196,7 @@ static void a_session_without_writes_writes_nothing(void **state)
     assert_non_null(mkdtemp(dir));
     assert_non_null(getcwd(old, sizeof old));
     assert_int_equal(chdir(dir), 0);
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     session_set_no_writes(s, true);
     session_set_time_budget(s, 1.0);
     static const char *const LINES[] = {"csv a.csv",     "at 0.05s csv! d.csv", "run 0.1s",
@@ -229,7 +229,7 @@ static void dev_null_is_a_sink_and_other_devices_are_refused(void **state)
     assert_non_null(mkdtemp(dir));
     assert_non_null(getcwd(old, sizeof old));
     assert_int_equal(chdir(dir), 0);
-    fb_session *s = new_session();
+    fb_session *s = plain_session();
     static const char *const LINES[] = {"csv /dev/null", "run 0.2s",
                                         "csv /dev/null", /* no `csv!` needed: nothing kept */
                                         "run 0.1s",      "save /dev/null",

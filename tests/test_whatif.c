@@ -14,37 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
-typedef struct output {
-    char text[16384];
-} output;
-
-static void capture(void *user, fb_output_kind kind, const char *line)
-{
-    output *o = user;
-    (void)kind;
-    size_t used = strlen(o->text);
-    snprintf(o->text + used, sizeof o->text - used, "%s\n", line);
-}
-
-static fb_session *new_session(output *out)
-{
-    fb_error err = {{0}, 0};
-    fb_session *s = session_create(&err);
-    if (!s)
-        fail_msg("%s", err.msg);
-    memset(out, 0, sizeof *out);
-    session_set_output(s, capture, out);
-    return s;
-}
-
 static const fb_source CMD = {"command line", 0, NULL, false, NULL};
-
-static void run(fb_session *s, const char *line)
-{
-    fb_error err = {{0}, 0};
-    if (session_execute(s, line, &CMD, &err))
-        fail_msg("'%s': %s", line, err.msg);
-}
 
 /* Peak q1 (deg) of the case, run directly: a session of its own, no rerun involved. */
 static double direct_peak_q1(double thickness_m)
@@ -272,21 +242,29 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* A session writing its trace to a new file made from the mkstemp template `path`, under a 2 N
+ * force. */
+static fb_session *session_tracing_to(char *path, output *out)
+{
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    fb_session *s = new_session(out);
+    char line[256];
+    snprintf(line, sizeof line, "csv! %s", path);
+    run(s, line);
+    run(s, "force 2N");
+    return s;
+}
+
 /* A run checked against its own trace passes to the last digit; a changed run fails, naming the
  * worst column and time; columns other than angles check in their own unit. */
 static void expect_trace_compares_whole_curves(void **state)
 {
     (void)state;
-    char path[] = "/tmp/fb-trace-XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    close(fd);
+    char path[] = "/tmp/fb-trace-XXXXXX", line[256];
     output out;
-    fb_session *s = new_session(&out);
-    char line[256];
-    snprintf(line, sizeof line, "csv! %s", path);
-    run(s, line);
-    run(s, "force 2N");
+    fb_session *s = session_tracing_to(path, &out);
     run(s, "at 3s force off");
     run(s, "run 6s");
     fb_error err = {{0}, 0};
@@ -333,16 +311,9 @@ static void keep_ghost(void *user, const char *label, fb_trace *trace)
 static void ghost_reads_a_written_trace_back(void **state)
 {
     (void)state;
-    char path[] = "/tmp/fb-ghost-XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    close(fd);
+    char path[] = "/tmp/fb-ghost-XXXXXX", line[256];
     output out;
-    fb_session *s = new_session(&out);
-    char line[256];
-    snprintf(line, sizeof line, "csv! %s", path);
-    run(s, line);
-    run(s, "force 2N");
+    fb_session *s = session_tracing_to(path, &out);
     run(s, "run 2s");
     fb_sample now;
     sim_sample_now(session_sim(s), &now);

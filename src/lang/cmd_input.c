@@ -18,22 +18,11 @@ typedef struct input_kind {
 static const input_kind POWER = {FB_INPUT_POWER, {FB_DIM_POWER, FB_INPUT_MAX, NULL, NULL, NULL}};
 static const input_kind FORCE = {FB_INPUT_FORCE, {FB_DIM_FORCE, FB_INPUT_MAX, NULL, NULL, NULL}};
 
-static int keyword(fb_call *c, int i, const char *word, fb_error *err)
-{
-    if (call_need(c, i, word, err))
-        return -1;
-    if (strcmp(c->words->word[i], word) == 0)
-        return 0;
-    c->bad_word = i;
-    return fb_fail(err, "%s: expected '%s' here, got '%s'", c->words->word[0], word,
-                   c->words->word[i]);
-}
-
 /* A parameter at words[*i], after its keyword if it has one, in its unit and range. */
 static int read_param(fb_call *c, int *i, const fb_schedule_param *p, const fb_level_rule *k,
                       double *v, fb_error *err)
 {
-    if (p->keyword && keyword(c, (*i)++, p->keyword, err))
+    if (p->keyword && call_keyword(c, (*i)++, p->keyword, err))
         return -1;
     fb_dim dim = input_param_dim(p, k->dim);
     if (p->role == FB_ROLE_LEVEL)

@@ -37,16 +37,6 @@ typedef struct solve_state {
     double answer;
 } solve_state;
 
-static int keyword(fb_call *c, int i, const char *word, fb_error *err)
-{
-    if (call_need(c, i, word, err))
-        return -1;
-    if (strcmp(c->words->word[i], word) == 0)
-        return 0;
-    c->bad_word = i;
-    return fb_fail(err, "solve: expected '%s' here, got '%s'", word, c->words->word[i]);
-}
-
 static int parse_options(fb_call *c, int i, solve_plan *plan, fb_error *err)
 {
     while (i < c->words->count) {
@@ -80,13 +70,14 @@ static int parse_plan(fb_call *c, solve_plan *plan, fb_error *err)
     if (knob_find(c->words->word[1], &plan->knob, err))
         return -1;
     int i = 3;
-    if (keyword(c, 2, "for", err) || measure_parse(c, &i, &plan->what, err) ||
-        keyword(c, i++, "=", err) || call_value(c, &i, plan->what.dim, &plan->target, err))
+    if (call_keyword(c, 2, "for", err) || measure_parse(c, &i, &plan->what, err) ||
+        call_keyword(c, i++, "=", err) || call_value(c, &i, plan->what.dim, &plan->target, err))
         return -1;
     plan->tol = 1e-4 * unit_display_scale(plan->what.dim);
     const fb_knob *k = &plan->knob;
     int range_at = i + 1;
-    if (keyword(c, i++, "in", err) || call_knob_value(c, &i, k, "the low end", &plan->lo, err) ||
+    if (call_keyword(c, i++, "in", err) ||
+        call_knob_value(c, &i, k, "the low end", &plan->lo, err) ||
         call_knob_value(c, &i, k, "the high end", &plan->hi, err))
         return -1;
     if (!(plan->lo < plan->hi)) {

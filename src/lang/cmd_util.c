@@ -22,6 +22,17 @@ int call_end(fb_call *c, int i, fb_error *err)
     return fb_fail(err, "%s: unexpected '%s' at the end", c->words->word[0], shown);
 }
 
+int call_keyword(fb_call *c, int i, const char *word, fb_error *err)
+{
+    if (call_need(c, i, word, err))
+        return -1;
+    if (strcmp(c->words->word[i], word) == 0)
+        return 0;
+    c->bad_word = i;
+    return fb_fail(err, "%s: expected '%s' here, got '%s'", c->words->word[0], word,
+                   c->words->word[i]);
+}
+
 int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err)
 {
     const fb_words *w = c->words;

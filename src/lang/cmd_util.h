@@ -21,6 +21,8 @@ typedef struct fb_call {
 /* Word helpers for exec functions; on an error they set call->bad_word. */
 int call_need(fb_call *c, int i, const char *what, fb_error *err);
 int call_end(fb_call *c, int i, fb_error *err);
+/* words[i] must be the keyword `word` (`for`, `=`, `over` ...). */
+int call_keyword(fb_call *c, int i, const char *word, fb_error *err);
 /* Reads a value at words[*i] (with its unit attached, or as the next word) and moves *i on. */
 int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
 /* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
