@@ -692,6 +692,37 @@ static void plot_series_come_from_the_column_table(void **state)
     }
 }
 
+/* The input limit is FB_INPUT_MAX everywhere: power, force, their forms, a swept or solved knob,
+ * the control's pmax. */
+static void the_input_limit_is_one_number(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    char line[96], over[32];
+    snprintf(over, sizeof over, "%g", FB_INPUT_MAX * 1.001);
+    const char *const ACCEPTED[] = {"power %d", "force %dN", "power ramp 0 %d over 1s",
+                                    "control q1 pid pmax %d target 1deg"};
+    for (int i = 0; i < 4; i++) {
+        snprintf(line, sizeof line, ACCEPTED[i], FB_INPUT_MAX);
+        run(s, line);
+        run(s, "control off");
+    }
+    const char *const REFUSED[] = {"power %s", "force %sN", "power pwm %s period 1s duty 0.5",
+                                   "control q1 pid pmax %s target 1deg"};
+    for (int i = 0; i < 4; i++) {
+        snprintf(line, sizeof line, REFUSED[i], over);
+        refused(s, line, "out of range");
+    }
+    fb_knob k;
+    fb_error err = {{0}, 0};
+    assert_int_equal(knob_find("power", &k, &err), 0);
+    assert_near(k.max_si, FB_INPUT_MAX, 0.0);
+    assert_int_equal(knob_find("force", &k, &err), 0);
+    assert_near(k.max_si, FB_INPUT_MAX, 0.0);
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -710,6 +741,7 @@ int main(void)
         cmocka_unit_test(did_you_mean_comes_from_the_grammar),
         cmocka_unit_test(csv_columns_come_from_the_table),
         cmocka_unit_test(plot_series_come_from_the_column_table),
+        cmocka_unit_test(the_input_limit_is_one_number),
         cmocka_unit_test(knob_ranges_are_checked_in_one_place),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
