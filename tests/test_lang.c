@@ -505,6 +505,11 @@ static void completion_comes_from_the_command_table(void **state)
            (const char *const[]){"abs", "nylon", NULL});
     offers("summary ", (const char *const[]){"clear", NULL});
     offers_none_of("thickness 0.4mm ", sources);
+    /* a bare number is followed by the units of its dimension */
+    offers("thickness 0.4 ", (const char *const[]){"mm", "um", "m", NULL});
+    offers("set damping 2e-3 ", (const char *const[]){"Nms/rad", NULL});
+    offers("power pwm 4 W/cm period 2 ", (const char *const[]){"s", "ms", NULL});
+    offers_none_of("thickness 0.4mm ", (const char *const[]){"mm", NULL});
     offers_none_of("power 3 ", forms);
     assert_true(candidates_after("include ")->paths);
     assert_true(candidates_after("power file ")->paths);

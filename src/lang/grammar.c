@@ -33,6 +33,7 @@ typedef struct slot_type {
     const char *name;
     slot_kind kind;
     bool several;     /* names joined by commas: taken as they come */
+    fb_dim dim;       /* SLOT_NUMBER: the units offered after a bare number */
     const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
     size_t stride;
 } slot_type;
@@ -40,31 +41,31 @@ typedef struct slot_type {
 #define WORDS(list) (list), sizeof(list)[0]
 
 static const slot_type TYPES[] = {
-    {"number", SLOT_NUMBER, false, NULL, 0},
-    {"length", SLOT_NUMBER, false, NULL, 0},
-    {"angle", SLOT_NUMBER, false, NULL, 0},
-    {"angvel", SLOT_NUMBER, false, NULL, 0},
-    {"time", SLOT_NUMBER, false, NULL, 0},
-    {"freq", SLOT_NUMBER, false, NULL, 0},
-    {"power", SLOT_NUMBER, false, NULL, 0},
-    {"force", SLOT_NUMBER, false, NULL, 0},
-    {"ratio", SLOT_NUMBER, false, NULL, 0},
-    {"stiffness", SLOT_NUMBER, false, NULL, 0},
-    {"joint", SLOT_JOINT, false, NULL, 0},
-    {"param", SLOT_PARAM, false, NULL, 0},
-    {"params", SLOT_PARAM, true, NULL, 0},
-    {"value", SLOT_VALUE, false, NULL, 0},
-    {"material", SLOT_MATERIAL, false, NULL, 0},
-    {"materials", SLOT_MATERIAL, true, NULL, 0},
-    {"path", SLOT_PATH, false, NULL, 0},
-    {"word", SLOT_WORD, false, NULL, 0},
-    {"what", SLOT_WHAT, false, NULL, 0},
-    {"cmdname", SLOT_COMMAND_NAME, false, NULL, 0},
-    {"command", SLOT_COMMAND, false, NULL, 0},
-    {"text", SLOT_TEXT, false, NULL, 0},
-    {"source", SLOT_LIST, false, WORDS(config_stiffness_choices)},
-    {"preset", SLOT_LIST, false, WORDS(config_preset_names)},
-    {"variant", SLOT_LIST, false, WORDS(config_variant_names)},
+    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0},
+    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0},
+    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0},
+    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0},
+    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0},
+    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0},
+    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0},
+    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0},
+    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0},
+    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0},
+    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0},
+    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0},
+    {"params", SLOT_PARAM, true, FB_DIM_NONE, NULL, 0},
+    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0},
+    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0},
+    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0},
+    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0},
+    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0},
+    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0},
+    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0},
+    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0},
+    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0},
+    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices)},
+    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names)},
+    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names)},
 };
 enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
 
@@ -114,8 +115,8 @@ static int add_node(tree *t, node_kind kind, const int *kids, int count)
     n->kind = kind;
     n->first = t->kids;
     n->count = count;
-    memcpy(&t->kid[t->kids], kids, (size_t)count * sizeof *kids);
-    t->kids += count;
+    for (int i = 0; i < count; i++)
+        t->kid[t->kids++] = kids[i];
     return t->nodes++;
 }
 
@@ -289,16 +290,32 @@ static void offer(fb_candidates *out, const char *word)
     offer_text(out, word, (int)strlen(word));
 }
 
-static void offer_materials(walker *k)
+/* The words of a list written "a, b, c". */
+static void offer_listed(fb_candidates *out, const char *m)
 {
-    const char *m = k->materials ? k->materials : "";
     while (*m) {
         size_t len = strcspn(m, ", ");
         if (len)
-            offer_text(k->out, m, (int)len);
+            offer_text(out, m, (int)len);
         m += len;
         m += strspn(m, ", ");
     }
+}
+
+static void offer_materials(walker *k)
+{
+    offer_listed(k->out, k->materials ? k->materials : "");
+}
+
+/* After a bare number as the last word typed: the units of its dimension. */
+static void offer_units(walker *k, const char *word, int i, fb_dim dim)
+{
+    char *end = NULL, units[512];
+    strtod(word, &end);
+    if (i + 1 != k->n || dim == FB_DIM_NONE || end == word || *end)
+        return;
+    unit_list(dim, units, sizeof units);
+    offer_listed(k->out, units);
 }
 
 static void offer_params(fb_candidates *out)
@@ -414,12 +431,18 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
 {
     const char *word = k->w->word[i];
     bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
+    const fb_param *p = NULL;
     switch (nd->type->kind) {
     case SLOT_NUMBER:
         if (!looks_numeric(word))
             return;
-        /* fall through */
+        offer_units(k, word, i, nd->type->dim);
+        if (unit_next)
+            walk(k, t, rest, count, i + 2);
+        break;
     case SLOT_VALUE:
+        if (i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
+            offer_units(k, word, i, p->dim);
         if (unit_next)
             walk(k, t, rest, count, i + 2);
         break;
