@@ -504,6 +504,9 @@ static void completion_comes_from_the_command_table(void **state)
     offers("sweep thickness 0.4mm 0.8mm step 0.2mm material ",
            (const char *const[]){"abs", "nylon", NULL});
     offers("summary ", (const char *const[]){"clear", NULL});
+    offers("export plot a.svg ", (const char *const[]){"angles", "deflection", NULL});
+    offers("expect trace ref.csv within 0.1deg columns ",
+           (const char *const[]){"q1", "defl", NULL});
     offers_none_of("thickness 0.4mm ", sources);
     /* a bare number is followed by the units of its dimension */
     offers("thickness 0.4 ", (const char *const[]){"mm", "um", "m", NULL});

@@ -4,8 +4,10 @@
 #include "fingerbench/lang/grammar.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
 
@@ -18,6 +20,7 @@ typedef enum slot_kind {
     SLOT_NUMBER,       /* a unit may follow as its own word */
     SLOT_JOINT,        /* 1, 2 or 3 */
     SLOT_LIST,         /* one word of a list kept by its owner */
+    SLOT_LISTED,       /* one word of a list its owner writes out (columns: several) */
     SLOT_PARAM,        /* a parameter's name (params: several, joined by commas) */
     SLOT_VALUE,        /* a value of the parameter named by the word before */
     SLOT_MATERIAL,     /* a material's name (materials: several, joined by commas) */
@@ -36,36 +39,39 @@ typedef struct slot_type {
     fb_dim dim;       /* SLOT_NUMBER: the units offered after a bare number */
     const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
     size_t stride;
+    void (*names)(char *out, size_t len); /* SLOT_LISTED: writes "a, b, c" */
 } slot_type;
 
 #define WORDS(list) (list), sizeof(list)[0]
 
 static const slot_type TYPES[] = {
-    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0},
-    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0},
-    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0},
-    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0},
-    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0},
-    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0},
-    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0},
-    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0},
-    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0},
-    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0},
-    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0},
-    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0},
-    {"params", SLOT_PARAM, true, FB_DIM_NONE, NULL, 0},
-    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0},
-    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0},
-    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0},
-    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0},
-    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0},
-    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0},
-    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0},
-    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0},
-    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0},
-    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices)},
-    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names)},
-    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names)},
+    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL},
+    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL},
+    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL},
+    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL},
+    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL},
+    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL},
+    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},
+    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL},
+    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
+    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"params", SLOT_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
+    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL},
+    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL},
+    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL},
+    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL},
+    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list},
+    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list},
 };
 enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
 
@@ -302,6 +308,13 @@ static void offer_listed(fb_candidates *out, const char *m)
     }
 }
 
+static void offer_named(fb_candidates *out, const slot_type *type)
+{
+    char names[1024];
+    type->names(names, sizeof names);
+    offer_listed(out, names);
+}
+
 static void offer_materials(walker *k)
 {
     offer_listed(k->out, k->materials ? k->materials : "");
@@ -355,6 +368,9 @@ static void offer_slot(walker *k, const node *nd, int i)
     case SLOT_LIST:
         for (int j = 0; list_word(nd->type, j); j++)
             offer(k->out, list_word(nd->type, j));
+        break;
+    case SLOT_LISTED:
+        offer_named(k->out, nd->type);
         break;
     case SLOT_PARAM:
         offer_params(k->out);

@@ -13,7 +13,7 @@
  * follow as its own word), joint, param (a name), params (names joined by commas), value (of the
  * parameter named just before), material, materials, path, word, what (one word or two: peak
  * q1), cmdname, command (a whole command follows), text (the rest of the line), and the lists
- * source, preset, variant. */
+ * source, preset, variant (model/config.h), plotmode (plot_modes.h), columns (columns.h). */
 #ifndef FINGERBENCH_GRAMMAR_H
 #define FINGERBENCH_GRAMMAR_H
 
