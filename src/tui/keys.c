@@ -4,8 +4,7 @@
 #include "keys.h"
 
 #include "fingerbench/base/strutil.h"
-#include "fingerbench/lang/params.h"
-#include "fingerbench/model/schedule.h"
+#include "fingerbench/lang/rerun.h"
 
 #include <curses.h> /* the codes curses reads (KEY_F, KEY_ENTER ...): macros, no calls */
 #include <math.h>
@@ -25,11 +24,11 @@ static double tidy(double v)
 static void thickness_knob(int dir, fb_status *st, char *cmd, size_t len, char *note,
                            size_t notelen)
 {
-    const fb_param *p = params_find("thickness");
+    fb_knob k = {0};
     double t = tidy(st->cfg.thickness_m[0] + dir * THICKNESS_STEP_M);
-    if (t < p->min_si - 1e-12 || t > p->max_si + 1e-12) {
+    if (knob_find("thickness", &k, NULL) || !knob_in_range(&k, t)) {
         snprintf(note, notelen, "thickness stays at %g mm: the range is %g .. %g mm",
-                 st->cfg.thickness_m[0] * 1e3, p->min_si * 1e3, p->max_si * 1e3);
+                 st->cfg.thickness_m[0] * 1e3, k.min_si * 1e3, k.max_si * 1e3);
         return;
     }
     char num[32];
@@ -60,9 +59,10 @@ static void input_knob(int dir, fb_status *st, char *cmd, size_t len, char *note
     const char *unit = st->power_mode ? "W/cm" : "N";
     double now = st->power_mode ? st->now.power : st->now.force;
     double v = tidy(now + dir * INPUT_STEP);
-    if (v < 0.0 || v > FB_INPUT_MAX) {
-        snprintf(note, notelen, "%s stays at %g %s: the range is 0 .. %d %s", what, now, unit,
-                 FB_INPUT_MAX, unit);
+    fb_knob k = {0};
+    if (knob_find(what, &k, NULL) || !knob_in_range(&k, v)) {
+        snprintf(note, notelen, "%s stays at %g %s: the range is %g .. %g %s", what, now, unit,
+                 k.min_si, k.max_si, unit);
         return;
     }
     char num[32];
