@@ -657,6 +657,41 @@ static void csv_columns_come_from_the_table(void **state)
     session_destroy(s);
 }
 
+/* What the session knows of a command comes from its entry's flags: `set` is kept once per
+ * parameter, `initial` as the start state, `help set` lists the parameters. */
+static void entry_flags_drive_the_record_and_help(void **state)
+{
+    (void)state;
+    assert_true(commands_find("set")->flags & FB_CMD_KEYED_BY_ARG);
+    assert_true(commands_find("set")->flags & FB_CMD_HELP_PARAMS);
+    assert_true(commands_find("initial")->flags & FB_CMD_INITIAL_STATE);
+    assert_true(commands_find("include")->flags & FB_CMD_PLAYS_SCENE);
+    assert_null(commands_of_line("  # a comment"));
+    assert_ptr_equal(commands_of_line("  include \"a b.scene\""), commands_find("include"));
+    char dir[] = "/tmp/fb-flags-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char path[600];
+    snprintf(path, sizeof path, "%s/s.scene", dir);
+    output out;
+    fb_session *s = new_session(&out);
+    fb_error err = {{0}, 0};
+    run(s, "set damping 2e-3"); /* replaced by the next line of its key, "set damping" */
+    run(s, "set damping 3e-3");
+    run(s, "set g 9"); /* another key: kept beside it */
+    run(s, "initial q1 10deg");
+    assert_int_equal(session_save(s, path, false, &err), 0);
+    const char *text = slurp(path);
+    assert_non_null(strstr(text, "set damping 3e-3\n"));
+    assert_null(strstr(text, "2e-3"));
+    assert_non_null(strstr(text, "set g 9\n"));
+    assert_non_null(strstr(text, "initial q1 10deg\n"));
+    run(s, "help set");
+    assert_non_null(strstr(out.text, "stepper "));
+    session_destroy(s);
+    unlink(path);
+    rmdir(dir);
+}
+
 /* A knob's range is checked by knob_in_range: sweep and solve refuse alike at its ends. */
 static void knob_ranges_are_checked_in_one_place(void **state)
 {
@@ -751,6 +786,7 @@ int main(void)
         cmocka_unit_test(plot_series_come_from_the_column_table),
         cmocka_unit_test(the_input_limit_is_one_number),
         cmocka_unit_test(knob_ranges_are_checked_in_one_place),
+        cmocka_unit_test(entry_flags_drive_the_record_and_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
