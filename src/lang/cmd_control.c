@@ -40,16 +40,6 @@ static double target_max(fb_control_measure m)
     return m == FB_CONTROL_DEFL ? 0.2 : M_PI;
 }
 
-static int expect_word(fb_call *c, int i, const char *word, fb_error *err)
-{
-    if (call_need(c, i, word, err))
-        return -1;
-    c->bad_word = i;
-    return strcmp(c->words->word[i], word) == 0
-               ? 0
-               : fb_fail(err, "control: expected '%s' here, got '%s'", word, c->words->word[i]);
-}
-
 static int is_option_word(const char *w)
 {
     return is_option(w) >= 0;
@@ -245,7 +235,7 @@ int cmd_control(fb_session *s, fb_call *c, fb_error *err)
     if (m == 4)
         return fb_fail(err, "control: '%s' is not q1, q2, q3, defl, a target or off", what);
     law.measure = (fb_control_measure)m;
-    if (expect_word(c, 2, "pid", err))
+    if (call_keyword(c, 2, "pid", err))
         return -1;
     fb_schedule target = schedule_constant(0.0);
     if (parse_law(s, c, &law, &target, err))
