@@ -230,10 +230,9 @@ static void dev_null_is_a_sink_and_other_devices_are_refused(void **state)
     assert_non_null(getcwd(old, sizeof old));
     assert_int_equal(chdir(dir), 0);
     fb_session *s = plain_session();
-    static const char *const LINES[] = {"csv /dev/null", "run 0.2s",
-                                        "csv /dev/null", /* no `csv!` needed: nothing kept */
-                                        "run 0.1s",      "save /dev/null",
-                                        "export plot /dev/null", "export gnuplot /dev/null"};
+    static const char *const LINES[] = {
+        "csv /dev/null", "run 0.2s",       "csv /dev/null", /* no `csv!` needed: nothing kept */
+        "run 0.1s",      "save /dev/null", "export plot /dev/null", "export gnuplot /dev/null"};
     for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++)
         must(s, LINES[i]);
     refused(s, "csv /dev/zero", "not a regular file");

@@ -3,6 +3,7 @@
 #include "helpers.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 static fb_config paper_run(const char *material, double thickness_mm)
@@ -252,6 +253,78 @@ static void dense_output_makes_slicing_invisible(void **state)
     sim_destroy(b);
 }
 
+static void ignore_sample(const fb_sample *s, void *user)
+{
+    (void)s;
+    (void)user;
+}
+
+/* Scenes that move the fingertip out, back, and out past its first peak (a stronger input),
+ * one with a change of spring and a cleared summary on the way: run with a sink (every column
+ * of every sample) and without (the summary's columns, the deflection only where it may
+ * peak). */
+static void lean_or_full(fb_sim *sim, bool sink, int scene)
+{
+    fb_error err;
+    if (sink)
+        sim_set_sink(sim, ignore_sample, NULL);
+    bool force = scene == 1;
+    fb_input_mode mode = force ? FB_INPUT_FORCE : FB_INPUT_POWER;
+    fb_schedule on = schedule_constant(force ? 1.0 : 2.5), off = schedule_constant(0.0),
+                more = schedule_constant(force ? 2.0 : 3.4);
+    assert_int_equal(sim_set_input(sim, mode, &on, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 12.0, &err), 0);
+    assert_int_equal(sim_set_input(sim, mode, &off, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 20.0, &err), 0);
+    if (scene == 2) {
+        fb_config cfg = *sim_config(sim);
+        cfg.thickness_m[1] = 0.3e-3; /* the fingertip's reach changes under the bound */
+        assert_int_equal(sim_configure(sim, &cfg, &err), 0);
+    }
+    assert_int_equal(sim_set_input(sim, mode, &more, &err), 0);
+    assert_int_equal(sim_advance_to(sim, 32.0, &err), 0);
+    assert_int_equal(sim_set_input(sim, mode, &off, &err), 0);
+    if (scene == 2) {
+        assert_int_equal(sim_advance_to(sim, 33.0, &err), 0);
+        sim_clear_summary(sim);
+    }
+    assert_int_equal(sim_advance_to(sim, 40.0, &err), 0);
+    sim_flush(sim);
+}
+
+/* Without a sink a sample skips the fingertip where it cannot be a new peak: the summary is
+ * the very same as when every sample is whole. */
+static void lean_samples_give_the_same_summary(void **state)
+{
+    (void)state;
+    for (int scene = 0; scene < 3; scene++) {
+        fb_config cfg = paper_run(scene == 1 ? "nylon" : "abs", 0.4);
+        if (scene == 1)
+            cfg.variant = FB_VARIANT_PAPER;
+        fb_error err;
+        fb_sim *lean = sim_create(&cfg, &err), *full = sim_create(&cfg, &err);
+        lean_or_full(lean, false, scene);
+        lean_or_full(full, true, scene);
+        const fb_summary *a = sim_summary(lean), *b = sim_summary(full);
+        print_message("scene %d: peak deflection %.6f mm at %.2f s, %ld samples\n", scene,
+                      b->defl_peak, b->defl_peak_t, b->count);
+        assert_true(b->defl_peak > 1.0);
+        assert_int_equal(a->count, b->count);
+        assert_memory_equal(a->q_peak, b->q_peak, sizeof a->q_peak);
+        assert_memory_equal(a->q_min, b->q_min, sizeof a->q_min);
+        assert_memory_equal(a->w_peak, b->w_peak, sizeof a->w_peak);
+        assert_memory_equal(a->w_min, b->w_min, sizeof a->w_min);
+        assert_memory_equal(&a->defl_peak, &b->defl_peak, sizeof a->defl_peak);
+        assert_memory_equal(&a->defl_peak_t, &b->defl_peak_t, sizeof a->defl_peak_t);
+        assert_memory_equal(&a->final, &b->final, sizeof a->final);
+        for (int i = 0; i < 3; i++)
+            assert_memory_equal(&(double){summary_t90(a, i)}, &(double){summary_t90(b, i)},
+                                sizeof(double));
+        sim_destroy(lean);
+        sim_destroy(full);
+    }
+}
+
 static double every_tenth_second(double after, void *user)
 {
     ++*(int *)user;
@@ -362,6 +435,7 @@ int main(void)
         cmocka_unit_test(live_change_keeps_state),
         cmocka_unit_test(slices_match_one_advance),
         cmocka_unit_test(dense_output_makes_slicing_invisible),
+        cmocka_unit_test(lean_samples_give_the_same_summary),
         cmocka_unit_test(extra_stop_times_are_landed_on),
         cmocka_unit_test(blow_up_is_reported_and_last_state_kept),
         cmocka_unit_test(stiff_preset_on_explicit_stepper_is_refused_with_advice),

@@ -59,11 +59,15 @@ typedef struct trig {
     double cp[3], sp[3];             /* of the absolute angles phi0 + q1, + q2, + q3 */
 } trig;
 
-static trig trig_of(const fb_finger *f, const double q[3])
+static inline __attribute__((always_inline)) trig trig_of(const fb_finger *f, const double q[3])
 {
     trig t;
-    fast_sincos(q[1], &t.s2, &t.c2);
-    fast_sincos(q[2], &t.s3, &t.c3);
+    double s[2], c[2];
+    fast_sincos2(q[1], q[2], s, c);
+    t.s2 = s[0];
+    t.c2 = c[0];
+    t.s3 = s[1];
+    t.c3 = c[1];
     t.c23 = t.c2 * t.c3 - t.s2 * t.s3;
     t.s23 = t.s2 * t.c3 + t.c2 * t.s3;
     fast_sincos(f->phi0 + q[0], &t.sp[0], &t.cp[0]);

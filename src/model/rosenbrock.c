@@ -132,34 +132,61 @@ static int solve(ros_state *s, double b[])
     return gsl_linalg_LU_svx(s->w, s->perm, &v.vector);
 }
 
-/* v += c u, the one vector operation of a step (loops the compiler vectorises). */
-static void add_scaled(size_t n, double *v, double c, const double *u)
-{
-    for (size_t m = 0; m < n; m++)
-        v[m] += c * u[m];
-}
-
-/* Stage i's right-hand side f(arg) + d_i h df/dt + sum_j (C_ij / h) k_j, solved in place. */
-static int stage(ros_state *s, int i, double t, double h, const double y[], const double *f0,
-                 const gsl_odeiv2_system *sys)
+/* Stage i's right-hand side f(arg) + d_i h df/dt + sum_j (C_ij / h) k_j, solved in place. Each
+ * sum over j runs inside one pass over the components, in the order a pass per term would add
+ * them (the same bits), but reading each k_j[m] once: a pass per term took a quarter of a
+ * run's instructions. */
+static inline __attribute__((always_inline)) int stage(ros_state *s, int i, double t, double h,
+                                                       const double *restrict y, const double *f0,
+                                                       const gsl_odeiv2_system *sys)
 {
     size_t n = s->dim;
-    double *b = s->k[i];
+    double *const *k = s->k;
+    double *restrict b = k[i];
     if (i == 0) {
         memcpy(b, f0, n * sizeof(double));
     } else {
-        memcpy(s->arg, y, n * sizeof(double));
-        for (int j = 0; j < i; j++)
-            add_scaled(n, s->arg, A[i][j], s->k[j]);
-        int status = GSL_ODEIV_FN_EVAL(sys, t + C_NODE[i] * h, s->arg, b);
+        double *restrict arg = s->arg;
+        for (size_t m = 0; m < n; m++) {
+            double v = y[m];
+            for (int j = 0; j < i; j++)
+                v += A[i][j] * k[j][m];
+            arg[m] = v;
+        }
+        int status = GSL_ODEIV_FN_EVAL(sys, t + C_NODE[i] * h, arg, b);
         if (status != GSL_SUCCESS)
             return status;
     }
-    if (D_TIME[i] != 0.0)
-        add_scaled(n, b, D_TIME[i] * h, s->dfdt);
+    double c[STAGES], dh = D_TIME[i] * h;
     for (int j = 0; j < i; j++)
-        add_scaled(n, b, C[i][j] / h, s->k[j]);
+        c[j] = C[i][j] / h;
+    const double *restrict dfdt = s->dfdt;
+    for (size_t m = 0; m < n; m++) {
+        double v = D_TIME[i] != 0.0 ? b[m] + dh * dfdt[m] : b[m];
+        for (int j = 0; j < i; j++)
+            v += c[j] * k[j][m];
+        b[m] = v;
+    }
     return solve(s, b);
+}
+
+/* The dense output's e1, e2 and the new solution, one pass over the components. */
+static void finish_step(ros_state *s, const double *restrict y)
+{
+    double *const *k = s->k;
+    const double *restrict arg = s->arg;
+    double *restrict e1 = s->e1, *restrict e2 = s->e2, *restrict y0 = s->y0, *restrict y1 = s->y1;
+    for (size_t m = 0; m < s->dim; m++) {
+        double a = 0.0, b = 0.0;
+        for (int j = 0; j < STAGES - 1; j++) {
+            a += DENSE[0][j] * k[j][m];
+            b += DENSE[1][j] * k[j][m];
+        }
+        e1[m] = a;
+        e2[m] = b;
+        y0[m] = y[m];
+        y1[m] = arg[m] + k[STAGES - 1][m]; /* stage 6's argument is the embedded solution */
+    }
 }
 
 /* The dense output has an error of its own, which k_6 does not see and which grows faster
@@ -190,19 +217,11 @@ static int ros_apply(void *vstate, size_t dim, double t, double h, double y[], d
             return status;
         f0 = s->rhs;
     }
+#pragma GCC unroll 6 /* with the stage inlined, its sums over j have constant lengths */
     for (int i = 0; i < STAGES; i++)
         if ((status = stage(s, i, t, h, y, f0, sys)) != GSL_SUCCESS)
             return status;
-    /* Stage 6's argument is y0 + sum a_6j k_j, the embedded solution; y1 adds k_6. */
-    memset(s->e1, 0, dim * sizeof(double));
-    memset(s->e2, 0, dim * sizeof(double));
-    for (int j = 0; j < STAGES - 1; j++) {
-        add_scaled(dim, s->e1, DENSE[0][j], s->k[j]);
-        add_scaled(dim, s->e2, DENSE[1][j], s->k[j]);
-    }
-    memcpy(s->y0, y, dim * sizeof(double));
-    memcpy(s->y1, s->arg, dim * sizeof(double));
-    add_scaled(dim, s->y1, 1.0, s->k[STAGES - 1]);
+    finish_step(s, y);
     memcpy(yerr, s->k[STAGES - 1], dim * sizeof(double));
     if (dydt_out) {
         if ((status = GSL_ODEIV_FN_EVAL(sys, t + h, s->y1, dydt_out)) != GSL_SUCCESS)
@@ -260,10 +279,12 @@ double rosenbrock_last_h(const gsl_odeiv2_step *step)
     return ((const ros_state *)step->state)->h;
 }
 
-void rosenbrock_dense(const gsl_odeiv2_step *step, double theta, double y[])
+void rosenbrock_dense(const gsl_odeiv2_step *step, double theta, double *restrict y)
 {
     const ros_state *s = step->state;
+    const double *restrict y0 = s->y0, *restrict y1 = s->y1, *restrict e1 = s->e1,
+                           *restrict e2 = s->e2;
     double rest = 1.0 - theta;
     for (size_t m = 0; m < s->dim; m++)
-        y[m] = s->y0[m] * rest + theta * (s->y1[m] + rest * (s->e1[m] + theta * s->e2[m]));
+        y[m] = y0[m] * rest + theta * (y1[m] + rest * (e1[m] + theta * e2[m]));
 }

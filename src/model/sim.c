@@ -58,6 +58,9 @@ struct fb_sim {
     fb_summary summary;
     int final_due; /* the summary's final sample still lacks the columns below */
     double final_t, final_y[NSTATE];
+    fb_sample lean; /* the summary's columns of a sample without sink; the rest stay 0 */
+    int defl_known; /* the fingertip's deflection was computed at link angles defl_phi */
+    double defl_phi[3], defl_mm;
     fb_sim_stats stats;
     fb_sample_sink sink;
     void *sink_user;
@@ -219,6 +222,7 @@ static void restart_integrator(fb_sim *sim)
 /* After a change: the integrator starts again from the present. */
 static void sync_to_time(fb_sim *sim)
 {
+    sim->defl_known = 0; /* the finger may have changed under it */
     sim->t_int = sim->step_t0 = sim->t;
     memcpy(sim->y_int, sim->y, sizeof sim->y);
     memcpy(sim->step_y0, sim->y, sizeof sim->y);
@@ -232,7 +236,8 @@ static void dense_state(const fb_sim *sim, double t, double *y)
     const gsl_odeiv2_step *s = sim->driver->s;
     double h = rosenbrock_last_h(s);
     double theta = h > 0.0 ? (t - rosenbrock_last_t0(s)) / h : 1.0;
-    rosenbrock_dense(s, fmin(fmax(theta, 0.0), 1.0), y);
+    /* not fmin/fmax: library calls, once per sample */
+    rosenbrock_dense(s, theta > 1.0 ? 1.0 : (theta > 0.0 ? theta : 0.0), y);
 }
 
 /* Integrates a copy of (t0, y0) to t1 under the present regime: the probe behind event location
@@ -670,21 +675,31 @@ static void move_present(fb_sim *sim, double t)
     sim->t = t;
 }
 
-/* The columns the summary folds (time, angles, velocities, positions, deflection). */
-static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sample *s)
+static void sample_angles(double t, const double *y, fb_sample *s)
 {
-    double xy[4][2];
-    finger_positions(&sim->dyn.finger, y + 3, xy);
     s->t = t;
     for (int i = 0; i < 3; i++) {
         s->q_deg[i] = y[3 + i] * DEG;
         s->w_degs[i] = y[6 + i] * DEG;
     }
+}
+
+static void sample_positions(const fb_sim *sim, const double *y, fb_sample *s)
+{
+    double xy[4][2];
+    finger_positions(&sim->dyn.finger, y + 3, xy);
     for (int j = 0; j < 4; j++) {
         s->joint_mm[j][0] = xy[j][0] * 1e3;
         s->joint_mm[j][1] = xy[j][1] * 1e3;
     }
     s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
+}
+
+/* The columns the summary folds (time, angles, velocities, positions, deflection). */
+static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sample *s)
+{
+    sample_angles(t, y, s);
+    sample_positions(sim, y, s);
 }
 
 static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)
@@ -731,20 +746,48 @@ static double snap_to_grid(const fb_sim *sim, double t)
     return fabs(t - tg) < GRID_SNAP_S ? tg : t;
 }
 
-/* With no sink, a sample is only what the summary folds; the summary's final sample, which
- * can be asked for any column, is made whole when the caller gets control back. */
+/* Whether the fingertip at angles q may be deflected more than the summary's peak so far: it
+ * is at most sum_i l_i |dphi_i| from where its deflection was last computed (phi_i the links'
+ * absolute angles; a chord is no longer than its arc), so most samples after the peak need
+ * no sines and cosines. The margin is far above the rounding of either side. */
+static int deflection_may_peak(fb_sim *sim, const double *q)
+{
+    double phi = 0.0, reach = 0.0, phis[3];
+    for (int i = 0; i < 3; i++) {
+        phi += q[i];
+        phis[i] = phi;
+        reach += sim->dyn.finger.length[i] * fabs(phi - sim->defl_phi[i]);
+    }
+    double peak = sim->summary.defl_peak;
+    if (sim->summary.count > 0 && sim->defl_known &&
+        sim->defl_mm + reach * 1e3 < peak - 1e-9 * peak - 1e-12)
+        return 0;
+    memcpy(sim->defl_phi, phis, sizeof phis);
+    return 1;
+}
+
+/* With no sink, a sample is only what the summary folds, and its deflection only where it may
+ * be a new peak; the summary's final sample, which can be asked for any column, is made whole
+ * when the caller gets control back. */
 static void emit(fb_sim *sim)
 {
-    fb_sample s;
     if (sim->sink) {
+        fb_sample s;
         sim_sample_now(sim, &s);
         summary_add(&sim->summary, &s);
         sim->sink(&s, sim->sink_user);
         return;
     }
-    memset(&s, 0, sizeof s);
-    sample_motion(sim, sim->t, sim->y, &s);
-    summary_add(&sim->summary, &s);
+    fb_sample *s = &sim->lean;
+    sample_angles(sim->t, sim->y, s);
+    if (deflection_may_peak(sim, sim->y + 3)) {
+        sample_positions(sim, sim->y, s);
+        sim->defl_mm = s->defl_mm;
+        sim->defl_known = 1;
+    } else {
+        s->defl_mm = NAN; /* below the peak, so the summary takes nothing from it */
+    }
+    summary_add(&sim->summary, s);
     sim->final_due = 1;
     sim->final_t = sim->t;
     memcpy(sim->final_y, sim->y, sizeof sim->y);

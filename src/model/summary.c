@@ -115,26 +115,45 @@ double summary_control_overshoot(const fb_summary *s)
     return fmax(0.0, c->peak_excursion - step) / step;
 }
 
+static int summary_first(fb_summary *s, const fb_sample *x)
+{
+    for (int i = 0; i < 3; i++) {
+        s->q_peak[i] = s->q_min[i] = x->q_deg[i];
+        s->w_peak[i] = s->w_min[i] = x->w_degs[i];
+        if (rise_push(&s->rise[i], x->t, x->q_deg[i]))
+            return -1;
+    }
+    s->defl_peak = x->defl_mm;
+    s->defl_peak_t = x->t;
+    return 0;
+}
+
+/* Once per sample: the first sets every extreme, so later ones compare without asking. */
 int summary_add(fb_summary *s, const fb_sample *x)
 {
     control_add(&s->control, x);
-    int first = s->count == 0;
-    for (int i = 0; i < 3; i++) {
-        if (first || x->q_deg[i] > s->q_peak[i]) {
-            s->q_peak[i] = x->q_deg[i];
-            if (rise_push(&s->rise[i], x->t, x->q_deg[i]))
-                return -1;
+    if (s->count == 0) {
+        if (summary_first(s, x))
+            return -1;
+    } else {
+        for (int i = 0; i < 3; i++) {
+            double q = x->q_deg[i], w = x->w_degs[i];
+            if (q > s->q_peak[i]) {
+                s->q_peak[i] = q;
+                if (rise_push(&s->rise[i], x->t, q))
+                    return -1;
+            } else if (q < s->q_min[i]) {
+                s->q_min[i] = q; /* a new peak is never a new minimum: peak >= min */
+            }
+            if (w > s->w_peak[i])
+                s->w_peak[i] = w;
+            else if (w < s->w_min[i])
+                s->w_min[i] = w;
         }
-        if (first || x->q_deg[i] < s->q_min[i])
-            s->q_min[i] = x->q_deg[i];
-        if (first || x->w_degs[i] > s->w_peak[i])
-            s->w_peak[i] = x->w_degs[i];
-        if (first || x->w_degs[i] < s->w_min[i])
-            s->w_min[i] = x->w_degs[i];
-    }
-    if (first || x->defl_mm > s->defl_peak) {
-        s->defl_peak = x->defl_mm;
-        s->defl_peak_t = x->t;
+        if (x->defl_mm > s->defl_peak) {
+            s->defl_peak = x->defl_mm;
+            s->defl_peak_t = x->t;
+        }
     }
     s->final = *x;
     s->count++;

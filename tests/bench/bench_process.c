@@ -1,9 +1,11 @@
 /* bench_process: the whole process `fingerbench --headless --quiet --csv /dev/null` on the
- * default scene, started again and again: median wall time from fork to exit, and its spread;
- * then to a file; and, given the default scene's file, the same run under rkf45 at rtol 1e-8
- * (the scheme before rodas4) for the ratio. Usage: bench_process FINGERBENCH [REPEATS [SCENE]] */
+ * default scene, started again and again: median wall time from fork to exit, its spread and
+ * the median CPU time; then to a file; and, given the default scene's file, the same run under
+ * rkf45 at rtol 1e-8 (the scheme before rodas4) for the ratios.
+ * Usage: bench_process FINGERBENCH [REPEATS [SCENE]] */
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -12,8 +14,9 @@
 
 static const char *const OLD_SOLVER = "set stepper rkf45; set rtol 1e-8; set atol 1e-10";
 
-/* One process; with a scene, under the old solver. */
-static double one(const char *bin, const char *csv, const char *scene)
+/* One process; with a scene, under the old solver. Returns its wall time, and its CPU time
+ * (user and system, from wait4) in *cpu. */
+static double one(const char *bin, const char *csv, const char *scene, double *cpu)
 {
     double t0 = bench_now();
     pid_t pid = fork();
@@ -26,7 +29,11 @@ static double one(const char *bin, const char *csv, const char *scene)
         _exit(127);
     }
     int status = 0;
-    waitpid(pid, &status, 0);
+    struct rusage use;
+    if (wait4(pid, &status, 0, &use) != pid)
+        status = -1;
+    *cpu = (double)(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
+           (double)(use.ru_utime.tv_usec + use.ru_stime.tv_usec) * 1e-6;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         fprintf(stderr, "bench_process: %s failed\n", bin);
         exit(1);
@@ -34,18 +41,26 @@ static double one(const char *bin, const char *csv, const char *scene)
     return bench_now() - t0;
 }
 
-static double report(const char *label, const char *bin, const char *csv, const char *scene,
-                     double *t, int n, double baseline)
+typedef struct timing {
+    double wall, cpu; /* medians, s */
+} timing;
+
+static timing report(const char *label, const char *bin, const char *csv, const char *scene,
+                     double *t, int n, const timing *baseline)
 {
+    double *c = t + n;
     for (int i = 0; i < n; i++)
-        t[i] = one(bin, csv, scene);
+        t[i] = one(bin, csv, scene, &c[i]);
     bench_sort(t, n);
-    printf("%-42s median %6.2f ms (min %5.2f, p10 %5.2f, p90 %5.2f) over %d runs", label,
-           t[n / 2] * 1e3, t[0] * 1e3, t[n / 10] * 1e3, t[n * 9 / 10] * 1e3, n);
-    if (baseline > 0.0)
-        printf("  x%.2f faster than rkf45", baseline / t[n / 2]);
+    bench_sort(c, n);
+    timing m = {t[n / 2], c[n / 2]};
+    printf("%-42s wall median %6.2f ms (min %5.2f, p90 %5.2f)  cpu median %5.2f ms  %d runs", label,
+           m.wall * 1e3, t[0] * 1e3, t[n * 9 / 10] * 1e3, m.cpu * 1e3, n);
+    if (baseline)
+        printf("\n%42s x%.2f faster than rkf45 by wall time, x%.2f by CPU time", "",
+               baseline->wall / m.wall, baseline->cpu / m.cpu);
     printf("\n");
-    return t[n / 2];
+    return m;
 }
 
 int main(int argc, char **argv)
@@ -58,17 +73,18 @@ int main(int argc, char **argv)
     if (n < 3)
         n = 3;
     const char *scene = argc > 3 ? argv[3] : NULL;
-    double *t = malloc(sizeof(double) * (size_t)n);
-    double base = 0.0;
+    double *t = malloc(sizeof(double) * 2 * (size_t)n);
+    timing base;
     if (scene)
         base = report("rkf45 1e-8: --headless --csv /dev/null", argv[1], "/dev/null", scene, t, n,
-                      0.0);
-    report("fingerbench --headless --csv /dev/null", argv[1], "/dev/null", NULL, t, n, base);
+                      NULL);
+    report("fingerbench --headless --csv /dev/null", argv[1], "/dev/null", NULL, t, n,
+           scene ? &base : NULL);
     char path[] = "/tmp/bench_process_XXXXXX";
     int fd = mkstemp(path);
     if (fd >= 0) {
         close(fd);
-        report("fingerbench --headless --csv FILE", argv[1], path, NULL, t, n, 0.0);
+        report("fingerbench --headless --csv FILE", argv[1], path, NULL, t, n, NULL);
         remove(path);
     }
     free(t);

@@ -1,7 +1,8 @@
 /* bench_sweep: 1001 cases (thickness 0.30 .. 1.20 mm in 0.01 mm steps x 11 materials, 45 s
  * each, summaries only) through the `sweep` command: under rkf45 at rtol 1e-8 (the scheme
  * before rodas4) on every core, then under the default solver on 1 .. N threads: wall time,
- * cases per second, the speed-up over one thread and the ratio against rkf45.
+ * CPU time over all threads, cases per second, the speed-up over one thread and the ratios
+ * against rkf45.
  * Usage: bench_sweep [REPEATS] */
 #include "fingerbench/lang/session.h"
 
@@ -29,25 +30,29 @@ static void run(fb_session *s, const char *line)
     }
 }
 
-/* The sweep `repeats` times on the session's settings: its median and minimum wall time. */
-static double time_sweep(fb_session *s, int repeats, int *lines, double *min)
+/* The sweep `repeats` times on the session's settings: its median and minimum wall time, and
+ * its median CPU time over all threads in *cpu. */
+static double time_sweep(fb_session *s, int repeats, int *lines, double *min, double *cpu)
 {
     const char *sweep = "sweep thickness 0.30mm 1.20mm step 0.01mm "
                         "material abs,nylon,pla,petg,tpu,m1,m2,m3,m4,m5,m6 run 45s";
-    double t[16];
+    double t[16], c[16];
     int n = repeats < 16 ? repeats : 16;
     for (int r = 0; r < n; r++) {
         *lines = 0;
-        double t0 = bench_now();
+        double t0 = bench_now(), c0 = bench_cpu_now(CLOCK_PROCESS_CPUTIME_ID);
         run(s, sweep);
         t[r] = bench_now() - t0;
+        c[r] = bench_cpu_now(CLOCK_PROCESS_CPUTIME_ID) - c0;
         if (*lines != 1002) {
             fprintf(stderr, "bench_sweep: %d table lines, expected 1002\n", *lines);
             exit(1);
         }
     }
     bench_sort(t, n);
+    bench_sort(c, n);
     *min = t[0];
+    *cpu = c[n / 2];
     return t[n / 2];
 }
 
@@ -77,9 +82,9 @@ int main(int argc, char **argv)
     run(s, "set stepper rkf45");
     run(s, "set rtol 1e-8");
     run(s, "set atol 1e-10");
-    double min, rkf45 = time_sweep(s, repeats, &lines, &min);
-    printf("rkf45 1e-8, %2ld thread%s  median %6.3f s (min %6.3f)  %7.1f cases/s\n", cores,
-           cores > 1 ? "s" : " ", rkf45, min, 1001.0 / rkf45);
+    double min, cpu, rkf45 = time_sweep(s, repeats, &lines, &min, &cpu), rkf45_cpu = cpu;
+    printf("rkf45 1e-8, %2ld thread%s  median %6.3f s (min %6.3f)  cpu %6.3f s  %7.1f cases/s\n",
+           cores, cores > 1 ? "s" : " ", rkf45, min, cpu, 1001.0 / rkf45);
     snprintf(set, sizeof set, "set stepper %s", config_stepper_name(d.stepper));
     run(s, set);
     snprintf(set, sizeof set, "set rtol %.17g", d.rtol);
@@ -90,14 +95,16 @@ int main(int argc, char **argv)
     for (long threads = 1; threads <= cores; threads++) {
         snprintf(set, sizeof set, "set threads %ld", threads);
         run(s, set);
-        double median = time_sweep(s, repeats, &lines, &min);
+        double median = time_sweep(s, repeats, &lines, &min, &cpu);
         if (threads == 1)
             one_thread = median;
-        printf("%-6s %2ld thread%s  median %6.3f s (min %6.3f)  %7.1f cases/s  speed-up x%.2f",
-               config_stepper_name(d.stepper), threads, threads > 1 ? "s" : " ", median, min,
+        printf("%-6s %2ld thread%s  median %6.3f s (min %6.3f)  cpu %6.3f s  %7.1f cases/s  "
+               "speed-up x%.2f",
+               config_stepper_name(d.stepper), threads, threads > 1 ? "s" : " ", median, min, cpu,
                1001.0 / median, one_thread / median);
         if (threads == cores)
-            printf("  x%.1f faster than rkf45", rkf45 / median);
+            printf("  x%.1f faster than rkf45 by wall time, x%.1f by CPU time", rkf45 / median,
+                   rkf45_cpu / cpu);
         printf("\n");
     }
     session_destroy(s);

@@ -16,6 +16,16 @@ static inline double bench_now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
+/* CPU seconds: of this thread, or of the whole process (every thread). On a machine shared
+ * with others, a run's CPU time leaves out the time it waited for a core; its wall time
+ * does not, which lets a longer run look slower than it is. */
+static inline double bench_cpu_now(clockid_t which)
+{
+    struct timespec ts;
+    clock_gettime(which, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
 static inline int bench_compare(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
