@@ -3,7 +3,8 @@
  * evaluations and steps, for the default solver and for rkf45 at rtol 1e-8 (the scheme before
  * rodas4, printed as the ratio against it); summaries only, then with the 100 Hz CSV to
  * /dev/null and to a file; then each stepper at the default tolerances.
- * Usage: bench_model [REPEATS] */
+ * Usage: bench_model [REPEATS [default|rkf45]]: with a solver named, only its summaries-only
+ * row (for an instruction count: valgrind --tool=callgrind, 13 repeats less 3). */
 #include "fingerbench/lang/csv.h"
 #include "fingerbench/model/sim.h"
 
@@ -81,6 +82,11 @@ int main(int argc, char **argv)
     old.atol = 1e-10;
     printf("default 45 s run, %d repeats each; default solver %s, rtol %g, atol %g\n", repeats,
            config_stepper_name(cfg.stepper), cfg.rtol, cfg.atol);
+    const char *only = argc > 2 ? argv[2] : NULL;
+    if (only && (strcmp(only, "default") == 0 || strcmp(only, "rkf45") == 0)) {
+        report(only, strcmp(only, "rkf45") == 0 ? &old : &cfg, NULL, repeats, NULL);
+        return 0;
+    }
     timing base = report("rkf45 1e-8, summaries only", &old, NULL, repeats, NULL);
     report("default, summaries only", &cfg, NULL, repeats, &base);
     base = report("rkf45 1e-8, CSV to /dev/null", &old, "/dev/null", repeats, NULL);
