@@ -221,7 +221,7 @@ static void knobs_keep_every_part_they_set(void **state)
                     press(table[i].codes[j], &ours, cmd, note);
                     assert_true(cmd[0]);
                     memset(&stale, 0x5a, sizeof stale);
-                    fresh = stale;
+                    memcpy(&fresh, &stale, sizeof fresh);
                     keys_keep_knobs(&fresh, &ours);
                     const unsigned char *b = (const void *)&before, *o = (const void *)&ours,
                                         *f = (const void *)&fresh;
