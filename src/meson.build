@@ -75,6 +75,7 @@ lang_sources = files(
   'lang/plot_axis.c',
   'lang/plot_modes.c',
   'lang/chart.c',
+  'lang/sweep_result.c',
   'lang/figure_export.c',
   'lang/commands.c',
   'lang/grammar.c',

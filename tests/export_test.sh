@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Figures for slides: `export plot`, `export finger` and `export gnuplot` of a headless run. The
-# SVG must parse as XML (xmllint) and hold every series with every sample, the axes with units
-# and the legend; the gnuplot script must draw its PNG when gnuplot is installed.
+# Figures for slides: `export plot`, `export finger` and `export gnuplot` of a headless run, and
+# of the last sweep after `plot sweep`. The SVG must parse as XML (xmllint) and hold every series
+# with every sample, the axes with units and the legend; the gnuplot script must draw its PNG
+# when gnuplot is installed.
 # Prints TAP. Usage: export_test.sh FINGERBENCH
 set -u
 . "$(dirname "$0")/scratch.sh"
@@ -29,6 +30,24 @@ if command -v gnuplot >/dev/null; then
 else
     ok "# SKIP gnuplot is not installed"
 fi
+# The last sweep as a figure: its column against the parameter, a line per material (Fig. 7).
+sweep='sweep thickness 0.3mm 0.6mm step 0.1mm material abs,nylon run 3s columns peak_q1,peak_defl'
+"$bin" --headless --quiet -c "power 3.4W/cm; $sweep; plot sweep peak_defl; export plot fig7.svg;
+    plot angles; run 1s; export plot again.svg sweep" >out 2>err
+check "plot sweep, then export plot, writes the sweep's figure" '[ $? = 0 ] && [ -s fig7.svg ] && [ -s again.svg ]'
+if command -v xmllint >/dev/null; then
+    check "a line per material, four thicknesses each, named in the legend" \
+        'xmllint --noout fig7.svg && [ "$(points fig7.svg line1)" = 4 ] && [ "$(points fig7.svg line2)" = 4 ] && grep -q ">abs</text>" fig7.svg && grep -q ">nylon</text>" fig7.svg'
+    check "against the thickness in mm, the column in its unit" \
+        'grep -q ">thickness (mm)<" fig7.svg && grep -q ">peak_defl (mm)<" fig7.svg && grep -q ">0.3</text>" fig7.svg'
+    check "export plot FILE sweep draws it whatever plot was picked" 'cmp -s fig7.svg again.svg'
+else
+    for _ in 1 2 3; do ok "# SKIP xmllint is not installed"; done
+fi
+"$bin" --headless -c 'plot sweep' >out 2>err
+check "plot sweep before any sweep says so" '[ $? = 2 ] && grep -q "no sweep has finished yet" err'
+"$bin" --headless -c 'sweep thickness 0.3mm 0.4mm step 0.1mm run 1s; export gnuplot g.gp sweep' >out 2>err
+check "export gnuplot of the sweep points to the SVG and the CSV" '[ $? = 2 ] && grep -q "sweep .. csv PATH" err'
 "$bin" --headless -c 'export plot early.svg' >out 2>err
 check "nothing to export before a run says so" '[ $? = 2 ] && grep -q "nothing has run yet" err'
 printf 'run 1s\nexport plot /tmp/fb-evil-%s.svg\n' "$$" > evil.scene

@@ -717,7 +717,7 @@ static void knob_ranges_are_checked_in_one_place(void **state)
 }
 
 /* Each plot mode's series is a column of the table: its value, and the mode's unit, are the
- * column's; the column table's ids index it. */
+ * column's; the column table's ids index it. The sweep's mode has no series of samples. */
 static void plot_series_come_from_the_column_table(void **state)
 {
     (void)state;
@@ -726,6 +726,10 @@ static void plot_series_come_from_the_column_table(void **state)
     fb_sample x = sample_of_distinct_values();
     for (int mode = 0; mode < PLOT_MODE_COUNT; mode++) {
         const fb_plot_mode_info *m = plot_mode_info((fb_plot_mode)mode);
+        if (mode == PLOT_SWEEP) { /* draws a sweep's numbers (sweep_result.h), not samples */
+            assert_int_equal(m->series, 0);
+            continue;
+        }
         assert_in_range(m->series, 1, PLOT_MAX_SERIES);
         for (int k = 0; k < m->series; k++) {
             const fb_column *c = column_of(m->columns[k]);

@@ -1,7 +1,7 @@
 /* The curses-free parts of the workbench's drawing: where the finger figure goes in its pane
  * (checked on poses from the library's own kinematics), and which theme and glyphs a terminal
- * gets, the plot's time window and round ticks, pinned traces, and the chart `export plot`
- * gets of what the plot shows. */
+ * gets, the plot's time window and round ticks, pinned traces; the sweep as one of the plots,
+ * and the chart `export plot` gets of what the plot shows. */
 #include "helpers.h"
 
 #include "figure_fit.h"
@@ -358,6 +358,69 @@ static void export_chart_is_the_plot_as_shown(void **state)
     history_free(&old);
 }
 
+/* Two materials by three thicknesses, peak deflection (m) falling as they thicken. */
+static fb_sweep_result *two_material_sweep(void)
+{
+    fb_sweep_result *r = calloc(1, sizeof *r);
+    r->axis_count = 1;
+    snprintf(r->axis_name[0], sizeof r->axis_name[0], "thickness");
+    r->axis_dim[0] = FB_DIM_LENGTH;
+    r->material_count = 2;
+    snprintf(r->materials[0], sizeof r->materials[0], "abs");
+    snprintf(r->materials[1], sizeof r->materials[1], "nylon");
+    r->column_count = 1;
+    snprintf(r->column_name[0], sizeof r->column_name[0], "peak_defl");
+    r->column_dim[0] = FB_DIM_LENGTH;
+    r->total = 6;
+    for (int m = 0; m < 2; m++)
+        for (int k = 0; k < 3; k++) {
+            double t[2] = {(0.3 + 0.1 * k) * 1e-3, 0.0}, defl = (m + 1) * 1e-3 / (k + 1);
+            assert_int_equal(sweep_result_add(r, t, m, &defl), 0);
+        }
+    return r;
+}
+
+/* The sweep joins Tab's round only while there is one; it draws a line per material in display
+ * units, on its own axes, and `export plot` then gets that chart. */
+static void sweep_is_one_of_the_plots(void **state)
+{
+    (void)state;
+    fb_plot_view v;
+    plot_view_init(&v, 45.0);
+    for (int i = 0; i < 2 * PLOT_MODE_COUNT; i++) {
+        plot_view_next_mode(&v);
+        assert_int_not_equal(v.mode, PLOT_SWEEP);
+    }
+    fb_sweep_result *r = two_material_sweep();
+    char msg[160];
+    assert_int_equal(plot_view_set_sweep(&v, r, 0, msg, sizeof msg), 0);
+    int presses = 0;
+    while (v.mode != PLOT_SWEEP && presses++ < PLOT_MODE_COUNT)
+        plot_view_next_mode(&v);
+    assert_int_equal(v.mode, PLOT_SWEEP);
+    assert_int_equal(plot_view_panels(&v), 1);
+    fb_history h;
+    fill(&h, 10);
+    plot_view_update(&v, &h, NULL, 0, 16);
+    assert_true(v.x.lo <= 0.3 + 1e-9 && v.x.hi >= 0.5 - 1e-9 && v.x.hi < 1.0);
+    assert_true(v.y[0].lo <= 1.0 / 3.0 && v.y[0].hi >= 2.0 && v.y[0].hi <= 5.0);
+    fb_chart c;
+    assert_int_equal(plot_view_chart(&v, &h, &(fb_pins){0}, &c), 0);
+    assert_int_equal(c.count, 2);
+    assert_string_equal(c.series[1].label, "nylon");
+    assert_near(c.series[1].y[0], 2.0, 1e-12); /* mm */
+    assert_near(c.series[1].x[2], 0.5, 1e-12);
+    assert_string_equal(c.xlabel, "thickness (mm)");
+    chart_free(&c);
+    assert_int_equal(plot_view_set_sweep(&v, r, 3, msg, sizeof msg), -1);
+    assert_true(v.has_sweep); /* a refused column keeps the chart there was */
+    assert_int_equal(plot_view_set_sweep(&v, NULL, 0, msg, sizeof msg), 0);
+    assert_int_not_equal(v.mode, PLOT_SWEEP);
+    sweep_result_free(r);
+    history_free(&h);
+    plot_view_free(&v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -374,6 +437,7 @@ int main(void)
         cmocka_unit_test(stacked_mode_gives_each_joint_its_axis),
         cmocka_unit_test(pins_keep_four_labelled_traces),
         cmocka_unit_test(export_chart_is_the_plot_as_shown),
+        cmocka_unit_test(sweep_is_one_of_the_plots),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

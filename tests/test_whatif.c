@@ -1,12 +1,14 @@
 /* What-if numerics: `solve` against an independent bisection on a monotone case (peak q1 falls
  * as the springs thicken), its refusals, the scene-rerun API it is built on, and sweep shards:
- * the split covers every case once, the merge gives the whole sweep's bytes or refuses; and
- * `expect trace` against a stored curve. */
+ * the split covers every case once, the merge gives the whole sweep's bytes or refuses;
+ * `expect trace` against a stored curve; and a sweep's numbers kept and charted for `plot sweep`,
+ * a line per material or second-parameter value, against direct runs. */
 #include "helpers.h"
 
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/sweep_result.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -337,6 +339,64 @@ static void ghost_reads_a_written_trace_back(void **state)
     unlink(path);
 }
 
+static const fb_chart_series *series_labelled(const fb_chart *c, const char *label)
+{
+    for (int i = 0; i < c->count; i++)
+        if (strcmp(c->series[i].label, label) == 0)
+            return &c->series[i];
+    fail_msg("no line '%s' in the chart", label);
+    return NULL;
+}
+
+/* The sweep's numbers as the session keeps them, charted: a line per material with the
+ * thickness in mm along x and the column in its display unit, each point a direct run's. */
+static void sweep_is_charted_a_line_per_material(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    assert_null(session_last_sweep(s));
+    run(s, "material nylon");
+    run(s, "force 2N");
+    run(s, "at 5s force off");
+    run(s, "sweep thickness 0.3mm 0.5mm step 0.1mm material abs,nylon run 8s columns "
+           "peak_defl,peak_q1");
+    const fb_sweep_result *r = session_last_sweep(s);
+    assert_non_null(r);
+    assert_int_equal(r->count, 6);
+    assert_int_equal(r->total, 6);
+    assert_int_equal(sweep_result_column(r, "peak_q1"), 1);
+    assert_int_equal(sweep_result_column(r, "peak_q1_deg"), 1);
+    assert_int_equal(sweep_result_column(r, "peak_q9"), -1);
+    fb_chart c;
+    fb_error err = {{0}, 0};
+    assert_int_equal(sweep_result_chart(r, 1, &c, &err), 0);
+    assert_string_equal(c.xlabel, "thickness (mm)");
+    assert_string_equal(c.ylabel[0], "peak_q1 (deg)");
+    assert_int_equal(c.count, 2);
+    const fb_chart_series *nylon = series_labelled(&c, "nylon");
+    assert_int_equal(series_labelled(&c, "abs")->count, 3);
+    assert_int_equal(nylon->count, 3);
+    for (int k = 0; k < 3; k++) {
+        assert_near(nylon->x[k], 0.3 + 0.1 * k, 1e-12);
+        assert_near(nylon->y[k], direct_peak_q1((0.3 + 0.1 * k) * 1e-3), 1e-9);
+        assert_true(nylon->y[k] >= c.y[0].lo && nylon->y[k] <= c.y[0].hi);
+    }
+    assert_true(c.x.lo <= 0.3 + 1e-9 && c.x.hi >= 0.5 - 1e-9);
+    chart_free(&c);
+    /* A grid: a line per value of the second parameter; a new sweep replaces the numbers. */
+    run(s, "sweep thickness 0.3mm 0.5mm step 0.1mm x t2 0.5mm 0.6mm step 0.1mm run 1s columns "
+           "peak_defl");
+    r = session_last_sweep(s);
+    assert_int_equal(r->count, 6);
+    assert_int_equal(sweep_result_chart(r, 0, &c, &err), 0);
+    assert_int_equal(c.count, 2);
+    assert_int_equal(series_labelled(&c, "t2 = 0.6 mm")->count, 3);
+    chart_free(&c);
+    assert_int_equal(sweep_result_chart(r, 1, &c, &err), -1);
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -347,6 +407,7 @@ int main(void)
         cmocka_unit_test(merged_shards_equal_the_whole_sweep),
         cmocka_unit_test(expect_trace_compares_whole_curves),
         cmocka_unit_test(ghost_reads_a_written_trace_back),
+        cmocka_unit_test(sweep_is_charted_a_line_per_material),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -3,7 +3,7 @@
 # status line while the model, the screen and the knobs go on; its table opens in the overlay;
 # Esc cancels one and says so, its rows in the overlay; `solve ... apply` answers and sets the
 # value; `ghost FILE LABEL` pins a stored trace under its label; `export plot` writes the plot as
-# the screen shows it (window, ticks, pins).
+# the screen shows it (window, ticks, pins); a sweep is one of the plots, a line per material.
 # Prints TAP. Usage: whatif_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -61,6 +61,23 @@ check "its y axis too ($screen_y)" '[ -n "$screen_y" ] && [ "$(svg_ticks panel)"
 check "the ghost is in it, labelled, beside q1 q2 q3" \
     'grep -q "id=\"pin1-q1\"" "$work/shown.svg" && grep -q ">nylon10</text>" "$work/shown.svg" && grep -q ">q3</text>" "$work/shown.svg"'
 T send-keys -t fb ' '
+
+# A sweep is one of the plots: the swept column against the parameter, a line per material.
+T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm material abs,nylon run 2s columns peak_defl,peak_q1' Enter
+wait_for "^ +0.6 nylon"
+T send-keys -t fb Escape
+for _ in 1 2 3 4 5 6 7 8; do screen | head -1 | grep -q "vs thickness" && break; T send-keys -t fb Tab; sleep 0.2; done
+check "Tab reaches the sweep: its first column against the thickness" 'wait_for "^peak_defl \(mm\) vs thickness \(mm\)"'
+check "with a legend entry per material" 'screen | sed -n 2p | grep -q "abs .*nylon"'
+check "and its parameter's ticks under it" 'screen | sed -n 18p | grep -qE "0\.3 .*0\.4 .*0\.5"'
+T send-keys -t fb ':' 'plot sweep peak_q1' Enter
+check "plot sweep COLUMN draws another column" 'wait_for "^peak_q1 \(deg\) vs thickness"'
+T send-keys -t fb ':' "export plot $work/sweep.svg" Enter
+wait_for "wrote .*sweep.svg"
+check "and export plot writes that figure, a line per material" \
+    'xmllint --noout "$work/sweep.svg" && [ "$(grep -c "class=\"series\"" "$work/sweep.svg")" = 2 ] && grep -q ">nylon</text>" "$work/sweep.svg" && grep -q "peak_q1 (deg)" "$work/sweep.svg"'
+T send-keys -t fb ':' 'plot sweep nope' Enter
+check "an unknown column is refused with the ones there are" 'wait_for "no column .nope. \(the sweep has peak_defl, peak_q1\)"'
 T send-keys -t fb q q
 wait_exit
 check "it quits" '[ "$(cat "$work/status")" = 0 ]'

@@ -10,6 +10,7 @@
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/sweep_result.h"
 #include "job_internal.h"
 #include "quantity.h"
 
@@ -24,7 +25,12 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { MAX_SWEEP_MATERIALS = 16, MAX_COLUMNS = 32, MAX_THREADS = 256, CELL = 32 };
+enum {
+    MAX_SWEEP_MATERIALS = SWEEP_MAX_MATERIALS,
+    MAX_COLUMNS = SWEEP_MAX_COLUMNS,
+    MAX_THREADS = 256,
+    CELL = 32
+};
 static const double MAX_CASES = 1e9;
 static const double PROGRESS_EVERY_S = 0.25;
 
@@ -314,6 +320,7 @@ typedef struct sweep_job {
     int busy;
     bool stop;
     fb_cancel_flag *cancel;
+    fb_sweep_result *result; /* the writer's, then the session's (`plot sweep`) */
 } sweep_job;
 
 static void *sweep_worker(void *arg)
@@ -376,10 +383,24 @@ typedef struct writer {
     double started, reported;
 } writer;
 
+/* The numbers of a row, for the chart: kept up to SWEEP_KEPT_ROWS. */
+static void keep_row(sweep_job *job, const row *r)
+{
+    double value[2] = {0.0, 0.0};
+    const char *material = NULL;
+    case_settings(&job->plan, r->index, value, &material);
+    int m = 0;
+    while (m < job->result->material_count - 1 && strcmp(job->result->materials[m], material))
+        m++;
+    if (sweep_result_add(job->result, value, m, r->values))
+        job->result->total = -1; /* out of memory: no chart */
+}
+
 static void emit(sweep_job *job, writer *w, const row *r)
 {
     char screen[2048], line[2048];
     row_lines(&job->plan, &job->table, r, screen, line, sizeof line);
+    keep_row(job, r);
     if (w->io->print)
         w->io->print(w->io->print_user, FB_OUTPUT_RESULT, screen);
     if (w->csv && w->csv_errno == 0 &&
@@ -561,9 +582,50 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
     return rc;
 }
 
+/* The rows' numbers go to the session, for `plot sweep`. */
+static int sweep_finish(fb_job *base, fb_session *s, fb_error *err)
+{
+    sweep_job *job = (sweep_job *)base;
+    (void)err;
+    if (job->result->total >= 0) {
+        job->result->serial = s->last_sweep ? s->last_sweep->serial + 1 : 1;
+        sweep_result_free(s->last_sweep);
+        s->last_sweep = job->result;
+        job->result = NULL;
+    }
+    return 0;
+}
+
+/* What the result names: the parameters, the materials and the columns of the table. */
+static fb_sweep_result *result_for(const sweep_plan *plan)
+{
+    fb_sweep_result *r = calloc(1, sizeof *r);
+    if (!r)
+        return NULL;
+    r->axis_count = plan->axis_count;
+    for (int a = 0; a < plan->axis_count; a++) {
+        snprintf(r->axis_name[a], sizeof r->axis_name[a], "%s", plan->axes[a].knob.name);
+        r->axis_dim[a] = plan->axes[a].knob.dim;
+    }
+    r->material_count = plan->material_count ? plan->material_count : 1;
+    for (int m = 0; m < r->material_count; m++)
+        snprintf(r->materials[m], sizeof r->materials[m], "%s",
+                 plan->material_count ? plan->materials[m] : plan->current_material);
+    r->column_count = plan->column_count;
+    for (int k = 0; k < plan->column_count; k++) {
+        snprintf(r->column_name[k], sizeof r->column_name[k], "%s", plan->columns[k].label);
+        for (char *p = r->column_name[k]; *p; p++)
+            *p = *p == ' ' ? '_' : *p;
+        r->column_dim[k] = plan->columns[k].dim;
+    }
+    r->total = plan->end - plan->first;
+    return r;
+}
+
 static void sweep_destroy(fb_job *base)
 {
     sweep_job *job = (sweep_job *)base;
+    sweep_result_free(job->result);
     scene_copy_free(job->scene);
     free(job->window);
     pthread_mutex_destroy(&job->lock);
@@ -581,7 +643,7 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
         free(job);
         return -1;
     }
-    job->base = (fb_job){"sweep", sweep_run, NULL, sweep_destroy, {0}, ""};
+    job->base = (fb_job){"sweep", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
     pthread_mutex_init(&job->lock, NULL);
     pthread_cond_init(&job->row_done, NULL);
     pthread_cond_init(&job->room, NULL);
@@ -591,6 +653,11 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     }
     job->plan.id = scene_copy_hash(job->scene, job->plan.id);
+    job->result = result_for(&job->plan);
+    if (!job->result) {
+        sweep_destroy(&job->base);
+        return fb_fail(err, "sweep: out of memory");
+    }
     table_layout(&job->plan, &job->table);
     c->bad_word = 0;
     return session_start_job(s, &job->base, c, err);

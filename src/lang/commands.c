@@ -11,6 +11,7 @@
 #include "cmd_sweep.h"
 #include "cmd_time.h"
 #include "cmd_tune.h"
+#include "figure_export.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/input_forms.h"
@@ -66,10 +67,11 @@ static const fb_command TABLE[] = {
     {"include", "PATH:path", "run another scene (found by name: `help scenes`)", NOAT | SCENE, cmd_include},
     {"save", "PATH:path", "write a scene that replays this run", 0, cmd_save},
     {"save!", "PATH:path", "save, replacing an existing file", 0, cmd_save},
-    {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown, in MODE from a replay of the run so far, or the finger", 0, cmd_export},
+    {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown (`plot` picks it), in MODE from a replay of the run so far, or the finger", 0, cmd_export},
     {"sweep", "NAME:param FROM:number TO:number step S:number [x NAME2:param FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
     {"solve", "NAME:param for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost},
+    {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", 0, cmd_plot},
     {"echo", "TEXT:text", "print a line", 0, cmd_echo},
     {"theme", "[dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
     {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},

@@ -1,12 +1,13 @@
 /* A figure is a chart (chart.h): the one the front end shows when it offers one (the
  * workbench's plot: its mode, window, pins), else drawn from a replay of the run so far
- * (rerun.h), which holds every sample. Files go through the write confinement (confine.c) and
- * are written whole or not at all. */
+ * (rerun.h), which holds every sample, or from the last sweep's numbers. Files go through the
+ * write confinement (confine.c) and are written whole or not at all. */
 #include "figure_export.h"
 
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
+#include "fingerbench/lang/sweep_result.h"
 
 #include <limits.h>
 #include <math.h>
@@ -134,11 +135,11 @@ static void write_gnuplot(FILE *script, FILE *data, const samples *set, fb_plot_
     fprintf(script, "\n");
 }
 
-/* MODE at words[i], or angles when none is given. */
-static int find_mode(fb_call *c, int i, fb_error *err)
+/* MODE at words[i], or the session's (`plot MODE`) when none is given. */
+static int find_mode(const fb_session *s, fb_call *c, int i, fb_error *err)
 {
     if (i >= c->words->count)
-        return PLOT_ANGLES;
+        return s->plot_mode;
     int mode = plot_mode_by_name(c->words->word[i]);
     if (mode >= 0)
         return mode;
@@ -198,6 +199,14 @@ static int export_gnuplot(const char *path, const samples *set, fb_plot_mode mod
     return rc;
 }
 
+static int sweep_chart(const fb_session *s, fb_chart *out, fb_error *err)
+{
+    if (!s->last_sweep)
+        return fb_fail(err, "export: no sweep has finished yet (plot sweep draws one)");
+    int column = s->plot_column < s->last_sweep->column_count ? s->plot_column : 0;
+    return sweep_result_chart(s->last_sweep, column, out, err);
+}
+
 /* A figure of the run so far: replayed, in `mode` (or of the finger). */
 static int export_replay(fb_session *s, const char *what, const char *path, int mode, fb_error *err)
 {
@@ -227,9 +236,14 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 2, gnuplot ? "a file name (FILE.gp)" : "a file name (FILE.svg)", err) ||
         call_end(c, finger ? 3 : 4, err))
         return -1;
-    int mode = finger ? PLOT_ANGLES : find_mode(c, 3, err);
+    int mode = finger ? PLOT_ANGLES : find_mode(s, c, 3, err);
     if (mode < 0)
         return -1;
+    if (gnuplot && mode == PLOT_SWEEP) {
+        c->bad_word = c->words->count > 3 ? 3 : 1;
+        return fb_fail(err, "export gnuplot: the sweep's figure is `export plot FILE.svg`; "
+                            "`sweep .. csv PATH` gives its numbers");
+    }
     c->bad_word = 2;
     char path[PATH_MAX];
     int may = session_output_path(s, "export", c->words->word[2], path, sizeof path, err);
@@ -238,7 +252,19 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     if (strcmp(path, "-") == 0)
         return fb_fail(err, "export: give a file name");
     bool shown = !finger && !gnuplot && c->words->count == 3 && s->shown;
-    int rc = shown ? write_chart(path, s->shown, err) : export_replay(s, what, path, mode, err);
+    fb_chart chart;
+    int rc;
+    if (shown) {
+        rc = write_chart(path, s->shown, err);
+    } else if (mode == PLOT_SWEEP && !finger) {
+        rc = sweep_chart(s, &chart, err);
+        if (rc == 0) {
+            rc = write_chart(path, &chart, err);
+            chart_free(&chart);
+        }
+    } else {
+        rc = export_replay(s, what, path, mode, err);
+    }
     if (rc == 0)
         session_printf(s, "export: wrote %s%s", path, shown ? " (the plot as shown)" : "");
     return rc;
@@ -247,4 +273,41 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
 void session_show_chart(fb_session *s, const fb_chart *chart)
 {
     s->shown = chart;
+}
+
+const fb_sweep_result *session_last_sweep(const fb_session *s)
+{
+    return s->last_sweep;
+}
+
+int cmd_plot(fb_session *s, fb_call *c, fb_error *err)
+{
+    char names[200];
+    plot_mode_list(names, sizeof names);
+    if (c->words->count == 1) {
+        session_printf(s, "plot: %s (plots: %s)", plot_mode_info(s->plot_mode)->name, names);
+        return 0;
+    }
+    if (call_end(c, 3, err))
+        return -1;
+    c->bad_word = 1;
+    int mode = plot_mode_by_name(c->words->word[1]), column = 0;
+    if (mode < 0)
+        return fb_fail(err, "plot: no plot '%s' (%s)", c->words->word[1], names);
+    if (mode != PLOT_SWEEP && c->words->count > 2)
+        return fb_fail(err, "plot: only `plot sweep` takes a column");
+    if (mode == PLOT_SWEEP && !s->last_sweep)
+        return fb_fail(err, "plot sweep: no sweep has finished yet");
+    if (mode == PLOT_SWEEP && c->words->count > 2 &&
+        (column = sweep_result_column(s->last_sweep, c->words->word[2])) < 0) {
+        sweep_result_list_columns(s->last_sweep, names, sizeof names);
+        c->bad_word = 2;
+        return fb_fail(err, "plot sweep: no column '%s' (the sweep has %s)", c->words->word[2],
+                       names);
+    }
+    s->plot_mode = mode;
+    if (mode == PLOT_SWEEP)
+        s->plot_column = column;
+    session_printf(s, "plot: %s; `export plot FILE.svg` draws it", c->words->word[1]);
+    return 0;
 }

@@ -1,6 +1,6 @@
 /* figure_export.h - `export plot FILE.svg [MODE]`, `export finger FILE.svg` and `export gnuplot
- * FILE.gp [MODE]`: figures for slides, of the plot as the front end shows it, or of a replay of
- * the run so far. */
+ * FILE.gp [MODE]`: figures for slides (the plot as the front end shows it, a replay of the run,
+ * the last sweep); and `plot MODE|sweep [COLUMN]`, which picks what `export plot` draws. */
 #ifndef FINGERBENCH_FIGURE_EXPORT_H
 #define FINGERBENCH_FIGURE_EXPORT_H
 
@@ -8,5 +8,7 @@
 
 /* words[1] is plot, finger or gnuplot; the rest as above. */
 int export_figure(fb_session *s, fb_call *c, fb_error *err);
+
+int cmd_plot(fb_session *s, fb_call *c, fb_error *err);
 
 #endif

@@ -77,11 +77,15 @@ static const fb_command_help COMMAND_HELP[] = {
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
      "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
-     "plot FILE.svg  the plot as shown (mode, window, pins); with MODE (angles, stacked,\n"
-     "               velocities, forces, temperature, power, deflection) the run so far\n"
-     "               replayed; finger FILE.svg  the finger now and its tip's trail;\n"
+     "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
+     "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
      "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png",
      "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
+    {"plot",
+     "MODE  angles, stacked, velocities, forces, temperature, power, deflection (Tab's round);\n"
+     "sweep [COLUMN]  the last sweep's COLUMN (default the first) against its parameter,\n"
+     "                a line per material or second-parameter value",
+     "plot sweep peak_defl    export plot fig7.svg"},
     {"sweep",
      "NAME  a number parameter (or power, force); FROM TO step S in its unit;\n"
      "x NAME2 FROM2 TO2 step S2  a second axis; material a,b  each case for each material;\n"

@@ -14,6 +14,7 @@ static const fb_plot_mode_info MODES[PLOT_MODE_COUNT] = {
     [PLOT_TEMPERATURE] = {"temperature", "muscle temperature rise, K", "muscle temperature rise", "K", 1, {"T"}, false, {FB_COL_TEMP}},
     [PLOT_POWER] = {"power", "input power, W/cm", "input power", "W/cm", 1, {"P"}, false, {FB_COL_POWER}},
     [PLOT_DEFLECTION] = {"deflection", "fingertip deflection, mm", "fingertip deflection", "mm", 1, {"defl"}, false, {FB_COL_DEFL}},
+    [PLOT_SWEEP] = {"sweep", "the last sweep", "the last sweep", "", 0, {NULL}, false, {FB_COL_T}},
 };
 /* clang-format on */
 

@@ -18,6 +18,7 @@
 #include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/grammar.h"
+#include "fingerbench/lang/sweep_result.h"
 
 #include <errno.h>
 #include <math.h>
@@ -99,6 +100,7 @@ void session_destroy(fb_session *s)
     free(s->settings.lines);
     free(s->timeline.lines);
     sim_destroy(s->sim);
+    sweep_result_free(s->last_sweep);
     free(s);
 }
 

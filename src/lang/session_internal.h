@@ -86,8 +86,11 @@ struct fb_session {
     double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
     fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
     void *ghost_user;
-    const struct fb_chart *shown; /* what the front end shows, for `export plot FILE` */
-    fb_text_fn key_help;          /* the workbench's keys, for `help keys` */
+    struct fb_sweep_result *last_sweep; /* the last finished sweep's rows, for `plot sweep` */
+    const struct fb_chart *shown;       /* what the front end shows, for `export plot FILE` */
+    int plot_mode;                      /* `plot MODE`: what a headless `export plot` draws */
+    int plot_column;                    /* of the sweep, for `plot sweep COLUMN` */
+    fb_text_fn key_help;                /* the workbench's keys, for `help keys` */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -96,6 +96,8 @@ struct fb_loop {
     char *document;            /* under lock: a finished job's output, for the pager */
     fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
     char ghost_label[32];
+    fb_sweep_result *sweep; /* under lock: a finished sweep's numbers, for the UI */
+    long sweep_serial;      /* of the last one handed over */
 };
 
 static void free_chart(fb_chart *chart)
@@ -478,6 +480,22 @@ static int run_in_background(void *user, fb_job *job, fb_error *err)
     return background_start(loop->background, job, err);
 }
 
+/* A sweep's numbers, new since the last, go to the UI for `plot sweep`. */
+static void hand_over_sweep(fb_loop *loop)
+{
+    const fb_sweep_result *r = session_last_sweep(loop->session);
+    if (!r || r->serial == loop->sweep_serial)
+        return;
+    fb_sweep_result *copy = sweep_result_copy(r);
+    if (!copy)
+        return;
+    loop->sweep_serial = r->serial;
+    pthread_mutex_lock(&loop->lock);
+    sweep_result_free(loop->sweep);
+    loop->sweep = copy;
+    pthread_mutex_unlock(&loop->lock);
+}
+
 /* A finished job: one line of output goes to the message line, a table to the pager. */
 static void collect_job(fb_loop *loop)
 {
@@ -502,6 +520,7 @@ static void collect_job(fb_loop *loop)
     }
     free(text);
     loop->autosave_due = true; /* `solve ... apply` changed a setting */
+    hand_over_sweep(loop);
 }
 
 static void *loop_main(void *arg)
@@ -647,6 +666,7 @@ void loop_stop(fb_loop *loop)
     background_destroy(loop->background);
     free(loop->document);
     trace_free(&loop->ghost);
+    sweep_result_free(loop->sweep);
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
     else if (loop->autosave_path[0])
@@ -677,6 +697,15 @@ bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len)
     }
     pthread_mutex_unlock(&loop->lock);
     return some;
+}
+
+fb_sweep_result *loop_take_sweep(fb_loop *loop)
+{
+    pthread_mutex_lock(&loop->lock);
+    fb_sweep_result *r = loop->sweep;
+    loop->sweep = NULL;
+    pthread_mutex_unlock(&loop->lock);
+    return r;
 }
 
 char *loop_take_document(fb_loop *loop)

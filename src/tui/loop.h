@@ -5,6 +5,7 @@
 
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/script.h"
+#include "fingerbench/lang/sweep_result.h"
 #include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/config.h"
 #include "fingerbench/model/sample.h"
@@ -84,6 +85,10 @@ void loop_status(fb_loop *loop, fb_status *out);
 /* A finished sweep's table (lines joined by newlines) for the pager, or NULL; the caller
  * frees it. */
 char *loop_take_document(fb_loop *loop);
+
+/* The numbers of a sweep finished since the last call (the caller frees them with
+ * sweep_result_free), or NULL. */
+fb_sweep_result *loop_take_sweep(fb_loop *loop);
 
 /* A trace loaded by `ghost FILE [LABEL]` (taken over: trace_free it), or false. */
 bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len);

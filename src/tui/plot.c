@@ -21,6 +21,7 @@ void plot_init(fb_plot *p, double window_s)
 void plot_free(fb_plot *p)
 {
     canvas_free(&p->canvas);
+    plot_view_free(&p->view);
 }
 
 /* A pen drawing a line through points (x, y) on these axes, in a panel of ht dots from top:
@@ -65,12 +66,41 @@ static void plot_series(fb_plot *p, const area *a, const fb_history *h, int seri
     }
 }
 
+/* A line of the sweep's chart, its points joined in order. */
+static void plot_chart_series(fb_plot *p, const fb_chart_series *series, uint8_t ink)
+{
+    pen line = {.canvas = &p->canvas,
+                .x = &p->view.x,
+                .y = &p->view.y[0],
+                .ht = canvas_height(&p->canvas),
+                .ink = ink};
+    for (long k = 0; k < series->count; k++) {
+        if (isfinite(series->y[k]))
+            pen_to(&line, series->x[k], series->y[k]);
+        else
+            line.down = false;
+    }
+}
+
+/* Seven inks tell the lines of a sweep apart: the series' three, then the pins' four. */
+enum { CHART_LINES_DRAWN = 7 };
+static int chart_line_ink(int i)
+{
+    return i < 3 ? INK_SERIES1 + i : INK_PIN1 + i - 3;
+}
+
 static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool target,
                        int width)
 {
     const fb_plot_mode_info *m = plot_mode_info(p->view.mode);
-    mvwaddnstr(w, 0, 0, m->title, width);
-    int x = (int)strlen(m->title) + 2;
+    char title[2 * CHART_TEXT + 8];
+    const fb_chart *chart = &p->view.sweep;
+    if (p->view.mode == PLOT_SWEEP)
+        snprintf(title, sizeof title, "%s vs %s", chart->ylabel[0], chart->xlabel);
+    else
+        snprintf(title, sizeof title, "%s", m->title);
+    mvwaddnstr(w, 0, 0, title, width);
+    int x = (int)strlen(title) + 2;
     for (int k = 0; k < m->series; k++) {
         int ink = INK_SERIES1 + k, len = theme_sample_width(theme, ink) + (int)strlen(m->names[k]);
         if (x + len > width)
@@ -91,17 +121,20 @@ static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool 
         mvwaddstr(w, 0, width - 10, "[Tab] next");
 }
 
-/* Names each pinned trace in its own style, on as many lines from `row` as it takes (at most
- * PINS_MAX); with no window, only counts them. Returns the lines used. */
-static int pins_legend(WINDOW *w, int row, int width, const fb_pins *pins, const fb_theme *theme)
+typedef struct legend_item {
+    int ink;
+    const char *label;
+} legend_item;
+
+/* Names each item in its ink's style, on as many lines from `row` as it takes; with no window,
+ * only counts them. Returns the lines used. */
+static int legend(WINDOW *w, int row, int width, const legend_item *items, int n,
+                  const fb_theme *theme)
 {
     int x = 0, lines = 0;
-    for (int i = 0; i < PINS_MAX; i++) {
-        const fb_pin *pin = &pins->slot[i];
-        if (!pin->used)
-            continue;
-        int ink = INK_PIN1 + i;
-        int len = theme_sample_width(theme, ink) + 1 + (int)strlen(pin->label);
+    for (int i = 0; i < n; i++) {
+        int ink = items[i].ink;
+        int len = theme_sample_width(theme, ink) + 1 + (int)strlen(items[i].label);
         if (lines == 0 || (x > 0 && x + len > width)) {
             lines++;
             x = 0;
@@ -110,11 +143,26 @@ static int pins_legend(WINDOW *w, int row, int width, const fb_pins *pins, const
             wattron(w, theme_attr(theme, ink));
             mvwaddstr(w, row + lines - 1, x, theme_sample(theme, ink));
             wattroff(w, theme_attr(theme, ink));
-            wprintw(w, " %.*s", width - x - 2 > 0 ? width - x - 2 : 0, pin->label);
+            wprintw(w, " %.*s", width - x - 2 > 0 ? width - x - 2 : 0, items[i].label);
         }
         x += len + 2;
     }
     return lines;
+}
+
+/* The pinned traces (at most PINS_MAX), or in the sweep mode the sweep's lines; how many. */
+static int legend_items(const fb_plot *p, const fb_pins *pins, legend_item *out)
+{
+    int n = 0;
+    if (p->view.mode == PLOT_SWEEP) {
+        for (int i = 0; i < p->view.sweep.count && i < CHART_LINES_DRAWN; i++)
+            out[n++] = (legend_item){chart_line_ink(i), p->view.sweep.series[i].label};
+        return n;
+    }
+    for (int i = 0; i < PINS_MAX; i++)
+        if (pins->slot[i].used)
+            out[n++] = (legend_item){INK_PIN1 + i, pins->slot[i].label};
+    return n;
 }
 
 static void draw_y_axis(const fb_plot *p, WINDOW *w, const area *a, int panel, bool unicode)
@@ -155,13 +203,15 @@ static void draw_panel_names(const fb_plot *p, WINDOW *w, const area *a, const f
     }
 }
 
+/* Time ticks end in "s"; a sweep's parameter has its unit in the title. */
 static void draw_x_axis(const fb_plot *p, WINDOW *w, int row, int width)
 {
     const fb_axis *x = &p->view.x;
+    const char *unit = p->view.mode == PLOT_SWEEP ? "" : "s";
     int cols = width - AXIS_WIDTH, d = axis_decimals(x->step), next_free = AXIS_WIDTH;
     for (int k = 0; k < x->ticks; k++) {
         char label[32];
-        int n = snprintf(label, sizeof label, "%.*fs", d, x->tick[k]);
+        int n = snprintf(label, sizeof label, "%.*f%s", d, x->tick[k], unit);
         int at = AXIS_WIDTH + (int)lround((x->tick[k] - x->lo) / (x->hi - x->lo) * (cols - 1));
         int col = at - n / 2 < AXIS_WIDTH ? AXIS_WIDTH : at - n / 2;
         if (col + n > width)
@@ -193,14 +243,18 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_pins *pin
         return;
     const fb_history *ghosts[PINS_MAX];
     int slots[PINS_MAX], n_pins = pins_traces(pins, ghosts, slots);
-    int legend_lines = pins_legend(NULL, 1, width, pins, theme);
+    legend_item items[(int)CHART_LINES_DRAWN + (int)PINS_MAX];
+    int n_items = legend_items(p, pins, items);
+    int legend_lines = legend(NULL, 1, width, items, n_items, theme);
     area a = layout_area(p, rows, width, legend_lines);
     if (p->canvas.cols != a.cols || p->canvas.rows != a.rows || p->canvas.braille != theme->braille)
         canvas_resize(&p->canvas, a.cols, a.rows, theme->braille);
     plot_view_update(&p->view, h, ghosts, n_pins, a.panel_rows);
     canvas_clear(&p->canvas);
     int series = plot_mode_info(p->view.mode)->series;
-    for (int g = 0; g < n_pins; g++)
+    for (int i = 0; p->view.mode == PLOT_SWEEP && i < n_items; i++)
+        plot_chart_series(p, &p->view.sweep.series[i], (uint8_t)chart_line_ink(i));
+    for (int g = 0; p->view.mode != PLOT_SWEEP && g < n_pins; g++)
         for (int k = 0; k < series; k++)
             plot_series(p, &a, ghosts[g], k, (uint8_t)(INK_PIN1 + slots[g]));
     bool target = plot_view_shows_target(&p->view, history_last(h));
@@ -209,7 +263,7 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_pins *pin
     for (int k = 0; k < series; k++)
         plot_series(p, &a, h, k, (uint8_t)(INK_SERIES1 + k));
     draw_title(p, w, theme, target, width);
-    pins_legend(w, 1, width, pins, theme);
+    legend(w, 1, width, items, n_items, theme);
     for (int panel = 0; panel < a.panels; panel++)
         draw_y_axis(p, w, &a, panel, theme->unicode);
     draw_panel_names(p, w, &a, theme);

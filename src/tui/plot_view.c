@@ -30,10 +30,38 @@ void plot_view_init(fb_plot_view *v, double window_s)
     plot_view_set_window(v, window_s);
 }
 
+void plot_view_free(fb_plot_view *v)
+{
+    chart_free(&v->sweep);
+}
+
 void plot_view_next_mode(fb_plot_view *v)
 {
     v->mode = (fb_plot_mode)((v->mode + 1) % PLOT_MODE_COUNT);
+    if (v->mode == PLOT_SWEEP && !v->has_sweep)
+        v->mode = PLOT_ANGLES;
     plot_view_rescale(v);
+}
+
+int plot_view_set_sweep(fb_plot_view *v, const fb_sweep_result *r, int column, char *msg,
+                        size_t len)
+{
+    fb_chart chart;
+    fb_error err = {{0}, 0};
+    if (r && sweep_result_chart(r, column, &chart, &err)) {
+        snprintf(msg, len, "%s", err.msg);
+        return -1;
+    }
+    chart_free(&v->sweep);
+    v->has_sweep = r != NULL;
+    if (r) {
+        v->sweep = chart;
+        v->sweep_column = column;
+    } else if (v->mode == PLOT_SWEEP) {
+        v->mode = PLOT_ANGLES;
+    }
+    plot_view_rescale(v);
+    return 0;
 }
 
 void plot_view_set_window(fb_plot_view *v, double seconds)
@@ -132,8 +160,16 @@ static void set_y(fb_plot_view *v, int panel, double lo, double hi, int max_tick
 void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *const *ghosts,
                       int ghost_count, int panel_rows)
 {
-    set_x(v, h);
     int max_ticks = panel_rows >= 10 ? 6 : panel_rows >= 5 ? 4 : 3;
+    if (v->mode == PLOT_SWEEP) {
+        if (!v->y_set[0])
+            chart_fit_y(&v->sweep, max_ticks);
+        v->x = v->sweep.x;
+        v->y[0] = v->sweep.y[0];
+        v->y_set[0] = true;
+        return;
+    }
+    set_x(v, h);
     for (int panel = 0; panel < plot_view_panels(v); panel++) {
         double lo = INFINITY, hi = -INFINITY;
         data_range(v, h, panel, &lo, &hi);
@@ -158,6 +194,8 @@ static int chart_trace(const fb_plot_view *v, const fb_history *h, int k, fb_cha
 
 int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *pins, fb_chart *out)
 {
+    if (v->mode == PLOT_SWEEP)
+        return chart_copy(out, &v->sweep);
     const fb_plot_mode_info *m = plot_mode_info(v->mode);
     plot_mode_chart(v->mode, out);
     out->x = v->x;

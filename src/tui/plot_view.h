@@ -1,16 +1,18 @@
 /* plot_view.h - what the plot shows, apart from how it is drawn: the quantity, the time window
  * (following the newest sample, or all of it), one panel or a panel per series, and the axes
- * with round ticks. No curses here: `export plot` gets it as a chart. */
+ * with round ticks, or the last sweep's chart. No curses here: `export plot` gets it as a chart. */
 #ifndef FINGERBENCH_TUI_PLOT_VIEW_H
 #define FINGERBENCH_TUI_PLOT_VIEW_H
 
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/plot_axis.h"
 #include "fingerbench/lang/plot_modes.h"
+#include "fingerbench/lang/sweep_result.h"
 #include "history.h"
 #include "pins.h"
 
 #include <stdbool.h>
+#include <stddef.h>
 
 typedef struct fb_plot_view {
     fb_plot_mode mode;
@@ -20,14 +22,24 @@ typedef struct fb_plot_view {
     fb_axis y[PLOT_MAX_SERIES]; /* per panel (one unless stacked); kept while data fit */
     bool y_set[PLOT_MAX_SERIES];
     fb_axis x;
+    bool has_sweep; /* a sweep's result is there: the sweep mode is one of Tab's */
+    fb_chart sweep; /* its chart, of column sweep_column */
+    int sweep_column;
 } fb_plot_view;
 
 void plot_view_init(fb_plot_view *v, double window_s);
+void plot_view_free(fb_plot_view *v);
 
 /* Whether this sample's control target is drawn, and in which panel. */
 bool plot_view_shows_target(const fb_plot_view *v, const fb_sample *s);
 int plot_view_target_panel(const fb_plot_view *v, const fb_sample *s);
+/* The next mode of Tab's round; the sweep's only while there is one. */
 void plot_view_next_mode(fb_plot_view *v);
+
+/* Charts column `column` of a sweep's result (NULL: there is none any more); -1 with the reason
+ * in msg when it cannot. */
+int plot_view_set_sweep(fb_plot_view *v, const fb_sweep_result *r, int column, char *msg,
+                        size_t len);
 /* Forgets the y scales (after a resize): the next update fits them afresh. */
 void plot_view_rescale(fb_plot_view *v);
 
@@ -51,8 +63,8 @@ int plot_view_panels(const fb_plot_view *v);
 int plot_view_panel_of(const fb_plot_view *v, int series);
 
 /* What the plot shows now as a chart, for `export plot`: the view's mode, window and axes (as
- * the last update set them), the live trace and the pins inside the window, the target. -1 when
- * out of memory. */
+ * the last update set them), the live trace and the pins inside the window, the target; in the
+ * sweep mode, the sweep's chart. -1 when out of memory. */
 int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *pins, fb_chart *out);
 
 #endif

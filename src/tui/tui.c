@@ -49,6 +49,7 @@ typedef struct screen {
     fb_figure figure;
     fb_history history;
     fb_pins pins;
+    fb_sweep_result *sweep; /* the last sweep's numbers, for `plot sweep` */
     uint64_t cursor;
     fb_status status;
     uint64_t commands_sent; /* to the loop; while it has done fewer, knob values are ours */
@@ -347,6 +348,28 @@ static void take_document(screen *sc)
     sc->dirty = true;
 }
 
+/* A finished sweep's numbers: the sweep becomes one of the plots, charting the same column as
+ * before if it has one, else its first. */
+static void take_sweep(screen *sc)
+{
+    fb_sweep_result *r = loop_take_sweep(sc->loop);
+    if (!r)
+        return;
+    const fb_plot_view *v = &sc->plot.view;
+    int column = v->has_sweep && sc->sweep
+                     ? sweep_result_column(r, sc->sweep->column_name[v->sweep_column])
+                     : 0;
+    char msg[200];
+    if (plot_view_set_sweep(&sc->plot.view, r, column < 0 ? 0 : column, msg, sizeof msg) == 0) {
+        sweep_result_free(sc->sweep);
+        sc->sweep = r;
+        say(sc, false, "sweep done: Tab or `plot sweep [COLUMN]` draws it");
+    } else {
+        sweep_result_free(r);
+        say(sc, true, msg);
+    }
+}
+
 static void take_samples(screen *sc)
 {
     fb_sample chunk[256];
@@ -435,7 +458,8 @@ static void restore(screen *sc, const fb_words *w)
 
 static fb_view_targets view_targets(screen *sc)
 {
-    return (fb_view_targets){&sc->theme, &sc->plot.view, &sc->pins, &sc->history, &sc->status.cfg};
+    return (fb_view_targets){&sc->theme,   &sc->plot.view,  &sc->pins,
+                             &sc->history, &sc->status.cfg, sc->sweep};
 }
 
 /* `export plot FILE`: the chart of what the plot shows goes with the command to the loop. */
@@ -771,6 +795,7 @@ static void run_ui(screen *sc)
             take_messages(sc);
             take_document(sc);
             take_ghost(sc);
+            take_sweep(sc);
             draw_frame(sc);
             continue;
         }
@@ -945,6 +970,7 @@ int tui_run(const fb_options *opts)
     pager_free(&sc->pager);
     history_free(&sc->history);
     pins_free(&sc->pins);
+    sweep_result_free(sc->sweep);
     free(sc);
     script_free(&script);
     return rc;

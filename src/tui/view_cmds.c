@@ -93,6 +93,41 @@ static int unpin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, siz
     return 1;
 }
 
+static int plot_sweep_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    if (!t->sweep)
+        return refuse(msg, len, "plot sweep: no sweep has finished yet");
+    int column = w->count > 2 ? sweep_result_column(t->sweep, w->word[2]) : 0;
+    if (column < 0) {
+        char names[600];
+        sweep_result_list_columns(t->sweep, names, sizeof names);
+        snprintf(msg, len, "plot sweep: no column '%.40s' (the sweep has %s)", w->word[2], names);
+        return -1;
+    }
+    if (plot_view_set_sweep(t->plot, t->sweep, column, msg, len))
+        return -1;
+    t->plot->mode = PLOT_SWEEP;
+    snprintf(msg, len, "plot: %s (Tab: the next plot)", t->plot->sweep.title);
+    return 1;
+}
+
+static int plot_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    char names[200];
+    plot_mode_list(names, sizeof names);
+    int mode = w->count > 1 ? plot_mode_by_name(w->word[1]) : (int)t->plot->mode;
+    if (mode < 0 || w->count > 3 || (w->count > 2 && mode != PLOT_SWEEP)) {
+        snprintf(msg, len, "usage: plot %s | plot sweep [COLUMN]", names);
+        return -1;
+    }
+    if (mode == PLOT_SWEEP && w->count > 1)
+        return plot_sweep_cmd(t, w, msg, len);
+    t->plot->mode = (fb_plot_mode)mode;
+    plot_view_rescale(t->plot);
+    snprintf(msg, len, "plot: %s (plots: %s)", plot_mode_info(t->plot->mode)->name, names);
+    return 1;
+}
+
 int view_command(const fb_view_targets *t, const char *line, char *msg, size_t len)
 {
     fb_words w;
@@ -109,6 +144,8 @@ int view_command(const fb_view_targets *t, const char *line, char *msg, size_t l
         return pin_cmd(t, &w, msg, len);
     if (strcmp(name, "unpin") == 0)
         return unpin_cmd(t, &w, msg, len);
+    if (strcmp(name, "plot") == 0)
+        return plot_cmd(t, &w, msg, len);
     return 0;
 }
 

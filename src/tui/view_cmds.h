@@ -1,5 +1,5 @@
 /* view_cmds.h - the workbench's own commands, which change only what is shown and never the
- * run: theme, window, pin, unpin. Typed at the command line; the rest goes to the session. */
+ * run: theme, window, pin, unpin, plot. Typed at the command line; the rest goes to the session. */
 #ifndef FINGERBENCH_TUI_VIEW_CMDS_H
 #define FINGERBENCH_TUI_VIEW_CMDS_H
 
@@ -17,6 +17,7 @@ typedef struct fb_view_targets {
     fb_pins *pins;
     const fb_history *history; /* the live trace, for pin */
     const fb_config *cfg;      /* for pin's default label */
+    const fb_sweep_result *sweep; /* the last sweep's, for `plot sweep`; NULL before one */
 } fb_view_targets;
 
 /* Returns 0 when `line` is not a view command (msg untouched), 1 when it was carried out and

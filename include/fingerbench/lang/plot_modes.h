@@ -18,6 +18,7 @@ typedef enum fb_plot_mode {
     PLOT_TEMPERATURE,
     PLOT_POWER,
     PLOT_DEFLECTION,
+    PLOT_SWEEP, /* the last sweep's column against its parameter: no samples of the run */
     PLOT_MODE_COUNT
 } fb_plot_mode;
 
@@ -40,7 +41,7 @@ const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode);
 /* The mode of that name, or -1. */
 int plot_mode_by_name(const char *name);
 
-/* "angles, stacked, ..., deflection": the names, for messages. */
+/* "angles, stacked, ..., sweep": the names, for messages. */
 void plot_mode_list(char *out, size_t len);
 
 double plot_series_value(fb_plot_mode mode, int series, const fb_sample *s);

@@ -82,6 +82,10 @@ typedef int (*fb_text_fn)(char *out, size_t len);
 /* The workbench's keys, for `help keys` (the keys are the front end's, not the language's). */
 void session_set_key_help(fb_session *s, fb_text_fn write);
 
+/* The numbers of the last finished sweep (sweep_result.h), or NULL. */
+struct fb_sweep_result;
+const struct fb_sweep_result *session_last_sweep(const fb_session *s);
+
 /* Runs one command line. On an error returns -1 with the message prefixed by the source and
  * column; nothing of the failed command is applied. */
 int session_execute(fb_session *s, const char *line, const fb_source *where, fb_error *err);
