@@ -44,12 +44,12 @@ check "and the plot's legend names it" 'screen | head -3 | grep -q "nylon10"'
 
 # export plot writes what the plot shows: after a zoom the window has paged on, and the SVG's
 # ticks are the screen's (x on the plot's last row, y at the left), with the ghost's series.
-T send-keys -t fb ':' 'window 2s' Enter
+T send-keys -t fb ':' 'window 1s' Enter
 for _ in $(seq 100); do
-    t=$(model_time | tr -dc '0-9.'); [ -n "$t" ] && awk "BEGIN{exit !($t > 4)}" && break; sleep 0.1
+    t=$(model_time | tr -dc '0-9.'); [ -n "$t" ] && awk "BEGIN{exit !($t > 1.5)}" && break; sleep 0.1
 done
 T send-keys -t fb ' '
-wait_for "paused"
+wait_for "x1 PAUSED"
 T send-keys -t fb ':' "export plot $work/shown.svg" Enter
 check "export plot writes the plot as shown" 'wait_for "wrote .*shown.svg .the plot as shown."'
 svg_ticks() { xmllint --xpath "//*[@class='$1']/*[@class='tick']/text()" "$work/shown.svg" | sort -n | tr '\n' ' '; }
