@@ -10,7 +10,7 @@ work=$(mktemp -d)
 . "$here/tmux.sh"
 now_ms() { date +%s%3N; }
 pid_of() { pgrep -f "^$bin\$" | head -1; }
-SWEEP='sweep thickness 0.3mm 0.6mm step 0.01mm run 20000s'
+SWEEP='sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
 
 # busy COMMAND: a fresh workbench, stuck in COMMAND for a second.
 busy() {

@@ -42,6 +42,8 @@ fb_schedule schedule_sine(double origin_s, double offset, double amplitude, doub
 static int check_points(const double *times, const double *values, int stride, int count,
                         fb_error *err)
 {
+    if (count < 1)
+        return fb_fail(err, "a schedule needs at least one point, not %d", count);
     if (count > FB_SCHEDULE_MAX_POINTS)
         return fb_fail(err, "%d points is more than the %d a schedule takes", count,
                        FB_SCHEDULE_MAX_POINTS);

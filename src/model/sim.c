@@ -1,6 +1,7 @@
 /* DESIGN
- * Layer: model (include/fingerbench/model, src/model). It includes only base and knows no words,
- * units or files: the language layer turns text into an fb_config, and the front ends draw.
+ * Layer: model (include/fingerbench/model, src/model). It includes only base and parses no
+ * commands or units (its tables carry names, for the language to read): the language layer
+ * turns text into an fb_config, and the front ends draw.
  *
  * The state is y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3). Two times are kept: the present
  * (samples, reports and changes happen there) and the integrator's, which is at or ahead of
