@@ -2,7 +2,10 @@ project('fingerbench', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>=0.63',
-  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=release', 'b_lto=true'])
+  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=release', 'b_lto=true',
+    # GSL, ncursesw and readline linked in: loading them costs a headless run about 1.5 ms of
+    # its 8.5 (README, Performance). -Dprefer_static=false links them as shared libraries.
+    'prefer_static=true'])
 
 cc = meson.get_compiler('c')
 add_project_arguments('-D_DEFAULT_SOURCE', language : 'c')
