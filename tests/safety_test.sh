@@ -42,7 +42,7 @@ stopped() {
 }
 
 # ---- 3. long work stops when asked ----
-stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.01mm run 20000s'
+stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
 stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' -c 'run 100s'
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
 rows_first=1 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'

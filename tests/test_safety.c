@@ -88,7 +88,7 @@ static void a_raised_flag_stops_a_sweep_of_long_runs(void **state)
     fb_session *s = plain_session();
     must(s, "set threads 2");
     fb_error err = {{0}, 0};
-    double late = time_to_cancel(s, "sweep thickness 0.3mm 0.6mm step 0.01mm run 2000s", &err);
+    double late = time_to_cancel(s, "sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s", &err);
     assert_true(late < 1.0);
     assert_non_null(strstr(err.msg, "cancelled"));
     session_destroy(s);
