@@ -2,6 +2,7 @@
 
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
@@ -135,6 +136,18 @@ static int apply_policy(fb_session *s, const fb_options *opts, fb_error *err)
     return opts->csv_path ? csv_spares_inputs(opts, err) : 0;
 }
 
+/* A scene on standard input (`-`, for a heredoc or a pipe) plays as typed commands would, its
+ * lines named stdin:LINE. */
+static int play_stdin(fb_session *s, fb_error *err)
+{
+    char *text = NULL;
+    if (text_read_stream(STDIN_FILENO, "stdin", &text, err))
+        return -1;
+    int rc = session_run_text(s, text, "stdin", err);
+    free(text);
+    return rc;
+}
+
 static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
 {
     if (opts->input_count == 0)
@@ -142,7 +155,8 @@ static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
     for (int i = 0; i < opts->input_count; i++) {
         const fb_input_item *item = &opts->inputs[i];
         int rc = item->is_commands ? session_run_text(s, item->text, "command line", err)
-                                   : session_run_file(s, item->text, err);
+                 : strcmp(item->text, "-") == 0 ? play_stdin(s, err)
+                                                : session_run_file(s, item->text, err);
         if (rc)
             return -1;
     }
@@ -175,8 +189,10 @@ int headless_run(const fb_options *opts)
     if (rc == 0)
         rc = play_inputs(s, opts, &err);
     if (rc && stop_signal)
-        fprintf(stderr, "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
-                        "up to there\n", (int)stop_signal, sim_time(session_sim(s)));
+        fprintf(stderr,
+                "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
+                "up to there\n",
+                (int)stop_signal, sim_time(session_sim(s)));
     else if (rc)
         report(err.msg);
     fb_error finish_err = {{0}, 0};

@@ -44,6 +44,7 @@ static void usage(FILE *out)
             "headless only:\n"
             "  --headless      run without a terminal; exit 0 if all is well, 1 if an\n"
             "                  expectation failed, 2 on an error\n"
+            "  -               as a SCENE: read the scene from standard input (stdin:LINE)\n"
             "  --quiet         print only results (solve, sweep rows), failed expectations\n"
             "                  and errors\n"
             "  --shard K/N     run only shard K (0-based) of N of every sweep's cases; a\n"
@@ -205,6 +206,14 @@ static void hold_standard_descriptors(void)
         }
 }
 
+static bool reads_scene_from_stdin(const fb_options *o)
+{
+    for (int i = 0; i < o->input_count; i++)
+        if (!o->inputs[i].is_commands && strcmp(o->inputs[i].text, "-") == 0)
+            return true;
+    return false;
+}
+
 int main(int argc, char **argv)
 {
     hold_standard_descriptors();
@@ -219,6 +228,11 @@ int main(int argc, char **argv)
         return headless_run(&opts);
     if (opts.shard_n) {
         fprintf(stderr, "fingerbench: --shard is for --headless runs\n");
+        return 2;
+    }
+    if (reads_scene_from_stdin(&opts)) {
+        fprintf(stderr, "fingerbench: a scene on standard input (-) is for --headless runs: the "
+                        "workbench reads its keys there\n");
         return 2;
     }
     return tui_run(&opts);

@@ -11,6 +11,7 @@ meson=$1 build=$2 prefix=$3 bindir=$4 datadir=$5 mandir=$6 source=$7
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$here/tap.sh"
+isolate_home "$work"
 dump() { cat "$work/out" "$work/err" 2>/dev/null; }
 # A relative option is under the prefix; an absolute one stands alone.
 under() { case $1 in /*) echo "$work/dest$1" ;; *) echo "$work/dest$prefix/$1" ;; esac; }

@@ -1,5 +1,15 @@
 cmocka_dep = dependency('cmocka')
 
+# No test reads or writes the user's own state, data or configuration, whatever environment
+# `meson test` was started with: every test's HOME and XDG folders are under the build folder
+# (the shell tests move them on into their own scratch folders: isolate_home in tap.sh).
+test_home = meson.project_build_root() / 'test-home'
+add_test_setup('isolated', is_default : true, env : {
+  'HOME' : test_home,
+  'XDG_STATE_HOME' : test_home / 'state',
+  'XDG_DATA_HOME' : test_home / 'share',
+  'XDG_CONFIG_HOME' : test_home / 'config'})
+
 helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
@@ -88,6 +98,8 @@ subdir('fuzz')
 
 test('layers', find_program('layers_test.sh'), args : [meson.project_source_root()],
   protocol : 'tap', timeout : 30)
+test('isolation', find_program('isolation_test.sh'),
+  args : [test_home, meson.current_source_dir()], protocol : 'tap', timeout : 30)
 
 # valgrind cannot run a program built with a sanitizer.
 if get_option('b_sanitize') == 'none'

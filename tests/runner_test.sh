@@ -10,6 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 . "$here/tap.sh"
+isolate_home "$work"
 dump() { cat out err 2>/dev/null; }
 status() { "$@" >out 2>err </dev/null; echo $?; }
 
@@ -23,6 +24,12 @@ check "the failure names the line and the values" 'grep -q "command line:2: expe
 check "exit 2 on an error" '[ "$(status "$bin" --headless -c "run 1s; bogus")" = 2 ]'
 check "the error says where" 'grep -q "command line:2:2: unknown command .bogus." err'
 check "exit 2 for a missing scene" '[ "$(status "$bin" --headless nosuch.scene)" = 2 ] && grep -q "nosuch.scene: No such file" err'
+check "a scene on standard input (-) plays" \
+    '[ "$(printf "run 2s\nexpect t == 2s tol 0s\n" | "$bin" --headless -q - >out 2>err; echo $?)" = 0 ]'
+check "its errors are named stdin:LINE" \
+    '[ "$(printf "run 1s\nbogus\n" | "$bin" --headless -q - >out 2>err; echo $?)" = 2 ] && grep -q "^fingerbench: stdin:2:1: unknown command" err'
+check "the workbench refuses a scene on standard input" \
+    '[ "$(status "$bin" -)" = 2 ] && grep -q "standard input (-) is for --headless" err'
 check "exit 2 for an unknown option" '[ "$(status "$bin" --frobnicate)" = 2 ]'
 check "--help explains the options" '[ "$(status "$bin" --help)" = 0 ] && grep -q -- "--headless" out'
 check "--version names the program" '[ "$(status "$bin" --version)" = 0 ] && grep -q "^fingerbench [0-9]" out'

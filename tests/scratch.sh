@@ -7,6 +7,7 @@ work=$(mktemp -d)
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
 cd "$work" || exit 1
 . "$here/tap.sh"
+isolate_home "$work"
 dump() { cat out err 2>/dev/null | tail -20; }
 
 # run NAME EXPECTED_STATUS PATTERN ARGS...: the status, and PATTERN in the output.

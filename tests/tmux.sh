@@ -1,6 +1,7 @@
 # tmux.sh - a private tmux server for the workbench tests: start the program at a size, read its
 # screen, wait for text or for its exit. Sourced after setting $bin and $work; sources tap.sh.
 . "$(dirname "${BASH_SOURCE[0]}")/tap.sh"
+isolate_home "$work"
 sock="fb$$"
 trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$work"' EXIT
 T() { tmux -L "$sock" "$@"; }
@@ -25,7 +26,8 @@ start() {
          rc=\$?; stty -a > $work/stty; echo \$rc > $work/status; sleep 60"
 }
 
-# Wait up to 10 s: for the screen to match a pattern, for the program to exit.
+# Wait up to 10 s: for the screen to match a pattern, to match it no more, for the program to exit.
 wait_for() { for _ in $(seq 100); do screen | grep -q -E "$1" && return 0; sleep 0.1; done; return 1; }
+wait_gone() { for _ in $(seq 100); do screen | grep -q -E "$1" || return 0; sleep 0.1; done; return 1; }
 wait_exit() { for _ in $(seq 100); do [ -s "$work/status" ] && return 0; sleep 0.1; done; return 1; }
 alive() { pgrep -f "^$bin\$" >/dev/null; }

@@ -33,7 +33,7 @@ T send-keys -t fb ':' 'help' Enter
 wait_for "q Esc Enter close"
 T send-keys -t fb m r + ']'
 check "knob keys do nothing while the pager is open" \
-    'sleep 0.3; screen | grep -q "q Esc Enter close" && T send-keys -t fb q && wait_for "^nylon E" && screen | grep -q "thick 0.40/0.40/0.40 mm" && screen | grep -q PAUSED'
+    'sleep 0.3; screen | grep -q "q Esc Enter close" && T send-keys -t fb q && wait_gone "Esc Enter close" && wait_for "^nylon E" && screen | grep -q "thick 0.40/0.40/0.40 mm" && screen | grep -q PAUSED'
 T send-keys -t fb ':' 'help set' Enter
 wait_for "1-17 of"
 T send-keys -t fb ' '
@@ -46,18 +46,20 @@ check "g goes back to the top" 'wait_for " 1-17 of"'
 T send-keys -t fb / 'stop_k' Enter
 check "/ finds a line" 'wait_for "^stop_k "'
 T send-keys -t fb Escape
-check "Esc closes the pager" 'for _ in $(seq 30); do screen | grep -q "Esc Enter close" || break; sleep 0.1; done; ! screen | grep -q "Esc Enter close"'
+check "Esc closes the pager" 'wait_gone "Esc Enter close"'
 
 # 15. Help that teaches, paged like the other overlays.
 T send-keys -t fb ':' 'help power' Enter
 check "help CMD in the pager: usage, arguments with units, an example" \
     'wait_for "^usage: power " && wait_for "VALUE  W/cm, 0 .. 50" && wait_for "^example: power 3.4W/cm" && wait_for "q Esc Enter close"'
 T send-keys -t fb q
+wait_gone "Esc Enter close"
 
 # 2. No stale cells: the screen after the pager closes equals a full repaint (Ctrl-L).
 T send-keys -t fb ':' 'info' Enter
 wait_for "q Esc Enter close"
 T send-keys -t fb Enter
+wait_gone "Esc Enter close"
 sleep 0.5
 before=$(screen)
 T send-keys -t fb C-l

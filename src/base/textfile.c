@@ -126,6 +126,12 @@ int text_load(const char *path, int max_line, fb_text *out, fb_error *err)
     return 0;
 }
 
+int text_read_stream(int fd, const char *name, char **out, fb_error *err)
+{
+    size_t len = 0;
+    return read_all(fd, name, out, &len, err);
+}
+
 int text_from_string(const char *s, int max_line, fb_text *out, fb_error *err)
 {
     size_t len = strlen(s);

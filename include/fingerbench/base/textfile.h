@@ -16,6 +16,10 @@ typedef struct fb_text {
 /* Loads `path`; errors say which file and what is wrong with it (and at which line). */
 int text_load(const char *path, int max_line, fb_text *out, fb_error *err);
 
+/* Reads all of a stream (a pipe, a terminal) into one string, bounded as a file is; errors
+ * name it by `name`. */
+int text_read_stream(int fd, const char *name, char **out, fb_error *err);
+
 /* Splits an in-memory string the same way (for the embedded default scene and -c); its
  * messages start "LINE: ", for the caller to put the name before. */
 int text_from_string(const char *s, int max_line, fb_text *out, fb_error *err);
