@@ -163,6 +163,24 @@ static int play_inputs(fb_session *s, const fb_options *opts, fb_error *err)
     return 0;
 }
 
+/* What a signal stopped, in the words of the work it stopped (a sweep says how many cases it
+ * kept and where), and what the trace holds. */
+static void report_stop(const fb_options *opts, const fb_error *err, double t)
+{
+    char line[FB_ERROR_LEN * 2];
+    int n = snprintf(line, sizeof line, "stopped by signal %d: ", (int)stop_signal);
+    if (err->msg[0])
+        snprintf(line + n, sizeof line - (size_t)n, "%s", err->msg);
+    else
+        snprintf(line + n, sizeof line - (size_t)n, "at t = %g s", t);
+    if (opts->csv_path) {
+        size_t used = strlen(line);
+        snprintf(line + used, sizeof line - used, "; the trace %s holds the rows up to there",
+                 opts->csv_path);
+    }
+    report(line);
+}
+
 int headless_run(const fb_options *opts)
 {
     fb_error err = {{0}, 0};
@@ -189,10 +207,7 @@ int headless_run(const fb_options *opts)
     if (rc == 0)
         rc = play_inputs(s, opts, &err);
     if (rc && stop_signal)
-        fprintf(stderr,
-                "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
-                "up to there\n",
-                (int)stop_signal, sim_time(session_sim(s)));
+        report_stop(opts, &err, sim_time(session_sim(s)));
     else if (rc)
         report(err.msg);
     fb_error finish_err = {{0}, 0};

@@ -43,6 +43,8 @@ stopped() {
 
 # ---- 3. long work stops when asked ----
 stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
+check "it says how many cases it kept and where the trace is" \
+    'grep -q -E "stopped by signal 15: command line:1:1: sweep cancelled: [0-9]+ of 301 cases done; their rows are kept; the trace t.csv holds" err'
 stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' -c 'run 100s'
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
 rows_first=1 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'
