@@ -1,6 +1,7 @@
 /* fit: traces the program makes with known parameters are fitted back from other starts:
  * exactly (1e-6 relative) without noise, within two standard errors with seeded noise; the
  * muscle's seven coefficients likewise; and the errors (columns, ranges, singular sets). */
+#include "fingerbench/base/strutil.h"
 #include "helpers.h"
 
 #include "fingerbench/lang/params.h"
@@ -232,6 +233,28 @@ static void bad_fits_say_why(void **state)
     unlink(path);
 }
 
+static void estimates_are_printed_to_the_digits_their_error_supports(void **state)
+{
+    (void)state;
+    char text[96];
+    format_estimate(3.09312e-4, 8.04e-7, text, sizeof text);
+    assert_string_equal(text, "3.0931e-04 +- 8.0e-07");
+    format_estimate(0.270113, 0.000104, text, sizeof text);
+    assert_string_equal(text, "0.27011 +- 1.0e-04");
+    format_estimate(1234.6, 56.2, text, sizeof text);
+    assert_string_equal(text, "1235 +- 56");
+    format_estimate(-2.0871, 0.0503, text, sizeof text);
+    assert_string_equal(text, "-2.087 +- 0.050");
+    format_estimate(0.5, NAN, text, sizeof text);
+    assert_string_equal(text, "0.5 +- nan");
+    format_to_tolerance(0.474712, 1e-4, text, sizeof text);
+    assert_string_equal(text, "0.4747 (+- 1e-04)");
+    format_to_tolerance(0.4747123, 2.3e-6, text, sizeof text);
+    assert_string_equal(text, "0.474712 (+- 3e-06)");
+    format_to_tolerance(3.7468, 0.2, text, sizeof text);
+    assert_string_equal(text, "3.747 (+- 0.2)");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -240,6 +263,7 @@ int main(void)
         cmocka_unit_test(muscle_is_identified),
         cmocka_unit_test(apply_sets_the_estimates),
         cmocka_unit_test(bad_fits_say_why),
+        cmocka_unit_test(estimates_are_printed_to_the_digits_their_error_supports),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

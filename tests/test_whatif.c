@@ -66,6 +66,15 @@ static void solve_agrees_with_bisection(void **state)
         said--;
     runs = atoi(said);
     assert_true(runs >= 3 && runs <= 20);
+    /* The answer is printed to its tolerance: within it of the root, and moving by it keeps the
+     * quantity within a few tolerances (1e-4 deg) of the target. */
+    double shown = 0.0, tol = 0.0;
+    const char *answer = strstr(out.text, "thickness = ");
+    assert_non_null(answer);
+    assert_int_equal(sscanf(answer, "thickness = %lf (+- %lf) mm", &shown, &tol), 2);
+    assert_true(tol > 0.0 && fabs(shown * 1e-3 - solved) <= tol * 1e-3);
+    assert_near(direct_peak_q1(solved + tol * 1e-3), target, 3e-4);
+    assert_near(direct_peak_q1(solved - tol * 1e-3), target, 3e-4);
     session_destroy(s);
 }
 

@@ -35,7 +35,7 @@ check "the cancelled sweep's rows open in the overlay like a finished one's" \
 T send-keys -t fb Escape
 check "and the workbench goes on" 'alive && wait_for "q quit"'
 T send-keys -t fb ':' 'solve thickness for peak q1 = 5deg in 0.3mm 1mm apply' Enter
-check "solve answers on the message line" 'wait_for "solve: thickness = 0.4[0-9]* mm gives peak q1 = 5.0000. deg"'
+check "solve answers on the message line" 'wait_for "solve: thickness = 0.4[0-9]* \(\+- [0-9.e-]+\) mm gives peak q1 = 5.0000"'
 check "and apply sets it" 'wait_for "thick 0.4[0-9]/0.4[0-9]/0.4[0-9] mm"'
 "$bin" --headless --quiet --csv "$work/nylon.csv" -c 'material nylon; power 3.4W/cm; run 10s'
 T send-keys -t fb ':' "ghost $work/nylon.csv nylon10" Enter

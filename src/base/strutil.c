@@ -1,5 +1,7 @@
 #include "fingerbench/base/strutil.h"
 
+#include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,6 +70,64 @@ void format_exact(double v, char *out, size_t outlen)
             break;
     }
     snprintf(out, outlen, "%s", text);
+}
+
+/* Whether v reads well in fixed-point; elsewhere scientific notation. */
+static bool reads_fixed(double v)
+{
+    double mag = fabs(v);
+    return mag == 0.0 || (mag >= 1e-3 && mag < 1e6);
+}
+
+/* The decimal place of x's leading digit. */
+static int leading_place(double x)
+{
+    return (int)floor(log10(fabs(x)));
+}
+
+/* v rounded at the decimal place 10^place, fixed-point or scientific as `fixed` says. */
+static void format_at_place(double v, int place, bool fixed, char *out, size_t outlen)
+{
+    int e = v == 0.0 ? place : leading_place(v);
+    if (fixed)
+        snprintf(out, outlen, "%.*f", place < 0 ? -place : 0, v);
+    else
+        snprintf(out, outlen, "%.*e", e > place ? e - place : 0, v);
+}
+
+/* "VALUE SEP ERROR END": the value at `place`, the error to its own `error_digits`
+ * significant digits, fixed-point where both read well so (a tiny error stays short). */
+static void format_pair(double v, double error, int place, int error_digits, const char *sep,
+                        const char *end, char *out, size_t outlen)
+{
+    bool fixed = reads_fixed(v);
+    char value[48], shown[48];
+    format_at_place(v, place, fixed, value, sizeof value);
+    format_at_place(error, leading_place(error) - error_digits + 1, fixed && reads_fixed(error),
+                    shown, sizeof shown);
+    snprintf(out, outlen, "%s%s%s%s", value, sep, shown, end);
+}
+
+void format_estimate(double v, double se, char *out, size_t outlen)
+{
+    if (!(se > 0.0) || !isfinite(se) || !isfinite(v)) {
+        snprintf(out, outlen, "%.10g +- %g", v, se);
+        return;
+    }
+    format_pair(v, se, leading_place(se) - 1, 2, " +- ", "", out, outlen);
+}
+
+void format_to_tolerance(double v, double tol, char *out, size_t outlen)
+{
+    if (!(tol > 0.0) || !isfinite(tol) || !isfinite(v) || v == 0.0) {
+        snprintf(out, outlen, "%.4g", v);
+        return;
+    }
+    int place = leading_place(tol), four_digits = leading_place(v) - 3;
+    /* Rounded up, but not past a tolerance that is already one digit (1e-4 / 1e-4 may be
+     * 1.0000000000000002). */
+    double shown = ceil(tol / pow(10.0, place) * (1.0 - 1e-12)) * pow(10.0, place);
+    format_pair(v, shown, four_digits < place ? four_digits : place, 1, " (+- ", ")", out, outlen);
 }
 
 /* Length of the valid UTF-8 sequence at s, or 0. */

@@ -12,6 +12,7 @@
  * variance chi^2 / (n - p). */
 #include "cmd_fit.h"
 
+#include "fingerbench/base/strutil.h"
 #include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/rerun.h"
@@ -549,9 +550,10 @@ static void report(fb_session *s, const fit_state *st, const fit_result *res)
     for (int k = 0; k < plan->params; k++) {
         fb_dim dim = plan->knob[k].dim;
         double scale = unit_display_scale(dim);
-        session_print_result(s, "  %-8s = %.10g +- %.3g %s (start %.6g)", plan->knob[k].name,
-                             res->si[k] / scale, res->se[k] / scale, unit_display(dim),
-                             plan->start[k] / scale);
+        char estimate[96];
+        format_estimate(res->si[k] / scale, res->se[k] / scale, estimate, sizeof estimate);
+        session_print_result(s, "  %-8s = %s %s (start %.6g)", plan->knob[k].name, estimate,
+                             unit_display(dim), plan->start[k] / scale);
     }
     char line[512] = "  residual RMS:";
     for (int k = 0; k < plan->columns; k++) {

@@ -3,6 +3,7 @@
  * starts) and counted; the count is bounded, so a solve always ends. */
 #include "cmd_solve.h"
 
+#include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/rerun.h"
 #include "job_internal.h"
 #include "quantity.h"
@@ -178,15 +179,33 @@ static int brent(solve_state *st, double *x, fb_error *err)
     return 0;
 }
 
+/* How far the answer may move before the quantity leaves its tolerance: the tolerance over
+ * the slope between the answer's run and the run nearest it. NAN with one run. */
+static double answer_tolerance(const solve_state *st)
+{
+    int near = -1, at = -1;
+    for (int i = 0; i < st->runs; i++) {
+        if (st->x[i] == st->answer)
+            at = i;
+        else if (near < 0 || fabs(st->x[i] - st->answer) < fabs(st->x[near] - st->answer))
+            near = i;
+    }
+    if (near < 0 || at < 0 || st->f[near] == st->f[at])
+        return NAN;
+    double slope = (st->f[near] - st->f[at]) / (st->x[near] - st->x[at]);
+    return st->plan->tol / fabs(slope);
+}
+
 static void report(const solve_state *st, const fb_job_io *io, double f)
 {
     const solve_plan *plan = st->plan;
-    char knob[48], what[48], want[48], line[512];
+    char knob[48], what[48], want[48], answer[96], line[512];
     show(plan, st->answer, f, knob, what, sizeof knob);
     unit_format(plan->target, plan->what.dim, want, sizeof want);
-    snprintf(line, sizeof line, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs)",
-             plan->knob.name, st->answer / unit_display_scale(plan->knob.dim),
-             unit_display(plan->knob.dim), plan->what.label, what, want,
+    double scale = unit_display_scale(plan->knob.dim);
+    format_to_tolerance(st->answer / scale, answer_tolerance(st) / scale, answer, sizeof answer);
+    snprintf(line, sizeof line, "solve: %s = %s %s gives %s = %s (target %s%s; %d runs)",
+             plan->knob.name, answer, unit_display(plan->knob.dim), plan->what.label, what, want,
              fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs);
     if (io->print)
         io->print(io->print_user, FB_OUTPUT_RESULT, line);

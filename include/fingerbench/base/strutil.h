@@ -1,5 +1,5 @@
 /* strutil.h - small string helpers the language needs in several places: close-match
- * suggestions for misspelt words, and numbers printed so they read back exactly. */
+ * suggestions, numbers printed to read back exactly or to the digits their uncertainty supports. */
 #ifndef FINGERBENCH_STRUTIL_H
 #define FINGERBENCH_STRUTIL_H
 
@@ -18,6 +18,14 @@ void str_join_words(const void *list, size_t stride, const char *last, char *out
 
 /* The shortest %g form that strtod reads back as the same double. */
 void format_exact(double v, char *out, size_t outlen);
+
+/* An estimate with its standard error, to the digits the error supports: the error to two
+ * significant digits and the value to the same place ("3.0930e-04 +- 8.0e-07", "0.27 +- 0.013"). */
+void format_estimate(double v, double se, char *out, size_t outlen);
+
+/* A value found to a tolerance: four significant digits, more where the tolerance is finer, and
+ * the tolerance to one digit, rounded up ("0.4747 (+- 1e-04)"). */
+void format_to_tolerance(double v, double tol, char *out, size_t outlen);
 
 /* Copies s with control bytes and invalid UTF-8 shown as \xNN, so a message cannot upset a
  * terminal. */
