@@ -221,31 +221,66 @@ static void noise_is_seeded_and_replays_are_identical(void **state)
     session_destroy(sa), session_destroy(sb), session_destroy(sc), session_destroy(sd);
 }
 
+/* The figures of the README's definitions, by hand from the samples of a step: rise 10 % to
+ * 90 % of the step from the value at its change, settle the last sample outside 2 % of the step
+ * around the target, measured from the change. */
+static void step_figures_by_hand(const trace *t, double from_t, double to_t, double *rise,
+                                 double *settle)
+{
+    double t10 = NAN, t90 = NAN, last_out = NAN, start = NAN, target = NAN;
+    for (int i = 0; i < t->count; i++) {
+        const fb_sample *x = &t->s[i];
+        if (x->t < from_t || x->t >= to_t)
+            continue;
+        if (isnan(start))
+            start = x->measured, target = x->target;
+        double step = target - start, moved = (x->measured - start) / step;
+        if (isnan(t10) && moved >= 0.1)
+            t10 = x->t;
+        if (isnan(t90) && moved >= 0.9)
+            t90 = x->t;
+        if (fabs(x->measured - target) > 0.02 * fabs(step))
+            last_out = x->t;
+    }
+    *rise = t90 - t10;
+    *settle = last_out - from_t;
+}
+
+/* A run without a trace (the headless summary's case) gives the figures of each target change
+ * that a traced run's samples give; `expect` reads the latest step. */
 static void summary_figures_and_expect(void **state)
 {
     (void)state;
+    const char *scene = "control q1 pid target 20deg\nat 60s control target 10deg\nrun 120s\n"
+                        "expect overshoot < 10%\nexpect settle > 30s\nexpect settle < 45s\n"
+                        "expect sserr == 0deg tol 0.4deg\nexpect rise > 10s";
     trace t;
-    fb_session *s = run_scene("control q1 pid target 20deg\nrun 90s\nexpect overshoot < 10%\n"
-                              "expect settle < 90s\nexpect sserr == 0deg tol 0.4deg\n"
-                              "expect rise > 1s",
-                              &t);
-    assert_int_equal(session_expect_failures(s), 0);
-    const fb_summary *sum = sim_summary(session_sim(s));
-    /* the figures by hand from the trace */
-    double t10 = NAN, t90 = NAN, last_out = 0.0;
-    for (int i = 0; i < t.count; i++) {
-        double q = t.s[i].q_deg[0];
-        if (isnan(t10) && q >= 2.0)
-            t10 = t.s[i].t;
-        if (isnan(t90) && q >= 18.0)
-            t90 = t.s[i].t;
-        if (fabs(q - 20.0) > 0.4)
-            last_out = t.s[i + 1 < t.count ? i + 1 : i].t;
+    fb_session *traced = run_scene(scene, &t);
+    fb_error err;
+    fb_session *lean = session_create(&err);
+    assert_non_null(lean);
+    if (session_run_text(lean, scene, "test", &err) || session_finish(lean, &err))
+        fail_msg("%s", err.msg);
+    assert_int_equal(session_expect_failures(traced), 0);
+    assert_int_equal(session_expect_failures(lean), 0);
+    const double starts[] = {0.0, 60.0, 120.001};
+    for (int which = 0; which < 2; which++) {
+        const fb_summary *sum = sim_summary(session_sim(which ? lean : traced));
+        assert_int_equal(sum->control.steps, 2);
+        for (int k = 0; k < 2; k++) {
+            const fb_control_step *step = summary_control_kept(sum, k);
+            double rise = NAN, settle = NAN;
+            step_figures_by_hand(&t, starts[k], starts[k + 1], &rise, &settle);
+            assert_near(step->start_t, starts[k], 1e-12);
+            assert_int_equal(control_step_status(step), FB_STEP_SETTLED);
+            assert_near(control_step_rise(step), rise, 1e-12);
+            assert_near(control_step_settle(step), settle, 1e-12);
+            assert_true(rise > 10.0 && settle > 30.0);
+        }
     }
-    assert_near(summary_control_rise(sum), t90 - t10, 1e-12);
-    assert_near(summary_control_settle(sum), last_out, 1e-12);
     free(t.s);
-    session_destroy(s);
+    session_destroy(traced);
+    session_destroy(lean);
 }
 
 typedef struct lines {

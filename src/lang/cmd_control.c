@@ -45,16 +45,26 @@ static int is_option_word(const char *w)
     return is_option(w) >= 0;
 }
 
-/* A target is a schedule of the table in deg (or mm), 0 .. the measure's limit, a constant
- * after `target`; its steps end at an option. */
-static fb_level_rule target_rule(fb_control_measure m)
+/* A joint may be held below 0 (gravity alone holds q1 at -1.2 deg), down to its lower stop;
+ * the fingertip's deflection is a distance. */
+static double target_min(const fb_config *cfg, fb_control_measure m)
 {
-    return (fb_level_rule){measure_dim(m), target_max(m), "target", "the target", is_option_word};
+    if (m == FB_CONTROL_DEFL)
+        return 0.0;
+    return cfg->limits_on ? cfg->q_min_rad[m] : -M_PI;
+}
+
+/* A target is a schedule of the table in deg (or mm), from `min` to the measure's limit, a
+ * constant after `target`; its steps end at an option. */
+static fb_level_rule target_rule(fb_control_measure m, double min)
+{
+    return (fb_level_rule){measure_dim(m), min,          target_max(m),
+                           "target",       "the target", is_option_word};
 }
 
 static bool is_target_form(const char *w)
 {
-    fb_level_rule any = target_rule(FB_CONTROL_Q1);
+    fb_level_rule any = target_rule(FB_CONTROL_Q1, 0.0);
     return input_is_form(&any, w);
 }
 
@@ -72,7 +82,7 @@ static void target_words(char *out, size_t len)
 static int parse_target(fb_session *s, fb_call *c, int *i, fb_control_measure m, fb_schedule *out,
                         fb_error *err)
 {
-    fb_level_rule rule = target_rule(m);
+    fb_level_rule rule = target_rule(m, target_min(session_config(s), m));
     return input_parse_form(c, i, &rule, sim_time(s->sim), out, err);
 }
 

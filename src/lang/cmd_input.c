@@ -15,8 +15,10 @@ typedef struct input_kind {
     fb_level_rule levels;
 } input_kind;
 
-static const input_kind POWER = {FB_INPUT_POWER, {FB_DIM_POWER, FB_INPUT_MAX, NULL, NULL, NULL}};
-static const input_kind FORCE = {FB_INPUT_FORCE, {FB_DIM_FORCE, FB_INPUT_MAX, NULL, NULL, NULL}};
+static const input_kind POWER = {FB_INPUT_POWER,
+                                 {FB_DIM_POWER, 0.0, FB_INPUT_MAX, NULL, NULL, NULL}};
+static const input_kind FORCE = {FB_INPUT_FORCE,
+                                 {FB_DIM_FORCE, 0.0, FB_INPUT_MAX, NULL, NULL, NULL}};
 
 /* A parameter at words[*i], after its keyword if it has one, in its unit and range. */
 static int read_param(fb_call *c, int *i, const fb_schedule_param *p, const fb_level_rule *k,
@@ -26,7 +28,7 @@ static int read_param(fb_call *c, int *i, const fb_schedule_param *p, const fb_l
         return -1;
     fb_dim dim = input_param_dim(p, k->dim);
     if (p->role == FB_ROLE_LEVEL)
-        return call_value_in(c, i, dim, 0.0, k->max, k->name ? k->name : p->what, v, err);
+        return call_value_in(c, i, dim, k->min, k->max, k->name ? k->name : p->what, v, err);
     return call_value_in(c, i, dim, p->lo, p->hi, p->what, v, err);
 }
 
@@ -57,11 +59,11 @@ static int parse_numbers(fb_call *c, int *at, const fb_schedule_class *kind, con
         return -1;
     double lo = 0.0, hi = 0.0;
     kind->extremes(out, &lo, &hi);
-    if (lo < 0.0) {
+    if (lo < k->min) {
+        double scale = unit_display_scale(k->dim);
         schedule_free(out);
-        return fb_fail(err, "%s %s: it would go below 0 (down to %g %s)", c->words->word[0],
-                       c->words->word[first - 1], lo / unit_display_scale(k->dim),
-                       unit_display(k->dim));
+        return fb_fail(err, "%s %s: it would go below %g (down to %g %s)", c->words->word[0],
+                       c->words->word[first - 1], k->min / scale, lo / scale, unit_display(k->dim));
     }
     return 0;
 }
@@ -76,7 +78,7 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     c->bad_word = 2;
     if (samples_file_read(path, out, err))
         return -1;
-    if (schedule_check_range(out, 0.0, k->max, err)) {
+    if (schedule_check_range(out, k->min, k->max, err)) {
         schedule_free(out);
         fb_error_prefix(err, "%s: ", path);
         return -1;

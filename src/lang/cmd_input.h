@@ -6,10 +6,11 @@
 #include "cmd_util.h"
 
 /* How a schedule's levels are read: power and force take 0 .. 50 in their unit as a bare
- * number; a control target takes deg or mm after `target`, and its steps end at an option. */
+ * number; a control target takes deg or mm after `target` (down to where the joint can go),
+ * and its steps end at an option. */
 typedef struct fb_level_rule {
     fb_dim dim;
-    double max;           /* SI: levels run 0 .. max */
+    double min, max;      /* SI: levels run min .. max */
     const char *constant; /* the word before a constant ("target"); NULL: a bare number */
     const char *name;     /* what every level is called in errors ("the target"), or NULL */
     int (*ends)(const char *word); /* nonzero for a word after a list of steps, or NULL */

@@ -107,8 +107,10 @@ static int holds(op o, double actual, double expected, double tol)
 static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q,
                            const char *op_word, double expected, int has_tol, double tol)
 {
-    char actual[48], want[48], tol_s[64] = "", where[300] = "";
+    char actual[160], want[48], tol_s[64] = "", where[300] = "";
     unit_format(q->value, q->dim, actual, sizeof actual);
+    if (isnan(q->value))
+        snprintf(actual, sizeof actual, q->why[0] ? "undefined (%s)" : "undefined", q->why);
     unit_format(expected, q->dim, want, sizeof want);
     if (has_tol) {
         snprintf(tol_s, sizeof tol_s, " tol ");
@@ -118,8 +120,8 @@ static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q
         snprintf(where, sizeof where, "%s:%d: ", c->where->name, c->where->line);
     else if (c->where && c->where->name)
         snprintf(where, sizeof where, "%s: ", c->where->name);
-    session_print_failure(s, "%sexpect failed: %s = %s, expected %s %s%s", where, q->label,
-                          isnan(q->value) ? "undefined" : actual, op_word, want, tol_s);
+    session_print_failure(s, "%sexpect failed: %s = %s, expected %s %s%s", where, q->label, actual,
+                          op_word, want, tol_s);
 }
 
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err)

@@ -65,7 +65,8 @@ static int run_with(tune_state *st, const double *gain, figures *out)
     out->rise = summary_control_rise(sum);
     out->overshoot = summary_control_overshoot(sum);
     out->settle = summary_control_settle(sum);
-    out->sserr = sum->control.final_error;
+    const fb_control_step *last = summary_control_last(sum);
+    out->sserr = last ? control_step_error(last) : NAN;
     session_destroy(child);
     return 0;
 }

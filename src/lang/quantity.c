@@ -96,15 +96,41 @@ static int control_measure(const char *word, fb_measure *out)
 static int control_eval(const fb_session *s, const fb_summary *sum, const fb_measure *m,
                         double *value, fb_error *err)
 {
-    const fb_controller *ctl = sim_control(session_sim(s));
-    if (sum->control.samples == 0)
+    const fb_control_step *last = summary_control_last(sum);
+    if (!last)
         return fb_fail(err, "%s: no controlled run yet (`control q1 pid target ..`, then run)",
                        m->label);
-    double unit = ctl->law.measure == FB_CONTROL_DEFL ? 1e-3 : DEG;
-    const double values[] = {summary_control_rise(sum), summary_control_overshoot(sum),
-                             summary_control_settle(sum), sum->control.final_error * unit};
+    double unit = sim_control(session_sim(s))->law.measure == FB_CONTROL_DEFL ? 1e-3 : DEG;
+    const double values[] = {control_step_rise(last), control_step_overshoot(last),
+                             control_step_settle(last), control_step_error(last) * unit};
     *value = values[m->column];
     return 0;
+}
+
+void control_step_why(const fb_control_step *c, char *out, size_t len)
+{
+    double share = c->samples ? 100.0 * (double)c->limited_samples / (double)c->samples : 0.0;
+    switch (control_step_status(c)) {
+    case FB_STEP_NONE:
+        snprintf(out, len, "no step: the target is the value at the change");
+        return;
+    case FB_STEP_MOVING:
+        snprintf(out, len, "the target moves within the step");
+        return;
+    case FB_STEP_NOT_REACHED:
+        if (c->limited_samples)
+            snprintf(out, len, "not reached: power at %s for %.1f %% of the step",
+                     c->target > c->start_value ? "pmax" : "0", share);
+        else
+            snprintf(out, len, "not reached in the %g s of the step", c->last_t - c->start_t);
+        return;
+    case FB_STEP_UNSETTLED:
+        snprintf(out, len, "not settled: outside the 2 %% band at the step's last sample");
+        return;
+    case FB_STEP_SETTLED:
+        break;
+    }
+    snprintf(out, len, "defined");
 }
 
 static fb_stat stat_from_word(const char *word)
@@ -241,6 +267,12 @@ int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error 
     if (measure_parse(c, i, &m, err) || measure_eval(s, &m, &out->value, err))
         return -1;
     out->dim = m.dim;
+    out->why[0] = '\0';
+    fb_summary sum;
+    if (m.stat == FB_STAT_CONTROL && isnan(out->value) && session_summary(s, &sum) == 0) {
+        control_step_why(summary_control_last(&sum), out->why, sizeof out->why);
+        summary_free(&sum);
+    }
     if (m.stat == FB_STAT_CONTROL && m.column == 3 &&
         sim_control(session_sim(s))->law.measure == FB_CONTROL_DEFL)
         out->dim = FB_DIM_LENGTH;

@@ -12,6 +12,7 @@ typedef struct fb_quantity {
     double value; /* SI; NAN where undefined (t90 of a peak that is not positive) */
     fb_dim dim;
     char label[48];
+    char why[96]; /* why a control figure is undefined, or empty */
 } fb_quantity;
 
 typedef enum fb_stat {
@@ -55,6 +56,9 @@ void measure_header(const fb_measure *m, char *out, size_t len);
 
 /* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
 void unit_header(const char *name, fb_dim dim, char *out, size_t len);
+
+/* Why a step's figures are undefined ("not reached: power at pmax for 99.9 % of the step"). */
+void control_step_why(const fb_control_step *c, char *out, size_t len);
 
 /* Reads WHAT at words[*i] in the session now: measure_parse, then measure_eval. */
 int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err);

@@ -2,6 +2,7 @@
 #include "cmd_output.h"
 
 #include "fingerbench/lang/params.h"
+#include "quantity.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -9,30 +10,40 @@
 
 #define DEG (M_PI / 180.0)
 
-/* "-" for a figure not reached yet (NAN). */
-static void figure(char *out, size_t len, const char *fmt, double v)
+/* One line per step: the figures, or why they are undefined. */
+static void print_control_step(fb_session *s, const fb_control_step *c, const char *unit)
 {
-    if (isnan(v))
-        snprintf(out, len, "-");
-    else
-        snprintf(out, len, fmt, v);
+    char figures[224], why[96];
+    control_step_why(c, why, sizeof why);
+    fb_step_status st = control_step_status(c);
+    if (st == FB_STEP_SETTLED || st == FB_STEP_UNSETTLED) {
+        char settle[120];
+        if (st == FB_STEP_SETTLED)
+            snprintf(settle, sizeof settle, "%.3f s", control_step_settle(c));
+        else
+            snprintf(settle, sizeof settle, "- (%s)", why);
+        snprintf(figures, sizeof figures, "rise %.3f s, overshoot %.2f %%, settle (2 %%) %s",
+                 control_step_rise(c), 100.0 * control_step_overshoot(c), settle);
+    } else {
+        snprintf(figures, sizeof figures, "%s", why);
+    }
+    session_printf(s,
+                   "control: step %.5g -> %.5g %s at %g s: %s; sserr %.5f %s, saturated %.1f %% "
+                   "of the step",
+                   c->start_value, c->target, unit, c->start_t, figures, control_step_error(c),
+                   unit, 100.0 * (double)c->saturated_samples / (double)c->samples);
 }
 
 static void print_control_summary(fb_session *s, const fb_summary *sum)
 {
-    const fb_control_summary *c = &sum->control;
-    if (!c->samples)
+    int kept = summary_control_kept_count(sum);
+    if (!kept)
         return;
     const char *unit = sim_control(s->sim)->law.measure == FB_CONTROL_DEFL ? "mm" : "deg";
-    char rise[24], over[24], settle[24];
-    figure(rise, sizeof rise, "%.3f s", summary_control_rise(sum));
-    figure(over, sizeof over, "%.2f %%", 100.0 * summary_control_overshoot(sum));
-    figure(settle, sizeof settle, "%.3f s", summary_control_settle(sum));
-    session_printf(s,
-                   "control: step %.5g -> %.5g %s at %g s: rise %s, overshoot %s, settle (2 %%) "
-                   "%s, sserr %.5f %s, saturated %.1f %% of samples",
-                   c->start_value, c->target, unit, c->start_t, rise, over, settle, c->final_error,
-                   unit, 100.0 * (double)c->saturated_samples / (double)c->samples);
+    if (sum->control.steps > kept)
+        session_printf(s, "control: %ld earlier steps not kept", sum->control.steps - kept);
+    for (int k = 0; k < kept; k++)
+        print_control_step(s, summary_control_kept(sum, k), unit);
 }
 
 void session_print_summary(fb_session *s)

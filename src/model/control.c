@@ -119,6 +119,7 @@ static void reset_at(fb_controller *c, double t)
 void control_reset(fb_controller *c)
 {
     reset_at(c, 0.0);
+    c->step_t = c->target_set_t = 0.0;
 }
 
 static int check_law(const fb_control_law *law, fb_error *err)
@@ -147,6 +148,10 @@ int control_set(fb_controller *c, const fb_control_law *law, const fb_schedule *
     double *fifo = keep ? NULL : malloc(sizeof(double) * (size_t)cap);
     if (!keep && !fifo)
         return fb_fail(err, "out of memory for the controller");
+    /* a new step when the target jumps now; new gains or a new waveform from the value the
+     * target has keep the step going */
+    bool new_step = !c->on || c->law.measure != law->measure ||
+                    schedule_value(&c->target, now) != schedule_value(target, now);
     fb_schedule copy;
     if (schedule_copy(&copy, target, err) ||
         (!c->rng && !(c->rng = gsl_rng_alloc(gsl_rng_mt19937)))) {
@@ -163,6 +168,9 @@ int control_set(fb_controller *c, const fb_control_law *law, const fb_schedule *
         c->fifo_cap = cap;
         reset_at(c, now);
     }
+    c->target_set_t = now;
+    if (new_step)
+        c->step_t = now;
     c->on = true;
     return 0;
 }
@@ -210,6 +218,11 @@ bool control_due(const fb_controller *c, double t)
 double control_target(const fb_controller *c, double t)
 {
     return c->on ? schedule_value(&c->target, t) : NAN;
+}
+
+double control_step_start(const fb_controller *c, double t)
+{
+    return fmax(c->step_t, schedule_last_jump(&c->target, t, c->target_set_t));
 }
 
 static void measure(fb_controller *c, double measured)

@@ -1,6 +1,7 @@
 #include "fingerbench/model/schedule.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -434,6 +435,29 @@ double schedule_value(const fb_schedule *s, double t)
 {
     fb_piece p = schedule_piece_at(s, t);
     return piece_value(&p, t);
+}
+
+/* How far back a search for the last jump looks: steps repeating one value are rare, and each
+ * look is a piece lookup. */
+enum { JUMP_LOOKBACK_PIECES = 64 };
+
+static bool jumps_at(const fb_piece *before, const fb_piece *after)
+{
+    double a = piece_value(before, after->start), b = piece_value(after, after->start);
+    /* a ramp's end reached by slope times duration may miss its level by a rounding */
+    return fabs(a - b) > 1e-9 * (fabs(a) + fabs(b)) + 1e-300;
+}
+
+double schedule_last_jump(const fb_schedule *s, double t, double since)
+{
+    fb_piece p = schedule_piece_at(s, t);
+    for (int n = 0; n < JUMP_LOOKBACK_PIECES && p.start > since && isfinite(p.start); n++) {
+        fb_piece before = schedule_piece_at(s, nextafter(p.start, -INFINITY));
+        if (jumps_at(&before, &p))
+            return p.start;
+        p = before;
+    }
+    return -INFINITY;
 }
 
 void schedule_describe(const fb_schedule *s, const char *unit, char *out, size_t outlen)

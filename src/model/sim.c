@@ -206,9 +206,9 @@ static fb_piece take_up_input(fb_sim *sim)
     if (!sim->control.on || sim->mode != FB_INPUT_POWER)
         return schedule_piece_at(&sim->input, sim->t_int);
     run_controller_if_due(sim);
-    return (fb_piece){sim->t_int, control_next_time(&sim->control), sim->control.power,
-                      0.0,        0.0,
-                      0.0,        sim->t_int};
+    return (fb_piece){
+        sim->t_int, control_next_time(&sim->control), sim->control.power, 0.0, 0.0, 0.0,
+        sim->t_int};
 }
 
 /* The integrator takes up the input's piece and the regime at its own time. */
@@ -703,6 +703,22 @@ static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sampl
     sample_positions(sim, y, s);
 }
 
+/* The controller's columns (and the power it holds), which the summary's step figures need. */
+static void sample_control(const fb_sim *sim, double t, const double *y, fb_sample *s)
+{
+    s->control_on = sim->control.on;
+    if (!sim->control.on)
+        return;
+    double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
+    bool held = t >= sim->control_t;
+    s->power = held ? sim->control.power : sim->power_before;
+    s->control_measure = (int)sim->control.law.measure;
+    s->saturated = held ? sim->control.saturated : sim->saturated_before;
+    s->target = control_target(&sim->control, t) * display;
+    s->measured = control_measured(sim, y) * display;
+    s->step_t = control_step_start(&sim->control, t);
+}
+
 static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
     fb_piece piece = schedule_piece_at(&sim->input, t);
@@ -710,8 +726,6 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
     sample_motion(sim, t, y, s);
     if (sim->mode == FB_INPUT_POWER) {
         s->power = piece_value(&piece, t);
-        if (sim->control.on)
-            s->power = t >= sim->control_t ? sim->control.power : sim->power_before;
         s->temp = muscle_temperature(&sim->dyn.muscle, y);
     }
     s->force = input_force(sim, &piece, t, y);
@@ -720,14 +734,7 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
     fb_stop_state stops = finger_stop_state(&sim->dyn.finger, y + 3);
     for (int i = 0; i < 3; i++)
         s->on_stop[i] = stops.side[i];
-    if (sim->control.on) {
-        double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
-        s->control_on = 1;
-        s->control_measure = (int)sim->control.law.measure;
-        s->saturated = t >= sim->control_t ? sim->control.saturated : sim->saturated_before;
-        s->target = control_target(&sim->control, t) * display;
-        s->measured = control_measured(sim, y) * display;
-    }
+    sample_control(sim, t, y, s);
 }
 
 void sim_sample_now(const fb_sim *sim, fb_sample *s)
@@ -788,6 +795,7 @@ static void emit(fb_sim *sim)
     } else {
         s->defl_mm = NAN; /* below the peak, so the summary takes nothing from it */
     }
+    sample_control(sim, sim->t, sim->y, s);
     summary_add(&sim->summary, s);
     sim->final_due = 1;
     sim->final_t = sim->t;
@@ -824,8 +832,8 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
         /* The present stops at the controller's times too, and the controller runs only
          * there, where the integrator is: its update never sees a state that a change at an
          * earlier present would undo. */
-        double target = fmin(fmin(t_end, grid_time(sim, sim->next_sample)),
-                             control_next_time(&sim->control));
+        double target =
+            fmin(fmin(t_end, grid_time(sim, sim->next_sample)), control_next_time(&sim->control));
         while (sim->t_int < target && !rc)
             rc = integrator_step(sim, sim->dense ? INFINITY : target, budget, err);
         if (rc)

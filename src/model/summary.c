@@ -3,6 +3,7 @@
 #include "fingerbench/base/array.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -59,15 +60,47 @@ static int rise_push(fb_rise *r, double t, double value)
     return 0;
 }
 
-static double control_band(const fb_control_summary *c)
+static double step_size(const fb_control_step *c)
 {
-    double ref = c->target != 0.0 ? c->target : c->target - c->start_value;
-    return 0.02 * fabs(ref);
+    return c->target - c->start_value;
 }
 
-static void control_restart(fb_control_summary *c, const fb_sample *x)
+static int latest_index(const fb_control_summary *c)
 {
-    *c = (fb_control_summary){1, x->t, x->measured, x->target, 0.0, NAN, NAN, NAN, 0.0, 0, 0};
+    return (int)((c->steps - 1) % FB_CONTROL_STEPS_KEPT);
+}
+
+static fb_control_step *latest(fb_control_summary *c)
+{
+    return &c->step[latest_index(c)];
+}
+
+static void step_begin(fb_control_summary *c, const fb_sample *x)
+{
+    c->steps++;
+    *latest(c) = (fb_control_step){x->step_t, x->measured, x->target, 0.0, NAN, NAN, NAN,
+                                   x->t,      x->measured, 0,         0,   0,   0};
+}
+
+static void step_add(fb_control_step *c, const fb_sample *x)
+{
+    double step = step_size(c), dir = step >= 0.0 ? 1.0 : -1.0;
+    double excursion = (x->measured - c->start_value) * dir;
+    if (x->target != c->target)
+        c->moving = 1;
+    c->peak_excursion = fmax(c->peak_excursion, excursion);
+    if (isnan(c->t10) && excursion >= 0.1 * fabs(step))
+        c->t10 = x->t;
+    if (isnan(c->t90) && excursion >= 0.9 * fabs(step))
+        c->t90 = x->t;
+    if (fabs(x->measured - c->target) > 0.02 * fabs(step))
+        c->last_outside_t = x->t;
+    c->last_t = x->t;
+    c->last_value = x->measured;
+    c->samples++;
+    c->saturated_samples += x->saturated != 0;
+    /* power above 0 while saturated is power at pmax: the limit of a step up */
+    c->limited_samples += x->saturated && (x->power > 0.0) == (dir > 0.0);
 }
 
 static void control_add(fb_control_summary *c, const fb_sample *x)
@@ -76,43 +109,84 @@ static void control_add(fb_control_summary *c, const fb_sample *x)
         c->active = 0;
         return;
     }
-    if (!c->active || fabs(x->target - c->target) > control_band(c))
-        control_restart(c, x);
-    c->target = x->target;
-    double step = c->target - c->start_value, dir = step >= 0.0 ? 1.0 : -1.0;
-    double excursion = (x->measured - c->start_value) * dir;
-    c->peak_excursion = fmax(c->peak_excursion, excursion);
-    if (isnan(c->t10) && excursion >= 0.1 * fabs(step))
-        c->t10 = x->t;
-    if (isnan(c->t90) && excursion >= 0.9 * fabs(step))
-        c->t90 = x->t;
-    int inside = fabs(x->measured - c->target) <= control_band(c);
-    if (!inside)
-        c->settled_since_t = NAN;
-    else if (isnan(c->settled_since_t))
-        c->settled_since_t = x->t;
-    c->final_error = c->target - x->measured;
-    c->samples++;
-    c->saturated_samples += x->saturated != 0;
+    if (!c->active || x->step_t != latest(c)->start_t)
+        step_begin(c, x);
+    c->active = 1;
+    step_add(latest(c), x);
+}
+
+fb_step_status control_step_status(const fb_control_step *c)
+{
+    if (step_size(c) == 0.0)
+        return FB_STEP_NONE;
+    if (c->moving)
+        return FB_STEP_MOVING;
+    if (isnan(c->t90))
+        return FB_STEP_NOT_REACHED;
+    return c->last_outside_t >= c->last_t ? FB_STEP_UNSETTLED : FB_STEP_SETTLED;
+}
+
+static bool reached(const fb_control_step *c)
+{
+    fb_step_status st = control_step_status(c);
+    return st == FB_STEP_SETTLED || st == FB_STEP_UNSETTLED;
+}
+
+double control_step_rise(const fb_control_step *c)
+{
+    return reached(c) ? c->t90 - c->t10 : NAN;
+}
+
+double control_step_overshoot(const fb_control_step *c)
+{
+    double step = fabs(step_size(c));
+    return reached(c) ? fmax(0.0, c->peak_excursion - step) / step : NAN;
+}
+
+double control_step_settle(const fb_control_step *c)
+{
+    if (control_step_status(c) != FB_STEP_SETTLED)
+        return NAN;
+    return c->last_outside_t - c->start_t; /* the change's own sample is outside */
+}
+
+double control_step_error(const fb_control_step *c)
+{
+    return c->target - c->last_value;
+}
+
+const fb_control_step *summary_control_last(const fb_summary *s)
+{
+    return s->control.steps ? &s->control.step[latest_index(&s->control)] : NULL;
+}
+
+int summary_control_kept_count(const fb_summary *s)
+{
+    return s->control.steps < FB_CONTROL_STEPS_KEPT ? (int)s->control.steps : FB_CONTROL_STEPS_KEPT;
+}
+
+const fb_control_step *summary_control_kept(const fb_summary *s, int k)
+{
+    long first = s->control.steps - summary_control_kept_count(s);
+    return &s->control.step[(first + k) % FB_CONTROL_STEPS_KEPT];
 }
 
 double summary_control_rise(const fb_summary *s)
 {
-    return s->control.samples ? s->control.t90 - s->control.t10 : NAN;
+    const fb_control_step *c = summary_control_last(s);
+    return c ? control_step_rise(c) : NAN;
 }
 
 double summary_control_settle(const fb_summary *s)
 {
-    return s->control.samples ? s->control.settled_since_t - s->control.start_t : NAN;
+    const fb_control_step *c = summary_control_last(s);
+    return c ? control_step_settle(c) : NAN;
 }
 
 double summary_control_overshoot(const fb_summary *s)
 {
-    const fb_control_summary *c = &s->control;
-    double step = fabs(c->target - c->start_value);
-    if (!c->samples || !(step > 0.0))
-        return NAN;
-    return fmax(0.0, c->peak_excursion - step) / step;
+    const fb_control_step *c = summary_control_last(s);
+    return c ? control_step_overshoot(c) : NAN;
 }
 
 static int summary_first(fb_summary *s, const fb_sample *x)

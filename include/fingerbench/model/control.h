@@ -36,8 +36,10 @@ typedef struct fb_controller {
     double integral;    /* W/cm */
     double last_measured;
     bool have_last;
-    double t_on;  /* when it was switched on: no measurement before that */
-    double power; /* held until the next update */
+    double t_on;         /* when it was switched on: no measurement before that */
+    double step_t;       /* when the target last changed by a command (or control came on) */
+    double target_set_t; /* when the target schedule was given: its own jumps count from then */
+    double power;        /* held until the next update */
     bool saturated;
     long next_measure, next_update; /* sample indices k */
     double *fifo;                   /* measurements taken, not yet used */
@@ -79,5 +81,9 @@ void control_advance(fb_controller *c, double t, double measured);
 
 /* The target at t (SI). */
 double control_target(const fb_controller *c, double t);
+
+/* When the step the target is in at t began: the last change by a command, or a jump of the
+ * target's own schedule (a step, a PWM edge) since it was given, whichever is later. */
+double control_step_start(const fb_controller *c, double t);
 
 #endif

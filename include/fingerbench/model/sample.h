@@ -14,10 +14,11 @@ typedef struct fb_sample {
     double w_degs[3];
     double joint_mm[4][2]; /* base, PIP, DIP, fingertip */
     double defl_mm;
-    double target;   /* control: the target, deg or mm as the measure; 0 without control */
-    double measured; /* control: the controlled quantity's true value, deg or mm */
-    int on_stop[3];  /* -1 on the lower stop, +1 on the upper, 0 free */
-    int control_on;  /* closed-loop control sets the power */
+    double target;       /* control: the target, deg or mm as the measure; 0 without control */
+    double measured;     /* control: the controlled quantity's true value, deg or mm */
+    double step_t;       /* control: when the target's present step began, s */
+    int on_stop[3];      /* -1 on the lower stop, +1 on the upper, 0 free */
+    int control_on;      /* closed-loop control sets the power */
     int control_measure; /* what it holds: 0..2 q1..q3, 3 the fingertip deflection */
     int saturated;       /* the controller asked for power outside 0 .. pmax */
 } fb_sample;

@@ -64,7 +64,11 @@ typedef struct fb_schedule_param {
 } fb_schedule_param;
 
 /* How a kind is written: a fixed list of numbers, repeated (time, value) pairs, or a file. */
-typedef enum fb_schedule_shape { FB_SHAPE_NUMBERS, FB_SHAPE_PAIRS, FB_SHAPE_FILE } fb_schedule_shape;
+typedef enum fb_schedule_shape {
+    FB_SHAPE_NUMBERS,
+    FB_SHAPE_PAIRS,
+    FB_SHAPE_FILE
+} fb_schedule_shape;
 
 enum { FB_SCHEDULE_MAX_PARAMS = 4 };
 
@@ -111,6 +115,10 @@ double piece_value(const fb_piece *p, double t);
 /* d value / dt within the piece. */
 double piece_rate(const fb_piece *p, double t);
 double schedule_value(const fb_schedule *s, double t);
+
+/* The latest time in (since, t] at which the value jumps (a step's or a PWM edge's), or
+ * -INFINITY when it does not jump there. */
+double schedule_last_jump(const fb_schedule *s, double t, double since);
 
 /* Writes the schedule in the command language's words, e.g. "pwm 3.4 period 2 duty 40%";
  * `unit` is appended to levels. */

@@ -10,15 +10,37 @@ typedef struct fb_rise {
     int count, cap;
 } fb_rise;
 
-/* The step response of the controlled quantity since the target last jumped (display units). */
-typedef struct fb_control_summary {
-    int active;
-    double start_t, start_value, target;
-    double peak_excursion;  /* furthest move towards (and past) the target */
-    double t10, t90;        /* first times 10 % and 90 % of the step were covered; NAN before */
-    double settled_since_t; /* since when it has stayed within 2 % of the target; NAN if not */
-    double final_error;     /* target - value at the last sample */
+/* One step of the controlled quantity's target (display units, deg or mm): from the change
+ * that began it to the next. Online, so a step costs these numbers and not its samples. */
+typedef struct fb_control_step {
+    double start_t;        /* the change */
+    double start_value;    /* the value at the change (its first sample) */
+    double target;         /* the target the step went to */
+    double peak_excursion; /* furthest move from start_value in the step's direction */
+    double t10, t90;       /* first samples 10 % and 90 % of the way; NAN before */
+    double last_outside_t; /* the last sample outside 2 % of the step size around the target */
+    double last_t, last_value;
     long samples, saturated_samples;
+    long limited_samples; /* saturated at the actuator's end the step pushes to (pmax or 0) */
+    int moving;           /* the target moved within the step (sine, ramp): no step figures */
+} fb_control_step;
+
+/* Why a step's figures are undefined, if they are. */
+typedef enum fb_step_status {
+    FB_STEP_SETTLED,     /* all three figures defined */
+    FB_STEP_UNSETTLED,   /* reached, but outside the band at the step's last sample: no settle */
+    FB_STEP_NOT_REACHED, /* never 90 % of the way: no rise, overshoot or settle */
+    FB_STEP_MOVING,      /* the target moved within the step */
+    FB_STEP_NONE         /* the target equals the value at the change */
+} fb_step_status;
+
+enum { FB_CONTROL_STEPS_KEPT = 8 };
+
+/* The latest steps (older ones are counted, not kept, so a long PWM target stays bounded). */
+typedef struct fb_control_summary {
+    int active; /* the last sample was under control */
+    long steps; /* steps begun in all; the latest is step[(steps - 1) % FB_CONTROL_STEPS_KEPT] */
+    fb_control_step step[FB_CONTROL_STEPS_KEPT];
 } fb_control_summary;
 
 typedef struct fb_summary {
@@ -44,8 +66,25 @@ int summary_add(fb_summary *s, const fb_sample *sample);
  * is not positive or no sample was taken. */
 double summary_t90(const fb_summary *s, int joint);
 
-/* Control figures of the current step: rise (10-90 %) and settling (2 % of the target) times
- * from the step, overshoot as a fraction of the step; NAN where undefined (not yet reached). */
+/* The latest step, or NULL before any controlled sample. */
+const fb_control_step *summary_control_last(const fb_summary *s);
+
+/* Step k of those kept, 0 the oldest kept; the count kept is min(steps, FB_CONTROL_STEPS_KEPT). */
+const fb_control_step *summary_control_kept(const fb_summary *s, int k);
+int summary_control_kept_count(const fb_summary *s);
+
+/* A step's figures (README, Closed-loop control): rise, the 10 % to 90 % time of the step from
+ * the value at the change; overshoot, the furthest move past the target in the step's direction
+ * as a fraction of the step; settle, from the change to the last sample outside a band of 2 % of
+ * the step around the target. NAN where the status says they are undefined. */
+fb_step_status control_step_status(const fb_control_step *c);
+double control_step_rise(const fb_control_step *c);
+double control_step_overshoot(const fb_control_step *c);
+double control_step_settle(const fb_control_step *c);
+/* target - value at the step's last sample (the steady-state error once settled). */
+double control_step_error(const fb_control_step *c);
+
+/* The latest step's figures; NAN without one. */
 double summary_control_rise(const fb_summary *s);
 double summary_control_settle(const fb_summary *s);
 double summary_control_overshoot(const fb_summary *s);
