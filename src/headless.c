@@ -101,6 +101,16 @@ static bool output_failed(void)
     return out || err;
 }
 
+/* "7 expectations: 6 passed, 1 failed" when there were any; --quiet says it only on a failure. */
+static void print_tally(const printer *p, const fb_session *s)
+{
+    int count = session_expect_count(s), failed = session_expect_failures(s);
+    if (count == 0 || (p->quiet && failed == 0))
+        return;
+    fprintf(p->out, "%d expectation%s: %d passed, %d failed\n", count, count == 1 ? "" : "s",
+            count - failed, failed);
+}
+
 int headless_merge(const fb_options *opts)
 {
     fb_error err = {{0}, 0};
@@ -184,8 +194,11 @@ int headless_run(const fb_options *opts)
         report(finish_err.msg);
         rc = -1;
     }
-    if (rc == 0 && !opts->quiet && !stop_signal)
+    /* the run's summary, if anything ran: after `help` alone an empty table says nothing */
+    if (rc == 0 && !opts->quiet && !stop_signal && session_has_run(s))
         session_print_summary(s);
+    if (!stop_signal)
+        print_tally(&p, s);
     if (rc == 0 && output_failed())
         rc = -1;
     int failures = session_expect_failures(s);

@@ -144,6 +144,7 @@ int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
         c->bad_word = op_at;
         return fb_fail(err, "expect ... == needs a tolerance: add `tol VALUE` (or `tol 1%%`)");
     }
+    s->expect_count++;
     if (!isnan(q.value) && holds(o, q.value, expected, tol))
         return 0;
     s->expect_failures++;

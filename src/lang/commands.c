@@ -28,7 +28,8 @@ enum {
     SCENE = FB_CMD_PLAYS_SCENE,
     BY_ARG = FB_CMD_KEYED_BY_ARG,
     START = FB_CMD_INITIAL_STATE,
-    PARAMS = FB_CMD_HELP_PARAMS
+    PARAMS = FB_CMD_HELP_PARAMS,
+    ANSWER = FB_CMD_RESULT
 };
 
 #define CONTROL_OPTIONS                                                                            \
@@ -77,7 +78,7 @@ static const fb_command TABLE[] = {
     {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
     {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
     {"unpin", "LABEL:word|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
-    {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", 0, cmd_help},
+    {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", ANSWER, cmd_help},
 };
 
 /* clang-format on */

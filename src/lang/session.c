@@ -187,7 +187,7 @@ void session_printf(fb_session *s, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    print_line(s, FB_OUTPUT_INFO, fmt, ap);
+    print_line(s, s->printing_result ? FB_OUTPUT_RESULT : FB_OUTPUT_INFO, fmt, ap);
     va_end(ap);
 }
 
@@ -349,7 +349,10 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     if (where && where->dir)
         s->base_dir = where->dir;
     s->write_root = where ? where->write_root : NULL;
+    bool was_result = s->printing_result;
+    s->printing_result = was_result || (cmd->flags & FB_CMD_RESULT);
     int failed = cmd->exec(s, call, err);
+    s->printing_result = was_result;
     s->base_dir = saved_dir;
     s->write_root = saved_root;
     if (failed) {
@@ -577,6 +580,7 @@ void session_reset_run(fb_session *s)
     s->run_started = false;
     s->planned_end = 0.0;
     s->expect_failures = 0;
+    s->expect_count = 0;
     /* The input restarts with the run: a ramp or PWM set at 10 s now starts at 0 s, as its line
      * in the settings log will when replayed. */
     fb_schedule input;
@@ -728,6 +732,16 @@ int session_summary(const fb_session *s, fb_summary *out)
 int session_expect_failures(const fb_session *s)
 {
     return s->expect_failures;
+}
+
+int session_expect_count(const fb_session *s)
+{
+    return s->expect_count;
+}
+
+bool session_has_run(const fb_session *s)
+{
+    return s->run_started;
 }
 
 void session_mark_unsaved(fb_session *s)

@@ -53,7 +53,10 @@ struct fb_session {
     fb_csv *csv;
     fb_print_fn print;
     void *print_user;
+    /* a command whose output is its result runs: session_printf's kind */
+    bool printing_result;
     int expect_failures;
+    int expect_count; /* expectations checked, passed or failed */
     fb_keep keeps[FB_KEEP_MAX];
     int keep_count;
     const char *base_dir; /* folder of the line being run, for relative paths */

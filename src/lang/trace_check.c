@@ -165,6 +165,7 @@ int cmd_expect_trace(fb_session *s, fb_call *c, fb_error *err)
     session_destroy(replay);
     if (rc == 0 && k->compared == 0)
         rc = fb_fail(err, "expect trace %s: no sample of the run lies in its times", path);
+    s->expect_count += rc == 0;
     if (rc == 0 && !(k->worst <= tol)) {
         s->expect_failures++;
         report(s, c, k, path, tol);

@@ -16,7 +16,8 @@ enum {
     FB_CMD_PLAYS_SCENE = 8,   /* reads a scene: a front end that plays scenes live plays it so */
     FB_CMD_KEYED_BY_ARG = 16, /* the record keeps one line per first argument (set NAME) */
     FB_CMD_INITIAL_STATE = 32, /* sets the state the run starts from (saved apart) */
-    FB_CMD_HELP_PARAMS = 64    /* `help` of it lists the parameter table too */
+    FB_CMD_HELP_PARAMS = 64,   /* `help` of it lists the parameter table too */
+    FB_CMD_RESULT = 128        /* what it prints is the answer asked for: --quiet keeps it */
 };
 
 typedef struct fb_command {

@@ -144,6 +144,10 @@ void session_print_summary(fb_session *s);
 int session_summary(const fb_session *s, fb_summary *out);
 
 int session_expect_failures(const fb_session *s);
+/* Expectations checked since the start (or the last reset), passed or failed. */
+int session_expect_count(const fb_session *s);
+/* Whether the model has run since the start (or the last reset). */
+bool session_has_run(const fb_session *s);
 bool session_has_unsaved_changes(const fb_session *s);
 /* A restored run is a live change again: nothing of it is saved but the autosave it came from. */
 void session_mark_unsaved(fb_session *s);

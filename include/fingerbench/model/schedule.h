@@ -64,11 +64,7 @@ typedef struct fb_schedule_param {
 } fb_schedule_param;
 
 /* How a kind is written: a fixed list of numbers, repeated (time, value) pairs, or a file. */
-typedef enum fb_schedule_shape {
-    FB_SHAPE_NUMBERS,
-    FB_SHAPE_PAIRS,
-    FB_SHAPE_FILE
-} fb_schedule_shape;
+typedef enum fb_schedule_shape { FB_SHAPE_NUMBERS, FB_SHAPE_PAIRS, FB_SHAPE_FILE } fb_schedule_shape;
 
 enum { FB_SCHEDULE_MAX_PARAMS = 4 };
 
