@@ -34,7 +34,8 @@ static const fb_command_help COMMAND_HELP[] = {
     {"control",
      "q1|q2|q3|defl  what is held; kp ki kd  gains (W/cm per deg, per deg s, deg/s)\n"
      "rate R Hz, delay D s, noise N (deg), seed S, pmax P W/cm (default 10)\n"
-     "target V deg (or mm for defl), or pwm, sine, ramp, steps as for power",
+     "target V deg, from the joint's lower stop (q1: -10) to 180 (defl: 0 .. 200 mm),\n"
+     "or pwm, sine, ramp, steps as for power; each change of the target starts a step",
      "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
     {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
      "tune control for itae run 60s apply"},
@@ -47,9 +48,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"reset", "no arguments: the rest state at t = 0, the settings kept, the schedule cleared",
      "reset"},
     {"expect",
-     "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, or a number\n"
-     "      parameter (k1); OP  < <= > >= ==; VALUE in WHAT's unit or $NAME;\n"
-     "tol T (same unit) or P% (== needs one);\n"
+     "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, a number\n"
+     "      parameter (k1), or rise|overshoot|settle|sserr of the latest control step\n"
+     "      (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
+     "VALUE in WHAT's unit or $NAME; tol T (same unit) or P% (== needs one);\n"
      "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
      "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
      "0.01deg"},
@@ -58,7 +60,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "clear: restart the summary from now\n"
      "peak   the largest value of each angle and speed over the run; min the smallest\n"
      "t90    the first time an angle reached 90 % of its peak (its rise time)\n"
-     "final  the value now; peak defl: the fingertip's largest distance from rest",
+     "final  the value now; peak defl: the fingertip's largest distance from rest\n"
+     "control  a line per target step, from its change: rise 10-90 % of the step, overshoot\n"
+     "       past the target (% of the step), settle the last time outside 2 % of the step",
      "summary    summary clear"},
     {"info", "no arguments: every setting with its unit and where it comes from", "info"},
     {"csv", "PATH  a new file (csv! replaces one); - standard output (headless); off stops",
