@@ -84,4 +84,8 @@ run "below the joint's lower stop is refused" 2 'the target -15 deg is out of ra
     -c 'control q1 pid target -15deg'
 run "new gains keep the step: tune's rerun line adds none" 0 '' \
     -c 'control q1 pid target 20deg; control kp 0.8233 ki 0.05055; run 90s; expect rise == 18.93s tol 0.05s'
+says() { timeout 30 "$bin" --headless "$@" >out 2>err </dev/null; }
+says -c 'control q1 pid target 20deg; run 10s; summary clear; run 80s'
+check "after summary clear the step under way is measured from the restart" \
+    'grep -q "^control: step 15.272 -> 20 deg at 10 s: rise" out && [ "$(grep -c "^control: step" out)" = 1 ]'
 finish

@@ -11,8 +11,9 @@
 #define DEG (M_PI / 180.0)
 
 /* One line per step: the figures, or why they are undefined. */
-static void print_control_step(fb_session *s, const fb_control_step *c, const char *unit)
+static void print_control_step(fb_session *s, const fb_control_step *c)
 {
+    const char *unit = c->measure == FB_CONTROL_DEFL ? "mm" : "deg";
     char figures[224], why[96];
     control_step_why(c, why, sizeof why);
     fb_step_status st = control_step_status(c);
@@ -39,11 +40,10 @@ static void print_control_summary(fb_session *s, const fb_summary *sum)
     int kept = summary_control_kept_count(sum);
     if (!kept)
         return;
-    const char *unit = sim_control(s->sim)->law.measure == FB_CONTROL_DEFL ? "mm" : "deg";
     if (sum->control.steps > kept)
         session_printf(s, "control: %ld earlier steps not kept", sum->control.steps - kept);
     for (int k = 0; k < kept; k++)
-        print_control_step(s, summary_control_kept(sum, k), unit);
+        print_control_step(s, summary_control_kept(sum, k));
 }
 
 void session_print_summary(fb_session *s)

@@ -75,11 +75,16 @@ static fb_control_step *latest(fb_control_summary *c)
     return &c->step[latest_index(c)];
 }
 
-static void step_begin(fb_control_summary *c, const fb_sample *x)
+/* A step is measured from its change; after `summary clear` from the restart, as its value
+ * there is the first the summary has. */
+static void step_begin(fb_control_summary *c, const fb_sample *x, bool restarted)
 {
     c->steps++;
-    *latest(c) = (fb_control_step){x->step_t, x->measured, x->target, 0.0, NAN, NAN, NAN,
-                                   x->t,      x->measured, 0,         0,   0,   0};
+    c->change_t = x->step_t;
+    double start = restarted ? fmax(x->step_t, x->t) : x->step_t;
+    *latest(c) =
+        (fb_control_step){start, x->measured, x->target, 0.0, NAN, NAN, NAN,
+                          x->t,  x->measured, 0,         0,   0,   0,   x->control_measure};
 }
 
 static void step_add(fb_control_step *c, const fb_sample *x)
@@ -103,14 +108,14 @@ static void step_add(fb_control_step *c, const fb_sample *x)
     c->limited_samples += x->saturated && (x->power > 0.0) == (dir > 0.0);
 }
 
-static void control_add(fb_control_summary *c, const fb_sample *x)
+static void control_add(fb_control_summary *c, const fb_sample *x, bool restarted)
 {
     if (!x->control_on) {
         c->active = 0;
         return;
     }
-    if (!c->active || x->step_t != latest(c)->start_t)
-        step_begin(c, x);
+    if (!c->active || x->step_t != c->change_t)
+        step_begin(c, x, restarted);
     c->active = 1;
     step_add(latest(c), x);
 }
@@ -205,7 +210,7 @@ static int summary_first(fb_summary *s, const fb_sample *x)
 /* Once per sample: the first sets every extreme, so later ones compare without asking. */
 int summary_add(fb_summary *s, const fb_sample *x)
 {
-    control_add(&s->control, x);
+    control_add(&s->control, x, s->count == 0);
     if (s->count == 0) {
         if (summary_first(s, x))
             return -1;

@@ -13,7 +13,7 @@ typedef struct fb_rise {
 /* One step of the controlled quantity's target (display units, deg or mm): from the change
  * that began it to the next. Online, so a step costs these numbers and not its samples. */
 typedef struct fb_control_step {
-    double start_t;        /* the change */
+    double start_t;        /* the change, or the summary's restart if that came later */
     double start_value;    /* the value at the change (its first sample) */
     double target;         /* the target the step went to */
     double peak_excursion; /* furthest move from start_value in the step's direction */
@@ -23,6 +23,7 @@ typedef struct fb_control_step {
     long samples, saturated_samples;
     long limited_samples; /* saturated at the actuator's end the step pushes to (pmax or 0) */
     int moving;           /* the target moved within the step (sine, ramp): no step figures */
+    int measure;          /* what was held (a sample's control_measure): 3 is mm, else deg */
 } fb_control_step;
 
 /* Why a step's figures are undefined, if they are. */
@@ -38,7 +39,8 @@ enum { FB_CONTROL_STEPS_KEPT = 8 };
 
 /* The latest steps (older ones are counted, not kept, so a long PWM target stays bounded). */
 typedef struct fb_control_summary {
-    int active; /* the last sample was under control */
+    int active;      /* the last sample was under control */
+    double change_t; /* the change the latest step belongs to (a sample's step_t) */
     long steps; /* steps begun in all; the latest is step[(steps - 1) % FB_CONTROL_STEPS_KEPT] */
     fb_control_step step[FB_CONTROL_STEPS_KEPT];
 } fb_control_summary;
