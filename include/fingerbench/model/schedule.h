@@ -112,6 +112,10 @@ double piece_value(const fb_piece *p, double t);
 double piece_rate(const fb_piece *p, double t);
 double schedule_value(const fb_schedule *s, double t);
 
+/* The latest time in (since, t] at which the value jumps (a step's or a PWM edge's), or
+ * -INFINITY when it does not jump there. */
+double schedule_last_jump(const fb_schedule *s, double t, double since);
+
 /* Writes the schedule in the command language's words, e.g. "pwm 3.4 period 2 duty 40%";
  * `unit` is appended to levels. */
 void schedule_describe(const fb_schedule *s, const char *unit, char *out, size_t outlen);
