@@ -22,6 +22,7 @@ base_sources = files(
   'base/error.c',
   'base/array.c',
   'base/strutil.c',
+  'base/quote.c',
   'base/textfile.c',
 )
 model_sources = files(

@@ -4,7 +4,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety']
+unit_tests += ['safety', 'quote']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
@@ -71,6 +71,8 @@ test('runner', find_program('runner_test.sh'),
 subdir('bench')
 
 test('hostile', find_program('hostile_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 300)
+test('quoting', find_program('quoting_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
 test('safety_headless', find_program('safety_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)

@@ -70,18 +70,45 @@ void format_exact(double v, char *out, size_t outlen)
     snprintf(out, outlen, "%s", text);
 }
 
-/* Length of the valid UTF-8 sequence at s, or 0. */
-static int utf8_length(const unsigned char *s)
+/* Length of the valid UTF-8 sequence at s, or 0: the shortest form of a code point up to
+ * U+10FFFF that is not a surrogate, as XML readers (xmllint) demand. */
+static int utf8_length(const unsigned char *s, unsigned long *code)
 {
+    static const unsigned long least[5] = {0, 0, 0x80, 0x800, 0x10000};
     int n = s[0] < 0x80         ? 1
             : (s[0] >> 5) == 6  ? 2
             : (s[0] >> 4) == 14 ? 3
             : (s[0] >> 3) == 30 ? 4
                                 : 0;
-    for (int i = 1; i < n; i++)
+    unsigned long cp = n == 1 ? s[0] : s[0] & (0x7Fu >> n);
+    for (int i = 1; i < n; i++) {
         if ((s[i] & 0xC0) != 0x80)
             return 0;
+        cp = cp << 6 | (s[i] & 0x3Fu);
+    }
+    if (n == 0 || cp < least[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+        return 0;
+    *code = cp;
     return n;
+}
+
+/* C0 and C1 controls, DEL, and the two code points XML forbids. */
+static int is_control(unsigned long cp)
+{
+    return cp < 0x20 || (cp >= 0x7F && cp <= 0x9F) || cp == 0xFFFE || cp == 0xFFFF;
+}
+
+const char *str_unprintable(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        unsigned long cp = 0;
+        int n = utf8_length(p, &cp);
+        if (n == 0 || is_control(cp))
+            return (const char *)p;
+        p += n;
+    }
+    return NULL;
 }
 
 void str_printable(const char *s, char *out, size_t outlen)
@@ -89,8 +116,9 @@ void str_printable(const char *s, char *out, size_t outlen)
     size_t used = 0;
     const unsigned char *p = (const unsigned char *)s;
     while (*p && used + 5 < outlen) {
-        int n = utf8_length(p);
-        if (n == 0 || (n == 1 && (*p < 0x20 || *p == 0x7F))) {
+        unsigned long cp = 0;
+        int n = utf8_length(p, &cp);
+        if (n == 0 || is_control(cp)) {
             used += (size_t)snprintf(out + used, outlen - used, "\\x%02X", *p);
             p++;
             continue;

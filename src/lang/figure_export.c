@@ -4,6 +4,7 @@
  * write confinement (confine.c) and are written whole or not at all. */
 #include "figure_export.h"
 
+#include "fingerbench/base/quote.h"
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
@@ -108,9 +109,8 @@ static int finger_chart(const samples *set, fb_chart *out, fb_error *err)
     return 0;
 }
 
-/* A CSV of the series (display units) and a script that plots it to FILE.png. */
-static void write_gnuplot(FILE *script, FILE *data, const samples *set, fb_plot_mode mode,
-                          const char *data_name, const char *png_name)
+/* The mode's series in display units, under a header line. */
+static void write_data(FILE *data, const samples *set, fb_plot_mode mode)
 {
     const fb_plot_mode_info *m = plot_mode_info(mode);
     fprintf(data, "t_s");
@@ -123,16 +123,48 @@ static void write_gnuplot(FILE *script, FILE *data, const samples *set, fb_plot_
             fprintf(data, ",%.10g", plot_series_value(mode, i, &set->s[k]));
         fputc('\n', data);
     }
-    fprintf(script,
-            "# fingerbench: %s of the run; `gnuplot FILE.gp` in this folder writes %s\n"
-            "set datafile separator ','\nset terminal png size 800,500\nset output '%s'\n"
-            "set title 'fingerbench: %s'\nset xlabel 't (s)'\nset ylabel '%s (%s)'\n"
-            "set key top right\nset grid\nplot ",
-            m->quantity, png_name, png_name, m->quantity, m->quantity, m->unit);
-    for (int i = 0; i < m->series; i++)
-        fprintf(script, "%s'%s' using 1:%d skip 1 with lines lw 2 lc rgb '%s' title '%s'",
-                i ? ", " : "", data_name, i + 2, chart_ink_color(i), m->names[i]);
+}
+
+/* Writes `before`, then `text` as a gnuplot string (a file name when `file`). */
+static int put_string(FILE *out, const char *before, const char *text, bool file, fb_error *err)
+{
+    char quoted[2 * PATH_MAX + 8];
+    int rc = file ? quote_gnuplot_file(text, quoted, sizeof quoted, err)
+                  : quote_gnuplot(text, quoted, sizeof quoted, err);
+    if (rc == 0)
+        fprintf(out, "%s%s", before, quoted);
+    return rc;
+}
+
+/* The script that plots the data to FILE.png. A script is a program: every string in it, the
+ * names the scene gave above all, goes through gnuplot's quoting, or it is not written. */
+static int write_script(FILE *script, fb_plot_mode mode, const char *data_name,
+                        const char *png_name, fb_error *err)
+{
+    const fb_plot_mode_info *m = plot_mode_info(mode);
+    char title[200], ylabel[200];
+    snprintf(title, sizeof title, "fingerbench: %s", m->quantity);
+    snprintf(ylabel, sizeof ylabel, "%s (%s)", m->quantity, m->unit);
+    fprintf(script, "# fingerbench: %s of the run; `gnuplot FILE.gp` in this folder writes ",
+            m->quantity);
+    if (put_string(script, "", png_name, true, err) ||
+        put_string(script, "\nset datafile separator ", ",", false, err) ||
+        put_string(script, "\nset terminal png size 800,500\nset output ", png_name, true, err) ||
+        put_string(script, "\nset title ", title, false, err) ||
+        put_string(script, "\nset xlabel ", "t (s)", false, err) ||
+        put_string(script, "\nset ylabel ", ylabel, false, err))
+        return -1;
+    fprintf(script, "\nset key top right\nset grid\nplot ");
+    for (int i = 0; i < m->series; i++) {
+        if (put_string(script, i ? ", " : "", data_name, true, err))
+            return -1;
+        fprintf(script, " using 1:%d skip 1 with lines lw 2", i + 2);
+        if (put_string(script, " lc rgb ", chart_ink_color(i), false, err) ||
+            put_string(script, " title ", m->names[i], false, err))
+            return -1;
+    }
     fprintf(script, "\n");
+    return 0;
 }
 
 /* MODE at words[i], or the session's (`plot MODE`) when none is given. */
@@ -184,8 +216,13 @@ static int export_gnuplot(const char *path, const samples *set, fb_plot_mode mod
     size_t script_len = 0, data_len = 0;
     FILE *a = open_memstream(&script, &script_len), *b = open_memstream(&data, &data_len);
     int rc = a && b ? 0 : fb_fail(err, "export: out of memory");
+    if (rc == 0 && (quote_check_gnuplot_script(base_name(path), err) ||
+                    write_script(a, mode, base_name(data_path), png, err))) {
+        fb_error_prefix(err, "export gnuplot: ");
+        rc = -1;
+    }
     if (rc == 0)
-        write_gnuplot(a, b, set, mode, base_name(data_path), png);
+        write_data(b, set, mode);
     if (a)
         fclose(a);
     if (b)

@@ -79,7 +79,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
-     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png",
+     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png (a name with ` @ or\n"
+     "               a control character, or starting with < | -, is refused)",
      "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
     {"plot",
      "MODE  angles, stacked, velocities, forces, temperature, power, deflection (Tab's round);\n"

@@ -35,6 +35,11 @@ int lexer_split(const char *line, fb_words *out, int *bad_column, fb_error *err)
         if (line[i] == '"') {
             size_t start = i++;
             while (i < len && line[i] != '"') {
+                /* A word never holds a line break, so a saved line stays one line. */
+                if (line[i] == '\n') {
+                    *bad_column = (int)i + 1;
+                    return fb_fail(err, "a line break inside quotes");
+                }
                 /* As in a shell's double quotes: \" \\ \$ \` stand for the character. */
                 if (line[i] == '\\' && i + 1 < len && strchr(ESCAPED, line[i + 1]))
                     i++;
@@ -71,13 +76,16 @@ static bool needs_quotes(const char *word)
     return false;
 }
 
-/* Appends the word, quoted if it must be; false when it does not fit. */
+/* Appends the word, quoted if it must be; false when it does not fit or holds a line break
+ * (which lexer_split never gives: reading the line back would end the word there). */
 static bool put_word(const char *word, char *out, int outlen, int *used)
 {
     bool quote = needs_quotes(word);
     int n = *used;
     if (quote && n < outlen)
         out[n++] = '"';
+    if (strchr(word, '\n'))
+        return false;
     for (const char *p = word; *p && n < outlen; p++) {
         if (quote && strchr(ESCAPED, *p)) {
             out[n++] = '\\';

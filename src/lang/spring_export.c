@@ -2,6 +2,8 @@
  * that rebuilds the same outline from named variables. */
 #include "fingerbench/lang/spring_export.h"
 
+#include "fingerbench/base/quote.h"
+
 #include <math.h>
 #include <string.h>
 #include <strings.h>
@@ -121,7 +123,10 @@ int spring_write(FILE *out, fb_spring_format format, const fb_spring_print *p, c
                  double youngs_pa, double *stiffness, fb_error *err)
 {
     double length_m = 0.0;
-    if (spring_print_check(p, err) || spiral_length_quadrature(&p->spiral, &length_m, err))
+    /* The material's name goes into a comment (STL's name line): one that could end it is
+     * refused, though material names are already plain words. */
+    if (quote_check_comment(material, err) || spring_print_check(p, err) ||
+        spiral_length_quadrature(&p->spiral, &length_m, err))
         return -1;
     *stiffness = spring_stiffness_strip(youngs_pa, p->spiral.width_m, p->thickness_m, length_m);
     if (format == FB_SPRING_STL)

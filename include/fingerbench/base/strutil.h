@@ -1,5 +1,6 @@
 /* strutil.h - small string helpers the language needs in several places: close-match
- * suggestions for misspelt words, and numbers printed so they read back exactly. */
+ * suggestions for misspelt words, numbers printed so they read back exactly, text made or
+ * checked printable. */
 #ifndef FINGERBENCH_STRUTIL_H
 #define FINGERBENCH_STRUTIL_H
 
@@ -22,5 +23,9 @@ void format_exact(double v, char *out, size_t outlen);
 /* Copies s with control bytes and invalid UTF-8 shown as \xNN, so a message cannot upset a
  * terminal. */
 void str_printable(const char *s, char *out, size_t outlen);
+
+/* The first byte of s that is a control character (C0, DEL, C1) or not valid UTF-8, or NULL:
+ * text that can go on one line of any file or terminal as it is. */
+const char *str_unprintable(const char *s);
 
 #endif
