@@ -22,6 +22,19 @@ printf '\xef\xbb\xbfthickness 0.6mm\nrun 0.1s\n' > bom.scene
 run "a UTF-8 BOM" 0 "" bom.scene
 printf 'echo caf\xc3\xa9 \xff\xfe\nmat\xffrial abs\n' > utf8.scene
 run "invalid UTF-8 is shown escaped" 2 "utf8.scene:2:1: unknown command 'mat.xFFrial'" utf8.scene
+"$bin" --headless --quiet --csv ref.csv -c 'run 0.1s' >/dev/null 2>&1
+printf 'ghost ref.csv "b\xff\xfe"\n' > ghost.scene
+run "a ghost's label with invalid UTF-8 is refused where it is written" 2 \
+    "ghost.scene:1:15: ghost: the label 'b.xFF.xFE' holds a control character or invalid UTF-8" ghost.scene
+printf 'pin "a\x01b"\n' > pin.scene
+run "so is a pin's with a control character" 2 "pin.scene:1:5: pin: the label 'a.x01b' holds" pin.scene
+printf 'ghost ref.csv "%s"\n' "$(printf 'x%.0s' $(seq 32))" > long_label.scene
+run "and a label over 31 bytes" 2 "long_label.scene:1:15: ghost: a label is at most 31 bytes" long_label.scene
+cp ref.csv "$(printf 'r\xc3.csv')"
+printf 'ghost "r\xc3.csv"\n' > named.scene
+timeout 30 "$bin" --headless named.scene >out 2>err </dev/null
+check "the label taken from a file name that is not UTF-8 shows it escaped" \
+    '[ $? = 0 ] && grep -q "^ghost r.xC3: 11 samples" out'
 for v in 1e999 nan inf 0x10 1e-400; do
     line "set damping $v"
     run "the number $v" 2 "s.scene:1:13: " s.scene

@@ -287,6 +287,9 @@ static void pins_keep_four_labelled_traces(void **state)
     assert_int_equal(pins_newest(&p), 2);
     assert_int_equal(pins_add(&p, "all", &cfg, &h, msg, sizeof msg), -1);
     assert_int_equal(pins_add(&p, "a\tb", &cfg, &h, msg, sizeof msg), -1);
+    /* Invalid UTF-8 would make the exported SVG unreadable as XML. */
+    assert_int_equal(pins_add(&p, "b\xff\xfe", &cfg, &h, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "invalid UTF-8"));
     assert_int_equal(pins_remove(&p, "abs 0.4mm"), 1);
     assert_int_equal(pins_count(&p), 3);
     const fb_history *traces[PINS_MAX];

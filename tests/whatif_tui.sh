@@ -41,6 +41,10 @@ check "and apply sets it" 'wait_for "thick 0.4[0-9]/0.4[0-9]/0.4[0-9] mm"'
 T send-keys -t fb ':' "ghost $work/nylon.csv nylon10" Enter
 check "ghost FILE LABEL loads a stored trace" 'wait_for "ghost nylon10: 1001 samples, 0 .. 10 s"'
 check "and the plot's legend names it" 'screen | head -3 | grep -q "nylon10"'
+printf 'ghost %s "b\xff\xfe"\n' "$work/nylon.csv" > "$work/badlabel.scene"
+T send-keys -t fb ':' "include $work/badlabel.scene" Enter
+check "a ghost's label that is not UTF-8 is refused, with file:line (so figures stay valid XML)" \
+    'wait_for "badlabel.scene:1:[0-9]+: ghost: the label"'
 
 # export plot writes what the plot shows: after a zoom the window has paged on, and the SVG's
 # ticks are the screen's (x on the plot's last row, y at the left), with the ghost's series.

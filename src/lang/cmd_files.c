@@ -4,6 +4,7 @@
 
 #include "figure_export.h"
 
+#include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/scene_path.h"
 #include "fingerbench/lang/spring_export.h"
 
@@ -120,8 +121,8 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
     if (!mem)
         return fb_fail(err, "export %s: out of memory", path);
     double k = 0.0;
-    int rc = spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k,
-                          err);
+    int rc =
+        spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k, err);
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
     char resolved[PATH_MAX];
@@ -134,7 +135,8 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
         rc = may < 0 ? -1 : 0;
     free(text);
     if (!rc)
-        session_printf(s, "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
+        session_printf(s,
+                       "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
                        joint + 1, path, k, print.thickness_m * 1e3);
     return rc;
 }
@@ -170,23 +172,33 @@ void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
     s->ghost_user = user;
 }
 
-/* The label: the one given, else the file's name without its folder and ".csv". */
-static void ghost_label(const fb_call *c, char *out, size_t len)
+/* The label: the one given, checked, else the file's name without its folder and ".csv", shown
+ * escaped where it is not printable (a legend and an SVG need valid UTF-8). */
+static int ghost_label(fb_call *c, char *out, size_t len, fb_error *err)
 {
-    const char *given = c->words->count > 2 ? c->words->word[2] : NULL;
+    if (c->words->count > 2) {
+        if (call_label(c, 2, len, err))
+            return -1;
+        snprintf(out, len, "%s", c->words->word[2]);
+        return 0;
+    }
     const char *name = strrchr(c->words->word[1], '/');
     name = name ? name + 1 : c->words->word[1];
+    char stem[PATH_MAX];
     size_t n = strlen(name);
-    if (!given && n > 4 && strcmp(name + n - 4, ".csv") == 0)
-        n -= 4;
-    snprintf(out, len, "%.*s", given ? (int)strlen(given) : (int)n, given ? given : name);
+    snprintf(stem, sizeof stem, "%.*s",
+             (int)(n > 4 && strcmp(name + n - 4, ".csv") == 0 ? n - 4 : n), name);
+    str_printable(stem, out, len);
+    return 0;
 }
 
 int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_need(c, 1, "a trace file (FILE.csv)", err) || call_end(c, 3, err))
         return -1;
-    char path[PATH_MAX], label[32];
+    char path[PATH_MAX], label[FB_LABEL_LEN];
+    if (ghost_label(c, label, sizeof label, err))
+        return -1;
     session_resolve_path(s, c->words->word[1], path, sizeof path);
     c->bad_word = 1;
     fb_trace trace;
@@ -194,7 +206,6 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
         fb_error_prefix(err, "ghost ");
         return -1;
     }
-    ghost_label(c, label, sizeof label);
     session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
                    trace.samples[trace.count - 1].t,
                    s->ghost_sink ? " (P drops it)" : " (shown in the workbench)");

@@ -210,6 +210,15 @@ int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
+int cmd_pin(fb_session *s, fb_call *c, fb_error *err)
+{
+    /* The label goes into the workbench's legend and figures: checked where it is written. */
+    for (int i = 1; i < c->words->count; i++)
+        if (call_label(c, i, FB_LABEL_LEN, err))
+            return -1;
+    return cmd_view_only(s, c, err);
+}
+
 int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
 {
     (void)err;

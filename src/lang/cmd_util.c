@@ -22,6 +22,20 @@ int call_end(fb_call *c, int i, fb_error *err)
     return fb_fail(err, "%s: unexpected '%s' at the end", c->words->word[0], shown);
 }
 
+int call_label(fb_call *c, int i, size_t size, fb_error *err)
+{
+    const char *label = c->words->word[i];
+    c->bad_word = i;
+    if (strlen(label) >= size)
+        return fb_fail(err, "%s: a label is at most %zu bytes", c->words->word[0], size - 1);
+    if (!str_unprintable(label))
+        return 0;
+    char shown[96];
+    str_printable(label, shown, sizeof shown);
+    return fb_fail(err, "%s: the label '%s' holds a control character or invalid UTF-8",
+                   c->words->word[0], shown);
+}
+
 int call_keyword(fb_call *c, int i, const char *word, fb_error *err)
 {
     if (call_need(c, i, word, err))

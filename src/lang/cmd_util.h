@@ -29,6 +29,10 @@ int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
 int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
                   double *si, fb_error *err);
 
+/* words[i] as a label shown in legends and figures (a pin's, a ghost's): valid UTF-8 without
+ * control characters, shorter than `size` bytes. */
+int call_label(fb_call *c, int i, size_t size, fb_error *err);
+
 /* A value of a knob (rerun.h) at words[*i], in its unit, within its range. */
 int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, double *si,
                     fb_error *err);

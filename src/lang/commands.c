@@ -75,7 +75,7 @@ static const fb_command TABLE[] = {
     {"echo", "TEXT:text", "print a line", 0, cmd_echo},
     {"theme", "[dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
     {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
-    {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_view_only},
+    {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_pin},
     {"unpin", "LABEL:word|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
     {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", 0, cmd_help},
 };

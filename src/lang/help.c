@@ -92,7 +92,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "x NAME2 FROM2 TO2 step S2  a second axis; material a,b  each case for each material;\n"
      "run T s (default: the planned run); columns peak_q1,t90_q1,..; csv PATH (csv! replaces)",
      "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
-    {"ghost", "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend",
+    {"ghost",
+     "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend\n"
+     "          (up to 31 bytes of UTF-8, no control characters)",
      "ghost yesterday.csv before"},
     {"solve",
      "NAME  a number parameter (or power, force); WHAT  as in expect;\n"
@@ -110,7 +112,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "follow: back to following with the span kept",
      "window 60s    window all"},
     {"pin",
-     "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm);\n"
+     "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm;\n"
+     "       up to 31 bytes of UTF-8, no control characters);\n"
      "up to four traces are kept, each in its own style",
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},

@@ -95,7 +95,7 @@ struct fb_loop {
     fb_background *background; /* sweeps and solves, beside the model */
     char *document;            /* under lock: a finished job's output, for the pager */
     fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
-    char ghost_label[32];
+    char ghost_label[FB_LABEL_LEN];
     fb_sweep_result *sweep; /* under lock: a finished sweep's numbers, for the UI */
     long sweep_serial;      /* of the last one handed over */
 };

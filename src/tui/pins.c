@@ -61,11 +61,10 @@ static bool label_ok(const char *label, char *msg, size_t msglen)
         snprintf(msg, msglen, "pin: 'all' names every pin in unpin; choose another label");
         return false;
     }
-    for (size_t i = 0; i < n; i++)
-        if ((unsigned char)label[i] < 0x20 || label[i] == 0x7f) {
-            snprintf(msg, msglen, "pin: the label holds a control character");
-            return false;
-        }
+    if (str_unprintable(label)) {
+        snprintf(msg, msglen, "pin: the label holds a control character or invalid UTF-8");
+        return false;
+    }
     return true;
 }
 

@@ -3,13 +3,14 @@
 #ifndef FINGERBENCH_TUI_PINS_H
 #define FINGERBENCH_TUI_PINS_H
 
+#include "fingerbench/lang/session.h"
 #include "fingerbench/model/config.h"
 #include "history.h"
 
 #include <stdbool.h>
 #include <stddef.h>
 
-enum { PINS_MAX = 4, PIN_LABEL_LEN = 32 };
+enum { PINS_MAX = 4, PIN_LABEL_LEN = FB_LABEL_LEN };
 
 typedef struct fb_pin {
     bool used;

@@ -27,7 +27,7 @@ typedef struct fb_source {
 } fb_source;
 
 typedef enum fb_output_kind {
-    FB_OUTPUT_INFO,   /* results, tables, help */
+    FB_OUTPUT_INFO,    /* results, tables, help */
     FB_OUTPUT_FAILURE, /* a failed expectation */
     FB_OUTPUT_RESULT   /* what a what-if command found (solve, sweep rows): kept by --quiet */
 } fb_output_kind;
@@ -66,6 +66,9 @@ void session_set_screen_output(fb_session *s, bool screen);
 void session_set_time_budget(fb_session *s, double seconds);
 /* The flag is raised: a failure just returned was the cancel. */
 bool session_cancelled(const fb_session *s);
+
+/* The room for a ghost's or a pin's label, with its NUL. */
+enum { FB_LABEL_LEN = 32 };
 
 /* Receives the trace of `ghost FILE [LABEL]` (taken over: trace_free it) to show beside the
  * run; without one, `ghost` only reads and checks the file. */
