@@ -42,7 +42,8 @@ static void catch_stop_signals(void)
 typedef struct printer {
     FILE *out;
     bool quiet;
-    bool terminal; /* control characters from a scene are shown escaped, not obeyed */
+    bool terminal;   /* control characters from a scene are shown escaped, not obeyed */
+    int write_errno; /* the first write error on `out` (EPIPE: its reader has gone), or 0 */
 } printer;
 
 /* Prints a line; on a terminal, escape sequences a scene could hide in it (ESC]52 to the
@@ -60,10 +61,12 @@ static void print_safely(FILE *out, bool terminal, const char *line)
 
 static void print_line(void *user, fb_output_kind kind, const char *line)
 {
-    const printer *p = user;
+    printer *p = user;
     if (p->quiet && kind == FB_OUTPUT_INFO)
         return;
     print_safely(p->out, p->terminal, line);
+    if (!p->write_errno && ferror(p->out))
+        p->write_errno = errno ? errno : EIO;
 }
 
 /* On a terminal's stderr, one line rewritten in place; cleared when the work is done. */
@@ -90,11 +93,12 @@ static void report(const char *msg)
 }
 
 /* A write error on standard output or error (a full disk, a closed pipe) fails the run:
- * what was asked for was not all delivered. */
-static bool output_failed(void)
+ * what was asked for was not all delivered. `first` is the error the printer met, if any. */
+static bool output_failed(int first)
 {
+    errno = 0;
     bool out = fflush(stdout) != 0 || ferror(stdout);
-    int e = errno;
+    int e = first ? first : errno;
     bool err = fflush(stderr) != 0 || ferror(stderr);
     if (out && !err)
         fprintf(stderr, "fingerbench: standard output: %s\n", strerror(e ? e : EIO));
@@ -160,10 +164,13 @@ int headless_run(const fb_options *opts)
     /* With the trace on standard output, everything else goes to standard error. */
     bool csv_on_stdout = opts->csv_path && strcmp(opts->csv_path, "-") == 0;
     printer p = {csv_on_stdout ? stderr : stdout, opts->quiet,
-                 isatty(csv_on_stdout ? STDERR_FILENO : STDOUT_FILENO)};
+                 isatty(csv_on_stdout ? STDERR_FILENO : STDOUT_FILENO), 0};
     session_set_output(s, print_line, &p);
     session_set_key_help(s, keys_help_text); /* the workbench's, for the README and man page */
     catch_stop_signals();
+    /* A reader of standard output that has gone is a write error, reported at the end, not a
+     * death by SIGPIPE that would leave the trace in its temporary file. */
+    signal(SIGPIPE, SIG_IGN);
     session_set_cancel(s, &stop_requested);
     if (isatty(STDERR_FILENO))
         session_set_progress(s, show_progress, NULL);
@@ -175,8 +182,10 @@ int headless_run(const fb_options *opts)
     if (rc == 0)
         rc = play_inputs(s, opts, &err);
     if (rc && stop_signal)
-        fprintf(stderr, "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
-                        "up to there\n", (int)stop_signal, sim_time(session_sim(s)));
+        fprintf(stderr,
+                "fingerbench: stopped by signal %d at t = %g s; the trace holds the rows "
+                "up to there\n",
+                (int)stop_signal, sim_time(session_sim(s)));
     else if (rc)
         report(err.msg);
     fb_error finish_err = {{0}, 0};
@@ -186,7 +195,7 @@ int headless_run(const fb_options *opts)
     }
     if (rc == 0 && !opts->quiet && !stop_signal)
         session_print_summary(s);
-    if (rc == 0 && output_failed())
+    if (rc == 0 && output_failed(p.write_errno))
         rc = -1;
     int failures = session_expect_failures(s);
     session_destroy(s);

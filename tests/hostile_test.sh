@@ -90,6 +90,19 @@ line "save adir"
 run "save to a path that is a directory" 2 "save adir: that is a folder" s.scene
 run "save to /dev/full" 2 "save /dev/full: not a regular file" -c "save! /dev/full"
 run "a CSV to a device is refused at once" 2 "csv /dev/full: not a regular file" --csv /dev/full -c "run 1s"
+# Standard output a pipe whose reader has gone (`| true`): the FIFO's only reader has closed it
+# before the run starts, so every write meets EPIPE.
+mkfifo gone
+(exec 3<gone) &
+exec 4>gone
+wait $!
+timeout 30 "$bin" --headless --csv closed.csv -c 'help; help set; run 45s' >&4 2>err </dev/null
+got=$?
+exec 4>&-
+check "a closed standard output is reported, not a death by SIGPIPE" \
+    '[ "$got" = 2 ] && grep -q "^fingerbench: standard output: Broken pipe$" err'
+check "and the --csv file is written whole, with no temporary file left" \
+    '[ "$(wc -l < closed.csv)" = 4502 ] && [ -z "$(ls -A | grep "^\.fingerbench-csv-")" ]'
 line "preset physical" "set stepper rk4" "set hfixed 10ms" "power 3.4" "run 10s"
 run "a blow-up stops with the last good state, not a crash" 2 \
     "s.scene:5:1: the solver stopped at t = [0-9.e-]+ s: .*; the last good state is kept" s.scene
