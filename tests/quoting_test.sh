@@ -46,6 +46,9 @@ for name in "${refused[@]}"; do
     check "export gnuplot $(printf %q "$name") is refused there" \
         '[ $rc = 2 ] && grep -q "s.scene:2:16: export gnuplot: .*gnuplot" err && [ ! -e "$name" ]'
 done
+timeout 30 "$bin" --headless --quiet -c "$(printf 'run 0.5s; export gnuplot "nl\nsystem.gp"')" >out 2>err
+check "a line break cannot enter a name: the quote is left open on its line" \
+    '[ $? = 2 ] && grep -q "the quote opened here is not closed" err && [ -z "$(ls | grep "^nl")" ]'
 for name in "x\\\";include <secret.scad>;*.scad" "a\\\`touch pwned\\\`.scad" \
     "\$(touch pwned).scad" "e'\\nuse <secret.scad> *.scad"; do
     export_as spring "$name"
