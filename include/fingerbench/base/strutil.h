@@ -1,5 +1,5 @@
 /* strutil.h - small string helpers the language needs in several places: close-match
- * suggestions, numbers printed to read back exactly or to the digits their uncertainty supports. */
+ * suggestions, numbers that read back exactly or to the digits they support, printable text. */
 #ifndef FINGERBENCH_STRUTIL_H
 #define FINGERBENCH_STRUTIL_H
 
@@ -30,5 +30,9 @@ void format_to_tolerance(double v, double tol, char *out, size_t outlen);
 /* Copies s with control bytes and invalid UTF-8 shown as \xNN, so a message cannot upset a
  * terminal. */
 void str_printable(const char *s, char *out, size_t outlen);
+
+/* The first byte of s that is a control character (C0, DEL, C1) or not valid UTF-8, or NULL:
+ * text that can go on one line of any file or terminal as it is. */
+const char *str_unprintable(const char *s);
 
 #endif
