@@ -70,9 +70,36 @@ for target in ../escape.scene .bashrc sub/../../x /tmp/abs.scene; do
 done
 ln -sfn "$outside" mail/link
 printf '%s\n' 'csv link/t.csv' > mail/w.scene
-run "nor through a symlink out of its folder" 2 "mail/w.scene:1:5: csv link/t.csv: a scene file may write only" mail/w.scene
+run "nor through a symlink out of its folder" 2 "mail/w.scene:1:5: csv mail/link/t.csv: 'link' is a symbolic link, which a scene's write never follows" mail/w.scene
 printf '%s\n' 'at 1s csv ../t.csv' > mail/w.scene
 run "nor from an at line" 2 "mail/w.scene:1:11: csv ../t.csv" mail/w.scene
+# A mailed package unpacked in a HOME of its own, with links planted to the dotfiles, run from HOME.
+home=$work/home
+mkdir -p "$home/Downloads/pkg" "$home/.ssh" "$home/.config/autostart"
+echo 'export X=1' > "$home/.bashrc"
+cp "$home/.bashrc" bashrc.copy
+ln -s ../../.bashrc "$home/Downloads/pkg/rc"
+ln -s ../../.ssh "$home/Downloads/pkg/keys"
+ln -s ../../.config/autostart "$home/Downloads/pkg/auto"
+for write in 'csv! rc' 'save! keys/authorized_keys' 'export plot auto/evil.desktop' 'csv! ../../.bashrc' \
+    'save! ../../.ssh/authorized_keys' 'csv! ../../bashrc.csv'; do
+    printf '%s\n' 'run 0.1s' "$write" > "$home/Downloads/pkg/demo.scene"
+    (cd "$home" && HOME=$home XDG_STATE_HOME=$home/.local/state XDG_DATA_HOME=$home/.local/share \
+        XDG_CONFIG_HOME=$home/.config timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+    got=$?
+    check "from HOME a planted package cannot $write" \
+        '[ "$got" = 2 ] && grep -q "demo.scene:2:" err && cmp -s "$home/.bashrc" bashrc.copy &&
+         [ -z "$(find "$home/.ssh" "$home/.config/autostart" -mindepth 1)" ] && [ ! -e "$home/bashrc.csv" ]'
+done
+printf '%s\n' 'run 0.1s' 'csv! here.csv' > "$home/Downloads/pkg/demo.scene"
+(cd "$home" && HOME=$home timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+check "it writes in its own folder, not the current one" \
+    '[ -s "$home/Downloads/pkg/here.csv" ] && [ ! -e "$home/here.csv" ]'
+(cd "$home" && printf 'run 0.1s\ncsv! %s/x.csv\n' "$home" > Downloads/pkg/demo.scene &&
+    HOME=$home timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+check "nor by the current folder's absolute path" '[ ! -e "$home/x.csv" ] && grep -q "demo.scene:2:.*--allow-write" err'
+(cd "$home" && HOME=$home timeout 30 "$bin" --headless -q -c 'run 0.1s' -c 'csv! typed.csv') >out 2>err
+check "while -c writes in the current folder" '[ -s "$home/typed.csv" ]'
 printf '%s\n' "csv $outside/t.csv" 'run 0.1s' > mail/w.scene
 run "--allow-write DIR lets it write in DIR" 0 "" --allow-write "$outside" mail/w.scene
 check "where it wrote" '[ -s "$outside/t.csv" ]'

@@ -3,6 +3,7 @@
 #include "helpers.h"
 
 #include "fingerbench/base/cancel.h"
+#include "fingerbench/lang/job.h"
 #include "fingerbench/lang/session.h"
 
 #include <pthread.h>
@@ -188,6 +189,60 @@ static void fifty_thousand_at_lines_in_reverse_are_quick(void **state)
     assert_true(large < 40.0 * small + 0.05);
 }
 
+static int keep_job(void *user, fb_job *job, fb_error *err)
+{
+    (void)err;
+    *(fb_job **)user = job;
+    return 0;
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* The workbench queues a sweep; before it opens its CSV the scene's sub/ becomes a link to
+ * a folder outside. The file opened is the one checked: the link is not followed. */
+static void a_queued_sweep_follows_no_link_swapped_in(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fingerbench-swap-XXXXXX", path[256], other[256];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/pkg", dir);
+    assert_int_equal(mkdir(path, 0700), 0);
+    snprintf(path, sizeof path, "%s/pkg/sub", dir);
+    assert_int_equal(mkdir(path, 0700), 0);
+    snprintf(path, sizeof path, "%s/secret", dir);
+    assert_int_equal(mkdir(path, 0700), 0);
+    snprintf(path, sizeof path, "%s/pkg/q.scene", dir);
+    write_text(path, "sweep thickness 0.4mm 0.5mm step 0.1mm run 0.05s csv sub/out.csv\n");
+    fb_session *s = plain_session();
+    fb_job *job = NULL;
+    session_set_job_runner(s, keep_job, &job);
+    fb_error err = {{0}, 0};
+    if (session_run_file(s, path, &err))
+        fail_msg("%s", err.msg);
+    assert_non_null(job);
+    snprintf(path, sizeof path, "%s/pkg/sub", dir);
+    snprintf(other, sizeof other, "%s/pkg/sub.old", dir);
+    assert_int_equal(rename(path, other), 0);
+    assert_int_equal(symlink("../secret", path), 0);
+    fb_job_io io = {NULL, NULL, NULL, NULL, NULL};
+    assert_int_equal(job_run(job, &io, &err), -1);
+    if (!strstr(err.msg, "'sub' is a symbolic link"))
+        fail_msg("%s", err.msg);
+    job_free(job);
+    session_destroy(s);
+    snprintf(path, sizeof path, "%s/secret/out.csv", dir);
+    assert_int_equal(access(path, F_OK), -1);
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* The fuzzers' setting: every writer checks its path and writes nothing. */
 static void a_session_without_writes_writes_nothing(void **state)
 {
@@ -261,6 +316,7 @@ int main(void)
         cmocka_unit_test(an_at_line_is_checked_in_full_when_given),
         cmocka_unit_test(fifty_thousand_at_lines_in_reverse_are_quick),
         cmocka_unit_test(a_session_without_writes_writes_nothing),
+        cmocka_unit_test(a_queued_sweep_follows_no_link_swapped_in),
         cmocka_unit_test(dev_null_is_a_sink_and_other_devices_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -93,13 +93,13 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     c->bad_word = 1;
     bool overwrite = strcmp(c->words->word[0], "save!") == 0;
-    char path[PATH_MAX];
-    int may = session_output_path(s, "save", c->words->word[1], path, sizeof path, err);
+    fb_outpath path;
+    int may = session_output_path(s, "save", c->words->word[1], &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    if (strcmp(path, "-") == 0)
+    if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "save: name a file to write the scene to");
-    if (session_save(s, path, overwrite, err))
+    if (session_save_to(s, &path, overwrite, err))
         return -1;
     session_printf(s, "saved %s", c->words->word[1]);
     return 0;
@@ -120,21 +120,22 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
     if (!mem)
         return fb_fail(err, "export %s: out of memory", path);
     double k = 0.0;
-    int rc = spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k,
-                          err);
+    int rc =
+        spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k, err);
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
-    char resolved[PATH_MAX];
-    int may = rc ? -1 : session_output_path(s, "export", path, resolved, sizeof resolved, err);
-    if (may == 0 && strcmp(resolved, "-") == 0)
+    fb_outpath resolved;
+    int may = rc ? -1 : session_output_path(s, "export", path, &resolved, err);
+    if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
-        rc = session_write_atomically("export", resolved, text, err);
+        rc = session_write_atomically("export", &resolved, text, NULL, err);
     else
         rc = may < 0 ? -1 : 0;
     free(text);
     if (!rc)
-        session_printf(s, "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
+        session_printf(s,
+                       "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
                        joint + 1, path, k, print.thickness_m * 1e3);
     return rc;
 }

@@ -195,11 +195,11 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
     c->bad_word = 1;
     if (strcmp(word, "off") == 0)
         return session_open_trace(s, NULL, false, err);
-    char path[PATH_MAX];
-    int may = session_output_path(s, "csv", word, path, sizeof path, err);
+    fb_outpath path;
+    int may = session_output_path(s, "csv", word, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    return session_open_trace(s, path, strcmp(c->words->word[0], "csv!") == 0, err);
+    return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, err);
 }
 
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)

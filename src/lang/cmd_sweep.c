@@ -25,6 +25,8 @@
 #include <time.h>
 #include <unistd.h>
 
+static const char CSV_HINT[] = "`csv! PATH` replaces it";
+
 enum {
     MAX_SWEEP_MATERIALS = SWEEP_MAX_MATERIALS,
     MAX_COLUMNS = SWEEP_MAX_COLUMNS,
@@ -49,9 +51,9 @@ typedef struct sweep_plan {
     double duration;
     fb_measure columns[MAX_COLUMNS];
     int column_count;
-    char csv_path[PATH_MAX + 32]; /* "" for none; with the shard suffix */
+    fb_outpath csv; /* path "" for none; with the shard suffix */
     bool csv_replace;
-    int threads;         /* 0: as many as this process may use */
+    int threads; /* 0: as many as this process may use */
     int shard_k, shard_n;
     long first, end, total; /* the cases this run does, of all */
     uint64_t id;            /* of the sweep: its words and its scene */
@@ -120,14 +122,13 @@ static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_erro
 {
     c->bad_word = i;
     plan->csv_replace = strcmp(c->words->word[i - 1], "csv!") == 0;
-    plan->csv_path[0] = '\0';
-    int may = session_output_path(s, "sweep csv", c->words->word[i], plan->csv_path,
-                                  sizeof plan->csv_path, err);
+    plan->csv.path[0] = '\0';
+    int may = session_output_path(s, "sweep csv", c->words->word[i], &plan->csv, err);
     if (may < 0)
         return -1;
     if (may > 0)
-        plan->csv_path[0] = '\0';
-    else if (strcmp(plan->csv_path, "-") == 0)
+        plan->csv.path[0] = '\0';
+    else if (strcmp(plan->csv.path, "-") == 0)
         return fb_fail(err, "sweep: the table is the output already; `csv` takes a file name");
     return 0;
 }
@@ -187,15 +188,16 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     plan->shard_k = s->shard_index;
     plan->shard_n = s->shard_count > 0 ? s->shard_count : 1;
     shard_range(plan->total, plan->shard_k, plan->shard_n, &plan->first, &plan->end);
-    if (plan->csv_path[0] && s->shard_count > 0) {
-        size_t n = strlen(plan->csv_path);
-        snprintf(plan->csv_path + n, sizeof plan->csv_path - n, ".%d-of-%d", plan->shard_k,
-                 plan->shard_n);
-    }
-    if (plan->csv_path[0] && !plan->csv_replace && access(plan->csv_path, F_OK) == 0) {
+    char suffix[32];
+    snprintf(suffix, sizeof suffix, ".%d-of-%d", plan->shard_k, plan->shard_n);
+    if (plan->csv.path[0] && s->shard_count > 0 && outpath_swap_suffix(&plan->csv, "", suffix))
+        return fb_fail(err, "sweep csv %s: the path is too long", plan->csv.path);
+    bool exists = false;
+    if (plan->csv.path[0] && outfile_check("sweep csv", &plan->csv, &exists, err))
+        return -1;
+    if (exists && !plan->csv_replace) {
         c->bad_word = c->words->count - 1;
-        return fb_fail(err, "sweep csv %s: the file exists (`csv! PATH` replaces it)",
-                       plan->csv_path);
+        return fb_fail(err, "sweep csv %s: the file exists (%s)", plan->csv.path, CSV_HINT);
     }
     char words[FB_MAX_LINE];
     lexer_join(c->words, 0, words, sizeof words);
@@ -378,7 +380,7 @@ static double wall_now(void)
 typedef struct writer {
     const fb_job_io *io;
     FILE *csv;
-    char tmp_path[PATH_MAX + 64];
+    fb_outfile file;
     int csv_errno;
     double started, reported;
 } writer;
@@ -458,16 +460,16 @@ static void write_rows(sweep_job *job, writer *w)
 static int open_csv(sweep_job *job, writer *w, fb_error *err)
 {
     const sweep_plan *plan = &job->plan;
-    if (!plan->csv_path[0])
+    if (!plan->csv.path[0])
         return 0;
     int fd =
-        outfile_create_beside("sweep csv", plan->csv_path, w->tmp_path, sizeof w->tmp_path, err);
+        outfile_create("sweep csv", &plan->csv, plan->csv_replace ? NULL : CSV_HINT, &w->file, err);
     w->csv = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!w->csv) {
         if (fd >= 0) {
             close(fd);
-            unlink(w->tmp_path);
-            fb_fail(err, "sweep csv %s: %s", plan->csv_path, strerror(errno));
+            outfile_discard(&w->file);
+            fb_fail(err, "sweep csv %s: %s", plan->csv.path, strerror(errno));
         }
         return -1;
     }
@@ -493,12 +495,12 @@ static int close_csv(const sweep_job *job, writer *w, fb_error *err)
         e = errno;
     if (fclose(w->csv) != 0 && !e)
         e = errno;
-    if (!e && outfile_commit(w->tmp_path, job->plan.csv_path) != 0)
+    if (!e && outfile_commit(&w->file) != 0)
         e = errno;
     if (!e)
         return 0;
-    unlink(w->tmp_path);
-    return fb_fail(err, "sweep csv %s: %s; nothing was written", job->plan.csv_path, strerror(e));
+    outfile_discard(&w->file);
+    return fb_fail(err, "sweep csv %s: %s; nothing was written", job->plan.csv.path, strerror(e));
 }
 
 static void print_header(sweep_job *job, const fb_job_io *io)
@@ -520,8 +522,8 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
     const sweep_plan *plan = &job->plan;
     long done = job->written - plan->first, total = plan->end - plan->first;
     char kept[1300] = "";
-    if (plan->csv_path[0])
-        snprintf(kept, sizeof kept, " (in %.400s)", plan->csv_path);
+    if (plan->csv.path[0])
+        snprintf(kept, sizeof kept, " (in %.400s)", plan->csv.path);
     const row *failed = &job->window[job->written % job->window_size];
     if (job->written < plan->end && failed->done && failed->failed && !cancelled) {
         double value[2];
@@ -550,7 +552,7 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
         return fb_fail(err, "sweep: out of memory");
     job->next = job->written = job->plan.first;
     job->cancel = io->cancel;
-    writer w = {io, NULL, "", 0, wall_now(), wall_now()};
+    writer w = {io, NULL, {-1, "", ""}, 0, wall_now(), wall_now()};
     if (open_csv(job, &w, err))
         return -1;
     print_header(job, io);

@@ -1,13 +1,13 @@
-/* Where a line may write. A scene file is mailed data: its lines may write only by a relative
- * path without `..` or dotfiles that resolves, symlinks followed, inside the scene's folder,
- * the current folder or an --allow-write folder. Typed lines and -c are the user's own. */
+/* Where a line may write. A scene file is mailed data: its lines may write only inside the
+ * scene's folder or an --allow-write folder, by a relative path with no hidden name, `..` or
+ * symbolic link below that folder (checked here, and again as it is opened: outfile.c), never
+ * in the current folder because it was started there. Typed lines and -c are the user's own. */
 #include "session_internal.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/outfile.h"
 
 #include <errno.h>
-#include <libgen.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,87 +46,85 @@ static bool inside_dir(const char *real, const char *dir)
     return in;
 }
 
-/* A `..` or a name starting with '.' (a dotfile such as .bashrc): no scene needs either. */
-static bool sneaky(const char *word)
+static int refuse(const char *verb, const char *word, fb_error *err)
 {
-    for (const char *p = word; *p;) {
-        const char *end = strchr(p, '/');
-        size_t n = end ? (size_t)(end - p) : strlen(p);
+    char shown[256];
+    str_printable(word, shown, sizeof shown);
+    return fb_fail(err,
+                   "%s %s: a scene file may write only inside its own folder, by a relative path "
+                   "without '..', hidden names or symbolic links (--allow-write DIR allows DIR)",
+                   verb, shown);
+}
+
+/* A `..` or a name starting with '.' (a dotfile such as .bashrc): no scene needs either. The
+ * walk that opens the file refuses them too (outfile.c); this says so before, in these words. */
+static bool sneaky(const char *path)
+{
+    for (const char *p = path; *p;) {
+        size_t n = strcspn(p, "/");
         if (n > 1 && p[0] == '.')
             return true;
-        p += n + (end != NULL);
+        p += n + (p[n] == '/');
     }
     return false;
 }
 
-/* The file a path names, symlinks resolved: the file itself if it exists, else its folder's
- * real path and its name (outputs are written beside and renamed, so a dangling link is
- * replaced, not followed). */
-static int real_target(const char *path, char *out)
-{
-    if (realpath(path, out))
-        return 0;
-    if (errno != ENOENT)
-        return -1;
-    char dir_copy[PATH_MAX], name_copy[PATH_MAX], dir_real[PATH_MAX];
-    snprintf(dir_copy, sizeof dir_copy, "%s", path);
-    snprintf(name_copy, sizeof name_copy, "%s", path);
-    if (!realpath(dirname(dir_copy), dir_real))
-        return -1;
-    int n = snprintf(out, PATH_MAX, "%s/%s", dir_real, basename(name_copy));
-    return n < PATH_MAX ? 0 : -1;
-}
-
-static int check_confined(const fb_session *s, const char *verb, const char *word, const char *path,
-                          fb_error *err)
+/* The root the path lies in: the scene's folder or an --allow-write one (by name: what lies
+ * below it is walked without links when it is opened, outfile.c). An absolute word only
+ * reaches an --allow-write folder. */
+static size_t root_of(const fb_session *s, const char *word, const char *path)
 {
     const fb_session *policy = s->policy ? s->policy : s;
-    if (outfile_is_null_sink(path))
-        return 0; /* what is written there is gone: no place is reached */
-    char real[PATH_MAX];
-    bool ok = !sneaky(word) && real_target(path, real) == 0;
-    if (ok) {
-        bool in = word[0] != '/' && (inside_dir(real, s->write_root) || inside_dir(real, "."));
-        for (int i = 0; i < policy->allowed_count && !in; i++)
-            in = inside(real, policy->allowed[i]);
-        ok = in;
-    }
-    if (ok)
-        return 0;
-    char shown[256];
-    str_printable(word, shown, sizeof shown);
-    return fb_fail(err,
-                   "%s %s: a scene file may write only inside its own folder or the current one, "
-                   "by a relative path without '..' or dotfiles (--allow-write DIR allows DIR)",
-                   verb, shown);
+    char *own = word[0] != '/' ? realpath(s->write_root, NULL) : NULL;
+    size_t len = own && inside(path, own) ? strlen(own) : 0;
+    free(own);
+    for (int i = 0; i < policy->allowed_count && !len; i++)
+        if (inside(path, policy->allowed[i]))
+            len = strlen(policy->allowed[i]);
+    return len;
 }
 
 /* From the line's own folder, unless that lies outside the folder the line may write to (a
  * shared scene, whose root is the current folder: scene_path.h; or an include from elsewhere):
- * then from that folder, where the write is allowed, not from one where it would be refused. */
-static void resolve_output(const fb_session *s, const char *word, char *out, size_t outlen)
+ * then from that folder, where the write is allowed. `path` is that as the line names it, for
+ * messages; `real` starts from the folder's real path, and is what will be opened. */
+static int resolve_confined(const fb_session *s, const char *verb, const char *word,
+                            fb_outpath *out, fb_error *err)
 {
-    char *from =
-        word[0] != '/' && s->write_root && s->base_dir ? realpath(s->base_dir, NULL) : NULL;
-    bool elsewhere = from && !inside_dir(from, s->write_root);
-    free(from);
+    char *own = word[0] != '/' && s->base_dir ? realpath(s->base_dir, NULL) : NULL;
+    bool elsewhere = own && !inside_dir(own, s->write_root);
     if (elsewhere)
-        snprintf(out, outlen, "%s/%s", s->write_root, word);
+        snprintf(out->path, sizeof out->path, "%s/%s", s->write_root, word);
     else
-        session_resolve_path(s, word, out, outlen);
+        session_resolve_path(s, word, out->path, sizeof out->path);
+    char *from = own && !elsewhere ? own : word[0] != '/' ? realpath(s->write_root, NULL) : NULL;
+    int n = word[0] == '/' ? snprintf(out->real, sizeof out->real, "%s", word)
+            : from         ? snprintf(out->real, sizeof out->real, "%s/%s", from, word)
+                           : -1;
+    if (from != own)
+        free(from);
+    free(own);
+    if (n < 0 || (size_t)n >= sizeof out->real || !(out->root_len = root_of(s, word, out->real)) ||
+        sneaky(out->real + out->root_len))
+        return refuse(verb, word, err);
+    return 0;
 }
 
-int session_output_path(fb_session *s, const char *verb, const char *word, char *out, size_t outlen,
+int session_output_path(fb_session *s, const char *verb, const char *word, fb_outpath *out,
                         fb_error *err)
 {
     if (strcmp(word, "-") == 0) {
         if (s->screen_output)
             return fb_fail(err, "%s -: standard output is the workbench's screen; name a file",
                            verb);
-        snprintf(out, outlen, "-");
+        outpath_plain(out, "-");
+    } else if (!s->write_root || outfile_is_null_sink(word)) {
+        char path[PATH_MAX];
+        session_resolve_path(s, word, path, sizeof path);
+        outpath_plain(out, path);
     } else {
-        resolve_output(s, word, out, outlen);
-        if (s->write_root && check_confined(s, verb, word, out, err))
+        bool exists = false;
+        if (resolve_confined(s, verb, word, out, err) || outfile_check(verb, out, &exists, err))
             return -1;
     }
     return s->no_writes ? 1 : 0;

@@ -17,31 +17,21 @@ struct fb_csv {
     int own;
     int write_errno;
     long long bytes;
-    char path[PATH_MAX]; /* the file named, written at close */
-    char tmp[PATH_MAX];  /* where the rows go until then */
+    char path[PATH_MAX + 32]; /* the file named, written at close */
+    fb_outfile file;          /* where the rows go until then */
 };
 
 /* The rows go to a temporary file beside the target until csv_close. */
-static int open_beside(fb_csv *csv, const char *path, bool replace, fb_error *err)
+static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error *err)
 {
-    struct stat st;
-    bool exists = stat(path, &st) == 0 && !outfile_is_null_sink(path); /* nothing to keep */
-    if (exists && !S_ISREG(st.st_mode))
-        return fb_fail(err, "csv %s: not a regular file (a trace goes to a file, or - headless)",
-                       path);
-    if (exists && !replace)
-        return fb_fail(err, "csv %s: the file exists (`csv!` replaces it)", path);
-    char *real = exists ? realpath(path, NULL) : NULL; /* a link's file is replaced, not it */
-    snprintf(csv->path, sizeof csv->path, "%s", real ? real : path);
-    free(real);
-    int fd = outfile_create_beside("csv", csv->path, csv->tmp, sizeof csv->tmp, err);
+    int fd = outfile_create("csv", t, replace ? NULL : "`csv!` replaces it", &csv->file, err);
     if (fd < 0)
         return -1;
     if (!(csv->out = fdopen(fd, "w"))) {
         int e = errno;
         close(fd);
-        unlink(csv->tmp);
-        return fb_fail(err, "csv %s: %s", path, strerror(e));
+        outfile_discard(&csv->file);
+        return fb_fail(err, "csv %s: %s", t->path, strerror(e));
     }
     csv->own = 1;
     return 0;
@@ -58,23 +48,30 @@ static int write_header(FILE *out)
     return 0;
 }
 
-fb_csv *csv_open(const char *path, bool replace, fb_error *err)
+fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
 {
     fb_csv *csv = calloc(1, sizeof *csv);
     if (!csv) {
         fb_fail(err, "out of memory");
         return NULL;
     }
-    snprintf(csv->path, sizeof csv->path, "%s", path);
-    if (strcmp(path, "-") == 0) {
+    snprintf(csv->path, sizeof csv->path, "%s", t->path);
+    if (strcmp(t->path, "-") == 0) {
         csv->out = stdout;
-    } else if (open_beside(csv, path, replace, err)) {
+    } else if (open_beside(csv, t, replace, err)) {
         free(csv);
         return NULL;
     }
     if (write_header(csv->out) < 0)
         csv->write_errno = errno;
     return csv;
+}
+
+fb_csv *csv_open(const char *path, bool replace, fb_error *err)
+{
+    fb_outpath t;
+    outpath_plain(&t, path);
+    return csv_open_target(&t, replace, err);
 }
 
 enum { DECIMALS = 9 };
@@ -159,11 +156,11 @@ int csv_close(fb_csv *csv, fb_error *err)
     if (csv->own && fclose(csv->out) != 0 && e == 0)
         e = errno;
     /* Whole rows only reach the file, and all at once: another run's trace never mixes in. */
-    if (csv->own && e == 0 && outfile_commit(csv->tmp, csv->path) != 0)
+    if (csv->own && e == 0 && outfile_commit(&csv->file) != 0)
         e = errno;
     if (csv->own && e)
-        unlink(csv->tmp);
-    char path[PATH_MAX];
+        outfile_discard(&csv->file);
+    char path[sizeof csv->path];
     snprintf(path, sizeof path, "%s", csv->path);
     bool own = csv->own;
     free(csv);

@@ -150,7 +150,7 @@ static int find_mode(const fb_session *s, fb_call *c, int i, fb_error *err)
 }
 
 /* Writes the chart's SVG to the file, whole. */
-static int write_chart(const char *path, const fb_chart *chart, fb_error *err)
+static int write_chart(const fb_outpath *path, const fb_chart *chart, fb_error *err)
 {
     char *text = NULL;
     size_t len = 0;
@@ -159,7 +159,7 @@ static int write_chart(const char *path, const fb_chart *chart, fb_error *err)
         return fb_fail(err, "export: out of memory");
     chart_write_svg(chart, out);
     int rc = fclose(out) != 0 ? fb_fail(err, "export: out of memory")
-                              : session_write_atomically("export", path, text, err);
+                              : session_write_atomically("export", path, text, NULL, err);
     free(text);
     return rc;
 }
@@ -171,14 +171,18 @@ static const char *base_name(const char *path)
 }
 
 /* FILE.gp, and beside it FILE.csv (its data) and the name of FILE.png (its output). */
-static int export_gnuplot(const char *path, const samples *set, fb_plot_mode mode, fb_error *err)
+static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mode mode,
+                          fb_error *err)
 {
-    char stem[PATH_MAX], data_path[PATH_MAX + 8], png[PATH_MAX + 8];
-    snprintf(stem, sizeof stem, "%s", path);
+    char stem[sizeof path->path], png[sizeof path->path + 8];
+    snprintf(stem, sizeof stem, "%s", path->path);
     size_t n = strlen(stem);
     if (n > 3 && strcmp(stem + n - 3, ".gp") == 0)
         stem[n - 3] = '\0';
-    snprintf(data_path, sizeof data_path, "%s.csv", stem);
+    fb_outpath data_target = *path; /* beside it, under the same root */
+    if (outpath_swap_suffix(&data_target, ".gp", ".csv"))
+        return fb_fail(err, "export %s: the path is too long", path->path);
+    const char *data_path = data_target.path;
     snprintf(png, sizeof png, "%s.png", base_name(stem));
     char *script = NULL, *data = NULL;
     size_t script_len = 0, data_len = 0;
@@ -191,9 +195,9 @@ static int export_gnuplot(const char *path, const samples *set, fb_plot_mode mod
     if (b)
         fclose(b);
     if (rc == 0)
-        rc = session_write_atomically("export", data_path, data, err);
+        rc = session_write_atomically("export", &data_target, data, NULL, err);
     if (rc == 0)
-        rc = session_write_atomically("export", path, script, err);
+        rc = session_write_atomically("export", path, script, NULL, err);
     free(script);
     free(data);
     return rc;
@@ -208,7 +212,8 @@ static int sweep_chart(const fb_session *s, fb_chart *out, fb_error *err)
 }
 
 /* A figure of the run so far: replayed, in `mode` (or of the finger). */
-static int export_replay(fb_session *s, const char *what, const char *path, int mode, fb_error *err)
+static int export_replay(fb_session *s, const char *what, const fb_outpath *path, int mode,
+                         fb_error *err)
 {
     samples set = {NULL, 0, 0, 0};
     int rc = replay(s, &set, err);
@@ -245,28 +250,28 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
                             "`sweep .. csv PATH` gives its numbers");
     }
     c->bad_word = 2;
-    char path[PATH_MAX];
-    int may = session_output_path(s, "export", c->words->word[2], path, sizeof path, err);
+    fb_outpath path;
+    int may = session_output_path(s, "export", c->words->word[2], &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    if (strcmp(path, "-") == 0)
+    if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "export: give a file name");
     bool shown = !finger && !gnuplot && c->words->count == 3 && s->shown;
     fb_chart chart;
     int rc;
     if (shown) {
-        rc = write_chart(path, s->shown, err);
+        rc = write_chart(&path, s->shown, err);
     } else if (mode == PLOT_SWEEP && !finger) {
         rc = sweep_chart(s, &chart, err);
         if (rc == 0) {
-            rc = write_chart(path, &chart, err);
+            rc = write_chart(&path, &chart, err);
             chart_free(&chart);
         }
     } else {
-        rc = export_replay(s, what, path, mode, err);
+        rc = export_replay(s, what, &path, mode, err);
     }
     if (rc == 0)
-        session_printf(s, "export: wrote %s%s", path, shown ? " (the plot as shown)" : "");
+        session_printf(s, "export: wrote %s%s", path.path, shown ? " (the plot as shown)" : "");
     return rc;
 }
 

@@ -156,10 +156,11 @@ static int write_fully(int fd, const char *data, size_t len)
 }
 
 /* Temporary file in the target's folder, fsync, rename: the old file or the new one, whole. */
-int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err)
+int session_write_atomically(const char *verb, const fb_outpath *t, const char *text,
+                             const char *exists_hint, fb_error *err)
 {
-    char tmp[PATH_MAX];
-    int fd = outfile_create_beside(verb, path, tmp, sizeof tmp, err);
+    fb_outfile f;
+    int fd = outfile_create(verb, t, exists_hint, &f, err);
     if (fd < 0)
         return -1;
     int failed = write_fully(fd, text, strlen(text)) || outfile_sync(fd) != 0;
@@ -168,13 +169,13 @@ int session_write_atomically(const char *verb, const char *path, const char *tex
         failed = 1;
         e = errno;
     }
-    if (!failed && outfile_commit(tmp, path) != 0) {
+    if (!failed && outfile_commit(&f) != 0) {
         failed = 1;
         e = errno;
     }
     if (failed) {
-        unlink(tmp);
-        return fb_fail(err, "%s %s: %s; nothing was changed", verb, path, strerror(e));
+        outfile_discard(&f);
+        return fb_fail(err, "%s %s: %s; nothing was changed", verb, t->path, strerror(e));
     }
     return 0;
 }
@@ -186,25 +187,33 @@ char *session_scene_text(const fb_session *s)
 
 int session_autosave(fb_session *s, const char *path, fb_error *err)
 {
+    fb_outpath t;
+    outpath_plain(&t, path);
     char *text = session_render_scene(s, NULL, 0.0);
     if (!text)
         return fb_fail(err, "autosave %s: out of memory", path);
-    int rc = session_write_atomically("save", path, text, err);
+    int rc = session_write_atomically("save", &t, text, NULL, err);
     free(text);
+    return rc;
+}
+
+int session_save_to(fb_session *s, const fb_outpath *t, bool overwrite, fb_error *err)
+{
+    char hint[PATH_MAX + 64];
+    snprintf(hint, sizeof hint, "use `save! %s` to replace it", t->path);
+    char *text = session_render_scene(s, NULL, 0.0);
+    if (!text)
+        return fb_fail(err, "save %s: out of memory", t->path);
+    int rc = session_write_atomically("save", t, text, overwrite ? NULL : hint, err);
+    free(text);
+    if (rc == 0)
+        s->unsaved = false;
     return rc;
 }
 
 int session_save(fb_session *s, const char *path, bool overwrite, fb_error *err)
 {
-    struct stat st;
-    if (stat(path, &st) == 0 && S_ISREG(st.st_mode) && !overwrite)
-        return fb_fail(err, "save %s: the file exists (use `save! %s` to replace it)", path, path);
-    char *text = session_render_scene(s, NULL, 0.0);
-    if (!text)
-        return fb_fail(err, "save %s: out of memory", path);
-    int rc = session_write_atomically("save", path, text, err);
-    free(text);
-    if (rc == 0)
-        s->unsaved = false;
-    return rc;
+    fb_outpath t;
+    outpath_plain(&t, path);
+    return session_save_to(s, &t, overwrite, err);
 }

@@ -459,8 +459,8 @@ static const char *intern(fb_session *s, const char *name, bool *failed)
         if (strcmp(s->names[i], name) == 0)
             return s->names[i];
     char *copy = strdup(name);
-    if (!copy || array_reserve((void **)&s->names, &s->name_cap, s->name_count, sizeof *s->names,
-                               8)) {
+    if (!copy ||
+        array_reserve((void **)&s->names, &s->name_cap, s->name_count, sizeof *s->names, 8)) {
         free(copy);
         *failed = true;
         return NULL;
@@ -614,17 +614,19 @@ int session_finish(fb_session *s, fb_error *err)
 
 int session_open_csv(fb_session *s, const char *path, fb_error *err)
 {
-    return session_open_trace(s, path, true, err);
+    fb_outpath t;
+    outpath_plain(&t, path);
+    return session_open_trace(s, &t, true, err);
 }
 
-int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *err)
+int session_open_trace(fb_session *s, const fb_outpath *path, bool replace, fb_error *err)
 {
     fb_error close_err = {{0}, 0};
     fb_csv *old = s->csv;
     s->csv = NULL;
     int closed = csv_close(old, &close_err);
     if (path)
-        s->csv = csv_open(path, replace, err);
+        s->csv = csv_open_target(path, replace, err);
     update_sink(s);
     if (path && !s->csv)
         return -1;

@@ -6,6 +6,7 @@
 #include "fingerbench/lang/csv.h"
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/units.h"
 
@@ -29,8 +30,8 @@ typedef struct fb_pending {
     double t;
     long seq;
     char *text;
-    char *source;     /* where the `at` line was, for errors when it runs (owned) */
-    const char *dir;  /* its folder and write root (see fb_source), interned in the session */
+    char *source;    /* where the `at` line was, for errors when it runs (owned) */
+    const char *dir; /* its folder and write root (see fb_source), interned in the session */
     const char *write_root;
     bool interactive;
 } fb_pending;
@@ -64,19 +65,19 @@ struct fb_session {
     fb_sample_sink observer;
     void *observer_user;
     fb_cancel_flag *cancel;
-    const char *write_root; /* of the line being run: see fb_source */
+    const char *write_root;   /* of the line being run: see fb_source */
     const fb_session *policy; /* whose --allow-write list applies: itself, or a probe's owner */
     char *allowed[FB_ALLOW_MAX];
     int allowed_count;
-    bool no_writes;      /* paths are checked, nothing is written (fuzzers, probes) */
-    bool screen_output;  /* standard output is the workbench's screen */
-    double time_budget;  /* most model time one session may run (0: no limit) */
-    long max_lines;      /* a scene's budget of lines, includes expanded (0: the default) */
-    double csv_budget;   /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
-    fb_session *probe;   /* checks `at` lines in full on a replay of the record */
+    bool no_writes;     /* paths are checked, nothing is written (fuzzers, probes) */
+    bool screen_output; /* standard output is the workbench's screen */
+    double time_budget; /* most model time one session may run (0: no limit) */
+    long max_lines;     /* a scene's budget of lines, includes expanded (0: the default) */
+    double csv_budget;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
+    fb_session *probe;  /* checks `at` lines in full on a replay of the record */
     int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
-    bool probe_stale;    /* the record was rebuilt (reset): the probe starts again */
-    char **names;        /* folder names that `at` entries point to */
+    bool probe_stale; /* the record was rebuilt (reset): the probe starts again */
+    char **names;     /* folder names that `at` entries point to */
     int name_count, name_cap;
     fb_job_runner job_runner; /* the front end's, for sweep and solve; NULL: inline */
     void *job_runner_user;
@@ -96,7 +97,8 @@ struct fb_session {
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
-void session_print_result(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void session_print_result(fb_session *s, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
 
 /* Applies a new config to the sim (the settings live there only), whole or not at all. */
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);
@@ -108,9 +110,13 @@ void session_resolve_path(const fb_session *s, const char *path, char *out, size
  * reads them back exactly (5.005 + 7 is 12.004999999999999 otherwise). */
 double session_quantize_time(double t);
 
-/* Writes `text` to `path` whole or not at all (temporary file, fsync, rename); messages start
- * with `verb` ("save", "export"). */
-int session_write_atomically(const char *verb, const char *path, const char *text, fb_error *err);
+/* Writes `text` to `t` whole or not at all (temporary file, fsync, rename); messages start
+ * with `verb` ("save", "export"); with `exists_hint` an existing file is refused (outfile.h). */
+int session_write_atomically(const char *verb, const fb_outpath *t, const char *text,
+                             const char *exists_hint, fb_error *err);
+
+/* `save` to a checked target: an existing file only with `overwrite`. */
+int session_save_to(fb_session *s, const fb_outpath *t, bool overwrite, fb_error *err);
 
 /* The agenda's heap (pending.c): push takes the text over; pop takes the earliest; the
  * in-order view is for listing and saving (the caller frees it; NULL when out of memory). */
@@ -119,12 +125,12 @@ void pending_pop(fb_session *s, fb_pending *out);
 const fb_pending **pending_in_order(const fb_session *s);
 
 /* The path a command may write for `word` (confine.c): resolved against the line's folder (or
- * its write root when the folder lies outside it, as a shared scene's does) and,
- * for a line from a scene file, confined to the scene's folder, the current one and the
- * --allow-write folders. "-" is standard output (refused on the workbench's screen).
+ * its write root when the folder lies outside it, as a shared scene's does) and, for a line
+ * from a scene file, confined to the scene's folder and the --allow-write folders, with no
+ * hidden name or link below them. "-" is standard output (refused on the workbench's screen).
  * Returns 0 to write `out`, 1 when this session writes no files (checked only), -1 refused. */
-int session_output_path(fb_session *s, const char *verb, const char *word, char *out,
-                        size_t outlen, fb_error *err);
+int session_output_path(fb_session *s, const char *verb, const char *word, fb_outpath *out,
+                        fb_error *err);
 
 /* Runs the words of a scheduled command (from `from` on) on a probe that writes nothing, so
  * that it is checked in full when given. On an error, *bad_word is the index at fault. */
@@ -132,7 +138,7 @@ int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad
                             fb_error *err);
 
 /* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
-int session_open_trace(fb_session *s, const char *path, bool replace, fb_error *err);
+int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_error *err);
 
 /* Refuses a run to `t_end` whose trace would pass the CSV size budget, before it starts. */
 int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err);

@@ -141,13 +141,15 @@ static int copy_rows(const shard_file *f, FILE *out, char **header, fb_error *er
 
 static int write_merged(const char *out_path, shard_file **order, int n, fb_error *err)
 {
-    char tmp[PATH_MAX + 64];
-    int fd = outfile_create_beside("--merge", out_path, tmp, sizeof tmp, err);
+    fb_outpath target;
+    fb_outfile file;
+    outpath_plain(&target, out_path);
+    int fd = outfile_create("--merge", &target, NULL, &file, err);
     FILE *out = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!out) {
         if (fd >= 0) {
             close(fd);
-            unlink(tmp);
+            outfile_discard(&file);
             fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
         }
         return -1;
@@ -161,10 +163,10 @@ static int write_merged(const char *out_path, shard_file **order, int n, fb_erro
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
     if (fclose(out) != 0 && rc == 0)
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
-    if (rc == 0 && outfile_commit(tmp, out_path) != 0)
+    if (rc == 0 && outfile_commit(&file) != 0)
         rc = fb_fail(err, "--merge %s: %s", out_path, strerror(errno));
     if (rc)
-        unlink(tmp);
+        outfile_discard(&file);
     return rc;
 }
 

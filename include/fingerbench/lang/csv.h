@@ -16,6 +16,9 @@ typedef struct fb_csv fb_csv;
  * csv_close, through a temporary file beside it (the umask's mode for a new file, the old one's
  * otherwise). */
 fb_csv *csv_open(const char *path, bool replace, fb_error *err);
+/* The same for a checked target (a scene's, confined: outfile.h). */
+struct fb_outpath;
+fb_csv *csv_open_target(const struct fb_outpath *t, bool replace, fb_error *err);
 void csv_write(fb_csv *csv, const fb_sample *s);
 int csv_close(fb_csv *csv, fb_error *err);
 
