@@ -100,6 +100,15 @@ check "it writes in its own folder, not the current one" \
 check "nor by the current folder's absolute path" '[ ! -e "$home/x.csv" ] && grep -q "demo.scene:2:.*--allow-write" err'
 (cd "$home" && HOME=$home timeout 30 "$bin" --headless -q -c 'run 0.1s' -c 'csv! typed.csv') >out 2>err
 check "while -c writes in the current folder" '[ -s "$home/typed.csv" ]'
+mkdir -p "$home/.local/state/fingerbench"
+seq 1000 > "$home/.local/state/fingerbench/history"
+printf '%s\n' 'save! history' 'run 0.1s' 'export plot evil.svg' > "$home/.local/state/fingerbench/a.scene"
+HOME=$home XDG_STATE_HOME=$home/.local/state timeout 30 "$bin" --headless \
+    "$home/.local/state/fingerbench/a.scene" >out 2>err
+got=$?
+check "a scene in the state folder (an autosave) writes nothing there, and says so" \
+    '[ "$got" = 0 ] && [ "$(wc -l < "$home/.local/state/fingerbench/history")" = 1000 ] &&
+     [ ! -e "$home/.local/state/fingerbench/evil.svg" ] && grep -q "save history: skipped" out'
 printf '%s\n' "csv $outside/t.csv" 'run 0.1s' > mail/w.scene
 run "--allow-write DIR lets it write in DIR" 0 "" --allow-write "$outside" mail/w.scene
 check "where it wrote" '[ -s "$outside/t.csv" ]'

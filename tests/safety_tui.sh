@@ -72,4 +72,34 @@ check "csv - is refused in the workbench (it would write over the screen)" \
 T send-keys -t fb ':' 'csv /dev/tty' Enter
 check "so is /dev/tty" 'wait_for "csv /dev/tty: not a regular file"'
 ended_by "and it quits" 0 quit_keys
+# A mailed scene's writes, left in an autosave by a killed session, replayed by restore: they
+# are skipped, never made with the state folder's rights. An autosave someone else could have
+# written is not offered.
+state=$work/.local/state/fingerbench
+mkdir -p "$state"
+rm -f "$state"/autosave-* # the cases above left theirs
+seq 1000 > "$state/history"
+cp "$state/history" "$work/history.copy"
+printf '%s\n' '# fingerbench scene, saved at model time 1' 'save! history' 'at 0.5s save! history' \
+    'at 0.5s export plot evil.svg' 'at 0.5s csv! evil.csv' 'run to 1s' > "$state/autosave-1-1.scene"
+printf '%s\n' 'thickness 0.7mm' 'save! history' 'run to 1s' > "$state/autosave-2-2.scene"
+chmod 600 "$state/autosave-1-1.scene"
+chmod 664 "$state/autosave-2-2.scene"
+touch -d '1 minute ago' "$state/autosave-1-1.scene"
+if [ "$(id -u)" = 0 ]; then
+    cp "$state/autosave-2-2.scene" "$state/autosave-3-3.scene"
+    chmod 600 "$state/autosave-3-3.scene"
+    chown nobody "$state/autosave-3-3.scene"
+fi
+start 100 24 TERM=xterm-256color
+check "an autosave writable by others, or not the user's, is not offered" \
+    'wait_for "1 unsaved session left"'
+T send-keys -t fb ':' 'restore' Enter
+check "restore replays the one left" 'wait_for "restored autosave-1-1"'
+T send-keys -t fb ':' 'restore list' Enter
+sleep 0.5
+check "its writes were skipped: the history is whole, nothing new in the state folder" \
+    'head -1000 "$state/history" | cmp -s - "$work/history.copy" && ! grep -q "fingerbench scene" "$state/history" &&
+     [ ! -e "$state/evil.svg" ] && [ ! -e "$state/evil.csv" ] && [ ! -e "$work/evil.svg" ]'
+ended_by "and it quits" 0 quit_keys
 finish

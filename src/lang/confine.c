@@ -118,6 +118,11 @@ int session_output_path(fb_session *s, const char *verb, const char *word, fb_ou
             return fb_fail(err, "%s -: standard output is the workbench's screen; name a file",
                            verb);
         outpath_plain(out, "-");
+    } else if (s->write_root && !s->write_root[0]) {
+        char shown[256];
+        str_printable(word, shown, sizeof shown);
+        session_printf(s, "%s %s: skipped: an autosave replays without writing files", verb, shown);
+        return 1;
     } else if (!s->write_root || outfile_is_null_sink(word)) {
         char path[PATH_MAX];
         session_resolve_path(s, word, path, sizeof path);

@@ -105,24 +105,38 @@ static bool found_in(const char *dir, const char *name, char *out, size_t size)
     return !ends_with(name, ".scene") && join(out, size, dir, name, ".scene") && exists(out);
 }
 
-/* Whether the file at `path` lies in the user's or the installed scene folder. */
-static bool in_shared_dir(const char *path, const fb_scene_dirs *dirs)
+/* Whether the file at `path` lies in the folder `dir` (both real). */
+static bool in_dir(const char *path, const char *dir)
 {
-    char copy[PATH_MAX], folder[PATH_MAX], shared[PATH_MAX];
+    char copy[PATH_MAX], folder[PATH_MAX], real[PATH_MAX];
     snprintf(copy, sizeof copy, "%s", path);
-    if (!realpath(dirname(copy), folder))
-        return false;
-    for (int i = 1; i < dirs->count; i++)
-        if (realpath(dirs->dir[i], shared) && strcmp(folder, shared) == 0)
-            return true;
-    return false;
+    return realpath(dirname(copy), folder) && realpath(dir, real) && strcmp(folder, real) == 0;
 }
 
 bool scene_in_shared_dir(const char *path)
 {
     fb_scene_dirs dirs;
     scene_dirs(&dirs);
-    return in_shared_dir(path, &dirs);
+    for (int i = 1; i < dirs.count; i++)
+        if (in_dir(path, dirs.dir[i]))
+            return true;
+    return false;
+}
+
+int state_dir(char *out, size_t size)
+{
+    const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
+    if (xdg && *xdg)
+        return join(out, size, xdg, "fingerbench", "") ? 0 : -1;
+    if (home && *home)
+        return join(out, size, home, ".local/state/fingerbench", "") ? 0 : -1;
+    return -1;
+}
+
+bool scene_in_state_dir(const char *path)
+{
+    char dir[PATH_MAX];
+    return state_dir(dir, sizeof dir) == 0 && in_dir(path, dir);
 }
 
 int scene_find(const char *name, const char *own_dir, char *out, size_t out_size)

@@ -172,7 +172,7 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
 }
 
 /* `root`: the folder writes are confined to, the top scene file's ("." for a shared scene:
- * scene_path.h); NULL makes this file top. */
+ * scene_path.h; FB_WRITES_NONE for an autosave); NULL makes this file top. */
 static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
                     fb_error *err)
 {
@@ -204,9 +204,18 @@ int script_add_file(fb_script *sc, const char *path, fb_error *err)
     include_chain chain = {.depth = 0};
     char found[PATH_MAX];
     scene_find(path, NULL, found, sizeof found);
-    int rc = add_file(sc, found, scene_in_shared_dir(found) ? "." : NULL, &chain, err);
+    const char *root = scene_in_state_dir(found)    ? FB_WRITES_NONE
+                       : scene_in_shared_dir(found) ? "."
+                                                    : NULL;
+    int rc = add_file(sc, found, root, &chain, err);
     chain_free(&chain);
     return rc;
+}
+
+void script_forbid_writes(fb_script *sc)
+{
+    for (int i = 0; i < sc->count; i++)
+        sc->lines[i].write_root = FB_WRITES_NONE;
 }
 
 int script_add_text(fb_script *sc, const char *body, const char *name, const char *dir,

@@ -4,6 +4,8 @@
  * its .restore), has no lock and counts as left behind. */
 #include "autosave.h"
 
+#include "fingerbench/lang/scene_path.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -36,12 +38,8 @@ int autosave_claim(fb_autosave *a, char *why, size_t len)
 {
     memset(a, 0, sizeof *a);
     a->lock_fd = -1;
-    const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
-    if (xdg && *xdg)
-        snprintf(a->dir, sizeof a->dir, "%s/fingerbench", xdg);
-    else if (home && *home)
-        snprintf(a->dir, sizeof a->dir, "%s/.local/state/fingerbench", home);
-    else {
+    if (state_dir(a->dir, sizeof a->dir)) {
+        a->dir[0] = '\0';
         snprintf(why, len, "HOME and XDG_STATE_HOME are not set");
         return -1;
     }
@@ -95,6 +93,14 @@ static bool left_behind(const char *path)
     return free_now;
 }
 
+/* A plain file of this user's that no one else may have written: anything else in the state
+ * folder was put there by someone else, and is not offered. */
+static bool trusted(const char *path, struct stat *st)
+{
+    return lstat(path, st) == 0 && S_ISREG(st->st_mode) && st->st_uid == getuid() &&
+           !(st->st_mode & (S_IWGRP | S_IWOTH));
+}
+
 static int newest_first(const void *x, const void *y)
 {
     const fb_orphan *a = x, *b = y;
@@ -114,8 +120,7 @@ int autosave_orphans(const fb_autosave *a, fb_orphan *out, int max)
         fb_orphan *o = &out[n];
         struct stat st;
         if (snprintf(o->path, sizeof o->path, "%s/%s", a->dir, e->d_name) >= (int)sizeof o->path ||
-            strcmp(o->path, a->path) == 0 || stat(o->path, &st) != 0 || !S_ISREG(st.st_mode) ||
-            !left_behind(o->path))
+            strcmp(o->path, a->path) == 0 || !trusted(o->path, &st) || !left_behind(o->path))
             continue;
         o->when = st.st_mtime;
         n++;

@@ -415,6 +415,8 @@ static void play_file(screen *sc, const char *path, bool restore)
     }
     if (path && !restore)
         snprintf(sc->loaded_path, sizeof sc->loaded_path, "%s", path);
+    if (restore)
+        script_forbid_writes(&script); /* what a mailed scene scheduled, replayed: no rights */
     loop_play(sc->loop, &script, restore ? path : NULL);
     sc->commands_sent++;
     history_clear(&sc->history);

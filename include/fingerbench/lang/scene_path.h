@@ -1,5 +1,6 @@
 /* scene_path.h - finds a scene or an included file given by name: in the including scene's
- * folder, the current one, the user's scene folder, then the installed one; lists them. */
+ * folder, the current one, the user's scene folder, then the installed one; lists them; says
+ * which folders are shared or the workbench's own state. */
 #ifndef FINGERBENCH_SCENE_PATH_H
 #define FINGERBENCH_SCENE_PATH_H
 
@@ -32,6 +33,13 @@ int scene_find(const char *name, const char *own_dir, char *out, size_t out_size
 /* Whether the file lies in the user's or the installed folder: a shared scene, whose writes
  * go to the current folder. */
 bool scene_in_shared_dir(const char *path);
+
+/* The workbench's state folder (its autosaves and history): $XDG_STATE_HOME/fingerbench, or
+ * ~/.local/state/fingerbench. -1 when neither variable is set. */
+int state_dir(char *out, size_t size);
+
+/* Whether the file lies in the state folder: an autosave, whose lines write no file. */
+bool scene_in_state_dir(const char *path);
 
 /* Calls `each` for every *.scene and *.inc file in the user's and the installed folders,
  * sorted by name within a folder, with the folder, the file name and the scene's first

@@ -28,12 +28,21 @@ typedef struct fb_script {
 
 enum { FB_SCRIPT_MAX_LINES = 1000000 };
 
+/* The write root of lines that may write no file: an autosave's (one in the state folder, or
+ * restored), which replays what a mailed scene scheduled, never with the state folder's rights. */
+#define FB_WRITES_NONE ""
+
 void script_init(fb_script *sc);
 void script_free(fb_script *sc);
 
 /* Appends a scene file, expanding `include` lines; errors give file and line. The file and
- * what it includes are found by name as scene_find() says. */
+ * what it includes are found by name as scene_find() says. A file in the state folder (an
+ * autosave) writes nothing. */
 int script_add_file(fb_script *sc, const char *path, fb_error *err);
+
+/* Takes every write away from the lines loaded so far (a restored autosave): theirs are skipped
+ * with a message. */
+void script_forbid_writes(fb_script *sc);
 
 /* Appends text held in memory (the embedded default scene, -c), named `name`; includes in it
  * resolve against `dir`. */

@@ -22,12 +22,13 @@ typedef struct fb_source {
     const char *dir;  /* folder that relative paths on this line start from; NULL: "." */
     bool interactive; /* typed or keyed by a user now (a live change), not read from a scene */
     /* The folder of the scene file this line came from: what it writes is confined there (and
-     * to the current folder and --allow-write ones). NULL: typed or -c, the user's own. */
+     * to --allow-write ones); FB_WRITES_NONE (""): it writes nothing (an autosave). NULL: typed
+     * or -c, the user's own. */
     const char *write_root;
 } fb_source;
 
 typedef enum fb_output_kind {
-    FB_OUTPUT_INFO,   /* results, tables, help */
+    FB_OUTPUT_INFO,    /* results, tables, help */
     FB_OUTPUT_FAILURE, /* a failed expectation */
     FB_OUTPUT_RESULT   /* what a what-if command found (solve, sweep rows): kept by --quiet */
 } fb_output_kind;
