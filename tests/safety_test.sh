@@ -134,6 +134,54 @@ printf 'run 0.1s\n' > mine.scene
 cp mine.scene mine.copy
 run "--csv never replaces the scene being read" 2 "--csv mine.scene: that is the scene mine.scene" --csv mine.scene mine.scene
 check "which is intact" 'cmp -s mine.scene mine.copy'
+# Every replacement needs its `!`, and a scene never replaces what it plays or has read.
+mkdir -p mine
+echo 'my thesis' > mine/thesis.tex
+echo 't,q1' > mine/measured.csv
+cp mine/thesis.tex thesis.copy
+cp mine/measured.csv measured.copy
+printf '%s\n' 'run 0.2s' 'export plot thesis.tex angles' > mine/x.scene
+run "export plot refuses an existing file" 2 "x.scene:2:13: export mine/thesis.tex: the file exists \(.export!. replaces it\)" mine/x.scene
+printf '%s\n' 'run 0.2s' 'export gnuplot measured.gp' > mine/x.scene
+run "export gnuplot refuses to replace its FILE.csv" 2 "export mine/measured.csv: the file exists" mine/x.scene
+check "both are intact, and no script was written" \
+    'cmp -s mine/thesis.tex thesis.copy && cmp -s mine/measured.csv measured.copy && [ ! -e mine/measured.gp ]'
+printf '%s\n' 'run 0.2s' 'export! plot thesis.tex angles' 'export! gnuplot measured.gp' > mine/x.scene
+run "export! replaces them" 0 "" mine/x.scene
+check "it did" 'grep -q "<svg" mine/thesis.tex && [ -s mine/measured.gp ] && ! cmp -s mine/measured.csv measured.copy'
+echo 'set damping 1e-3' > mine/piece.inc
+printf '0 1\n10 1\n' > mine/p.txt
+for write in 'export! plot self.scene' 'csv! self.scene' 'save! self.scene' 'save! piece.inc' \
+    'export! plot p.txt' 'sweep thickness 0.4mm 0.5mm step 0.1mm run 0.1s csv! piece.inc'; do
+    printf '%s\n' 'include piece.inc' 'power file p.txt' 'run 0.1s' "$write" 'run 0.2s' > mine/self.scene
+    cp mine/self.scene self.copy
+    cp mine/piece.inc piece.copy
+    run "a scene cannot $write: it plays or has read it" 2 "self.scene:4:.*this run has read that file" mine/self.scene
+    check "which is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
+done
+cp mine/measured.csv keep.csv
+run "a refused run leaves the file csv! would replace as it was" 2 "more than the 100000 s" -c 'csv! keep.csv' -c 'run 1e6s'
+check "kept, not a header-only file" 'cmp -s keep.csv mine/measured.csv'
+"$bin" --headless --quiet -c 'set hfixed 1e-9' -c 'sweep thickness 0.3mm 0.6mm step 0.1mm run 100s csv! keep.csv' >out 2>err &
+pid=$!
+sleep 0.5
+kill -TERM "$pid"
+wait "$pid"
+check "so does a sweep stopped before its first row" 'cmp -s keep.csv mine/measured.csv'
+"$bin" --headless --quiet -c 'sweep thickness 0.3mm 0.4mm step 0.1mm run 0.1s csv sw.csv' --shard 0/2 >/dev/null 2>&1
+"$bin" --headless --quiet -c 'sweep thickness 0.3mm 0.4mm step 0.1mm run 0.1s csv sw.csv' --shard 1/2 >/dev/null 2>&1
+cp sw.csv.0-of-2 shard.copy
+"$bin" --merge sw.csv.0-of-2 sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+got=$?
+check "--merge refuses an OUT that is one of its shards" \
+    '[ "$got" = 2 ] && grep -q "that is the shard" err && cmp -s sw.csv.0-of-2 shard.copy'
+"$bin" --merge thesis.copy sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+check "or an existing file that is not this sweep's CSV" \
+    'grep -q "not this sweep.s CSV" err && [ "$(cat thesis.copy)" = "my thesis" ]'
+"$bin" --merge sw.csv sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+"$bin" --merge sw.csv sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+got=$?
+check "but merges again over the sweep's own CSV" '[ "$got" = 0 ] && [ "$(wc -l < sw.csv)" = 3 ]'
 mkfifo fifo
 line "csv fifo"
 start=$(now_ms)

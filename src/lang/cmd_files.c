@@ -106,7 +106,8 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
 }
 
 /* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
-static int export_spring_to(fb_session *s, int joint, const char *path, fb_error *err)
+static int export_spring_to(fb_session *s, int joint, const char *path, const char *exists_hint,
+                            fb_error *err)
 {
     fb_spring_format format;
     if (spring_format_of(path, &format, err))
@@ -129,7 +130,7 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
     if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
-        rc = session_write_atomically("export", &resolved, text, NULL, err);
+        rc = session_write_atomically("export", &resolved, text, exists_hint, err);
     else
         rc = may < 0 ? -1 : 0;
     free(text);
@@ -162,7 +163,7 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
         return -1;
     c->bad_word = at;
-    return export_spring_to(s, joint, w->word[at], err);
+    return export_spring_to(s, joint, w->word[at], export_hint(c), err);
 }
 
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
@@ -195,6 +196,7 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
         fb_error_prefix(err, "ghost ");
         return -1;
     }
+    session_note_read(s, path);
     ghost_label(c, label, sizeof label);
     session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
                    trace.samples[trace.count - 1].t,

@@ -601,6 +601,7 @@ int cmd_fit(fb_session *s, fb_call *c, fb_error *err)
     c->bad_word = 3;
     if (read_measured(plan.path, &m, err))
         return -1;
+    session_note_read(s, plan.path);
     fit_state st;
     memset(&st, 0, sizeof st);
     st.s = s;

@@ -76,6 +76,7 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     c->bad_word = 2;
     if (samples_file_read(path, out, err))
         return -1;
+    session_note_read(s, path);
     if (schedule_check_range(out, 0.0, k->max, err)) {
         schedule_free(out);
         fb_error_prefix(err, "%s: ", path);

@@ -192,8 +192,8 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     snprintf(suffix, sizeof suffix, ".%d-of-%d", plan->shard_k, plan->shard_n);
     if (plan->csv.path[0] && s->shard_count > 0 && outpath_swap_suffix(&plan->csv, "", suffix))
         return fb_fail(err, "sweep csv %s: the path is too long", plan->csv.path);
-    bool exists = false;
-    if (plan->csv.path[0] && outfile_check("sweep csv", &plan->csv, &exists, err))
+    int exists = plan->csv.path[0] ? outfile_check("sweep csv", &plan->csv, NULL, err) : 0;
+    if (exists < 0)
         return -1;
     if (exists && !plan->csv_replace) {
         c->bad_word = c->words->count - 1;
@@ -485,12 +485,18 @@ static int open_csv(sweep_job *job, writer *w, fb_error *err)
     return 0;
 }
 
-/* The rows so far are kept whatever happened: the file is renamed into place in every case. */
+/* The rows so far are kept whatever happened: the file is renamed into place, unless there are
+ * none and it would replace a file (a sweep that failed at once leaves that as it was). */
 static int close_csv(const sweep_job *job, writer *w, fb_error *err)
 {
     if (!w->csv)
         return 0;
     int e = w->csv_errno;
+    if (job->written == job->plan.first && w->file.replaces) {
+        fclose(w->csv);
+        outfile_discard(&w->file);
+        return 0;
+    }
     if ((fflush(w->csv) != 0 || outfile_sync(fileno(w->csv)) != 0) && !e)
         e = errno;
     if (fclose(w->csv) != 0 && !e)
@@ -522,7 +528,7 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
     const sweep_plan *plan = &job->plan;
     long done = job->written - plan->first, total = plan->end - plan->first;
     char kept[1300] = "";
-    if (plan->csv.path[0])
+    if (plan->csv.path[0] && done > 0)
         snprintf(kept, sizeof kept, " (in %.400s)", plan->csv.path);
     const row *failed = &job->window[job->written % job->window_size];
     if (job->written < plan->end && failed->done && failed->failed && !cancelled) {
@@ -552,7 +558,7 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
         return fb_fail(err, "sweep: out of memory");
     job->next = job->written = job->plan.first;
     job->cancel = io->cancel;
-    writer w = {io, NULL, {-1, "", ""}, 0, wall_now(), wall_now()};
+    writer w = {io, NULL, {-1, "", "", false}, 0, wall_now(), wall_now()};
     if (open_csv(job, &w, err))
         return -1;
     print_header(job, io);

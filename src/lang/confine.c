@@ -128,9 +128,17 @@ int session_output_path(fb_session *s, const char *verb, const char *word, fb_ou
         session_resolve_path(s, word, path, sizeof path);
         outpath_plain(out, path);
     } else {
-        bool exists = false;
-        if (resolve_confined(s, verb, word, out, err) || outfile_check(verb, out, &exists, err))
+        struct stat st;
+        const fb_session *policy = s->policy ? s->policy : s;
+        int exists =
+            resolve_confined(s, verb, word, out, err) ? -1 : outfile_check(verb, out, &st, err);
+        if (exists < 0)
             return -1;
+        if (exists && session_has_read(policy, st.st_dev, st.st_ino))
+            return fb_fail(err,
+                           "%s %s: this run has read that file (a scene, an include or its data), "
+                           "and a scene never replaces one",
+                           verb, out->path);
     }
     return s->no_writes ? 1 : 0;
 }

@@ -17,6 +17,7 @@ struct fb_csv {
     int own;
     int write_errno;
     long long bytes;
+    long rows;
     char path[PATH_MAX + 32]; /* the file named, written at close */
     fb_outfile file;          /* where the rows go until then */
 };
@@ -139,6 +140,7 @@ void csv_write(fb_csv *csv, const fb_sample *s)
     if (csv->write_errno == 0 && fwrite(row, 1, (size_t)n, csv->out) != (size_t)n)
         csv->write_errno = errno ? errno : EIO;
     csv->bytes += n;
+    csv->rows++;
 }
 
 long long csv_bytes(const fb_csv *csv)
@@ -156,6 +158,10 @@ int csv_close(fb_csv *csv, fb_error *err)
     if (csv->own && fclose(csv->out) != 0 && e == 0)
         e = errno;
     /* Whole rows only reach the file, and all at once: another run's trace never mixes in. */
+    /* A trace of no run (refused, or failed before a step: at most the row of where it began)
+     * leaves a file it would replace alone. */
+    if (csv->own && e == 0 && csv->rows <= 1 && csv->file.replaces)
+        outfile_discard(&csv->file);
     if (csv->own && e == 0 && outfile_commit(&csv->file) != 0)
         e = errno;
     if (csv->own && e)

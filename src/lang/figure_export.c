@@ -149,8 +149,14 @@ static int find_mode(const fb_session *s, fb_call *c, int i, fb_error *err)
     return fb_fail(err, "export: no plot '%s' (%s)", c->words->word[i], names);
 }
 
+const char *export_hint(const fb_call *c)
+{
+    return strcmp(c->words->word[0], "export!") == 0 ? NULL : "`export!` replaces it";
+}
+
 /* Writes the chart's SVG to the file, whole. */
-static int write_chart(const fb_outpath *path, const fb_chart *chart, fb_error *err)
+static int write_chart(const fb_outpath *path, const fb_chart *chart, const char *hint,
+                       fb_error *err)
 {
     char *text = NULL;
     size_t len = 0;
@@ -159,7 +165,7 @@ static int write_chart(const fb_outpath *path, const fb_chart *chart, fb_error *
         return fb_fail(err, "export: out of memory");
     chart_write_svg(chart, out);
     int rc = fclose(out) != 0 ? fb_fail(err, "export: out of memory")
-                              : session_write_atomically("export", path, text, NULL, err);
+                              : session_write_atomically("export", path, text, hint, err);
     free(text);
     return rc;
 }
@@ -171,17 +177,28 @@ static const char *base_name(const char *path)
 }
 
 /* FILE.gp, and beside it FILE.csv (its data) and the name of FILE.png (its output). */
+/* Both files are checked before either is written: neither replaces a file without `!`. */
+static int refuse_existing(const fb_outpath *t, const char *hint, fb_error *err)
+{
+    int exists = hint ? outfile_check("export", t, NULL, err) : 0;
+    if (exists > 0)
+        return fb_fail(err, "export %s: the file exists (%s)", t->path, hint);
+    return exists;
+}
+
 static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mode mode,
-                          fb_error *err)
+                          const char *hint, fb_error *err)
 {
     char stem[sizeof path->path], png[sizeof path->path + 8];
     snprintf(stem, sizeof stem, "%s", path->path);
     size_t n = strlen(stem);
     if (n > 3 && strcmp(stem + n - 3, ".gp") == 0)
         stem[n - 3] = '\0';
-    fb_outpath data_target = *path; /* beside it, under the same root */
-    if (outpath_swap_suffix(&data_target, ".gp", ".csv"))
+    fb_outpath data_target = *path; /* beside it, under the same root; the sink takes both */
+    if (!outfile_is_null_sink(path->path) && outpath_swap_suffix(&data_target, ".gp", ".csv"))
         return fb_fail(err, "export %s: the path is too long", path->path);
+    if (refuse_existing(&data_target, hint, err) || refuse_existing(path, hint, err))
+        return -1;
     const char *data_path = data_target.path;
     snprintf(png, sizeof png, "%s.png", base_name(stem));
     char *script = NULL, *data = NULL;
@@ -195,9 +212,9 @@ static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mo
     if (b)
         fclose(b);
     if (rc == 0)
-        rc = session_write_atomically("export", &data_target, data, NULL, err);
+        rc = session_write_atomically("export", &data_target, data, hint, err);
     if (rc == 0)
-        rc = session_write_atomically("export", path, script, NULL, err);
+        rc = session_write_atomically("export", path, script, hint, err);
     free(script);
     free(data);
     return rc;
@@ -213,7 +230,7 @@ static int sweep_chart(const fb_session *s, fb_chart *out, fb_error *err)
 
 /* A figure of the run so far: replayed, in `mode` (or of the finger). */
 static int export_replay(fb_session *s, const char *what, const fb_outpath *path, int mode,
-                         fb_error *err)
+                         const char *hint, fb_error *err)
 {
     samples set = {NULL, 0, 0, 0};
     int rc = replay(s, &set, err);
@@ -221,12 +238,12 @@ static int export_replay(fb_session *s, const char *what, const fb_outpath *path
         rc = fb_fail(err, "export: no samples yet");
     fb_chart chart;
     if (rc == 0 && strcmp(what, "gnuplot") == 0)
-        rc = export_gnuplot(path, &set, (fb_plot_mode)mode, err);
+        rc = export_gnuplot(path, &set, (fb_plot_mode)mode, hint, err);
     else if (rc == 0) {
         rc = strcmp(what, "finger") == 0 ? finger_chart(&set, &chart, err)
                                          : replay_chart(&set, (fb_plot_mode)mode, &chart, err);
         if (rc == 0) {
-            rc = write_chart(path, &chart, err);
+            rc = write_chart(path, &chart, hint, err);
             chart_free(&chart);
         }
     }
@@ -260,15 +277,15 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     fb_chart chart;
     int rc;
     if (shown) {
-        rc = write_chart(&path, s->shown, err);
+        rc = write_chart(&path, s->shown, export_hint(c), err);
     } else if (mode == PLOT_SWEEP && !finger) {
         rc = sweep_chart(s, &chart, err);
         if (rc == 0) {
-            rc = write_chart(&path, &chart, err);
+            rc = write_chart(&path, &chart, export_hint(c), err);
             chart_free(&chart);
         }
     } else {
-        rc = export_replay(s, what, &path, mode, err);
+        rc = export_replay(s, what, &path, mode, export_hint(c), err);
     }
     if (rc == 0)
         session_printf(s, "export: wrote %s%s", path.path, shown ? " (the plot as shown)" : "");

@@ -6,6 +6,9 @@
 
 #include "cmd_util.h"
 
+/* How an existing file may be replaced, for outfile_create: NULL for `export!`, which may. */
+const char *export_hint(const fb_call *c);
+
 /* words[1] is plot, finger or gnuplot; the rest as above. */
 int export_figure(fb_session *s, fb_call *c, fb_error *err);
 

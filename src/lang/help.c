@@ -79,8 +79,11 @@ static const fb_command_help COMMAND_HELP[] = {
      "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
-     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png",
+     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png;\n"
+     "each a new file: export! replaces files that exist",
      "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
+    {"export!", "as export, replacing files that exist (FILE.gp's FILE.csv too)",
+     "export! plot angles.svg"},
     {"plot",
      "MODE  angles, stacked, velocities, forces, temperature, power, deflection (Tab's round);\n"
      "sweep [COLUMN]  the last sweep's COLUMN (default the first) against its parameter,\n"
@@ -89,7 +92,8 @@ static const fb_command_help COMMAND_HELP[] = {
     {"sweep",
      "NAME  a number parameter (or power, force); FROM TO step S in its unit;\n"
      "x NAME2 FROM2 TO2 step S2  a second axis; material a,b  each case for each material;\n"
-     "run T s (default: the planned run); columns peak_q1,t90_q1,..; csv PATH (csv! replaces)",
+     "run T s (default: the planned run); columns peak_q1,t90_q1,..;\n"
+     "csv PATH  the table as CSV, a new file; csv! PATH  replacing one",
      "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
     {"ghost", "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend",
      "ghost yesterday.csv before"},

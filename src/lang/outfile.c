@@ -136,47 +136,44 @@ static int open_confined(const char *verb, const fb_outpath *t, char *name, fb_e
     }
 }
 
-/* The target's folder, the target's name in it, and what is there now. */
-static int reach(const char *verb, const fb_outpath *t, char *name, bool *exists, mode_t *mode,
-                 fb_error *err)
+/* The target's folder, the target's name in it, and what is there now (st_mode 0: nothing). */
+static int reach(const char *verb, const fb_outpath *t, char *name, struct stat *st, fb_error *err)
 {
     int dir =
         t->root_len ? open_confined(verb, t, name, err) : open_plain(verb, t->path, name, err);
     if (dir < 0)
         return -1;
-    struct stat st;
-    *exists = fstatat(dir, name, &st, AT_SYMLINK_NOFOLLOW) == 0;
+    if (fstatat(dir, name, st, AT_SYMLINK_NOFOLLOW) != 0)
+        st->st_mode = 0;
     const char *why = NULL;
-    if (*exists && S_ISLNK(st.st_mode) && t->root_len)
+    if (S_ISLNK(st->st_mode) && t->root_len)
         why = "that is a symbolic link, which a scene's write never follows";
-    else if (*exists && S_ISLNK(st.st_mode))
-        *exists = false; /* a dangling link the user named: it is replaced */
-    else if (*exists && S_ISDIR(st.st_mode))
+    else if (S_ISLNK(st->st_mode))
+        st->st_mode = 0; /* a dangling link the user named: it is replaced */
+    else if (S_ISDIR(st->st_mode))
         why = "that is a folder";
-    else if (*exists && !S_ISREG(st.st_mode))
+    else if (st->st_mode && !S_ISREG(st->st_mode))
         why = "not a regular file";
     if (why) {
         close(dir);
         return fb_fail(err, "%s %s: %s", verb, t->path, why);
     }
-    mode_t mask = umask(0);
-    umask(mask);
-    *mode = *exists ? st.st_mode & 07777 : 0666 & ~mask;
     return dir;
 }
 
-int outfile_check(const char *verb, const fb_outpath *t, bool *exists, fb_error *err)
+int outfile_check(const char *verb, const fb_outpath *t, struct stat *found, fb_error *err)
 {
-    *exists = false;
     if (outfile_is_null_sink(t->path))
         return 0;
     char name[NAME_MAX + 1];
-    mode_t mode;
-    int dir = reach(verb, t, name, exists, &mode, err);
+    struct stat st;
+    int dir = reach(verb, t, name, &st, err);
     if (dir < 0)
         return -1;
     close(dir);
-    return 0;
+    if (found)
+        *found = st;
+    return st.st_mode != 0;
 }
 
 /* A new name in `dir`, never an existing file or a link: O_EXCL|O_NOFOLLOW. */
@@ -201,16 +198,20 @@ int outfile_create(const char *verb, const fb_outpath *t, const char *exists_hin
 {
     f->dir_fd = -1;
     f->tmp[0] = '\0';
+    f->replaces = false;
     if (outfile_is_null_sink(t->path)) {
         int fd = open(NULL_SINK, O_WRONLY | O_CLOEXEC);
         return fd >= 0 ? fd : fb_fail(err, "%s %s: %s", verb, t->path, strerror(errno));
     }
-    bool exists = false;
-    mode_t mode = 0;
-    int dir = reach(verb, t, f->name, &exists, &mode, err);
+    struct stat st;
+    int dir = reach(verb, t, f->name, &st, err);
     if (dir < 0)
         return -1;
-    if (exists && exists_hint) {
+    f->replaces = st.st_mode != 0;
+    mode_t mask = umask(0);
+    umask(mask);
+    mode_t mode = f->replaces ? st.st_mode & 07777 : 0666 & ~mask;
+    if (f->replaces && exists_hint) {
         close(dir);
         return fb_fail(err, "%s %s: the file exists (%s)", verb, t->path, exists_hint);
     }

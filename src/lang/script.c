@@ -33,7 +33,8 @@ typedef struct include_chain {
     int loaded_count, loaded_cap;
 } include_chain;
 
-static const loaded_file *load_once(include_chain *chain, const char *path, fb_error *err)
+static const loaded_file *load_once(fb_script *sc, include_chain *chain, const char *path,
+                                    fb_error *err)
 {
     for (int i = 0; i < chain->loaded_count; i++)
         if (strcmp(chain->loaded[i]->path, path) == 0)
@@ -46,7 +47,8 @@ static const loaded_file *load_once(include_chain *chain, const char *path, fb_e
     loaded_file *f = calloc(1, sizeof *f);
     if (!f || !(f->path = strdup(path)) ||
         array_reserve((void **)&chain->loaded, &chain->loaded_cap, chain->loaded_count,
-                      sizeof *chain->loaded, 8)) {
+                      sizeof *chain->loaded, 8) ||
+        array_reserve((void **)&sc->files, &sc->file_cap, sc->file_count, sizeof *sc->files, 8)) {
         if (f)
             free(f->path);
         free(f);
@@ -60,6 +62,7 @@ static const loaded_file *load_once(include_chain *chain, const char *path, fb_e
     }
     f->dev = st.st_dev;
     f->ino = st.st_ino;
+    sc->files[sc->file_count++] = (fb_file_id){st.st_dev, st.st_ino};
     return chain->loaded[chain->loaded_count++] = f;
 }
 
@@ -86,6 +89,7 @@ void script_free(fb_script *sc)
         free(sc->names[i]);
     free(sc->lines);
     free(sc->names);
+    free(sc->files);
     script_init(sc);
 }
 
@@ -176,7 +180,7 @@ static int add_lines(fb_script *sc, const fb_text *text, const char *file, const
 static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
                     fb_error *err)
 {
-    const loaded_file *f = load_once(chain, path, err);
+    const loaded_file *f = load_once(sc, chain, path, err);
     if (!f)
         return -1;
     for (int i = 0; i < chain->depth; i++)

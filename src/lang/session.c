@@ -26,6 +26,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static const double MAX_RUN_S = 1e5;
 static const double TIME_TOL_S = 1e-9;
@@ -92,6 +93,7 @@ void session_destroy(fb_session *s)
     for (int i = 0; i < s->name_count; i++)
         free(s->names[i]);
     free(s->names);
+    free(s->read_files);
     csv_close(s->csv, NULL);
     clear_pending(s);
     free(s->pending);
@@ -656,8 +658,34 @@ int session_execute_deferred(fb_session *s, const char *line, const fb_source *w
     return rc;
 }
 
+static void note_file(fb_session *s, fb_file_id id)
+{
+    if (session_has_read(s, id.dev, id.ino) ||
+        array_reserve((void **)&s->read_files, &s->read_cap, s->read_count, sizeof *s->read_files,
+                      8))
+        return;
+    s->read_files[s->read_count++] = id;
+}
+
+void session_note_read(fb_session *s, const char *path)
+{
+    struct stat st;
+    if (stat(path, &st) == 0)
+        note_file(s, (fb_file_id){st.st_dev, st.st_ino});
+}
+
+bool session_has_read(const fb_session *s, dev_t dev, ino_t ino)
+{
+    for (int i = 0; i < s->read_count; i++)
+        if (s->read_files[i].dev == dev && s->read_files[i].ino == ino)
+            return true;
+    return false;
+}
+
 int session_script_step(fb_session *s, fb_script *script, double *run_to, fb_error *err)
 {
+    for (int i = 0; script->next == 0 && i < script->file_count; i++)
+        note_file(s, script->files[i]);
     while (script->next < script->count) {
         if (cancel_raised(s->cancel))
             return fb_fail(err, "stopped before line %d of %d: cancelled", script->next + 1,

@@ -76,8 +76,10 @@ struct fb_session {
     double csv_budget;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
     fb_session *probe;  /* checks `at` lines in full on a replay of the record */
     int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
-    bool probe_stale; /* the record was rebuilt (reset): the probe starts again */
-    char **names;     /* folder names that `at` entries point to */
+    bool probe_stale;       /* the record was rebuilt (reset): the probe starts again */
+    char **names;           /* folder names that `at` entries point to */
+    fb_file_id *read_files; /* every file this session has read: a scene never replaces one */
+    int read_count, read_cap;
     int name_count, name_cap;
     fb_job_runner job_runner; /* the front end's, for sweep and solve; NULL: inline */
     void *job_runner_user;
@@ -123,6 +125,11 @@ int session_save_to(fb_session *s, const fb_outpath *t, bool overwrite, fb_error
 int pending_push(fb_session *s, const fb_pending *p);
 void pending_pop(fb_session *s, fb_pending *out);
 const fb_pending **pending_in_order(const fb_session *s);
+
+/* Remembers a file read (a scene's data: power file, ghost, a measured trace; the scenes and
+ * includes a script plays are remembered as it starts), so that no scene line replaces it. */
+void session_note_read(fb_session *s, const char *path);
+bool session_has_read(const fb_session *s, dev_t dev, ino_t ino);
 
 /* The path a command may write for `word` (confine.c): resolved against the line's folder (or
  * its write root when the folder lies outside it, as a shared scene's does) and, for a line

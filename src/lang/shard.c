@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 enum { MAX_SHARDS = 100000 };
@@ -139,6 +140,42 @@ static int copy_rows(const shard_file *f, FILE *out, char **header, fb_error *er
     return rc;
 }
 
+/* Line n (1-based) of the file, without its newline; false if it has none or it is too long. */
+static bool nth_line(const char *path, int n, char *out, int len)
+{
+    FILE *in = fopen(path, "re");
+    bool ok = in != NULL;
+    for (int i = 0; ok && i < n; i++)
+        ok = fgets(out, len, in) != NULL && strchr(out, '\n');
+    if (in)
+        fclose(in);
+    if (ok)
+        out[strcspn(out, "\n")] = '\0';
+    return ok;
+}
+
+/* OUT is new, the null sink, or this sweep's CSV (merged before): never one of the shards,
+ * nor another file that happens to have the name. */
+static int check_out(const char *out_path, const shard_file *files, int count, fb_error *err)
+{
+    struct stat out, in;
+    if (outfile_is_null_sink(out_path) || stat(out_path, &out) != 0)
+        return 0;
+    for (int i = 0; i < count; i++)
+        if (stat(files[i].path, &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return fb_fail(err, "--merge %s: that is the shard %s; nothing was written", out_path,
+                           files[i].path);
+    char want[8192], have[8192];
+    if (!S_ISREG(out.st_mode) || !nth_line(files[0].path, 2, want, sizeof want) ||
+        !nth_line(out_path, 1, have, sizeof have) || strncmp(want, "case,", 5) != 0 ||
+        strcmp(want + 5, have) != 0)
+        return fb_fail(err,
+                       "--merge %s: the file exists and is not this sweep's CSV; nothing was "
+                       "replaced",
+                       out_path);
+    return 0;
+}
+
 static int write_merged(const char *out_path, shard_file **order, int n, fb_error *err)
 {
     fb_outpath target;
@@ -183,6 +220,8 @@ int shard_merge(const char *out_path, const char *const *paths, int count, fb_er
         rc = fb_fail(err, "--merge: out of memory");
     if (rc == 0)
         rc = check_set(files, count, order, err);
+    if (rc == 0)
+        rc = check_out(out_path, files, count, err);
     if (rc == 0)
         rc = write_merged(out_path, order, files[0].n, err);
     free(order);

@@ -151,6 +151,8 @@ int cmd_expect_trace(fb_session *s, fb_call *c, fb_error *err)
         rc = fb_fail(err, "expect trace: nothing has run yet");
     if (rc == 0)
         rc = load_trace(k, path, err);
+    if (rc == 0)
+        session_note_read(s, path);
     fb_session *replay = NULL;
     if (rc == 0) {
         fb_rerun how = {NULL, -1.0, compare, k, NULL, NULL};

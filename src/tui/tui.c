@@ -490,7 +490,8 @@ static void on_line(void *user, const char *line)
         restore(sc, &w);
     } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
         play_file(sc, w.word[1], false);
-    } else if (parsed && w.count == 3 && strcmp(w.word[0], "export") == 0 &&
+    } else if (parsed && w.count == 3 &&
+               (strcmp(w.word[0], "export") == 0 || strcmp(w.word[0], "export!") == 0) &&
                strcmp(w.word[1], "plot") == 0) {
         export_shown(sc, line);
     } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {

@@ -32,12 +32,14 @@ typedef struct fb_outfile {
     int dir_fd;              /* the target's folder; -1 for the null sink (nothing to rename) */
     char name[NAME_MAX + 1]; /* the target's name in it */
     char tmp[NAME_MAX + 1];  /* the temporary file's */
+    bool replaces;           /* a file was there when it was made */
 } fb_outfile;
 
-/* Whether the target may be written now: a missing file, a regular one (*exists), or the null
- * sink; a folder, a device, a FIFO, or for a confined target a link or a hidden name on the
- * way, is refused (-1, the message starts with `verb`). */
-int outfile_check(const char *verb, const fb_outpath *t, bool *exists, fb_error *err);
+/* Whether the target may be written now: a missing file (0), a regular one (1, its identity
+ * in *found), or the null sink (0); a folder, a device, a FIFO, or for a confined target a link
+ * or a hidden name on the way, is refused (-1, the message starts with `verb`). */
+struct stat;
+int outfile_check(const char *verb, const fb_outpath *t, struct stat *found, fb_error *err);
 
 /* Creates the temporary file for `t` and returns its descriptor, or -1. Its mode is that of
  * the file it will replace, or 0666 less the umask for a new one. With `exists_hint` an

@@ -6,6 +6,8 @@
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/error.h"
 
+#include <sys/types.h>
+
 typedef struct fb_script_line {
     char *text;
     const char *file; /* owned by the script's name list */
@@ -14,11 +16,19 @@ typedef struct fb_script_line {
     const char *write_root; /* see fb_source: the top scene file's folder; NULL for -c text */
 } fb_script_line;
 
+/* A file by identity, not name: a link or a second path to it is the same file. */
+typedef struct fb_file_id {
+    dev_t dev;
+    ino_t ino;
+} fb_file_id;
+
 typedef struct fb_script {
     fb_script_line *lines;
     int count, cap;
     char **names; /* file and folder names, freed with the script */
     int name_count, name_cap;
+    fb_file_id *files; /* every file read into it (the scene, its includes), once each */
+    int file_count, file_cap;
     int next; /* the first line not yet run */
     /* Expansion stops when this is raised (NULL: never), or after max_lines lines read,
      * includes counted (0: FB_SCRIPT_MAX_LINES): nine small files can ask for 10^8. */
