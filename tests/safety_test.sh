@@ -109,6 +109,14 @@ got=$?
 check "a scene in the state folder (an autosave) writes nothing there, and says so" \
     '[ "$got" = 0 ] && [ "$(wc -l < "$home/.local/state/fingerbench/history")" = 1000 ] &&
      [ ! -e "$home/.local/state/fingerbench/evil.svg" ] && grep -q "save history: skipped" out'
+mkdir -p "$home/.local/share/fingerbench/scenes"
+printf '%s\n' 'run 0.1s' 'save! history' > "$home/.local/share/fingerbench/scenes/shared.scene"
+(cd "$home/.local/state/fingerbench" && HOME=$home XDG_STATE_HOME=$home/.local/state \
+    XDG_DATA_HOME=$home/.local/share timeout 30 "$bin" --headless -q shared) >out 2>err
+got=$?
+check "a shared scene run from the state folder may not write there" \
+    '[ "$got" = 2 ] && grep -q "shared.scene:2:7: save history: a scene file may write only" err &&
+     [ "$(wc -l < "$home/.local/state/fingerbench/history")" = 1000 ]'
 printf '%s\n' "csv $outside/t.csv" 'run 0.1s' > mail/w.scene
 run "--allow-write DIR lets it write in DIR" 0 "" --allow-write "$outside" mail/w.scene
 check "where it wrote" '[ -s "$outside/t.csv" ]'

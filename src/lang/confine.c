@@ -6,6 +6,7 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/outfile.h"
+#include "fingerbench/lang/scene_path.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -69,14 +70,22 @@ static bool sneaky(const char *path)
     return false;
 }
 
-/* The root the path lies in: the scene's folder or an --allow-write one (by name: what lies
- * below it is walked without links when it is opened, outfile.c). An absolute word only
- * reaches an --allow-write folder. */
+/* The workbench's own state (autosaves, history): a shared scene run from there may not write
+ * there. */
+static bool is_state_dir(const char *real)
+{
+    char dir[PATH_MAX], state[PATH_MAX];
+    return state_dir(dir, sizeof dir) == 0 && realpath(dir, state) && strcmp(real, state) == 0;
+}
+
+/* The root the path lies in: the scene's folder (never the state folder) or an --allow-write
+ * one (by name: what lies below it is walked without links when it is opened, outfile.c). An
+ * absolute word only reaches an --allow-write folder. */
 static size_t root_of(const fb_session *s, const char *word, const char *path)
 {
     const fb_session *policy = s->policy ? s->policy : s;
     char *own = word[0] != '/' ? realpath(s->write_root, NULL) : NULL;
-    size_t len = own && inside(path, own) ? strlen(own) : 0;
+    size_t len = own && inside(path, own) && !is_state_dir(own) ? strlen(own) : 0;
     free(own);
     for (int i = 0; i < policy->allowed_count && !len; i++)
         if (inside(path, policy->allowed[i]))
