@@ -72,9 +72,53 @@ for target in ../escape.scene .bashrc sub/../../x /tmp/abs.scene; do
 done
 ln -sfn "$outside" mail/link
 printf '%s\n' 'csv link/t.csv' > mail/w.scene
-run "nor through a symlink out of its folder" 2 "mail/w.scene:1:5: csv link/t.csv: a scene file may write only" mail/w.scene
+run "nor through a symlink out of its folder" 2 "mail/w.scene:1:5: csv mail/link/t.csv: 'link' is a symbolic link, which a scene's write never follows" mail/w.scene
 printf '%s\n' 'at 1s csv ../t.csv' > mail/w.scene
 run "nor from an at line" 2 "mail/w.scene:1:11: csv ../t.csv" mail/w.scene
+# A mailed package unpacked in a HOME of its own, with links planted to the dotfiles, run from HOME.
+home=$work/home
+mkdir -p "$home/Downloads/pkg" "$home/.ssh" "$home/.config/autostart"
+echo 'export X=1' > "$home/.bashrc"
+cp "$home/.bashrc" bashrc.copy
+ln -s ../../.bashrc "$home/Downloads/pkg/rc"
+ln -s ../../.ssh "$home/Downloads/pkg/keys"
+ln -s ../../.config/autostart "$home/Downloads/pkg/auto"
+for write in 'csv! rc' 'save! keys/authorized_keys' 'export plot auto/evil.desktop' 'csv! ../../.bashrc' \
+    'save! ../../.ssh/authorized_keys' 'csv! ../../bashrc.csv'; do
+    printf '%s\n' 'run 0.1s' "$write" > "$home/Downloads/pkg/demo.scene"
+    (cd "$home" && HOME=$home XDG_STATE_HOME=$home/.local/state XDG_DATA_HOME=$home/.local/share \
+        XDG_CONFIG_HOME=$home/.config timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+    got=$?
+    check "from HOME a planted package cannot $write" \
+        '[ "$got" = 2 ] && grep -q "demo.scene:2:" err && cmp -s "$home/.bashrc" bashrc.copy &&
+         [ -z "$(find "$home/.ssh" "$home/.config/autostart" -mindepth 1)" ] && [ ! -e "$home/bashrc.csv" ]'
+done
+printf '%s\n' 'run 0.1s' 'csv! here.csv' > "$home/Downloads/pkg/demo.scene"
+(cd "$home" && HOME=$home timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+check "it writes in its own folder, not the current one" \
+    '[ -s "$home/Downloads/pkg/here.csv" ] && [ ! -e "$home/here.csv" ]'
+(cd "$home" && printf 'run 0.1s\ncsv! %s/x.csv\n' "$home" > Downloads/pkg/demo.scene &&
+    HOME=$home timeout 30 "$bin" --headless -q Downloads/pkg/demo.scene) >out 2>err
+check "nor by the current folder's absolute path" '[ ! -e "$home/x.csv" ] && grep -q "demo.scene:2:.*--allow-write" err'
+(cd "$home" && HOME=$home timeout 30 "$bin" --headless -q -c 'run 0.1s' -c 'csv! typed.csv') >out 2>err
+check "while -c writes in the current folder" '[ -s "$home/typed.csv" ]'
+mkdir -p "$home/.local/state/fingerbench"
+seq 1000 > "$home/.local/state/fingerbench/history"
+printf '%s\n' 'save! history' 'run 0.1s' 'export plot evil.svg' > "$home/.local/state/fingerbench/a.scene"
+HOME=$home XDG_STATE_HOME=$home/.local/state timeout 30 "$bin" --headless \
+    "$home/.local/state/fingerbench/a.scene" >out 2>err
+got=$?
+check "a scene in the state folder (an autosave) writes nothing there, and says so" \
+    '[ "$got" = 0 ] && [ "$(wc -l < "$home/.local/state/fingerbench/history")" = 1000 ] &&
+     [ ! -e "$home/.local/state/fingerbench/evil.svg" ] && grep -q "save history: skipped" out'
+mkdir -p "$home/.local/share/fingerbench/scenes"
+printf '%s\n' 'run 0.1s' 'save! history' > "$home/.local/share/fingerbench/scenes/shared.scene"
+(cd "$home/.local/state/fingerbench" && HOME=$home XDG_STATE_HOME=$home/.local/state \
+    XDG_DATA_HOME=$home/.local/share timeout 30 "$bin" --headless -q shared) >out 2>err
+got=$?
+check "a shared scene run from the state folder may not write there" \
+    '[ "$got" = 2 ] && grep -q "shared.scene:2:7: save history: a scene file may write only" err &&
+     [ "$(wc -l < "$home/.local/state/fingerbench/history")" = 1000 ]'
 printf '%s\n' "csv $outside/t.csv" 'run 0.1s' > mail/w.scene
 run "--allow-write DIR lets it write in DIR" 0 "" --allow-write "$outside" mail/w.scene
 check "where it wrote" '[ -s "$outside/t.csv" ]'
@@ -100,6 +144,54 @@ printf 'run 0.1s\n' > mine.scene
 cp mine.scene mine.copy
 run "--csv never replaces the scene being read" 2 "--csv mine.scene: that is the scene mine.scene" --csv mine.scene mine.scene
 check "which is intact" 'cmp -s mine.scene mine.copy'
+# Every replacement needs its `!`, and a scene never replaces what it plays or has read.
+mkdir -p mine
+echo 'my thesis' > mine/thesis.tex
+echo 't,q1' > mine/measured.csv
+cp mine/thesis.tex thesis.copy
+cp mine/measured.csv measured.copy
+printf '%s\n' 'run 0.2s' 'export plot thesis.tex angles' > mine/x.scene
+run "export plot refuses an existing file" 2 "x.scene:2:13: export mine/thesis.tex: the file exists \(.export!. replaces it\)" mine/x.scene
+printf '%s\n' 'run 0.2s' 'export gnuplot measured.gp' > mine/x.scene
+run "export gnuplot refuses to replace its FILE.csv" 2 "export mine/measured.csv: the file exists" mine/x.scene
+check "both are intact, and no script was written" \
+    'cmp -s mine/thesis.tex thesis.copy && cmp -s mine/measured.csv measured.copy && [ ! -e mine/measured.gp ]'
+printf '%s\n' 'run 0.2s' 'export! plot thesis.tex angles' 'export! gnuplot measured.gp' > mine/x.scene
+run "export! replaces them" 0 "" mine/x.scene
+check "it did" 'grep -q "<svg" mine/thesis.tex && [ -s mine/measured.gp ] && ! cmp -s mine/measured.csv measured.copy'
+echo 'set damping 1e-3' > mine/piece.inc
+printf '0 1\n10 1\n' > mine/p.txt
+for write in 'export! plot self.scene' 'csv! self.scene' 'save! self.scene' 'save! piece.inc' \
+    'export! plot p.txt' 'sweep thickness 0.4mm 0.5mm step 0.1mm run 0.1s csv! piece.inc'; do
+    printf '%s\n' 'include piece.inc' 'power file p.txt' 'run 0.1s' "$write" 'run 0.2s' > mine/self.scene
+    cp mine/self.scene self.copy
+    cp mine/piece.inc piece.copy
+    run "a scene cannot $write: it plays or has read it" 2 "self.scene:4:.*this run has read that file" mine/self.scene
+    check "which is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
+done
+cp mine/measured.csv keep.csv
+run "a refused run leaves the file csv! would replace as it was" 2 "more than the 100000 s" -c 'csv! keep.csv' -c 'run 1e6s'
+check "kept, not a header-only file" 'cmp -s keep.csv mine/measured.csv'
+"$bin" --headless --quiet -c 'set hfixed 1e-9' -c 'sweep thickness 0.3mm 0.6mm step 0.1mm run 100s csv! keep.csv' >out 2>err &
+pid=$!
+sleep 0.5
+kill -TERM "$pid"
+wait "$pid"
+check "so does a sweep stopped before its first row" 'cmp -s keep.csv mine/measured.csv'
+"$bin" --headless --quiet -c 'sweep thickness 0.3mm 0.4mm step 0.1mm run 0.1s csv sw.csv' --shard 0/2 >/dev/null 2>&1
+"$bin" --headless --quiet -c 'sweep thickness 0.3mm 0.4mm step 0.1mm run 0.1s csv sw.csv' --shard 1/2 >/dev/null 2>&1
+cp sw.csv.0-of-2 shard.copy
+"$bin" --merge sw.csv.0-of-2 sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+got=$?
+check "--merge refuses an OUT that is one of its shards" \
+    '[ "$got" = 2 ] && grep -q "that is the shard" err && cmp -s sw.csv.0-of-2 shard.copy'
+"$bin" --merge thesis.copy sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+check "or an existing file that is not this sweep's CSV" \
+    'grep -q "not this sweep.s CSV" err && [ "$(cat thesis.copy)" = "my thesis" ]'
+"$bin" --merge sw.csv sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+"$bin" --merge sw.csv sw.csv.0-of-2 sw.csv.1-of-2 >out 2>err
+got=$?
+check "but merges again over the sweep's own CSV" '[ "$got" = 0 ] && [ "$(wc -l < sw.csv)" = 3 ]'
 mkfifo fifo
 line "csv fifo"
 start=$(now_ms)

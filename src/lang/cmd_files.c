@@ -94,20 +94,21 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     c->bad_word = 1;
     bool overwrite = strcmp(c->words->word[0], "save!") == 0;
-    char path[PATH_MAX];
-    int may = session_output_path(s, "save", c->words->word[1], path, sizeof path, err);
+    fb_outpath path;
+    int may = session_output_path(s, "save", c->words->word[1], &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    if (strcmp(path, "-") == 0)
+    if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "save: name a file to write the scene to");
-    if (session_save(s, path, overwrite, err))
+    if (session_save_to(s, &path, overwrite, err))
         return -1;
     session_printf(s, "saved %s", c->words->word[1]);
     return 0;
 }
 
 /* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
-static int export_spring_to(fb_session *s, int joint, const char *path, fb_error *err)
+static int export_spring_to(fb_session *s, int joint, const char *path, const char *exists_hint,
+                            fb_error *err)
 {
     fb_spring_format format;
     if (spring_format_of(path, &format, err))
@@ -125,12 +126,12 @@ static int export_spring_to(fb_session *s, int joint, const char *path, fb_error
         spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k, err);
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
-    char resolved[PATH_MAX];
-    int may = rc ? -1 : session_output_path(s, "export", path, resolved, sizeof resolved, err);
-    if (may == 0 && strcmp(resolved, "-") == 0)
+    fb_outpath resolved;
+    int may = rc ? -1 : session_output_path(s, "export", path, &resolved, err);
+    if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
-        rc = session_write_atomically("export", resolved, text, err);
+        rc = session_write_atomically("export", &resolved, text, exists_hint, err);
     else
         rc = may < 0 ? -1 : 0;
     free(text);
@@ -163,7 +164,7 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
         return -1;
     c->bad_word = at;
-    return export_spring_to(s, joint, w->word[at], err);
+    return export_spring_to(s, joint, w->word[at], export_hint(c), err);
 }
 
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
@@ -206,6 +207,7 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
         fb_error_prefix(err, "ghost ");
         return -1;
     }
+    session_note_read(s, path);
     session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
                    trace.samples[trace.count - 1].t,
                    s->ghost_sink ? " (P drops it)" : " (shown in the workbench)");

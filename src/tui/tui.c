@@ -415,6 +415,8 @@ static void play_file(screen *sc, const char *path, bool restore)
     }
     if (path && !restore)
         snprintf(sc->loaded_path, sizeof sc->loaded_path, "%s", path);
+    if (restore)
+        script_forbid_writes(&script); /* what a mailed scene scheduled, replayed: no rights */
     loop_play(sc->loop, &script, restore ? path : NULL);
     sc->commands_sent++;
     history_clear(&sc->history);
@@ -488,7 +490,8 @@ static void on_line(void *user, const char *line)
         restore(sc, &w);
     } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
         play_file(sc, w.word[1], false);
-    } else if (parsed && w.count == 3 && strcmp(w.word[0], "export") == 0 &&
+    } else if (parsed && w.count == 3 &&
+               (strcmp(w.word[0], "export") == 0 || strcmp(w.word[0], "export!") == 0) &&
                strcmp(w.word[1], "plot") == 0) {
         export_shown(sc, line);
     } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {

@@ -22,7 +22,8 @@ typedef struct fb_source {
     const char *dir;  /* folder that relative paths on this line start from; NULL: "." */
     bool interactive; /* typed or keyed by a user now (a live change), not read from a scene */
     /* The folder of the scene file this line came from: what it writes is confined there (and
-     * to the current folder and --allow-write ones). NULL: typed or -c, the user's own. */
+     * to --allow-write ones); FB_WRITES_NONE (""): it writes nothing (an autosave). NULL: typed
+     * or -c, the user's own. */
     const char *write_root;
 } fb_source;
 
