@@ -111,6 +111,7 @@ tui_sources = files(
   'tui/view_cmds.c',
   'tui/figure.c',
   'tui/panel.c',
+  'tui/keyseq.c',
   'tui/cmdline.c',
   'tui/pager.c',
   'tui/autosave.c',

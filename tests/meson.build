@@ -26,6 +26,12 @@ test('keys', executable('test_keys', 'test_keys.c', '../src/tui/keys.c',
   link_with : helpers,
   dependencies : [fb_dep, cmocka_dep, ncurses_dep.partial_dependency(compile_args : true)]),
   timeout : 30)
+# The key-sequence reader: escape sequences read whole and named whatever TERM says.
+test('keyseq', executable('test_keyseq', 'test_keyseq.c', '../src/tui/keyseq.c',
+  include_directories : include_directories('../src/tui'),
+  link_with : helpers,
+  dependencies : [fb_dep, cmocka_dep, ncurses_dep.partial_dependency(compile_args : true)]),
+  timeout : 30)
 test('readme_keys', find_program('readme_keys_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'README.md'], protocol : 'tap',
   timeout : 30)
@@ -83,6 +89,8 @@ if tmux.found()
     protocol : 'tap', timeout : 120, is_parallel : false)
   test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 300, is_parallel : false)
+  test('keyseq_tui', find_program('keyseq_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 240, is_parallel : false)
 endif
 subdir('fuzz')
 

@@ -197,6 +197,30 @@ static char **complete(const char *text, int start, int end)
     return rl_completion_matches(text, next_candidate);
 }
 
+/* Named keys and the sequences readline expects for them (bound in cmdline_init, whatever
+ * TERM's terminfo says); a key with Ctrl or Alt moves by words. */
+static const struct {
+    int key;
+    bool modified;
+    const char *sequence;
+} KEY_SEQUENCES[] = {
+    {KEY_LEFT, false, "\033[D"},    {KEY_RIGHT, false, "\033[C"}, {KEY_UP, false, "\033[A"},
+    {KEY_DOWN, false, "\033[B"},    {KEY_HOME, false, "\033[H"},  {KEY_END, false, "\033[F"},
+    {KEY_DC, false, "\033[3~"},     {KEY_ENTER, false, "\r"},     {KEY_LEFT, true, "\033[1;5D"},
+    {KEY_RIGHT, true, "\033[1;5C"},
+};
+
+/* Ours for when readline's own set (from terminfo) lacks them: Delete is missing under vt100. */
+static void bind_fed_sequences(void)
+{
+    Keymap maps[] = {emacs_standard_keymap, vi_insertion_keymap};
+    for (size_t i = 0; i < sizeof maps / sizeof maps[0]; i++) {
+        rl_bind_keyseq_if_unbound_in_map("\033[3~", rl_delete, maps[i]);
+        rl_bind_keyseq_if_unbound_in_map("\033[1;5D", rl_backward_word, maps[i]);
+        rl_bind_keyseq_if_unbound_in_map("\033[1;5C", rl_forward_word, maps[i]);
+    }
+}
+
 void cmdline_init(const char *history_path, fb_line_fn on_line, void *user)
 {
     memset(&cl, 0, sizeof cl);
@@ -227,6 +251,7 @@ void cmdline_init(const char *history_path, fb_line_fn on_line, void *user)
             close(fd);
     }
     rl_callback_handler_install(":", line_done);
+    bind_fed_sequences();
 }
 
 void cmdline_finish(void)
@@ -289,25 +314,20 @@ static void give_sequence(const char *seq)
         give((unsigned char)*seq);
 }
 
-/* Function keys as curses reports them, and the sequences readline expects for them. */
-static const struct {
-    int key;
-    const char *sequence;
-} KEY_SEQUENCES[] = {
-    {KEY_LEFT, "\033[D"}, {KEY_RIGHT, "\033[C"},   {KEY_UP, "\033[A"},
-    {KEY_DOWN, "\033[B"}, {KEY_HOME, "\033[H"},    {KEY_END, "\033[F"},
-    {KEY_DC, "\033[3~"},  {KEY_BACKSPACE, "\177"}, {KEY_ENTER, "\r"},
-};
-
-bool cmdline_feed(int key)
+bool cmdline_feed(fb_keypress press)
 {
+    bool modified = press.mods & (FB_MOD_CTRL | FB_MOD_ALT);
     for (size_t i = 0; i < sizeof KEY_SEQUENCES / sizeof KEY_SEQUENCES[0]; i++)
-        if (KEY_SEQUENCES[i].key == key) {
+        if (KEY_SEQUENCES[i].key == press.code && KEY_SEQUENCES[i].modified == modified) {
             give_sequence(KEY_SEQUENCES[i].sequence);
             return cl.active;
         }
-    if (key >= 0 && key < 256)
-        give(key);
+    if (press.code < 0 || press.code > 255)
+        return cl.active; /* a key readline has no use for (F1, PgDn), or an unknown sequence */
+    if (press.mods & FB_MOD_ALT)
+        give(27); /* Alt+key is ESC and the key, as readline's meta bindings expect */
+    if (cl.active)
+        give(press.code);
     return cl.active;
 }
 

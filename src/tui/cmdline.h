@@ -5,6 +5,8 @@
 #ifndef FINGERBENCH_TUI_CMDLINE_H
 #define FINGERBENCH_TUI_CMDLINE_H
 
+#include "keyseq.h"
+
 #include <stdbool.h>
 
 /* Receives each finished line (never NULL; may be empty). */
@@ -24,9 +26,10 @@ void cmdline_begin(void);
 void cmdline_cancel(void);
 bool cmdline_active(void);
 
-/* Gives readline one key read by curses (function keys are turned into the sequences it
- * expects). Returns false if the key ended command mode without a line (Esc). */
-bool cmdline_feed(int key);
+/* Gives readline one key press (named keys are turned into the sequences it expects, Alt+key
+ * into ESC and the key; F1, PgDn and unknown sequences are dropped). Returns false if the key
+ * ended command mode. */
+bool cmdline_feed(fb_keypress press);
 
 void cmdline_redraw(void);
 

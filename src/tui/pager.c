@@ -115,7 +115,7 @@ static void search_key(fb_pager *p, int key, int page)
     } else if (key == '\r' || key == '\n' || key == KEY_ENTER) {
         p->searching = false;
         search(p, page);
-    } else if ((key == KEY_BACKSPACE || key == 127 || key == 8) && len > 0) {
+    } else if ((key == 127 || key == 8) && len > 0) {
         p->query[len - 1] = '\0';
     } else if (key >= 32 && key < 256 && key != 127 && len + 1 < sizeof p->query) {
         p->query[len] = (char)key;

@@ -9,6 +9,7 @@
 #include "fingerbench/lang/lexer.h"
 #include "history.h"
 #include "keys.h"
+#include "keyseq.h"
 #include "loop.h"
 #include "pager.h"
 #include "panel.h"
@@ -664,26 +665,18 @@ static void handle_key(screen *sc, int code)
     sc->dirty = true;
 }
 
-static void command_key(screen *sc, int key)
+static void command_key(screen *sc, fb_keypress press)
 {
-    if (key == KEY_RESIZE) {
+    if (press.code == KEY_RESIZE) {
         layout(sc);
         sc->dirty = true;
         return;
     }
     /* In emacs mode a lone Esc leaves the command line; vi mode needs Esc for itself. */
-    if (key == 27 && rl_editing_mode == 1) {
-        nodelay(stdscr, TRUE);
-        int next = getch();
-        if (next == ERR) {
-            cmdline_cancel();
-            sc->dirty = true;
-            return;
-        }
-        cmdline_feed(27);
-        key = next;
-    }
-    cmdline_feed(key);
+    if (press.code == 27 && !press.mods && rl_editing_mode == 1)
+        cmdline_cancel();
+    else
+        cmdline_feed(press);
     const char *listing = cmdline_take_listing(), *problem = cmdline_take_problem();
     if (listing[0])
         say(sc, false, listing);
@@ -692,17 +685,38 @@ static void command_key(screen *sc, int key)
     sc->dirty = true;
 }
 
-/* Reads every key curses holds. Returns false when the terminal's input is gone. */
+/* The whole key that began with `first`: an escape sequence is read to its end before it is
+ * looked up, and a byte that is not part of it is left for the next key. */
+static fb_keypress read_keypress(int first)
+{
+    fb_keyseq seq;
+    keyseq_begin(&seq, first);
+    for (int wait; (wait = keyseq_wait_ms(&seq)) > 0;) {
+        timeout(wait);
+        int byte = getch();
+        if (byte == ERR)
+            break;
+        if (!keyseq_add(&seq, byte))
+            ungetch(byte);
+    }
+    nodelay(stdscr, TRUE);
+    return keyseq_key(&seq);
+}
+
+/* Reads every key curses holds. Returns false when the terminal's input is gone. A sequence
+ * the table lacks, or a key with Ctrl, Alt or Shift, is none of the workbench's: it is dropped
+ * whole (the command line gives readline its editing keys). */
 static bool read_keys(screen *sc)
 {
     int key, n = 0;
     nodelay(stdscr, TRUE);
     while ((key = getch()) != ERR) {
         n++;
+        fb_keypress press = read_keypress(key);
         if (cmdline_active())
-            command_key(sc, key);
-        else
-            handle_key(sc, key);
+            command_key(sc, press);
+        else if (press.code != FB_KEY_UNKNOWN && !press.mods)
+            handle_key(sc, press.code);
     }
     return n > 0;
 }
@@ -888,9 +902,9 @@ static int start_curses(screen *sc, const fb_options *opts)
     cbreak();
     noecho();
     nonl();
-    keypad(stdscr, TRUE);
+    /* keypad stays off: curses would map only the sequences terminfo lists for $TERM and hand
+     * the others back byte by byte; read_keypress reads them all. */
     curs_set(0);
-    set_escdelay(25);
     /* One write() per frame (each write is at least one SSH packet): until the first endwin,
      * ncurses 6.4 flushes its buffer at every cursor jump (about 8 writes a frame here, seen
      * with strace); once endwin and refresh have run it flushes only at the end of doupdate. */
