@@ -87,3 +87,4 @@ for term in xterm xterm-256color screen linux vt100; do
     send '\033[21~'
     check "TERM=$term: and F10 again quits" 'wait_exit && [ "$(cat "$work/status")" = 0 ]'
 done
+finish
