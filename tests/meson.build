@@ -91,6 +91,8 @@ if tmux.found()
     protocol : 'tap', timeout : 300, is_parallel : false)
   test('keyseq_tui', find_program('keyseq_tui.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 240, is_parallel : false)
+  test('locale_tui', find_program('locale_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 120, is_parallel : false)
 endif
 subdir('fuzz')
 

@@ -922,7 +922,10 @@ static int start_curses(screen *sc, const fb_options *opts)
 
 int tui_run(const fb_options *opts)
 {
-    setlocale(LC_ALL, "");
+    /* The character set only (UTF-8 drawing, readline's and the line's widths): LC_NUMERIC
+     * would make strtod and printf use a comma under de_DE, in commands, the panel and the
+     * files written, which the headless runner, gnuplot and OpenSCAD then refuse. */
+    setlocale(LC_CTYPE, "");
     if (check_terminal())
         return 2;
     if (opts->csv_path && strcmp(opts->csv_path, "-") == 0) {
