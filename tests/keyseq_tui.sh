@@ -68,19 +68,19 @@ for term in xterm xterm-256color screen linux vt100; do
     check "TERM=$term: PgDn pages the help" 'wait_for "^ [2-9][0-9]*-[0-9]+ of [0-9]+ "'
     send '\033[[E' '\033[7~'
     check "TERM=$term: Home (rxvt's) goes back to its top" 'wait_for "^ 1-[0-9]+ of [0-9]+ "'
-    T send-keys -t fb Escape
+    escape
     sleep 0.3
     check "TERM=$term: and nothing moved meanwhile" 'panel_is_untouched'
     T send-keys -t fb ':' 'xhickness 0.5m'
-    send '\033[1~' '\033[3~'
-    T send-keys -t fb t
-    send '\033[4~' '\033[99~' '\033[11~'
+    send '\033[1~' '\033[3~' '\033[4~' '\033[99~' '\033[11~'
     T send-keys -t fb m
-    send '\033OH' '\033[C'
+    send '\033OH' '\033[1;5C'
     T send-keys -t fb X
-    send '\033[D' '\033[3~' '\033[F'
+    send '\033[D' '\033[3~' '\033[1;5D'
+    T send-keys -t fb t
+    send '\033[F'
     T send-keys -t fb Enter
-    check "TERM=$term: Home, End, Delete and arrows edit the : line, unknown keys are not typed" \
+    check "TERM=$term: Home, End, Delete, arrows and Ctrl+arrows edit the : line, unknown keys are not typed" \
         'wait_for "thick 0.50/0.50/0.50 mm" && screen | grep -q "^abs E" && ! screen | grep -q -E "unknown command|not a"'
     send '\033[21~'
     check "TERM=$term: F10 asks first" 'wait_for "q again"'

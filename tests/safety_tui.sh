@@ -48,10 +48,10 @@ T send-keys -t fb C-c
 check "Ctrl-C cancels a sweep and says what was kept" 'wait_for "cancelled" && alive'
 T send-keys -t fb ':' 'echo still here' Enter
 check "and the workbench goes on" 'wait_for "still here"'
-T send-keys -t fb Escape # closes the cancelled sweep's rows, if some were done
+escape # closes the cancelled sweep's rows, if some were done
 T send-keys -t fb ':' "$SWEEP" Enter
 sleep 1
-T send-keys -t fb Escape
+escape
 sleep 0.5
 T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'

@@ -8,6 +8,9 @@ T() { tmux -L "$sock" "$@"; }
 # server, racing the next new-session.
 T -f /dev/null new-session -d -s keep "sleep 600"
 screen() { T capture-pane -p -t fb 2>/dev/null; }
+# Esc alone: the workbench tells it from Alt+key by the pause after it (25 ms), so the next key
+# is sent after a longer one.
+escape() { T send-keys -t fb Escape; sleep 0.1; }
 dump() { screen; }
 
 # start W H [-u VAR]... [VAR=VALUE]... [-- ARG...]: the workbench in session fb; its exit

@@ -7,14 +7,14 @@ here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
 . "$here/tmux.sh"
-quit() { T send-keys -t fb Escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }
+quit() { escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }
 
 start 80 24 TERM=xterm-256color
 wait_for "q quit"
 keys=$(tr -dc 'a-pr-zA-Z0-9 +\-\[\]<>:?' < /dev/urandom | head -c 10000)
 T send-keys -t fb -l "$keys"
 sleep 2
-T send-keys -t fb Escape Escape
+escape; escape
 T send-keys -t fb C-u
 T send-keys -t fb Enter
 check "a burst of 10 000 keystrokes leaves it running" 'alive'

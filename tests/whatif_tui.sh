@@ -28,11 +28,11 @@ wait_for "sweep: 0 of 31 cases"
 T send-keys -t fb '+'
 check "a knob works during the sweep" 'wait_for "thick 0.45/0.45/0.45 mm"'
 wait_for "sweep: [1-9][0-9]* of 31 cases"
-T send-keys -t fb Escape
+escape
 check "Esc cancels the sweep and says what was kept" 'wait_for "sweep cancelled: [0-9]+ of 31 cases done; their rows are kept"'
 check "the cancelled sweep's rows open in the overlay like a finished one's" \
     'wait_for "thickness_mm material" && wait_for "^ +0.3 abs" && wait_for "^sweep cancelled: [1-9][0-9]* of 31 cases done"'
-T send-keys -t fb Escape
+escape
 check "and the workbench goes on" 'alive && wait_for "q quit"'
 T send-keys -t fb ':' 'solve thickness for peak q1 = 5deg in 0.3mm 1mm apply' Enter
 check "solve answers on the message line" 'wait_for "solve: thickness = 0.4[0-9]* mm gives peak q1 = 5.0000. deg"'
@@ -65,7 +65,7 @@ T send-keys -t fb ' '
 # A sweep is one of the plots: the swept column against the parameter, a line per material.
 T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm material abs,nylon run 2s columns peak_defl,peak_q1' Enter
 wait_for "^ +0.6 nylon"
-T send-keys -t fb Escape
+escape
 for _ in 1 2 3 4 5 6 7 8; do screen | head -1 | grep -q "vs thickness" && break; T send-keys -t fb Tab; sleep 0.2; done
 check "Tab reaches the sweep: its first column against the thickness" 'wait_for "^peak_defl \(mm\) vs thickness \(mm\)"'
 check "with a legend entry per material" 'screen | sed -n 2p | grep -q "abs .*nylon"'

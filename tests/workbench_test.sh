@@ -45,7 +45,7 @@ T send-keys -t fb g
 check "g goes back to the top" 'wait_for " 1-17 of"'
 T send-keys -t fb / 'stop_k' Enter
 check "/ finds a line" 'wait_for "^stop_k "'
-T send-keys -t fb Escape
+escape
 check "Esc closes the pager" 'for _ in $(seq 30); do screen | grep -q "Esc Enter close" || break; sleep 0.1; done; ! screen | grep -q "Esc Enter close"'
 
 # 15. Help that teaches, paged like the other overlays.
@@ -196,7 +196,7 @@ wait_for "q quit"
 T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.01mm run 2000s' Enter
 sleep 0.5
 for _ in $(seq 300); do T send-keys -t fb m; done
-T send-keys -t fb Escape
+escape
 wait_for "cancelled"
 sleep 1
 for _ in 1 2 3; do
