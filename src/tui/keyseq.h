@@ -10,7 +10,7 @@
 /* A sequence the table does not have: dropped whole, never read as keys. */
 enum { FB_KEY_UNKNOWN = -1 };
 
-/* The modifiers a key came with (xterm's CSI 1;5D, rxvt's ESC O d, ESC before a byte). */
+/* The modifiers a key came with (xterm's CSI 1;5D is Ctrl+Left; ESC before a byte is Alt). */
 enum { FB_MOD_SHIFT = 1, FB_MOD_ALT = 2, FB_MOD_CTRL = 4 };
 
 typedef struct fb_keypress {
@@ -24,7 +24,7 @@ typedef struct fb_keyseq {
     int stage;
     bool done;
     bool alt;      /* ESC ESC: what follows came with Alt */
-    int first;     /* the byte after ESC, or the first byte of a plain key */
+    int first;     /* a plain key's byte, the byte after ESC, or a sequence's '[' or 'O' */
     char body[16]; /* parameters, intermediates and the final byte of a CSI or SS3 */
     int len;       /* bytes in body; more than it holds: too long to be a key */
 } fb_keyseq;
