@@ -21,7 +21,7 @@ if [ "$(env LC_ALL=$comma locale decimal_point 2>/dev/null)" != "," ]; then
     # localedef warns (status 1) about things a test does not need; the locale is checked below.
     localedef -i de_DE -f UTF-8 "$locpath/$comma" >/dev/null 2>&1
 fi
-check "the locale $comma has a decimal comma${locpath:+ (built into a scratch LOCPATH)}" \
+check "the locale $comma has a decimal comma${locpath:+ (built by localedef into a scratch LOCPATH from the definitions of the package locales)}" \
     '[ "$(env ${locpath:+LOCPATH=$locpath} LC_ALL=$comma locale decimal_point)" = "," ]'
 
 start 80 24 TERM=xterm-256color LC_ALL=$comma ${locpath:+LOCPATH=$locpath} \
