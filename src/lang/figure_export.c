@@ -237,7 +237,7 @@ static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mo
     size_t script_len = 0, data_len = 0;
     FILE *a = open_memstream(&script, &script_len), *b = open_memstream(&data, &data_len);
     int rc = a && b ? 0 : fb_fail(err, "export: out of memory");
-    if (rc == 0 && (quote_check_gnuplot_script(base_name(path), err) ||
+    if (rc == 0 && (quote_check_gnuplot_script(base_name(path->path), err) ||
                     write_script(a, mode, base_name(data_path), png, err))) {
         fb_error_prefix(err, "export gnuplot: ");
         rc = -1;
