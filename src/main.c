@@ -1,4 +1,6 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "fingerbench/lang/script.h"
+#include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
 #include "headless.h"
 #include "options.h"
@@ -7,9 +9,10 @@
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 
-#include <stdbool.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,8 +43,8 @@ static void usage(FILE *out)
             "  --allow-write DIR  let scene files write inside DIR too (by default only in\n"
             "                  their own folder, never through a link or into a dot name,\n"
             "                  and not in the current folder; -c writes in the current one)\n"
-            "  --max-lines N   most lines a scene may expand to with its includes (1000000)\n"
-            "  --csv-max BYTES refuse a run whose CSV would grow past this (1e9)\n"
+            "  --max-lines N   most lines a scene may expand to with its includes (%d)\n"
+            "  --csv-max BYTES refuse a run whose CSV would grow past this (%.0e)\n"
             "headless only:\n"
             "  --headless      run without a terminal; exit 0 if all is well, 1 if an\n"
             "                  expectation failed, 2 on an error\n"
@@ -62,7 +65,8 @@ static void usage(FILE *out)
             "  --version       the version and the git revision it was built from\n"
             "  --keys          the workbench's keys, as a Markdown table (the README's)\n"
             "\n"
-            "Inside, `help` lists the commands; scenes are files of the same commands.\n");
+            "Inside, `help` lists the commands; scenes are files of the same commands.\n",
+            FB_SCRIPT_MAX_LINES, FB_CSV_BUDGET_BYTES);
 }
 
 static int add_input(fb_options *o, const char *text, bool commands)
@@ -75,30 +79,22 @@ static int add_input(fb_options *o, const char *text, bool commands)
     return 0;
 }
 
-static bool is_safety_option(const char *a)
+/* A number of --max-lines or --csv-max, within 1..most. */
+static int count_option(const char *name, const char *value, double most, const char *unit,
+                        double *out)
 {
-    return strcmp(a, "--allow-write") == 0 || strcmp(a, "--max-lines") == 0 ||
-           strcmp(a, "--csv-max") == 0;
+    char *end = NULL;
+    double n = strtod(value, &end);
+    if (end == value || *end || !(n >= 1 && n <= most)) {
+        fprintf(stderr, "fingerbench: %s takes a number, 1 to %g %s\n", name, most, unit);
+        return -1;
+    }
+    *out = n;
+    return 0;
 }
 
-/* --allow-write DIR (repeatable), --max-lines N and --csv-max BYTES. */
-static int safety_option(fb_options *o, const char *name, const char *value)
+static int allow_write(fb_options *o, const char *dir)
 {
-    if (strcmp(name, "--allow-write") != 0) {
-        bool lines = strcmp(name, "--max-lines") == 0;
-        char *end = NULL;
-        double n = strtod(value, &end);
-        if (end == value || *end || !(n >= 1 && n <= (lines ? 1e9 : 1e15))) {
-            fprintf(stderr, "fingerbench: %s takes a number, 1 to %s\n", name,
-                    lines ? "1e9 lines" : "1e15 bytes");
-            return -1;
-        }
-        if (lines)
-            o->max_lines = (long)n;
-        else
-            o->csv_max = n;
-        return 0;
-    }
     int n = 0;
     while (o->allow_write[n])
         n++;
@@ -106,7 +102,7 @@ static int safety_option(fb_options *o, const char *name, const char *value)
         fprintf(stderr, "fingerbench: at most %d --allow-write folders\n", FB_MAX_ALLOW_WRITE);
         return -1;
     }
-    o->allow_write[n] = value;
+    o->allow_write[n] = dir;
     return 0;
 }
 
@@ -125,71 +121,152 @@ static void commands_to_lines(char *text)
     }
 }
 
-/* Returns -1 to exit with status 2, 1 to exit 0 (help, version), 0 to go on. */
+/* Long options without a short form. */
+enum {
+    OPT_HEADLESS = 256,
+    OPT_NO_COLOR,
+    OPT_ASCII,
+    OPT_RESTORE,
+    OPT_CSV,
+    OPT_THEME,
+    OPT_ALLOW_WRITE,
+    OPT_MAX_LINES,
+    OPT_CSV_MAX,
+    OPT_SHARD,
+    OPT_MERGE,
+    OPT_KEYS,
+    OPT_VERSION
+};
+
+static const struct option LONG_OPTIONS[] = {
+    {"help", no_argument, NULL, 'h'},
+    {"quiet", no_argument, NULL, 'q'},
+    {"headless", no_argument, NULL, OPT_HEADLESS},
+    {"no-color", no_argument, NULL, OPT_NO_COLOR},
+    {"ascii", no_argument, NULL, OPT_ASCII},
+    {"restore", no_argument, NULL, OPT_RESTORE},
+    {"csv", required_argument, NULL, OPT_CSV},
+    {"theme", required_argument, NULL, OPT_THEME},
+    {"allow-write", required_argument, NULL, OPT_ALLOW_WRITE},
+    {"max-lines", required_argument, NULL, OPT_MAX_LINES},
+    {"csv-max", required_argument, NULL, OPT_CSV_MAX},
+    {"shard", required_argument, NULL, OPT_SHARD},
+    {"merge", required_argument, NULL, OPT_MERGE},
+    {"keys", no_argument, NULL, OPT_KEYS},
+    {"version", no_argument, NULL, OPT_VERSION},
+    {NULL, 0, NULL, 0},
+};
+
+/* A non-option argument: a scene, or after --merge OUT one of its shards. */
+static int add_argument(fb_options *o, const char *arg)
+{
+    if (!o->merge_out)
+        return add_input(o, arg, false);
+    o->merge_paths[o->merge_count++] = arg;
+    return 0;
+}
+
+/* An option that prints and ends the program: 1. */
+static int print_option(int opt)
+{
+    if (opt == 'h')
+        usage(stdout);
+    else if (opt == OPT_KEYS)
+        keys_print_markdown(stdout);
+    else
+        printf("fingerbench %s (git %s)\n", FB_VERSION, FB_REVISION);
+    return 1;
+}
+
+/* --merge OUT: every argument after it is a shard, so there are at most argc of them. */
+static int merge_option(fb_options *o, const char *out, int argc)
+{
+    o->merge_out = out;
+    o->merge_paths = calloc((size_t)argc, sizeof *o->merge_paths);
+    if (o->merge_paths)
+        return 0;
+    fprintf(stderr, "fingerbench: out of memory\n");
+    return -1;
+}
+
+/* One option; -1 when its value is refused (the reason printed), 1 when it ends the program. */
+static int apply_option(fb_options *o, int opt, char *value, int argc)
+{
+    fb_error err;
+    double n = 0.0;
+    switch (opt) {
+    case 'h':
+    case OPT_KEYS:
+    case OPT_VERSION:
+        return print_option(opt);
+    case 'q':
+        o->quiet = true;
+        return 0;
+    case OPT_HEADLESS:
+        o->headless = true;
+        return 0;
+    case OPT_NO_COLOR:
+        o->no_color = true;
+        return 0;
+    case OPT_ASCII:
+        o->ascii = true;
+        return 0;
+    case OPT_RESTORE:
+        o->restore = true;
+        return 0;
+    case 1:
+        return add_argument(o, value);
+    case 'c':
+        commands_to_lines(value);
+        return add_input(o, value, true);
+    case OPT_CSV:
+        o->csv_path = value;
+        return 0;
+    case OPT_THEME:
+        o->theme = value;
+        if (theme_by_name(value) >= 0)
+            return 0;
+        fprintf(stderr, "fingerbench: --theme '%s': the themes are dark, light, mono\n", value);
+        return -1;
+    case OPT_ALLOW_WRITE:
+        return allow_write(o, value);
+    case OPT_MAX_LINES:
+        if (count_option("--max-lines", value, 1e9, "lines", &n))
+            return -1;
+        o->max_lines = (long)n;
+        return 0;
+    case OPT_CSV_MAX:
+        return count_option("--csv-max", value, 1e15, "bytes", &o->csv_max);
+    case OPT_SHARD:
+        if (shard_parse(value, &o->shard_k, &o->shard_n, &err) == 0)
+            return 0;
+        fprintf(stderr, "fingerbench: %s\n", err.msg);
+        return -1;
+    default:
+        return merge_option(o, value, argc);
+    }
+}
+
+/* Returns -1 to exit with status 2, 1 to exit 0 (help, version), 0 to go on. Options and
+ * scenes may mix (getopt_long returns the scenes in place, so scenes and -c keep the order
+ * given); `--` ends the options, and --opt=value is --opt value. */
 static int parse_options(int argc, char **argv, fb_options *o)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 1;
-        }
-        if (strcmp(a, "--keys") == 0) {
-            keys_print_markdown(stdout);
-            return 1;
-        }
-        if (strcmp(a, "--version") == 0) {
-            printf("fingerbench %s (git %s)\n", FB_VERSION, FB_REVISION);
-            return 1;
-        }
-        if (strcmp(a, "--headless") == 0)
-            o->headless = true;
-        else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0)
-            o->quiet = true;
-        else if (strcmp(a, "--no-color") == 0)
-            o->no_color = true;
-        else if (strcmp(a, "--ascii") == 0)
-            o->ascii = true;
-        else if (strcmp(a, "--restore") == 0)
-            o->restore = true;
-        else if ((strcmp(a, "--csv") == 0 || strcmp(a, "-c") == 0 || strcmp(a, "--theme") == 0 ||
-                  is_safety_option(a) || strcmp(a, "--shard") == 0 || strcmp(a, "--merge") == 0) &&
-                 i + 1 >= argc) {
-            fprintf(stderr, "fingerbench: %s needs a value\n", a);
+    opterr = 0;
+    int opt;
+    while ((opt = getopt_long(argc, argv, "-:hqc:", LONG_OPTIONS, NULL)) != -1) {
+        if (opt == '?' || opt == ':') {
+            fprintf(stderr, "fingerbench: %s '%s' (see --help)\n",
+                    opt == '?' ? "unknown option" : "a value is needed after", argv[optind - 1]);
             return -1;
-        } else if (strcmp(a, "--csv") == 0)
-            o->csv_path = argv[++i];
-        else if (strcmp(a, "--theme") == 0) {
-            o->theme = argv[++i];
-            if (theme_by_name(o->theme) < 0) {
-                fprintf(stderr, "fingerbench: --theme '%s': the themes are dark, light, mono\n",
-                        o->theme);
-                return -1;
-            }
-        } else if (is_safety_option(a)) {
-            if (safety_option(o, a, argv[++i]))
-                return -1;
-        } else if (strcmp(a, "--shard") == 0) {
-            fb_error err;
-            if (shard_parse(argv[++i], &o->shard_k, &o->shard_n, &err)) {
-                fprintf(stderr, "fingerbench: %s\n", err.msg);
-                return -1;
-            }
-        } else if (strcmp(a, "--merge") == 0) {
-            o->merge_out = argv[i + 1];
-            o->merge_paths = (const char *const *)argv + i + 2;
-            o->merge_count = argc - i - 2;
-            return 0;
-        } else if (strcmp(a, "-c") == 0) {
-            commands_to_lines(argv[++i]);
-            if (add_input(o, argv[i], true))
-                return -1;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "fingerbench: unknown option '%s' (see --help)\n", a);
-            return -1;
-        } else if (add_input(o, a, false))
-            return -1;
+        }
+        int rc = apply_option(o, opt, optarg, argc);
+        if (rc)
+            return rc;
     }
+    for (; optind < argc; optind++)
+        if (add_argument(o, argv[optind]))
+            return -1;
     return 0;
 }
 
@@ -223,8 +300,11 @@ int main(int argc, char **argv)
     int rc = parse_options(argc, argv, &opts);
     if (rc)
         return rc > 0 ? 0 : 2;
-    if (opts.merge_out)
-        return headless_merge(&opts);
+    if (opts.merge_out) {
+        rc = headless_merge(&opts);
+        free(opts.merge_paths);
+        return rc;
+    }
     if (opts.headless)
         return headless_run(&opts);
     if (opts.shard_n) {

@@ -23,7 +23,7 @@ typedef struct fb_options {
     double csv_max;                                  /* --csv-max BYTES; 0: the default */
     int shard_k, shard_n;  /* --shard K/N; n = 0 when not given */
     const char *merge_out; /* --merge OUT SHARD...: the rest of the arguments are shards */
-    const char *const *merge_paths;
+    const char **merge_paths;
     int merge_count;
     fb_input_item inputs[FB_MAX_INPUTS];
     int input_count;

@@ -30,6 +30,15 @@ check "its errors are named stdin:LINE" \
     '[ "$(printf "run 1s\nbogus\n" | "$bin" --headless -q - >out 2>err; echo $?)" = 2 ] && grep -q "^fingerbench: stdin:2:1: unknown command" err'
 check "the workbench refuses a scene on standard input" \
     '[ "$(status "$bin" -)" = 2 ] && grep -q "standard input (-) is for --headless" err'
+check "--opt=value is --opt value" \
+    '[ "$(status "$bin" --headless --quiet --csv=eq.csv -c "run 1s")" = 0 ] && [ -s eq.csv ]'
+printf 'run 1s\nexpect t == 1s tol 0s\n' > ./-dash.scene
+check "-- ends the options: a scene named like an option plays" \
+    '[ "$(status "$bin" --headless --quiet -- -dash.scene)" = 0 ]'
+check "an unknown option is named" \
+    '[ "$(status "$bin" --headless --frobnicate)" = 2 ] && grep -q "unknown option .--frobnicate." err'
+check "an option without its value says so" \
+    '[ "$(status "$bin" --headless --csv)" = 2 ] && grep -q "a value is needed after .--csv." err'
 check "exit 2 for an unknown option" '[ "$(status "$bin" --frobnicate)" = 2 ]'
 check "--help explains the options" '[ "$(status "$bin" --help)" = 0 ] && grep -q -- "--headless" out'
 check "--version names the program" '[ "$(status "$bin" --version)" = 0 ] && grep -q "^fingerbench [0-9]" out'
