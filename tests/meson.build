@@ -79,7 +79,7 @@ endif
 
 test('shard', find_program('shard_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 120)
-test('export', find_program('export_test.sh'), args : [fingerbench_exe],
+test('export_headless', find_program('export_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 120)
 test('control_figures', find_program('control_figures_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 120)

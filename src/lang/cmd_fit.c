@@ -328,7 +328,8 @@ static double interpolate(const fit_state *st, int column, double t)
     return va + (vb - va) * (fmin(fmax(t, a->t), b->t) - a->t) / (b->t - a->t);
 }
 
-static int out_of_range(fit_state *st, int k, double si)
+/* Records why the fit stops: a parameter left its range. */
+static void out_of_range(fit_state *st, int k, double si)
 {
     const fb_knob *kb = &st->plan->knob[k];
     char v[48], lo[48], hi[48];
@@ -336,10 +337,9 @@ static int out_of_range(fit_state *st, int k, double si)
     unit_format(kb->min_si, kb->dim, lo, sizeof lo);
     unit_format(kb->max_si, kb->dim, hi, sizeof hi);
     st->failed = true;
-    return fb_fail(&st->err,
-                   "%s left its range at %s (valid %s .. %s): start closer, or fit "
-                   "fewer parameters",
-                   kb->name, v, lo, hi);
+    fb_fail(&st->err,
+            "%s left its range at %s (valid %s .. %s): start closer, or fit fewer parameters",
+            kb->name, v, lo, hi);
 }
 
 /* A rerun of the scene with the parameters at si[]; its samples interpolated into st->sim. */
@@ -407,8 +407,10 @@ static int residuals(const gsl_vector *x, void *user, gsl_vector *f)
         return GSL_EFAILED;
     for (int k = 0; k < plan->params; k++) {
         si[k] = gsl_vector_get(x, (size_t)k) * (plan->start[k] != 0.0 ? plan->start[k] : 1.0);
-        if (!knob_in_range(&plan->knob[k], si[k]))
-            return out_of_range(st, k, si[k]) ? GSL_EDOM : GSL_EDOM;
+        if (!knob_in_range(&plan->knob[k], si[k])) {
+            out_of_range(st, k, si[k]);
+            return GSL_EDOM;
+        }
     }
     if (st->runs++ >= MAX_RUNS) {
         st->failed = true;

@@ -19,12 +19,19 @@
 
 #define DEG (M_PI / 180.0)
 
-static const fb_keep *find_keep(const fb_session *s, const char *name)
+/* The index of the value kept as `name`, or -1. */
+static int keep_index(const fb_session *s, const char *name)
 {
     for (int i = 0; i < s->keep_count; i++)
         if (strcmp(s->keeps[i].name, name) == 0)
-            return &s->keeps[i];
-    return NULL;
+            return i;
+    return -1;
+}
+
+static const fb_keep *find_keep(const fb_session *s, const char *name)
+{
+    int i = keep_index(s, name);
+    return i < 0 ? NULL : &s->keeps[i];
 }
 
 static int expected_value(fb_session *s, fb_call *c, int *i, fb_dim dim, double *v, fb_error *err)
@@ -165,7 +172,8 @@ int cmd_keep(fb_session *s, fb_call *c, fb_error *err)
     fb_quantity q;
     if (quantity_read(s, c, &i, &q, err) || call_end(c, i, err))
         return -1;
-    fb_keep *slot = (fb_keep *)find_keep(s, name);
+    int found = keep_index(s, name);
+    fb_keep *slot = found < 0 ? NULL : &s->keeps[found];
     if (!slot) {
         if (s->keep_count == FB_KEEP_MAX) {
             c->bad_word = 1;

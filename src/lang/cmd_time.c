@@ -42,12 +42,12 @@ int cmd_at(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_need(c, 1, "a time (20s, or +5s from now)", err))
         return -1;
-    const char *word = c->words->word[1];
+    char *word = c->words->word[1];
     int relative = word[0] == '+';
     double now = sim_time(s->sim), t = 0.0;
     fb_words shifted = *c->words;
     if (relative)
-        shifted.word[1] = (char *)word + 1;
+        shifted.word[1] = word + 1;
     fb_call timed = *c;
     timed.words = &shifted;
     int i = 1;

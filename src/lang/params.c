@@ -18,7 +18,7 @@ static double *field_of(fb_config *cfg, const fb_param *p)
 
 static double get_field(const fb_config *cfg, const fb_param *p)
 {
-    return field_of((fb_config *)cfg, p)[0];
+    return ((const double *)((const char *)cfg + p->offset))[p->index];
 }
 
 static void put_field(fb_config *cfg, const fb_param *p, double si)

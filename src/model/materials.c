@@ -25,12 +25,19 @@ void materials_init(fb_material_table *table)
     table->count = n;
 }
 
-const fb_material *materials_find(const fb_material_table *table, const char *name)
+/* The index of the material named `name` (any case), or -1. */
+static int material_index(const fb_material_table *table, const char *name)
 {
     for (int i = 0; i < table->count; i++)
         if (strcasecmp(table->items[i].name, name) == 0)
-            return &table->items[i];
-    return NULL;
+            return i;
+    return -1;
+}
+
+const fb_material *materials_find(const fb_material_table *table, const char *name)
+{
+    int i = material_index(table, name);
+    return i < 0 ? NULL : &table->items[i];
 }
 
 static int valid_material_name(const char *name)
@@ -56,7 +63,8 @@ int materials_define(fb_material_table *table, const char *name, double youngs_p
         return fb_fail(err, "material %s: E must be between 0.001 and 500 GPa", name);
     if (!isfinite(density_kgm3) || density_kgm3 < 100.0 || density_kgm3 > 25000.0)
         return fb_fail(err, "material %s: rho must be between 0.1 and 25 g/cm3", name);
-    fb_material *slot = (fb_material *)materials_find(table, name);
+    int found = material_index(table, name);
+    fb_material *slot = found < 0 ? NULL : &table->items[found];
     if (slot && slot->source != SOURCE_USER)
         return fb_fail(err, "material %s is built in; define it under another name", name);
     if (!slot) {
