@@ -1,6 +1,7 @@
 /* `control q1|q2|q3|defl pid [options] TARGET`, `control TARGET` (a new target for the running
  * law) and `control off`. Gains are typed per display unit (W/cm per deg or per mm). */
 #include "cmd_control.h"
+#include "fingerbench/base/angle.h"
 
 #include "cmd_input.h"
 #include "fingerbench/lang/input_forms.h"
@@ -9,8 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define DEG (M_PI / 180.0)
 
 static const char *const MEASURES[] = {"q1", "q2", "q3", "defl"};
 static const char *const OPTIONS[] = {"kp", "ki", "kd", "rate", "delay", "noise", "seed", "pmax"};
@@ -32,7 +31,7 @@ static fb_dim measure_dim(fb_control_measure m)
 /* SI per display unit of the measure: gains typed per deg or per mm. */
 static double display_unit(fb_control_measure m)
 {
-    return m == FB_CONTROL_DEFL ? 1e-3 : DEG;
+    return m == FB_CONTROL_DEFL ? 1e-3 : FB_RAD_PER_DEG;
 }
 
 static double target_max(fb_control_measure m)

@@ -3,6 +3,7 @@
 #include "cmd_output.h"
 #include "cmd_files.h"
 #include "cmd_input.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
@@ -16,8 +17,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define DEG (M_PI / 180.0)
 
 /* The index of the value kept as `name`, or -1. */
 static int keep_index(const fb_session *s, const char *name)

@@ -2,6 +2,7 @@
  * they stay positive and a step is a ratio), each cost a rerun of the scene with the gains
  * overridden. kd joins the search only if the law has one. Reruns are bounded in number. */
 #include "cmd_tune.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/rerun.h"
 
@@ -209,7 +210,7 @@ int cmd_tune(fb_session *s, fb_call *c, fb_error *err)
         return fb_fail(err, "tune control: the law was switched on during the run; tuning reruns "
                             "the scene with the law from the start: `reset` (it keeps the law), "
                             "then tune");
-    double unit = ctl->law.measure == FB_CONTROL_DEFL ? 1e-3 : M_PI / 180.0;
+    double unit = ctl->law.measure == FB_CONTROL_DEFL ? 1e-3 : FB_RAD_PER_DEG;
     const char *unit_name = ctl->law.measure == FB_CONTROL_DEFL ? "mm" : "deg";
     double before[3] = {ctl->law.kp * unit, ctl->law.ki * unit, ctl->law.kd * unit};
     st.dims = before[2] > 0.0 ? 3 : 2;

@@ -1,4 +1,5 @@
 #include "fingerbench/lang/params.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/base/strutil.h"
 
@@ -8,7 +9,6 @@
 #include <string.h>
 #include <strings.h>
 
-#define DEG (M_PI / 180.0)
 #define FIELD(member) offsetof(fb_config, member)
 
 static double *field_of(fb_config *cfg, const fb_param *p)
@@ -135,7 +135,7 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
 #define PER_JOINT(macro, stem) macro(stem "1", 0), macro(stem "2", 1), macro(stem "3", 2)
 
 #define T_(n, i) NUM(n, FB_DIM_LENGTH, 0.05e-3, 5e-3, thickness_m, i, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of this joint")
-#define K_(n, i) CUSTOM(n, FB_DIM_STIFFNESS, 1e-11 / DEG, 2.0 / DEG, i, get_stiffness, put_stiffness, "from the stiffness convention", "spring stiffness of this joint (setting it fixes the value)")
+#define K_(n, i) CUSTOM(n, FB_DIM_STIFFNESS, 1e-11 / FB_RAD_PER_DEG, 2.0 / FB_RAD_PER_DEG, i, get_stiffness, put_stiffness, "from the stiffness convention", "spring stiffness of this joint (setting it fixes the value)")
 #define M_(n, i) NUM(n, FB_DIM_MASS, 1e-6, 1.0, mass_kg, i, "paper Table 2", "mass of this link")
 #define L_(n, i) NUM(n, FB_DIM_LENGTH, 1e-3, 0.5, length_m, i, "paper Table 2", "length of this link")
 #define LC_(n, i) CUSTOM(n, FB_DIM_LENGTH, 1e-5, 0.5, i, get_com, put_com, "our choice (l/2; the paper has none)", "distance from the joint to this link's centre of mass")
@@ -172,7 +172,7 @@ static const fb_param TABLE[] = {
     SWITCH("limits", limits_on, "our choice (on; off in the paper preset)", "joint stops on or off"),
     PER_JOINT(QMIN_, "qmin"),
     PER_JOINT(QMAX_, "qmax"),
-    NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / DEG, stop_stiffness, 0, "our choice (the paper has none)", "stiffness of a joint stop"),
+    NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / FB_RAD_PER_DEG, stop_stiffness, 0, "our choice (the paper has none)", "stiffness of a joint stop"),
     NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (the paper has none)", "damping of a joint stop"),
     {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, config_variant_names, get_variant, put_variant},
     TF_("tf1_n1", tf1_n1, -1e6, "TF1 numerator, s coefficient"),

@@ -1,4 +1,5 @@
 #include "quantity.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/columns.h"
 
@@ -7,8 +8,6 @@
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
-
-#define DEG (M_PI / 180.0)
 
 static const fb_column *column_at(int i)
 {
@@ -42,8 +41,8 @@ static double summary_value(const fb_summary *sum, fb_stat stat, const fb_column
         return sum->defl_peak * 1e-3;
     const double *hi = angle ? sum->q_peak : sum->w_peak, *lo = angle ? sum->q_min : sum->w_min;
     if (stat == FB_STAT_MAXABS)
-        return fmax(fabs(hi[joint]), fabs(lo[joint])) * DEG;
-    return (stat == FB_STAT_PEAK ? hi[joint] : lo[joint]) * DEG;
+        return fmax(fabs(hi[joint]), fabs(lo[joint])) * FB_RAD_PER_DEG;
+    return (stat == FB_STAT_PEAK ? hi[joint] : lo[joint]) * FB_RAD_PER_DEG;
 }
 
 static int param_measure(const char *name, fb_measure *out, fb_error *err)
@@ -100,7 +99,8 @@ static int control_eval(const fb_session *s, const fb_summary *sum, const fb_mea
     if (!last)
         return fb_fail(err, "%s: no controlled run yet (`control q1 pid target ..`, then run)",
                        m->label);
-    double unit = sim_control(session_sim(s))->law.measure == FB_CONTROL_DEFL ? 1e-3 : DEG;
+    double unit =
+        sim_control(session_sim(s))->law.measure == FB_CONTROL_DEFL ? 1e-3 : FB_RAD_PER_DEG;
     const double values[] = {control_step_rise(last), control_step_overshoot(last),
                              control_step_settle(last), control_step_error(last) * unit};
     *value = values[m->column];

@@ -1,5 +1,6 @@
 /* The two longer reports: the run summary and `info`, the settings with units and sources. */
 #include "cmd_output.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/params.h"
 #include "quantity.h"
@@ -7,8 +8,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-#define DEG (M_PI / 180.0)
 
 /* One line per step: the figures, or why they are undefined. */
 static void print_control_step(fb_session *s, const fb_control_step *c)
@@ -91,7 +90,8 @@ static void info_stiffness(fb_session *s)
         const char *how =
             src == FB_STIFFNESS_FIXED ? cfg->stiffness_label[i] : spring_source_description(src);
         session_printf(s, "  joint %d  t = %.4g mm  k = %.4g N m/deg = %.4g N m/rad  [%s: %s]",
-                       i + 1, cfg->thickness_m[i] * 1e3, k * DEG, k, spring_source_name(src), how);
+                       i + 1, cfg->thickness_m[i] * 1e3, k * FB_RAD_PER_DEG, k,
+                       spring_source_name(src), how);
     }
 }
 

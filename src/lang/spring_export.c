@@ -1,6 +1,7 @@
 /* Text writers of the printable spring: ASCII STL from the library's mesh, and OpenSCAD source
  * that rebuilds the same outline from named variables. */
 #include "fingerbench/lang/spring_export.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/base/quote.h"
 
@@ -49,7 +50,7 @@ static void write_header(FILE *out, const char *lead, const char *sep, const fb_
     fprintf(out, "%smaterial %s, E = %.6g GPa, strip length L = %.6g mm (Eq. 2)%s", lead, material,
             youngs_pa * 1e-9, length_m * 1e3, sep);
     fprintf(out, "%spredicted stiffness k = E h t^3 / (12 L) = %.6g N m/rad = %.6g N m/deg%s", lead,
-            k, k * M_PI / 180.0, sep);
+            k, k * FB_RAD_PER_DEG, sep);
 }
 
 static void write_stl_facets(FILE *out, const fb_mesh *m)

@@ -1,4 +1,5 @@
 #include "fingerbench/lang/units.h"
+#include "fingerbench/base/angle.h"
 
 #include <errno.h>
 #include <gsl/gsl_math.h>
@@ -13,7 +14,7 @@ typedef struct unit_word {
     double to_si;
 } unit_word;
 
-static const double DEG_RAD = M_PI / 180.0;
+static const double DEG_RAD = FB_RAD_PER_DEG;
 
 /* The first word of each dimension is its display unit. */
 /* One entry a line reads better than reflowed. */

@@ -1,15 +1,14 @@
 #include "fingerbench/model/config.h"
+#include "fingerbench/base/angle.h"
 
 #include <gsl/gsl_math.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-static const double DEG = M_PI / 180.0;
-
 /* Table 2's measured mean and theoretical spring constants, N m/deg there, N m/rad here. */
-#define TABLE2_MEASURED (6.12e-4 / (M_PI / 180.0))
-#define TABLE2_THEORETICAL (5.23e-4 / (M_PI / 180.0))
+#define TABLE2_MEASURED (6.12e-4 / FB_RAD_PER_DEG)
+#define TABLE2_THEORETICAL (5.23e-4 / FB_RAD_PER_DEG)
 
 const char *const config_stepper_names[FB_STEPPER_COUNT + 1] = {
     "rkf45", "rkck", "rk8pd", "rk4", "rk2", "msbdf", "rk4imp", "bsimp", "rodas4", NULL,
@@ -49,8 +48,8 @@ static void default_limits(fb_config *cfg)
     const double lo[3] = {-10.0, -5.0, -5.0};
     const double hi[3] = {90.0, 110.0, 90.0};
     for (int i = 0; i < 3; i++) {
-        cfg->q_min_rad[i] = lo[i] * DEG;
-        cfg->q_max_rad[i] = hi[i] * DEG;
+        cfg->q_min_rad[i] = lo[i] * FB_RAD_PER_DEG;
+        cfg->q_max_rad[i] = hi[i] * FB_RAD_PER_DEG;
     }
     cfg->stop_stiffness = 1.0;
     cfg->stop_damping = 2e-3;
@@ -135,7 +134,8 @@ int config_check(const fb_config *cfg, fb_error *err)
     for (int i = 0; i < 3; i++) {
         if (!(cfg->q_min_rad[i] < cfg->q_max_rad[i]))
             return fb_fail(err, "joint %d: the lower limit %g deg must be below the upper %g deg",
-                           i + 1, cfg->q_min_rad[i] / DEG, cfg->q_max_rad[i] / DEG);
+                           i + 1, cfg->q_min_rad[i] / FB_RAD_PER_DEG,
+                           cfg->q_max_rad[i] / FB_RAD_PER_DEG);
         if (!(cfg->com_fraction[i] > 0.0 && cfg->com_fraction[i] <= 1.0))
             return fb_fail(err, "link %d: the centre of mass must lie on the link (0 < lc <= l)",
                            i + 1);

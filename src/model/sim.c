@@ -20,6 +20,7 @@
  * the step is taken again to the crossing, and the side of that event is taken from the
  * step's end, where the state is past the kink. So no step ever straddles a kink or an edge. */
 #include "fingerbench/model/sim.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/model/dynamics.h"
 #include "fingerbench/model/rosenbrock.h"
@@ -33,7 +34,6 @@
 
 enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
 
-static const double DEG = 180.0 / M_PI;
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
 
@@ -680,8 +680,8 @@ static void sample_angles(double t, const double *y, fb_sample *s)
 {
     s->t = t;
     for (int i = 0; i < 3; i++) {
-        s->q_deg[i] = y[3 + i] * DEG;
-        s->w_degs[i] = y[6 + i] * DEG;
+        s->q_deg[i] = y[3 + i] * FB_DEG_PER_RAD;
+        s->w_degs[i] = y[6 + i] * FB_DEG_PER_RAD;
     }
 }
 
@@ -709,7 +709,7 @@ static void sample_control(const fb_sim *sim, double t, const double *y, fb_samp
     s->control_on = sim->control.on;
     if (!sim->control.on)
         return;
-    double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : DEG;
+    double display = sim->control.law.measure == FB_CONTROL_DEFL ? 1e3 : FB_DEG_PER_RAD;
     bool held = t >= sim->control_t;
     s->power = held ? sim->control.power : sim->power_before;
     s->control_measure = (int)sim->control.law.measure;

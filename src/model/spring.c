@@ -1,4 +1,5 @@
 #include "fingerbench/model/spring.h"
+#include "fingerbench/base/angle.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -75,7 +76,7 @@ double spring_stiffness_paper(double youngs_pa, double thickness_m)
 {
     double k_per_deg =
         spring_stiffness_strip(youngs_pa, thickness_m, thickness_m, PAPER_TABLE3_LENGTH_M);
-    return k_per_deg * 180.0 / M_PI;
+    return k_per_deg * FB_DEG_PER_RAD;
 }
 
 int spring_stiffness_geometry(double youngs_pa, double thickness_m, const fb_spiral *spiral,

@@ -1,4 +1,5 @@
 #include "panel.h"
+#include "fingerbench/base/angle.h"
 
 #include "fingerbench/model/spring.h"
 
@@ -32,7 +33,7 @@ static void add(items *it, int ink, const char *fmt, ...)
 static void stiffness_item(items *it, const fb_status *st)
 {
     const fb_config *cfg = &st->cfg;
-    const double per_deg = M_PI / 180.0;
+    const double per_deg = FB_RAD_PER_DEG;
     bool same = st->stiffness[0] == st->stiffness[1] && st->stiffness[1] == st->stiffness[2] &&
                 cfg->stiffness_source[0] == cfg->stiffness_source[1] &&
                 cfg->stiffness_source[1] == cfg->stiffness_source[2];
