@@ -92,6 +92,8 @@ subdir('bench')
 
 test('hostile', find_program('hostile_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
+test('grammar', find_program('grammar_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 120)
 test('quoting', find_program('quoting_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
 test('safety_headless', find_program('safety_test.sh'), args : [fingerbench_exe],

@@ -2,6 +2,7 @@
  * `at` ordering and ties, includes, save and replay, sweep against direct runs. */
 #include "helpers.h"
 
+#include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/csv.h"
@@ -716,6 +717,144 @@ static void knob_ranges_are_checked_in_one_place(void **state)
     session_destroy(s);
 }
 
+/* Each pair: a line that must fail, and what its message holds. */
+typedef struct refusal {
+    const char *line, *want;
+} refusal;
+
+static void refused_all(fb_session *s, const refusal *cases)
+{
+    for (int i = 0; cases[i].line; i++)
+        refused(s, cases[i].line, cases[i].want);
+}
+
+/* "Did you mean" chooses among the words the grammar takes in that slot, the closest by edit
+ * distance (of those as close, the one made of the typed word's own characters), all of them
+ * when several are as close; words people type to leave say how, by front end. */
+static void did_you_mean_is_the_slot_s_closest(void **state)
+{
+    (void)state;
+    static const char *const OPS[] = {"<", "<=", ">", ">=", "=="};
+    assert_string_equal(str_closest("=", OPS, 5, sizeof OPS[0]), "==");
+    const char *best[4];
+    static const char *const JOINTS[] = {"q1", "q2", "q3", "defl"};
+    assert_int_equal(str_closest_all("q4", JOINTS, 4, sizeof JOINTS[0], best, 4), 3);
+    assert_string_equal(best[2], "q3");
+    offers("expect ", (const char *const[]){"q1", "defl", "peak", "t90", "rise", "k1", NULL});
+    offers("expect peak ", (const char *const[]){"q1", "q3", "defl", NULL});
+    offers_none_of("expect peak ", (const char *const[]){"peak", "k1", NULL});
+    offers("expect peak q1 ", (const char *const[]){"<", "==", NULL});
+    output out;
+    fb_session *s = new_session(&out);
+    static const refusal CASES[] = {
+        {"expect peak defl = 12mm",
+         "x.scene:12:18: expect: '=' is not one of < <= > >= == (did you mean '=='?)"},
+        {"expect peak q4 < 3deg",
+         "x.scene:12:13: peak: no column 'q4' (did you mean 'q1', 'q2' or 'q3'?)"},
+        {"expect peek q1 < 3deg", "(did you mean 'peak'?)"},
+        {"material nylonn", "(did you mean 'nylon'?)"},
+        {"thickness 4 0.5", "x.scene:12:11: thickness: the joint must be 1..3 (MCP, PIP, DIP), "
+                            "not '4'"},
+        {"stiffness 9 paper", "x.scene:12:11: stiffness: the joint must be 1..3"},
+        {"thickness 3 m", "thickness = 3000 mm is out of range"}, /* a unit: no joint */
+        {"quit", "x.scene:12:1: 'quit' is not a command: a scene ends after its last line "
+                 "(Ctrl-C stops it)"},
+        {":q", "':q' is not a command: a scene ends"},
+        {NULL, NULL}};
+    refused_all(s, CASES);
+    run(s, "thickness 3 0.6mm");
+    session_set_screen_output(s, true);
+    refused(s, "exit", "'exit' is not a command: the key q (or F10) quits the workbench");
+    session_destroy(s);
+}
+
+/* The workbench's view commands are checked by their grammar in a scene and headless too; the
+ * check is the one the workbench makes of a typed line (commands_check_words). */
+static void view_commands_are_checked_by_their_grammar(void **state)
+{
+    (void)state;
+    fb_words w;
+    int bad = 0;
+    assert_int_equal(lexer_split("theme dark", &w, &bad, NULL), 0);
+    assert_true(grammar_accepts(&w, &bad));
+    assert_int_equal(lexer_split("theme nosuch", &w, &bad, NULL), 0);
+    assert_false(grammar_accepts(&w, &bad));
+    assert_int_equal(bad, 1);
+    assert_int_equal(lexer_split("unpin", &w, &bad, NULL), 0);
+    assert_false(grammar_accepts(&w, &bad));
+    assert_int_equal(bad, 1); /* w.count: a word missing */
+    assert_int_equal(lexer_split("window 20 s", &w, &bad, NULL), 0);
+    assert_true(grammar_accepts(&w, &bad));
+    assert_int_equal(lexer_split("plot sweep peak_q1", &w, &bad, NULL), 0);
+    assert_true(grammar_accepts(&w, &bad));
+    output out;
+    fb_session *s = new_session(&out);
+    static const refusal CASES[] = {
+        {"theme nosuch", "x.scene:12:7: theme: unexpected 'nosuch' (usage: theme "
+                         "[dark|light|mono])"},
+        {"theme drak", "(did you mean 'dark'? usage: theme [dark|light|mono])"},
+        {"window nan", "x.scene:12:8: window: 'nan' is not a number"},
+        {"window -1s", "x.scene:12:8: window: the span -1 s is out of range (valid: 1 s .. "
+                       "3600 s)"},
+        {"window all now", "x.scene:12:12: window: unexpected 'now'"},
+        {"pin a b", "x.scene:12:7: pin: unexpected 'b' (usage: pin [LABEL])"},
+        {"unpin", "unpin: a word is missing at the end (usage: unpin LABEL|all)"},
+        {NULL, NULL}};
+    refused_all(s, CASES);
+    out.text[0] = '\0';
+    run(s, "window 20 s");
+    run(s, "pin \"a b\"");
+    assert_non_null(strstr(out.text, "pin: changes only what the workbench shows"));
+    session_destroy(s);
+}
+
+/* What makes no sense is refused: one parameter on both axes, a list naming nothing, a setting
+ * of how runs are computed where the model is varied (the parameter table's flag), a negative
+ * gain. */
+static void what_makes_no_sense_is_refused(void **state)
+{
+    (void)state;
+    int n = 0;
+    const fb_param *table = params_table(&n);
+    for (int i = 0; i < n; i++) {
+        fb_knob k;
+        bool number = table[i].kind == FB_PARAM_NUMBER;
+        assert_int_equal(knob_find(table[i].name, &k, NULL),
+                         number && !table[i].run_setting ? 0 : -1);
+    }
+    const char *const settings[] = {"rtol", "atol", "rate", "hfixed", "maxsteps", "threads", NULL};
+    for (int i = 0; settings[i]; i++)
+        assert_true(params_find(settings[i])->run_setting);
+    offers("sweep ", (const char *const[]){"k1", "damping", "power", "force", NULL});
+    offers_none_of("sweep ", settings);
+    offers_none_of("fit ", settings);
+    offers_none_of("solve ", settings);
+    output out;
+    fb_session *s = new_session(&out);
+    static const refusal CASES[] = {
+        {"sweep k1 1 2 step 1 x k1 1 2 step 1",
+         "x.scene:12:23: sweep: k1 is on both axes; `x` takes another parameter"},
+        {"sweep power 1 2 step 1 x power 1 2 step 1", "sweep: power is on both axes"},
+        {"sweep k1 1 2 step 1 columns ,,,",
+         "x.scene:12:29: sweep: ',,,' is not a list of columns (names joined by single commas)"},
+        {"sweep k1 1 2 step 1 columns peak_q1,", "is not a list of columns"},
+        {"sweep k1 1 2 step 1 material ,abs", "is not a list of materials"},
+        {"fit ,k1 to a.csv", "x.scene:12:5: fit: ',k1' is not a list of parameters"},
+        {"fit k1 to a.csv columns q1,,q2", "fit: 'q1,,q2' is not a list of columns"},
+        {"expect trace a.csv within 1deg columns ,", "expect: ',' is not a list of columns"},
+        {"sweep threads 1 2 step 1",
+         "x.scene:12:7: sweep: 'threads' is a setting of how runs are computed, not of the "
+         "model"},
+        {"fit rate to a.csv", "'rate' is a setting of how runs are computed"},
+        {"solve rtol for peak q1 = 3deg in 1e-6 1e-3", "'rtol' is a setting of how runs"},
+        {"control q1 pid kp -1 target 30deg", "x.scene:12:19: control: kp -1 is below 0"},
+        {"control q1 pid kp 1 kd -2 target 30deg", "control: kd -2 is below 0"},
+        {NULL, NULL}};
+    refused_all(s, CASES);
+    run(s, "control q1 pid kp 0.5 ki 0 kd 0 target 30deg");
+    session_destroy(s);
+}
+
 /* Each plot mode's series is a column of the table: its value, and the mode's unit, are the
  * column's; the column table's ids index it. The sweep's mode has no series of samples. */
 static void plot_series_come_from_the_column_table(void **state)
@@ -791,6 +930,9 @@ int main(void)
         cmocka_unit_test(the_input_limit_is_one_number),
         cmocka_unit_test(knob_ranges_are_checked_in_one_place),
         cmocka_unit_test(entry_flags_drive_the_record_and_help),
+        cmocka_unit_test(did_you_mean_is_the_slot_s_closest),
+        cmocka_unit_test(view_commands_are_checked_by_their_grammar),
+        cmocka_unit_test(what_makes_no_sense_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

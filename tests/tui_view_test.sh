@@ -98,7 +98,7 @@ sleep 0.5
 check ":theme mono: no colour, and glyphs in place of braille" \
     'wait_for "theme mono" && no_colour && [ "$(braille_on_screen)" = 0 ] && [ "$(count O)" = 3 ]'
 T send-keys -t fb : 'theme pink' Enter
-check "an unknown theme is refused with the choices" 'wait_for "usage: theme dark\|light\|mono"'
+check "an unknown theme is refused with the choices" 'wait_for "theme: unexpected .pink. .usage: theme .dark\|light\|mono"'
 T send-keys -t fb q q
 wait_exit
 
@@ -184,7 +184,7 @@ check "pin labels the trace with material and thickness" \
 T send-keys -t fb m
 T send-keys -t fb p
 check "p pins with the default label of the settings now" 'wait_for "pinned .nylon 0.4mm."'
-T send-keys -t fb : 'pin thin one' Enter
+T send-keys -t fb : 'pin "thin one"' Enter
 T send-keys -t fb : 'pin four' Enter
 check "four pins, each named in the legend" \
     'wait_for "pinned .four. \(4 of 4" && pins_line | grep -q "abs 0.4mm.*nylon 0.4mm.*thin one.*four"'
@@ -192,12 +192,21 @@ check "each in a style of its own" \
     'T capture-pane -e -p -t fb | sed -n 2,3p | perl -0 -ne "\$n++ while /\e\[3[1-6]m/g; exit !(\$n >= 3)"'
 T send-keys -t fb : 'pin five' Enter
 check "a fifth is refused, saying how to make room" 'wait_for "all 4 pins are in use; unpin LABEL or unpin all"'
-T send-keys -t fb : 'unpin thin one' Enter
+T send-keys -t fb : 'unpin "thin one"' Enter
 check "unpin LABEL drops that one" 'wait_for "unpinned 1; 3 left" && ! pins_line | grep -q "thin one"'
 T send-keys -t fb P
 check "P drops the newest pin" "wait_for \"unpinned 'four'; 2 left\""
 T send-keys -t fb : 'unpin nobody' Enter
 check "unpin of an unknown label says so" "wait_for \"unpin: no pin 'nobody'\""
+T send-keys -t fb : 'pin a b' Enter
+check "pin takes one label word, as in a scene (quotes keep spaces)" \
+    "wait_for \"pin: unexpected 'b' .usage: pin .LABEL\""
+T send-keys -t fb : 'theme drak' Enter
+check "a view command's words are checked by its grammar, with the word meant" \
+    "wait_for \"theme: unexpected 'drak' .did you mean 'dark'\""
+T send-keys -t fb : quit Enter
+check "quit typed at the command line says which key quits" \
+    "wait_for \"'quit' is not a command: the key q .or F10. quits the workbench\""
 T send-keys -t fb : 'unpin all' Enter
 check "unpin all drops every pin and the legend line" 'wait_for "unpinned 2; 0 left" && ! pins_line | grep -q "abs 0.4mm"'
 T send-keys -t fb q q q

@@ -33,19 +33,41 @@ int str_edit_distance(const char *a, const char *b)
     return row[lb];
 }
 
+/* Characters of `name` that `word` lacks: among names as far from the word, the one made of its
+ * own characters is the likelier meaning (`=` meant `==`, not `<`). */
+static int foreign_chars(const char *word, const char *name)
+{
+    int n = 0;
+    for (const char *c = name; *c; c++)
+        n += strchr(word, *c) == NULL;
+    return n;
+}
+
+int str_closest_all(const char *word, const void *names, int count, size_t stride,
+                    const char **best, int max)
+{
+    enum { FARTHEST = 2 };
+    int found = 0, best_d = FARTHEST, best_f = 0;
+    for (int i = 0; i < count; i++) {
+        const char *name = *(const char *const *)((const char *)names + (size_t)i * stride);
+        int d = str_edit_distance(word, name), f = foreign_chars(word, name);
+        if (d > FARTHEST || (found && (d > best_d || (d == best_d && f > best_f))))
+            continue;
+        if (d < best_d || f < best_f)
+            found = 0;
+        best_d = d;
+        best_f = f;
+        if (found < max)
+            best[found] = name;
+        found++;
+    }
+    return found;
+}
+
 const char *str_closest(const char *word, const void *names, int count, size_t stride)
 {
     const char *best = NULL;
-    int best_d = 3;
-    for (int i = 0; i < count; i++) {
-        const char *name = *(const char *const *)((const char *)names + (size_t)i * stride);
-        int d = str_edit_distance(word, name);
-        if (d < best_d) {
-            best_d = d;
-            best = name;
-        }
-    }
-    return best;
+    return str_closest_all(word, names, count, stride, &best, 1) ? best : NULL;
 }
 
 void str_join_words(const void *list, size_t stride, const char *last, char *out, size_t outlen)

@@ -96,6 +96,13 @@ static int parse_option(fb_call *c, int *i, fb_control_law *law, bool *gain_give
     case 2:
         if (call_value(c, i, FB_DIM_NONE, &v, err))
             return -1;
+        if (v < 0.0) {
+            c->bad_word = *i - 1;
+            return fb_fail(err,
+                           "control: %s %g is below 0 (more power flexes more, so a negative "
+                           "gain drives away from the target)",
+                           OPTIONS[which], v);
+        }
         *(which == 0 ? &law->kp : which == 1 ? &law->ki : &law->kd) = v / unit;
         gain_given[which] = true;
         return 0;

@@ -156,6 +156,8 @@ static int missing_column(const measured *m, const fit_plan *plan, const char *w
 static int split_list(fb_call *c, int i, char out[][16], int max, int *count, const char *what,
                       fb_error *err)
 {
+    if (call_list(c, i, what, err))
+        return -1;
     char copy[FB_MAX_LINE];
     snprintf(copy, sizeof copy, "%s", c->words->word[i]);
     *count = 0;

@@ -8,6 +8,7 @@
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/help.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/plot_axis.h"
 #include "quantity.h"
 #include "trace_check.h"
 
@@ -205,20 +206,38 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
     return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, err);
 }
 
+/* Checked in full, as the workbench would check it, so a scene's mistake shows wherever it
+ * is played. */
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 {
-    (void)err;
+    if (call_grammar(c, err))
+        return -1;
     session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
                    c->words->word[0]);
     return 0;
 }
 
+int cmd_window(fb_session *s, fb_call *c, fb_error *err)
+{
+    if (call_grammar(c, err))
+        return -1;
+    const fb_words *w = c->words;
+    int i = 1;
+    double span = 0.0;
+    if (w->count > 1 && strcmp(w->word[1], "all") != 0 && strcmp(w->word[1], "follow") != 0 &&
+        call_value_in(c, &i, FB_DIM_TIME, PLOT_MIN_WINDOW_S, PLOT_MAX_WINDOW_S, "the span", &span,
+                      err)) {
+        fb_error_prefix(err, "window: ");
+        return -1;
+    }
+    return cmd_view_only(s, c, err);
+}
+
 int cmd_pin(fb_session *s, fb_call *c, fb_error *err)
 {
     /* The label goes into the workbench's legend and figures: checked where it is written. */
-    for (int i = 1; i < c->words->count; i++)
-        if (call_label(c, i, FB_LABEL_LEN, err))
-            return -1;
+    if (c->words->count > 1 && call_label(c, 1, FB_LABEL_LEN, err))
+        return -1;
     return cmd_view_only(s, c, err);
 }
 

@@ -13,6 +13,7 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err);
  * change nothing and say so. */
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err);
 int cmd_pin(fb_session *s, fb_call *c, fb_error *err);
+int cmd_window(fb_session *s, fb_call *c, fb_error *err);
 int cmd_echo(fb_session *s, fb_call *c, fb_error *err);
 int cmd_help(fb_session *s, fb_call *c, fb_error *err);
 int cmd_info(fb_session *s, fb_call *c, fb_error *err);

@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -120,19 +121,34 @@ int cmd_material(fb_session *s, fb_call *c, fb_error *err)
     return set_from_words(s, c, params_find("material"), 1, err);
 }
 
-/* "thickness 2 0.6mm" names a joint; "thickness 2 mm" is a value with its unit. */
-static int joint_word(const fb_call *c, int i)
+/* "thickness 2 0.6mm" names a joint; "thickness 2 mm" is a value with its unit; a whole
+ * number other than 1..3 before a value is a joint that does not exist. */
+static int joint_word(fb_call *c, int i, int *joint, fb_error *err)
 {
     const fb_words *w = c->words;
+    *joint = 0;
     if (i + 1 >= w->count || unit_is_known(w->word[i + 1]))
         return 0;
     const char *j = w->word[i];
-    return (j[0] >= '1' && j[0] <= '3' && j[1] == '\0') ? j[0] - '0' : 0;
+    char *end = NULL;
+    strtol(j, &end, 10);
+    if (end == j || *end)
+        return 0;
+    if (j[0] >= '1' && j[0] <= '3' && j[1] == '\0') {
+        *joint = j[0] - '0';
+        return 0;
+    }
+    c->bad_word = i;
+    char shown[96];
+    str_printable(j, shown, sizeof shown);
+    return fb_fail(err, "%s: the joint must be 1..3 (MCP, PIP, DIP), not '%s'", w->word[0], shown);
 }
 
 int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
 {
-    int joint = joint_word(c, 1);
+    int joint = 0;
+    if (joint_word(c, 1, &joint, err))
+        return -1;
     char name[16] = "thickness";
     if (joint) {
         snprintf(name, sizeof name, "t%d", joint);
@@ -158,7 +174,10 @@ static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source s
 
 int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
 {
-    int joint = joint_word(c, 1), i = joint ? 2 : 1;
+    int joint = 0;
+    if (joint_word(c, 1, &joint, err))
+        return -1;
+    int i = joint ? 2 : 1;
     if (joint)
         snprintf(c->key, sizeof c->key, "stiffness %d", joint);
     char sources[128];

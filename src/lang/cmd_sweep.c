@@ -116,6 +116,23 @@ static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
     return 0;
 }
 
+/* `x NAME ..`: another parameter than the first axis's (the one would override the other). */
+static int parse_second_axis(fb_call *c, int *i, sweep_plan *plan, fb_error *err)
+{
+    int name_at = *i;
+    axis *second = &plan->axes[1];
+    if (parse_axis(c, i, second, err))
+        return -1;
+    const fb_knob *first = &plan->axes[0].knob;
+    if (second->knob.kind == first->kind && second->knob.param == first->param) {
+        c->bad_word = name_at;
+        return fb_fail(err, "sweep: %s is on both axes; `x` takes another parameter",
+                       second->knob.name);
+    }
+    plan->axis_count = 2;
+    return 0;
+}
+
 /* `csv PATH` (or `csv! PATH`, which may replace a file): where the scene may write (confine.c);
  * a session that writes no files (a probe, a fuzzer) checks it and writes none. */
 static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
@@ -139,11 +156,11 @@ static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_
     if (call_need(c, *i, "a value after it", err))
         return -1;
     if (strcmp(key, "x") == 0 && plan->axis_count == 1)
-        return parse_axis(c, i, &plan->axes[plan->axis_count++], err);
+        return parse_second_axis(c, i, plan, err);
     if (strcmp(key, "material") == 0)
-        return parse_materials(s, c, (*i)++, plan, err);
+        return call_list(c, *i, "materials", err) || parse_materials(s, c, (*i)++, plan, err);
     if (strcmp(key, "columns") == 0)
-        return parse_columns(c, (*i)++, plan, err);
+        return call_list(c, *i, "columns", err) || parse_columns(c, (*i)++, plan, err);
     if (strcmp(key, "run") == 0)
         return call_value_in(c, i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err);
     if (strcmp(key, "csv") == 0 || strcmp(key, "csv!") == 0)

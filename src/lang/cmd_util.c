@@ -1,6 +1,7 @@
 #include "cmd_util.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/commands.h"
 
 #include <string.h>
 
@@ -95,4 +96,22 @@ int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, doub
         return 0;
     c->bad_word = at;
     return out_of_range(*si, k->dim, k->min_si, k->max_si, what, err);
+}
+
+int call_grammar(fb_call *c, fb_error *err)
+{
+    return commands_check_words(c->words, &c->bad_word, err);
+}
+
+int call_list(fb_call *c, int i, const char *what, fb_error *err)
+{
+    const char *list = c->words->word[i];
+    size_t len = strlen(list);
+    if (len > 0 && !strstr(list, ",,") && list[0] != ',' && list[len - 1] != ',')
+        return 0;
+    c->bad_word = i;
+    char shown[96];
+    str_printable(list, shown, sizeof shown);
+    return fb_fail(err, "%s: '%s' is not a list of %s (names joined by single commas)",
+                   c->words->word[0], shown, what);
 }

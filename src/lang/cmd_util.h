@@ -29,6 +29,14 @@ int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
 int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
                   double *si, fb_error *err);
 
+/* The whole line must read as the command's grammar (commands.c): a word it does not take
+ * there, or one missing, is refused with the usage line. */
+int call_grammar(fb_call *c, fb_error *err);
+
+/* words[i] must be names joined by commas, none empty (`columns ,,,` names nothing); `what`
+ * says what they name ("columns"). */
+int call_list(fb_call *c, int i, const char *what, fb_error *err);
+
 /* words[i] as a label shown in legends and figures (a pin's, a ghost's): valid UTF-8 without
  * control characters, shorter than `size` bytes. */
 int call_label(fb_call *c, int i, size_t size, fb_error *err);

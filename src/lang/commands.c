@@ -52,7 +52,7 @@ static const fb_command TABLE[] = {
     {"force", "", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force},
     {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control},
     {"tune", "control [for itae|ise|overshoot] [run D:time] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune},
-    {"fit", "NAME,..:params|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
+    {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit},
     {"initial", "[q1 A:angle] [q2 A:angle] [q3 A:angle] [w1 V:angvel] [w2 V:angvel] [w3 V:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at},
@@ -70,13 +70,13 @@ static const fb_command TABLE[] = {
     {"save!", "PATH:path", "save, replacing an existing file", 0, cmd_save},
     {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown (`plot` picks it), in MODE from a replay of the run so far, or the finger", 0, cmd_export},
     {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", 0, cmd_export},
-    {"sweep", "NAME:param FROM:number TO:number step S:number [x NAME2:param FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
-    {"solve", "NAME:param for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
+    {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path]", "one run per case (NAME: a number parameter, power or force), a row each", NOAT, cmd_sweep},
+    {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost},
     {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", 0, cmd_plot},
     {"echo", "TEXT:text", "print a line", 0, cmd_echo},
     {"theme", "[dark|light|mono]", "workbench colours; light draws nothing in white", 0, cmd_view_only},
-    {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_view_only},
+    {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", 0, cmd_window},
     {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", 0, cmd_pin},
     {"unpin", "LABEL:word|all", "drop a pinned trace, or all of them", 0, cmd_view_only},
     {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", ANSWER, cmd_help},
@@ -133,6 +133,36 @@ const fb_command *commands_of_line(const char *line)
         cmd = commands_find(w->word[0]);
     free(w);
     return cmd;
+}
+
+int commands_check_words(const fb_words *w, int *bad, fb_error *err)
+{
+    const fb_command *cmd = commands_find(w->word[0]);
+    if (!cmd || grammar_accepts(w, bad))
+        return 0;
+    char usage[FB_GRAMMAR_LEN], shown[96], close[160];
+    commands_usage(cmd, usage, sizeof usage);
+    if (*bad >= w->count) {
+        *bad = w->count - 1;
+        return fb_fail(err, "%s: a word is missing at the end (usage: %s)", cmd->name, usage);
+    }
+    str_printable(w->word[*bad], shown, sizeof shown);
+    if (grammar_suggest(w, *bad, NULL, close, sizeof close))
+        return fb_fail(err, "%s: unexpected '%s' (did you mean %s? usage: %s)", cmd->name, shown,
+                       close, usage);
+    return fb_fail(err, "%s: unexpected '%s' (usage: %s)", cmd->name, shown, usage);
+}
+
+/* What people type to leave a program, from shells, editors and REPLs: none is a command. */
+static const char *const LEAVING[] = {"quit", "exit", "q",   ":q",    ":q!",
+                                      ":wq",  ":x",   "bye", "logout"};
+
+bool commands_means_leaving(const char *word)
+{
+    for (size_t i = 0; i < sizeof LEAVING / sizeof LEAVING[0]; i++)
+        if (strcmp(word, LEAVING[i]) == 0)
+            return true;
+    return false;
 }
 
 const char *commands_closest(const char *name)

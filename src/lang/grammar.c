@@ -8,8 +8,10 @@
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/plot_modes.h"
+#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
+#include "quantity.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -21,7 +23,9 @@ typedef enum slot_kind {
     SLOT_JOINT,        /* 1, 2 or 3 */
     SLOT_LIST,         /* one word of a list kept by its owner */
     SLOT_LISTED,       /* one word of a list its owner writes out (columns: several) */
-    SLOT_PARAM,        /* a parameter's name (params: several, joined by commas) */
+    SLOT_PARAM,        /* a parameter's name */
+    SLOT_KNOB,         /* what a rerun varies: a model's number parameter, power or force */
+    SLOT_MODEL_PARAM,  /* model number parameters, joined by commas */
     SLOT_VALUE,        /* a value of the parameter named by the word before */
     SLOT_MATERIAL,     /* a material's name (materials: several, joined by commas) */
     SLOT_PATH,         /* a file */
@@ -57,7 +61,8 @@ static const slot_type TYPES[] = {
     {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
     {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
     {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"params", SLOT_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
+    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL},
+    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
     {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL},
     {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL},
     {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL},
@@ -273,6 +278,8 @@ typedef struct walker {
     const char *materials;
     fb_candidates *out;
     int steps;
+    bool reached;  /* some reading takes all n words and would take more */
+    bool complete; /* some reading takes all n words and ends there */
 } walker;
 
 static void offer_text(fb_candidates *out, const char *text, int len)
@@ -331,12 +338,29 @@ static void offer_units(walker *k, const char *word, int i, fb_dim dim)
     offer_listed(k->out, units);
 }
 
-static void offer_params(fb_candidates *out)
+/* The parameters' names; with only_model, those of the model's numbers a rerun may vary. */
+static void offer_params(fb_candidates *out, bool only_model)
 {
     int n = 0;
     const fb_param *table = params_table(&n);
     for (int i = 0; i < n; i++)
-        offer(out, table[i].name);
+        if (!only_model || (table[i].kind == FB_PARAM_NUMBER && !table[i].run_setting))
+            offer(out, table[i].name);
+}
+
+static void offer_columns(fb_candidates *out)
+{
+    char names[1024];
+    columns_list(names, sizeof names);
+    offer_listed(out, names);
+}
+
+static void offer_what(walker *k)
+{
+    char words[1024];
+    measure_first_words(words, sizeof words);
+    offer_listed(k->out, words);
+    offer_params(k->out, true);
 }
 
 static void offer_commands(fb_candidates *out)
@@ -373,7 +397,18 @@ static void offer_slot(walker *k, const node *nd, int i)
         offer_named(k->out, nd->type);
         break;
     case SLOT_PARAM:
-        offer_params(k->out);
+        offer_params(k->out, false);
+        break;
+    case SLOT_KNOB:
+        offer_params(k->out, true);
+        offer(k->out, "power");
+        offer(k->out, "force");
+        break;
+    case SLOT_MODEL_PARAM:
+        offer_params(k->out, true);
+        break;
+    case SLOT_WHAT:
+        offer_what(k);
         break;
     case SLOT_VALUE:
         offer_values_of(k, k->w->word[i - 1]);
@@ -448,6 +483,7 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
     const char *word = k->w->word[i];
     bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
     const fb_param *p = NULL;
+    fb_knob knob;
     switch (nd->type->kind) {
     case SLOT_NUMBER:
         if (!looks_numeric(word))
@@ -462,10 +498,13 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
         if (unit_next)
             walk(k, t, rest, count, i + 2);
         break;
-    case SLOT_WHAT:
-        if (i + 1 < k->n)
-            walk(k, t, rest, count, i + 2);
-        break;
+    case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
+        if (!measure_takes_column(word))
+            break;
+        if (i + 1 == k->n)
+            offer_columns(k->out);
+        walk(k, t, rest, count, i + 2);
+        return;
     case SLOT_JOINT:
         if (!(word[0] >= '1' && word[0] <= '3' && word[1] == '\0'))
             return;
@@ -475,7 +514,11 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             return;
         break;
     case SLOT_PARAM:
-        if (!nd->type->several && !params_find(word))
+        if (!params_find(word))
+            return;
+        break;
+    case SLOT_KNOB:
+        if (knob_find(word, &knob, NULL))
             return;
         break;
     case SLOT_COMMAND_NAME:
@@ -486,6 +529,7 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
         walk_command(k, i);
         return;
     case SLOT_TEXT:
+        k->complete = true;
         return;
     default:
         break;
@@ -511,8 +555,13 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
 
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
 {
-    if (count == 0 || i > k->n || ++k->steps > STEP_BUDGET)
+    if (i > k->n || ++k->steps > STEP_BUDGET)
         return;
+    if (count == 0) {
+        k->complete = k->complete || i == k->n;
+        return;
+    }
+    k->reached = k->reached || i == k->n;
     step s = *todo++;
     count--;
     const node *nd = &t->node[s.node];
@@ -551,28 +600,70 @@ void grammar_candidates(const fb_words *w, int n, const char *materials, fb_cand
         offer_commands(out);
         return;
     }
-    walker k = {w, n, materials, out, 0};
+    walker k = {w, n, materials, out, 0, false, false};
     walk_command(&k, 0);
+}
+
+/* Walks the first n words; false when no reading of the grammar takes them all. */
+static bool takes_words(const fb_words *w, int n, fb_candidates *scratch, bool *ends)
+{
+    memset(scratch, 0, sizeof *scratch);
+    walker k = {w, n, NULL, scratch, 0, false, false};
+    walk_command(&k, 0);
+    bool unsure = k.steps > STEP_BUDGET; /* not followed to the end: not refused */
+    *ends = k.complete || unsure;
+    return k.reached || k.complete || unsure;
+}
+
+bool grammar_accepts(const fb_words *w, int *bad)
+{
+    fb_candidates *scratch = malloc(sizeof *scratch);
+    bool ends = true;
+    *bad = w->count;
+    if (!scratch || !takes_words(w, w->count, scratch, &ends) || !ends)
+        for (int n = 2; n <= w->count && scratch; n++)
+            if (!takes_words(w, n, scratch, &ends)) {
+                *bad = n - 1;
+                break;
+            }
+    free(scratch);
+    return ends;
+}
+
+/* "'q1', 'q2' or 'q3'" */
+static void quote_words(const char *const *word, int count, char *out, size_t len)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < count && used < len; i++)
+        used += (size_t)snprintf(out + used, len - used, "%s'%s'",
+                                 i == 0           ? ""
+                                 : i == count - 1 ? " or "
+                                                  : ", ",
+                                 word[i]);
 }
 
 bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len)
 {
+    enum { MOST_SHOWN = 4 };
     fb_candidates *c = malloc(sizeof *c);
     if (!c || n >= w->count) {
         free(c);
         return false;
     }
     grammar_candidates(w, n, materials, c);
-    const char *close = NULL;
+    const char *close[MOST_SHOWN];
+    int found = 0;
     bool taken = false;
     for (int i = 0; i < c->count; i++)
         taken = taken || strcmp(c->word[i], w->word[n]) == 0;
     if (!taken)
-        close = str_closest(w->word[n], c->word, c->count, sizeof c->word[0]);
-    if (close)
-        snprintf(out, len, "%s", close);
+        found =
+            str_closest_all(w->word[n], c->word, c->count, sizeof c->word[0], close, MOST_SHOWN);
+    if (found > 0)
+        quote_words(close, found < MOST_SHOWN ? found : MOST_SHOWN, out, len);
     free(c);
-    return close != NULL;
+    return found > 0;
 }
 
 /* ---- usage ---- */

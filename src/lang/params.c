@@ -126,12 +126,14 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
 #define NUM(n, d, lo, hi, member, idx, src, desc)                                                 \
-    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), idx, NULL, get_field, put_field}
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), idx, NULL, get_field, put_field, false}
+#define RUN_SETTING(n, d, lo, hi, member, src, desc)                                              \
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), 0, NULL, get_field, put_field, true}
 #define CUSTOM(n, d, lo, hi, idx, get, put, src, desc)                                            \
-    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, 0, idx, NULL, get, put}
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, 0, idx, NULL, get, put, false}
 #define SWITCH(n, member, src, desc)                                                              \
     {n, FB_PARAM_SWITCH, FB_DIM_NONE, 0, 1, desc, src, FIELD(member), 0, NULL, get_switch,        \
-     put_switch}
+     put_switch, false}
 #define PER_JOINT(macro, stem) macro(stem "1", 0), macro(stem "2", 1), macro(stem "3", 2)
 
 #define T_(n, i) NUM(n, FB_DIM_LENGTH, 0.05e-3, 5e-3, thickness_m, i, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of this joint")
@@ -146,7 +148,7 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
 #define TF_(n, member, lo, desc) NUM(n, FB_DIM_NONE, lo, 1e6, muscle.member, 0, "paper Eq. 6", desc)
 
 static const fb_param TABLE[] = {
-    {"material", FB_PARAM_MATERIAL, FB_DIM_NONE, 0, 0, "spring material (built-in: `material list`; or defined)", "paper Table 1 / typical", 0, 0, NULL, NULL, NULL},
+    {"material", FB_PARAM_MATERIAL, FB_DIM_NONE, 0, 0, "spring material (built-in: `material list`; or defined)", "paper Table 1 / typical", 0, 0, NULL, NULL, NULL, false},
     CUSTOM("thickness", FB_DIM_LENGTH, 0.05e-3, 5e-3, 0, get_thickness, put_all_thickness, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of all three joints"),
     PER_JOINT(T_, "t"),
     PER_JOINT(K_, "k"),
@@ -174,7 +176,7 @@ static const fb_param TABLE[] = {
     PER_JOINT(QMAX_, "qmax"),
     NUM("stop_k", FB_DIM_STIFFNESS, 0.0, 20.0 / DEG, stop_stiffness, 0, "our choice (the paper has none)", "stiffness of a joint stop"),
     NUM("stop_c", FB_DIM_ROT_DAMPING, 0.0, 10.0, stop_damping, 0, "our choice (the paper has none)", "damping of a joint stop"),
-    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, config_variant_names, get_variant, put_variant},
+    {"model", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "model variant: full, or paper (diagonal D, no Coriolis)", "full: ours; paper: the paper's text after Eq. 9", 0, 0, config_variant_names, get_variant, put_variant, false},
     TF_("tf1_n1", tf1_n1, -1e6, "TF1 numerator, s coefficient"),
     TF_("tf1_n0", tf1_n0, -1e6, "TF1 numerator, constant"),
     TF_("tf1_d1", tf1_d1, 0.0, "TF1 denominator, s coefficient"),
@@ -182,13 +184,13 @@ static const fb_param TABLE[] = {
     TF_("tf2_n1", tf2_n1, -1e6, "TF2 numerator, s coefficient"),
     TF_("tf2_n0", tf2_n0, -1e6, "TF2 numerator, constant"),
     TF_("tf2_d0", tf2_d0, 1e-9, "TF2 pole magnitude (> 0)"),
-    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, FB_STEPPER_COUNT - 1, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, config_stepper_names, get_stepper, put_stepper},
-    NUM("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, 0, "our choice", "solver relative tolerance"),
-    NUM("atol", FB_DIM_NONE, 1e-16, 1.0, atol, 0, "our choice", "solver absolute tolerance"),
-    NUM("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, 0, "our choice (100 Hz)", "output sample rate"),
-    NUM("hfixed", FB_DIM_TIME, 0.0, 1.0, fixed_step_s, 0, "our choice (0: adaptive)", "fixed solver step, no error control (0 = adaptive)"),
-    NUM("maxsteps", FB_DIM_NONE, 1e3, 1e9, max_steps_per_s, 0, "our choice", "most solver steps per model second before a run is called too stiff"),
-    NUM("threads", FB_DIM_NONE, 0, 256, sweep_threads, 0, "our choice (0: one per core)", "threads a sweep runs its cases on"),
+    {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, FB_STEPPER_COUNT - 1, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, config_stepper_names, get_stepper, put_stepper, true},
+    RUN_SETTING("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, "our choice", "solver relative tolerance"),
+    RUN_SETTING("atol", FB_DIM_NONE, 1e-16, 1.0, atol, "our choice", "solver absolute tolerance"),
+    RUN_SETTING("rate", FB_DIM_FREQ, 1.0, 10000.0, sample_hz, "our choice (100 Hz)", "output sample rate"),
+    RUN_SETTING("hfixed", FB_DIM_TIME, 0.0, 1.0, fixed_step_s, "our choice (0: adaptive)", "fixed solver step, no error control (0 = adaptive)"),
+    RUN_SETTING("maxsteps", FB_DIM_NONE, 1e3, 1e9, max_steps_per_s, "our choice", "most solver steps per model second before a run is called too stiff"),
+    RUN_SETTING("threads", FB_DIM_NONE, 0, 256, sweep_threads, "our choice (0: one per core)", "threads a sweep runs its cases on"),
 };
 
 /* clang-format on */

@@ -141,6 +141,20 @@ static fb_stat stat_from_word(const char *word)
     return FB_STAT_NOW;
 }
 
+bool measure_takes_column(const char *word)
+{
+    return stat_from_word(word) != FB_STAT_NOW;
+}
+
+void measure_first_words(char *out, size_t len)
+{
+    columns_list(out, len);
+    for (int k = 1; k < STAT_WORD_COUNT; k++)
+        snprintf(out + strlen(out), len - strlen(out), ", %s", STAT_WORDS[k]);
+    for (size_t k = 0; k < sizeof CONTROL_WORDS / sizeof CONTROL_WORDS[0]; k++)
+        snprintf(out + strlen(out), len - strlen(out), ", %s", CONTROL_WORDS[k]);
+}
+
 int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
 {
     if (call_need(c, *i, "what to check (q1, peak q1, t90 q2, k1 ...)", err))

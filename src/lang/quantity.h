@@ -35,6 +35,13 @@ typedef struct fb_measure {
     char label[48]; /* "peak q1", "k1" */
 } fb_measure;
 
+/* Whether `word` is a summary (peak, min, final, t90, maxabs), which a column name follows. */
+bool measure_takes_column(const char *word);
+
+/* The words WHAT may start with besides a number parameter's name, "q1, .., peak, .., rise, ..":
+ * the columns, the summaries and the control figures. */
+void measure_first_words(char *out, size_t len);
+
 /* Parses WHAT at words[*i] (one word, or two for `peak q1`), moving *i past it. */
 int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err);
 

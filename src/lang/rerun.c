@@ -12,6 +12,19 @@
 
 static const double DEFAULT_RUN_S = 45.0;
 
+/* The knob name closest to a misspelt one: the model's number parameters, power, force. */
+static const char *knob_closest(const char *name)
+{
+    int n = 0, count = 0;
+    const fb_param *table = params_table(&n);
+    const char *names[128] = {"power", "force"};
+    count = 2;
+    for (int i = 0; i < n && count < 128; i++)
+        if (table[i].kind == FB_PARAM_NUMBER && !table[i].run_setting)
+            names[count++] = table[i].name;
+    return str_closest(name, names, count, sizeof names[0]);
+}
+
 int knob_find(const char *name, fb_knob *out, fb_error *err)
 {
     if (strcmp(name, "power") == 0 || strcmp(name, "force") == 0) {
@@ -22,11 +35,16 @@ int knob_find(const char *name, fb_knob *out, fb_error *err)
     }
     const fb_param *p = params_find(name);
     if (!p || p->kind != FB_PARAM_NUMBER) {
-        const char *close = p ? NULL : params_closest(name);
+        const char *close = p ? NULL : knob_closest(name);
         if (close)
             return fb_fail(err, "'%s' is not a number parameter (did you mean '%s'?)", name, close);
         return fb_fail(err, "'%s' is not a number parameter, power or force (`help set`)", name);
     }
+    if (p->run_setting)
+        return fb_fail(err,
+                       "'%s' is a setting of how runs are computed, not of the model: only the "
+                       "model's parameters, power and force are varied",
+                       p->name);
     *out = (fb_knob){FB_KNOB_PARAM, p, p->name, p->dim, p->min_si, p->max_si};
     return 0;
 }

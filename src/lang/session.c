@@ -303,10 +303,14 @@ static int located(fb_error *err, const fb_source *where, int column)
     return -1;
 }
 
-static int unknown_command(const char *word, fb_error *err)
+static int unknown_command(const fb_session *s, const char *word, fb_error *err)
 {
     char shown[128];
     str_printable(word, shown, sizeof shown);
+    if (commands_means_leaving(word))
+        return fb_fail(err, "'%s' is not a command: %s", shown,
+                       s->screen_output ? "the key q (or F10) quits the workbench"
+                                        : "a scene ends after its last line (Ctrl-C stops it)");
     const char *close = commands_closest(word);
     if (close)
         return fb_fail(err, "unknown command '%s' (did you mean '%s'? `help` lists them)", shown,
@@ -317,12 +321,12 @@ static int unknown_command(const char *word, fb_error *err)
 /* A refused word that is close to one the command's grammar takes there: say which. */
 static void suggest_word(const fb_session *s, const fb_words *w, int bad, fb_error *err)
 {
-    char materials[512], close[64];
+    char materials[512], close[160];
     materials_list_names(&s->materials, materials, (int)sizeof materials);
     size_t used = strlen(err->msg);
     if (bad > 0 && !strstr(err->msg, "did you mean") &&
         grammar_suggest(w, bad, materials, close, sizeof close))
-        snprintf(err->msg + used, sizeof err->msg - used, " (did you mean '%s'?)", close);
+        snprintf(err->msg + used, sizeof err->msg - used, " (did you mean %s?)", close);
 }
 
 /* Runs split words; on an error, *bad is the index of the word at fault (unlocated). */
@@ -332,7 +336,7 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     *bad = 0;
     const fb_command *cmd = commands_find(w->word[0]);
     if (!cmd)
-        return unknown_command(w->word[0], err);
+        return unknown_command(s, w->word[0], err);
     if (s->in_at && (cmd->flags & FB_CMD_NOT_IN_AT))
         return fb_fail(err, "'%s' cannot be scheduled with `at`", cmd->name);
     char joined[FB_MAX_LINE];

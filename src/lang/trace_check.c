@@ -27,6 +27,8 @@ typedef struct check {
 
 static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
 {
+    if (call_list(c, i, "columns", err))
+        return -1;
     c->bad_word = i;
     if (measure_parse_list(c->words->word[i], k->columns, MAX_TRACE_COLUMNS, &k->column_count,
                            err)) {

@@ -1,5 +1,6 @@
 #include "view_cmds.h"
 
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/units.h"
 
@@ -65,8 +66,7 @@ static int window_cmd(const fb_view_targets *t, const fb_words *w, char *msg, si
 
 static int pin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
-    char label[FB_MAX_LINE];
-    lexer_join(w, 1, label, sizeof label);
+    const char *label = w->count > 1 ? w->word[1] : "";
     if (t->history->count == 0)
         return refuse(msg, len, "pin: there is no trace yet");
     char why[160];
@@ -80,10 +80,7 @@ static int pin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_
 
 static int unpin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
-    char label[FB_MAX_LINE];
-    lexer_join(w, 1, label, sizeof label);
-    if (!label[0])
-        return refuse(msg, len, "usage: unpin LABEL|all");
+    const char *label = w->word[1];
     int n = pins_remove(t->pins, label);
     if (n == 0 && strcmp(label, "all") != 0) {
         snprintf(msg, len, "unpin: no pin '%.60s'", label);
@@ -128,6 +125,15 @@ static int plot_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size
     return 1;
 }
 
+static const struct view {
+    const char *name;
+    int (*run)(const fb_view_targets *t, const fb_words *w, char *msg, size_t len);
+} VIEWS[] = {{"theme", theme_cmd},
+             {"window", window_cmd},
+             {"pin", pin_cmd},
+             {"unpin", unpin_cmd},
+             {"plot", plot_cmd}};
+
 int view_command(const fb_view_targets *t, const char *line, char *msg, size_t len)
 {
     fb_words w;
@@ -135,17 +141,16 @@ int view_command(const fb_view_targets *t, const char *line, char *msg, size_t l
     fb_error err;
     if (lexer_split(line, &w, &bad, &err) || w.count == 0)
         return 0;
-    const char *name = w.word[0];
-    if (strcmp(name, "theme") == 0)
-        return theme_cmd(t, &w, msg, len);
-    if (strcmp(name, "window") == 0)
-        return window_cmd(t, &w, msg, len);
-    if (strcmp(name, "pin") == 0)
-        return pin_cmd(t, &w, msg, len);
-    if (strcmp(name, "unpin") == 0)
-        return unpin_cmd(t, &w, msg, len);
-    if (strcmp(name, "plot") == 0)
-        return plot_cmd(t, &w, msg, len);
+    for (size_t i = 0; i < sizeof VIEWS / sizeof VIEWS[0]; i++) {
+        if (strcmp(w.word[0], VIEWS[i].name) != 0)
+            continue;
+        /* Checked by the grammar as a scene's line is: the same words, the same verdict. */
+        if (commands_check_words(&w, &bad, &err)) {
+            snprintf(msg, len, "%s", err.msg);
+            return -1;
+        }
+        return VIEWS[i].run(t, &w, msg, len);
+    }
     return 0;
 }
 

@@ -9,8 +9,14 @@
 int str_edit_distance(const char *a, const char *b);
 
 /* The candidate within edit distance 2 of `word` that is closest, or NULL. `names` is walked
- * as `count` records of `stride` bytes whose first member is a `const char *`. */
+ * as `count` records of `stride` bytes whose first member is a `const char *`. Of candidates as
+ * far, the one with fewest characters the word lacks wins (`=` is closer to `==` than to `<`). */
 const char *str_closest(const char *word, const void *names, int count, size_t stride);
+
+/* All the candidates as close as the closest (as str_closest ranks them), the first `max` of
+ * them into `best`, in the order of `names`; returns how many there are (0: none close). */
+int str_closest_all(const char *word, const void *names, int count, size_t stride,
+                    const char **best, int max);
 
 /* The words of `list` (records of `stride` bytes whose first member is a `const char *`, up to
  * a NULL one) joined by ", ", with `last` before the last: "default, paper or physical". */

@@ -4,7 +4,10 @@
 #define FINGERBENCH_COMMANDS_H
 
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/session.h"
+
+#include <stdbool.h>
 
 typedef struct fb_call fb_call;
 
@@ -39,6 +42,15 @@ void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 
 /* The command a line starts with (read as the language reads it), or NULL. */
 const fb_command *commands_of_line(const char *line);
+
+/* Whether the words (a command's name first) read as its grammar; if not -1, *bad the word at
+ * fault and a message with the usage line (and the word meant, when one is close). The
+ * workbench's view commands are checked so too, typed or in a scene. */
+int commands_check_words(const fb_words *w, int *bad, fb_error *err);
+
+/* Whether a word that is no command is one people type to leave a program (quit, exit, :q):
+ * the front end, not the language, says how. */
+bool commands_means_leaving(const char *word);
 
 /* The command name closest to a misspelt one, or NULL. */
 const char *commands_closest(const char *name);

@@ -10,10 +10,11 @@
  *   the enclosing brackets; `[..]` is optional, `(..)` a group;
  * - `..` repeats the optional items just before it, or else the items since the last keyword.
  * Types: number length angle angvel time freq power force ratio stiffness (a number, a unit may
- * follow as its own word), joint, param (a name), params (names joined by commas), value (of the
- * parameter named just before), material, materials, path, word, what (one word or two: peak
- * q1), cmdname, command (a whole command follows), text (the rest of the line), and the lists
- * source, preset, variant (model/config.h), plotmode (plot_modes.h), columns (columns.h). */
+ * follow as its own word), joint, param (a name), value (of the parameter named just before),
+ * knob (what a rerun varies: a model's number parameter, power or force), modelparams (model
+ * number parameters joined by commas), material, materials, path, word, what (one word or two:
+ * peak q1), cmdname, command (a whole command follows), text (the rest of the line), and the
+ * lists source, preset, variant (model/config.h), plotmode (plot_modes.h), columns (columns.h). */
 #ifndef FINGERBENCH_GRAMMAR_H
 #define FINGERBENCH_GRAMMAR_H
 
@@ -36,9 +37,15 @@ typedef struct fb_candidates {
  * Material names are taken from `materials` ("abs, nylon, .."), which may be NULL. */
 void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out);
 
-/* If word n of w is not one the grammar takes there but a word it offers is close to it (edit
- * distance <= 2), that word into out; else false. */
+/* If word n of w is not one the grammar takes there but words it offers are close to it (edit
+ * distance <= 2), the closest into out, quoted and joined ("'q1', 'q2' or 'q3'"); else false. */
 bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len);
+
+/* Whether the words of w (the command's name first) read as the command's grammar, every word
+ * taken and none missing. If not, *bad is the first word no reading takes, or w->count when
+ * the line stops short. A slot's type is checked as far as the grammar knows it (a number looks
+ * like one; its range is the command's to check). */
+bool grammar_accepts(const fb_words *w, int *bad);
 
 /* The usage line: the command's name (if any) and its grammar as people read it. */
 void grammar_usage(const char *name, const char *grammar, char *out, size_t len);

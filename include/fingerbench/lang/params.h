@@ -9,6 +9,7 @@
 #include "fingerbench/model/config.h"
 #include "fingerbench/model/materials.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 typedef enum fb_param_kind {
@@ -32,6 +33,9 @@ struct fb_param {
     const char *const *choices; /* NULL-terminated, for FB_PARAM_CHOICE */
     double (*get)(const fb_config *cfg, const fb_param *p);
     void (*put)(fb_config *cfg, const fb_param *p, double si);
+    /* How runs are computed (stepper, tolerances, sample rate, threads), not the finger: a
+     * sweep, solve or fit varies the model only, so none of them takes it. */
+    bool run_setting;
 };
 
 const fb_param *params_table(int *count);

@@ -21,9 +21,10 @@ typedef struct fb_knob {
     double min_si, max_si;
 } fb_knob;
 
-/* Any number parameter (`help set`), `power` or `force`. */
 /* A knob's line goes in fb_rerun.held for a parameter, in .overrides for an input level. */
 bool knob_is_held(const fb_knob *k);
+/* Any number parameter of the model (`help set`; not a run setting, params.h), `power` or
+ * `force`. */
 int knob_find(const char *name, fb_knob *out, fb_error *err);
 
 /* Whether si lies in the knob's range: the one check of it, for every command that turns one. */
@@ -35,7 +36,7 @@ int knob_line(const fb_knob *k, double si, char *out, size_t len);
 
 /* How a rerun differs from the current scene. */
 typedef struct fb_rerun {
-    const char *overrides;   /* scene lines placed after the settings log; NULL for none */
+    const char *overrides; /* scene lines placed after the settings log; NULL for none */
     /* model seconds from t = 0; 0: session_rerun_duration(); < 0: the run so far exactly,
      * stopping where it stopped (a replay: its samples equal the original's) */
     double duration;

@@ -60,7 +60,7 @@ void session_set_csv_budget(fb_session *s, double bytes);
 /* The session checks every path but writes no file (for fuzzing). */
 void session_set_no_writes(fb_session *s, bool no_writes);
 
-/* Standard output is a screen (the workbench): `csv -` is refused. */
+/* Standard output is a screen (the workbench): `csv -` is refused, `quit` told of the q key. */
 void session_set_screen_output(fb_session *s, bool screen);
 
 /* Runs stop with an error once model time would pass `seconds` (0: no limit; for fuzzing). */
