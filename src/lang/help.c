@@ -32,7 +32,7 @@ static const fb_command_help COMMAND_HELP[] = {
     {"power", NULL, "power 3.4W/cm    power pwm 4 period 2s duty 50%    power ramp 0 4 over 10s"},
     {"force", NULL, "force 2N    force sine 2 1 0.2Hz"},
     {"control",
-     "q1|q2|q3|defl  what is held; kp ki kd  gains (W/cm per deg, per deg s, deg/s)\n"
+     "q1|q2|q3|defl  what is held; kp ki kd  gains >= 0 (W/cm per deg, per deg s, deg/s)\n"
      "rate R Hz, delay D s, noise N (deg), seed S, pmax P W/cm (default 10)\n"
      "target V deg, from the joint's lower stop (q1: -10) to 180 (defl: 0 .. 200 mm),\n"
      "or pwm, sine, ramp, steps as for power; each change of the target starts a step",
@@ -95,8 +95,10 @@ static const fb_command_help COMMAND_HELP[] = {
      "                a line per material or second-parameter value",
      "plot sweep peak_defl    export plot fig7.svg"},
     {"sweep",
-     "NAME  a number parameter (or power, force); FROM TO step S in its unit;\n"
-     "x NAME2 FROM2 TO2 step S2  a second axis; material a,b  each case for each material;\n"
+     "NAME  a number parameter of the model (or power, force; not stepper, rtol, atol,\n"
+     "      rate, hfixed, maxsteps, threads); FROM TO step S in its unit;\n"
+     "x NAME2 FROM2 TO2 step S2  a second axis, another parameter;\n"
+     "material a,b  each case for each material;\n"
      "run T s (default: the planned run); columns peak_q1,t90_q1,..;\n"
      "csv PATH  the table as CSV, a new file; csv! PATH  replacing one",
      "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
@@ -105,12 +107,12 @@ static const fb_command_help COMMAND_HELP[] = {
      "          (up to 31 bytes of UTF-8, no control characters)",
      "ghost yesterday.csv before"},
     {"solve",
-     "NAME  a number parameter (or power, force); WHAT  as in expect;\n"
+     "NAME  a number parameter of the model (or power, force); WHAT  as in expect;\n"
      "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",
      "solve power for peak q1 = 20deg in 1 10 run 45s"},
     {"fit",
-     "NAME,..  number parameters to fit (muscle: the TF1/TF2 coefficients); FILE.csv\n"
-     "         a measured trace with t_s and the columns; columns q1,q2,q3 to compare;\n"
+     "NAME,..  the model's number parameters to fit (muscle: the TF1/TF2 coefficients);\n"
+     "FILE.csv  a measured trace with t_s and the columns; columns q1,q2,q3  to compare;\n"
      "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
      "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
     {"theme", "dark, light (nothing drawn in white) or mono; none: show the one in use",
@@ -120,8 +122,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "follow: back to following with the span kept",
      "window 60s    window all"},
     {"pin",
-     "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm;\n"
-     "       up to 31 bytes of UTF-8, no control characters);\n"
+     "LABEL  one word for the legend, quoted if it holds spaces (default: material and\n"
+     "       thickness, e.g. abs 0.4mm; up to 31 bytes of UTF-8, no control characters);\n"
      "up to four traces are kept, each in its own style",
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
