@@ -740,6 +740,8 @@ static void did_you_mean_is_the_slot_s_closest(void **state)
     static const char *const JOINTS[] = {"q1", "q2", "q3", "defl"};
     assert_int_equal(str_closest_all("q4", JOINTS, 4, sizeof JOINTS[0], best, 4), 3);
     assert_string_equal(best[2], "q3");
+    static const char *const SHORT[] = {"t", "x", "y", "q1"};
+    assert_null(str_closest("zz", SHORT, 4, sizeof SHORT[0])); /* 2 from each, but unlike */
     offers("expect ", (const char *const[]){"q1", "defl", "peak", "t90", "rise", "k1", NULL});
     offers("expect peak ", (const char *const[]){"q1", "q3", "defl", NULL});
     offers_none_of("expect peak ", (const char *const[]){"peak", "k1", NULL});
@@ -762,6 +764,12 @@ static void did_you_mean_is_the_slot_s_closest(void **state)
         {":q", "':q' is not a command: a scene ends"},
         {NULL, NULL}};
     refused_all(s, CASES);
+    fb_error err = {{0}, 0};
+    static const char *const NO_GUESS[] = {"expect peak zz < 1", "expect q1 ! 3deg", NULL};
+    for (int i = 0; NO_GUESS[i]; i++) {
+        assert_int_equal(session_execute(s, NO_GUESS[i], &CMD, &err), -1);
+        assert_null(strstr(err.msg, "did you mean"));
+    }
     run(s, "thickness 3 0.6mm");
     session_set_screen_output(s, true);
     refused(s, "exit", "'exit' is not a command: the key q (or F10) quits the workbench");

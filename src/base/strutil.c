@@ -51,7 +51,8 @@ int str_closest_all(const char *word, const void *names, int count, size_t strid
     for (int i = 0; i < count; i++) {
         const char *name = *(const char *const *)((const char *)names + (size_t)i * stride);
         int d = str_edit_distance(word, name), f = foreign_chars(word, name);
-        if (d > FARTHEST || (found && (d > best_d || (d == best_d && f > best_f))))
+        bool unrelated = f == (int)strlen(name); /* "zz" is 2 from "t", but nothing like it */
+        if (d > FARTHEST || unrelated || (found && (d > best_d || (d == best_d && f > best_f))))
             continue;
         if (d < best_d || f < best_f)
             found = 0;

@@ -338,13 +338,23 @@ static void offer_units(walker *k, const char *word, int i, fb_dim dim)
     offer_listed(k->out, units);
 }
 
-/* The parameters' names; with only_model, those of the model's numbers a rerun may vary. */
-static void offer_params(fb_candidates *out, bool only_model)
+static bool any_param(const fb_param *p)
+{
+    (void)p;
+    return true;
+}
+
+static bool number_param(const fb_param *p)
+{
+    return p->kind == FB_PARAM_NUMBER;
+}
+
+static void offer_params(fb_candidates *out, bool (*wanted)(const fb_param *p))
 {
     int n = 0;
     const fb_param *table = params_table(&n);
     for (int i = 0; i < n; i++)
-        if (!only_model || (table[i].kind == FB_PARAM_NUMBER && !table[i].run_setting))
+        if (wanted(&table[i]))
             offer(out, table[i].name);
 }
 
@@ -360,7 +370,7 @@ static void offer_what(walker *k)
     char words[1024];
     measure_first_words(words, sizeof words);
     offer_listed(k->out, words);
-    offer_params(k->out, true);
+    offer_params(k->out, number_param);
 }
 
 static void offer_commands(fb_candidates *out)
@@ -397,15 +407,15 @@ static void offer_slot(walker *k, const node *nd, int i)
         offer_named(k->out, nd->type);
         break;
     case SLOT_PARAM:
-        offer_params(k->out, false);
+        offer_params(k->out, any_param);
         break;
     case SLOT_KNOB:
-        offer_params(k->out, true);
+        offer_params(k->out, params_is_model_number);
         offer(k->out, "power");
         offer(k->out, "force");
         break;
     case SLOT_MODEL_PARAM:
-        offer_params(k->out, true);
+        offer_params(k->out, params_is_model_number);
         break;
     case SLOT_WHAT:
         offer_what(k);
@@ -660,10 +670,11 @@ bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out,
     if (!taken)
         found =
             str_closest_all(w->word[n], c->word, c->count, sizeof c->word[0], close, MOST_SHOWN);
-    if (found > 0)
-        quote_words(close, found < MOST_SHOWN ? found : MOST_SHOWN, out, len);
+    bool guessed = found > 0 && found <= MOST_SHOWN; /* a guess among many is none */
+    if (guessed)
+        quote_words(close, found, out, len);
     free(c);
-    return found > 0;
+    return guessed;
 }
 
 /* ---- usage ---- */

@@ -210,6 +210,11 @@ const fb_param *params_find(const char *name)
     return NULL;
 }
 
+bool params_is_model_number(const fb_param *p)
+{
+    return p->kind == FB_PARAM_NUMBER && !p->run_setting;
+}
+
 const char *params_closest(const char *name)
 {
     return str_closest(name, TABLE, TABLE_COUNT, sizeof TABLE[0]);

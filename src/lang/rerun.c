@@ -15,12 +15,12 @@ static const double DEFAULT_RUN_S = 45.0;
 /* The knob name closest to a misspelt one: the model's number parameters, power, force. */
 static const char *knob_closest(const char *name)
 {
-    int n = 0, count = 0;
+    enum { MOST = 128 };
+    int n = 0, count = 2;
     const fb_param *table = params_table(&n);
-    const char *names[128] = {"power", "force"};
-    count = 2;
-    for (int i = 0; i < n && count < 128; i++)
-        if (table[i].kind == FB_PARAM_NUMBER && !table[i].run_setting)
+    const char *names[MOST] = {"power", "force"};
+    for (int i = 0; i < n && count < MOST; i++)
+        if (params_is_model_number(&table[i]))
             names[count++] = table[i].name;
     return str_closest(name, names, count, sizeof names[0]);
 }

@@ -8,7 +8,8 @@
 /* Levenshtein distance, case-insensitive; large for words over 31 bytes. */
 int str_edit_distance(const char *a, const char *b);
 
-/* The candidate within edit distance 2 of `word` that is closest, or NULL. `names` is walked
+/* The candidate within edit distance 2 of `word`, sharing a character with it, that is
+ * closest, or NULL. `names` is walked
  * as `count` records of `stride` bytes whose first member is a `const char *`. Of candidates as
  * far, the one with fewest characters the word lacks wins (`=` is closer to `==` than to `<`). */
 const char *str_closest(const char *word, const void *names, int count, size_t stride);

@@ -44,6 +44,9 @@ const fb_param *params_find(const char *name);
 /* The known name closest to a misspelt one (edit distance <= 2), or NULL. */
 const char *params_closest(const char *name);
 
+/* A number of the model (not a run setting): what a sweep, solve or fit may vary. */
+bool params_is_model_number(const fb_param *p);
+
 double params_get(const fb_config *cfg, const fb_param *p);
 
 /* Sets a number (SI) after checking it is finite and within the range, then the whole config;
