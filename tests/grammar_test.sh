@@ -60,7 +60,7 @@ refused "an empty name in fit's list" 'fit k1,,k2 to a.csv' \
 for case in 'sweep threads 1 2 step 1' 'sweep k1 1 2 step 1 x rate 50 100 step 50' \
     'fit rate to a.csv' 'solve rtol for q1 = 3deg in 1e-6 1e-3'; do
     refused "not a model parameter: $case" "$case" \
-        "is a setting of how runs are computed, not of the model"
+        "s.scene:1:[0-9]+: ${case%% *}: '[a-z]+' is a setting of how runs are computed, not of the model"
 done
 refused "a negative gain" 'control q1 pid kp -1 target 30deg' \
     "s.scene:1:19: control: kp -1 is below 0"

@@ -187,8 +187,10 @@ static int parse_names(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
     }
     for (int k = 0; k < plan->params; k++) {
         c->bad_word = 1;
-        if (knob_find(names[k], &plan->knob[k], err))
+        if (knob_find(names[k], &plan->knob[k], err)) {
+            fb_error_prefix(err, "fit: ");
             return -1;
+        }
         if (plan->knob[k].kind != FB_KNOB_PARAM)
             return fb_fail(err, "fit: '%s' is an input, not a parameter", names[k]);
         for (int j = 0; j < k; j++)

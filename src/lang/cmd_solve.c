@@ -68,8 +68,10 @@ static int parse_plan(fb_call *c, solve_plan *plan, fb_error *err)
     if (call_need(c, 1, "a parameter to solve for (`help set`, power or force)", err))
         return -1;
     c->bad_word = 1;
-    if (knob_find(c->words->word[1], &plan->knob, err))
+    if (knob_find(c->words->word[1], &plan->knob, err)) {
+        fb_error_prefix(err, "solve: ");
         return -1;
+    }
     int i = 3;
     if (call_keyword(c, 2, "for", err) || measure_parse(c, &i, &plan->what, err) ||
         call_keyword(c, i++, "=", err) || call_value(c, &i, plan->what.dim, &plan->target, err))
