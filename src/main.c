@@ -1,4 +1,5 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/shard.h"
 #include "headless.h"
 #include "options.h"
@@ -7,9 +8,9 @@
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 
-#include <stdbool.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,21 +109,6 @@ static int safety_option(fb_options *o, const char *name, const char *value)
     return 0;
 }
 
-/* -c takes several commands on one line, separated by ';' outside quotes: made into lines
- * here, once, so that both front ends read the same scene text. argv is ours to change. */
-static void commands_to_lines(char *text)
-{
-    bool quoted = false;
-    for (char *p = text; *p; p++) {
-        if (quoted && *p == '\\' && p[1]) /* \" stays inside the quotes */
-            p++;
-        else if (*p == '"')
-            quoted = !quoted;
-        else if (*p == ';' && !quoted)
-            *p = '\n';
-    }
-}
-
 /* Returns -1 to exit with status 2, 1 to exit 0 (help, version), 0 to go on. */
 static int parse_options(int argc, char **argv, fb_options *o)
 {
@@ -179,7 +165,7 @@ static int parse_options(int argc, char **argv, fb_options *o)
             o->merge_count = argc - i - 2;
             return 0;
         } else if (strcmp(a, "-c") == 0) {
-            commands_to_lines(argv[++i]);
+            lexer_commands_to_lines(argv[++i]);
             if (add_input(o, argv[i], true))
                 return -1;
         } else if (a[0] == '-' && a[1] != '\0') {

@@ -83,6 +83,8 @@ if tmux.found()
     protocol : 'tap', timeout : 120, is_parallel : false)
   test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 300, is_parallel : false)
+  test('loop_tui', find_program('loop_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 180, is_parallel : false)
 endif
 subdir('fuzz')
 

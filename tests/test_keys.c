@@ -79,18 +79,19 @@ static void the_pager_takes_every_key_but_f10_and_a_resize(void **state)
     assert_false(keys_over_pager(NULL, 'x'));
 }
 
-/* The bar as it was before the table (checked in tmux at 80x24 and 200x60). */
+/* The bar as checked in tmux at 80x24 and 200x60: r and R both on it, saying which is which
+ * (the speed keys give way first). */
 static void the_bar_fits_and_keeps_quit_command_and_help(void **state)
 {
     (void)state;
     assert_string_equal(
         keys_bar(80),
-        "q quit spc pause m mat +- thk ][ pwr >< spd Tab plot p pin r rst : cmd ? help");
+        "q quit spc pause m mat +- thk ][ pwr Tab plot p pin r rerun R orig : cmd ? help");
     assert_string_equal(keys_bar(200), "q quit  spc pause  m material  +/- thickness  ]/[ power  "
-                                       ">/< speed  Tab plot  p pin  r reset  R replay  : command  "
-                                       "? help");
+                                       ">/< speed  Tab plot  p pin  r rerun (yours)  R as written  "
+                                       ": command  ? help");
     assert_string_equal(keys_bar(100), "q quit spc pause m mat +- thk ][ pwr >< spd Tab plot p pin "
-                                       "r rst R rpl : cmd ? help");
+                                       "r rerun R orig : cmd ? help");
     for (int width = 40; width <= 240; width++) {
         const char *bar = keys_bar(width);
         assert_true((int)strlen(bar) <= width);
@@ -194,7 +195,9 @@ static void knobs_step_and_stop_at_range_ends(void **state)
     press('m', &st, cmd, note);
     assert_string_equal(cmd, "material abs");
     press('r', &st, cmd, note);
-    assert_string_equal(cmd, "reset");
+    assert_string_equal(cmd, ""); /* r and R are commands the UI carries out, not the loop */
+    assert_string_equal(keys_find('r')->command, "rerun");
+    assert_string_equal(keys_find('R')->command, "replay");
     press('q', &st, cmd, note);
     assert_string_equal(cmd, "");
 }

@@ -101,8 +101,8 @@ check "r: t = 0, the settings kept" 'wait_for " t 0\.[0-9]+ s " && screen | grep
 T send-keys -t fb ':' "load $work/short.scene" Enter
 check "load: built-in defaults, then the scene live from t = 0" \
     'wait_for "^pla E" && wait_for "scene: running to 3 s" && screen | grep -q "thick 0.40/0.40/0.40 mm" && screen | grep -q "power 3 W/cm"'
-check "when its last run ends the message line says so and names R" \
-    'wait_for "the scene ended at t = 3 s: R replays it"'
+check "when its last run ends the message line says so and names r and R" \
+    'wait_for "the scene ended at t = 3 s: r reruns it with your settings, R as written"'
 T send-keys -t fb ':' 'thickness 0.7mm' Enter
 wait_for "thick 0.70/0.70/0.70 mm"
 T send-keys -t fb R

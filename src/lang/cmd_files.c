@@ -44,6 +44,16 @@ int cmd_restore(fb_session *s, fb_call *c, fb_error *err)
                    c->words->word[0]);
 }
 
+/* The workbench carries out `replay` and `rerun` itself: it knows which scene it loaded. */
+int cmd_replay(fb_session *s, fb_call *c, fb_error *err)
+{
+    (void)s;
+    if (call_end(c, 1, err))
+        return -1;
+    return fb_fail(err, "%s: the workbench's (R and r there); headless, `load FILE` plays a scene",
+                   c->words->word[0]);
+}
+
 typedef struct scene_printer {
     fb_session *session;
     char dir[PATH_MAX]; /* the folder whose heading was printed last */

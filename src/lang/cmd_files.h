@@ -8,6 +8,7 @@
 int cmd_include(fb_session *s, fb_call *c, fb_error *err);
 int cmd_load(fb_session *s, fb_call *c, fb_error *err);
 int cmd_restore(fb_session *s, fb_call *c, fb_error *err);
+int cmd_replay(fb_session *s, fb_call *c, fb_error *err);
 int cmd_save(fb_session *s, fb_call *c, fb_error *err);
 int cmd_export(fb_session *s, fb_call *c, fb_error *err);
 int cmd_ghost(fb_session *s, fb_call *c, fb_error *err);

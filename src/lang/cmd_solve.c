@@ -35,6 +35,7 @@ typedef struct solve_state {
     bool failed;
     fb_error err;
     double answer;
+    char ran[320]; /* what each run runs, said with the answer; "" for nothing */
 } solve_state;
 
 static int parse_options(fb_call *c, int i, solve_plan *plan, fb_error *err)
@@ -181,13 +182,14 @@ static int brent(solve_state *st, double *x, fb_error *err)
 static void report(const solve_state *st, const fb_job_io *io, double f)
 {
     const solve_plan *plan = st->plan;
-    char knob[48], what[48], want[48], line[512];
+    char knob[48], what[48], want[48], line[900];
     show(plan, st->answer, f, knob, what, sizeof knob);
     unit_format(plan->target, plan->what.dim, want, sizeof want);
-    snprintf(line, sizeof line, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs)",
+    snprintf(line, sizeof line, "solve: %s = %.10g %s gives %s = %s (target %s%s; %d runs%s%s)",
              plan->knob.name, st->answer / unit_display_scale(plan->knob.dim),
              unit_display(plan->knob.dim), plan->what.label, what, want,
-             fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs);
+             fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs,
+             st->ran[0] ? " of " : "", st->ran);
     if (io->print)
         io->print(io->print_user, FB_OUTPUT_RESULT, line);
 }
@@ -247,6 +249,8 @@ int cmd_solve(fb_session *s, fb_call *c, fb_error *err)
         solve_destroy(&st->base);
         return -1;
     }
+    if (s->rerun_headers)
+        scene_copy_describe(st->scene, st->ran, sizeof st->ran);
     c->bad_word = 0;
     return session_start_job(s, &st->base, c, err);
 }

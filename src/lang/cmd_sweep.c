@@ -55,6 +55,7 @@ typedef struct sweep_plan {
     int shard_k, shard_n;
     long first, end, total; /* the cases this run does, of all */
     uint64_t id;            /* of the sweep: its words and its scene */
+    char ran[320];          /* what each case runs, for the header; "" for none */
 } sweep_plan;
 
 /* ---- parsing ---- */
@@ -510,6 +511,10 @@ static void print_header(sweep_job *job, const fb_job_io *io)
         n += (size_t)snprintf(line + n, sizeof line - n, left ? "%s%-*s" : "%s%*s", k ? " " : "",
                               job->table.width[k], job->table.names[k]);
     }
+    char ran[sizeof job->plan.ran + 32];
+    snprintf(ran, sizeof ran, "each case runs %s", job->plan.ran);
+    if (io->print && job->plan.ran[0])
+        io->print(io->print_user, FB_OUTPUT_RESULT, ran);
     if (io->print)
         io->print(io->print_user, FB_OUTPUT_RESULT, line);
 }
@@ -653,6 +658,8 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
         return -1;
     }
     job->plan.id = scene_copy_hash(job->scene, job->plan.id);
+    if (s->rerun_headers)
+        scene_copy_describe(job->scene, job->plan.ran, sizeof job->plan.ran);
     job->result = result_for(&job->plan);
     if (!job->result) {
         sweep_destroy(&job->base);

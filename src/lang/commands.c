@@ -63,6 +63,8 @@ static const fb_command TABLE[] = {
     {"csv", "PATH:path|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv},
     {"csv!", "PATH:path", "csv, replacing an existing file", 0, cmd_csv},
     {"load", "PATH:path", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load},
+    {"replay", "", "workbench: the scene loaded last, as written, from t = 0 (key R)", NOAT, cmd_replay},
+    {"rerun", "", "workbench: the scene loaded last again from t = 0, with the settings changed live kept (key r)", NOAT, cmd_replay},
     {"restore", "[N:number | list | remove N:number]", "workbench: replay an autosave left by an earlier session (list: the kept ones)", NOAT, cmd_restore},
     {"include", "PATH:path", "run another scene (found by name: `help scenes`)", NOAT | SCENE, cmd_include},
     {"save", "PATH:path", "write a scene that replays this run", 0, cmd_save},

@@ -66,6 +66,15 @@ static const fb_command_help COMMAND_HELP[] = {
     {"csv!", "PATH  a file, replaced if it exists", "csv! trace.csv"},
     {"load", "PATH  a scene file, found by name (help scenes), played from the defaults at 0",
      "load scenes/fig7.scene    load fig7"},
+    {"replay",
+     "no arguments: the workbench's scene (load's, or the start's) again from t = 0, as\n"
+     "written, from the built-in defaults; key R",
+     "replay"},
+    {"rerun",
+     "no arguments: the workbench's scene again from t = 0, its inputs and `at` schedule,\n"
+     "with the settings changed live (material, thickness, set ..) applied after its own\n"
+     "before its first run; the power keys' changes are not kept; key r",
+     "rerun"},
     {"restore",
      "N     the autosave numbered N in restore list (default: the latest)\n"
      "list  the autosaves left by earlier sessions, with their times",

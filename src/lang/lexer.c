@@ -116,3 +116,16 @@ int lexer_quote(const char *word, char *out, int outlen)
     out[0] = '\0';
     return put_word(word, out, outlen, &used) ? 0 : -1;
 }
+
+void lexer_commands_to_lines(char *text)
+{
+    bool quoted = false;
+    for (char *p = text; *p; p++) {
+        if (quoted && *p == '\\' && p[1]) /* \" stays inside the quotes */
+            p++;
+        else if (*p == '"')
+            quoted = !quoted;
+        else if (*p == ';' && !quoted)
+            *p = '\n';
+    }
+}

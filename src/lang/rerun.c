@@ -3,6 +3,7 @@
 #include "fingerbench/lang/rerun.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/commands.h"
 #include "session_internal.h"
 
 #include <math.h>
@@ -106,6 +107,56 @@ uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h)
     h = fnv1a(copy->head, strlen(copy->head), h);
     h = fnv1a(copy->tail, strlen(copy->tail), h);
     return fnv1a(&copy->duration, sizeof copy->duration, h);
+}
+
+/* Appends text to out (len bytes, a string already), cut where it ends. */
+static void put(char *out, size_t len, const char *text)
+{
+    size_t used = strlen(out);
+    snprintf(out + used, len - used, "%s", text);
+}
+
+/* "power 3.4 W/cm" after `lead`, without the mode's word when it stays the same ("off"). */
+static void put_input(const fb_session *child, int *mode, const char *lead, char *out, size_t len)
+{
+    const fb_sim *sim = session_sim(child);
+    bool power = sim_input_mode(sim) == FB_INPUT_POWER;
+    char what[160], piece[240];
+    schedule_describe(sim_input(sim), power ? "W/cm" : "N", what, sizeof what);
+    const char *word = (int)sim_input_mode(sim) == *mode ? "" : power ? "power " : "force ";
+    *mode = (int)sim_input_mode(sim);
+    snprintf(piece, sizeof piece, "%s%s%s%s", lead, word, what,
+             sim_control(sim)->on ? " under closed-loop control" : "");
+    put(out, len, piece);
+}
+
+void scene_copy_describe(const fb_scene_copy *copy, char *out, size_t len)
+{
+    fb_error err = {{0}, 0};
+    int mode = -1;
+    snprintf(out, len, "%g s", copy->duration);
+    fb_session *child = session_create(&err);
+    if (!child)
+        return;
+    session_set_no_writes(child, true);
+    if (session_run_text(child, copy->head, "rerun", &err) == 0)
+        put_input(child, &mode, "; ", out, len);
+    /* The schedule's input changes, each as the input it makes and its time. */
+    for (const char *line = copy->tail; *line;) {
+        size_t n = strcspn(line, "\n");
+        char text[FB_MAX_LINE + 1], *end = NULL, when[48];
+        snprintf(text, sizeof text, "%.*s", (int)n, line);
+        line += n + (line[n] == '\n');
+        double t = strncmp(text, "at ", 3) == 0 ? strtod(text + 3, &end) : NAN;
+        const fb_command *cmd =
+            end && strncmp(end, "s ", 2) == 0 ? commands_of_line(end + 2) : NULL;
+        if (!cmd || !(cmd->flags & FB_CMD_INPUT) || session_execute(child, end + 2, NULL, &err))
+            continue;
+        put_input(child, &mode, ", ", out, len);
+        snprintf(when, sizeof when, " at %g s", t);
+        put(out, len, when);
+    }
+    session_destroy(child);
 }
 
 bool knob_is_held(const fb_knob *k)

@@ -153,6 +153,11 @@ void session_set_no_writes(fb_session *s, bool no_writes)
     s->no_writes = no_writes;
 }
 
+void session_set_rerun_headers(fb_session *s, bool on)
+{
+    s->rerun_headers = on;
+}
+
 void session_set_screen_output(fb_session *s, bool screen)
 {
     s->screen_output = screen;
@@ -222,7 +227,8 @@ void session_print_result(fb_session *s, const char *fmt, ...)
 
 /* ---- the record ---- */
 
-int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state)
+int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state,
+                  bool live)
 {
     fb_record_line *last = r->count ? &r->lines[r->count - 1] : NULL;
     int same_moment = last && ((isnan(t) && isnan(last->t)) || t == last->t);
@@ -233,6 +239,7 @@ int record_append(fb_record *r, double t, const char *text, const char *key, boo
             return -1;
         free(last->text);
         last->text = copy;
+        last->live = live;
         if (r->changed_from > r->count - 1)
             r->changed_from = r->count - 1;
         return 0;
@@ -246,6 +253,7 @@ int record_append(fb_record *r, double t, const char *text, const char *key, boo
         return -1;
     snprintf(line->key, sizeof line->key, "%s", key);
     line->initial_state = initial_state;
+    line->live = live;
     r->count++;
     return 0;
 }
@@ -279,11 +287,14 @@ static void record_call(fb_session *s, const fb_command *cmd, const fb_call *cal
     else
         default_key(cmd, call->words, key, sizeof key);
     bool initial = (cmd->flags & FB_CMD_INITIAL_STATE) != 0;
+    bool interactive = call->where && call->where->interactive;
+    /* A typed `at` line is the user's schedule, not a setting: it runs at its time. */
+    bool live = interactive && !s->in_at;
     if (s->run_started)
-        record_append(&s->timeline, sim_time(s->sim), text, key, initial);
+        record_append(&s->timeline, sim_time(s->sim), text, key, initial, live);
     else
-        record_append(&s->settings, NAN, text, key, initial);
-    if (call->where && call->where->interactive)
+        record_append(&s->settings, NAN, text, key, initial, live);
+    if (interactive)
         s->unsaved = true;
 }
 
@@ -552,7 +563,7 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
             return -1;
     }
     if (!on_grid(s, sim_time(s->sim)))
-        record_append(&s->timeline, sim_time(s->sim), NULL, "", false);
+        record_append(&s->timeline, sim_time(s->sim), NULL, "", false, false);
     return 0;
 }
 
@@ -561,7 +572,7 @@ void session_reset_run(fb_session *s)
     for (int i = 0; i < s->timeline.count; i++) {
         const fb_record_line *line = &s->timeline.lines[i];
         if (line->text && !line->initial_state)
-            record_append(&s->settings, NAN, line->text, line->key, false);
+            record_append(&s->settings, NAN, line->text, line->key, false, line->live);
     }
     record_clear(&s->timeline);
     int kept = 0;
@@ -586,6 +597,39 @@ void session_reset_run(fb_session *s)
         schedule_free(&input);
     }
     sim_reset(s->sim);
+}
+
+/* Appends the record's live setting lines (not inputs, not one run's `initial`) to b. */
+static int append_live(const fb_record *r, char **b, int *len, int *cap)
+{
+    for (int i = 0; i < r->count; i++) {
+        const fb_record_line *line = &r->lines[i];
+        const fb_command *cmd = line->text ? commands_of_line(line->text) : NULL;
+        if (!line->live || line->initial_state || !cmd || (cmd->flags & FB_CMD_INPUT))
+            continue;
+        int n = (int)strlen(line->text) + 1;
+        if (array_reserve((void **)b, cap, *len + n + 1, 1, 256))
+            return -1;
+        memcpy(*b + *len, line->text, (size_t)n - 1);
+        (*b)[*len + n - 1] = '\n';
+        *len += n;
+        (*b)[*len] = '\0';
+    }
+    return 0;
+}
+
+char *session_live_settings(const fb_session *s)
+{
+    char *text = NULL;
+    int len = 0, cap = 0;
+    if (array_reserve((void **)&text, &cap, 1, 1, 256) == 0) {
+        text[0] = '\0';
+        if (append_live(&s->settings, &text, &len, &cap) == 0 &&
+            append_live(&s->timeline, &text, &len, &cap) == 0)
+            return text;
+    }
+    free(text);
+    return NULL;
 }
 
 int session_restart(fb_session *s, fb_error *err)

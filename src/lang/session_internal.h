@@ -17,6 +17,7 @@ typedef struct fb_record_line {
     char *text; /* NULL for a stop */
     char key[FB_KEY_LEN]; /* what it sets; a later line with the same key replaces it */
     bool initial_state;   /* `initial`: belongs to one run only */
+    bool live;            /* a user's change, typed or keyed, not a scene's line */
 } fb_record_line;
 
 typedef struct fb_record {
@@ -91,6 +92,7 @@ struct fb_session {
     int plot_mode;                      /* `plot MODE`: what a headless `export plot` draws */
     int plot_column;                    /* of the sweep, for `plot sweep COLUMN` */
     fb_text_fn key_help;                /* the workbench's keys, for `help keys` */
+    bool rerun_headers;                 /* sweep and solve say what each of their runs runs */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -141,7 +143,8 @@ int session_schedule_at(fb_session *s, double t, const char *text, const fb_sour
                         fb_error *err);
 void session_reset_run(fb_session *s);
 
-int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state);
+int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state,
+                  bool live);
 void record_clear(fb_record *r);
 
 /* The scene text of the current run (save and sweep share it); the caller frees it.

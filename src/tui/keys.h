@@ -21,7 +21,7 @@ typedef enum fb_key_action {
     FB_ACT_PLOT_MODE,    /* the next plot */
     FB_ACT_ZOOM,         /* the plot's time axis in (+1) or out (-1) */
     FB_ACT_PIN,          /* pin the trace (+1), drop the newest pin (-1) */
-    FB_ACT_REPLAY,       /* the loaded scene again from t = 0 */
+    FB_ACT_REPLAY,       /* the loaded scene again from t = 0: the row's command, as typed */
     FB_ACT_COMMAND_LINE, /* opens the command line */
     FB_ACT_HELP,         /* this table's help, in the pager */
     FB_ACT_LAST_MESSAGE, /* the last message whole, in the pager */
@@ -52,7 +52,7 @@ typedef struct fb_key {
     const char *bar_narrow;
     int bar_drop; /* when even narrow labels do not fit, dropped in this order (0: never) */
     fb_key_action action;
-    const char *command;    /* FB_ACT_SEND */
+    const char *command;    /* FB_ACT_SEND, FB_ACT_REPLAY */
     fb_knob_fn *knob;       /* FB_ACT_KNOB */
     fb_status_part sets[3]; /* FB_ACT_KNOB: the status parts the knob changes */
 } fb_key;

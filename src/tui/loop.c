@@ -22,6 +22,7 @@
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/session.h"
 
 #include <errno.h>
@@ -49,9 +50,10 @@ typedef struct queued {
     char *line;
     bool interactive;
     fb_script *scene;
-    bool at_once;      /* play it through now (a restore), not live */
-    char *remove_path; /* a restored autosave: removed once its run is this session's */
-    fb_chart *chart;   /* what the screen showed, for `export plot FILE` */
+    bool at_once;       /* play it through now (a restore), not live */
+    bool keep_settings; /* with the user's live settings changes again (a rerun) */
+    char *remove_path;  /* a restored autosave: removed once its run is this session's */
+    fb_chart *chart;    /* what the screen showed, for `export plot FILE` */
 } queued;
 
 struct fb_loop {
@@ -76,6 +78,7 @@ struct fb_loop {
     double speed;
     bool pacing_changed;
     uint64_t commands_done;
+    uint64_t answering; /* the number of the command now run, or of the last one done */
 
     /* the loop thread's own */
     fb_session *session;
@@ -92,6 +95,7 @@ struct fb_loop {
     double autosave_at;
     fb_message *outbox; /* this command's output, queued whole when it is done */
     int outbox_count, outbox_cap;
+    bool job_started;          /* the command being run handed a job to the background */
     fb_background *background; /* sweeps and solves, beside the model */
     char *document;            /* under lock: a finished job's output, for the pager */
     fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
@@ -126,26 +130,35 @@ static void wake_ui(fb_loop *loop)
 }
 
 /* Called with the lock held. */
-static void push_message(fb_loop *loop, bool error, const char *text)
+static void push_message(fb_loop *loop, const fb_message *from)
 {
     if (loop->message_count == MESSAGES) {
         loop->message_head = (loop->message_head + 1) % MESSAGES;
         loop->message_count--;
     }
     fb_message *m = &loop->messages[(loop->message_head + loop->message_count++) % MESSAGES];
-    m->error = error;
-    snprintf(m->text, sizeof m->text, "%s", text);
+    *m = *from;
 }
 
-/* Runs on the loop thread only; the outbox is its own. */
-static void on_output(void *user, fb_output_kind kind, const char *line)
+/* A new line of this command's output, or NULL when out of memory. Runs on the loop thread
+ * only; the outbox is its own. */
+static fb_message *outbox_add(fb_loop *loop, bool error, bool ack)
 {
-    fb_loop *loop = user;
     if (array_reserve((void **)&loop->outbox, &loop->outbox_cap, loop->outbox_count,
                       sizeof *loop->outbox, 32))
-        return;
+        return NULL;
     fb_message *m = &loop->outbox[loop->outbox_count++];
-    m->error = kind == FB_OUTPUT_FAILURE;
+    m->error = error;
+    m->ack = ack;
+    m->command = loop->answering;
+    return m;
+}
+
+static void on_output(void *user, fb_output_kind kind, const char *line)
+{
+    fb_message *m = outbox_add(user, kind == FB_OUTPUT_FAILURE, false);
+    if (!m)
+        return;
     /* A line wider than a message (a very wide table row) is cut visibly, never silently. */
     if (snprintf(m->text, sizeof m->text, "%s", line) >= (int)sizeof m->text)
         memcpy(m->text + sizeof m->text - 4, "...", 4);
@@ -158,7 +171,7 @@ static void flush_output(fb_loop *loop)
         return;
     pthread_mutex_lock(&loop->lock);
     for (int i = 0; i < loop->outbox_count; i++)
-        push_message(loop, loop->outbox[i].error, loop->outbox[i].text);
+        push_message(loop, &loop->outbox[i]);
     wake_ui(loop);
     pthread_mutex_unlock(&loop->lock);
     loop->outbox_count = 0;
@@ -245,6 +258,37 @@ static void publish(fb_loop *loop)
     pthread_mutex_unlock(&loop->lock);
 }
 
+/* "thickness 0.45mm" -> "thickness 0.45 mm": a value's unit apart from its number, as the
+ * panel shows them. Only words that start as numbers are touched (names such as pla2x keep
+ * theirs), and an exponent (1e-4) stays whole. */
+static void spaced_units(const char *line, char *out, size_t len)
+{
+    size_t n = 0;
+    bool number = false;
+    for (const char *p = line; *p && n + 2 < len; p++) {
+        bool word_start = p == line || p[-1] == ' ';
+        if (word_start)
+            number = strchr("0123456789.+-", *p) != NULL;
+        bool exponent = (*p == 'e' || *p == 'E') && p[1] && strchr("0123456789+-", p[1]);
+        if (number && !word_start && strchr("0123456789.", p[-1]) &&
+            strchr("+-0123456789.", *p) == NULL && !exponent) {
+            out[n++] = ' ';
+            number = false;
+        }
+        out[n++] = *p;
+    }
+    out[n] = '\0';
+}
+
+/* A live command that worked and said nothing is acknowledged: its line replaces a standing
+ * error on the message line, which would otherwise seem to answer it. */
+static void acknowledge(fb_loop *loop, const char *line)
+{
+    fb_message *m = outbox_add(loop, false, true);
+    if (m)
+        spaced_units(line, m->text, sizeof m->text);
+}
+
 static void run_typed(fb_loop *loop, const queued *q)
 {
     fb_error err = {{0}, 0};
@@ -268,10 +312,14 @@ static void run_typed(fb_loop *loop, const queued *q)
         return;
     }
     session_show_chart(loop->session, q->chart);
+    int said = loop->outbox_count;
+    loop->job_started = false;
     int rc = session_execute_deferred(loop->session, q->line, &where, &target, &err);
     session_show_chart(loop->session, NULL);
     if (rc < 0)
         report_error(loop, &err);
+    else if (q->interactive && loop->outbox_count == said && !loop->job_started)
+        acknowledge(loop, q->line); /* a job says more when it ends */
     if (rc == 1) {
         loop->run_pending = true;
         loop->run_target = target;
@@ -325,17 +373,43 @@ static void step_script(fb_loop *loop)
         report_error(loop, &err);
     else if (loop->script_ran) {
         char note[128];
-        snprintf(note, sizeof note, "the scene ended at t = %g s: R replays it from t = 0",
+        snprintf(note, sizeof note,
+                 "the scene ended at t = %g s: r reruns it with your settings, R as written",
                  sim_time(session_sim(loop->session)));
         on_output(loop, FB_OUTPUT_INFO, note);
     }
     loop->script_done = true;
 }
 
-/* `load`, R and restore: the built-in defaults, then the scene from t = 0, live or at once. */
+/* The user's settings again, after the scene's own up to its first `run`: they hold from
+ * t = 0 as live changes (so `save` and the next rerun keep them); the scene's later lines still
+ * apply at their times. */
+static void apply_kept(fb_loop *loop, const char *kept)
+{
+    fb_source where = {"rerun", 0, NULL, true, NULL};
+    char line[FB_MAX_LINE + 1], said[256] = "";
+    for (const char *p = kept; *p;) {
+        size_t n = strcspn(p, "\n");
+        snprintf(line, sizeof line, "%.*s", (int)n, p);
+        p += n + (p[n] == '\n');
+        fb_error err = {{0}, 0};
+        if (session_execute(loop->session, line, &where, &err))
+            report_error(loop, &err);
+        size_t used = strlen(said), add = strlen(line);
+        if (used + add + 3 < sizeof said) /* a long list is said in part */
+            snprintf(said + used, sizeof said - used, "%s%.*s", used ? "; " : "", (int)add, line);
+    }
+    char note[400];
+    snprintf(note, sizeof note, "rerun from t = 0 with %s%s", said[0] ? "your settings: " : "",
+             said[0] ? said : "the scene's settings (none changed)");
+    on_output(loop, FB_OUTPUT_INFO, note);
+}
+
+/* `load`, R, r and restore: the built-in defaults, then the scene from t = 0, live or at once. */
 static void play_scene(fb_loop *loop, const queued *q)
 {
     fb_error err = {{0}, 0};
+    char *kept = q->keep_settings ? session_live_settings(loop->session) : NULL;
     script_free(&loop->script);
     loop->script = *q->scene;
     loop->script.cancel = &loop->cancel;
@@ -345,14 +419,24 @@ static void play_scene(fb_loop *loop, const queued *q)
     if (session_restart(loop->session, &err)) {
         report_error(loop, &err);
         loop->script_done = true;
+        free(kept);
         return;
     }
     if (!q->at_once) {
+        /* The scene's settings now, before any command queued after it: a key pressed with R
+         * then turns the scene's knob, not one the scene sets back. */
+        step_script(loop);
+        if (kept) {
+            apply_kept(loop, kept);
+            loop->autosave_due = true;
+        }
+        free(kept);
         pthread_mutex_lock(&loop->lock);
         loop->paused = false;
         pthread_mutex_unlock(&loop->lock);
         return;
     }
+    free(kept);
     loop->script_done = true;
     if (session_play(loop->session, &loop->script, &err)) {
         report_error(loop, &err);
@@ -477,6 +561,7 @@ static void take_ghost(void *user, const char *label, fb_trace *trace)
 static int run_in_background(void *user, fb_job *job, fb_error *err)
 {
     fb_loop *loop = user;
+    loop->job_started = true;
     return background_start(loop->background, job, err);
 }
 
@@ -534,6 +619,7 @@ static void *loop_main(void *arg)
             queued q = loop->queue[loop->queue_head];
             loop->queue_head = (loop->queue_head + 1) % QUEUE;
             loop->queue_count--;
+            loop->answering = loop->commands_done + 1;
             pthread_mutex_unlock(&loop->lock);
             begin_work(loop);
             if (q.scene)
@@ -551,6 +637,7 @@ static void *loop_main(void *arg)
             anchor(loop);
             pthread_mutex_lock(&loop->lock);
             loop->commands_done++;
+            loop->answering = loop->commands_done;
         }
         if (loop->quit)
             break;
@@ -624,6 +711,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     session_set_output(loop->session, on_output, loop);
     session_set_cancel(loop->session, &loop->cancel);
     session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
+    session_set_rerun_headers(loop->session, true);
     session_set_csv_budget(loop->session, csv_max);
     session_set_line_budget(loop->session, script->max_lines);
     loop->background = background_create(wake_from_job, loop);
@@ -653,10 +741,10 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     return loop;
 }
 
-void loop_stop(fb_loop *loop)
+bool loop_stop(fb_loop *loop)
 {
     if (!loop)
-        return;
+        return false;
     pthread_mutex_lock(&loop->lock);
     loop->quit = true;
     cancel_raise(&loop->cancel); /* whatever the loop is doing, it ends now */
@@ -667,10 +755,11 @@ void loop_stop(fb_loop *loop)
     free(loop->document);
     trace_free(&loop->ghost);
     sweep_result_free(loop->sweep);
+    bool kept = false;
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
     else if (loop->autosave_path[0])
-        session_autosave(loop->session, loop->autosave_path, NULL);
+        kept = session_autosave(loop->session, loop->autosave_path, NULL) == 0;
     session_finish(loop->session, NULL);
     for (int i = 0; i < loop->queue_count; i++) {
         free(loop->queue[(loop->queue_head + i) % QUEUE].line);
@@ -684,6 +773,7 @@ void loop_stop(fb_loop *loop)
     pthread_mutex_destroy(&loop->lock);
     pthread_cond_destroy(&loop->wake);
     free(loop);
+    return kept;
 }
 
 bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len)
@@ -734,8 +824,11 @@ static void enqueue(fb_loop *loop, queued q, bool made)
 {
     pthread_mutex_lock(&loop->lock);
     if (!made || loop->queue_count == QUEUE) {
-        push_message(loop, true, "too many commands queued; this one was dropped");
         loop->commands_done++;
+        fb_message dropped = {true, false, loop->commands_done, ""};
+        snprintf(dropped.text, sizeof dropped.text,
+                 "too many commands queued; this one was dropped");
+        push_message(loop, &dropped);
         loop->status.commands_done = loop->commands_done;
         loop->status.version++;
         wake_ui(loop);
@@ -754,20 +847,25 @@ static void enqueue(fb_loop *loop, queued q, bool made)
 
 void loop_submit(fb_loop *loop, const char *line, bool interactive)
 {
-    queued q = {strdup(line), interactive, NULL, false, NULL, NULL};
+    queued q = {strdup(line), interactive, NULL, false, false, NULL, NULL};
     enqueue(loop, q, q.line != NULL);
 }
 
 void loop_submit_chart(fb_loop *loop, const char *line, fb_chart *chart)
 {
-    queued q = {strdup(line), true, NULL, false, NULL, chart};
+    queued q = {strdup(line), true, NULL, false, false, NULL, chart};
     enqueue(loop, q, q.line != NULL);
 }
 
-void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path)
+void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path, bool keep_settings)
 {
-    queued q = {NULL, true, malloc(sizeof *scene), restored_path != NULL,
-                restored_path ? strdup(restored_path) : NULL, NULL};
+    queued q = {NULL,
+                true,
+                malloc(sizeof *scene),
+                restored_path != NULL,
+                keep_settings,
+                restored_path ? strdup(restored_path) : NULL,
+                NULL};
     bool made = q.scene && (!restored_path || q.remove_path);
     if (q.scene)
         *q.scene = *scene;

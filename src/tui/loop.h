@@ -37,6 +37,8 @@ typedef struct fb_status {
 
 typedef struct fb_message {
     bool error;
+    bool ack;         /* the line of a live command that ran and said nothing: that it worked */
+    uint64_t command; /* the number of the command it answers (as commands_done counts) */
     char text[512];
 } fb_message;
 
@@ -48,8 +50,9 @@ typedef struct fb_message {
 fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *const *allow_write,
                     const char *csv_path, double csv_max, fb_error *err);
 
-/* Stops the thread. The autosave stays if there are unsaved live changes, else it goes. */
-void loop_stop(fb_loop *loop);
+/* Stops the thread. The autosave stays if there are unsaved live changes, else it goes.
+ * Returns whether it stayed, written whole with them. */
+bool loop_stop(fb_loop *loop);
 
 /* Cancels the loop's work in progress if it has run for more than a moment (a long `run`,
  * `sweep` or scene line, or a slow slice); the loop then pauses and says what was kept.
@@ -63,8 +66,10 @@ void loop_submit(fb_loop *loop, const char *line, bool interactive);
 void loop_submit_chart(fb_loop *loop, const char *line, fb_chart *chart);
 
 /* Queues a scene (taken over) to play from the built-in defaults at t = 0: live, or, with the
- * `restored_path` of an autosave, through at once, after which that autosave is removed. */
-void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path);
+ * `restored_path` of an autosave, through at once, after which that autosave is removed. With
+ * `keep_settings`, the settings changed live so far are applied again after the scene's own,
+ * before its first `run` (session_live_settings). */
+void loop_play(fb_loop *loop, fb_script *scene, const char *restored_path, bool keep_settings);
 
 /* Removes an autosave scene and its lock file beside it. */
 void loop_remove_autosave(const char *path);

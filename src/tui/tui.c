@@ -57,6 +57,9 @@ typedef struct screen {
     char message[1200], last_message[1200];
     bool message_error;
     double message_at;
+    bool message_is_listing;  /* Tab's completions: they go when the command line closes */
+    uint64_t message_command; /* the last command sent when it was said (or the one it answers) */
+    double progress_since;    /* when the background work now shown on the message line began */
     fb_pager pager;
     bool dirty;
     double last_frame, quit_asked_at, interrupt_at;
@@ -67,6 +70,9 @@ typedef struct screen {
     fb_autosave autosave;
     char no_state[300];     /* why there is no autosave or history, or "" */
     char loaded_path[1024]; /* the scene `load` gave, replayed by R; "": the start's */
+    uint64_t replay_sent;   /* the command count with the last replay: until the loop has done
+                               it, the status shows the old run, so knob keys wait for it */
+    int held_keys[64], held_count;
 } screen;
 
 /* ---- signals: flags and a self-pipe ---- */
@@ -201,8 +207,10 @@ static void draw_bars(screen *sc)
 {
     werase(sc->message_w);
     int attr = sc->message_error ? theme_attr(&sc->theme, INK_ERROR) : 0;
-    /* A sweep or solve in the background shows its progress here, unless an error is up. */
-    bool progress = sc->status.job[0] && !sc->message_error;
+    /* Work in the background (sweep, solve, fit, tune) shows its progress here, over any
+     * message older than it; one that came since has its few seconds first. */
+    bool progress = sc->status.job[0] && (!sc->message[0] || sc->message_at <= sc->progress_since ||
+                                          wall_now() - sc->message_at >= MESSAGE_S);
     wattron(sc->message_w, attr);
     /* Cut, a message says so and how to read it whole. */
     static const char MORE[] = " ... Enter: all";
@@ -276,7 +284,23 @@ static void say(screen *sc, bool error, const char *text)
         snprintf(sc->last_message, sizeof sc->last_message, "%s", text);
     sc->message_error = error;
     sc->message_at = wall_now();
+    sc->message_is_listing = false;
+    sc->message_command = sc->commands_sent;
     sc->dirty = true;
+}
+
+/* A line from the loop: it answers the command the loop numbers it with. */
+static void say_answer(screen *sc, const fb_message *m)
+{
+    say(sc, m->error, m->text);
+    sc->message_command = m->command;
+}
+
+/* The command line closed: what Tab listed for it goes with it. */
+static void line_closed(screen *sc)
+{
+    if (sc->message_is_listing)
+        say(sc, false, "");
 }
 
 /* Enter: the last message whole, in the pager (the message line cuts a long one). */
@@ -295,23 +319,33 @@ static void expire_message(screen *sc)
     }
 }
 
+/* Output lines go to the message line, several (help, info, summary, a sweep) to the pager.
+ * An acknowledgement never opens the pager: it only replaces a standing error that came before
+ * its command was sent (or that an earlier command gave), so that the error does not seem to
+ * answer the command that worked. */
 static void take_messages(screen *sc)
 {
     static fb_message batch[512];
-    int n = loop_take_messages(sc->loop, batch, 512);
-    if (n == 0)
-        return;
-    if (n == 1) {
-        say(sc, batch[0].error, batch[0].text);
-        return;
-    }
-    /* A command that printed several lines (help, info, summary, sweep) gets the pager. */
-    pager_clear(&sc->pager);
+    static fb_message ack;
+    int n = loop_take_messages(sc->loop, batch, 512), lines = 0;
+    bool acked = n > 0 && batch[n - 1].ack;
+    if (acked)
+        ack = batch[n - 1];
     for (int i = 0; i < n; i++)
-        show_in_pager(sc, batch[i].text);
-    /* The last line (often the outcome: "cancelled ...", a failure) shows on the message line
-     * too, whatever the pager is scrolled to. */
-    say(sc, batch[n - 1].error, batch[n - 1].text);
+        if (!batch[i].ack)
+            batch[lines++] = batch[i];
+    if (lines == 1)
+        say_answer(sc, &batch[0]);
+    if (lines > 1) {
+        pager_clear(&sc->pager);
+        for (int i = 0; i < lines; i++)
+            show_in_pager(sc, batch[i].text);
+        /* The last line (often the outcome: "cancelled ...", a failure) shows on the message
+         * line too, whatever the pager is scrolled to. */
+        say_answer(sc, &batch[lines - 1]);
+    }
+    if (acked && sc->message_error && ack.command > sc->message_command)
+        say_answer(sc, &ack);
 }
 
 /* A trace from `ghost FILE [LABEL]` becomes a pin under its label. */
@@ -370,6 +404,8 @@ static void take_sweep(screen *sc)
     }
 }
 
+static void release_held_keys(screen *sc);
+
 static void take_samples(screen *sc)
 {
     fb_sample chunk[256];
@@ -382,15 +418,32 @@ static void take_samples(screen *sc)
     fb_status st;
     loop_status(sc->loop, &st);
     if (st.version != sc->status.version) {
+        if (st.job[0] && !sc->status.job[0])
+            sc->progress_since = wall_now();
         if (st.commands_done < sc->commands_sent)
             keys_keep_knobs(&st, &sc->status); /* older than the knob presses still queued */
         sc->status = st;
         cmdline_set_materials(st.materials);
         sc->dirty = true;
     }
+    if (sc->held_count > 0 && sc->status.commands_done >= sc->replay_sent)
+        release_held_keys(sc);
 }
 
 /* ---- keys ---- */
+
+static void handle_key(screen *sc, int code);
+
+/* The keys held while a replay was on its way, in order, now that the status shows it (one of
+ * them may be a replay, which holds those after it again). */
+static void release_held_keys(screen *sc)
+{
+    int held[64], n = sc->held_count;
+    memcpy(held, sc->held_keys, sizeof held[0] * (size_t)n);
+    sc->held_count = 0;
+    for (int i = 0; i < n; i++)
+        handle_key(sc, held[i]);
+}
 
 static void submit(screen *sc, const char *line)
 {
@@ -400,10 +453,18 @@ static void submit(screen *sc, const char *line)
 
 static int load_script(const fb_options *opts, fb_script *script, fb_error *err);
 
-/* `load`, R and restore all play a scene from the built-in defaults; a scene that does not
+/* How a scene is played from the built-in defaults at t = 0. */
+typedef enum play_how {
+    PLAY_AS_WRITTEN, /* `load`, R (`replay`) */
+    PLAY_KEEPING,    /* r (`rerun`): with the settings changed live kept */
+    PLAY_RESTORE     /* an autosave, through at once */
+} play_how;
+
+/* `load`, R, r and restore all play a scene from the built-in defaults; a scene that does not
  * read is refused here, before anything is reset. */
-static void play_file(screen *sc, const char *path, bool restore)
+static void play_file(screen *sc, const char *path, play_how how)
 {
+    bool restore = how == PLAY_RESTORE;
     fb_script script;
     fb_error err = {{0}, 0};
     script_init(&script);
@@ -415,9 +476,16 @@ static void play_file(screen *sc, const char *path, bool restore)
     }
     if (path && !restore)
         snprintf(sc->loaded_path, sizeof sc->loaded_path, "%s", path);
-    loop_play(sc->loop, &script, restore ? path : NULL);
+    loop_play(sc->loop, &script, restore ? path : NULL, how == PLAY_KEEPING);
     sc->commands_sent++;
+    sc->replay_sent = sc->commands_sent;
     history_clear(&sc->history);
+}
+
+/* R and r, `replay` and `rerun`: the scene loaded last (or the start's) again. */
+static void replay(screen *sc, play_how how)
+{
+    play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, how);
 }
 
 static void restore_list(screen *sc, const fb_orphan *o, int n)
@@ -453,7 +521,7 @@ static void restore(screen *sc, const fb_words *w)
         loop_remove_autosave(found[pick - 1].path);
         say(sc, false, "removed that autosave; restore list shows the others");
     } else
-        play_file(sc, found[pick - 1].path, true);
+        play_file(sc, found[pick - 1].path, PLAY_RESTORE);
 }
 
 static fb_view_targets view_targets(screen *sc)
@@ -475,9 +543,9 @@ static void export_shown(screen *sc, const char *line)
     sc->commands_sent++;
 }
 
-static void on_line(void *user, const char *line)
+/* One command of the `:` line. */
+static void run_line(screen *sc, const char *line)
 {
-    screen *sc = user;
     static fb_words w;
     int bad = 0;
     char msg[256];
@@ -487,30 +555,63 @@ static void on_line(void *user, const char *line)
     if (parsed && strcmp(w.word[0], "restore") == 0) {
         restore(sc, &w);
     } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
-        play_file(sc, w.word[1], false);
+        play_file(sc, w.word[1], PLAY_AS_WRITTEN);
+    } else if (parsed && w.count == 1 && strcmp(w.word[0], "replay") == 0) {
+        replay(sc, PLAY_AS_WRITTEN);
+    } else if (parsed && w.count == 1 && strcmp(w.word[0], "rerun") == 0) {
+        replay(sc, PLAY_KEEPING);
     } else if (parsed && w.count == 3 && strcmp(w.word[0], "export") == 0 &&
                strcmp(w.word[1], "plot") == 0) {
         export_shown(sc, line);
     } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {
         say(sc, viewed < 0, msg);
         clearok(curscr, TRUE); /* a new theme repaints every cell */
-    } else if (*line) {
+    } else if (!parsed || w.count > 0) { /* a blank piece of a ';' list is nothing */
         submit(sc, line);
     }
     sc->dirty = true;
 }
 
+/* The `:` line takes several commands separated by ';' outside quotes, as -c does. */
+static void on_line(void *user, const char *line)
+{
+    screen *sc = user;
+    char *lines = strdup(line);
+    if (!lines) {
+        say(sc, true, "out of memory for the command line");
+        return;
+    }
+    lexer_commands_to_lines(lines);
+    for (char *one = lines, *next; one; one = next) {
+        next = strchr(one, '\n');
+        if (next)
+            *next++ = '\0';
+        run_line(sc, one);
+    }
+    free(lines);
+}
+
+/* Whether quitting now leaves live changes unsaved: a command still queued is one that the
+ * status does not show yet. */
+static bool has_unsaved(const screen *sc)
+{
+    return sc->status.unsaved || sc->status.commands_done < sc->commands_sent;
+}
+
+static bool autosave_works(const screen *sc)
+{
+    return !sc->no_state[0] && !sc->status.autosave_failed;
+}
+
 static void request_quit(screen *sc)
 {
     double now = wall_now();
-    /* A command still queued is a live change the status does not show yet. */
-    bool unsaved = sc->status.unsaved || sc->status.commands_done < sc->commands_sent;
-    if (!unsaved || now - sc->quit_asked_at < CONFIRM_S) {
+    if (!has_unsaved(sc) || now - sc->quit_asked_at < CONFIRM_S) {
         sc->quit = true;
         return;
     }
     sc->quit_asked_at = now;
-    if (sc->no_state[0] || sc->status.autosave_failed)
+    if (!autosave_works(sc))
         say(sc, true,
             "unsaved live changes, no autosave: q again loses them; :save FILE keeps them");
     else
@@ -597,10 +698,11 @@ static void key_pin(screen *sc, const fb_key *k, int dir)
     say(sc, error, msg);
 }
 
+/* R and r are their commands, `replay` and `rerun`, as if typed. */
 static void key_replay(screen *sc, const fb_key *k, int dir)
 {
-    (void)k, (void)dir;
-    play_file(sc, sc->loaded_path[0] ? sc->loaded_path : NULL, false);
+    (void)dir;
+    run_line(sc, k->command);
 }
 
 static void key_command_line(screen *sc, const fb_key *k, int dir)
@@ -659,6 +761,15 @@ static void handle_key(screen *sc, int code)
         pager_key_pressed(sc, code);
         return;
     }
+    /* A knob steps from the status, which shows the old run until the loop has done a replay;
+     * a replay waits too, so that the keys held before it keep their place. */
+    bool waits =
+        k && (k->action == FB_ACT_KNOB || k->action == FB_ACT_SEND || k->action == FB_ACT_REPLAY);
+    if (waits && sc->status.commands_done < sc->replay_sent &&
+        sc->held_count < (int)(sizeof sc->held_keys / sizeof sc->held_keys[0])) {
+        sc->held_keys[sc->held_count++] = code;
+        return;
+    }
     if (k && KEY_ACTIONS[k->action])
         KEY_ACTIONS[k->action](sc, k, keys_direction(k, code));
     sc->dirty = true;
@@ -685,8 +796,10 @@ static void command_key(screen *sc, int key)
     }
     cmdline_feed(key);
     const char *listing = cmdline_take_listing(), *problem = cmdline_take_problem();
-    if (listing[0])
+    if (listing[0]) {
         say(sc, false, listing);
+        sc->message_is_listing = true;
+    }
     if (problem[0])
         say(sc, true, problem);
     sc->dirty = true;
@@ -771,7 +884,13 @@ static void handle_signals(screen *sc)
         sc->quit = true;
     } else {
         loop_set_paused(sc->loop, true);
-        say(sc, false, "paused: Ctrl-C again to quit, space to go on");
+        /* As q warns first: what a second Ctrl-C does to the unsaved changes. */
+        if (!has_unsaved(sc))
+            say(sc, false, "paused: Ctrl-C again to quit, space to go on");
+        else if (autosave_works(sc))
+            say(sc, true, "paused, unsaved live changes: Ctrl-C again quits (an autosave is kept)");
+        else
+            say(sc, true, "paused, unsaved live changes, no autosave: Ctrl-C again loses them");
     }
     sc->interrupt_at = now;
     sc->dirty = true;
@@ -790,6 +909,8 @@ static void run_ui(screen *sc)
             wait = wait < 0.0 || expiry < wait ? expiry : wait;
         }
         if (sc->dirty && wait <= 0.0) {
+            if (!cmdline_active())
+                line_closed(sc); /* however it closed: Enter, Esc, Ctrl-C, Ctrl-D */
             loop_drain_wakeups(sc->loop);
             take_samples(sc);
             take_messages(sc);
@@ -866,7 +987,7 @@ static void start_messages(screen *sc)
     if (sc->no_state[0]) {
         say(sc, true, sc->no_state);
     } else if (sc->opts->restore && n > 0) {
-        play_file(sc, found[0].path, true);
+        play_file(sc, found[0].path, PLAY_RESTORE);
     } else if (sc->opts->restore) {
         say(sc, true, "--restore: no autosave is left to restore");
     } else if (n > 0) {
@@ -959,7 +1080,11 @@ int tui_run(const fb_options *opts)
     } else {
         rc = 2;
     }
-    loop_stop(sc->loop);
+    /* The screen is gone: where the unsaved changes went is said on the terminal. */
+    if (loop_stop(sc->loop))
+        fprintf(stderr,
+                "fingerbench: unsaved live changes kept in %s (the next start offers them back)\n",
+                sc->autosave.path);
     autosave_release(&sc->autosave);
     if (got_terminate && rc == 0)
         rc = 128 + got_terminate; /* as a shell reports a program that SIGTERM or SIGHUP ended */

@@ -27,4 +27,8 @@ int lexer_join(const fb_words *w, int from, char *out, int outlen);
 /* The same for one word. */
 int lexer_quote(const char *word, char *out, int outlen);
 
+/* Several commands on one line, separated by ';' outside quotes (-c and the workbench's `:`
+ * line), made into lines in place, so that every front end reads them the same way. */
+void lexer_commands_to_lines(char *text);
+
 #endif

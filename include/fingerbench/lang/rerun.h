@@ -59,6 +59,9 @@ typedef struct fb_scene_copy fb_scene_copy;
 fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *err);
 void scene_copy_free(fb_scene_copy *copy);
 double scene_copy_duration(const fb_scene_copy *copy);
+/* What a rerun of the copy runs, in words: "45 s; power 3.4 W/cm, off at 20 s" (its length,
+ * its input from t = 0 and the input changes of its schedule), for a what-if table's header. */
+void scene_copy_describe(const fb_scene_copy *copy, char *out, size_t len);
 /* FNV-1a of the copy's text and duration, continuing from h: tells one sweep from another. */
 uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h);
 /* FNV-1a of len bytes, continuing from h (14695981039346656037 to start). */

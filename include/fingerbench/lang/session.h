@@ -59,6 +59,10 @@ void session_set_csv_budget(fb_session *s, double bytes);
 /* The session checks every path but writes no file (for fuzzing). */
 void session_set_no_writes(fb_session *s, bool no_writes);
 
+/* A sweep's table and a solve's answer begin with what each of their runs runs ("45 s; power
+ * 3.4 W/cm, off at 20 s"): the workbench's, where the scene has moved on since it was loaded. */
+void session_set_rerun_headers(fb_session *s, bool on);
+
 /* Standard output is a screen (the workbench): `csv -` is refused. */
 void session_set_screen_output(fb_session *s, bool screen);
 
@@ -118,6 +122,11 @@ int session_run_to(fb_session *s, double t, fb_error *err);
 /* Back to the built-in defaults, as a new session starts: settings, materials, schedule,
  * record and kept values; t = 0. Outputs (the CSV, the print function) stay. */
 int session_restart(fb_session *s, fb_error *err);
+
+/* The settings a user changed live (typed or keyed, in the settings or during the run), as
+ * command lines in order, for the scene again with them: not the inputs (the scene's play),
+ * nor `initial` or a typed `at` line. The caller frees it; NULL when out of memory. */
+char *session_live_settings(const fb_session *s);
 
 /* Emits the last grid sample and closes the trace; call once when a front end is done. */
 int session_finish(fb_session *s, fb_error *err);
