@@ -1,8 +1,9 @@
 /* What-if numerics: `solve` against an independent bisection on a monotone case (peak q1 falls
  * as the springs thicken), its refusals, the scene-rerun API it is built on, and sweep shards:
  * the split covers every case once, the merge gives the whole sweep's bytes or refuses;
- * `expect trace` against a stored curve; and a sweep's numbers kept and charted for `plot sweep`,
- * a line per material or second-parameter value, against direct runs. */
+ * `expect trace` against a stored curve; a sweep's numbers kept and charted for `plot sweep`,
+ * a line per material or second-parameter value, against direct runs; the live settings a
+ * workbench rerun keeps, and what a what-if table's header says each case runs. */
 #include "helpers.h"
 
 #include "fingerbench/lang/rerun.h"
@@ -397,6 +398,78 @@ static void sweep_is_charted_a_line_per_material(void **state)
     session_destroy(s);
 }
 
+static const fb_source LIVE = {"command line", 0, NULL, true, NULL};
+
+static void live(fb_session *s, const char *line)
+{
+    fb_error err = {{0}, 0};
+    if (session_execute(s, line, &LIVE, &err))
+        fail_msg("%s: %s", line, err.msg);
+}
+
+static void assert_live_settings(const fb_session *s, const char *expected)
+{
+    char *kept = session_live_settings(s);
+    assert_non_null(kept);
+    assert_string_equal(kept, expected);
+    free(kept);
+}
+
+/* What the workbench's `rerun` keeps: the settings a user changed live, in order, wherever in
+ * the run; not the scene's own lines, the inputs (the scene's play), a typed `at` line or what
+ * it runs at its time. A reset keeps them; a restart (load, replay) forgets them. */
+static void live_settings_are_the_users_changes(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "material abs");
+    run(s, "power 3.4W/cm");
+    run(s, "at 20s power off");
+    live(s, "thickness 0.45mm");
+    live(s, "power 2W/cm");
+    live(s, "at 1s set damping 2e-3");
+    run(s, "run 2s");
+    live(s, "material nylon");
+    live(s, "initial q1 10deg");
+    assert_live_settings(s, "thickness 0.45mm\nmaterial nylon\n");
+    run(s, "reset");
+    assert_live_settings(s, "thickness 0.45mm\nmaterial nylon\n");
+    fb_error err = {{0}, 0};
+    assert_int_equal(session_restart(s, &err), 0);
+    assert_live_settings(s, "");
+    session_destroy(s);
+}
+
+/* A what-if table's header: the run's length, its input from t = 0 and the schedule's input
+ * changes, not its other `at` lines. */
+static void a_scene_copy_says_what_it_runs(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "power 3.4W/cm");
+    run(s, "at 20s power off");
+    run(s, "at 30s material nylon");
+    fb_error err = {{0}, 0};
+    char what[200];
+    fb_scene_copy *copy = scene_copy_make(s, 0.0, &err);
+    assert_non_null(copy);
+    scene_copy_describe(copy, what, sizeof what);
+    assert_string_equal(what, "45 s; power 3.4 W/cm, off at 20 s");
+    scene_copy_free(copy);
+    run(s, "force 2N");
+    run(s, "at 5s power 1W/cm");
+    copy = scene_copy_make(s, 12.5, &err);
+    scene_copy_describe(copy, what, sizeof what);
+    assert_string_equal(what, "12.5 s; force 2 N, power 1 W/cm at 5 s, off at 20 s");
+    char small[12];
+    scene_copy_describe(copy, small, sizeof small); /* cut, never past its end */
+    assert_string_equal(small, "12.5 s; for");
+    scene_copy_free(copy);
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -408,6 +481,8 @@ int main(void)
         cmocka_unit_test(expect_trace_compares_whole_curves),
         cmocka_unit_test(ghost_reads_a_written_trace_back),
         cmocka_unit_test(sweep_is_charted_a_line_per_material),
+        cmocka_unit_test(live_settings_are_the_users_changes),
+        cmocka_unit_test(a_scene_copy_says_what_it_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
