@@ -35,7 +35,7 @@ T send-keys -t fb p m r
 check "r keeps the material changed live" 'wait_for "^nylon E 0.793 GPa"'
 check "and plays the scene's input from t = 0, not the power as it was (off)" \
     'wait_for "power 3.4 W/cm \(now 3.4 W/cm\)" && wait_for "scene: running to 45 s"'
-check "it says what it kept" 'wait_for "rerun from t = 0 with your settings: material nylon"'
+check "it says what it kept" 'wait_for "rerun with your settings: material nylon"'
 check "the rerun curls the finger again (its peak passes 10 deg)" \
     'for _ in $(seq 100); do screen | grep -qE "peak q (1[0-9]|[2-9][0-9])\." && break; sleep 0.1; done; screen | grep -qE "peak q (1[0-9]|[2-9][0-9])\."'
 T send-keys -t fb p
@@ -103,4 +103,15 @@ wait_exit
 check "the second quits and says where the changes were kept" \
     'screen | tr -d "\n" | grep -q "unsaved live changes kept in .*autosave-[0-9-]*\.scene"'
 check "in an autosave that holds them" 'grep -q "material tpu" "$work"/.local/state/fingerbench/autosave-*.scene'
+
+# A restored autosave's settings are the user's: r plays the scene again with them.
+start 80 24 TERM=xterm-256color
+wait_for "unsaved session"
+T send-keys -t fb ':' 'restore' Enter
+wait_for "restored autosave"
+T send-keys -t fb r
+check "r after a restore keeps the restored settings and plays the scene" \
+    'wait_for "rerun with your settings: .*material tpu" && wait_for "^tpu E" && wait_for "scene: running to 45 s"'
+T send-keys -t fb q q
+wait_exit
 finish

@@ -438,6 +438,10 @@ static void live_settings_are_the_users_changes(void **state)
     fb_error err = {{0}, 0};
     assert_int_equal(session_restart(s, &err), 0);
     assert_live_settings(s, "");
+    run(s, "material pla"); /* a restored autosave: all of it is the user's */
+    run(s, "power 3W/cm");
+    session_mark_live(s);
+    assert_live_settings(s, "material pla\n");
     session_destroy(s);
 }
 

@@ -774,9 +774,13 @@ int session_expect_failures(const fb_session *s)
     return s->expect_failures;
 }
 
-void session_mark_unsaved(fb_session *s)
+void session_mark_live(fb_session *s)
 {
     s->unsaved = true;
+    fb_record *records[] = {&s->settings, &s->timeline};
+    for (int r = 0; r < 2; r++)
+        for (int i = 0; i < records[r]->count; i++)
+            records[r]->lines[i].live = true;
 }
 
 bool session_has_unsaved_changes(const fb_session *s)

@@ -381,27 +381,43 @@ static void step_script(fb_loop *loop)
     loop->script_done = true;
 }
 
+/* The latest of the lines that fit a message line ("thickness 0.45mm; material nylon"), after
+ * how many more there are. */
+static void describe_kept(char *const *lines, int count, char *out, size_t len)
+{
+    int first = count;
+    size_t width = 0;
+    while (first > 0 && (first == count || width + strlen(lines[first - 1]) + 2 <= 40))
+        width += strlen(lines[--first]) + 2;
+    out[0] = '\0';
+    if (first > 0)
+        snprintf(out, len, "(%d more) ", first);
+    for (int i = first; i < count; i++) {
+        size_t used = strlen(out);
+        snprintf(out + used, len - used, "%s%s", i > first ? "; " : "", lines[i]);
+    }
+}
+
 /* The user's settings again, after the scene's own up to its first `run`: they hold from
  * t = 0 as live changes (so `save` and the next rerun keep them); the scene's later lines still
- * apply at their times. */
-static void apply_kept(fb_loop *loop, const char *kept)
+ * apply at their times. `kept` is the lines, taken apart here. */
+static void apply_kept(fb_loop *loop, char *kept)
 {
     fb_source where = {"rerun", 0, NULL, true, NULL};
-    char line[FB_MAX_LINE + 1], said[256] = "";
-    for (const char *p = kept; *p;) {
-        size_t n = strcspn(p, "\n");
-        snprintf(line, sizeof line, "%.*s", (int)n, p);
-        p += n + (p[n] == '\n');
+    char *lines[512];
+    int count = 0;
+    for (char *save = NULL, *line = strtok_r(kept, "\n", &save); line;
+         line = strtok_r(NULL, "\n", &save)) {
         fb_error err = {{0}, 0};
         if (session_execute(loop->session, line, &where, &err))
             report_error(loop, &err);
-        size_t used = strlen(said), add = strlen(line);
-        if (used + add + 3 < sizeof said) /* a long list is said in part */
-            snprintf(said + used, sizeof said - used, "%s%.*s", used ? "; " : "", (int)add, line);
+        if (count < (int)(sizeof lines / sizeof lines[0]))
+            lines[count++] = line;
     }
-    char note[400];
-    snprintf(note, sizeof note, "rerun from t = 0 with %s%s", said[0] ? "your settings: " : "",
-             said[0] ? said : "the scene's settings (none changed)");
+    char said[300], note[400];
+    describe_kept(lines, count, said, sizeof said);
+    snprintf(note, sizeof note, "rerun with %s%s", count ? "your settings: " : "",
+             count ? said : "the scene's settings (none changed)");
     on_output(loop, FB_OUTPUT_INFO, note);
 }
 
@@ -442,7 +458,7 @@ static void play_scene(fb_loop *loop, const queued *q)
         report_error(loop, &err);
         return;
     }
-    session_mark_unsaved(loop->session);
+    session_mark_live(loop->session);
     loop->autosave_due = true;
     loop->autosave_at = 0.0;
     autosave(loop);

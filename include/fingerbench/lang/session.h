@@ -154,8 +154,9 @@ int session_summary(const fb_session *s, fb_summary *out);
 
 int session_expect_failures(const fb_session *s);
 bool session_has_unsaved_changes(const fb_session *s);
-/* A restored run is a live change again: nothing of it is saved but the autosave it came from. */
-void session_mark_unsaved(fb_session *s);
+/* A restored run is a live change again: nothing of it is saved but the autosave it came from,
+ * and its settings are the user's, which a rerun keeps (session_live_settings). */
+void session_mark_live(fb_session *s);
 
 /* Read-only views for front ends. */
 const fb_sim *session_sim(const fb_session *s);
