@@ -54,6 +54,12 @@ T send-keys -t fb r +
 check "r keeps the settings, and + right after it steps from them" \
     'wait_for "^nylon E 0.793 GPa  thick 0.50/0.50/0.50 mm"'
 
+T send-keys -t fb r r R R +
+check "keys pressed fast each say a line, open no pager, and the last still counts" \
+    'wait_for "^abs E 1.607 GPa  thick 0.45/0.45/0.45 mm" && ! screen | grep -q "Esc Enter close"'
+T send-keys -t fb m +
+wait_for "^nylon E 0.793 GPa  thick 0.50/0.50/0.50 mm"
+
 # A sweep after r runs the scene's inputs from t = 0 for its 45 s, as the headless runner does.
 T send-keys -t fb '<<<<'
 T send-keys -t fb '-' r

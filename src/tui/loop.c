@@ -445,6 +445,8 @@ static void play_scene(fb_loop *loop, const queued *q)
         if (kept) {
             apply_kept(loop, kept);
             loop->autosave_due = true;
+        } else {
+            on_output(loop, FB_OUTPUT_INFO, "the scene as written from t = 0 (defaults first)");
         }
         free(kept);
         pthread_mutex_lock(&loop->lock);

@@ -319,7 +319,8 @@ static void expire_message(screen *sc)
     }
 }
 
-/* Output lines go to the message line, several (help, info, summary, a sweep) to the pager.
+/* Output lines go to the message line, several of one command (help, info, summary, a sweep)
+ * to the pager.
  * An acknowledgement never opens the pager: it only replaces a standing error that came before
  * its command was sent (or that an earlier command gave), so that the error does not seem to
  * answer the command that worked. */
@@ -334,9 +335,13 @@ static void take_messages(screen *sc)
     for (int i = 0; i < n; i++)
         if (!batch[i].ack)
             batch[lines++] = batch[i];
-    if (lines == 1)
-        say_answer(sc, &batch[0]);
-    if (lines > 1) {
+    /* One line from each of several commands (keys pressed fast) is not a document. */
+    bool document = false;
+    for (int i = 1; i < lines; i++)
+        document = document || batch[i].command == batch[i - 1].command;
+    if (lines > 0 && !document)
+        say_answer(sc, &batch[lines - 1]);
+    if (document) {
         pager_clear(&sc->pager);
         for (int i = 0; i < lines; i++)
             show_in_pager(sc, batch[i].text);
