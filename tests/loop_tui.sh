@@ -84,14 +84,14 @@ T send-keys -t fb ':' 'thickness 7' Enter
 wait_for "out of range"
 T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.05mm run 20000s' Enter
 check "background progress takes the message line over a standing error" 'wait_for "^sweep: [0-9]+ of 7 cases"'
-T send-keys -t fb Escape
+T send-keys -t fb Escape; sleep 0.1 # Esc alone, not Alt+key
 wait_for "sweep cancelled"
 T send-keys -t fb q
 T send-keys -t fb ':' 'material ' Tab
 sleep 0.3
 T send-keys -t fb Tab
 check "Tab lists the completions" 'wait_for "^abs  define  list"'
-T send-keys -t fb Escape
+T send-keys -t fb Escape; sleep 0.1 # Esc alone, not Alt+key
 check "and the list goes when the line closes" \
     'for _ in $(seq 20); do message | grep -q "abs  define" || break; sleep 0.1; done; ! message | grep -q "abs  define"'
 
