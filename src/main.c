@@ -1,4 +1,5 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/script.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
@@ -106,21 +107,6 @@ static int allow_write(fb_options *o, const char *dir)
     return 0;
 }
 
-/* -c takes several commands on one line, separated by ';' outside quotes: made into lines
- * here, once, so that both front ends read the same scene text. argv is ours to change. */
-static void commands_to_lines(char *text)
-{
-    bool quoted = false;
-    for (char *p = text; *p; p++) {
-        if (quoted && *p == '\\' && p[1]) /* \" stays inside the quotes */
-            p++;
-        else if (*p == '"')
-            quoted = !quoted;
-        else if (*p == ';' && !quoted)
-            *p = '\n';
-    }
-}
-
 /* Long options without a short form. */
 enum {
     OPT_HEADLESS = 256,
@@ -217,7 +203,7 @@ static int apply_option(fb_options *o, int opt, char *value, int argc)
     case 1:
         return add_argument(o, value);
     case 'c':
-        commands_to_lines(value);
+        lexer_commands_to_lines(value);
         return add_input(o, value, true);
     case OPT_CSV:
         o->csv_path = value;

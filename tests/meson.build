@@ -111,6 +111,8 @@ if tmux.found()
     protocol : 'tap', timeout : 240, is_parallel : false)
   test('locale_tui', find_program('locale_tui.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 120, is_parallel : false)
+  test('loop_tui', find_program('loop_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 180, is_parallel : false)
 endif
 subdir('fuzz')
 
