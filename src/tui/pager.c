@@ -18,6 +18,7 @@ void pager_clear(fb_pager *p)
     p->count = p->top = 0;
     p->searching = false;
     p->query[0] = p->note[0] = '\0';
+    memset(&p->table, 0, sizeof p->table);
 }
 
 void pager_free(fb_pager *p)
@@ -32,33 +33,59 @@ bool pager_is_open(const fb_pager *p)
     return p->count > 0;
 }
 
-static int add_line(fb_pager *p, const char *text, size_t len)
+/* A line of text[0, len) with `hang` spaces before it. */
+static int add_line(fb_pager *p, size_t hang, const char *text, size_t len)
 {
     if (p->count == MAX_LINES ||
         array_reserve((void **)&p->lines, &p->cap, p->count, sizeof *p->lines, 64))
         return -1;
-    char *copy = malloc(len + 1);
+    char *copy = malloc(hang + len + 1);
     if (!copy)
         return -1;
-    memcpy(copy, text, len);
-    copy[len] = '\0';
+    memset(copy, ' ', hang);
+    memcpy(copy + hang, text, len);
+    copy[hang + len] = '\0';
     p->lines[p->count++] = copy;
     return 0;
 }
 
-/* Where to cut a line that is wider than `width` bytes: at the last space, or hard. UTF-8
- * continuation bytes are never split from their lead byte. */
+/* The byte offset of the first `cols` characters of s[0, len) (UTF-8: a character is its lead
+ * byte and the continuation bytes after it). */
+static size_t bytes_of_cols(const char *s, size_t len, size_t cols)
+{
+    size_t i = 0;
+    for (size_t n = 0; i < len && n < cols; n++)
+        do
+            i++;
+        while (i < len && ((unsigned char)s[i] & 0xC0) == 0x80);
+    return i;
+}
+
+/* Where to cut a line so that its first `width` characters stay: at the last space in the
+ * second half, or hard (never inside a character). */
 static size_t wrap_at(const char *s, size_t len, size_t width)
 {
-    if (len <= width)
+    size_t room = bytes_of_cols(s, len, width);
+    if (room == len)
         return len;
-    for (size_t i = width; i > width / 2; i--)
+    for (size_t i = room; i > room / 2; i--)
         if (s[i] == ' ')
             return i;
-    size_t cut = width;
-    while (cut > 1 && ((unsigned char)s[cut] & 0xC0) == 0x80)
-        cut--;
-    return cut;
+    return room;
+}
+
+/* How far a wrapped line's continuation is indented, so that its first column stands out: to
+ * its second column (text after two spaces) when that starts in the left two thirds, else a
+ * little past its own indent. */
+static size_t hang_of(const char *s, size_t len, size_t width)
+{
+    size_t lead = 0;
+    while (lead < len && s[lead] == ' ')
+        lead++;
+    for (size_t i = lead + 2; i < len && i <= width * 2 / 3; i++)
+        if (s[i] != ' ' && s[i - 1] == ' ' && s[i - 2] == ' ' && i - 2 > lead)
+            return i;
+    return lead + 4 <= width / 2 ? lead + 4 : lead;
 }
 
 int pager_add(fb_pager *p, const char *text, int width)
@@ -67,18 +94,102 @@ int pager_add(fb_pager *p, const char *text, int width)
     for (const char *line = text; line;) {
         const char *nl = strchr(line, '\n');
         size_t len = nl ? (size_t)(nl - line) : strlen(line);
+        size_t hang = hang_of(line, len, room), indent = 0;
         do {
-            size_t cut = wrap_at(line, len, room);
-            if (add_line(p, line, cut))
+            size_t cut = wrap_at(line, len, room - indent);
+            if (add_line(p, indent, line, cut))
                 return -1;
             while (cut < len && line[cut] == ' ')
                 cut++;
             line += cut;
             len -= cut;
+            indent = hang;
         } while (len > 0);
         line = nl ? nl + 1 : NULL;
     }
     return 0;
+}
+
+/* The table's columns: runs of positions between gutters (blank on every line, or past its
+ * end); beyond the last one the rest is one column. Returns how many. */
+static int find_columns(const char *text, fb_pager_table *t)
+{
+    size_t widest = 0;
+    for (const char *line = text; *line;) {
+        size_t len = strcspn(line, "\n");
+        widest = len > widest ? len : widest;
+        line += len + (line[len] == '\n');
+    }
+    bool *blank = malloc(widest + 1);
+    if (!blank)
+        return 0;
+    memset(blank, 1, widest + 1);
+    for (const char *line = text; *line;) {
+        size_t len = strcspn(line, "\n");
+        for (size_t i = 0; i < len; i++)
+            blank[i] = blank[i] && line[i] == ' ';
+        line += len + (line[len] == '\n');
+    }
+    t->columns = 0;
+    for (size_t i = 0; i < widest; i++) {
+        bool starts = !blank[i] && (i == 0 || blank[i - 1]);
+        if (starts && t->columns < PAGER_MAX_COLUMNS)
+            t->columns++;
+        if (!blank[i] && t->columns > 0)
+            t->end[t->columns - 1] = (int)i + 1;
+    }
+    free(blank);
+    return t->columns;
+}
+
+int pager_add_table(fb_pager *p, const char *text, int width)
+{
+    fb_pager_table t = {.from = p->count, .shift = 1};
+    if (find_columns(text, &t) < 2)
+        return pager_add(p, text, width);
+    for (const char *line = text; *line;) {
+        size_t len = strcspn(line, "\n");
+        if (add_line(p, 0, line, len))
+            return -1;
+        line += len + (line[len] == '\n');
+    }
+    t.to = p->count;
+    p->table = t;
+    return 0;
+}
+
+/* Whether the table is wider than the window, so that it scrolls sideways. */
+static bool table_scrolls(const fb_pager *p, int width)
+{
+    const fb_pager_table *t = &p->table;
+    return t->to > t->from && t->end[t->columns - 1] > width;
+}
+
+void pager_table_shown(const fb_pager *p, int width, int *last)
+{
+    const fb_pager_table *t = &p->table;
+    if (t->columns < 2) {
+        *last = t->columns - 1;
+        return;
+    }
+    int k = t->shift, left = t->end[t->shift - 1];
+    while (k + 1 < t->columns && t->end[0] + t->end[k + 1] - left <= width)
+        k++;
+    *last = k;
+}
+
+/* Left/Right: a column at a time, until the last one is in view. */
+static void shift_table(fb_pager *p, int dir, int width)
+{
+    fb_pager_table *t = &p->table;
+    int last;
+    if (!table_scrolls(p, width))
+        return;
+    pager_table_shown(p, width, &last);
+    if (dir > 0 && last < t->columns - 1)
+        t->shift++;
+    else if (dir < 0 && t->shift > 1)
+        t->shift--;
 }
 
 static void scroll_to(fb_pager *p, int top, int page)
@@ -123,7 +234,7 @@ static void search_key(fb_pager *p, int key, int page)
     }
 }
 
-fb_pager_action pager_key(fb_pager *p, int key, int page)
+fb_pager_action pager_key(fb_pager *p, int key, int page, int width)
 {
     if (p->searching) {
         search_key(p, key, page);
@@ -166,6 +277,10 @@ fb_pager_action pager_key(fb_pager *p, int key, int page)
     case KEY_END:
         scroll_to(p, p->count, page);
         break;
+    case KEY_RIGHT:
+    case KEY_LEFT:
+        shift_table(p, key == KEY_RIGHT ? 1 : -1, width);
+        break;
     case '/':
         p->searching = true;
         p->query[0] = '\0';
@@ -180,21 +295,53 @@ fb_pager_action pager_key(fb_pager *p, int key, int page)
     return PAGER_KEPT;
 }
 
+/* A row of the table in view: its first column, then the columns from the shift on. */
+static void draw_table_row(const fb_pager *p, WINDOW *w, int row, const char *line, int cols)
+{
+    const fb_pager_table *t = &p->table;
+    int len = (int)strlen(line), last;
+    pager_table_shown(p, cols, &last);
+    int first = t->end[0] < len ? t->end[0] : len, from = t->end[t->shift - 1];
+    int to = t->end[last] < len ? t->end[last] : len;
+    mvwaddnstr(w, row, 0, line, first);
+    if (from < to)
+        waddnstr(w, line + from, to - from < cols - first ? to - from : cols - first);
+}
+
+/* The bar: where the page is, the columns of a wide table, the keys. */
+static void format_bar(const fb_pager *p, int room, int cols, char *bar, size_t len)
+{
+    if (p->searching) {
+        snprintf(bar, len, "/%s", p->query);
+        return;
+    }
+    char shown[64] = "";
+    if (table_scrolls(p, cols)) {
+        int last;
+        pager_table_shown(p, cols, &last);
+        snprintf(shown, sizeof shown, "  columns 1,%d-%d of %d (Left/Right)", p->table.shift + 1,
+                 last + 1, p->table.columns);
+    }
+    int end = p->top + room < p->count ? p->top + room : p->count;
+    snprintf(bar, len, " %d-%d of %d%s%s%s  Spc/PgDn PgUp g G /find  q Esc Enter close  : cmd",
+             p->top + 1, end, p->count, shown, p->note[0] ? "  " : "", p->note);
+}
+
 void pager_draw(const fb_pager *p, void *window)
 {
     WINDOW *w = window;
     int rows = getmaxy(w), cols = getmaxx(w), room = rows - 1;
+    bool sideways = table_scrolls(p, cols);
     werase(w);
-    for (int row = 0; row < room && p->top + row < p->count; row++)
-        mvwaddnstr(w, row, 0, p->lines[p->top + row], cols);
-    char bar[160];
-    int shown = p->top + room < p->count ? p->top + room : p->count;
-    if (p->searching)
-        snprintf(bar, sizeof bar, "/%s", p->query);
-    else
-        snprintf(bar, sizeof bar,
-                 " %d-%d of %d%s%s  Spc/PgDn PgUp g G /find  q Esc Enter close  : cmd", p->top + 1,
-                 shown, p->count, p->note[0] ? "  " : "", p->note);
+    for (int row = 0; row < room && p->top + row < p->count; row++) {
+        int i = p->top + row;
+        if (sideways && i >= p->table.from && i < p->table.to)
+            draw_table_row(p, w, row, p->lines[i], cols);
+        else
+            mvwaddnstr(w, row, 0, p->lines[i], cols);
+    }
+    char bar[200];
+    format_bar(p, room, cols, bar, sizeof bar);
     wattron(w, A_REVERSE);
     mvwaddnstr(w, rows - 1, 0, bar, cols);
     whline(w, ' ', cols);

@@ -344,7 +344,8 @@ static void take_document(screen *sc)
     if (!text)
         return;
     pager_clear(&sc->pager);
-    show_in_pager(sc, text);
+    if (pager_add_table(&sc->pager, text, COLS))
+        say(sc, true, "out of memory for the output");
     free(text);
     sc->dirty = true;
 }
@@ -532,7 +533,8 @@ static void show_help(screen *sc)
 /* Keys while the pager is up: it takes them all (none is a knob), except a resize and F10. */
 static void pager_key_pressed(screen *sc, int key)
 {
-    if (pager_key(&sc->pager, key, getmaxy(sc->overlay_w) - 1) == PAGER_COMMAND)
+    if (pager_key(&sc->pager, key, getmaxy(sc->overlay_w) - 1, getmaxx(sc->overlay_w)) ==
+        PAGER_COMMAND)
         cmdline_begin();
     sc->dirty = true;
 }
