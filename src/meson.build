@@ -103,6 +103,7 @@ loop_source = files('tui/loop.c', 'tui/background.c', 'tui/keys.c')
 tui_sources = files(
   'tui/theme_choice.c',
   'tui/theme.c',
+  'tui/palette.c',
   'tui/canvas.c',
   'tui/figure_fit.c',
   'tui/history.c',

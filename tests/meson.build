@@ -24,7 +24,7 @@ foreach name : unit_tests
 endforeach
 
 # The workbench's curses-free drawing decisions (figure zoom, themes, plot axes, pins).
-view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c',
+view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c', '../src/tui/palette.c',
   '../src/tui/plot_view.c', '../src/tui/pins.c', '../src/tui/history.c')
 test('view', executable('test_view', 'test_view.c', view_sources,
   include_directories : include_directories('../src/tui'),
@@ -74,6 +74,8 @@ endif
 
 if tmux.found()
   test('tui_view', find_program('tui_view_test.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 240, is_parallel : false)
+  test('legible_tui', find_program('legible_tui.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 240, is_parallel : false)
 endif
 

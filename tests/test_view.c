@@ -5,6 +5,7 @@
 #include "helpers.h"
 
 #include "figure_fit.h"
+#include "palette.h"
 #include "pins.h"
 #include "plot_view.h"
 #include "theme_choice.h"
@@ -337,11 +338,12 @@ static void export_chart_is_the_plot_as_shown(void **state)
     assert_true(c.y[0].lo == v.y[0].lo && c.y[0].hi == v.y[0].hi);
     assert_string_equal(c.ylabel[0], "joint angles (deg)");
     assert_string_equal(c.xlabel, "t (s)");
-    assert_int_equal(c.count, 6); /* the pin's three, dashed, then q1 q2 q3 */
+    assert_int_equal(c.count, 6); /* the pin's three, then q1 q2 q3 */
     assert_string_equal(c.series[0].id, "pin1-q1");
-    assert_string_equal(c.series[0].label, "before");
-    assert_int_equal(c.series[0].style, CHART_DASHED);
-    assert_string_equal(c.series[1].label, ""); /* one legend entry per pin */
+    /* Each of the pin's lines names the joint it shows, in that joint's style. */
+    assert_string_equal(c.series[0].label, "before q1");
+    assert_string_equal(c.series[1].label, "before q2");
+    assert_int_equal(c.series[1].style, c.series[4].style);
     assert_int_equal(c.series[0].count, inside(&old, v.x.lo, v.x.hi));
     assert_string_equal(c.series[4].label, "q2");
     assert_int_equal(c.series[4].count, inside(&h, v.x.lo, v.x.hi));
@@ -359,6 +361,77 @@ static void export_chart_is_the_plot_as_shown(void **state)
     pins_free(&pins);
     history_free(&h);
     history_free(&old);
+}
+
+/* Without colour the series differ by their dashes, the same on the screen and in the SVG; the
+ * inks are Okabe-Ito colours, and a white page gets no yellow. */
+static void series_differ_without_colour(void **state)
+{
+    (void)state;
+    unsigned dots[4];
+    for (int k = -1; k < 3; k++)
+        dots[k + 1] = chart_style_dots(plot_series_style(k));
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++)
+            assert_true(dots[i] != dots[j]);
+    assert_int_equal(chart_style_dots(plot_series_style(0)), 0xFF);
+    for (int ink = 0; ink < CHART_INKS; ink++) {
+        const char *hex = chart_ink_color(ink);
+        bool okabe = strcmp(hex, "#7F7F7F") == 0; /* grey, behind the rest */
+        for (int c = 0; c < OKABE_COUNT; c++)
+            okabe = okabe || strcmp(hex, okabe_ito_hex((fb_okabe_ito)c)) == 0;
+        assert_true(okabe);
+        assert_string_not_equal(hex, okabe_ito_hex(OKABE_YELLOW));
+    }
+    FILE *f = tmpfile();
+    fb_chart c;
+    chart_init(&c, "t", "x");
+    for (int k = 0; k < 3; k++) {
+        fb_chart_series *s = chart_add_series(&c, "s", "s", 0, k, plot_series_style(k));
+        chart_push(s, 0, 0);
+        chart_push(s, 1, 1);
+    }
+    c.x = c.y[0] = (fb_axis){.lo = 0, .hi = 1};
+    chart_write_svg(&c, f);
+    chart_free(&c);
+    char svg[8192] = "";
+    rewind(f);
+    svg[fread(svg, 1, sizeof svg - 1, f)] = '\0';
+    fclose(f);
+    assert_non_null(strstr(svg, "stroke=\"#0072B2\" stroke-width=\"2\" points"));
+    assert_non_null(strstr(svg, "stroke=\"#D55E00\" stroke-width=\"2\" stroke-dasharray=\"12 4\""));
+    assert_non_null(
+        strstr(svg, "stroke=\"#009E73\" stroke-width=\"2\" stroke-dasharray=\"2 2 2 2 2 2 2 2\""));
+}
+
+/* Both themes take their colours from Okabe-Ito; on a light background none is yellow, and a
+ * terminal of 8 colours gives no pin yellow or cyan there. */
+static void themes_use_a_colour_blind_safe_palette(void **state)
+{
+    (void)state;
+    enum { INKS = 17, PIN1 = 4, PIN4 = 7, YELLOW8 = 3, CYAN8 = 6 };
+    for (int ink = 1; ink < INKS; ink++) {
+        int light = palette_ink_colour(THEME_LIGHT, ink),
+            dark = palette_ink_colour(THEME_DARK, ink);
+        assert_true(light >= PALETTE_FOREGROUND && light < OKABE_COUNT);
+        assert_true(dark >= PALETTE_FOREGROUND && dark < OKABE_COUNT);
+        assert_int_not_equal(light, OKABE_YELLOW);
+        assert_int_equal(palette_ink_colour(THEME_MONO, ink), PALETTE_FOREGROUND);
+        short eight = palette_terminal_colour(light, 8, true);
+        if (ink >= PIN1 && ink <= PIN4)
+            assert_true(eight != YELLOW8 && eight != CYAN8);
+    }
+    /* The run's three series have three colours in either theme. */
+    for (int t = THEME_DARK; t <= THEME_LIGHT; t++)
+        assert_true(palette_ink_colour(t, 1) != palette_ink_colour(t, 2) &&
+                    palette_ink_colour(t, 2) != palette_ink_colour(t, 3) &&
+                    palette_ink_colour(t, 1) != palette_ink_colour(t, 3));
+    /* xterm's nearest: blue #0072B2 is 25 (#005FAF), vermillion #D55E00 166 (#D75F00); on
+     * white orange is 172 (#D78700), not the yellowish 178. */
+    assert_int_equal(palette_terminal_colour(OKABE_BLUE, 256, false), 25);
+    assert_int_equal(palette_terminal_colour(OKABE_VERMILLION, 256, true), 166);
+    assert_int_equal(palette_terminal_colour(OKABE_ORANGE, 256, true), 172);
+    assert_int_equal(palette_terminal_colour(PALETTE_FOREGROUND, 256, true), -1);
 }
 
 /* Two materials by three thicknesses, peak deflection (m) falling as they thicken. */
@@ -441,6 +514,8 @@ int main(void)
         cmocka_unit_test(pins_keep_four_labelled_traces),
         cmocka_unit_test(export_chart_is_the_plot_as_shown),
         cmocka_unit_test(sweep_is_one_of_the_plots),
+        cmocka_unit_test(series_differ_without_colour),
+        cmocka_unit_test(themes_use_a_colour_blind_safe_palette),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -87,12 +87,13 @@ no_colour() { ! sgr | grep -qxE '3[0-7]|9[0-7]|4[0-7]|10[0-7]'; }
 start 80 24 TERM=xterm-256color -- --theme light
 wait_for "scene: running to 45 s"
 sleep 0.5
-check "--theme light: colours, and nothing in white or bright white" 'has_sgr 34 && no_white && ! has_sgr 33'
+# Okabe-Ito on xterm's 256 colours: on white blue 25 for q1, no yellow (221); on dark orange 178.
+check "--theme light: colours, and nothing in white or bright white" 'has_sgr 25 && no_white && ! has_sgr 221'
 T send-keys -t fb : theme Enter
 check "theme alone names the theme in use" 'wait_for "theme light \(themes: dark, light, mono\)"'
 T send-keys -t fb : 'theme dark' Enter
 sleep 0.5
-check ":theme dark switches live (yellow series 2 and joints)" 'wait_for "theme dark" && has_sgr 33'
+check ":theme dark switches live (orange series 1, yellow joints)" 'wait_for "theme dark" && has_sgr 178 && has_sgr 221'
 T send-keys -t fb : 'theme mono' Enter
 sleep 0.5
 check ":theme mono: no colour, and glyphs in place of braille" \
@@ -102,8 +103,8 @@ check "an unknown theme is refused with the choices" 'wait_for "usage: theme dar
 T send-keys -t fb q q
 wait_exit
 
-light_theme() { has_sgr 34 && no_white && ! has_sgr 33; }
-dark_theme() { has_sgr 33 && has_sgr 32; }
+light_theme() { has_sgr 25 && no_white && ! has_sgr 221; }
+dark_theme() { has_sgr 178 && has_sgr 221; }
 for case in "0;15 light" "15;0 dark"; do
     set -- $case
     start 80 24 TERM=xterm-256color "COLORFGBG='$1'"
@@ -167,7 +168,7 @@ check "each panel has its own axis and name" \
     '[ "$(screen | grep -cE "^ +q[123] ")" = 3 ] && [ "$(y_labels | wc -l)" -ge 6 ]'
 T send-keys -t fb Tab Tab Tab Tab Tab Tab ' '
 T send-keys -t fb : 'control q2 pid target 30deg' Enter
-check "a control target is drawn and named in the plot's legend" 'wait_for "q3  ⠒⠒target"'
+check "a control target is drawn and named in the plot's legend" 'wait_for "q3  ×target"'
 T send-keys -t fb Tab
 check "and in the per-joint panels" 'wait_for "per joint" && [ "$(screen | grep -cE "^ +q[123] ")" = 3 ]'
 T send-keys -t fb q q
@@ -189,7 +190,7 @@ T send-keys -t fb : 'pin four' Enter
 check "four pins, each named in the legend" \
     'wait_for "pinned .four. \(4 of 4" && pins_line | grep -q "abs 0.4mm.*nylon 0.4mm.*thin one.*four"'
 check "each in a style of its own" \
-    'T capture-pane -e -p -t fb | sed -n 2,3p | perl -0 -ne "\$n++ while /\e\[3[1-6]m/g; exit !(\$n >= 3)"'
+    'T capture-pane -e -p -t fb | sed -n 2,3p | perl -0 -ne "\$c{\$1}++ while /\e\[38;5;([0-9]+)m/g; exit !(keys(%c) >= 3)"'
 T send-keys -t fb : 'pin five' Enter
 check "a fifth is refused, saying how to make room" 'wait_for "all 4 pins are in use; unpin LABEL or unpin all"'
 T send-keys -t fb : 'unpin thin one' Enter

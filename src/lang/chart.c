@@ -8,12 +8,39 @@
 
 enum { W = 800, H = 500, LEFT = 80, RIGHT = 30, TOP = 50, BOTTOM = 60, GAP = 18 };
 
-static const char *const INKS[CHART_INKS] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                             "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
+static const char *const OKABE_ITO[OKABE_COUNT] = {
+    [OKABE_BLACK] = "#000000",      [OKABE_ORANGE] = "#E69F00", [OKABE_SKY_BLUE] = "#56B4E9",
+    [OKABE_GREEN] = "#009E73",      [OKABE_YELLOW] = "#F0E442", [OKABE_BLUE] = "#0072B2",
+    [OKABE_VERMILLION] = "#D55E00", [OKABE_PURPLE] = "#CC79A7"};
+
+/* -1: grey, for what is drawn behind (the fingertip's path) and sweeps of many lines. */
+static const int INK_COLOURS[CHART_INKS] = {
+    OKABE_BLUE,     OKABE_VERMILLION, OKABE_GREEN, OKABE_ORANGE, OKABE_PURPLE,
+    OKABE_SKY_BLUE, OKABE_BLACK,      -1,          -1,           -1};
+
+const char *okabe_ito_hex(fb_okabe_ito colour)
+{
+    return OKABE_ITO[colour >= 0 && colour < OKABE_COUNT ? colour : OKABE_BLACK];
+}
 
 const char *chart_ink_color(int ink)
 {
-    return INKS[((ink % CHART_INKS) + CHART_INKS) % CHART_INKS];
+    int colour = INK_COLOURS[((ink % CHART_INKS) + CHART_INKS) % CHART_INKS];
+    return colour < 0 ? "#7F7F7F" : OKABE_ITO[colour];
+}
+
+unsigned chart_style_dots(fb_chart_style style)
+{
+    switch (style) {
+    case CHART_DASHED:
+        return 0x3F; /* 6 on, 2 off */
+    case CHART_DOTTED:
+        return 0x55; /* 1 on, 1 off */
+    case CHART_DASH_DOT:
+        return 0x27; /* 3 on, 2 off, 1 on, 2 off */
+    default:
+        return 0xFF;
+    }
 }
 
 void chart_init(fb_chart *c, const char *title, const char *xlabel)
@@ -208,21 +235,32 @@ static void write_panel(FILE *out, const fb_chart *c, int p)
     fprintf(out, "</text>\n");
 }
 
-static const char *stroke_of(const fb_chart_series *s)
+/* The dashes of chart_style_dots, two pixels a dot: "12 4" for 6 on and 2 off. */
+static void write_dasharray(FILE *out, unsigned dots)
 {
-    switch (s->style) {
-    case CHART_DASHED:
-        return "stroke-width=\"2\" stroke-dasharray=\"7 4\"";
-    case CHART_DOTTED:
-        return "stroke-width=\"2\" stroke-dasharray=\"2 3\"";
-    case CHART_TRAIL:
-        return "stroke-width=\"1.5\" stroke-dasharray=\"4 3\"";
-    case CHART_JOINTS:
-        return "stroke-width=\"6\" stroke-linecap=\"round\"";
-    case CHART_LINE:
-        break;
+    if (dots == 0xFF)
+        return;
+    fprintf(out, " stroke-dasharray=\"");
+    for (int i = 0, run = 0; i < 8; i++) {
+        run++;
+        if (i == 7 || ((dots >> i) & 1) != ((dots >> (i + 1)) & 1)) {
+            fprintf(out, "%s%d", i + 1 == run ? "" : " ", 2 * run);
+            run = 0;
+        }
     }
-    return "stroke-width=\"2\"";
+    fprintf(out, "\"");
+}
+
+static void write_stroke(FILE *out, const fb_chart_series *s)
+{
+    if (s->style == CHART_TRAIL)
+        fprintf(out, "stroke-width=\"1.5\" stroke-dasharray=\"4 3\"");
+    else if (s->style == CHART_JOINTS)
+        fprintf(out, "stroke-width=\"6\" stroke-linecap=\"round\"");
+    else
+        fprintf(out, "stroke-width=\"2\"");
+    if (s->style != CHART_TRAIL)
+        write_dasharray(out, chart_style_dots(s->style));
 }
 
 static void write_series(FILE *out, const fb_chart *c, const fb_axis *x, const fb_chart_series *s)
@@ -231,7 +269,9 @@ static void write_series(FILE *out, const fb_chart *c, const fb_axis *x, const f
     const fb_axis *y = &c->y[s->panel];
     fprintf(out, "<polyline class=\"series\" id=\"");
     put_escaped(out, s->id);
-    fprintf(out, "\" fill=\"none\" stroke=\"%s\" %s points=\"", INKS[s->ink], stroke_of(s));
+    fprintf(out, "\" fill=\"none\" stroke=\"%s\" ", chart_ink_color(s->ink));
+    write_stroke(out, s);
+    fprintf(out, " points=\"");
     bool first = true;
     for (long k = 0; k < s->count; k++)
         if (isfinite(s->x[k]) && isfinite(s->y[k])) {
@@ -266,11 +306,10 @@ static void write_legend(FILE *out, const fb_chart *c)
         if (!s->label[0])
             continue;
         int ly = TOP + 20 + 20 * row++;
-        fprintf(out,
-                "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" %s/>"
-                "<text x=\"%d\" y=\"%d\" text-anchor=\"end\">",
-                W - RIGHT - 40, ly, W - RIGHT - 10, ly, INKS[s->ink], stroke_of(s), W - RIGHT - 46,
-                ly + 5);
+        fprintf(out, "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" ", W - RIGHT - 40,
+                ly, W - RIGHT - 10, ly, chart_ink_color(s->ink));
+        write_stroke(out, s);
+        fprintf(out, "/><text x=\"%d\" y=\"%d\" text-anchor=\"end\">", W - RIGHT - 46, ly + 5);
         put_escaped(out, s->label);
         fprintf(out, "</text>\n");
     }

@@ -61,8 +61,8 @@ static int replay_chart(const samples *set, fb_plot_mode mode, fb_chart *out, fb
     const fb_plot_mode_info *m = plot_mode_info(mode);
     plot_mode_chart(mode, out);
     for (int k = 0; k < m->series; k++) {
-        fb_chart_series *series =
-            chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, CHART_LINE);
+        fb_chart_series *series = chart_add_series(out, m->names[k], m->names[k],
+                                                   m->stacked ? k : 0, k, plot_series_style(k));
         for (long i = 0; series && i < set->count; i++)
             if (chart_push(series, set->s[i].t, plot_series_value(mode, k, &set->s[i])))
                 series = NULL;

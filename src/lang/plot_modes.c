@@ -23,6 +23,12 @@ const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode)
     return &MODES[mode >= 0 && mode < PLOT_MODE_COUNT ? mode : PLOT_ANGLES];
 }
 
+fb_chart_style plot_series_style(int series)
+{
+    static const fb_chart_style STYLES[] = {CHART_LINE, CHART_DASHED, CHART_DOTTED};
+    return series < 0 ? CHART_DASH_DOT : STYLES[series % 3];
+}
+
 int plot_mode_by_name(const char *name)
 {
     for (int m = 0; m < PLOT_MODE_COUNT; m++)

@@ -1,5 +1,7 @@
 #include "fingerbench/lang/sweep_result.h"
 
+#include "fingerbench/lang/plot_modes.h"
+
 #include "quantity.h"
 
 #include <math.h>
@@ -101,7 +103,7 @@ static fb_chart_series *line_of(fb_chart *c, const fb_sweep_result *r, const dou
     }
     char id[CHART_TEXT];
     snprintf(id, sizeof id, "line%d", c->count + 1);
-    return chart_add_series(c, id, label, 0, c->count, CHART_LINE);
+    return chart_add_series(c, id, label, 0, c->count, plot_series_style(c->count));
 }
 
 static void titles(const fb_sweep_result *r, int column, bool more, fb_chart *out)

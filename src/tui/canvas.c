@@ -63,35 +63,19 @@ void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink)
     int col = c->braille ? x / 2 : x, row = c->braille ? y / 4 : y;
     size_t i = (size_t)row * (size_t)c->cols + (size_t)col;
     c->bits[i] |= c->braille ? BRAILLE_BIT[y % 4][x % 2] : 1;
-    c->ink[i] = ink;
+    if (!c->mark[i]) /* a mark keeps its own glyph and colour under lines drawn later */
+        c->ink[i] = ink;
 }
 
-void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink)
+/* Calls visit at every dot of the line from (x0, y0) to (x1, y1), both ends included, with the
+ * dot's step number from 0. */
+typedef void (*dot_visit)(void *ctx, int x, int y, int step);
+static void walk_line(int x0, int y0, int x1, int y1, dot_visit visit, void *ctx)
 {
-    canvas_stroke(c, x0, y0, x1, y1, ink, STROKE_THIN);
-}
-
-/* One step of a stroke: a heavy one doubles each dot across the line's main direction. */
-static void stroke_dot(fb_canvas *c, int x, int y, uint8_t ink, fb_stroke style, bool steep,
-                       int step)
-{
-    if (style == STROKE_DOTTED && step % 2)
-        return;
-    canvas_dot(c, x, y, ink);
-    if (style == STROKE_HEAVY)
-        canvas_dot(c, x + (steep ? 1 : 0), y + (steep ? 0 : 1), ink);
-}
-
-void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb_stroke style)
-{
-    /* One glyph a cell cannot show weight; a dotted line there skips every other cell. */
-    if (!c->braille && style == STROKE_HEAVY)
-        style = STROKE_THIN;
-    bool steep = abs(y1 - y0) > abs(x1 - x0);
     int dx = abs(x1 - x0), dy = -abs(y1 - y0);
     int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, e = dx + dy;
-    for (int guard = 0; guard < 100000; guard++) {
-        stroke_dot(c, x0, y0, ink, style, steep, guard);
+    for (int step = 0; step < 100000; step++) {
+        visit(ctx, x0, y0, step);
         if (x0 == x1 && y0 == y1)
             return;
         int e2 = 2 * e;
@@ -104,6 +88,57 @@ void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb
             y0 += sy;
         }
     }
+}
+
+typedef struct stroke {
+    fb_canvas *c;
+    uint8_t ink;
+    fb_stroke style;
+    bool steep;
+} stroke;
+
+/* One step of a stroke: a heavy one doubles each dot across the line's main direction. */
+static void stroke_dot(void *ctx, int x, int y, int step)
+{
+    const stroke *s = ctx;
+    if (s->style == STROKE_DOTTED && step % 2)
+        return;
+    canvas_dot(s->c, x, y, s->ink);
+    if (s->style == STROKE_HEAVY)
+        canvas_dot(s->c, x + (s->steep ? 1 : 0), y + (s->steep ? 0 : 1), s->ink);
+}
+
+void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb_stroke style)
+{
+    /* One glyph a cell cannot show weight; a dotted line there skips every other cell. */
+    if (!c->braille && style == STROKE_HEAVY)
+        style = STROKE_THIN;
+    stroke s = {c, ink, style, abs(y1 - y0) > abs(x1 - x0)};
+    walk_line(x0, y0, x1, y1, stroke_dot, &s);
+}
+
+typedef struct dashes {
+    fb_canvas *c;
+    uint8_t ink;
+    unsigned dots;
+    int *phase;
+} dashes;
+
+static void dash_dot(void *ctx, int x, int y, int step)
+{
+    const dashes *d = ctx;
+    if (step == 0)
+        return; /* where the last line ended */
+    *d->phase = (*d->phase + 1) % 8;
+    if ((d->dots >> *d->phase) & 1)
+        canvas_dot(d->c, x, y, d->ink);
+}
+
+void canvas_dashed(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, unsigned dots,
+                   int *phase)
+{
+    dashes d = {c, ink, c->braille ? dots : 0xFF, phase};
+    walk_line(x0, y0, x1, y1, dash_dot, &d);
 }
 
 void canvas_mark(fb_canvas *c, int x, int y, uint8_t ink)

@@ -17,9 +17,9 @@ typedef struct fb_canvas {
 
 /* Glyphs and colour pairs per ink, given by the caller when drawing. */
 typedef struct fb_inks {
-    const char *ascii;  /* one glyph per ink for ASCII drawing; index 0 unused */
-    const short *pairs; /* colour pair per ink, or NULL without colour */
-    const int *attrs;   /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
+    const char *ascii;    /* one glyph per ink for ASCII drawing; index 0 unused */
+    const short *pairs;   /* colour pair per ink, or NULL without colour */
+    const int *attrs;     /* extra attributes per ink (A_DIM, A_BOLD), or NULL */
     const wchar_t *marks; /* a mark's glyph per ink when drawing braille, or NULL */
 } fb_inks;
 
@@ -34,10 +34,16 @@ int canvas_width(const fb_canvas *c);  /* in dots */
 int canvas_height(const fb_canvas *c); /* in dots, 0 at the top */
 
 void canvas_dot(fb_canvas *c, int x, int y, uint8_t ink);
-void canvas_line(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink);
 void canvas_stroke(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, fb_stroke style);
 
-/* A mark (a joint, a stop): the whole cell holding dot (x, y) shows the ink's mark glyph. */
+/* A line on from the last one, which ended at (x0, y0): its dots follow the dash pattern `dots`
+ * (8 dots a period, bit i for dot i) from *phase on, where it leaves off for the next line. In
+ * braille only: one glyph a cell shows every dot. */
+void canvas_dashed(fb_canvas *c, int x0, int y0, int x1, int y1, uint8_t ink, unsigned dots,
+                   int *phase);
+
+/* A mark (a joint, a stop, a series' sign): the whole cell holding dot (x, y) shows the ink's
+ * mark glyph, in that ink whatever is drawn over it. */
 void canvas_mark(fb_canvas *c, int x, int y, uint8_t ink);
 
 /* Draws every cell (blank ones as spaces) at (top, left) of the window. */

@@ -133,7 +133,9 @@ void figure_draw(void *window, fb_figure *fig, const fb_status *st, const fb_his
     werase(w);
     if (rows < 5 || cols < 8)
         return;
+    wattron(w, A_BOLD);
     mvwaddnstr(w, 0, 0, "finger", cols);
+    wattroff(w, A_BOLD);
     fb_canvas *c = &fig->canvas;
     if (c->cols != cols || c->rows != rows - 2 || c->braille != theme->braille)
         canvas_resize(c, cols, rows - 2, theme->braille);

@@ -25,33 +25,61 @@ void plot_free(fb_plot *p)
 }
 
 /* A pen drawing a line through points (x, y) on these axes, in a panel of ht dots from top:
- * lifted, its next point is a dot; down, a line from the last. */
+ * lifted, its next point is a dot; down, a line from the last. Its line has the dashes of its
+ * style, and in braille its ink's mark every MARK_EVERY cells (each ink at a column of its own),
+ * so that lines can be told apart without colour. */
 typedef struct pen {
     fb_canvas *canvas;
     const fb_axis *x, *y;
     int top, ht, at_x, at_y;
     bool down;
     uint8_t ink;
+    unsigned dots;
+    int phase, marked_col;
+    bool mark_points; /* a mark at every point: a sweep's few cases */
 } pen;
+
+enum { MARK_EVERY = 12 };
+
+static pen pen_for(fb_canvas *c, const fb_axis *x, int ink, fb_chart_style style)
+{
+    return (pen){.canvas = c,
+                 .x = x,
+                 .ink = (uint8_t)ink,
+                 .dots = chart_style_dots(style),
+                 .marked_col = -1};
+}
+
+static void pen_mark(pen *p, int dx, int dy)
+{
+    int col = dx / 2;
+    bool due = p->mark_points || (col + 5 * p->ink) % MARK_EVERY == 0;
+    if (!p->canvas->braille || col == p->marked_col || !due)
+        return;
+    canvas_mark(p->canvas, dx, dy, p->ink);
+    p->marked_col = col;
+}
 
 static void pen_to(pen *p, double x, double y)
 {
     int dx = (int)lround((x - p->x->lo) / (p->x->hi - p->x->lo) * (canvas_width(p->canvas) - 1));
     int dy = p->top + (int)lround((p->y->hi - y) / (p->y->hi - p->y->lo) * (p->ht - 1));
     if (p->down)
-        canvas_line(p->canvas, p->at_x, p->at_y, dx, dy, p->ink);
+        canvas_dashed(p->canvas, p->at_x, p->at_y, dx, dy, p->ink, p->dots, &p->phase);
     else
         canvas_dot(p->canvas, dx, dy, p->ink);
+    pen_mark(p, dx, dy);
     p->at_x = dx;
     p->at_y = dy;
     p->down = true;
 }
 
-static void plot_series(fb_plot *p, const area *a, const fb_history *h, int series, uint8_t ink)
+static void plot_series(fb_plot *p, const area *a, const fb_history *h, int series, int ink)
 {
     const fb_plot_view *v = &p->view;
     int ht = a->panel_rows * (canvas_height(&p->canvas) / a->rows);
-    pen line = {.canvas = &p->canvas, .x = &v->x, .ht = ht, .ink = ink};
+    pen line = pen_for(&p->canvas, &v->x, ink, plot_series_style(series));
+    line.ht = ht;
     for (int i = 0; i < h->count; i++) {
         const fb_sample *s = history_at(h, i);
         bool target = series == PLOT_SERIES_TARGET;
@@ -64,16 +92,18 @@ static void plot_series(fb_plot *p, const area *a, const fb_history *h, int seri
         line.top = panel * ht;
         pen_to(&line, s->t, plot_series_value(v->mode, series, s));
     }
+    /* The newest point is marked too: every line drawn shows its legend's glyph. */
+    if (line.down && p->canvas.braille)
+        canvas_mark(&p->canvas, line.at_x, line.at_y, line.ink);
 }
 
 /* A line of the sweep's chart, its points joined in order. */
-static void plot_chart_series(fb_plot *p, const fb_chart_series *series, uint8_t ink)
+static void plot_chart_series(fb_plot *p, const fb_chart_series *series, int ink)
 {
-    pen line = {.canvas = &p->canvas,
-                .x = &p->view.x,
-                .y = &p->view.y[0],
-                .ht = canvas_height(&p->canvas),
-                .ink = ink};
+    pen line = pen_for(&p->canvas, &p->view.x, ink, series->style);
+    line.y = &p->view.y[0];
+    line.ht = canvas_height(&p->canvas);
+    line.mark_points = true;
     for (long k = 0; k < series->count; k++) {
         if (isfinite(series->y[k]))
             pen_to(&line, series->x[k], series->y[k]);
@@ -89,80 +119,103 @@ static int chart_line_ink(int i)
     return i < 3 ? INK_SERIES1 + i : INK_PIN1 + i - 3;
 }
 
-static void draw_title(const fb_plot *p, WINDOW *w, const fb_theme *theme, bool target,
-                       int width)
-{
-    const fb_plot_mode_info *m = plot_mode_info(p->view.mode);
-    char title[2 * CHART_TEXT + 8];
-    const fb_chart *chart = &p->view.sweep;
-    if (p->view.mode == PLOT_SWEEP)
-        snprintf(title, sizeof title, "%s vs %s", chart->ylabel[0], chart->xlabel);
-    else
-        snprintf(title, sizeof title, "%s", m->title);
-    mvwaddnstr(w, 0, 0, title, width);
-    int x = (int)strlen(title) + 2;
-    for (int k = 0; k < m->series; k++) {
-        int ink = INK_SERIES1 + k, len = theme_sample_width(theme, ink) + (int)strlen(m->names[k]);
-        if (x + len > width)
-            break;
-        wattron(w, theme_attr(theme, ink));
-        mvwprintw(w, 0, x, "%s%s", theme_sample(theme, ink), m->names[k]);
-        wattroff(w, theme_attr(theme, ink));
-        x += len + 2;
-    }
-    int len = theme_sample_width(theme, INK_TARGET) + 6;
-    if (target && x + len <= width) {
-        wattron(w, theme_attr(theme, INK_TARGET));
-        mvwprintw(w, 0, x, "%starget", theme_sample(theme, INK_TARGET));
-        wattroff(w, theme_attr(theme, INK_TARGET));
-        x += len + 2;
-    }
-    if (x + 11 <= width)
-        mvwaddstr(w, 0, width - 10, "[Tab] next");
-}
-
+/* A legend entry: an ink's sample and a label, tight ("◆q1") for the run's series and the
+ * target, spaced ("○ abs 0.4mm q1/q2/q3") for pins and sweep lines. */
 typedef struct legend_item {
     int ink;
-    const char *label;
+    bool tight;
+    char label[PIN_LABEL_LEN + CHART_TEXT];
 } legend_item;
 
-/* Names each item in its ink's style, on as many lines from `row` as it takes; with no window,
- * only counts them. Returns the lines used. */
-static int legend(WINDOW *w, int row, int width, const legend_item *items, int n,
+enum { LEGEND_MAX = PLOT_MAX_SERIES + 1 + CHART_LINES_DRAWN + PINS_MAX };
+
+static int item_width(const legend_item *it, const fb_theme *theme)
+{
+    return theme_sample_width(theme, it->ink) + !it->tight + (int)strlen(it->label);
+}
+
+static void draw_item(WINDOW *w, int row, int x, int width, const legend_item *it,
+                      const fb_theme *theme)
+{
+    wattron(w, theme_attr(theme, it->ink));
+    mvwaddstr(w, row, x, theme_sample(theme, it->ink));
+    wattroff(w, theme_attr(theme, it->ink));
+    int room = width - x - theme_sample_width(theme, it->ink) - !it->tight;
+    wprintw(w, "%s%.*s", it->tight ? "" : " ", room > 0 ? room : 0, it->label);
+}
+
+/* The run's series and the target, then the pins (each naming the series it draws) or the
+ * sweep's lines; how many. */
+static int legend_items(const fb_plot *p, const fb_pins *pins, bool target, legend_item *out)
+{
+    const fb_plot_mode_info *m = plot_mode_info(p->view.mode);
+    int n = 0;
+    for (int k = 0; k < m->series; k++) {
+        out[n] = (legend_item){INK_SERIES1 + k, true, ""};
+        snprintf(out[n++].label, sizeof out->label, "%s", m->names[k]);
+    }
+    if (target)
+        out[n++] = (legend_item){INK_TARGET, true, "target"};
+    if (p->view.mode == PLOT_SWEEP) {
+        for (int i = 0; i < p->view.sweep.count && i < CHART_LINES_DRAWN; i++) {
+            out[n] = (legend_item){chart_line_ink(i), false, ""};
+            snprintf(out[n++].label, sizeof out->label, "%s", p->view.sweep.series[i].label);
+        }
+        return n;
+    }
+    char shows[CHART_TEXT] = "";
+    for (int k = 0; k < m->series; k++)
+        snprintf(shows + strlen(shows), sizeof shows - strlen(shows), "%s%s", k ? "/" : "",
+                 m->names[k]);
+    for (int i = 0; i < PINS_MAX; i++)
+        if (pins->slot[i].used) {
+            out[n] = (legend_item){INK_PIN1 + i, false, ""};
+            snprintf(out[n++].label, sizeof out->label, "%s %s", pins->slot[i].label, shows);
+        }
+    return n;
+}
+
+/* The plot's legend: the tight items on the title row when all of them fit beside the title,
+ * the others (or all) on as many rows under it as they take. The title row is drawn too when
+ * w is given; returns the rows under it. */
+static int legend(WINDOW *w, int width, const char *title, const legend_item *items, int n,
                   const fb_theme *theme)
 {
-    int x = 0, lines = 0;
-    for (int i = 0; i < n; i++) {
-        int ink = items[i].ink;
-        int len = theme_sample_width(theme, ink) + 1 + (int)strlen(items[i].label);
+    int x = (int)strlen(title) + 2, tight = 0;
+    while (tight < n && items[tight].tight)
+        tight++;
+    int on_title = 0;
+    for (int i = 0; i < tight; i++)
+        x += item_width(&items[i], theme) + 2;
+    if (x <= width) /* and two columns to spare before the finger pane */
+        on_title = tight;
+    if (w) {
+        wattron(w, A_BOLD);
+        mvwaddnstr(w, 0, 0, title, width);
+        wattroff(w, A_BOLD);
+    }
+    x = (int)strlen(title) + 2;
+    for (int i = 0; i < on_title; i++) {
+        if (w)
+            draw_item(w, 0, x, width, &items[i], theme);
+        x += item_width(&items[i], theme) + 2;
+    }
+    /* Two columns short of the edge, so that the finger pane's title stands apart. */
+    if (w && x + 12 <= width - 2)
+        mvwaddstr(w, 0, width - 12, "[Tab] next");
+    int lines = 0;
+    x = 0;
+    for (int i = on_title; i < n; i++) {
+        int len = item_width(&items[i], theme);
         if (lines == 0 || (x > 0 && x + len > width)) {
             lines++;
             x = 0;
         }
-        if (w) {
-            wattron(w, theme_attr(theme, ink));
-            mvwaddstr(w, row + lines - 1, x, theme_sample(theme, ink));
-            wattroff(w, theme_attr(theme, ink));
-            wprintw(w, " %.*s", width - x - 2 > 0 ? width - x - 2 : 0, items[i].label);
-        }
+        if (w)
+            draw_item(w, lines, x, width, &items[i], theme);
         x += len + 2;
     }
     return lines;
-}
-
-/* The pinned traces (at most PINS_MAX), or in the sweep mode the sweep's lines; how many. */
-static int legend_items(const fb_plot *p, const fb_pins *pins, legend_item *out)
-{
-    int n = 0;
-    if (p->view.mode == PLOT_SWEEP) {
-        for (int i = 0; i < p->view.sweep.count && i < CHART_LINES_DRAWN; i++)
-            out[n++] = (legend_item){chart_line_ink(i), p->view.sweep.series[i].label};
-        return n;
-    }
-    for (int i = 0; i < PINS_MAX; i++)
-        if (pins->slot[i].used)
-            out[n++] = (legend_item){INK_PIN1 + i, pins->slot[i].label};
-    return n;
 }
 
 static void draw_y_axis(const fb_plot *p, WINDOW *w, const area *a, int panel, bool unicode)
@@ -223,6 +276,16 @@ static void draw_x_axis(const fb_plot *p, WINDOW *w, int row, int width)
     }
 }
 
+/* "joint angles, deg", or a sweep's "peak_q1_deg vs thickness_mm". */
+static void plot_title(const fb_plot *p, char *out, size_t len)
+{
+    const fb_chart *chart = &p->view.sweep;
+    if (p->view.mode == PLOT_SWEEP)
+        snprintf(out, len, "%s vs %s", chart->ylabel[0], chart->xlabel);
+    else
+        snprintf(out, len, "%s", plot_mode_info(p->view.mode)->title);
+}
+
 static area layout_area(const fb_plot *p, int rows, int width, int legend_lines)
 {
     area a = {.top = 1 + legend_lines, .cols = width - AXIS_WIDTH};
@@ -243,27 +306,29 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_pins *pin
         return;
     const fb_history *ghosts[PINS_MAX];
     int slots[PINS_MAX], n_pins = pins_traces(pins, ghosts, slots);
-    legend_item items[(int)CHART_LINES_DRAWN + (int)PINS_MAX];
-    int n_items = legend_items(p, pins, items);
-    int legend_lines = legend(NULL, 1, width, items, n_items, theme);
+    bool target = plot_view_shows_target(&p->view, history_last(h));
+    static legend_item items[LEGEND_MAX];
+    int n_items = legend_items(p, pins, target, items);
+    char title[2 * CHART_TEXT + 8];
+    plot_title(p, title, sizeof title);
+    int legend_lines = legend(NULL, width, title, items, n_items, theme);
     area a = layout_area(p, rows, width, legend_lines);
     if (p->canvas.cols != a.cols || p->canvas.rows != a.rows || p->canvas.braille != theme->braille)
         canvas_resize(&p->canvas, a.cols, a.rows, theme->braille);
     plot_view_update(&p->view, h, ghosts, n_pins, a.panel_rows);
     canvas_clear(&p->canvas);
     int series = plot_mode_info(p->view.mode)->series;
-    for (int i = 0; p->view.mode == PLOT_SWEEP && i < n_items; i++)
-        plot_chart_series(p, &p->view.sweep.series[i], (uint8_t)chart_line_ink(i));
+    for (int i = 0; p->view.mode == PLOT_SWEEP && i < p->view.sweep.count && i < CHART_LINES_DRAWN;
+         i++)
+        plot_chart_series(p, &p->view.sweep.series[i], chart_line_ink(i));
     for (int g = 0; p->view.mode != PLOT_SWEEP && g < n_pins; g++)
         for (int k = 0; k < series; k++)
-            plot_series(p, &a, ghosts[g], k, (uint8_t)(INK_PIN1 + slots[g]));
-    bool target = plot_view_shows_target(&p->view, history_last(h));
+            plot_series(p, &a, ghosts[g], k, INK_PIN1 + slots[g]);
     if (target)
         plot_series(p, &a, h, PLOT_SERIES_TARGET, INK_TARGET);
     for (int k = 0; k < series; k++)
-        plot_series(p, &a, h, k, (uint8_t)(INK_SERIES1 + k));
-    draw_title(p, w, theme, target, width);
-    legend(w, 1, width, items, n_items, theme);
+        plot_series(p, &a, h, k, INK_SERIES1 + k);
+    legend(w, width, title, items, n_items, theme);
     for (int panel = 0; panel < a.panels; panel++)
         draw_y_axis(p, w, &a, panel, theme->unicode);
     draw_panel_names(p, w, &a, theme);

@@ -179,7 +179,7 @@ void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *co
     }
 }
 
-/* A series of trace h inside the window: the live one, a pin's (dashed) or the target's. */
+/* A series of trace h inside the window: the live one, a pin's or the target's. */
 static int chart_trace(const fb_plot_view *v, const fb_history *h, int k, fb_chart_series *out)
 {
     for (int i = 0; out && i < h->count; i++) {
@@ -204,22 +204,24 @@ int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *p
     for (int slot = 0; slot < PINS_MAX; slot++) {
         const fb_pin *pin = &pins->slot[slot];
         for (int k = 0; pin->used && k < m->series && rc == 0; k++) {
-            char id[CHART_TEXT];
+            char id[CHART_TEXT], label[CHART_TEXT];
             snprintf(id, sizeof id, "pin%d-%s", slot + 1, m->names[k]);
+            snprintf(label, sizeof label, "%.80s %s", pin->label, m->names[k]);
             rc = chart_trace(v, &pin->trace, k,
-                             chart_add_series(out, id, k ? "" : pin->label,
-                                              plot_view_panel_of(v, k), 3 + slot, CHART_DASHED));
+                             chart_add_series(out, id, label, plot_view_panel_of(v, k),
+                                              PLOT_CHART_PIN_INK + slot, plot_series_style(k)));
         }
     }
     const fb_sample *last = history_last(h);
     if (rc == 0 && plot_view_shows_target(v, last))
         rc = chart_trace(v, h, PLOT_SERIES_TARGET,
                          chart_add_series(out, "target", "target", plot_view_target_panel(v, last),
-                                          9, CHART_DOTTED));
+                                          PLOT_CHART_TARGET_INK,
+                                          plot_series_style(PLOT_SERIES_TARGET)));
     for (int k = 0; k < m->series && rc == 0; k++)
         rc = chart_trace(v, h, k,
                          chart_add_series(out, m->names[k], m->names[k], plot_view_panel_of(v, k),
-                                          k, CHART_LINE));
+                                          k, plot_series_style(k)));
     if (rc)
         chart_free(out);
     return rc;

@@ -62,9 +62,14 @@ void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *co
 int plot_view_panels(const fb_plot_view *v);
 int plot_view_panel_of(const fb_plot_view *v, int series);
 
+/* The chart's inks (chart_ink_color) of the pins, from this one on, and of the target. */
+enum { PLOT_CHART_PIN_INK = 3, PLOT_CHART_TARGET_INK = 6 };
+
 /* What the plot shows now as a chart, for `export plot`: the view's mode, window and axes (as
  * the last update set them), the live trace and the pins inside the window, the target; in the
- * sweep mode, the sweep's chart. -1 when out of memory. */
+ * sweep mode, the sweep's chart. Each series has its style (plot_series_style) in every trace; a
+ * pin's are coloured by the pin and labelled with the series ("abs 0.4mm q2"). -1 when out of
+ * memory. */
 int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *pins, fb_chart *out);
 
 #endif

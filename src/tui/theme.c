@@ -1,5 +1,7 @@
 #include "theme.h"
 
+#include "palette.h"
+
 #include <curses.h>
 #include <stdio.h>
 #include <string.h>
@@ -7,35 +9,27 @@
 /* Without braille each ink keeps a glyph of its own, as the legends show. */
 static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!T";
 
-/* -1 is the terminal's own foreground: links and base then show on any background. */
-static const short PALETTE[2][INK_COUNT] = {
-    [THEME_DARK] = {[INK_SERIES1] = COLOR_GREEN, [INK_SERIES2] = COLOR_YELLOW,
-                    [INK_SERIES3] = COLOR_CYAN, [INK_PIN1] = -1, [INK_PIN2] = COLOR_BLUE,
-                    [INK_PIN3] = COLOR_MAGENTA, [INK_PIN4] = COLOR_RED, [INK_LINK] = -1,
-                    [INK_JOINT] = COLOR_YELLOW, [INK_STOP] = COLOR_RED,
-                    [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_CYAN,
-                    [INK_TRAIL_OLD] = COLOR_BLUE, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED,
-                    [INK_TARGET] = -1},
-    /* On white, yellow and cyan are hard to see and white is invisible. */
-    [THEME_LIGHT] = {[INK_SERIES1] = COLOR_BLUE, [INK_SERIES2] = COLOR_RED,
-                     [INK_SERIES3] = COLOR_GREEN, [INK_PIN1] = -1, [INK_PIN2] = COLOR_MAGENTA,
-                     [INK_PIN3] = COLOR_CYAN, [INK_PIN4] = COLOR_YELLOW, [INK_LINK] = -1,
-                     [INK_JOINT] = COLOR_BLUE, [INK_STOP] = COLOR_RED,
-                     [INK_TENDON] = COLOR_MAGENTA, [INK_TRAIL_NEW] = COLOR_GREEN,
-                     [INK_TRAIL_OLD] = COLOR_CYAN, [INK_BASE] = -1, [INK_ERROR] = COLOR_RED,
-                     [INK_TARGET] = -1},
-};
-
 static void set_attrs(fb_theme *t)
 {
     memset(t->attr, 0, sizeof t->attr);
-    t->attr[INK_PIN1] = A_DIM;
-    t->attr[INK_PIN4] = A_DIM;
-    t->attr[INK_TRAIL_OLD] = A_DIM;
+    /* Dim is lost on a light projector; on dark it sets the old trail behind the new. */
+    if (t->name == THEME_DARK)
+        t->attr[INK_TRAIL_OLD] = A_DIM;
     t->attr[INK_LINK] = A_BOLD;
     t->attr[INK_STOP] = A_BOLD;
     t->attr[INK_ERROR] = A_BOLD;
     t->attr[INK_TARGET] = A_BOLD;
+}
+
+/* A mark's glyph in UTF-8 (they are all below U+0800 or in the Basic Multilingual Plane). */
+static void utf8_of(wchar_t c, char out[THEME_SAMPLE_LEN])
+{
+    unsigned u = (unsigned)c;
+    if (u < 0x800)
+        snprintf(out, THEME_SAMPLE_LEN, "%c%c", 0xC0 | (u >> 6), 0x80 | (u & 0x3F));
+    else
+        snprintf(out, THEME_SAMPLE_LEN, "%c%c%c", 0xE0 | (u >> 12), 0x80 | ((u >> 6) & 0x3F),
+                 0x80 | (u & 0x3F));
 }
 
 static void set_samples(fb_theme *t)
@@ -45,20 +39,22 @@ static void set_samples(fb_theme *t)
     memset(t->marks, 0, sizeof t->marks);
     if (!t->braille)
         return;
-    t->marks[INK_JOINT] = L'\u25cf';
-    t->marks[INK_STOP] = L'\u25a0';
+    /* Without colour a plot's lines differ by these marks (filled: the run's, hollow: the
+     * pins'), drawn along each line and shown in the legend. */
+    static const wchar_t MARKS[INK_COUNT] = {
+        [INK_SERIES1] = L'\u25c6', [INK_SERIES2] = L'\u25b2', [INK_SERIES3] = L'\u25bc',
+        [INK_PIN1] = L'\u25cb',    [INK_PIN2] = L'\u25a1',    [INK_PIN3] = L'\u25b3',
+        [INK_PIN4] = L'\u25bd',    [INK_JOINT] = L'\u25cf',   [INK_STOP] = L'\u25a0',
+        [INK_TARGET] = L'\u00d7'};
+    memcpy(t->marks, MARKS, sizeof t->marks);
     static const char *const BRAILLE[INK_COUNT] = {
-        [INK_SERIES1] = "\u2812\u2812", [INK_SERIES2] = "\u2812\u2812",
-        [INK_SERIES3] = "\u2812\u2812", [INK_PIN1] = "\u2812\u2812",
-        [INK_PIN2] = "\u2812\u2812",    [INK_PIN3] = "\u2812\u2812",
-        [INK_PIN4] = "\u2812\u2812",    [INK_LINK] = "\u2836\u2836",
-        [INK_JOINT] = "\u25cf",         [INK_STOP] = "\u25a0",
-        [INK_TENDON] = "\u2802\u2802",  [INK_TRAIL_NEW] = "\u2801",
-        [INK_TRAIL_OLD] = "\u2801",     [INK_BASE] = "\u2847",
-        [INK_TARGET] = "\u2812\u2812",
+        [INK_LINK] = "\u2836\u2836", [INK_TENDON] = "\u2802\u2802", [INK_TRAIL_NEW] = "\u2801",
+        [INK_TRAIL_OLD] = "\u2801",  [INK_BASE] = "\u2847",
     };
     for (int i = 0; i < INK_COUNT; i++)
-        if (BRAILLE[i])
+        if (t->marks[i])
+            utf8_of(t->marks[i], t->sample[i]);
+        else if (BRAILLE[i])
             snprintf(t->sample[i], THEME_SAMPLE_LEN, "%s", BRAILLE[i]);
 }
 
@@ -69,7 +65,8 @@ void theme_set(fb_theme *t, fb_theme_name name)
     t->braille = t->unicode && t->color;
     if (t->color)
         for (int i = 1; i < INK_COUNT; i++) {
-            init_pair((short)i, PALETTE[name][i], -1);
+            int colour = palette_ink_colour(name, i);
+            init_pair((short)i, palette_terminal_colour(colour, COLORS, name == THEME_LIGHT), -1);
             t->pair[i] = (short)i;
         }
     set_attrs(t);

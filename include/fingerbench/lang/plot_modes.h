@@ -38,6 +38,10 @@ typedef struct fb_plot_mode_info {
 
 const fb_plot_mode_info *plot_mode_info(fb_plot_mode mode);
 
+/* The line style of series k (or the target), the same in every trace, on the screen and in a
+ * figure: q1 solid, q2 dashed, q3 dotted, the target dash-dot; a sweep's lines go round them. */
+fb_chart_style plot_series_style(int series);
+
 /* The mode of that name, or -1. */
 int plot_mode_by_name(const char *name);
 
