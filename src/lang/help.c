@@ -113,7 +113,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "         a measured trace with t_s and the columns; columns q1,q2,q3 to compare;\n"
      "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
      "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
-    {"theme", "dark, light (nothing drawn in white) or mono; none: show the one in use",
+    {"theme",
+     "dark, light (nothing in white or yellow) or mono; none: show the one in use;\n"
+     "both in Okabe-Ito colours, and every series has its own mark or glyph and dashes",
      "theme light"},
     {"window",
      "DURATION  s of model time shown, following the newest; all: the whole run;\n"
@@ -122,7 +124,8 @@ static const fb_command_help COMMAND_HELP[] = {
     {"pin",
      "LABEL  a word for the legend (default: material and thickness, e.g. abs 0.4mm;\n"
      "       up to 31 bytes of UTF-8, no control characters);\n"
-     "up to four traces are kept, each in its own style",
+     "up to four traces are kept, each in its own colour and mark; the legend names\n"
+     "the series each draws (abs 0.4mm q1/q2/q3), in their dashes as the run's",
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
     {"echo", "TEXT  any words", "echo fig. 7 starts here"},

@@ -218,6 +218,7 @@ static const char PAGER_HELP[] =
     "long output opens here, in the pager:\n"
     "  Space, PgDn / PgUp   page    Up / Down   line    g / G   top / end\n"
     "  /TEXT Enter          find    n           next    q, Esc, Enter   close\n"
+    "  Left / Right         a wide table's columns\n"
     "  :                    close and type a command\n"
     "commands: help lists them, help COMMAND explains one, help set the parameters";
 

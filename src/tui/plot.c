@@ -201,7 +201,7 @@ static int legend(WINDOW *w, int width, const char *title, const legend_item *it
         x += item_width(&items[i], theme) + 2;
     }
     /* Two columns short of the edge, so that the finger pane's title stands apart. */
-    if (w && x + 12 <= width - 2)
+    if (w && x + 12 <= width)
         mvwaddstr(w, 0, width - 12, "[Tab] next");
     int lines = 0;
     x = 0;
