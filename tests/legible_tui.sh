@@ -36,17 +36,18 @@ check "help: a description that wraps goes on in its own column" \
     'line_after "^  set NAME VALUE" | grep -qE "^ {40,}[^ ]"'
 T send-keys -t fb q
 wait_gone "of [0-9]+ .*close"
-T send-keys -t fb : 'sweep thickness 0.4mm 0.8mm step 0.2mm run 3s columns peak_q1,peak_q2,peak_q3,t90_q1,t90_q2,t90_q3,peak_defl,final_q1,final_q2' Enter
-check "a sweep's table opens in the pager" 'wait_for "^thickness_mm .*peak_q1_deg"'
+T send-keys -t fb : 'sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 3s columns peak_q1,peak_q2,peak_q3,t90_q1,t90_q2,t90_q3,peak_defl,final_q1,final_q2' Enter
+check "a sweep's table opens in the pager" 'wait_for "^thickness_mm material .*peak_q1_deg"'
 check "at 80 columns it does not wrap: a row follows the header, no column starts a line" \
-    'line_after "^thickness_mm" | grep -qE "^ +0\.4 " && ! screen | grep -qE "^(t90|peak|final)_"'
-check "the bar says which columns show" 'screen | grep -qE "columns 1,2-[0-9]+ of 11 \(Left/Right\)"'
+    'line_after "^thickness_mm" | grep -qE "^ +0\.4 abs " && ! screen | grep -qE "^(t90|peak|final)_"'
+check "the bar says which columns show" 'screen | grep -qE "columns 1-2,3-[0-9]+ of 11 \(Left/Right\)"'
 before=$(screen | grep "^thickness_mm")
 T send-keys -t fb Right Right Right Right Right Right
-check "Right scrolls the columns; the first one stays put" \
-    'wait_for "final_q2_deg" && screen | grep -qE "^thickness_mm +(t90|peak_defl)" && screen | grep -qE "^ +0\.6 "'
+check "Right scrolls the columns; the swept parameter and the material stay put" \
+    'wait_for "final_q2_deg" && screen | grep -qE "^thickness_mm material +(t90|peak_defl)" &&
+     screen | grep -qE "^ +0\.6 nylon +[0-9]"'
 T send-keys -t fb Left Left Left Left Left Left
-check "Left scrolls back" 'wait_for "columns 1,2-" && [ "$(screen | grep "^thickness_mm")" = "$before" ]'
+check "Left scrolls back" 'wait_for "columns 1-2,3-" && [ "$(screen | grep "^thickness_mm")" = "$before" ]'
 T send-keys -t fb q q q
 wait_exit
 

@@ -142,11 +142,35 @@ static int find_columns(const char *text, fb_pager_table *t)
     return t->columns;
 }
 
+/* Whether column c holds a word (not a number, as a material's name) below the header. */
+static bool holds_words(const char *text, const fb_pager_table *t, int c)
+{
+    int from = c ? t->end[c - 1] : 0, to = t->end[c];
+    for (const char *line = strchr(text, '\n'); line && *++line; line = strchr(line, '\n')) {
+        int len = (int)strcspn(line, "\n"), n = (len < to ? len : to) - from;
+        char cell[64];
+        if (n <= 0 || n >= (int)sizeof cell)
+            continue;
+        memcpy(cell, line + from, (size_t)n);
+        cell[n] = '\0';
+        char *word = cell + strspn(cell, " "), *end;
+        word[strcspn(word, " ")] = '\0';
+        strtod(word, &end);
+        if (*word && *end)
+            return true;
+    }
+    return false;
+}
+
 int pager_add_table(fb_pager *p, const char *text, int width)
 {
-    fb_pager_table t = {.from = p->count, .shift = 1};
+    fb_pager_table t = {.from = p->count};
     if (find_columns(text, &t) < 2)
         return pager_add(p, text, width);
+    t.fixed = 1;
+    while (t.fixed + 1 < t.columns && holds_words(text, &t, t.fixed))
+        t.fixed++;
+    t.shift = t.fixed;
     for (const char *line = text; *line;) {
         size_t len = strcspn(line, "\n");
         if (add_line(p, 0, line, len))
@@ -173,7 +197,7 @@ void pager_table_shown(const fb_pager *p, int width, int *last)
         return;
     }
     int k = t->shift, left = t->end[t->shift - 1];
-    while (k + 1 < t->columns && t->end[0] + t->end[k + 1] - left <= width)
+    while (k + 1 < t->columns && t->end[t->fixed - 1] + t->end[k + 1] - left <= width)
         k++;
     *last = k;
 }
@@ -188,7 +212,7 @@ static void shift_table(fb_pager *p, int dir, int width)
     pager_table_shown(p, width, &last);
     if (dir > 0 && last < t->columns - 1)
         t->shift++;
-    else if (dir < 0 && t->shift > 1)
+    else if (dir < 0 && t->shift > t->fixed)
         t->shift--;
 }
 
@@ -295,13 +319,14 @@ fb_pager_action pager_key(fb_pager *p, int key, int page, int width)
     return PAGER_KEPT;
 }
 
-/* A row of the table in view: its first column, then the columns from the shift on. */
+/* A row of the table in view: its fixed columns, then the columns from the shift on. */
 static void draw_table_row(const fb_pager *p, WINDOW *w, int row, const char *line, int cols)
 {
     const fb_pager_table *t = &p->table;
     int len = (int)strlen(line), last;
     pager_table_shown(p, cols, &last);
-    int first = t->end[0] < len ? t->end[0] : len, from = t->end[t->shift - 1];
+    int fixed = t->end[t->fixed - 1], first = fixed < len ? fixed : len;
+    int from = t->end[t->shift - 1];
     int to = t->end[last] < len ? t->end[last] : len;
     mvwaddnstr(w, row, 0, line, first);
     if (from < to)
@@ -319,8 +344,9 @@ static void format_bar(const fb_pager *p, int room, int cols, char *bar, size_t 
     if (table_scrolls(p, cols)) {
         int last;
         pager_table_shown(p, cols, &last);
-        snprintf(shown, sizeof shown, "  columns 1,%d-%d of %d (Left/Right)", p->table.shift + 1,
-                 last + 1, p->table.columns);
+        snprintf(shown, sizeof shown, "  columns %s%d,%d-%d of %d (Left/Right)",
+                 p->table.fixed > 1 ? "1-" : "", p->table.fixed, p->table.shift + 1, last + 1,
+                 p->table.columns);
     }
     int end = p->top + room < p->count ? p->top + room : p->count;
     snprintf(bar, len, " %d-%d of %d%s%s%s  Spc/PgDn PgUp g G /find  q Esc Enter close  : cmd",

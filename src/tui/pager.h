@@ -7,14 +7,16 @@
 
 enum { PAGER_MAX_COLUMNS = 128 };
 
-/* A table (a sweep's) is never wrapped: wider than the window, its first column stays and the
- * others scroll by whole columns, Left/Right. Its columns are the runs of characters between
- * gutters, the positions blank on every one of its lines. */
+/* A table (a sweep's) is never wrapped: wider than the window, its first column (the swept
+ * parameter, and the words beside it: the material) stays and the others scroll by whole
+ * columns, Left/Right. Its columns are the runs of characters between gutters, the positions
+ * blank on every one of its lines. */
 typedef struct fb_pager_table {
     int from, to; /* its lines; from == to: none */
     int columns;
     int end[PAGER_MAX_COLUMNS]; /* where each column ends (exclusive), in bytes */
-    int shift;                  /* the first column shown after the first one (1 ..) */
+    int fixed;                  /* the columns that stay: 1 .. */
+    int shift;                  /* the first column shown after them (fixed ..) */
 } fb_pager_table;
 
 typedef struct fb_pager {
@@ -43,7 +45,7 @@ int pager_add(fb_pager *p, const char *text, int width);
 /* Appends a table, unwrapped; text that has no columns is added as pager_add would. */
 int pager_add_table(fb_pager *p, const char *text, int width);
 
-/* The columns of the table a window `width` wide shows: the first, and shift .. *last. */
+/* The columns of the table a window `width` wide shows: the fixed ones, and shift .. *last. */
 void pager_table_shown(const fb_pager *p, int width, int *last);
 
 /* Acts on one key; `page` is the number of text rows shown, `width` the window's columns. */
