@@ -400,8 +400,7 @@ static void series_differ_without_colour(void **state)
     fclose(f);
     assert_non_null(strstr(svg, "stroke=\"#0072B2\" stroke-width=\"2\" points"));
     assert_non_null(strstr(svg, "stroke=\"#D55E00\" stroke-width=\"2\" stroke-dasharray=\"12 4\""));
-    assert_non_null(
-        strstr(svg, "stroke=\"#009E73\" stroke-width=\"2\" stroke-dasharray=\"2 2 2 2 2 2 2 2\""));
+    assert_non_null(strstr(svg, "stroke=\"#009E73\" stroke-width=\"2\" stroke-dasharray=\"2 2\""));
 }
 
 /* Both themes take their colours from Okabe-Ito; on a light background none is yellow, and a

@@ -235,15 +235,19 @@ static void write_panel(FILE *out, const fb_chart *c, int p)
     fprintf(out, "</text>\n");
 }
 
-/* The dashes of chart_style_dots, two pixels a dot: "12 4" for 6 on and 2 off. */
+/* The dashes of chart_style_dots, two pixels a dot, over its shortest period: "12 4" for 6 on
+ * and 2 off, "2 2" for every other dot. */
 static void write_dasharray(FILE *out, unsigned dots)
 {
     if (dots == 0xFF)
         return;
+    int period = 8;
+    while (period > 1 && ((dots >> period / 2) & 0xFF) == (dots & ((1u << (8 - period / 2)) - 1)))
+        period /= 2;
     fprintf(out, " stroke-dasharray=\"");
-    for (int i = 0, run = 0; i < 8; i++) {
+    for (int i = 0, run = 0; i < period; i++) {
         run++;
-        if (i == 7 || ((dots >> i) & 1) != ((dots >> (i + 1)) & 1)) {
+        if (i == period - 1 || ((dots >> i) & 1) != ((dots >> (i + 1)) & 1)) {
             fprintf(out, "%s%d", i + 1 == run ? "" : " ", 2 * run);
             run = 0;
         }

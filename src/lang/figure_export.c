@@ -158,7 +158,9 @@ static int write_script(FILE *script, fb_plot_mode mode, const char *data_name,
     for (int i = 0; i < m->series; i++) {
         if (put_string(script, i ? ", " : "", data_name, true, err))
             return -1;
-        fprintf(script, " using 1:%d skip 1 with lines lw 2", i + 2);
+        /* gnuplot's dash types 1..4 are solid, dashed, dotted and dash-dot: the SVG's. */
+        fprintf(script, " using 1:%d skip 1 with lines lw 2 dt %d", i + 2,
+                (int)plot_series_style(i) + 1);
         if (put_string(script, " lc rgb ", chart_ink_color(i), false, err) ||
             put_string(script, " title ", m->names[i], false, err))
             return -1;
