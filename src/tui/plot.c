@@ -307,7 +307,7 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_pins *pin
     const fb_history *ghosts[PINS_MAX];
     int slots[PINS_MAX], n_pins = pins_traces(pins, ghosts, slots);
     bool target = plot_view_shows_target(&p->view, history_last(h));
-    static legend_item items[LEGEND_MAX];
+    legend_item items[LEGEND_MAX];
     int n_items = legend_items(p, pins, target, items);
     char title[2 * CHART_TEXT + 8];
     plot_title(p, title, sizeof title);
