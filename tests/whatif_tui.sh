@@ -63,7 +63,7 @@ check "its time axis has the screen's ticks ($screen_x)" \
     'xmllint --noout "$work/shown.svg" && [ -n "$screen_x" ] && [ "$(svg_ticks x-axis)" = "$screen_x" ] && ! echo "$screen_x" | grep -q "^0 "'
 check "its y axis too ($screen_y)" '[ -n "$screen_y" ] && [ "$(svg_ticks panel)" = "$screen_y" ]'
 check "the ghost is in it, labelled, beside q1 q2 q3" \
-    'grep -q "id=\"pin1-q1\"" "$work/shown.svg" && grep -q ">nylon10</text>" "$work/shown.svg" && grep -q ">q3</text>" "$work/shown.svg"'
+    'grep -q "id=\"pin1-q1\"" "$work/shown.svg" && grep -q ">nylon10 q1</text>" "$work/shown.svg" && grep -q ">q3</text>" "$work/shown.svg"'
 T send-keys -t fb ' '
 
 # A sweep is one of the plots: the swept column against the parameter, a line per material.

@@ -21,7 +21,7 @@ static void set_attrs(fb_theme *t)
     t->attr[INK_TARGET] = A_BOLD;
 }
 
-/* A mark's glyph in UTF-8 (they are all below U+0800 or in the Basic Multilingual Plane). */
+/* A mark's glyph in UTF-8 (every mark is past ASCII and inside the Basic Multilingual Plane). */
 static void utf8_of(wchar_t c, char out[THEME_SAMPLE_LEN])
 {
     unsigned u = (unsigned)c;
