@@ -23,7 +23,8 @@ foreach name : unit_tests
   test(name, exe, timeout : 120)
 endforeach
 
-# The workbench's curses-free drawing decisions (figure zoom, themes, plot axes, pins).
+# The workbench's curses-free drawing decisions (figure zoom, themes and their palette, plot
+# axes, pins, series styles).
 view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c', '../src/tui/palette.c',
   '../src/tui/plot_view.c', '../src/tui/pins.c', '../src/tui/history.c')
 test('view', executable('test_view', 'test_view.c', view_sources,
