@@ -61,8 +61,8 @@ static int replay_chart(const samples *set, fb_plot_mode mode, fb_chart *out, fb
     const fb_plot_mode_info *m = plot_mode_info(mode);
     plot_mode_chart(mode, out);
     for (int k = 0; k < m->series; k++) {
-        fb_chart_series *series =
-            chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, CHART_LINE);
+        fb_chart_series *series = chart_add_series(out, m->names[k], m->names[k],
+                                                   m->stacked ? k : 0, k, plot_series_style(k));
         for (long i = 0; series && i < set->count; i++)
             if (chart_push(series, set->s[i].t, plot_series_value(mode, k, &set->s[i])))
                 series = NULL;
@@ -158,7 +158,9 @@ static int write_script(FILE *script, fb_plot_mode mode, const char *data_name,
     for (int i = 0; i < m->series; i++) {
         if (put_string(script, i ? ", " : "", data_name, true, err))
             return -1;
-        fprintf(script, " using 1:%d skip 1 with lines lw 2", i + 2);
+        /* gnuplot's dash types 1..4 are solid, dashed, dotted and dash-dot: the SVG's. */
+        fprintf(script, " using 1:%d skip 1 with lines lw 2 dt %d", i + 2,
+                (int)plot_series_style(i) + 1);
         if (put_string(script, " lc rgb ", chart_ink_color(i), false, err) ||
             put_string(script, " title ", m->names[i], false, err))
             return -1;
