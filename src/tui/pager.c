@@ -162,11 +162,43 @@ static bool holds_words(const char *text, const fb_pager_table *t, int c)
     return false;
 }
 
+/* Where the table starts: a caption above it (what each case ran) is prose, whose words would
+ * fill the table's gutters. Of the first few lines, the one below which the most columns line
+ * up; t holds its columns. */
+static const char *table_start(const char *text, fb_pager_table *t)
+{
+    enum { MAX_CAPTION_LINES = 3 };
+    const char *best = text, *at = text;
+    int most = find_columns(text, t);
+    for (int caption = 1; caption <= MAX_CAPTION_LINES; caption++) {
+        at += strcspn(at, "\n");
+        if (!*at || !*++at)
+            break;
+        fb_pager_table below;
+        if (find_columns(at, &below) > most) {
+            most = below.columns;
+            best = at;
+        }
+    }
+    find_columns(best, t);
+    return best;
+}
+
 int pager_add_table(fb_pager *p, const char *text, int width)
 {
-    fb_pager_table t = {.from = p->count};
-    if (find_columns(text, &t) < 2)
+    fb_pager_table t = {0};
+    const char *table = table_start(text, &t);
+    if (t.columns < 2)
         return pager_add(p, text, width);
+    if (table > text) {
+        char *caption = strndup(text, (size_t)(table - text - 1));
+        int rc = caption ? pager_add(p, caption, width) : -1;
+        free(caption);
+        if (rc)
+            return -1;
+    }
+    text = table;
+    t.from = p->count;
     t.fixed = 1;
     while (t.fixed + 1 < t.columns && holds_words(text, &t, t.fixed))
         t.fixed++;
