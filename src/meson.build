@@ -24,6 +24,7 @@ base_sources = files(
   'base/strutil.c',
   'base/quote.c',
   'base/textfile.c',
+  'base/csvread.c',
 )
 model_sources = files(
   'model/materials.c',

@@ -23,8 +23,12 @@ if command -v xmllint >/dev/null; then
 else
     for _ in 1 2 3 4 5; do ok "# SKIP xmllint is not installed"; done
 fi
-check "the gnuplot data are the samples in display units" \
-    '[ "$(head -1 fig.csv)" = "t_s,q1,q2,q3" ] && [ "$(wc -l < fig.csv)" = 4502 ]'
+check "the gnuplot data are the samples in display units, as a trace" \
+    '[ "$(head -1 fig.csv)" = "t_s,q1_deg,q2_deg,q3_deg" ] && [ "$(wc -l < fig.csv)" = 4502 ]'
+"$bin" --headless -c 'power 3.4W/cm; at 20s power off; run 45s; ghost fig.csv;
+    expect trace fig.csv within 1e-6deg' >out 2>err
+check "they load back as a trace: ghost, and expect trace of the same run" \
+    '[ $? = 0 ] && grep -q "ghost fig: 4501 samples, 0 .. 45 s" out && grep -q "1 expectation: 1 passed, 0 failed" out'
 if command -v gnuplot >/dev/null; then
     check "gnuplot draws the script's PNG" 'gnuplot fig.gp 2>err && [ "$(head -c 4 fig.png | tail -c 3)" = PNG ]'
 else

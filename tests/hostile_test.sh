@@ -69,10 +69,10 @@ line "run 1e9s"
 run "run of an absurd duration" 2 "s.scene:1:5: run: 1e\+09 s is more than the 100000 s" s.scene
 printf '0 1\n2 3\n1 2\n' > unsorted.txt
 line "power file unsorted.txt"
-run "power file with unsorted times" 2 "point 3: time 1 s is not after the previous 2 s" s.scene
+run "power file with unsorted times" 2 "unsorted.txt:3: field 1: time 1 s is not after the previous 2 s" s.scene
 printf '0 1\n1\n' > column.txt
 line "power file column.txt"
-run "power file with a missing column" 2 "column.txt:2: expected two numbers" s.scene
+run "power file with a missing column" 2 "column.txt:2: 1 field where each row has 2" s.scene
 printf '0 1\n' > one.txt
 line "power file one.txt"
 run "power file with one row" 2 "need at least two rows" s.scene

@@ -13,9 +13,9 @@
 #include "cmd_fit.h"
 
 #include "fingerbench/base/strutil.h"
-#include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/rerun.h"
+#include "fingerbench/lang/trace_file.h"
 #include "quantity.h"
 
 #include <gsl/gsl_blas.h>
@@ -27,13 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_PARAMS = 16, MAX_COLUMNS = 16, MAX_FILE_COLUMNS = 64, MAX_ITER = 100, MAX_RUNS = 800 };
-
-typedef struct measured {
-    int rows, cols;
-    char name[MAX_FILE_COLUMNS][48];
-    double *data; /* rows x cols, row-major */
-} measured;
+enum { MAX_PARAMS = 16, MAX_COLUMNS = 16, MAX_ITER = 100, MAX_RUNS = 800 };
 
 typedef struct fit_plan {
     bool muscle;
@@ -41,7 +35,7 @@ typedef struct fit_plan {
     int params;
     double start[MAX_PARAMS]; /* SI */
     char column[MAX_COLUMNS][16];
-    int sample_col[MAX_COLUMNS], file_col[MAX_COLUMNS], columns, time_col, power_col;
+    int sample_col[MAX_COLUMNS], columns; /* each in the file and the simulation */
     double weight[MAX_COLUMNS];
     int weight_count;
     bool weights_given, apply;
@@ -52,7 +46,7 @@ typedef struct fit_plan {
 typedef struct fit_state {
     const fb_session *s;
     const fit_plan *plan;
-    const measured *m;
+    const fb_trace *m;
     int *rows, nrows; /* measured rows inside [from, to] */
     int runs;
     bool failed;
@@ -62,93 +56,28 @@ typedef struct fit_state {
     double *sim; /* nrows x columns: the last simulation at the measured rows */
 } fit_state;
 
-static double cell(const measured *m, int row, int col)
+static double cell(const fb_trace *m, int row, int col)
 {
-    return m->data[(size_t)row * (size_t)m->cols + (size_t)col];
+    return column_value(column_of((fb_column_id)col), &m->samples[row]);
 }
 
-static void trim(char *s)
+static int rows_of(const fb_trace *m)
 {
-    size_t n = strlen(s);
-    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
-        s[--n] = '\0';
-    size_t k = strspn(s, " \t\"");
-    memmove(s, s + k, strlen(s + k) + 1);
-    n = strlen(s);
-    if (n && s[n - 1] == '"')
-        s[n - 1] = '\0';
+    return (int)m->count;
 }
 
-static int read_header(measured *m, char *line, const char *path, fb_error *err)
+/* The column `want` if the file has it (as q1 or q1_deg), or an error that lists what it has. */
+static int file_column(const fb_trace *m, const fit_plan *plan, const char *want, fb_error *err)
 {
-    m->cols = 0;
-    for (char *save = NULL, *f = strtok_r(line, ",", &save); f; f = strtok_r(NULL, ",", &save)) {
-        if (m->cols == MAX_FILE_COLUMNS)
-            return fb_fail(err, "%s: more than %d columns", path, MAX_FILE_COLUMNS);
-        snprintf(m->name[m->cols], sizeof m->name[0], "%s", f);
-        trim(m->name[m->cols++]);
-    }
-    return m->cols ? 0 : fb_fail(err, "%s: no header line", path);
-}
-
-static int read_row(measured *m, char *line, int lineno, const char *path, fb_error *err)
-{
-    double *row = m->data + (size_t)m->rows * (size_t)m->cols;
-    char *p = line;
-    for (int c = 0; c < m->cols; c++) {
-        char *end = NULL;
-        row[c] = strtod(p, &end);
-        if (end == p || !isfinite(row[c]))
-            return fb_fail(err, "%s:%d: column %d (%s) is not a finite number", path, lineno, c + 1,
-                           m->name[c]);
-        p = end + strspn(end, " \t");
-        if (c + 1 < m->cols && *p++ != ',')
-            return fb_fail(err, "%s:%d: %d columns expected", path, lineno, m->cols);
-    }
-    if (*p)
-        return fb_fail(err, "%s:%d: more than %d columns", path, lineno, m->cols);
-    m->rows++;
-    return 0;
-}
-
-static int read_measured(const char *path, measured *m, fb_error *err)
-{
-    fb_text text;
-    memset(m, 0, sizeof *m);
-    if (text_load(path, 1 << 16, &text, err))
-        return -1;
-    int rc = text.count ? read_header(m, text.lines[0], path, err)
-                        : fb_fail(err, "%s: the file is empty", path);
-    if (!rc && !(m->data = malloc(sizeof(double) * (size_t)text.count * (size_t)m->cols)))
-        rc = fb_fail(err, "%s: out of memory", path);
-    for (int i = 1; !rc && i < text.count; i++)
-        if (text.lines[i][strspn(text.lines[i], " \t")] != '\0')
-            rc = read_row(m, text.lines[i], i + 1, path, err);
-    text_free(&text);
-    if (!rc && m->rows < 2)
-        rc = fb_fail(err, "%s: fewer than two rows of numbers", path);
-    if (rc)
-        free(m->data);
-    return rc;
-}
-
-/* A column named `want` or `want_UNIT` ("q1" finds "q1_deg"); -1 if none. */
-static int file_column(const measured *m, const char *want)
-{
-    size_t n = strlen(want);
-    for (int c = 0; c < m->cols; c++)
-        if (strcmp(m->name[c], want) == 0 ||
-            (strncmp(m->name[c], want, n) == 0 && m->name[c][n] == '_'))
-            return c;
-    return -1;
-}
-
-static int missing_column(const measured *m, const fit_plan *plan, const char *want, fb_error *err)
-{
+    int k = column_find(want);
+    if (k >= 0 && (m->present & (1UL << k)))
+        return k;
     char names[1024] = "";
-    for (int c = 0; c < m->cols; c++) {
+    for (int c = 0; c < FB_COLUMN_COUNT; c++) {
         size_t used = strlen(names);
-        snprintf(names + used, sizeof names - used, "%s%s", c ? ", " : "", m->name[c]);
+        if (m->present & (1UL << c))
+            snprintf(names + used, sizeof names - used, "%s%s", used ? ", " : "",
+                     column_of((fb_column_id)c)->header);
     }
     return fb_fail(err, "fit: %s has no column '%s' (it has: %s)", plan->path, want, names);
 }
@@ -261,12 +190,10 @@ static int parse_plan(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
 }
 
 /* Columns of the file for the plan's names; for the muscle, also the power. */
-static int match_columns(fit_plan *plan, const measured *m, fb_error *err)
+static int match_columns(fit_plan *plan, const fb_trace *m, fb_error *err)
 {
-    if ((plan->time_col = file_column(m, "t")) < 0)
-        return missing_column(m, plan, "t", err);
-    if (plan->muscle && (plan->power_col = file_column(m, "power")) < 0)
-        return missing_column(m, plan, "power", err);
+    if (plan->muscle && file_column(m, plan, "power", err) < 0)
+        return -1;
     for (int k = 0; k < plan->columns; k++) {
         plan->sample_col[k] = column_find(plan->column[k]);
         if (plan->sample_col[k] < 0 || strcmp(plan->column[k], "t") == 0)
@@ -275,20 +202,17 @@ static int match_columns(fit_plan *plan, const measured *m, fb_error *err)
         if (plan->muscle && strcmp(plan->column[k], "temp") != 0 &&
             strcmp(plan->column[k], "force") != 0)
             return fb_fail(err, "fit muscle: it compares temp and force, not %s", plan->column[k]);
-        if ((plan->file_col[k] = file_column(m, plan->column[k])) < 0)
-            return missing_column(m, plan, plan->column[k], err);
+        if (file_column(m, plan, plan->column[k], err) < 0)
+            return -1;
     }
     if (!plan->weights_given)
         for (int k = 0; k < plan->columns; k++) {
             /* the muscle's columns differ in size (K against N): each weighed by 1 / its peak */
             double peak = 0.0;
-            for (int r = 0; plan->muscle && r < m->rows; r++)
-                peak = fmax(peak, fabs(cell(m, r, plan->file_col[k])));
+            for (int r = 0; plan->muscle && r < rows_of(m); r++)
+                peak = fmax(peak, fabs(cell(m, r, plan->sample_col[k])));
             plan->weight[k] = plan->muscle && peak > 0.0 ? 1.0 / peak : 1.0;
         }
-    for (int r = 1; r < m->rows; r++)
-        if (!(cell(m, r, plan->time_col) > cell(m, r - 1, plan->time_col)))
-            return fb_fail(err, "fit: %s: the times must increase (row %d)", plan->path, r + 2);
     return 0;
 }
 
@@ -348,7 +272,7 @@ static int simulate_scene(fit_state *st, const double *si)
     char overrides[MAX_PARAMS * 96] = "";
     for (int k = 0; k < st->plan->params; k++)
         knob_line(&st->plan->knob[k], si[k], overrides, sizeof overrides);
-    double last = cell(st->m, st->rows[st->nrows - 1], st->plan->time_col);
+    double last = cell(st->m, st->rows[st->nrows - 1], FB_COL_T);
     double hz = session_config(st->s)->sample_hz;
     st->nsamples = 0;
     /* held: the parameters keep their values past any scheduled change of the scene */
@@ -363,7 +287,7 @@ static int simulate_scene(fit_state *st, const double *si)
     }
     session_destroy(child);
     for (int r = 0; r < st->nrows; r++) {
-        double t = cell(st->m, st->rows[r], st->plan->time_col);
+        double t = cell(st->m, st->rows[r], FB_COL_T);
         for (int k = 0; k < st->plan->columns; k++)
             st->sim[r * st->plan->columns + k] = interpolate(st, st->plan->sample_col[k], t);
     }
@@ -373,22 +297,23 @@ static int simulate_scene(fit_state *st, const double *si)
 /* The muscle alone on the measured power, from rest at the first row. */
 static int simulate_muscle(fit_state *st, const double *si)
 {
-    const measured *m = st->m;
+    const fb_trace *m = st->m;
+    int rows = rows_of(m);
     fb_muscle_coeffs c = {0};
     double *v[] = {&c.tf1_n1, &c.tf1_n0, &c.tf1_d1, &c.tf1_d0, &c.tf2_n1, &c.tf2_n0, &c.tf2_d0};
     for (int k = 0; k < 7; k++)
         *v[k] = si[k];
-    double *buf = malloc(sizeof(double) * 4 * (size_t)m->rows);
+    double *buf = malloc(sizeof(double) * 4 * (size_t)rows);
     if (!buf) {
         st->failed = true;
         return fb_fail(&st->err, "out of memory");
     }
-    double *t = buf, *p = buf + m->rows, *temp = buf + 2 * m->rows, *force = buf + 3 * m->rows;
-    for (int r = 0; r < m->rows; r++) {
-        t[r] = cell(m, r, st->plan->time_col);
-        p[r] = cell(m, r, st->plan->power_col);
+    double *t = buf, *p = buf + rows, *temp = buf + 2 * rows, *force = buf + 3 * rows;
+    for (int r = 0; r < rows; r++) {
+        t[r] = cell(m, r, FB_COL_T);
+        p[r] = cell(m, r, FB_COL_POWER);
     }
-    int rc = muscle_response(&c, t, p, m->rows, temp, force, &st->err);
+    int rc = muscle_response(&c, t, p, rows, temp, force, &st->err);
     for (int r = 0; !rc && r < st->nrows; r++)
         for (int k = 0; k < st->plan->columns; k++)
             st->sim[r * st->plan->columns + k] =
@@ -419,12 +344,12 @@ static int residuals(const gsl_vector *x, void *user, gsl_vector *f)
         return GSL_EFAILED;
     for (int r = 0; r < st->nrows; r++)
         for (int k = 0; k < plan->columns; k++) {
-            double meas = cell(st->m, st->rows[r], plan->file_col[k]);
+            double meas = cell(st->m, st->rows[r], plan->sample_col[k]);
             double e = plan->weight[k] * (st->sim[r * plan->columns + k] - meas);
             if (!isfinite(e)) {
                 st->failed = true;
                 fb_fail(&st->err, "the simulation is not finite at t = %g s",
-                        cell(st->m, st->rows[r], plan->time_col));
+                        cell(st->m, st->rows[r], FB_COL_T));
                 return GSL_EFAILED;
             }
             gsl_vector_set(f, (size_t)(r * plan->columns + k), e);
@@ -513,6 +438,8 @@ static int solve(fit_state *st, fit_result *res, fb_error *err)
     }
     if (!rc)
         read_solution(st, w, res);
+    if (!rc && !isfinite(res->chisq))
+        rc = fb_fail(err, "fit: chi^2 overflows: the weights are too large for these values");
     gsl_multifit_nlinear_free(w);
     gsl_vector_free(x0);
     return rc;
@@ -579,11 +506,11 @@ static int apply(fb_session *s, fb_call *c, const fit_plan *plan, const fit_resu
 static int select_rows(fit_state *st, fb_error *err)
 {
     const fit_plan *plan = st->plan;
-    st->rows = malloc(sizeof(int) * (size_t)st->m->rows);
+    st->rows = malloc(sizeof(int) * (size_t)rows_of(st->m));
     if (!st->rows)
         return fb_fail(err, "fit: out of memory");
-    for (int r = 0; r < st->m->rows; r++) {
-        double t = cell(st->m, r, plan->time_col);
+    for (int r = 0; r < rows_of(st->m); r++) {
+        double t = cell(st->m, r, FB_COL_T);
         if (t >= plan->from && t <= plan->to && t >= 0.0)
             st->rows[st->nrows++] = r;
     }
@@ -597,12 +524,14 @@ static int select_rows(fit_state *st, fb_error *err)
 int cmd_fit(fb_session *s, fb_call *c, fb_error *err)
 {
     fit_plan plan;
-    measured m;
+    fb_trace m;
     if (parse_plan(s, c, &plan, err))
         return -1;
     c->bad_word = 3;
-    if (read_measured(plan.path, &m, err))
+    if (trace_file_read(plan.path, &m, err)) {
+        fb_error_prefix(err, "fit: ");
         return -1;
+    }
     session_note_read(s, plan.path);
     fit_state st;
     memset(&st, 0, sizeof st);
@@ -619,7 +548,7 @@ int cmd_fit(fb_session *s, fb_call *c, fb_error *err)
         if (plan.apply)
             rc = apply(s, c, &plan, &res, err);
     }
-    free(m.data);
+    trace_free(&m);
     free(st.rows);
     free(st.sim);
     free(st.samples);

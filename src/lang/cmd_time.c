@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static const double MAX_TIME_S = 1e5;
+static const double MAX_TIME_S = FB_MAX_RUN_S;
 
 int cmd_run(fb_session *s, fb_call *c, fb_error *err)
 {

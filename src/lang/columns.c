@@ -77,6 +77,12 @@ int column_find_header(const char *header)
     return -1;
 }
 
+int column_find_file(const char *name)
+{
+    int k = column_find_header(name);
+    return k >= 0 ? k : column_find(name);
+}
+
 double column_value_si(const fb_column *c, const fb_sample *s)
 {
     return column_value(c, s) * unit_display_scale(c->dim);

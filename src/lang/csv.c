@@ -38,15 +38,11 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-/* The column table's headers, in its order. */
 static int write_header(FILE *out)
 {
-    int count = 0;
-    const fb_column *cols = columns_table(&count);
-    for (int i = 0; i < count; i++)
-        if (fprintf(out, "%s%c", cols[i].header, i + 1 < count ? ',' : '\n') < 0)
-            return -1;
-    return 0;
+    char header[2048];
+    int n = csv_format_header(NULL, FB_COLUMN_COUNT, header, (int)sizeof header);
+    return fprintf(out, "%.*s\n", n, header) < 0 ? -1 : 0;
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
@@ -118,18 +114,38 @@ static char *put_number(char *p, double v)
     return p + last;
 }
 
-int csv_format_row(const fb_sample *s, char *out, int outlen)
+/* Column k of the list, or of the table when there is none. */
+static const fb_column *listed(const fb_column_id *ids, int k)
 {
-    int count = 0;
-    const fb_column *cols = columns_table(&count);
+    return column_of(ids ? ids[k] : (fb_column_id)k);
+}
+
+int csv_format_header(const fb_column_id *ids, int count, char *out, int outlen)
+{
+    int used = 0;
+    out[0] = '\0';
+    for (int k = 0; k < count && used < outlen; k++)
+        used += snprintf(out + used, (size_t)(outlen - used), "%s%s", k ? "," : "",
+                         listed(ids, k)->header);
+    return used < outlen ? used : outlen - 1;
+}
+
+int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, char *out,
+                       int outlen)
+{
     if (outlen < count * 25)
         return snprintf(out, (size_t)outlen, "row buffer too small");
     char *p = out;
-    for (int i = 0; i < count; i++) {
-        p = put_number(p, column_value(&cols[i], s));
-        *p++ = i + 1 < count ? ',' : '\0';
+    for (int k = 0; k < count; k++) {
+        p = put_number(p, column_value(listed(ids, k), s));
+        *p++ = k + 1 < count ? ',' : '\0';
     }
     return (int)(p - out - 1);
+}
+
+int csv_format_row(const fb_sample *s, char *out, int outlen)
+{
+    return csv_format_columns(s, NULL, FB_COLUMN_COUNT, out, outlen);
 }
 
 void csv_write(fb_csv *csv, const fb_sample *s)

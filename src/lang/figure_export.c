@@ -6,6 +6,7 @@
 
 #include "fingerbench/base/quote.h"
 #include "fingerbench/lang/chart.h"
+#include "fingerbench/lang/csv.h"
 #include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/sweep_result.h"
@@ -109,19 +110,19 @@ static int finger_chart(const samples *set, fb_chart *out, fb_error *err)
     return 0;
 }
 
-/* The mode's series in display units, under a header line. */
+/* Time and the mode's series in display units, as a trace with those columns. */
 static void write_data(FILE *data, const samples *set, fb_plot_mode mode)
 {
     const fb_plot_mode_info *m = plot_mode_info(mode);
-    fprintf(data, "t_s");
+    fb_column_id ids[PLOT_MAX_SERIES + 1] = {FB_COL_T};
     for (int i = 0; i < m->series; i++)
-        fprintf(data, ",%s", m->names[i]);
-    fputc('\n', data);
+        ids[i + 1] = m->columns[i];
+    char line[(PLOT_MAX_SERIES + 1) * 32];
+    int n = csv_format_header(ids, m->series + 1, line, (int)sizeof line);
+    fprintf(data, "%.*s\n", n, line);
     for (long k = 0; k < set->count; k++) {
-        fprintf(data, "%.10g", set->s[k].t);
-        for (int i = 0; i < m->series; i++)
-            fprintf(data, ",%.10g", plot_series_value(mode, i, &set->s[k]));
-        fputc('\n', data);
+        n = csv_format_columns(&set->s[k], ids, m->series + 1, line, (int)sizeof line);
+        fprintf(data, "%.*s\n", n, line);
     }
 }
 

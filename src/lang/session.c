@@ -28,7 +28,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-static const double MAX_RUN_S = 1e5;
+static const double MAX_RUN_S = FB_MAX_RUN_S;
 static const double TIME_TOL_S = 1e-9;
 
 static void on_sample(const fb_sample *sample, void *user)

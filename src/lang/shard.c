@@ -3,6 +3,7 @@
  * and checks every index, so memory stays small whatever the sweep's size. */
 #include "fingerbench/lang/shard.h"
 
+#include "fingerbench/base/csvread.h"
 #include "fingerbench/lang/outfile.h"
 #include "session_internal.h"
 
@@ -54,17 +55,25 @@ typedef struct shard_file {
     uint64_t id;
 } shard_file;
 
+/* What the CSV reader refused (its message says "PATH:LINE: what"), said as the merge's. */
+static int merge_read(int rc, fb_error *err)
+{
+    if (rc < 0)
+        fb_error_prefix(err, "--merge ");
+    return rc;
+}
+
+/* Its first line, "# fingerbench sweep shard ...", says which shard it is. */
 static int read_shard_header(const char *path, shard_file *f, fb_error *err)
 {
-    FILE *in = fopen(path, "re");
-    if (!in)
-        return fb_fail(err, "--merge %s: %s", path, strerror(errno));
-    char line[256] = "";
-    int ok =
-        fgets(line, sizeof line, in) != NULL &&
-        sscanf(line, "# fingerbench sweep shard %d of %d: cases %ld to %ld of %ld; sweep %" SCNx64,
-               &f->k, &f->n, &f->first, &f->end, &f->total, &f->id) == 6;
-    fclose(in);
+    fb_csv_reader r;
+    if (merge_read(csvread_open(&r, path, FB_CSV_COMMAS, err), err))
+        return -1;
+    int ok = r.text.count > 0 &&
+             sscanf(r.text.lines[0],
+                    "# fingerbench sweep shard %d of %d: cases %ld to %ld of %ld; sweep %" SCNx64,
+                    &f->k, &f->n, &f->first, &f->end, &f->total, &f->id) == 6;
+    csvread_close(&r);
     f->path = path;
     long first = 0, end = 0;
     if (ok && f->n > 0 && f->k >= 0 && f->k < f->n)
@@ -94,50 +103,73 @@ static int check_set(shard_file *files, int count, shard_file **order, fb_error 
     return 0;
 }
 
+/* Fields from..count of the row, joined by commas again, and a line end. */
+static int put_fields(const fb_csv_reader *r, int from, FILE *out)
+{
+    for (int i = from; i < r->count; i++)
+        if (fputs(r->field[i], out) < 0 || fputc(i + 1 < r->count ? ',' : '\n', out) < 0)
+            return -1;
+    return 0;
+}
+
+/* The header after `case`, as the first shard had it (*header NULL: this is the first). */
+static int check_header(const fb_csv_reader *r, char **header, FILE *out, fb_error *err)
+{
+    char *joined = NULL;
+    size_t len = 0;
+    FILE *text = open_memstream(&joined, &len);
+    if (!text || put_fields(r, 0, text) < 0 || fclose(text) != 0) {
+        free(joined);
+        return fb_fail(err, "--merge: out of memory");
+    }
+    int rc = 0;
+    if (strncmp(joined, "case,", 5) != 0)
+        rc = merge_read(csvread_fail(r, err, "no `case` column first: not a shard's header"), err);
+    else if (*header && strcmp(*header, joined) != 0)
+        rc = fb_fail(err, "--merge %s: its columns differ from the other shards'", r->path);
+    else if (!*header && fputs(joined + 5, out) < 0)
+        rc = fb_fail(err, "--merge: %s", strerror(errno));
+    if (rc == 0 && !*header) {
+        *header = joined;
+        return 0;
+    }
+    free(joined);
+    return rc;
+}
+
+/* A row of case `expected` (before `end`) goes out without its index. */
+static int copy_row(const fb_csv_reader *r, long expected, long end, FILE *out, fb_error *err)
+{
+    char index[32];
+    snprintf(index, sizeof index, "%ld", expected);
+    if (expected >= end)
+        return merge_read(csvread_fail(r, err, "a row after the shard's last case, %ld", end - 1),
+                          err);
+    if (strcmp(r->field[0], index) != 0)
+        return merge_read(csvread_fail(r, err, "expected case %ld here", expected), err);
+    return put_fields(r, 1, out) < 0 ? fb_fail(err, "--merge: %s", strerror(errno)) : 0;
+}
+
 /* Copies one shard's rows, checking each case index, and its header against the first's. */
 static int copy_rows(const shard_file *f, FILE *out, char **header, fb_error *err)
 {
-    FILE *in = fopen(f->path, "re");
-    if (!in)
-        return fb_fail(err, "--merge %s: %s", f->path, strerror(errno));
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t len;
-    long expected = f->first, lineno = 0;
-    int rc = 0;
-    while (rc == 0 && (len = getline(&line, &cap, in)) >= 0) {
-        lineno++;
-        char *comma = strchr(line, ',');
-        if (lineno == 1)
-            continue;
-        if (lineno == 2 && *header) {
-            if (strcmp(*header, line) != 0)
-                rc = fb_fail(err, "--merge %s: its columns differ from the other shards'", f->path);
-            continue;
-        }
-        if (lineno == 2) {
-            if (!(*header = strdup(line)))
-                rc = fb_fail(err, "--merge: out of memory");
-            else if (!comma || fputs(comma + 1, out) < 0)
-                rc = fb_fail(err, "--merge %s: no header line", f->path);
-            continue;
-        }
-        char *end = NULL;
-        long index = comma ? strtol(line, &end, 10) : -1;
-        if (!comma || end != comma || index != expected)
-            rc = fb_fail(err, "--merge %s:%ld: expected case %ld here", f->path, lineno, expected);
-        else if (fputs(comma + 1, out) < 0)
-            rc = fb_fail(err, "--merge: %s", strerror(errno));
-        expected++;
-    }
+    fb_csv_reader r;
+    if (merge_read(csvread_open(&r, f->path, FB_CSV_COMMAS, err), err))
+        return -1;
+    int rc = merge_read(csvread_header(&r, err), err) || check_header(&r, header, out, err);
+    int got = 0;
+    long expected = f->first;
+    while (rc == 0 && (got = merge_read(csvread_row(&r, err), err)) > 0)
+        rc = copy_row(&r, expected++, f->end, out, err);
+    csvread_close(&r);
+    if (rc == 0 && got < 0)
+        rc = -1;
     if (rc == 0 && expected != f->end)
         rc = fb_fail(err,
                      "--merge %s: its rows end before case %ld, the shard's end is case %ld: "
                      "it is incomplete",
                      f->path, expected, f->end);
-    free(line);
-    fclose(in);
-    return rc;
+    return rc ? -1 : 0;
 }
 
 /* Line n (1-based) of the file, without its newline; false if it has none or it is too long. */

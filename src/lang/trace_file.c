@@ -1,106 +1,94 @@
-/* The header names the columns; each one of the column table fills its field of fb_sample, in
- * the units the trace is written in (deg, mm, as fb_sample keeps them). */
+/* The header names the columns, each by its CSV header or its name (q1_deg or q1); each one of
+ * the column table fills its field of fb_sample, in the units the trace is written in (deg, mm,
+ * as fb_sample keeps them). Other columns are carried along unread. */
 #include "fingerbench/lang/trace_file.h"
 
+#include "fingerbench/base/csvread.h"
 #include "fingerbench/lang/columns.h"
+#include "fingerbench/lang/session.h"
 
-#include <errno.h>
 #include <math.h>
-#include <stddef.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
-enum { MAX_FIELDS = 64 };
-
-/* which[i]: the field of column i, or -1. */
-static int read_header(char *line, int *which, unsigned long *present)
+/* which[i]: the column of field i, or -1; a column named twice ("q1" and "q1_deg") is refused. */
+static int read_header(fb_csv_reader *r, int *which, fb_trace *t, fb_error *err)
 {
-    line[strcspn(line, "\r\n")] = '\0';
-    int n = 0;
-    for (char *save = NULL, *name = strtok_r(line, ",", &save); name && n < MAX_FIELDS;
-         name = strtok_r(NULL, ",", &save)) {
-        which[n] = column_find_header(name);
-        if (which[n] >= 0)
-            *present |= 1UL << which[n];
-        n++;
+    if (csvread_header(r, err))
+        return -1;
+    for (int i = 0; i < r->width; i++) {
+        which[i] = column_find_file(r->name[i]);
+        for (int j = 0; which[i] >= 0 && j < i; j++)
+            if (which[j] == which[i])
+                return csvread_fail(r, err, "%s and %s are the same column", r->name[j],
+                                    r->name[i]);
+        if (which[i] >= 0)
+            t->present |= 1UL << which[i];
     }
-    return n;
+    if (!(t->present & 1UL))
+        return csvread_fail(r, err, "no t_s column (is it a trace this program wrote?)");
+    if (t->present == 1UL)
+        return csvread_fail(r, err, "no column of a trace besides t_s (q1_deg, force_N ...)");
+    return 0;
 }
 
-static int add_row(fb_trace *t, long *cap, char *line, const int *which, int n)
+static int grow(fb_trace *t, long *cap)
 {
-    if (t->count == *cap) {
-        long grown_cap = *cap ? *cap * 2 : 4096;
-        fb_sample *grown = realloc(t->samples, sizeof *grown * (size_t)grown_cap);
-        if (!grown)
-            return -1;
-        t->samples = grown;
-        *cap = grown_cap;
-    }
-    int count = 0;
-    const fb_column *cols = columns_table(&count);
+    if (t->count < *cap)
+        return 0;
+    long grown_cap = *cap ? *cap * 2 : 4096;
+    fb_sample *grown = realloc(t->samples, sizeof *grown * (size_t)grown_cap);
+    if (!grown)
+        return -1;
+    t->samples = grown;
+    *cap = grown_cap;
+    return 0;
+}
+
+static int add_row(const fb_csv_reader *r, const int *which, fb_trace *t, fb_error *err)
+{
     fb_sample *s = &t->samples[t->count];
+    double prev = t->count ? t->samples[t->count - 1].t : -INFINITY;
     memset(s, 0, sizeof *s);
-    char *p = line;
-    for (int i = 0; i < n && p; i++) {
-        char *end = NULL;
-        errno = 0;
-        double v = strtod(p, &end);
-        if (which[i] >= 0) {
-            if (end == p || errno != 0 || !isfinite(v))
-                return 1;
-            column_store(&cols[which[i]], s, v);
-        }
-        p = strchr(p, ',');
-        p = p ? p + 1 : NULL;
+    for (int i = 0; i < r->width; i++) {
+        double v = 0.0;
+        if (which[i] == FB_COL_T && csvread_time(r, i, FB_MAX_RUN_S, prev, &v, err))
+            return -1;
+        if (which[i] > FB_COL_T && csvread_number(r, i, &v, err))
+            return -1;
+        if (!(fabs(v) <= FB_TRACE_MAX_VALUE))
+            return csvread_fail(r, err, "%s: %g is beyond +-%g, no value a trace holds", r->name[i],
+                                v, FB_TRACE_MAX_VALUE);
+        if (which[i] >= 0)
+            column_store(column_of((fb_column_id)which[i]), s, v);
     }
-    if (t->count > 0 && !(s->t > t->samples[t->count - 1].t))
-        return 2;
     t->count++;
     return 0;
 }
 
-static int read_rows(FILE *in, const char *path, fb_trace *t, fb_error *err)
+static int read_rows(fb_csv_reader *r, fb_trace *t, fb_error *err)
 {
-    char *line = NULL;
-    size_t len = 0;
-    int which[MAX_FIELDS], n = 0, rc = 0;
-    long lineno = 0, cap = 0;
-    while (rc == 0 && getline(&line, &len, in) >= 0) {
-        lineno++;
-        if (line[0] == '#' || line[strspn(line, " \t\r\n")] == '\0')
-            continue;
-        if (n == 0) {
-            n = read_header(line, which, &t->present);
-            if (!(t->present & 1UL))
-                rc = fb_fail(err, "%s:%ld: no t_s column (is it a trace this program wrote?)", path,
-                             lineno);
-            continue;
-        }
-        int bad = add_row(t, &cap, line, which, n);
-        if (bad < 0)
-            rc = fb_fail(err, "%s: out of memory", path);
-        else if (bad)
-            rc = fb_fail(err, "%s:%ld: %s", path, lineno,
-                         bad == 1 ? "not a number where one belongs" : "times must rise");
+    int which[FB_CSV_MAX_FIELDS], got = 0;
+    long cap = 0;
+    if (read_header(r, which, t, err))
+        return -1;
+    while ((got = csvread_row(r, err)) > 0) {
+        if (grow(t, &cap))
+            return fb_fail(err, "%s: out of memory", r->path);
+        if (add_row(r, which, t, err))
+            return -1;
     }
-    free(line);
-    return rc;
+    return got;
 }
 
 int trace_file_read(const char *path, fb_trace *out, fb_error *err)
 {
     memset(out, 0, sizeof *out);
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) /* a FIFO would hang the open */
-        return fb_fail(err, "%s: not a regular file", path);
-    FILE *in = fopen(path, "re");
-    if (!in)
-        return fb_fail(err, "%s: %s", path, strerror(errno));
-    int rc = read_rows(in, path, out, err);
-    fclose(in);
+    fb_csv_reader r;
+    if (csvread_open(&r, path, FB_CSV_COMMAS, err))
+        return -1;
+    int rc = read_rows(&r, out, err);
+    csvread_close(&r);
     if (rc == 0 && out->count < 2)
         rc = fb_fail(err, "%s: fewer than two rows of data", path);
     if (rc)

@@ -55,6 +55,8 @@ const fb_column *column_of(fb_column_id id);
 /* The column of that name, or of that CSV header; -1 if none. */
 int column_find(const char *name);
 int column_find_header(const char *header);
+/* The column a file's header names by either ("q1_deg" or "q1"); -1 if none. */
+int column_find_file(const char *name);
 
 /* A column's value in a sample, in the column's unit (deg, mm ...), and in SI. Inline: the CSV
  * writer reads every column of every sample. */

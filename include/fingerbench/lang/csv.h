@@ -5,6 +5,7 @@
 #define FINGERBENCH_CSV_H
 
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/model/sample.h"
 
 #include <stdbool.h>
@@ -27,5 +28,12 @@ long long csv_bytes(const fb_csv *csv);
 
 /* Formats one row (no newline) into out; returns its length. Used by the writer and tests. */
 int csv_format_row(const fb_sample *s, char *out, int outlen);
+
+/* The same format for some columns (ids; NULL: the table's first `count`), so that any file of
+ * samples the program writes reads back as a trace (trace_file.h): their CSV headers, and a row
+ * of their values (9 decimals; room for 25 bytes a column). */
+int csv_format_header(const fb_column_id *ids, int count, char *out, int outlen);
+int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, char *out,
+                       int outlen);
 
 #endif

@@ -1,5 +1,6 @@
 /* samples_file.h - reads an input schedule from a two-column text file (time in s, value).
- * Space, tab or comma separated; '#' comments; one header line allowed; times strictly rising. */
+ * Space, tab or comma separated; '#' comments; one header line allowed; what csvread.h refuses
+ * is refused, and times must rise within the longest run. */
 #ifndef FINGERBENCH_SAMPLES_FILE_H
 #define FINGERBENCH_SAMPLES_FILE_H
 

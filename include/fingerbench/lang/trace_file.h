@@ -1,5 +1,5 @@
 /* trace_file.h - reads a trace CSV back into samples: one this program wrote, or any with a t_s
- * column and some of its column names (q1_deg, defl_mm ...); the columns it lacks stay 0. */
+ * column and some of its columns, by header or name (q1_deg or q1 ...); those it lacks stay 0. */
 #ifndef FINGERBENCH_TRACE_FILE_H
 #define FINGERBENCH_TRACE_FILE_H
 
@@ -8,13 +8,18 @@
 
 #include <stdbool.h>
 
+/* The largest value a trace's column may hold, in its unit: a file beyond it is no trace. */
+#define FB_TRACE_MAX_VALUE 1e15
+
 typedef struct fb_trace {
     fb_sample *samples; /* times rising */
     long count;
     unsigned long present; /* a bit per known column found in the header */
 } fb_trace;
 
-/* The whole file, or -1 with "PATH:LINE: what" (not a regular file, no t_s, a bad number). */
+/* The whole file, or -1 with "PATH:LINE: what": all csvread.h refuses, no t_s or no other
+ * column of the trace, one named twice, times beyond the longest run, values beyond
+ * FB_TRACE_MAX_VALUE. */
 int trace_file_read(const char *path, fb_trace *out, fb_error *err);
 void trace_free(fb_trace *t);
 
