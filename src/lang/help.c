@@ -83,8 +83,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
-     "gnuplot FILE.gp MODE  a script and FILE.csv that draw FILE.png (a name with ` @ or\n"
-     "               a control character, or starting with < | -, is refused);\n"
+     "gnuplot FILE.gp MODE  a script and FILE.csv (a trace: ghost reads it) that draw\n"
+     "               FILE.png (a name with ` @ or a control character, or starting with\n"
+     "               < | -, is refused);\n"
      "each a new file: export! replaces files that exist",
      "export spring 1 joint1.stl    export plot angles.svg    export gnuplot fig.gp"},
     {"export!", "as export, replacing files that exist (FILE.gp's FILE.csv too)",
@@ -101,7 +102,7 @@ static const fb_command_help COMMAND_HELP[] = {
      "csv PATH  the table as CSV, a new file; csv! PATH  replacing one",
      "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
     {"ghost",
-     "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend\n"
+     "FILE.csv  a trace (t_s and columns such as q1_deg or q1); LABEL  its name in the legend\n"
      "          (up to 31 bytes of UTF-8, no control characters)",
      "ghost yesterday.csv before"},
     {"solve",

@@ -1,4 +1,4 @@
-fuzz_targets = ['units', 'line', 'scene', 'samples']
+fuzz_targets = ['units', 'line', 'scene', 'samples', 'csv']
 
 # Every build replays the seed corpus (and every crash once found, kept here) through the
 # targets as plain programs: that is how a fuzzing find stays a regular test.
