@@ -59,7 +59,7 @@ static int clean_field(fb_csv_reader *r, char *start, char *end, fb_error *err)
     while (end > start && is_blank(end[-1]))
         end--;
     *end = '\0';
-    size_t n = strlen(start);
+    size_t n = (size_t)(end - start);
     if (n >= 2 && start[0] == '"' && start[n - 1] == '"') {
         start[n - 1] = '\0';
         start++;
