@@ -305,6 +305,13 @@ static void a_fit_to_huge_values_is_refused(void **state)
     snprintf(line, sizeof line, "fit damping to %s columns q1", path);
     assert_int_equal(session_execute(s, line, NULL, &err), -1);
     assert_non_null(strstr(err.msg, "hex.csv:3: field 1 (t): '0x1' is not a plain decimal"));
+    snprintf(line, sizeof line, "csv! %s/w.csv\npower 3.4W/cm\nrun 0.2s", dir);
+    run_scene(line);
+    run(s, "power 3.4W/cm");
+    snprintf(line, sizeof line, "fit damping to %s/w.csv weights 1e300,1,1", dir);
+    assert_int_equal(session_execute(s, line, NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "chi^2 overflows"));
+    assert_null(strstr(out.text, "inf"));
     session_destroy(s);
 }
 
