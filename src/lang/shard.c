@@ -1,6 +1,7 @@
 /* Shard files: "# fingerbench sweep shard K of N: cases A to B of T; sweep ID", then the sweep's
- * CSV header and rows, each prefixed with its case index. The merge streams them in shard order
- * and checks every index, so memory stays small whatever the sweep's size. */
+ * CSV header and rows, each prefixed with its case index. The merge reads them (csvread.h) one
+ * shard at a time, in shard order, and checks every index, so memory stays that of the largest
+ * shard whatever the sweep's size. */
 #include "fingerbench/lang/shard.h"
 
 #include "fingerbench/base/csvread.h"
