@@ -101,6 +101,17 @@ check "Ctrl-C pauses and says how to quit" 'wait_for "Ctrl-C again to quit"'
 T send-keys -t fb C-c
 check "Ctrl-C twice quits" 'wait_exit'
 
+# While work runs, the first Ctrl-C cancels it and the second quits, as it does when idle.
+start 80 24 TERM=xterm-256color
+wait_for "q quit"
+T send-keys -t fb ':' 'sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s' Enter
+wait_for "sweep: [0-9]+ of 301 cases"
+T send-keys -t fb C-c
+check "Ctrl-C during a sweep cancels it" \
+    'wait_for "cancelling the work in progress: Ctrl-C again to quit|sweep cancelled: [0-9]+ of 301"'
+T send-keys -t fb C-c
+check "and Ctrl-C again quits while it runs" 'wait_exit && [ "$(cat "$work/status")" = 0 ]'
+
 start 80 24 TERM=dumb
 check "TERM=dumb gets advice instead of a broken screen" 'wait_for "cannot draw the workbench" && wait_exit'
 

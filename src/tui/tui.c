@@ -575,7 +575,7 @@ static void run_line(screen *sc, const char *line)
         export_shown(sc, line);
     } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {
         say(sc, viewed < 0, msg);
-        clearok(curscr, TRUE); /* a new theme repaints every cell */
+        clearok(curscr, TRUE);           /* a new theme repaints every cell */
     } else if (!parsed || w.count > 0) { /* a blank piece of a ';' list is nothing */
         submit(sc, line);
     }
@@ -882,6 +882,22 @@ static void suspend(screen *sc)
     resize(sc);
 }
 
+/* What a first Ctrl-C did, and, as q warns first, what a second one does to unsaved changes. */
+static void say_first_interrupt(screen *sc, const char *did, const char *go_on)
+{
+    char msg[160];
+    bool unsaved = has_unsaved(sc);
+    if (!unsaved)
+        snprintf(msg, sizeof msg, "%s: Ctrl-C again to quit%s", did, go_on);
+    else if (autosave_works(sc))
+        snprintf(msg, sizeof msg,
+                 "%s, unsaved live changes: Ctrl-C again quits (an autosave is kept)", did);
+    else
+        snprintf(msg, sizeof msg, "%s, unsaved live changes, no autosave: Ctrl-C again loses them",
+                 did);
+    say(sc, unsaved, msg);
+}
+
 static void handle_signals(screen *sc)
 {
     char buf[16];
@@ -901,20 +917,13 @@ static void handle_signals(screen *sc)
     double now = wall_now();
     if (cmdline_active()) {
         cmdline_cancel();
-    } else if (loop_cancel(sc->loop)) {
-        say(sc, false, "cancelling the work in progress...");
-        now = 0.0; /* this Ctrl-C was the cancel: the next one pauses, not quits */
     } else if (now - sc->interrupt_at < CONFIRM_S) {
-        sc->quit = true;
+        sc->quit = true; /* the second within CONFIRM_S, even while work runs */
+    } else if (loop_cancel(sc->loop)) {
+        say_first_interrupt(sc, "cancelling the work in progress", "");
     } else {
         loop_set_paused(sc->loop, true);
-        /* As q warns first: what a second Ctrl-C does to the unsaved changes. */
-        if (!has_unsaved(sc))
-            say(sc, false, "paused: Ctrl-C again to quit, space to go on");
-        else if (autosave_works(sc))
-            say(sc, true, "paused, unsaved live changes: Ctrl-C again quits (an autosave is kept)");
-        else
-            say(sc, true, "paused, unsaved live changes, no autosave: Ctrl-C again loses them");
+        say_first_interrupt(sc, "paused", ", space to go on");
     }
     sc->interrupt_at = now;
     sc->dirty = true;
