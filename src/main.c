@@ -175,31 +175,40 @@ static int merge_option(fb_options *o, const char *out, int argc)
     return -1;
 }
 
+/* The switch an option without a value turns on, or NULL. */
+static bool *switch_of(fb_options *o, int opt)
+{
+    switch (opt) {
+    case 'q':
+        return &o->quiet;
+    case OPT_HEADLESS:
+        return &o->headless;
+    case OPT_NO_COLOR:
+        return &o->no_color;
+    case OPT_ASCII:
+        return &o->ascii;
+    case OPT_RESTORE:
+        return &o->restore;
+    default:
+        return NULL;
+    }
+}
+
 /* One option; -1 when its value is refused (the reason printed), 1 when it ends the program. */
 static int apply_option(fb_options *o, int opt, char *value, int argc)
 {
     fb_error err;
     double n = 0.0;
+    bool *on = switch_of(o, opt);
+    if (on) {
+        *on = true;
+        return 0;
+    }
     switch (opt) {
     case 'h':
     case OPT_KEYS:
     case OPT_VERSION:
         return print_option(opt);
-    case 'q':
-        o->quiet = true;
-        return 0;
-    case OPT_HEADLESS:
-        o->headless = true;
-        return 0;
-    case OPT_NO_COLOR:
-        o->no_color = true;
-        return 0;
-    case OPT_ASCII:
-        o->ascii = true;
-        return 0;
-    case OPT_RESTORE:
-        o->restore = true;
-        return 0;
     case 1:
         return add_argument(o, value);
     case 'c':
