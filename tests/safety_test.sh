@@ -248,6 +248,16 @@ run "a CSV past its 1 GB budget is refused before the run" 2 \
     --csv big.csv -c 'run 1e5s'
 check "and no row past t = 0 was written" '[ "$(wc -l < big.csv)" -le 2 ]'
 run "--csv-max sets the budget" 2 "past its budget of 0.1 MB" --csv big.csv --csv-max 1e5 -c 'run 10s'
+rm -f c6.csv
+run "--csv-max counts what is written: a rate raised mid-run stops the run at the budget" 2 \
+    "command line:3:1: stopped at t = 1.01[0-9]* s: the trace reached its budget of 1 MB" \
+    --csv-max 1000000 -c 'csv c6.csv; at 0.5s set rate 10000; run 5s'
+check "the CSV holds whole rows, at most 1000000 bytes of them" \
+    '[ "$(wc -c < c6.csv)" -le 1000000 ] && [ "$(wc -c < c6.csv)" -gt 990000 ] && well_formed c6.csv'
+rm -f c6.csv
+run "so does --csv's" 2 "the trace reached its budget of 1 MB" \
+    --csv c6.csv --csv-max 1000000 -c 'at 0.5s set rate 10000; run 5s'
+check "its CSV too" '[ "$(wc -c < c6.csv)" -le 1000000 ] && well_formed c6.csv'
 run "a sweep keeps its maximum of cases" 2 "at most 1000000000 values" -c 'sweep thickness 0.3mm 0.6mm step 1e-11mm'
 
 finish

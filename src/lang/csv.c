@@ -16,7 +16,7 @@ struct fb_csv {
     FILE *out;
     int own;
     int write_errno;
-    long long bytes;
+    long long bytes, limit; /* limit: 0 for none */
     long rows;
     char path[PATH_MAX + 32]; /* the file named, written at close */
     fb_outfile file;          /* where the rows go until then */
@@ -38,15 +38,19 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-/* The column table's headers, in its order. */
-static int write_header(FILE *out)
+/* The column table's headers, in its order; the bytes written, or -1. */
+static long long write_header(FILE *out)
 {
     int count = 0;
+    long long bytes = 0;
     const fb_column *cols = columns_table(&count);
-    for (int i = 0; i < count; i++)
-        if (fprintf(out, "%s%c", cols[i].header, i + 1 < count ? ',' : '\n') < 0)
+    for (int i = 0; i < count; i++) {
+        int n = fprintf(out, "%s%c", cols[i].header, i + 1 < count ? ',' : '\n');
+        if (n < 0)
             return -1;
-    return 0;
+        bytes += n;
+    }
+    return bytes;
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
@@ -63,8 +67,11 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
-    if (write_header(csv->out) < 0)
+    long long header = write_header(csv->out);
+    if (header < 0)
         csv->write_errno = errno;
+    else
+        csv->bytes = header;
     return csv;
 }
 
@@ -132,15 +139,23 @@ int csv_format_row(const fb_sample *s, char *out, int outlen)
     return (int)(p - out - 1);
 }
 
-void csv_write(fb_csv *csv, const fb_sample *s)
+int csv_write(fb_csv *csv, const fb_sample *s)
 {
     char row[1024];
     int n = csv_format_row(s, row, (int)sizeof row - 1);
     row[n++] = '\n';
+    if (csv->limit > 0 && csv->bytes + n > csv->limit)
+        return -1;
     if (csv->write_errno == 0 && fwrite(row, 1, (size_t)n, csv->out) != (size_t)n)
         csv->write_errno = errno ? errno : EIO;
     csv->bytes += n;
     csv->rows++;
+    return 0;
+}
+
+void csv_set_limit(fb_csv *csv, long long bytes)
+{
+    csv->limit = bytes;
 }
 
 long long csv_bytes(const fb_csv *csv)

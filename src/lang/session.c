@@ -34,8 +34,10 @@ static const double TIME_TOL_S = 1e-9;
 static void on_sample(const fb_sample *sample, void *user)
 {
     fb_session *s = user;
-    if (s->csv)
-        csv_write(s->csv, sample);
+    if (s->csv && csv_write(s->csv, sample) != 0) {
+        s->csv_full = true; /* the rate or the run changed since the run's estimate */
+        sim_stop_soon(s->sim);
+    }
     if (s->observer)
         s->observer(sample, s->observer_user);
 }
@@ -127,9 +129,16 @@ void session_set_line_budget(fb_session *s, long lines)
     s->max_lines = lines;
 }
 
+static double csv_budget(const fb_session *s)
+{
+    return s->csv_budget > 0.0 ? s->csv_budget : FB_CSV_BUDGET_BYTES;
+}
+
 void session_set_csv_budget(fb_session *s, double bytes)
 {
     s->csv_budget = bytes;
+    if (s->csv)
+        csv_set_limit(s->csv, (long long)csv_budget(s));
 }
 
 /* A row of a moving finger is about 170 bytes (measured on the default scene's trace). */
@@ -139,7 +148,7 @@ int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err)
 {
     if (!s->csv)
         return 0;
-    double budget = s->csv_budget > 0.0 ? s->csv_budget : FB_CSV_BUDGET_BYTES;
+    double budget = csv_budget(s);
     double rows = (t_end - sim_time(s->sim)) * session_config(s)->sample_hz;
     double bytes = (double)csv_bytes(s->csv) + rows * CSV_ROW_BYTES;
     if (bytes <= budget)
@@ -526,6 +535,15 @@ double session_quantize_time(double t)
     return nearbyint(t * 1e9) / 1e9;
 }
 
+/* The trace keeps every row up to its budget; the run stops at the first that would pass it. */
+static int trace_full(const fb_session *s, fb_error *err)
+{
+    return fb_fail(err,
+                   "stopped at t = %g s: the trace reached its budget of %.3g MB (a lower `set "
+                   "rate`, a shorter run, `csv off`, or --csv-max BYTES)",
+                   sim_time(s->sim), csv_budget(s) / 1e6);
+}
+
 int session_run_to(fb_session *s, double t_end, fb_error *err)
 {
     t_end = session_quantize_time(t_end);
@@ -541,6 +559,7 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
         return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",
                        t_end, s->time_budget);
     s->run_started = true;
+    s->csv_full = false;
     s->planned_end = fmax(s->planned_end, t_end);
     for (;;) {
         if (cancel_raised(s->cancel))
@@ -554,7 +573,7 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
         if (s->pending_count > 0 && s->pending[0].t < next)
             next = s->pending[0].t;
         if (sim_advance_to(s->sim, next, err))
-            return -1;
+            return s->csv_full ? trace_full(s, err) : -1;
     }
     if (!on_grid(s, sim_time(s->sim)))
         record_append(&s->timeline, sim_time(s->sim), NULL, "", false);
@@ -631,8 +650,8 @@ int session_open_trace(fb_session *s, const fb_outpath *path, bool replace, fb_e
     fb_csv *old = s->csv;
     s->csv = NULL;
     int closed = csv_close(old, &close_err);
-    if (path)
-        s->csv = csv_open_target(path, replace, err);
+    if (path && (s->csv = csv_open_target(path, replace, err)))
+        csv_set_limit(s->csv, (long long)csv_budget(s));
     update_sink(s);
     if (path && !s->csv)
         return -1;

@@ -77,6 +77,7 @@ struct fb_session {
     double time_budget; /* most model time one session may run (0: no limit) */
     long max_lines;     /* a scene's budget of lines, includes expanded (0: the default) */
     double csv_budget;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
+    bool csv_full;      /* a row was refused by that budget: the run in progress stops */
     fb_session *probe;  /* checks `at` lines in full on a replay of the record */
     int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
     bool probe_stale;       /* the record was rebuilt (reset): the probe starts again */

@@ -66,6 +66,7 @@ struct fb_sim {
     fb_sample_sink sink;
     void *sink_user;
     fb_cancel_flag *cancel;
+    int stop_due; /* sim_stop_soon: the present advance ends after its sample */
     fb_controller control;
     double control_t, power_before; /* the last update, and the power held until then */
     int saturated_before;
@@ -827,8 +828,13 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
     double allowed = fmax(MIN_STEP_BUDGET, sim->cfg.max_steps_per_s * (t_end - sim->t));
     unsigned long budget = sim->stats.steps + (unsigned long)allowed;
     int rc = 0;
+    sim->stop_due = 0;
     while (sim->t < t_end && !rc) {
         emit_due(sim);
+        if (sim->stop_due) {
+            rc = fb_fail(err, "stopped at t = %.6g s by its sample sink", sim->t);
+            break;
+        }
         /* The present stops at the controller's times too, and the controller runs only
          * there, where the integrator is: its update never sees a state that a change at an
          * earlier present would undo. */
@@ -886,6 +892,11 @@ void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user)
 {
     sim->sink = sink;
     sim->sink_user = user;
+}
+
+void sim_stop_soon(fb_sim *sim)
+{
+    sim->stop_due = 1;
 }
 
 void sim_set_cancel(fb_sim *sim, fb_cancel_flag *flag)

@@ -19,7 +19,10 @@ fb_csv *csv_open(const char *path, bool replace, fb_error *err);
 /* The same for a checked target (a scene's, confined: outfile.h). */
 struct fb_outpath;
 fb_csv *csv_open_target(const struct fb_outpath *t, bool replace, fb_error *err);
-void csv_write(fb_csv *csv, const fb_sample *s);
+/* -1, writing nothing, when the row would take the file past its limit. */
+int csv_write(fb_csv *csv, const fb_sample *s);
+/* The most bytes the file may hold, header included (0: no limit). */
+void csv_set_limit(fb_csv *csv, long long bytes);
 int csv_close(fb_csv *csv, fb_error *err);
 
 /* Bytes written so far, for the size budget. */

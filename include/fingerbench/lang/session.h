@@ -53,7 +53,8 @@ int session_allow_write(fb_session *s, const char *dir, fb_error *err);
 void session_set_line_budget(fb_session *s, long lines);
 
 /* --csv-max: a run whose CSV would grow past `bytes` is refused before it starts (0: the
- * default, FB_CSV_BUDGET_BYTES). */
+ * default, FB_CSV_BUDGET_BYTES), and one that gets there all the same (the rate raised by an
+ * `at` line) stops at the last row that fits. */
 #define FB_CSV_BUDGET_BYTES 1e9
 void session_set_csv_budget(fb_session *s, double bytes);
 

@@ -83,6 +83,9 @@ const fb_finger *sim_finger(const fb_sim *sim);
 const fb_summary *sim_summary(const fb_sim *sim);
 fb_sim_stats sim_stats(const fb_sim *sim);
 void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user);
+/* Called by a sink that can take no more (a trace at its size budget): sim_advance_to stops
+ * after the sample it is handing out, with an error, the state valid. */
+void sim_stop_soon(fb_sim *sim);
 
 /* With a flag (NULL: none), sim_advance_to checks it after every step and, once it is raised,
  * stops where it is with an error saying so; the state stays valid. */
