@@ -76,6 +76,7 @@ lang_sources = files(
   'lang/plot_axis.c',
   'lang/plot_modes.c',
   'lang/chart.c',
+  'lang/thin.c',
   'lang/sweep_result.c',
   'lang/figure_export.c',
   'lang/commands.c',

@@ -1,30 +1,41 @@
 #!/usr/bin/env bash
 # Figures for slides: `export plot`, `export finger` and `export gnuplot` of a headless run, and
-# of the last sweep after `plot sweep`. The SVG must parse as XML (xmllint) and hold every series
-# with every sample, the axes with units and the legend; the gnuplot script must draw its PNG
-# when gnuplot is installed.
+# of the last sweep after `plot sweep`. The SVG must parse as XML (xmllint) and hold every series,
+# thinned to a few points per pixel column with every peak kept, the axes with units and the
+# legend; the gnuplot script must draw its PNG when gnuplot is installed.
 # Prints TAP. Usage: export_test.sh FINGERBENCH
 set -u
 . "$(dirname "$0")/scratch.sh"
 points() { xmllint --xpath "string(//*[local-name()='polyline'][@id='$2']/@points)" "$1" | wc -w; }
 
-"$bin" --headless --quiet -c 'power 3.4W/cm; at 20s power off; run 45s; export plot p.svg;
+"$bin" --headless --quiet --csv full.csv -c 'power 3.4W/cm; at 20s power off; run 45s; export plot p.svg;
     export plot d.svg deflection; export finger f.svg; export gnuplot fig.gp' >out 2>err
 check "the exports succeed" '[ $? = 0 ] && [ -s p.svg ] && [ -s f.svg ] && [ -s fig.gp ] && [ -s fig.csv ]'
 if command -v xmllint >/dev/null; then
     check "the plot SVG is well-formed XML" 'xmllint --noout p.svg d.svg f.svg 2>err'
-    check "it holds q1, q2 and q3, each with all 4501 samples" \
-        '[ "$(points p.svg q1)" = 4501 ] && [ "$(points p.svg q2)" = 4501 ] && [ "$(points p.svg q3)" = 4501 ]'
+    # 4501 samples in 1400 columns: each keeps its first, last, lowest and highest.
+    check "it holds q1, q2 and q3, thinned to the figure's columns" \
+        '[ "$(points p.svg q1)" = 2804 ] && [ "$(points p.svg q2)" = 2804 ] && [ "$(points p.svg q3)" = 2804 ]'
     check "its axes name their units and its legend the series" \
         'grep -q ">t (s)<" p.svg && grep -q ">joint angles (deg)<" p.svg && grep -q ">q2</text>" p.svg'
-    check "the deflection plot is in mm" 'grep -q "fingertip deflection (mm)" d.svg && [ "$(points d.svg defl)" = 4501 ]'
+    check "the deflection plot is in mm" 'grep -q "fingertip deflection (mm)" d.svg && [ "$(points d.svg defl)" -gt 1400 ]'
     check "the finger SVG has the four joints now and the fingertip's trail" \
-        '[ "$(points f.svg finger)" = 4 ] && [ "$(points f.svg trail)" = 4501 ]'
+        '[ "$(points f.svg finger)" = 4 ] && [ "$(points f.svg trail)" -gt 1400 ]'
 else
     for _ in 1 2 3 4 5; do ok "# SKIP xmllint is not installed"; done
 fi
-check "the gnuplot data are the samples in display units" \
-    '[ "$(head -1 fig.csv)" = "t_s,q1,q2,q3" ] && [ "$(wc -l < fig.csv)" = 4502 ]'
+check "the gnuplot data are the samples in display units, thinned as the figure" \
+    '[ "$(head -1 fig.csv)" = "t_s,q1,q2,q3" ] && [ "$(wc -l < fig.csv)" = 2805 ]'
+# extremes FILE FIRST_COLUMN: the lowest and highest value of 3 columns from FIRST_COLUMN.
+extremes() {
+    awk -F, -v c="$2" 'NR > 1 { for (i = c; i < c + 3; i++) { if (NR == 2 || $i < lo[i]) lo[i] = $i
+        if (NR == 2 || $i > hi[i]) hi[i] = $i } }
+        END { for (i = c; i < c + 3; i++) printf "%.6f %.6f\n", lo[i], hi[i] }' "$1"
+}
+check "every peak and trough of the run is in the thinned data" '[ "$(extremes fig.csv 2)" = "$(extremes full.csv 9)" ]'
+"$bin" --headless --quiet -c 'power 3.4W/cm; run 1e4s; export plot long.svg; export gnuplot long.gp' >out 2>err
+check "a figure of a run of 10^6 samples stays small (4 points per column at most per series)" \
+    '[ $? = 0 ] && [ "$(wc -l < long.csv)" -le 11300 ] && [ "$(wc -c < long.svg)" -lt 1000000 ]'
 if command -v gnuplot >/dev/null; then
     check "gnuplot draws the script's PNG" 'gnuplot fig.gp 2>err && [ "$(head -c 4 fig.png | tail -c 3)" = PNG ]'
 else

@@ -9,6 +9,7 @@
 #include "fingerbench/lang/plot_modes.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/sweep_result.h"
+#include "fingerbench/lang/thin.h"
 
 #include <limits.h>
 #include <math.h>
@@ -16,113 +17,139 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct samples {
-    fb_sample *s;
-    long count, cap;
-    int failed;
-} samples;
+/* What a replay draws, sample by sample, thinned to the figure's width (thin.h): a mode's
+ * series, the fingertip's trail, or the rows of gnuplot's data. Memory stays bounded for a run
+ * of any length or rate. */
+typedef struct drawing {
+    fb_plot_mode mode;
+    bool finger;
+    fb_chart *chart; /* its series 0 .. values-1 take the kept rows; NULL: `data` does */
+    FILE *data;
+    int values;
+    fb_thin thin;
+    fb_sample now;
+    long count;
+    double lo, hi; /* the finger's extent over the run, mm */
+    bool failed;
+} drawing;
 
-static void collect(const fb_sample *sample, void *user)
+static void keep_row(const double *row, void *user)
 {
-    samples *set = user;
-    if (set->count == set->cap) {
-        long cap = set->cap ? set->cap * 2 : 4096;
-        fb_sample *grown = realloc(set->s, sizeof *grown * (size_t)cap);
-        if (!grown) {
-            set->failed = 1;
-            return;
-        }
-        set->s = grown;
-        set->cap = cap;
+    drawing *d = user;
+    if (d->data) {
+        fprintf(d->data, "%.10g", row[0]);
+        for (int i = 0; i < d->values; i++)
+            fprintf(d->data, ",%.10g", row[1 + i]);
+        fputc('\n', d->data);
+    } else if (d->finger) {
+        d->failed |= chart_push(&d->chart->series[0], row[1], row[2]) != 0;
+    } else {
+        for (int i = 0; i < d->values; i++)
+            d->failed |= chart_push(&d->chart->series[i], row[0], row[1 + i]) != 0;
     }
-    set->s[set->count++] = *sample;
 }
 
-static int replay(fb_session *s, samples *set, fb_error *err)
+static void draw_sample(const fb_sample *sample, void *user)
+{
+    drawing *d = user;
+    double row[1 + THIN_MAX_VALUES] = {sample->t};
+    d->now = *sample;
+    d->count++;
+    if (d->finger) {
+        for (int j = 0; j < 4; j++)
+            for (int k = 0; k < 2; k++) {
+                d->lo = fmin(d->lo, sample->joint_mm[j][k]);
+                d->hi = fmax(d->hi, sample->joint_mm[j][k]);
+            }
+        row[1] = sample->joint_mm[3][0];
+        row[2] = sample->joint_mm[3][1];
+    } else {
+        for (int i = 0; i < d->values; i++)
+            row[1 + i] = plot_series_value(d->mode, i, sample);
+    }
+    thin_push(&d->thin, row);
+}
+
+static int replay(fb_session *s, drawing *d, fb_error *err)
 {
     if (sim_time(s->sim) <= 0.0)
         return fb_fail(err, "export: nothing has run yet");
-    fb_rerun how = {NULL, -1.0, collect, set, NULL, NULL};
+    d->lo = INFINITY;
+    d->hi = -INFINITY;
+    thin_init(&d->thin, 0.0, sim_time(s->sim), d->values, keep_row, d);
+    fb_rerun how = {NULL, -1.0, draw_sample, d, NULL, NULL};
     fb_session *copy = session_rerun(s, &how, err);
     if (!copy)
         return -1;
     if (sim_sample_due(session_sim(copy))) {
         fb_sample now;
         sim_sample_now(session_sim(copy), &now);
-        collect(&now, set);
+        draw_sample(&now, d);
     }
     session_destroy(copy);
-    return set->failed ? fb_fail(err, "export: out of memory for the samples") : 0;
+    thin_flush(&d->thin);
+    if (d->failed)
+        return fb_fail(err, "export: out of memory for the figure");
+    return d->count == 0 ? fb_fail(err, "export: no samples yet") : 0;
 }
 
 /* The run so far in one mode, against time from 0. */
-static int replay_chart(const samples *set, fb_plot_mode mode, fb_chart *out, fb_error *err)
+static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_error *err)
 {
     const fb_plot_mode_info *m = plot_mode_info(mode);
     plot_mode_chart(mode, out);
-    for (int k = 0; k < m->series; k++) {
-        fb_chart_series *series =
-            chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, CHART_LINE);
-        for (long i = 0; series && i < set->count; i++)
-            if (chart_push(series, set->s[i].t, plot_series_value(mode, k, &set->s[i])))
-                series = NULL;
-        if (!series) {
+    drawing d = {.mode = mode, .chart = out, .values = m->series};
+    for (int k = 0; k < m->series; k++)
+        if (!chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, CHART_LINE)) {
             chart_free(out);
             return fb_fail(err, "export: out of memory for the figure");
         }
+    if (replay(s, &d, err)) {
+        chart_free(out);
+        return -1;
     }
-    axis_ticks(0.0, fmax(set->s[set->count - 1].t, 1e-3), 8, &out->x);
+    axis_ticks(0.0, fmax(d.now.t, 1e-3), 8, &out->x);
     chart_fit_y(out, 6);
     return 0;
 }
 
 /* The finger now (links and joints) over the fingertip's trail, in mm, one scale both ways. */
-static int finger_chart(const samples *set, fb_chart *out, fb_error *err)
+static int finger_chart(fb_session *s, fb_chart *out, fb_error *err)
 {
     chart_init(out, "fingerbench: the finger and its fingertip's trail", "x (mm)");
     snprintf(out->ylabel[0], sizeof out->ylabel[0], "y (mm)");
     out->equal_scale = true;
-    const fb_sample *now = &set->s[set->count - 1];
-    snprintf(out->note, sizeof out->note, "t = %g s", now->t);
-    double lo = INFINITY, hi = -INFINITY;
-    fb_chart_series *trail = chart_add_series(out, "trail", "", 0, CHART_INKS - 1, CHART_TRAIL);
-    for (long k = 0; trail && k < set->count; k++) {
-        for (int j = 0; j < 4; j++)
-            for (int d = 0; d < 2; d++) {
-                lo = fmin(lo, set->s[k].joint_mm[j][d]);
-                hi = fmax(hi, set->s[k].joint_mm[j][d]);
-            }
-        if (chart_push(trail, set->s[k].joint_mm[3][0], set->s[k].joint_mm[3][1]))
-            trail = NULL;
-    }
+    drawing d = {.finger = true, .chart = out, .values = 2};
+    int rc = chart_add_series(out, "trail", "", 0, CHART_INKS - 1, CHART_TRAIL)
+                 ? replay(s, &d, err)
+                 : fb_fail(err, "export: out of memory for the figure");
     fb_chart_series *finger =
-        trail ? chart_add_series(out, "finger", "", 0, 0, CHART_JOINTS) : NULL;
+        rc == 0 ? chart_add_series(out, "finger", "", 0, 0, CHART_JOINTS) : NULL;
     for (int j = 0; finger && j < 4; j++)
-        if (chart_push(finger, now->joint_mm[j][0], now->joint_mm[j][1]))
+        if (chart_push(finger, d.now.joint_mm[j][0], d.now.joint_mm[j][1]))
             finger = NULL;
-    if (!finger) {
+    if (rc == 0 && !finger)
+        rc = fb_fail(err, "export: out of memory for the figure");
+    if (rc) {
         chart_free(out);
-        return fb_fail(err, "export: out of memory for the figure");
+        return -1;
     }
-    axis_fit(lo, hi, 6, &out->y[0]);
+    snprintf(out->note, sizeof out->note, "t = %g s", d.now.t);
+    axis_fit(d.lo, d.hi, 6, &out->y[0]);
     out->x = out->y[0];
     return 0;
 }
 
-/* The mode's series in display units, under a header line. */
-static void write_data(FILE *data, const samples *set, fb_plot_mode mode)
+/* The mode's series in display units, under a header line, thinned as the SVG is. */
+static int write_data(fb_session *s, FILE *data, fb_plot_mode mode, fb_error *err)
 {
     const fb_plot_mode_info *m = plot_mode_info(mode);
     fprintf(data, "t_s");
     for (int i = 0; i < m->series; i++)
         fprintf(data, ",%s", m->names[i]);
     fputc('\n', data);
-    for (long k = 0; k < set->count; k++) {
-        fprintf(data, "%.10g", set->s[k].t);
-        for (int i = 0; i < m->series; i++)
-            fprintf(data, ",%.10g", plot_series_value(mode, i, &set->s[k]));
-        fputc('\n', data);
-    }
+    drawing d = {.mode = mode, .data = data, .values = m->series};
+    return replay(s, &d, err);
 }
 
 /* Writes `before`, then `text` as a gnuplot string (a file name when `file`). */
@@ -218,7 +245,7 @@ static int refuse_existing(const fb_outpath *t, const char *hint, fb_error *err)
     return exists;
 }
 
-static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mode mode,
+static int export_gnuplot(fb_session *s, const fb_outpath *path, fb_plot_mode mode,
                           const char *hint, fb_error *err)
 {
     char stem[sizeof path->path], png[sizeof path->path + 8];
@@ -243,7 +270,7 @@ static int export_gnuplot(const fb_outpath *path, const samples *set, fb_plot_mo
         rc = -1;
     }
     if (rc == 0)
-        write_data(b, set, mode);
+        rc = write_data(s, b, mode, err);
     if (a)
         fclose(a);
     if (b)
@@ -269,22 +296,15 @@ static int sweep_chart(const fb_session *s, fb_chart *out, fb_error *err)
 static int export_replay(fb_session *s, const char *what, const fb_outpath *path, int mode,
                          const char *hint, fb_error *err)
 {
-    samples set = {NULL, 0, 0, 0};
-    int rc = replay(s, &set, err);
-    if (rc == 0 && set.count == 0)
-        rc = fb_fail(err, "export: no samples yet");
+    if (strcmp(what, "gnuplot") == 0)
+        return export_gnuplot(s, path, (fb_plot_mode)mode, hint, err);
     fb_chart chart;
-    if (rc == 0 && strcmp(what, "gnuplot") == 0)
-        rc = export_gnuplot(path, &set, (fb_plot_mode)mode, hint, err);
-    else if (rc == 0) {
-        rc = strcmp(what, "finger") == 0 ? finger_chart(&set, &chart, err)
-                                         : replay_chart(&set, (fb_plot_mode)mode, &chart, err);
-        if (rc == 0) {
-            rc = write_chart(path, &chart, hint, err);
-            chart_free(&chart);
-        }
+    int rc = strcmp(what, "finger") == 0 ? finger_chart(s, &chart, err)
+                                         : replay_chart(s, (fb_plot_mode)mode, &chart, err);
+    if (rc == 0) {
+        rc = write_chart(path, &chart, hint, err);
+        chart_free(&chart);
     }
-    free(set.s);
     return rc;
 }
 
