@@ -260,4 +260,70 @@ run "so does --csv's" 2 "the trace reached its budget of 1 MB" \
 check "its CSV too" '[ "$(wc -c < c6.csv)" -le 1000000 ] && well_formed c6.csv'
 run "a sweep keeps its maximum of cases" 2 "at most 1000000000 values" -c 'sweep thickness 0.3mm 0.6mm step 1e-11mm'
 
+# ---- 5. every reader is bounded and stops when asked ----
+# Big inputs are made here, never committed. A row of a moving finger, repeated with rising times
+# to 60 MB (under the 64 MB every reader takes): work that takes a reader a second or more.
+"$bin" --headless --quiet --csv row.csv -c 'power 3.4W/cm; run 0.2s'
+awk -F, 'NR == 1 { print; next } { row = $0; sub(/^[^,]*/, "", row) }
+    END { for (i = 0; i < 240000; i++) printf "%.2f%s\n", i / 100, row }' row.csv > near.csv
+# quick NAME SIGNAL STATUS DELAY ARGS...: the runner, sent SIGNAL DELAY s in, ends with STATUS.
+# The promise is 200 ms; the figure is printed, and a generous 1 s asserted (sanitizer builds).
+quick() {
+    local name=$1 sig=$2 want=$3 delay=$4
+    shift 4
+    "$bin" --headless --quiet "$@" >out 2>err </dev/null &
+    local pid=$! start waited=0
+    sleep "$delay"
+    start=$(now_ms)
+    kill -"$sig" "$pid"
+    while kill -0 "$pid" 2>/dev/null && [ "$waited" -lt 200 ]; do sleep 0.01; waited=$((waited + 1)); done
+    kill -KILL "$pid" 2>/dev/null
+    wait "$pid"
+    got=$?
+    took=$(($(now_ms) - start))
+    check "$name (exit $got after $took ms)" '[ "$got" = "$want" ] && [ "$took" -lt 1000 ]'
+}
+quick "SIGTERM stops a ghost being read" TERM 143 0.3 -c 'ghost near.csv'
+check "and says where it was" 'grep -q "ghost near.csv:[0-9]*: reading it was cancelled" err'
+quick "SIGINT stops expect trace reading its file" INT 130 0.3 -c 'run 0.1s' -c 'expect trace near.csv within 1deg'
+check "and says where" 'grep -q "expect trace near.csv:[0-9]*: reading it was cancelled" err'
+quick "SIGTERM stops export plot of a run of 10^7 samples" TERM 143 1.2 -c 'set rate 1000; run 1e4s; export plot p.svg'
+check "which writes no figure" '[ ! -e p.svg ]'
+awk 'BEGIN { for (i = 900000; i > 0; i--) printf "at %.1fs echo x\n", i / 10 }' > at.scene
+quick "SIGHUP stops 900 000 at lines" HUP 129 0.5 at.scene
+quick "SIGTERM stops an include expansion of --max-lines 1e8" TERM 143 2 --max-lines 1e8 bomb/f1.scene
+check "and says so" 'grep -q "reading the scene was cancelled" err'
+
+# Memory: each case under `ulimit -v` in a subshell, the bound README, Robustness states.
+bounded() { (ulimit -v "$1" && shift && timeout 60 "$bin" --headless --quiet "$@") >out 2>err </dev/null; }
+truncate -s 65M huge.csv
+bounded 400000 -c 'ghost huge.csv'
+check "a reader refuses a file over 64 MB before reading it" '[ $? = 2 ] && grep -q "ghost huge.csv: larger than 64 MB" err'
+awk 'BEGIN { print "t_s"; for (i = 0; i < 1500000; i++) print i }' > rows.csv
+bounded 400000 -c 'ghost rows.csv'
+check "a trace of more rows than a million is refused, in 400 MB" \
+    '[ $? = 2 ] && grep -q "ghost rows.csv:1000002: more than 1000000 rows" err'
+awk 'BEGIN { print "t_s,q1_deg"; for (i = 0; i < 1000000; i++) print i ",0" }' > million.csv
+bounded 400000 -c 'ghost million.csv' -c 'run 0.1s' -c 'expect trace million.csv within 1deg columns q1'
+check "a million rows, read twice, fit in 400 MB" '[ $? = 0 ]'
+bounded 200000 -c 'power 3.4W/cm; run 1e4s; export plot long.svg; export gnuplot long.gp'
+check "export of a run of 10^6 samples fits in 200 MB, its figure at the figure's resolution" \
+    '[ $? = 0 ] && [ "$(wc -c < long.svg)" -lt 1000000 ] && [ "$(wc -l < long.csv)" -le 11300 ]'
+head -c 5000000 /dev/zero | tr '\0' '\n' > lines.scene
+bounded 200000 lines.scene
+check "a scene of 5 million empty lines is refused as it is read" \
+    '[ $? = 2 ] && grep -q "lines.scene:4194305: more than 4194304 lines" err'
+awk 'BEGIN { for (i = 0; i < 1000; i++) { printf "# "; for (j = 0; j < 400; j++) printf "xxxxxxxxxx"; print "" } }' > c.inc
+for _ in $(seq 990); do echo 'include c.inc'; done > cbomb.scene
+bounded 200000 cbomb.scene
+check "a 4 MB include read 990 times costs its lines' places, not 4 GB of copies" '[ $? = 0 ]'
+awk 'BEGIN { for (i = 1; i <= 1000; i++) { printf "at %ds echo ", i; for (j = 0; j < 400; j++) printf "xxxxxxxxxx"; print "" } }' > at.inc
+for _ in $(seq 17); do echo 'include at.inc'; done > atbomb.scene
+bounded 200000 atbomb.scene
+check "at lines amplified by includes stop at 64 MB of schedule" \
+    '[ $? = 2 ] && grep -q "at.inc:[0-9]*:[0-9]*: at: the schedule would pass 64 MB of lines" err'
+for i in $(seq 17); do cp c.inc "c$i.inc" && echo "include c$i.inc"; done > big17.scene
+bounded 200000 big17.scene
+check "a scene and its includes read at most 64 MB" '[ $? = 2 ] && grep -q "the scene and its includes pass 64 MB" err'
+
 finish

@@ -638,7 +638,7 @@ static void csv_columns_come_from_the_table(void **state)
     assert_null(cell);
 
     fb_trace back;
-    assert_int_equal(trace_file_read(path, &back, &err), 0);
+    assert_int_equal(trace_file_read(path, NULL, &back, &err), 0);
     assert_int_equal(back.count, 2);
     for (int i = 0; i < count; i++) {
         assert_true(trace_has(&back, cols[i].header));

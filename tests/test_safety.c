@@ -1,5 +1,6 @@
-/* What a session does with hostile or endless work: a raised cancel flag stops runs, sweeps and
- * include expansion at once; scheduled lines are checked and saved in a form that replays. */
+/* What a session does with hostile or endless work: a raised cancel flag stops runs, sweeps,
+ * include expansion and every reader at once; scheduled lines are checked and saved in a form that
+ * replays. */
 #include "helpers.h"
 
 #include "fingerbench/base/cancel.h"
@@ -307,6 +308,34 @@ static void dev_null_is_a_sink_and_other_devices_are_refused(void **state)
     assert_int_equal(chdir(old), 0);
 }
 
+/* A reader checks the flag at every row: raised before it starts, it reads nothing more. */
+static void a_raised_flag_stops_every_reader(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fingerbench-readers-XXXXXX", old[4096];
+    assert_non_null(mkdtemp(dir));
+    assert_non_null(getcwd(old, sizeof old));
+    assert_int_equal(chdir(dir), 0);
+    fb_session *s = plain_session();
+    must(s, "csv t.csv");
+    must(s, "run 1s");
+    must(s, "csv off");
+    must(s, "ghost t.csv");
+    must(s, "expect trace t.csv within 1e-9deg");
+    fb_cancel_flag flag = 0;
+    cancel_raise(&flag);
+    session_set_cancel(s, &flag);
+    refused(s, "ghost t.csv", "t.csv:2: reading it was cancelled");
+    refused(s, "expect trace t.csv within 1e-9deg", "t.csv:2: reading it was cancelled");
+    refused(s, "export plot p.svg", "cancelled");
+    assert_int_equal(access("p.svg", F_OK), -1);
+    session_set_cancel(s, NULL);
+    session_destroy(s);
+    assert_int_equal(unlink("t.csv"), 0);
+    assert_int_equal(rmdir(dir), 0);
+    assert_int_equal(chdir(old), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -318,6 +347,7 @@ int main(void)
         cmocka_unit_test(a_session_without_writes_writes_nothing),
         cmocka_unit_test(a_queued_sweep_follows_no_link_swapped_in),
         cmocka_unit_test(dev_null_is_a_sink_and_other_devices_are_refused),
+        cmocka_unit_test(a_raised_flag_stops_every_reader),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

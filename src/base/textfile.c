@@ -33,6 +33,10 @@ static int split_lines(char *data, size_t len, int max_line, fb_text *out, fb_er
                            lines);
         }
         lines += data[i] == '\n';
+        if (lines > FB_TEXT_MAX_LINES + 1) {
+            text_free(out);
+            return fb_fail(err, "%d: more than %d lines", lines - 1, FB_TEXT_MAX_LINES);
+        }
     }
     out->lines = malloc(sizeof(char *) * (size_t)lines);
     if (!out->lines) {

@@ -203,7 +203,7 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
     session_resolve_path(s, c->words->word[1], path, sizeof path);
     c->bad_word = 1;
     fb_trace trace;
-    if (trace_file_read(path, &trace, err)) {
+    if (trace_file_read(path, s->cancel, &trace, err)) {
         fb_error_prefix(err, "ghost ");
         return -1;
     }

@@ -10,6 +10,7 @@
 #include <errno.h>
 #include <libgen.h>
 #include <limits.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,12 +18,12 @@
 
 enum { INCLUDE_DEPTH = 8 };
 
-/* A file read once per expansion, however often it is included. */
+/* A file read once per expansion, however often it is included; its text is the script's. */
 typedef struct loaded_file {
-    char *path;
+    const char *path, *dir; /* kept in the script's names, once */
     dev_t dev;
     ino_t ino;
-    fb_text text;
+    fb_text *text;
 } loaded_file;
 
 typedef struct include_chain {
@@ -32,6 +33,29 @@ typedef struct include_chain {
     loaded_file **loaded;
     int loaded_count, loaded_cap;
 } include_chain;
+
+static const char *keep_name(fb_script *sc, const char *name)
+{
+    if (array_reserve((void **)&sc->names, &sc->name_cap, sc->name_count, sizeof *sc->names, 8))
+        return NULL;
+    char *copy = strdup(name);
+    if (copy)
+        sc->names[sc->name_count++] = copy;
+    return copy;
+}
+
+/* The script's lines point into the texts it keeps, so a line included a million times costs
+ * its place in the list, not a copy. */
+static fb_text *keep_text(fb_script *sc)
+{
+    fb_text *t = calloc(1, sizeof *t);
+    if (!t ||
+        array_reserve((void **)&sc->texts, &sc->text_cap, sc->text_count, sizeof *sc->texts, 8)) {
+        free(t);
+        return NULL;
+    }
+    return sc->texts[sc->text_count++] = t;
+}
 
 static const loaded_file *load_once(fb_script *sc, include_chain *chain, const char *path,
                                     fb_error *err)
@@ -44,19 +68,23 @@ static const loaded_file *load_once(fb_script *sc, include_chain *chain, const c
         fb_fail(err, "%s: %s", path, strerror(errno));
         return NULL;
     }
-    loaded_file *f = calloc(1, sizeof *f);
-    if (!f || !(f->path = strdup(path)) ||
-        array_reserve((void **)&chain->loaded, &chain->loaded_cap, chain->loaded_count,
-                      sizeof *chain->loaded, 8) ||
-        array_reserve((void **)&sc->files, &sc->file_cap, sc->file_count, sizeof *sc->files, 8)) {
-        if (f)
-            free(f->path);
-        free(f);
-        fb_fail(err, "out of memory");
+    if (S_ISREG(st.st_mode) && (sc->bytes_read += st.st_size) > FB_TEXT_MAX_BYTES) {
+        fb_fail(err, "%s: the scene and its includes pass %d MB", path, FB_TEXT_MAX_BYTES >> 20);
         return NULL;
     }
-    if (text_load(path, FB_MAX_LINE, &f->text, err)) {
-        free(f->path);
+    loaded_file *f = calloc(1, sizeof *f);
+    char dir_copy[PATH_MAX];
+    snprintf(dir_copy, sizeof dir_copy, "%s", path);
+    bool ready =
+        f &&
+        !array_reserve((void **)&chain->loaded, &chain->loaded_cap, chain->loaded_count,
+                       sizeof *chain->loaded, 8) &&
+        !array_reserve((void **)&sc->files, &sc->file_cap, sc->file_count, sizeof *sc->files, 8) &&
+        (f->text = keep_text(sc)) && (f->path = keep_name(sc, path)) &&
+        (f->dir = keep_name(sc, dirname(dir_copy)));
+    if (!ready)
+        fb_fail(err, "out of memory");
+    if (!ready || text_load(path, FB_MAX_LINE, f->text, err)) {
         free(f);
         return NULL;
     }
@@ -68,11 +96,8 @@ static const loaded_file *load_once(fb_script *sc, include_chain *chain, const c
 
 static void chain_free(include_chain *chain)
 {
-    for (int i = 0; i < chain->loaded_count; i++) {
-        text_free(&chain->loaded[i]->text);
-        free(chain->loaded[i]->path);
+    for (int i = 0; i < chain->loaded_count; i++)
         free(chain->loaded[i]);
-    }
     free(chain->loaded);
 }
 
@@ -83,24 +108,17 @@ void script_init(fb_script *sc)
 
 void script_free(fb_script *sc)
 {
-    for (int i = 0; i < sc->count; i++)
-        free(sc->lines[i].text);
+    for (int i = 0; i < sc->text_count; i++) {
+        text_free(sc->texts[i]);
+        free(sc->texts[i]);
+    }
     for (int i = 0; i < sc->name_count; i++)
         free(sc->names[i]);
+    free(sc->texts);
     free(sc->lines);
     free(sc->names);
     free(sc->files);
     script_init(sc);
-}
-
-static const char *keep_name(fb_script *sc, const char *name)
-{
-    if (array_reserve((void **)&sc->names, &sc->name_cap, sc->name_count, sizeof *sc->names, 8))
-        return NULL;
-    char *copy = strdup(name);
-    if (copy)
-        sc->names[sc->name_count++] = copy;
-    return copy;
 }
 
 static int push_line(fb_script *sc, const char *text, const char *file, const char *dir,
@@ -108,10 +126,7 @@ static int push_line(fb_script *sc, const char *text, const char *file, const ch
 {
     if (array_reserve((void **)&sc->lines, &sc->cap, sc->count, sizeof *sc->lines, 64))
         return -1;
-    char *copy = strdup(text);
-    if (!copy)
-        return -1;
-    sc->lines[sc->count++] = (fb_script_line){copy, file, dir, line, root};
+    sc->lines[sc->count++] = (fb_script_line){text, file, dir, line, root};
     return 0;
 }
 
@@ -188,18 +203,10 @@ static int add_file(fb_script *sc, const char *path, const char *root, include_c
             return fb_fail(err, "%s includes itself (an include cycle)", path);
     if (chain->depth > INCLUDE_DEPTH)
         return fb_fail(err, "%s: includes nest deeper than %d", path, INCLUDE_DEPTH);
-    char dir_copy[PATH_MAX];
-    snprintf(dir_copy, sizeof dir_copy, "%s", path);
-    const char *file = keep_name(sc, path), *dir = keep_name(sc, dirname(dir_copy));
-    int rc = -1;
-    if (!file || !dir)
-        fb_fail(err, "out of memory");
-    else {
-        chain->dev[chain->depth] = f->dev;
-        chain->ino[chain->depth++] = f->ino;
-        rc = add_lines(sc, &f->text, file, dir, root ? root : dir, chain, err);
-        chain->depth--;
-    }
+    chain->dev[chain->depth] = f->dev;
+    chain->ino[chain->depth++] = f->ino;
+    int rc = add_lines(sc, f->text, f->path, f->dir, root ? root : f->dir, chain, err);
+    chain->depth--;
     return rc;
 }
 
@@ -225,16 +232,17 @@ void script_forbid_writes(fb_script *sc)
 int script_add_text(fb_script *sc, const char *body, const char *name, const char *dir,
                     fb_error *err)
 {
-    fb_text text;
-    if (text_from_string(body, FB_MAX_LINE, &text, err)) {
+    fb_text *text = keep_text(sc);
+    if (!text)
+        return fb_fail(err, "out of memory");
+    if (text_from_string(body, FB_MAX_LINE, text, err)) {
         fb_error_prefix(err, "%s:", name);
         return -1;
     }
     const char *file = keep_name(sc, name), *kept_dir = keep_name(sc, dir);
     include_chain chain = {.depth = 0};
-    int rc = file && kept_dir ? add_lines(sc, &text, file, kept_dir, NULL, &chain, err)
+    int rc = file && kept_dir ? add_lines(sc, text, file, kept_dir, NULL, &chain, err)
                               : fb_fail(err, "out of memory");
     chain_free(&chain);
-    text_free(&text);
     return rc;
 }

@@ -485,6 +485,11 @@ static const char *intern(fb_session *s, const char *name, bool *failed)
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err)
 {
+    size_t bytes = strlen(text) + 1;
+    if (s->agenda_bytes + bytes > FB_AGENDA_MAX_BYTES)
+        return fb_fail(err, "at: the schedule would pass %d MB of lines (since the last reset)",
+                       FB_AGENDA_MAX_BYTES >> 20);
+    s->agenda_bytes += bytes;
     bool failed = false;
     fb_pending p = {.t = t, .seq = s->pending_seq++, .text = strdup(text)};
     p.dir = intern(s, s->base_dir, &failed);
@@ -623,6 +628,7 @@ int session_restart(fb_session *s, fb_error *err)
     materials_init(&s->materials);
     session_reset_run(s);
     record_clear(&s->settings);
+    s->agenda_bytes = 0;
     s->keep_count = 0;
     s->unsaved = false;
     return 0;

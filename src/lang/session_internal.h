@@ -51,6 +51,7 @@ struct fb_session {
     fb_pending *pending;
     int pending_count, pending_cap;
     long pending_seq;
+    size_t agenda_bytes; /* of `at` lines scheduled since the restart: the record keeps them */
     fb_csv *csv;
     fb_print_fn print;
     void *print_user;

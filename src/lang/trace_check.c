@@ -48,9 +48,9 @@ static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
 }
 
 /* Each wanted column in the file, under its header of the column table ("q1_deg", "tip_x_mm"). */
-static int load_trace(check *k, const char *path, fb_error *err)
+static int load_trace(check *k, const char *path, fb_cancel_flag *cancel, fb_error *err)
 {
-    if (trace_file_read(path, &k->trace, err)) {
+    if (trace_file_read(path, cancel, &k->trace, err)) {
         fb_error_prefix(err, "expect trace ");
         return -1;
     }
@@ -150,7 +150,7 @@ int cmd_expect_trace(fb_session *s, fb_call *c, fb_error *err)
     if (rc == 0 && sim_time(s->sim) <= 0.0)
         rc = fb_fail(err, "expect trace: nothing has run yet");
     if (rc == 0)
-        rc = load_trace(k, path, err);
+        rc = load_trace(k, path, s->cancel, err);
     if (rc == 0)
         session_note_read(s, path);
     fb_session *replay = NULL;

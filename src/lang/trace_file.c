@@ -2,15 +2,18 @@
  * the units the trace is written in (deg, mm, as fb_sample keeps them). */
 #include "fingerbench/lang/trace_file.h"
 
+#include "fingerbench/base/textfile.h"
 #include "fingerbench/lang/columns.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 enum { MAX_FIELDS = 64 };
 
@@ -62,7 +65,7 @@ static int add_row(fb_trace *t, long *cap, char *line, const int *which, int n)
     return 0;
 }
 
-static int read_rows(FILE *in, const char *path, fb_trace *t, fb_error *err)
+static int read_rows(FILE *in, const char *path, fb_cancel_flag *cancel, fb_trace *t, fb_error *err)
 {
     char *line = NULL;
     size_t len = 0;
@@ -79,6 +82,14 @@ static int read_rows(FILE *in, const char *path, fb_trace *t, fb_error *err)
                              lineno);
             continue;
         }
+        if (cancel_raised(cancel)) {
+            rc = fb_fail(err, "%s:%ld: reading it was cancelled", path, lineno);
+            break;
+        }
+        if (t->count == FB_TRACE_MAX_ROWS) {
+            rc = fb_fail(err, "%s:%ld: more than %d rows", path, lineno, FB_TRACE_MAX_ROWS);
+            break;
+        }
         int bad = add_row(t, &cap, line, which, n);
         if (bad < 0)
             rc = fb_fail(err, "%s: out of memory", path);
@@ -90,16 +101,34 @@ static int read_rows(FILE *in, const char *path, fb_trace *t, fb_error *err)
     return rc;
 }
 
-int trace_file_read(const char *path, fb_trace *out, fb_error *err)
+/* Opened without blocking, as a FIFO would hang the open, and checked before a byte is read. */
+static FILE *open_trace(const char *path, fb_error *err)
+{
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        fb_fail(err, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    struct stat st;
+    FILE *in = NULL;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+        fb_fail(err, "%s: not a regular file", path);
+    else if (st.st_size > FB_TEXT_MAX_BYTES)
+        fb_fail(err, "%s: larger than %d MB", path, FB_TEXT_MAX_BYTES >> 20);
+    else if (!(in = fdopen(fd, "r")))
+        fb_fail(err, "%s: %s", path, strerror(errno));
+    if (!in)
+        close(fd);
+    return in;
+}
+
+int trace_file_read(const char *path, fb_cancel_flag *cancel, fb_trace *out, fb_error *err)
 {
     memset(out, 0, sizeof *out);
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) /* a FIFO would hang the open */
-        return fb_fail(err, "%s: not a regular file", path);
-    FILE *in = fopen(path, "re");
+    FILE *in = open_trace(path, err);
     if (!in)
-        return fb_fail(err, "%s: %s", path, strerror(errno));
-    int rc = read_rows(in, path, out, err);
+        return -1;
+    int rc = read_rows(in, path, cancel, out, err);
     fclose(in);
     if (rc == 0 && out->count < 2)
         rc = fb_fail(err, "%s: fewer than two rows of data", path);

@@ -624,6 +624,11 @@ static void begin_step(fb_sim *sim)
     }
 }
 
+static int cancelled(const fb_sim *sim, fb_error *err)
+{
+    return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
+}
+
 /* One accepted step of the integrator, to `limit` at most, with its events handled. */
 static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_error *err)
 {
@@ -643,7 +648,7 @@ static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_e
     if (!state_finite(sim->y_int))
         return fail_at(sim, t0, y0, err, "the state became NaN or infinite");
     if (cancel_raised(sim->cancel))
-        return fb_fail(err, "stopped at t = %.6g s: cancelled", sim->t);
+        return cancelled(sim, err);
     if (sim->stats.steps > budget)
         return fb_fail(err,
                        "at t = %.6g s the %s stepper needed more than %lu steps: the system "
@@ -833,6 +838,11 @@ int sim_advance_to(fb_sim *sim, double t_end, fb_error *err)
         emit_due(sim);
         if (sim->stop_due) {
             rc = fb_fail(err, "stopped at t = %.6g s by its sample sink", sim->t);
+            break;
+        }
+        /* A long step of a dense stepper serves many samples: the flag is read at each. */
+        if (cancel_raised(sim->cancel)) {
+            rc = cancelled(sim, err);
             break;
         }
         /* The present stops at the controller's times too, and the controller runs only

@@ -5,7 +5,8 @@
 
 #include "fingerbench/base/error.h"
 
-enum { FB_TEXT_MAX_BYTES = 64 * 1024 * 1024 };
+/* Every file a scene reads is bounded so: its lines' index takes at most 32 MB. */
+enum { FB_TEXT_MAX_BYTES = 64 * 1024 * 1024, FB_TEXT_MAX_LINES = 4 * 1024 * 1024 };
 
 typedef struct fb_text {
     char *data; /* the whole file, with each line end replaced by '\0' */

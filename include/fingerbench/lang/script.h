@@ -5,11 +5,12 @@
 
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/error.h"
+#include "fingerbench/base/textfile.h"
 
 #include <sys/types.h>
 
 typedef struct fb_script_line {
-    char *text;
+    const char *text; /* in one of the script's texts */
     const char *file; /* owned by the script's name list */
     const char *dir;  /* folder for relative paths in this line */
     int line;
@@ -27,7 +28,10 @@ typedef struct fb_script {
     int count, cap;
     char **names; /* file and folder names, freed with the script */
     int name_count, name_cap;
-    fb_file_id *files; /* every file read into it (the scene, its includes), once each */
+    fb_text **texts; /* each file read, once, and each text added: the lines point into them */
+    int text_count, text_cap;
+    long long bytes_read; /* of the files: at most FB_TEXT_MAX_BYTES in all */
+    fb_file_id *files;    /* every file read into it (the scene, its includes), once each */
     int file_count, file_cap;
     int next; /* the first line not yet run */
     /* Expansion stops when this is raised (NULL: never), or after max_lines lines read,

@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_TRACE_FILE_H
 #define FINGERBENCH_TRACE_FILE_H
 
+#include "fingerbench/base/cancel.h"
 #include "fingerbench/base/error.h"
 #include "fingerbench/model/sample.h"
 
@@ -14,8 +15,13 @@ typedef struct fb_trace {
     unsigned long present; /* a bit per known column found in the header */
 } fb_trace;
 
-/* The whole file, or -1 with "PATH:LINE: what" (not a regular file, no t_s, a bad number). */
-int trace_file_read(const char *path, fb_trace *out, fb_error *err);
+/* A file, like every file a scene reads, is at most FB_TEXT_MAX_BYTES; its rows are at most
+ * this many (about 230 MB of samples). */
+enum { FB_TRACE_MAX_ROWS = 1000000 };
+
+/* The whole file, or -1 with "PATH:LINE: what" (not a regular file, too large, no t_s, a bad
+ * number, `cancel` raised: checked at every row). */
+int trace_file_read(const char *path, fb_cancel_flag *cancel, fb_trace *out, fb_error *err);
 void trace_free(fb_trace *t);
 
 /* Whether the file had this column ("q1_deg", "tip_x_mm"). */
