@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The workbench always stops when asked, in tmux: q, SIGTERM and SIGHUP end it within a
-# generous 2 s whatever the loop is doing (a sweep of long runs, a tiny fixed step), with the
+# generous 2 s whatever the loop is doing (a sweep of long runs, a tiny fixed step, a ghost being
+# read: there within 1 s, the figure printed), with the
 # exit status a shell expects; Ctrl-C and Esc cancel the work in progress and keep it running.
 # Prints TAP. Usage: safety_tui.sh FINGERBENCH
 set -u
@@ -19,9 +20,10 @@ busy() {
     T send-keys -t fb ':' "$1" Enter
     sleep 1
 }
-# ended_by NAME STATUS ACTION...: ACTION ends it within 2 s with STATUS, nothing left running.
+# ended_by NAME STATUS ACTION...: ACTION ends it within 2 s (or $limit ms) with STATUS, nothing
+# left running.
 ended_by() {
-    local name=$1 want=$2 start_ms
+    local name=$1 want=$2 start_ms bound=${limit:-2000}
     shift 2
     start_ms=$(now_ms)
     "$@"
@@ -29,7 +31,7 @@ ended_by() {
     local took=$(($(now_ms) - start_ms)) got
     got=$(cat "$work/status" 2>/dev/null)
     check "$name (status $got after $took ms)" \
-        '[ "$got" = "$want" ] && [ "$took" -lt 2000 ] && ! alive'
+        '[ "$got" = "$want" ] && [ "$took" -lt "$bound" ] && ! alive'
 }
 quit_keys() { T send-keys -t fb q; sleep 0.1; T send-keys -t fb q; }
 signal() { kill -"$1" "$(pid_of)"; }
@@ -56,6 +58,33 @@ sleep 0.5
 T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'
 ended_by "and it quits" 0 quit_keys
+
+# A trace of 60 MB (under the 64 MB a reader takes), made here: a ghost takes a second to read.
+"$bin" --headless --quiet --csv "$work/row.csv" -c 'power 3.4W/cm; run 0.2s'
+awk -F, 'NR == 1 { print; next } { row = $0; sub(/^[^,]*/, "", row) }
+    END { for (i = 0; i < 240000; i++) printf "%.2f%s\n", i / 100, row }' "$work/row.csv" > "$work/near.csv"
+# loading: a fresh workbench, 0.2 s into reading that ghost.
+loading() {
+    start 160 24 TERM=xterm-256color
+    wait_for "q quit"
+    T send-keys -t fb ':' "ghost $work/near.csv" Enter
+    sleep 0.2
+}
+loading
+sleep 0.1 # Esc cancels work busy for more than 0.15 s (a quick slice is left alone)
+escape
+check "Esc cancels a ghost being read" 'wait_for "cancelled: paused at t = " && alive'
+sleep 2
+T send-keys -t fb ':' 'echo next' Enter
+check "and 2 s later no ghost was pinned" 'wait_for "next" && ! screen | grep -q near'
+ended_by "and it quits" 0 quit_keys
+# The promise is 200 ms; the figure is printed, a generous 1 s asserted (sanitizer builds).
+loading
+limit=1000 ended_by "q q ends it during a ghost's read" 0 quit_keys
+loading
+limit=1000 ended_by "SIGTERM ends it during a ghost's read" 143 signal TERM
+loading
+limit=1000 ended_by "SIGHUP ends it during a ghost's read" 129 signal HUP
 
 start 100 24 TERM=xterm-256color -- --csv "$work/trace.csv" --csv-max 1e5 -c "'run 10s'"
 check "--csv-max holds in the workbench too: a run of a bigger CSV is refused" \
