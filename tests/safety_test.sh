@@ -289,6 +289,8 @@ quick "SIGINT stops expect trace reading its file" INT 130 0.3 -c 'run 0.1s' -c 
 check "and says where" 'grep -q "expect trace near.csv:[0-9]*: reading it was cancelled" err'
 quick "SIGTERM stops export plot of a run of 10^7 samples" TERM 143 1.2 -c 'set rate 1000; run 1e4s; export plot p.svg'
 check "which writes no figure" '[ ! -e p.svg ]'
+awk 'BEGIN { for (i = 0; i < 4000000; i++) printf "%.3f 1.5\n", i / 1000 }' > p.txt
+quick "SIGTERM stops power file reading 4 million rows" TERM 143 0.3 -c 'power file p.txt'
 awk 'BEGIN { for (i = 900000; i > 0; i--) printf "at %.1fs echo x\n", i / 10 }' > at.scene
 quick "SIGHUP stops 900 000 at lines" HUP 129 0.5 at.scene
 quick "SIGTERM stops an include expansion of --max-lines 1e8" TERM 143 2 --max-lines 1e8 bomb/f1.scene

@@ -322,16 +322,19 @@ static void a_raised_flag_stops_every_reader(void **state)
     must(s, "csv off");
     must(s, "ghost t.csv");
     must(s, "expect trace t.csv within 1e-9deg");
+    write_text("p.txt", "0 1\n10 1\n");
     fb_cancel_flag flag = 0;
     cancel_raise(&flag);
     session_set_cancel(s, &flag);
     refused(s, "ghost t.csv", "t.csv:2: reading it was cancelled");
     refused(s, "expect trace t.csv within 1e-9deg", "t.csv:2: reading it was cancelled");
+    refused(s, "power file p.txt", "p.txt:1: reading it was cancelled");
     refused(s, "export plot p.svg", "cancelled");
     assert_int_equal(access("p.svg", F_OK), -1);
     session_set_cancel(s, NULL);
     session_destroy(s);
     assert_int_equal(unlink("t.csv"), 0);
+    assert_int_equal(unlink("p.txt"), 0);
     assert_int_equal(rmdir(dir), 0);
     assert_int_equal(chdir(old), 0);
 }

@@ -111,7 +111,7 @@ static int read_row(measured *m, char *line, int lineno, const char *path, fb_er
     return 0;
 }
 
-static int read_measured(const char *path, measured *m, fb_error *err)
+static int read_measured(const char *path, fb_cancel_flag *cancel, measured *m, fb_error *err)
 {
     fb_text text;
     memset(m, 0, sizeof *m);
@@ -122,7 +122,9 @@ static int read_measured(const char *path, measured *m, fb_error *err)
     if (!rc && !(m->data = malloc(sizeof(double) * (size_t)text.count * (size_t)m->cols)))
         rc = fb_fail(err, "%s: out of memory", path);
     for (int i = 1; !rc && i < text.count; i++)
-        if (text.lines[i][strspn(text.lines[i], " \t")] != '\0')
+        if (cancel_raised(cancel))
+            rc = fb_fail(err, "%s:%d: reading it was cancelled", path, i + 1);
+        else if (text.lines[i][strspn(text.lines[i], " \t")] != '\0')
             rc = read_row(m, text.lines[i], i + 1, path, err);
     text_free(&text);
     if (!rc && m->rows < 2)
@@ -601,7 +603,7 @@ int cmd_fit(fb_session *s, fb_call *c, fb_error *err)
     if (parse_plan(s, c, &plan, err))
         return -1;
     c->bad_word = 3;
-    if (read_measured(plan.path, &m, err))
+    if (read_measured(plan.path, s->cancel, &m, err))
         return -1;
     session_note_read(s, plan.path);
     fit_state st;

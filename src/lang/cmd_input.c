@@ -76,7 +76,7 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     char path[PATH_MAX];
     session_resolve_path(s, c->words->word[2], path, sizeof path);
     c->bad_word = 2;
-    if (samples_file_read(path, out, err))
+    if (samples_file_read(path, s->cancel, out, err))
         return -1;
     session_note_read(s, path);
     if (schedule_check_range(out, k->min, k->max, err)) {

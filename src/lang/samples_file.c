@@ -50,7 +50,7 @@ static int is_blank_or_comment(const char *s)
     return *s == '\0' || *s == '#';
 }
 
-int samples_file_read(const char *path, fb_schedule *out, fb_error *err)
+int samples_file_read(const char *path, fb_cancel_flag *cancel, fb_schedule *out, fb_error *err)
 {
     fb_text text;
     if (text_load(path, SAMPLE_LINE_MAX, &text, err))
@@ -61,6 +61,10 @@ int samples_file_read(const char *path, fb_schedule *out, fb_error *err)
     if (!t || !v)
         rc = fb_fail(err, "%s: out of memory", path);
     for (int i = 0; rc == 0 && i < text.count; i++) {
+        if (cancel_raised(cancel)) {
+            rc = fb_fail(err, "%s:%d: reading it was cancelled", path, i + 1);
+            break;
+        }
         if (is_blank_or_comment(text.lines[i]))
             continue;
         if (parse_row(text.lines[i], &t[n], &v[n]) == 0) {

@@ -16,7 +16,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fclose(f);
     fb_schedule s;
     fb_error err;
-    if (samples_file_read("samples.txt", &s, &err) == 0)
+    if (samples_file_read("samples.txt", NULL, &s, &err) == 0)
         schedule_free(&s);
     return 0;
 }

@@ -3,9 +3,11 @@
 #ifndef FINGERBENCH_SAMPLES_FILE_H
 #define FINGERBENCH_SAMPLES_FILE_H
 
+#include "fingerbench/base/cancel.h"
 #include "fingerbench/base/error.h"
 #include "fingerbench/model/schedule.h"
 
-int samples_file_read(const char *path, fb_schedule *out, fb_error *err);
+/* `cancel` (NULL: none) is checked at every line. */
+int samples_file_read(const char *path, fb_cancel_flag *cancel, fb_schedule *out, fb_error *err);
 
 #endif
