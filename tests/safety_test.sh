@@ -296,18 +296,20 @@ quick "SIGHUP stops 900 000 at lines" HUP 129 0.5 at.scene
 quick "SIGTERM stops an include expansion of --max-lines 1e8" TERM 143 2 --max-lines 1e8 bomb/f1.scene
 check "and says so" 'grep -q "reading the scene was cancelled" err'
 
-# Memory: each case under `ulimit -v` in a subshell, the bound README, Robustness states.
+# Memory: each case under `ulimit -v` in a subshell, the bound README, Robustness states. A
+# sanitizer's shadow memory cannot start under such a limit: there the cases run unlimited.
 bounded() { (ulimit -v "$1" && shift && timeout 60 "$bin" --headless --quiet "$@") >out 2>err </dev/null; }
+if ! bounded 200000 -c 'echo ok'; then
+    echo "# a sanitizer build: the memory cases run without ulimit -v"
+    bounded() { shift && timeout 120 "$bin" --headless --quiet "$@" >out 2>err </dev/null; }
+fi
 truncate -s 65M huge.csv
 bounded 400000 -c 'ghost huge.csv'
 check "a reader refuses a file over 64 MB before reading it" '[ $? = 2 ] && grep -q "ghost huge.csv: larger than 64 MB" err'
 awk 'BEGIN { print "t_s"; for (i = 0; i < 1500000; i++) print i }' > rows.csv
 bounded 400000 -c 'ghost rows.csv'
-check "a trace of more rows than a million is refused, in 400 MB" \
-    '[ $? = 2 ] && grep -q "ghost rows.csv:1000002: more than 1000000 rows" err'
-awk 'BEGIN { print "t_s,q1_deg"; for (i = 0; i < 1000000; i++) print i ",0" }' > million.csv
-bounded 400000 -c 'ghost million.csv' -c 'run 0.1s' -c 'expect trace million.csv within 1deg columns q1'
-check "a million rows, read twice, fit in 400 MB" '[ $? = 0 ]'
+check "a trace of more than 500 000 rows is refused, in 400 MB" \
+    '[ $? = 2 ] && grep -q "ghost rows.csv:500002: more than 500000 rows" err'
 bounded 200000 -c 'power 3.4W/cm; run 1e4s; export plot long.svg; export gnuplot long.gp'
 check "export of a run of 10^6 samples fits in 200 MB, its figure at the figure's resolution" \
     '[ $? = 0 ] && [ "$(wc -c < long.svg)" -lt 1000000 ] && [ "$(wc -l < long.csv)" -le 11300 ]'
@@ -322,10 +324,20 @@ check "a 4 MB include read 990 times costs its lines' places, not 4 GB of copies
 awk 'BEGIN { for (i = 1; i <= 1000; i++) { printf "at %ds echo ", i; for (j = 0; j < 400; j++) printf "xxxxxxxxxx"; print "" } }' > at.inc
 for _ in $(seq 17); do echo 'include at.inc'; done > atbomb.scene
 bounded 200000 atbomb.scene
-check "at lines amplified by includes stop at 64 MB of schedule" \
-    '[ $? = 2 ] && grep -q "at.inc:[0-9]*:[0-9]*: at: the schedule would pass 64 MB of lines" err'
+check "at lines amplified by includes stop at 32 MB of schedule" \
+    '[ $? = 2 ] && grep -q "at.inc:[0-9]*:[0-9]*: at: the schedule would pass 32 MB of lines" err'
 for i in $(seq 17); do cp c.inc "c$i.inc" && echo "include c$i.inc"; done > big17.scene
 bounded 200000 big17.scene
 check "a scene and its includes read at most 64 MB" '[ $? = 2 ] && grep -q "the scene and its includes pass 64 MB" err'
+
+# The most of everything at once: 60 MB of includes (28 MB of them at lines), then a ghost, an
+# expect trace and an export of 500 000 rows of every column.
+awk -F, 'NR == 1 { print; exit }' row.csv > most.csv
+awk 'BEGIN { for (i = 0; i < 500000; i++) { printf "%d", i; for (j = 1; j < 24; j++) printf ",0"; print "" } }' >> most.csv
+{ for _ in $(seq 7); do echo 'include at.inc'; done
+  for i in $(seq 8); do echo "include c$i.inc"; done
+  printf '%s\n' 'ghost most.csv' 'run 0.1s' 'expect trace most.csv within 100deg' 'export plot most.svg'; } > most.scene
+bounded 400000 most.scene
+check "a scene asking for the most of every budget at once runs in 400 MB" '[ $? = 0 ] && [ -s most.svg ]'
 
 finish

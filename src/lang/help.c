@@ -101,8 +101,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "csv PATH  the table as CSV, a new file; csv! PATH  replacing one",
      "sweep thickness 0.4mm 0.8mm step 0.2mm material abs,nylon run 45s csv fig7.csv"},
     {"ghost",
-     "FILE.csv  a trace (t_s and columns such as q1_deg); LABEL  its name in the legend\n"
-     "          (up to 31 bytes of UTF-8, no control characters)",
+     "FILE.csv  a trace (t_s and columns such as q1_deg; at most 64 MB and 500000 rows);\n"
+     "LABEL  its name in the legend (up to 31 bytes of UTF-8, no control characters)",
      "ghost yesterday.csv before"},
     {"solve",
      "NAME  a number parameter (or power, force); WHAT  as in expect;\n"

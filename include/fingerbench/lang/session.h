@@ -72,7 +72,7 @@ bool session_cancelled(const fb_session *s);
 /* The room for a ghost's or a pin's label, with its NUL. */
 enum { FB_LABEL_LEN = 32 };
 /* The most bytes of `at` lines a session schedules between restarts (its record keeps them). */
-enum { FB_AGENDA_MAX_BYTES = 64 * 1024 * 1024 };
+enum { FB_AGENDA_MAX_BYTES = 32 * 1024 * 1024 };
 
 /* Receives the trace of `ghost FILE [LABEL]` (taken over: trace_free it) to show beside the
  * run; without one, `ghost` only reads and checks the file. */

@@ -16,8 +16,8 @@ typedef struct fb_trace {
 } fb_trace;
 
 /* A file, like every file a scene reads, is at most FB_TEXT_MAX_BYTES; its rows are at most
- * this many (about 230 MB of samples). */
-enum { FB_TRACE_MAX_ROWS = 1000000 };
+ * this many (about 120 MB of samples; 5000 s at 100 Hz). */
+enum { FB_TRACE_MAX_ROWS = 500000 };
 
 /* The whole file, or -1 with "PATH:LINE: what" (not a regular file, too large, no t_s, a bad
  * number, `cancel` raised: checked at every row). */
