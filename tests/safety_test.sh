@@ -339,5 +339,11 @@ awk 'BEGIN { for (i = 0; i < 500000; i++) { printf "%d", i; for (j = 1; j < 24; 
   printf '%s\n' 'ghost most.csv' 'run 0.1s' 'expect trace most.csv within 100deg' 'export plot most.svg'; } > most.scene
 bounded 400000 most.scene
 check "a scene asking for the most of every budget at once runs in 400 MB" '[ $? = 0 ] && [ -s most.svg ]'
+{ for _ in $(seq 7); do echo 'include at.inc'; done
+  echo 'set threads 64'
+  echo 'sweep thickness 0.3mm 0.6mm step 0.1mm run 1s'; } > sweep.scene
+bounded 400000 sweep.scene
+check "a sweep of that scene on 64 threads runs in 400 MB (its threads fit the scene's size)" \
+    '[ $? = 0 ] && [ "$(grep -c " abs " out)" = 4 ]'
 
 finish

@@ -34,6 +34,10 @@ enum {
     CELL = 32
 };
 static const double MAX_CASES = 1e9;
+/* Each thread's case replays the scene in a session of its own, which holds about this many
+ * copies of its text (lines, agenda, record): together they stay within SCENES_BYTES, so a
+ * scene of many `at` lines cannot multiply itself by `set threads 256`. */
+static const double CASE_COPIES = 4.0, SCENES_BYTES = 256.0 * 1024 * 1024;
 static const double PROGRESS_EVERY_S = 0.25;
 
 typedef struct axis {
@@ -356,7 +360,7 @@ static void *sweep_worker(void *arg)
     return NULL;
 }
 
-static int thread_count(int wanted, long cases)
+static int thread_count(int wanted, long cases, size_t scene_bytes)
 {
     int n = wanted;
     cpu_set_t set;
@@ -367,6 +371,8 @@ static int thread_count(int wanted, long cases)
         n = cores > 0 ? (int)cores : 1;
     }
     n = n < MAX_THREADS ? n : MAX_THREADS;
+    double room = SCENES_BYTES / (CASE_COPIES * (double)scene_bytes + 1.0);
+    n = room < n ? (room >= 1.0 ? (int)room : 1) : n;
     return cases < n ? (int)(cases > 0 ? cases : 1) : n;
 }
 
@@ -551,7 +557,8 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
 static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
 {
     sweep_job *job = (sweep_job *)base;
-    int n = thread_count(job->plan.threads, job->plan.end - job->plan.first);
+    int n = thread_count(job->plan.threads, job->plan.end - job->plan.first,
+                         scene_copy_bytes(job->scene));
     job->window_size = 4L * n;
     job->window = calloc((size_t)job->window_size, sizeof *job->window);
     if (!job->window)

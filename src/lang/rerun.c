@@ -93,6 +93,11 @@ double scene_copy_duration(const fb_scene_copy *copy)
     return copy->duration;
 }
 
+size_t scene_copy_bytes(const fb_scene_copy *copy)
+{
+    return strlen(copy->head) + strlen(copy->tail);
+}
+
 uint64_t fnv1a(const void *data, size_t len, uint64_t h)
 {
     const unsigned char *p = data;

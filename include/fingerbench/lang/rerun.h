@@ -35,7 +35,7 @@ int knob_line(const fb_knob *k, double si, char *out, size_t len);
 
 /* How a rerun differs from the current scene. */
 typedef struct fb_rerun {
-    const char *overrides;   /* scene lines placed after the settings log; NULL for none */
+    const char *overrides; /* scene lines placed after the settings log; NULL for none */
     /* model seconds from t = 0; 0: session_rerun_duration(); < 0: the run so far exactly,
      * stopping where it stopped (a replay: its samples equal the original's) */
     double duration;
@@ -59,6 +59,8 @@ typedef struct fb_scene_copy fb_scene_copy;
 fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *err);
 void scene_copy_free(fb_scene_copy *copy);
 double scene_copy_duration(const fb_scene_copy *copy);
+/* The length of its text: a rerun of it holds a few times as much. */
+size_t scene_copy_bytes(const fb_scene_copy *copy);
 /* FNV-1a of the copy's text and duration, continuing from h: tells one sweep from another. */
 uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h);
 /* FNV-1a of len bytes, continuing from h (14695981039346656037 to start). */
