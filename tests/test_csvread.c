@@ -56,7 +56,7 @@ typedef int (*reader_fn)(const char *path, fb_error *err);
 static int read_trace(const char *path, fb_error *err)
 {
     fb_trace t;
-    int rc = trace_file_read(path, &t, err);
+    int rc = trace_file_read(path, NULL, &t, err);
     if (rc == 0)
         trace_free(&t);
     return rc;
@@ -65,7 +65,7 @@ static int read_trace(const char *path, fb_error *err)
 static int read_samples(const char *path, fb_error *err)
 {
     fb_schedule s;
-    int rc = samples_file_read(path, &s, err);
+    int rc = samples_file_read(path, NULL, &s, err);
     if (rc == 0)
         schedule_free(&s);
     return rc;
@@ -131,7 +131,7 @@ static void assert_reads_as(const char *path, const fb_trace *want)
 {
     fb_trace got;
     fb_error err = {{0}, 0};
-    if (trace_file_read(path, &got, &err))
+    if (trace_file_read(path, NULL, &got, &err))
         fail_msg("%s", err.msg);
     assert_int_equal(got.count, want->count);
     assert_int_equal(got.present, want->present);
@@ -161,7 +161,7 @@ static void a_trace_reads_back_as_written_with_a_bom_or_crlf(void **state)
     char *text = slurp(path);
     fb_trace t;
     fb_error err = {{0}, 0};
-    assert_int_equal(trace_file_read(path, &t, &err), 0);
+    assert_int_equal(trace_file_read(path, NULL, &t, &err), 0);
     assert_int_equal(t.count, 51);
     /* every row formats again to its own bytes: nothing lost or shifted on the way */
     char *line = strchr(text, '\n') + 1, row[1024];
@@ -200,12 +200,12 @@ static void the_gnuplot_data_loads_as_a_ghost(void **state)
     fb_trace whole, fig, forces;
     fb_error err = {{0}, 0};
     snprintf(path, sizeof path, "%s/run.csv", dir);
-    assert_int_equal(trace_file_read(path, &whole, &err), 0);
+    assert_int_equal(trace_file_read(path, NULL, &whole, &err), 0);
     snprintf(path, sizeof path, "%s/fig.csv", dir);
-    if (trace_file_read(path, &fig, &err))
+    if (trace_file_read(path, NULL, &fig, &err))
         fail_msg("%s", err.msg);
     snprintf(path, sizeof path, "%s/forces.csv", dir);
-    if (trace_file_read(path, &forces, &err))
+    if (trace_file_read(path, NULL, &forces, &err))
         fail_msg("%s", err.msg);
     assert_true(trace_has(&fig, "q1_deg") && trace_has(&fig, "q3_deg"));
     assert_true(trace_has(&forces, "force_N") && trace_has(&forces, "tendon_N"));
@@ -252,7 +252,7 @@ static void power_files_refuse_what_cannot_be_trusted(void **state)
     for (size_t i = 0; i < sizeof GOOD / sizeof GOOD[0]; i++) {
         fb_schedule s;
         fb_error err = {{0}, 0};
-        if (samples_file_read(text_file("p.txt", GOOD[i]), &s, &err))
+        if (samples_file_read(text_file("p.txt", GOOD[i]), NULL, &s, &err))
             fail_msg("%s: %s", GOOD[i], err.msg);
         assert_int_equal(s.count, 3);
         assert_true(s.times[2] == 2.0 && s.values[1] == 2.0);
@@ -272,13 +272,13 @@ static void big_files_and_devices_are_refused_before_reading(void **state)
     fb_trace t;
     fb_schedule s;
     fb_error err = {{0}, 0};
-    assert_int_equal(trace_file_read(path, &t, &err), -1);
+    assert_int_equal(trace_file_read(path, NULL, &t, &err), -1);
     assert_non_null(strstr(err.msg, "huge.csv: larger than 64 MB"));
-    assert_int_equal(samples_file_read(path, &s, &err), -1);
+    assert_int_equal(samples_file_read(path, NULL, &s, &err), -1);
     assert_non_null(strstr(err.msg, "huge.csv: larger than 64 MB"));
     snprintf(path, sizeof path, "%s/fifo.csv", dir);
     assert_int_equal(mkfifo(path, 0600), 0);
-    assert_int_equal(trace_file_read(path, &t, &err), -1);
+    assert_int_equal(trace_file_read(path, NULL, &t, &err), -1);
     assert_non_null(strstr(err.msg, "fifo.csv: not a regular file"));
     const char *shards[] = {path};
     char out[256];

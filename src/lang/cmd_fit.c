@@ -534,7 +534,7 @@ int cmd_fit(fb_session *s, fb_call *c, fb_error *err)
     if (parse_plan(s, c, &plan, err))
         return -1;
     c->bad_word = 3;
-    if (trace_file_read(plan.path, &m, err)) {
+    if (trace_file_read(plan.path, s->cancel, &m, err)) {
         fb_error_prefix(err, "fit: ");
         return -1;
     }

@@ -16,7 +16,7 @@ struct fb_csv {
     FILE *out;
     int own;
     int write_errno;
-    long long bytes;
+    long long bytes, limit; /* limit: 0 for none */
     long rows;
     char path[PATH_MAX + 32]; /* the file named, written at close */
     fb_outfile file;          /* where the rows go until then */
@@ -38,11 +38,12 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-static int write_header(FILE *out)
+/* The column table's headers, in its order; the bytes written, or -1. */
+static long long write_header(FILE *out)
 {
     char header[2048];
     int n = csv_format_header(NULL, FB_COLUMN_COUNT, header, (int)sizeof header);
-    return fprintf(out, "%.*s\n", n, header) < 0 ? -1 : 0;
+    return fprintf(out, "%.*s\n", n, header) < 0 ? -1 : n + 1;
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
@@ -59,8 +60,11 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
-    if (write_header(csv->out) < 0)
+    long long header = write_header(csv->out);
+    if (header < 0)
         csv->write_errno = errno;
+    else
+        csv->bytes = header;
     return csv;
 }
 
@@ -130,17 +134,27 @@ int csv_format_header(const fb_column_id *ids, int count, char *out, int outlen)
     return used < outlen ? used : outlen - 1;
 }
 
-int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, char *out,
-                       int outlen)
+int csv_format_values(const double *v, int count, char *out, int outlen)
 {
     if (outlen < count * 25)
         return snprintf(out, (size_t)outlen, "row buffer too small");
     char *p = out;
     for (int k = 0; k < count; k++) {
-        p = put_number(p, column_value(listed(ids, k), s));
+        p = put_number(p, v[k]);
         *p++ = k + 1 < count ? ',' : '\0';
     }
     return (int)(p - out - 1);
+}
+
+int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, char *out,
+                       int outlen)
+{
+    double v[FB_COLUMN_COUNT];
+    if (count > FB_COLUMN_COUNT)
+        return snprintf(out, (size_t)outlen, "more columns than the table has");
+    for (int k = 0; k < count; k++)
+        v[k] = column_value(listed(ids, k), s);
+    return csv_format_values(v, count, out, outlen);
 }
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
@@ -148,15 +162,23 @@ int csv_format_row(const fb_sample *s, char *out, int outlen)
     return csv_format_columns(s, NULL, FB_COLUMN_COUNT, out, outlen);
 }
 
-void csv_write(fb_csv *csv, const fb_sample *s)
+int csv_write(fb_csv *csv, const fb_sample *s)
 {
     char row[1024];
     int n = csv_format_row(s, row, (int)sizeof row - 1);
     row[n++] = '\n';
+    if (csv->limit > 0 && csv->bytes + n > csv->limit)
+        return -1;
     if (csv->write_errno == 0 && fwrite(row, 1, (size_t)n, csv->out) != (size_t)n)
         csv->write_errno = errno ? errno : EIO;
     csv->bytes += n;
     csv->rows++;
+    return 0;
+}
+
+void csv_set_limit(fb_csv *csv, long long bytes)
+{
+    csv->limit = bytes;
 }
 
 long long csv_bytes(const fb_csv *csv)

@@ -66,13 +66,17 @@ static int add_row(const fb_csv_reader *r, const int *which, fb_trace *t, fb_err
     return 0;
 }
 
-static int read_rows(fb_csv_reader *r, fb_trace *t, fb_error *err)
+static int read_rows(fb_csv_reader *r, fb_cancel_flag *cancel, fb_trace *t, fb_error *err)
 {
     int which[FB_CSV_MAX_FIELDS], got = 0;
     long cap = 0;
     if (read_header(r, which, t, err))
         return -1;
     while ((got = csvread_row(r, err)) > 0) {
+        if (cancel_raised(cancel))
+            return fb_fail(err, "%s:%d: reading it was cancelled", r->path, r->line);
+        if (t->count == FB_TRACE_MAX_ROWS)
+            return fb_fail(err, "%s:%d: more than %d rows", r->path, r->line, FB_TRACE_MAX_ROWS);
         if (grow(t, &cap))
             return fb_fail(err, "%s: out of memory", r->path);
         if (add_row(r, which, t, err))
@@ -81,13 +85,13 @@ static int read_rows(fb_csv_reader *r, fb_trace *t, fb_error *err)
     return got;
 }
 
-int trace_file_read(const char *path, fb_trace *out, fb_error *err)
+int trace_file_read(const char *path, fb_cancel_flag *cancel, fb_trace *out, fb_error *err)
 {
     memset(out, 0, sizeof *out);
     fb_csv_reader r;
     if (csvread_open(&r, path, FB_CSV_COMMAS, err))
         return -1;
-    int rc = read_rows(&r, out, err);
+    int rc = read_rows(&r, cancel, out, err);
     csvread_close(&r);
     if (rc == 0 && out->count < 2)
         rc = fb_fail(err, "%s: fewer than two rows of data", path);

@@ -56,7 +56,8 @@ void session_set_line_budget(fb_session *s, long lines);
 #define FB_MAX_RUN_S 1e5
 
 /* --csv-max: a run whose CSV would grow past `bytes` is refused before it starts (0: the
- * default, FB_CSV_BUDGET_BYTES). */
+ * default, FB_CSV_BUDGET_BYTES), and one that gets there all the same (the rate raised by an
+ * `at` line) stops at the last row that fits. */
 #define FB_CSV_BUDGET_BYTES 1e9
 void session_set_csv_budget(fb_session *s, double bytes);
 
@@ -77,6 +78,8 @@ bool session_cancelled(const fb_session *s);
 
 /* The room for a ghost's or a pin's label, with its NUL. */
 enum { FB_LABEL_LEN = 32 };
+/* The most bytes of `at` lines a session schedules between restarts (its record keeps them). */
+enum { FB_AGENDA_MAX_BYTES = 32 * 1024 * 1024 };
 
 /* Receives the trace of `ghost FILE [LABEL]` (taken over: trace_free it) to show beside the
  * run; without one, `ghost` only reads and checks the file. */
