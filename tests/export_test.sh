@@ -26,10 +26,14 @@ else
 fi
 check "the gnuplot data are the samples in display units, as a trace thinned as the figure" \
     '[ "$(head -1 fig.csv)" = "t_s,q1_deg,q2_deg,q3_deg" ] && [ "$(wc -l < fig.csv)" = 2805 ]'
-"$bin" --headless -c 'power 3.4W/cm; at 20s power off; run 45s; ghost fig.csv;
-    expect trace fig.csv within 1e-6deg' >out 2>err
-check "they load back as a trace: ghost, and expect trace of the same run" \
-    '[ $? = 0 ] && grep -q "ghost fig: 2804 samples, 0 .. 45 s" out && grep -q "1 expectation: 1 passed, 0 failed" out'
+"$bin" --headless -c 'power 3.4W/cm; at 20s power off; run 45s; ghost fig.csv' >out 2>err
+check "they load back as a trace with ghost" '[ $? = 0 ] && grep -q "ghost fig: 2804 samples, 0 .. 45 s" out'
+# kept_rows FIG FULL: every row of the figure's data is the run's own sample at its time.
+kept_rows() {
+    awk -F, 'NR == FNR { if (FNR > 1) run[$1 "," $9 "," $10 "," $11] = 1; next }
+        FNR > 1 && !($0 in run) { bad++ } END { exit bad > 0 }' "$2" "$1"
+}
+check "and each of their rows is the run's own sample, to the digit" 'kept_rows fig.csv full.csv'
 # extremes FILE FIRST_COLUMN: the lowest and highest value of 3 columns from FIRST_COLUMN.
 extremes() {
     awk -F, -v c="$2" 'NR > 1 { for (i = c; i < c + 3; i++) { if (NR == 2 || $i < lo[i]) lo[i] = $i

@@ -306,7 +306,7 @@ fi
 truncate -s 65M huge.csv
 bounded 400000 -c 'ghost huge.csv'
 check "a reader refuses a file over 64 MB before reading it" '[ $? = 2 ] && grep -q "ghost huge.csv: larger than 64 MB" err'
-awk 'BEGIN { print "t_s"; for (i = 0; i < 1500000; i++) print i }' > rows.csv
+awk 'BEGIN { print "t_s,q1_deg"; for (i = 0; i < 1500000; i++) printf "%.2f,0\n", i / 100 }' > rows.csv
 bounded 400000 -c 'ghost rows.csv'
 check "a trace of more than 500 000 rows is refused, in 400 MB" \
     '[ $? = 2 ] && grep -q "ghost rows.csv:500002: more than 500000 rows" err'
@@ -333,7 +333,7 @@ check "a scene and its includes read at most 64 MB" '[ $? = 2 ] && grep -q "the 
 # The most of everything at once: 60 MB of includes (28 MB of them at lines), then a ghost, an
 # expect trace and an export of 500 000 rows of every column.
 awk -F, 'NR == 1 { print; exit }' row.csv > most.csv
-awk 'BEGIN { for (i = 0; i < 500000; i++) { printf "%d", i; for (j = 1; j < 24; j++) printf ",0"; print "" } }' >> most.csv
+awk 'BEGIN { for (i = 0; i < 500000; i++) { printf "%.4f", i / 5000; for (j = 1; j < 24; j++) printf ",0"; print "" } }' >> most.csv
 { for _ in $(seq 7); do echo 'include at.inc'; done
   for i in $(seq 8); do echo "include c$i.inc"; done
   printf '%s\n' 'ghost most.csv' 'run 0.1s' 'expect trace most.csv within 100deg' 'export plot most.svg'; } > most.scene
