@@ -32,6 +32,11 @@ escape
 check "Esc cancels the sweep and says what was kept" 'wait_for "sweep cancelled: [0-9]+ of 31 cases done; their rows are kept"'
 check "the cancelled sweep's rows open in the overlay like a finished one's" \
     'wait_for "thickness_mm material" && wait_for "^ +0.3 abs" && wait_for "^sweep cancelled: [1-9][0-9]* of 31 cases done"'
+check "its table does not wrap: the line below it is prose, not a row" \
+    '! screen | grep -q "^ *peak_defl_mm" && screen | grep -q "columns 1-2,3-[0-9]* of 7 (Left/Right)"'
+T send-keys -t fb Right
+check "and Right scrolls its columns, the count below kept whole" \
+    'wait_for "columns 1-2,4-[0-9]* of 7" && screen | grep -q "^sweep cancelled: [1-9][0-9]* of 31 cases done"'
 escape
 check "and the workbench goes on" 'alive && wait_for "q quit"'
 T send-keys -t fb ':' 'solve thickness for peak q1 = 5deg in 0.3mm 1mm apply' Enter

@@ -110,27 +110,23 @@ int pager_add(fb_pager *p, const char *text, int width)
     return 0;
 }
 
-/* The table's columns: runs of positions between gutters (blank on every line, or past its
- * end); beyond the last one the rest is one column. Returns how many. */
-static int find_columns(const char *text, fb_pager_table *t)
+/* The table's columns: runs of positions between gutters (blank on every line from..to-1, or
+ * past its end); beyond the last one the rest is one column. Returns how many. */
+static int find_columns(char *const *lines, int from, int to, fb_pager_table *t)
 {
     size_t widest = 0;
-    for (const char *line = text; *line;) {
-        size_t len = strcspn(line, "\n");
+    for (int i = from; i < to; i++) {
+        size_t len = strlen(lines[i]);
         widest = len > widest ? len : widest;
-        line += len + (line[len] == '\n');
     }
+    t->columns = 0;
     bool *blank = malloc(widest + 1);
     if (!blank)
         return 0;
     memset(blank, 1, widest + 1);
-    for (const char *line = text; *line;) {
-        size_t len = strcspn(line, "\n");
-        for (size_t i = 0; i < len; i++)
-            blank[i] = blank[i] && line[i] == ' ';
-        line += len + (line[len] == '\n');
-    }
-    t->columns = 0;
+    for (int i = from; i < to; i++)
+        for (size_t k = 0; lines[i][k]; k++)
+            blank[k] = blank[k] && lines[i][k] == ' ';
     for (size_t i = 0; i < widest; i++) {
         bool starts = !blank[i] && (i == 0 || blank[i - 1]);
         if (starts && t->columns < PAGER_MAX_COLUMNS)
@@ -143,15 +139,15 @@ static int find_columns(const char *text, fb_pager_table *t)
 }
 
 /* Whether column c holds a word (not a number, as a material's name) below the header. */
-static bool holds_words(const char *text, const fb_pager_table *t, int c)
+static bool holds_words(char *const *lines, int from, int to, const fb_pager_table *t, int c)
 {
-    int from = c ? t->end[c - 1] : 0, to = t->end[c];
-    for (const char *line = strchr(text, '\n'); line && *++line; line = strchr(line, '\n')) {
-        int len = (int)strcspn(line, "\n"), n = (len < to ? len : to) - from;
+    int left = c ? t->end[c - 1] : 0, right = t->end[c];
+    for (int i = from + 1; i < to; i++) {
+        int len = (int)strlen(lines[i]), n = (len < right ? len : right) - left;
         char cell[64];
         if (n <= 0 || n >= (int)sizeof cell)
             continue;
-        memcpy(cell, line + from, (size_t)n);
+        memcpy(cell, lines[i] + left, (size_t)n);
         cell[n] = '\0';
         char *word = cell + strspn(cell, " "), *end;
         word[strcspn(word, " ")] = '\0';
@@ -162,56 +158,85 @@ static bool holds_words(const char *text, const fb_pager_table *t, int c)
     return false;
 }
 
-/* Where the table starts: a caption above it (what each case ran) is prose, whose words would
- * fill the table's gutters. Of the first few lines, the one below which the most columns line
- * up; t holds its columns. */
-static const char *table_start(const char *text, fb_pager_table *t)
+/* A caption is prose: it has a clause or a list in it (": ", "; ", ", "), which no cell of a
+ * table (numbers, material and column names) has. */
+static bool is_caption(const char *line)
+{
+    return strstr(line, ": ") || strstr(line, "; ") || strstr(line, ", ");
+}
+
+/* Where the table lies among the lines: captions above or below it (what each case ran, how
+ * many cases a cancelled sweep did) are left out, as their words would fill its gutters. */
+static void table_range(char *const *lines, int count, int *from, int *to, fb_pager_table *t)
 {
     enum { MAX_CAPTION_LINES = 3 };
-    const char *best = text, *at = text;
-    int most = find_columns(text, t);
-    for (int caption = 1; caption <= MAX_CAPTION_LINES; caption++) {
-        at += strcspn(at, "\n");
-        if (!*at || !*++at)
-            break;
-        fb_pager_table below;
-        if (find_columns(at, &below) > most) {
-            most = below.columns;
-            best = at;
-        }
+    *from = 0;
+    *to = count;
+    while (*from < count && *from < MAX_CAPTION_LINES && is_caption(lines[*from]))
+        (*from)++;
+    while (*to > *from && count - *to < MAX_CAPTION_LINES && is_caption(lines[*to - 1]))
+        (*to)--;
+    if (*to - *from < 2)
+        t->columns = 0;
+    else
+        find_columns(lines, *from, *to, t);
+}
+
+/* Lines from..to-1 as prose, wrapped. */
+static int add_prose(fb_pager *p, char *const *lines, int from, int to, int width)
+{
+    for (int i = from; i < to; i++)
+        if (pager_add(p, lines[i], width))
+            return -1;
+    return 0;
+}
+
+/* text's lines, split in a copy (*data, to free). */
+static char **split_copy(const char *text, char **data, int *count)
+{
+    *count = 0;
+    *data = strdup(text);
+    size_t n = 1;
+    for (const char *c = text; *c; c++)
+        n += *c == '\n';
+    char **lines = *data ? malloc(n * sizeof *lines) : NULL;
+    for (char *line = *data; lines && line && *line;) {
+        lines[(*count)++] = line;
+        line = strchr(line, '\n');
+        if (line)
+            *line++ = '\0';
     }
-    find_columns(best, t);
-    return best;
+    return lines;
 }
 
 int pager_add_table(fb_pager *p, const char *text, int width)
 {
+    char *data = NULL;
+    int count = 0, from = 0, to = 0, rc = 0;
+    char **lines = split_copy(text, &data, &count);
     fb_pager_table t = {0};
-    const char *table = table_start(text, &t);
-    if (t.columns < 2)
+    if (lines)
+        table_range(lines, count, &from, &to, &t);
+    if (!lines || t.columns < 2) {
+        free(lines);
+        free(data);
         return pager_add(p, text, width);
-    if (table > text) {
-        char *caption = strndup(text, (size_t)(table - text - 1));
-        int rc = caption ? pager_add(p, caption, width) : -1;
-        free(caption);
-        if (rc)
-            return -1;
     }
-    text = table;
+    rc = add_prose(p, lines, 0, from, width);
     t.from = p->count;
     t.fixed = 1;
-    while (t.fixed + 1 < t.columns && holds_words(text, &t, t.fixed))
+    while (t.fixed + 1 < t.columns && holds_words(lines, from, to, &t, t.fixed))
         t.fixed++;
     t.shift = t.fixed;
-    for (const char *line = text; *line;) {
-        size_t len = strcspn(line, "\n");
-        if (add_line(p, 0, line, len))
-            return -1;
-        line += len + (line[len] == '\n');
-    }
+    for (int i = from; rc == 0 && i < to; i++)
+        rc = add_line(p, 0, lines[i], strlen(lines[i]));
     t.to = p->count;
     p->table = t;
-    return 0;
+    if (rc == 0)
+        rc = add_prose(p, lines, to, count, width);
+    free(lines);
+    free(data);
+    return rc;
 }
 
 /* Whether the table is wider than the window, so that it scrolls sideways. */
