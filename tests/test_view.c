@@ -279,6 +279,13 @@ static void pins_keep_four_labelled_traces(void **state)
     cfg.thickness_m[1] = 0.6e-3;
     pins_default_label(&cfg, label, sizeof label);
     assert_string_equal(label, "abs 0.4/0.6/0.4mm");
+    /* What + makes of 0.4 mm (0.45000000000000007 mm) reads as a person would type it. */
+    double plus = 0.4e-3 + 0.05e-3;
+    cfg.thickness_m[0] = cfg.thickness_m[1] = cfg.thickness_m[2] = plus;
+    pins_default_label(&cfg, label, sizeof label);
+    assert_string_equal(label, "abs 0.45mm");
+    cfg.thickness_m[0] = cfg.thickness_m[2] = 0.4e-3;
+    cfg.thickness_m[1] = 0.6e-3;
     assert_int_equal(pins_add(&p, "stiff", &cfg, &h, msg, sizeof msg), 2);
     assert_int_equal(pins_add(&p, "soft", &cfg, &h, msg, sizeof msg), 3);
     assert_int_equal(pins_add(&p, "fifth", &cfg, &h, msg, sizeof msg), -1);

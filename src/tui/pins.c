@@ -23,8 +23,9 @@ int pins_count(const fb_pins *p)
 void pins_default_label(const fb_config *cfg, char *out, size_t len)
 {
     char t[3][32];
+    /* Four digits, as the knobs step: a legend is read, not replayed. */
     for (int i = 0; i < 3; i++)
-        format_exact(cfg->thickness_m[i] * 1e3, t[i], sizeof t[i]);
+        snprintf(t[i], sizeof t[i], "%.4g", cfg->thickness_m[i] * 1e3);
     bool same = strcmp(t[0], t[1]) == 0 && strcmp(t[1], t[2]) == 0;
     if (same)
         snprintf(out, len, "%s %smm", cfg->material.name, t[0]);
