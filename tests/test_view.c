@@ -410,6 +410,29 @@ static void series_differ_without_colour(void **state)
     assert_non_null(strstr(svg, "stroke=\"#009E73\" stroke-width=\"2\" stroke-dasharray=\"2 2\""));
 }
 
+/* A series with no point in the window (a pin from before it) writes no empty polyline, which
+ * ImageMagick stops drawing at. */
+static void empty_series_write_no_polyline(void **state)
+{
+    (void)state;
+    FILE *f = tmpfile();
+    fb_chart c;
+    chart_init(&c, "t", "x");
+    fb_chart_series *drawn = chart_add_series(&c, "drawn", "drawn", 0, 0, CHART_LINE);
+    chart_push(drawn, 0, 0);
+    chart_push(drawn, 1, 1);
+    chart_add_series(&c, "empty", "empty", 0, 1, CHART_LINE);
+    c.x = c.y[0] = (fb_axis){.lo = 0, .hi = 1};
+    chart_write_svg(&c, f);
+    chart_free(&c);
+    char svg[8192] = "";
+    rewind(f);
+    svg[fread(svg, 1, sizeof svg - 1, f)] = '\0';
+    fclose(f);
+    assert_non_null(strstr(svg, "id=\"drawn\""));
+    assert_null(strstr(svg, "points=\"\""));
+}
+
 /* Both themes take their colours from Okabe-Ito; on a light background none is yellow, and a
  * terminal of 8 colours gives no pin yellow or cyan there. */
 static void themes_use_a_colour_blind_safe_palette(void **state)
@@ -522,6 +545,7 @@ int main(void)
         cmocka_unit_test(sweep_is_one_of_the_plots),
         cmocka_unit_test(series_differ_without_colour),
         cmocka_unit_test(themes_use_a_colour_blind_safe_palette),
+        cmocka_unit_test(empty_series_write_no_polyline),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -267,8 +267,20 @@ static void write_stroke(FILE *out, const fb_chart_series *s)
         write_dasharray(out, chart_style_dots(s->style));
 }
 
+static bool has_points(const fb_chart_series *s)
+{
+    for (long k = 0; k < s->count; k++)
+        if (isfinite(s->x[k]) && isfinite(s->y[k]))
+            return true;
+    return false;
+}
+
+/* A series with no point in the window (a pin from before it) is left out: an empty polyline
+ * is valid SVG, but some converters (ImageMagick) stop drawing at it. */
 static void write_series(FILE *out, const fb_chart *c, const fb_axis *x, const fb_chart_series *s)
 {
+    if (!has_points(s))
+        return;
     frame f = panel_frame(c, s->panel);
     const fb_axis *y = &c->y[s->panel];
     fprintf(out, "<polyline class=\"series\" id=\"");
