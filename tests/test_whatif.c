@@ -67,6 +67,7 @@ static void solve_agrees_with_bisection(void **state)
         said--;
     runs = atoi(said);
     assert_true(runs >= 3 && runs <= 20);
+    assert_non_null(strstr(out.text, "runs); applied"));
     /* The answer is printed to its tolerance: within it of the root, and moving by it keeps the
      * quantity within a few tolerances (1e-4 deg) of the target. */
     double shown = 0.0, tol = 0.0;

@@ -207,10 +207,10 @@ static void report(const solve_state *st, const fb_job_io *io, double f)
     unit_format(plan->target, plan->what.dim, want, sizeof want);
     double scale = unit_display_scale(plan->knob.dim);
     format_to_tolerance(st->answer / scale, answer_tolerance(st) / scale, answer, sizeof answer);
-    snprintf(line, sizeof line, "solve: %s = %s %s gives %s = %s (target %s%s; %d runs%s%s)",
+    snprintf(line, sizeof line, "solve: %s = %s %s gives %s = %s (target %s%s; %d runs%s%s)%s",
              plan->knob.name, answer, unit_display(plan->knob.dim), plan->what.label, what, want,
              fabs(f) <= plan->tol ? "" : ", not met: the quantity jumps here", st->runs,
-             st->ran[0] ? " of " : "", st->ran);
+             st->ran[0] ? " of " : "", st->ran, plan->apply ? "; applied" : "");
     if (io->print)
         io->print(io->print_user, FB_OUTPUT_RESULT, line);
 }
