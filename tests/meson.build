@@ -116,6 +116,8 @@ if tmux.found()
     protocol : 'tap', timeout : 120, is_parallel : false)
   test('loop_tui', find_program('loop_tui.sh'), args : [fingerbench_exe],
     protocol : 'tap', timeout : 180, is_parallel : false)
+  test('front_cmds_tui', find_program('front_cmds_tui.sh'), args : [fingerbench_exe],
+    protocol : 'tap', timeout : 120, is_parallel : false)
 endif
 subdir('fuzz')
 

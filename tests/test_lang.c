@@ -816,6 +816,49 @@ static void view_commands_are_checked_by_their_grammar(void **state)
     session_destroy(s);
 }
 
+typedef struct front_calls {
+    int count;
+    char first[64]; /* the words of the last call, its first two joined */
+} front_calls;
+
+static int note_front(void *user, const fb_words *w, fb_error *err)
+{
+    (void)err;
+    front_calls *f = user;
+    f->count++;
+    snprintf(f->first, sizeof f->first, "%s %s", w->word[0], w->count > 1 ? w->word[1] : "");
+    return 0;
+}
+
+/* A front end's hook runs the command's front part once the language has checked and done its
+ * own: not for a refused line, and then the language does not say "the workbench's". */
+static void front_hooks_act_after_the_language(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    front_calls calls = {0};
+    const fb_command *theme = commands_find("theme"), *plot = commands_find("plot");
+    assert_true(theme->flags & FB_CMD_WORKBENCH);
+    assert_true(plot->front != FB_FRONT_NONE && !(plot->flags & FB_CMD_WORKBENCH));
+    session_set_front_hook(s, theme->front, note_front, &calls);
+    session_set_front_hook(s, plot->front, note_front, &calls);
+    out.text[0] = '\0';
+    run(s, "theme light");
+    run(s, "plot temperature");
+    assert_int_equal(calls.count, 2);
+    assert_string_equal(calls.first, "plot temperature");
+    assert_null(strstr(out.text, "changes only what the workbench shows"));
+    assert_null(strstr(out.text, "plot: temperature"));
+    fb_error err;
+    assert_int_equal(session_execute(s, "plot nosuch", NULL, &err), -1);
+    assert_int_equal(session_execute(s, "theme nosuch", NULL, &err), -1);
+    assert_int_equal(calls.count, 2);
+    run(s, "pin a"); /* no hook for pin: said, as headless */
+    assert_non_null(strstr(out.text, "pin: changes only what the workbench shows"));
+    session_destroy(s);
+}
+
 /* What makes no sense is refused: one parameter on both axes, a list naming nothing, a setting
  * of how runs are computed where the model is varied (the parameter table's flag), a negative
  * gain. */
@@ -940,6 +983,7 @@ int main(void)
         cmocka_unit_test(entry_flags_drive_the_record_and_help),
         cmocka_unit_test(did_you_mean_is_the_slot_s_closest),
         cmocka_unit_test(view_commands_are_checked_by_their_grammar),
+        cmocka_unit_test(front_hooks_act_after_the_language),
         cmocka_unit_test(what_makes_no_sense_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

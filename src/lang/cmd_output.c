@@ -214,13 +214,15 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 }
 
 /* Checked in full, as the workbench would check it, so a scene's mistake shows wherever it
- * is played. */
+ * is played; where no front end acts on it (headless), it says so. */
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_grammar(c, err))
         return -1;
-    session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
-                   c->words->word[0]);
+    const fb_command *cmd = commands_find(c->words->word[0]);
+    if (!session_front_acts(s, cmd->front))
+        session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
+                       cmd->name);
     return 0;
 }
 

@@ -370,6 +370,7 @@ int cmd_plot(fb_session *s, fb_call *c, fb_error *err)
     s->plot_mode = mode;
     if (mode == PLOT_SWEEP)
         s->plot_column = column;
-    session_printf(s, "plot: %s; `export plot FILE.svg` draws it", c->words->word[1]);
+    if (!session_front_acts(s, FB_FRONT_PLOT)) /* else the front end says what it shows */
+        session_printf(s, "plot: %s; `export plot FILE.svg` draws it", c->words->word[1]);
     return 0;
 }

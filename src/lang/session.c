@@ -170,6 +170,19 @@ void session_set_key_help(fb_session *s, fb_text_fn write)
     s->key_help = write;
 }
 
+void session_set_front_hook(fb_session *s, int front_id, fb_front_fn fn, void *user)
+{
+    if (front_id <= FB_FRONT_NONE || front_id >= FB_FRONT_COUNT)
+        return;
+    s->front[front_id].fn = fn;
+    s->front[front_id].user = user;
+}
+
+bool session_front_acts(const fb_session *s, int front_id)
+{
+    return front_id > FB_FRONT_NONE && front_id < FB_FRONT_COUNT && s->front[front_id].fn;
+}
+
 void session_set_time_budget(fb_session *s, double seconds)
 {
     s->time_budget = seconds;
@@ -369,6 +382,8 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     bool was_result = s->printing_result;
     s->printing_result = was_result || (cmd->flags & FB_CMD_RESULT);
     int failed = cmd->exec(s, call, err);
+    if (!failed && session_front_acts(s, cmd->front))
+        failed = s->front[cmd->front].fn(s->front[cmd->front].user, w, err);
     s->printing_result = was_result;
     s->base_dir = saved_dir;
     s->write_root = saved_root;

@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_SESSION_INTERNAL_H
 #define FINGERBENCH_SESSION_INTERNAL_H
 
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/csv.h"
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/lexer.h"
@@ -93,6 +94,10 @@ struct fb_session {
     double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
     fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
     void *ghost_user;
+    struct {
+        fb_front_fn fn;
+        void *user;
+    } front[FB_FRONT_COUNT];            /* the front end's hooks, by the table's front id */
     struct fb_sweep_result *last_sweep; /* the last finished sweep's rows, for `plot sweep` */
     const struct fb_chart *shown;       /* what the front end shows, for `export plot FILE` */
     int plot_mode;                      /* `plot MODE`: what a headless `export plot` draws */

@@ -37,7 +37,7 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { RING = 8192, MESSAGES = 512, QUEUE = 256 };
+enum { RING = 8192, MESSAGES = 512, QUEUE = 256, VIEW_LINES = 64 };
 
 /* In step with the UI's 30 frames a second: a slice per frame, and half the wake-ups of 60. */
 static const double SLICE_S = 1.0 / 30.0;
@@ -102,6 +102,9 @@ struct fb_loop {
     char ghost_label[FB_LABEL_LEN];
     fb_sweep_result *sweep; /* under lock: a finished sweep's numbers, for the UI */
     long sweep_serial;      /* of the last one handed over */
+
+    char *view_lines[VIEW_LINES]; /* under lock: a scene's view commands, for the UI to run */
+    int view_count;
 };
 
 static void free_chart(fb_chart *chart)
@@ -576,6 +579,37 @@ static void take_ghost(void *user, const char *label, fb_trace *trace)
     pthread_mutex_unlock(&loop->lock);
 }
 
+/* A view command of a scene or an `at` (plot, theme ...) acts on the screen, which is the UI
+ * thread's: the line goes there, in order; the UI runs it as if typed. */
+static int hand_over_view(void *user, const fb_words *w, fb_error *err)
+{
+    fb_loop *loop = user;
+    char line[FB_MAX_LINE];
+    if (lexer_join(w, 0, line, sizeof line))
+        return fb_fail(err, "%s: the line is too long", w->word[0]);
+    pthread_mutex_lock(&loop->lock);
+    bool room = loop->view_count < VIEW_LINES;
+    char *copy = room ? strdup(line) : NULL;
+    if (copy) {
+        loop->view_lines[loop->view_count++] = copy;
+        wake_ui(loop);
+    }
+    pthread_mutex_unlock(&loop->lock);
+    if (!copy)
+        return fb_fail(err, "%s: %s", w->word[0],
+                       room ? "out of memory" : "the screen has not caught up; try again");
+    return 0;
+}
+
+static void register_view_hooks(fb_session *s, fb_loop *loop)
+{
+    int count;
+    const fb_command *table = commands_table(&count);
+    for (int i = 0; i < count; i++)
+        if (table[i].flags & FB_CMD_VIEW)
+            session_set_front_hook(s, table[i].front, hand_over_view, loop);
+}
+
 static int run_in_background(void *user, fb_job *job, fb_error *err)
 {
     fb_loop *loop = user;
@@ -736,6 +770,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     if (loop->background)
         session_set_job_runner(loop->session, run_in_background, loop);
     session_set_ghost_sink(loop->session, take_ghost, loop);
+    register_view_hooks(loop->session, loop);
     session_set_key_help(loop->session, keys_help_text);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
@@ -773,6 +808,8 @@ bool loop_stop(fb_loop *loop)
     free(loop->document);
     trace_free(&loop->ghost);
     sweep_result_free(loop->sweep);
+    for (int i = 0; i < loop->view_count; i++)
+        free(loop->view_lines[i]);
     bool kept = false;
     if (loop->autosave_path[0] && !session_has_unsaved_changes(loop->session))
         unlink(loop->autosave_path);
@@ -814,6 +851,19 @@ fb_sweep_result *loop_take_sweep(fb_loop *loop)
     loop->sweep = NULL;
     pthread_mutex_unlock(&loop->lock);
     return r;
+}
+
+char *loop_take_view_line(fb_loop *loop)
+{
+    pthread_mutex_lock(&loop->lock);
+    char *line = loop->view_count > 0 ? loop->view_lines[0] : NULL;
+    if (line) {
+        loop->view_count--;
+        memmove(loop->view_lines, loop->view_lines + 1,
+                sizeof loop->view_lines[0] * (size_t)loop->view_count);
+    }
+    pthread_mutex_unlock(&loop->lock);
+    return line;
 }
 
 char *loop_take_document(fb_loop *loop)

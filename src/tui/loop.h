@@ -95,6 +95,10 @@ char *loop_take_document(fb_loop *loop);
  * sweep_result_free), or NULL. */
 fb_sweep_result *loop_take_sweep(fb_loop *loop);
 
+/* The oldest view command (plot, theme, window, pin, unpin) a scene or an `at` ran, for the
+ * UI to carry out as if typed (the caller frees it), or NULL. */
+char *loop_take_view_line(fb_loop *loop);
+
 /* A trace loaded by `ghost FILE [LABEL]` (taken over: trace_free it), or false. */
 bool loop_take_ghost(fb_loop *loop, fb_trace *out, char *label, size_t len);
 

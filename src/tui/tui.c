@@ -513,14 +513,18 @@ static void restore_list(screen *sc, const fb_orphan *o, int n)
 static void restore(screen *sc, const fb_words *w)
 {
     static fb_orphan found[FB_MAX_ORPHANS];
+    int bad;
+    fb_error err;
+    if (commands_check_words(w, &bad, &err)) {
+        say(sc, true, err.msg);
+        return;
+    }
     int n = autosave_orphans(&sc->autosave, found, FB_MAX_ORPHANS);
     bool drop = w->count > 1 && strcmp(w->word[1], "remove") == 0;
     const char *arg = w->count > 1 + drop ? w->word[1 + drop] : "1";
     char *end = NULL;
     long pick = strtol(arg, &end, 10);
-    if (w->count > 2 + drop)
-        say(sc, true, "restore: takes N, list, or remove N");
-    else if (n == 0)
+    if (n == 0)
         say(sc, true, sc->no_state[0] ? sc->no_state : "restore: no autosave is left to restore");
     else if (strcmp(arg, "list") == 0)
         restore_list(sc, found, n);
@@ -552,34 +556,89 @@ static void export_shown(screen *sc, const char *line)
     sc->commands_sent++;
 }
 
+/* A view command, typed or handed over from a scene: it acts on the screen. */
+static void front_view(screen *sc, const fb_words *w, const char *line)
+{
+    (void)line;
+    char msg[256];
+    fb_view_targets targets = view_targets(sc);
+    int rc = view_command(&targets, w, msg, sizeof msg);
+    say(sc, rc < 0, msg);
+    clearok(curscr, TRUE); /* a new theme repaints every cell */
+}
+
+/* `load FILE`, `replay` and `rerun` as the workbench plays them: live, from the UI; a line that
+ * does not read so goes to the session, whose error says why. */
+static void front_load(screen *sc, const fb_words *w, const char *line)
+{
+    if (w->count == 2)
+        play_file(sc, w->word[1], PLAY_AS_WRITTEN);
+    else
+        submit(sc, line);
+}
+
+static void front_replay(screen *sc, const fb_words *w, const char *line)
+{
+    if (w->count == 1)
+        replay(sc, PLAY_AS_WRITTEN);
+    else
+        submit(sc, line);
+}
+
+static void front_rerun(screen *sc, const fb_words *w, const char *line)
+{
+    if (w->count == 1)
+        replay(sc, PLAY_KEEPING);
+    else
+        submit(sc, line);
+}
+
+static void front_restore(screen *sc, const fb_words *w, const char *line)
+{
+    (void)line;
+    restore(sc, w);
+}
+
+/* Every typed `export` goes with the chart shown: the session draws it for `export plot FILE`. */
+static void front_export(screen *sc, const fb_words *w, const char *line)
+{
+    (void)w;
+    export_shown(sc, line);
+}
+
+/* The workbench's hooks, by the command table's front id: no command is named here. */
+typedef void (*front_fn)(screen *sc, const fb_words *w, const char *line);
+static const front_fn FRONT[FB_FRONT_COUNT] = {
+    [FB_FRONT_THEME] = front_view,      [FB_FRONT_WINDOW] = front_view,
+    [FB_FRONT_PIN] = front_view,        [FB_FRONT_UNPIN] = front_view,
+    [FB_FRONT_PLOT] = front_view,       [FB_FRONT_LOAD] = front_load,
+    [FB_FRONT_REPLAY] = front_replay,   [FB_FRONT_RERUN] = front_rerun,
+    [FB_FRONT_RESTORE] = front_restore, [FB_FRONT_EXPORT] = front_export,
+};
+
 /* One command of the `:` line. */
 static void run_line(screen *sc, const char *line)
 {
     static fb_words w;
     int bad = 0;
-    char msg[256];
-    fb_view_targets targets = view_targets(sc);
-    bool parsed = lexer_split(line, &w, &bad, NULL) == 0 && w.count > 0;
-    int viewed = 0;
-    if (parsed && strcmp(w.word[0], "restore") == 0) {
-        restore(sc, &w);
-    } else if (parsed && strcmp(w.word[0], "load") == 0 && w.count == 2) {
-        play_file(sc, w.word[1], PLAY_AS_WRITTEN);
-    } else if (parsed && w.count == 1 && strcmp(w.word[0], "replay") == 0) {
-        replay(sc, PLAY_AS_WRITTEN);
-    } else if (parsed && w.count == 1 && strcmp(w.word[0], "rerun") == 0) {
-        replay(sc, PLAY_KEEPING);
-    } else if (parsed && w.count == 3 &&
-               (strcmp(w.word[0], "export") == 0 || strcmp(w.word[0], "export!") == 0) &&
-               strcmp(w.word[1], "plot") == 0) {
-        export_shown(sc, line);
-    } else if ((viewed = view_command(&targets, line, msg, sizeof msg)) != 0) {
-        say(sc, viewed < 0, msg);
-        clearok(curscr, TRUE); /* a new theme repaints every cell */
-    } else if (!parsed || w.count > 0) { /* a blank piece of a ';' list is nothing */
+    const fb_command *cmd = NULL;
+    if (lexer_split(line, &w, &bad, NULL) != 0)
+        submit(sc, line); /* the session says what does not read */
+    else if (w.count > 0 && (cmd = commands_find(w.word[0])) && FRONT[cmd->front])
+        FRONT[cmd->front](sc, &w, line);
+    else if (w.count > 0) /* a blank piece of a ';' list is nothing */
         submit(sc, line);
-    }
     sc->dirty = true;
+}
+
+/* The view commands a scene ran, carried out here where the screen is (the loop checked them). */
+static void take_view_lines(screen *sc)
+{
+    static fb_words w;
+    int bad = 0;
+    for (char *line; (line = loop_take_view_line(sc->loop)); free(line))
+        if (lexer_split(line, &w, &bad, NULL) == 0 && w.count > 0)
+            front_view(sc, &w, line);
 }
 
 /* The `:` line takes several commands separated by ';' outside quotes, as -c does. */
@@ -941,6 +1000,7 @@ static void run_ui(screen *sc)
             take_document(sc);
             take_ghost(sc);
             take_sweep(sc);
+            take_view_lines(sc);
             draw_frame(sc);
             continue;
         }

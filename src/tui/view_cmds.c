@@ -1,6 +1,7 @@
 #include "view_cmds.h"
 
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/units.h"
 
@@ -13,6 +14,15 @@ static int refuse(char *msg, size_t len, const char *text)
     return -1;
 }
 
+/* The usage line of the command the words name, from its grammar. */
+static int refuse_usage(const fb_words *w, char *msg, size_t len)
+{
+    char usage[FB_GRAMMAR_LEN];
+    commands_usage(commands_find(w->word[0]), usage, sizeof usage);
+    snprintf(msg, len, "usage: %s", usage);
+    return -1;
+}
+
 static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
     if (w->count == 1) {
@@ -21,7 +31,7 @@ static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, siz
     }
     int name = theme_by_name(w->word[1]);
     if (w->count > 2 || name < 0)
-        return refuse(msg, len, "usage: theme dark|light|mono");
+        return refuse_usage(w, msg, len);
     theme_set(t->theme, (fb_theme_name)name);
     snprintf(msg, len, "theme %s%s", theme_name(t->theme->name),
              name != THEME_MONO && !t->theme->can_color ? " (this terminal has no colour)" : "");
@@ -30,9 +40,8 @@ static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, siz
 
 static int window_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
-    static const char USAGE[] = "usage: window DURATION|all|follow (e.g. window 20s)";
     if (w->count > 3)
-        return refuse(msg, len, USAGE);
+        return refuse_usage(w, msg, len);
     if (w->count == 1) {
         char what[96];
         plot_view_describe(t->plot, what, sizeof what);
@@ -113,10 +122,8 @@ static int plot_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size
     char names[200];
     plot_mode_list(names, sizeof names);
     int mode = w->count > 1 ? plot_mode_by_name(w->word[1]) : (int)t->plot->mode;
-    if (mode < 0 || w->count > 3 || (w->count > 2 && mode != PLOT_SWEEP)) {
-        snprintf(msg, len, "usage: plot %s | plot sweep [COLUMN]", names);
-        return -1;
-    }
+    if (mode < 0 || w->count > 3 || (w->count > 2 && mode != PLOT_SWEEP))
+        return refuse_usage(w, msg, len);
     if (mode == PLOT_SWEEP && w->count > 1)
         return plot_sweep_cmd(t, w, msg, len);
     t->plot->mode = (fb_plot_mode)mode;
@@ -125,33 +132,32 @@ static int plot_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size
     return 1;
 }
 
-static const struct view {
-    const char *name;
-    int (*run)(const fb_view_targets *t, const fb_words *w, char *msg, size_t len);
-} VIEWS[] = {{"theme", theme_cmd},
-             {"window", window_cmd},
-             {"pin", pin_cmd},
-             {"unpin", unpin_cmd},
-             {"plot", plot_cmd}};
+typedef int (*view_fn)(const fb_view_targets *t, const fb_words *w, char *msg, size_t len);
 
-int view_command(const fb_view_targets *t, const char *line, char *msg, size_t len)
+/* By the command table's front id: the table names them. */
+static const view_fn VIEWS[FB_FRONT_COUNT] = {
+    [FB_FRONT_THEME] = theme_cmd, [FB_FRONT_WINDOW] = window_cmd, [FB_FRONT_PIN] = pin_cmd,
+    [FB_FRONT_UNPIN] = unpin_cmd, [FB_FRONT_PLOT] = plot_cmd,
+};
+
+bool view_command_is(const fb_command *cmd)
 {
-    fb_words w;
+    return cmd && VIEWS[cmd->front];
+}
+
+int view_command(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+{
+    const fb_command *cmd = w->count > 0 ? commands_find(w->word[0]) : NULL;
+    if (!view_command_is(cmd))
+        return 0;
+    /* Checked by the grammar as a scene's line is: the same words, the same verdict. */
     int bad;
     fb_error err;
-    if (lexer_split(line, &w, &bad, &err) || w.count == 0)
-        return 0;
-    for (size_t i = 0; i < sizeof VIEWS / sizeof VIEWS[0]; i++) {
-        if (strcmp(w.word[0], VIEWS[i].name) != 0)
-            continue;
-        /* Checked by the grammar as a scene's line is: the same words, the same verdict. */
-        if (commands_check_words(&w, &bad, &err)) {
-            snprintf(msg, len, "%s", err.msg);
-            return -1;
-        }
-        return VIEWS[i].run(t, &w, msg, len);
+    if (commands_check_words(w, &bad, &err)) {
+        snprintf(msg, len, "%s", err.msg);
+        return -1;
     }
-    return 0;
+    return VIEWS[cmd->front](t, w, msg, len);
 }
 
 void view_pin_now(const fb_view_targets *t, char *msg, size_t len, bool *error)

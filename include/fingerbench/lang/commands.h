@@ -20,8 +20,29 @@ enum {
     FB_CMD_KEYED_BY_ARG = 16, /* the record keeps one line per first argument (set NAME) */
     FB_CMD_INITIAL_STATE = 32, /* sets the state the run starts from (saved apart) */
     FB_CMD_HELP_PARAMS = 64,   /* `help` of it lists the parameter table too */
-    FB_CMD_RESULT = 128        /* what it prints is the answer asked for: --quiet keeps it */
+    FB_CMD_RESULT = 128,       /* what it prints is the answer asked for: --quiet keeps it */
+    FB_CMD_WORKBENCH = 256,    /* acts in the workbench only: played headless, it is checked and
+                                  says what it would do there (or why it cannot) */
+    FB_CMD_VIEW = 512          /* changes only what a front end shows: a scene's line of it goes
+                                  to the front end's hook too (a `plot` in a scene) */
 };
+
+/* The commands a front end may carry out itself, by registering a hook for the id
+ * (session_set_front_hook); an entry without one has FB_FRONT_NONE. */
+typedef enum fb_front_id {
+    FB_FRONT_NONE,
+    FB_FRONT_THEME,
+    FB_FRONT_WINDOW,
+    FB_FRONT_PIN,
+    FB_FRONT_UNPIN,
+    FB_FRONT_PLOT,
+    FB_FRONT_LOAD,
+    FB_FRONT_REPLAY,
+    FB_FRONT_RERUN,
+    FB_FRONT_RESTORE,
+    FB_FRONT_EXPORT,
+    FB_FRONT_COUNT
+} fb_front_id;
 
 typedef struct fb_command {
     const char *name;
@@ -29,6 +50,7 @@ typedef struct fb_command {
     const char *summary;
     unsigned flags;
     int (*exec)(fb_session *s, fb_call *call, fb_error *err);
+    fb_front_id front; /* what a front end's hook for it is registered as */
 } fb_command;
 
 const fb_command *commands_table(int *count);

@@ -5,6 +5,7 @@
 
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/script.h"
 #include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/materials.h"
@@ -82,6 +83,14 @@ enum { FB_LABEL_LEN = 32 };
  * run; without one, `ghost` only reads and checks the file. */
 typedef void (*fb_ghost_fn)(void *user, const char *label, fb_trace *trace);
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user);
+
+/* A front end's own part of a command (commands.h: the entry's `front`), run after the
+ * language has checked and carried out its part; a failure fails the line. The hook is called
+ * on the thread that runs the session: one that owns a screen hands the words over to it. */
+typedef int (*fb_front_fn)(void *user, const fb_words *w, fb_error *err);
+void session_set_front_hook(fb_session *s, int front_id, fb_front_fn fn, void *user);
+/* Whether a front end acts on the command (then the language does not say what it would do). */
+bool session_front_acts(const fb_session *s, int front_id);
 
 /* What the front end shows as a chart (the workbench's plot) while the next command runs, for
  * `export plot FILE` to write; NULL: none (a replay is drawn). The caller keeps it. */
