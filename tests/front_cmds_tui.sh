@@ -28,6 +28,12 @@ wait_exit
 out=$("$bin" --headless -c 'theme light; plot temperature; pin a' 2>&1)
 check "headless, a workbench-only command says what it would do" \
     'echo "$out" | grep -q "^theme: changes only what the workbench shows"'
+help=$("$bin" --headless -c 'help theme; help restore; help plot' 2>&1)
+check "help of a workbench command shows its grammar's usage and where it acts" \
+    'echo "$help" | grep -qx "usage: theme \[dark|light|mono\]" &&
+     echo "$help" | grep -qx "  workbench: the colours; light draws nothing in white" &&
+     echo "$help" | grep -qx "usage: restore \[N | list | remove N\]" &&
+     echo "$help" | grep -qx "  what the plot shows.*"'
 check "headless, \`plot\` says what \`export plot\` draws" \
     'echo "$out" | grep -q "^plot: temperature; .export plot FILE.svg. draws it"'
 finish

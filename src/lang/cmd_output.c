@@ -276,6 +276,12 @@ static void help_param(fb_session *s, const fb_param *p)
     }
 }
 
+/* Where the command acts, before its summary: the table's flag says it. */
+static const char *acts_where(const fb_command *cmd)
+{
+    return cmd->flags & FB_CMD_WORKBENCH ? "workbench: " : "";
+}
+
 /* Usage, what it does, each argument with its unit and range, an example. */
 static void help_command(fb_session *s, const fb_command *cmd)
 {
@@ -283,7 +289,7 @@ static void help_command(fb_session *s, const fb_command *cmd)
     char usage[1024];
     commands_usage(cmd, usage, sizeof usage);
     session_printf(s, "usage: %s", usage);
-    session_printf(s, "  %s", cmd->summary);
+    session_printf(s, "  %s%s", acts_where(cmd), cmd->summary);
     if (cmd->flags & FB_CMD_INPUT)
         input_help(s, cmd->name);
     if (!h)
@@ -359,7 +365,7 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         for (int i = 0; i < n; i++) {
             char usage[1024];
             commands_usage(&table[i], usage, sizeof usage);
-            session_printf(s, "  %-44s %s", usage, table[i].summary);
+            session_printf(s, "  %-44s %s%s", usage, acts_where(&table[i]), table[i].summary);
         }
         return 0;
     }
