@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <poll.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -112,12 +113,38 @@ static void errors_come_back_as_messages(void **state)
     loop_stop(loop);
 }
 
+/* A scene's view commands reach the UI thread, in order and as lines it can run; the loop
+ * acts on none itself, nor says "type it at the command line". */
+static void view_commands_are_handed_to_the_ui(void **state)
+{
+    (void)state;
+    fb_loop *loop = start("plot forces\npin \"a b\"\nrun 0.05s\ntheme light\nrun 1000s\n");
+    char *got[3] = {NULL, NULL, NULL};
+    for (int i = 0, n = 0; i < 300 && n < 3; i++) {
+        sleep_s(0.01);
+        while (n < 3 && (got[n] = loop_take_view_line(loop)))
+            n++;
+    }
+    assert_non_null(got[2]);
+    assert_string_equal(got[0], "plot forces");
+    assert_string_equal(got[1], "pin \"a b\"");
+    assert_string_equal(got[2], "theme light");
+    fb_message m[8];
+    int n = loop_take_messages(loop, m, 8);
+    for (int i = 0; i < n; i++)
+        assert_null(strstr(m[i].text, "command line"));
+    for (int i = 0; i < 3; i++)
+        free(got[i]);
+    loop_stop(loop);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(samples_follow_wall_time_and_commands_apply),
         cmocka_unit_test(pause_stops_model_time),
         cmocka_unit_test(errors_come_back_as_messages),
+        cmocka_unit_test(view_commands_are_handed_to_the_ui),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

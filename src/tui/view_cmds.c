@@ -140,15 +140,10 @@ static const view_fn VIEWS[FB_FRONT_COUNT] = {
     [FB_FRONT_UNPIN] = unpin_cmd, [FB_FRONT_PLOT] = plot_cmd,
 };
 
-bool view_command_is(const fb_command *cmd)
-{
-    return cmd && VIEWS[cmd->front];
-}
-
 int view_command(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
     const fb_command *cmd = w->count > 0 ? commands_find(w->word[0]) : NULL;
-    if (!view_command_is(cmd))
+    if (!cmd || !VIEWS[cmd->front])
         return 0;
     /* Checked by the grammar as a scene's line is: the same words, the same verdict. */
     int bad;

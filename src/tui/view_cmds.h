@@ -21,9 +21,6 @@ typedef struct fb_view_targets {
     const fb_sweep_result *sweep; /* the last sweep's, for `plot sweep`; NULL before one */
 } fb_view_targets;
 
-/* Whether the workbench carries out the command itself, on the screen. */
-bool view_command_is(const fb_command *cmd);
-
 /* Returns 0 when the words are not a view command (msg untouched), 1 when it was carried out
  * and -1 when it was refused; either way msg then says what happened. */
 int view_command(const fb_view_targets *t, const fb_words *w, char *msg, size_t len);
