@@ -214,13 +214,15 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 }
 
 /* Checked in full, as the workbench would check it, so a scene's mistake shows wherever it
- * is played. */
+ * is played; where no front end acts on it (headless), it says so. */
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_grammar(c, err))
         return -1;
-    session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
-                   c->words->word[0]);
+    const fb_command *cmd = commands_find(c->words->word[0]);
+    if (!session_front_acts(s, cmd->front))
+        session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
+                       cmd->name);
     return 0;
 }
 
@@ -274,6 +276,12 @@ static void help_param(fb_session *s, const fb_param *p)
     }
 }
 
+/* Where the command acts, before its summary: the table's flag says it. */
+static const char *acts_where(const fb_command *cmd)
+{
+    return cmd->flags & FB_CMD_WORKBENCH ? "workbench: " : "";
+}
+
 /* Usage, what it does, each argument with its unit and range, an example. */
 static void help_command(fb_session *s, const fb_command *cmd)
 {
@@ -281,7 +289,7 @@ static void help_command(fb_session *s, const fb_command *cmd)
     char usage[1024];
     commands_usage(cmd, usage, sizeof usage);
     session_printf(s, "usage: %s", usage);
-    session_printf(s, "  %s", cmd->summary);
+    session_printf(s, "  %s%s", acts_where(cmd), cmd->summary);
     if (cmd->flags & FB_CMD_INPUT)
         input_help(s, cmd->name);
     if (!h)
@@ -357,7 +365,7 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         for (int i = 0; i < n; i++) {
             char usage[1024];
             commands_usage(&table[i], usage, sizeof usage);
-            session_printf(s, "  %-44s %s", usage, table[i].summary);
+            session_printf(s, "  %-44s %s%s", usage, acts_where(&table[i]), table[i].summary);
         }
         return 0;
     }
