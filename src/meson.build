@@ -25,6 +25,7 @@ base_sources = files(
   'base/quote.c',
   'base/textfile.c',
   'base/csvread.c',
+  'base/clock.c',
 )
 model_sources = files(
   'model/materials.c',

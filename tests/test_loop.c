@@ -5,8 +5,12 @@
 
 #include "loop.h"
 
+#include "fingerbench/base/clock.h"
+
+#include <errno.h>
 #include <math.h>
 #include <poll.h>
+#include <pthread.h>
 #include <string.h>
 #include <time.h>
 
@@ -112,12 +116,109 @@ static void errors_come_back_as_messages(void **state)
     loop_stop(loop);
 }
 
+/* What the loop's hook sees: how many works have begun. A decided cancel is held until the
+ * loop begins its next work, which it can only do first if nothing keeps the two apart; with
+ * the lock between them the wait ends by its bound, and the cancel lands where it was aimed. */
+typedef struct meeting {
+    pthread_mutex_t lock;
+    pthread_cond_t begun;
+    int begins;
+} meeting;
+
+static void hold_cancel(void *user, fb_loop_point point)
+{
+    meeting *m = user;
+    pthread_mutex_lock(&m->lock);
+    if (point == FB_LOOP_WORK_BEGUN) {
+        m->begins++;
+        pthread_cond_broadcast(&m->begun);
+    } else {
+        int seen = m->begins;
+        struct timespec until = clock_deadline(3.0);
+        while (m->begins == seen && pthread_cond_timedwait(&m->begun, &m->lock, &until) == 0)
+            ;
+    }
+    pthread_mutex_unlock(&m->lock);
+}
+
+/* Plays `text` through at once, as a restore does (the path is never there to remove). */
+static void play_at_once(fb_loop *loop, const char *text)
+{
+    fb_script scene;
+    script_init(&scene);
+    fb_error err = {{0}, 0};
+    if (script_add_text(&scene, text, "test", ".", &err))
+        fail_msg("%s", err.msg);
+    loop_play(loop, &scene, "no-such-folder/restored.scene", false);
+}
+
+/* Esc pressed while one long command runs, handled as it ends: the next command runs whole. */
+static void cancel_meant_for_ending_work_spares_the_next(void **state)
+{
+    (void)state;
+    fb_loop *loop = start("");
+    meeting m = {.begins = 0};
+    pthread_mutex_init(&m.lock, NULL);
+    assert_int_equal(clock_cond_init(&m.begun), 0);
+    loop_set_hook(loop, hold_cancel, &m);
+    const char *scene = "power 3.4W/cm\nrun 20000s\n";
+    play_at_once(loop, scene);
+    play_at_once(loop, scene);
+    while (!loop_cancel(loop))
+        sleep_s(0.001);
+    fb_message got[8];
+    int n = 0;
+    fb_status st = {0};
+    while (st.commands_done < 2) {
+        sleep_s(0.01);
+        n += loop_take_messages(loop, got + n, 8 - n);
+        loop_status(loop, &st);
+    }
+    n += loop_take_messages(loop, got + n, 8 - n);
+    bool second_whole = false;
+    for (int i = 0; i < n; i++) {
+        if (got[i].command == 2)
+            assert_null(strstr(got[i].text, "cancelled"));
+        second_whole |= got[i].command == 2 && strstr(got[i].text, "restored") != NULL;
+    }
+    assert_true(second_whole);
+    loop_set_hook(loop, NULL, NULL);
+    loop_stop(loop);
+    pthread_cond_destroy(&m.begun);
+    pthread_mutex_destroy(&m.lock);
+}
+
+/* The loop's and the sweep's timed waits run on the monotonic clock, which setting the date
+ * does not move (a test cannot set it: that needs privileges and would upset the machine).
+ * What a test can show: a deadline from clock_deadline is one the condition variable's own
+ * clock understands. On a wall-clock condition variable this monotonic deadline lies decades
+ * in the past, and the wait would end at once. */
+static void timed_waits_run_on_the_monotonic_clock(void **state)
+{
+    (void)state;
+    pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    pthread_cond_t cond;
+    assert_int_equal(clock_cond_init(&cond), 0);
+    double before = clock_now();
+    struct timespec until = clock_deadline(0.2);
+    pthread_mutex_lock(&lock);
+    int rc = 0;
+    while (rc == 0)
+        rc = pthread_cond_timedwait(&cond, &lock, &until);
+    pthread_mutex_unlock(&lock);
+    assert_int_equal(rc, ETIMEDOUT);
+    assert_true(clock_now() - before >= 0.2 - 1e-3);
+    pthread_cond_destroy(&cond);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(samples_follow_wall_time_and_commands_apply),
         cmocka_unit_test(pause_stops_model_time),
         cmocka_unit_test(errors_come_back_as_messages),
+        cmocka_unit_test(cancel_meant_for_ending_work_spares_the_next),
+        cmocka_unit_test(timed_waits_run_on_the_monotonic_clock),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

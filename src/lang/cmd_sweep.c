@@ -6,6 +6,7 @@
 #define _GNU_SOURCE /* sched_getaffinity */
 #include "cmd_sweep.h"
 
+#include "fingerbench/base/clock.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/rerun.h"
@@ -388,13 +389,6 @@ static int thread_count(int wanted, long cases)
     return cases < n ? (int)(cases > 0 ? cases : 1) : n;
 }
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 typedef struct writer {
     const fb_job_io *io;
     FILE *csv;
@@ -431,7 +425,7 @@ static void emit(sweep_job *job, writer *w, const row *r)
 
 static void report_progress(sweep_job *job, writer *w, bool last)
 {
-    double now = wall_now();
+    double now = clock_now();
     bool first = job->written == job->plan.first;
     if (!w->io->progress || (!last && !first && now - w->reported < PROGRESS_EVERY_S))
         return;
@@ -464,11 +458,7 @@ static void write_rows(sweep_job *job, writer *w)
             job->stop = true;
             pthread_cond_broadcast(&job->room);
         }
-        struct timespec until;
-        clock_gettime(CLOCK_REALTIME, &until);
-        until.tv_nsec += 50 * 1000000L;
-        until.tv_sec += until.tv_nsec / 1000000000L;
-        until.tv_nsec %= 1000000000L;
+        struct timespec until = clock_deadline(0.05);
         pthread_cond_timedwait(&job->row_done, &job->lock, &until);
     }
     pthread_mutex_unlock(&job->lock);
@@ -580,7 +570,7 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
         return fb_fail(err, "sweep: out of memory");
     job->next = job->written = job->plan.first;
     job->cancel = io->cancel;
-    writer w = {io, NULL, {-1, "", "", false}, 0, wall_now(), wall_now()};
+    writer w = {io, NULL, {-1, "", "", false}, 0, clock_now(), clock_now()};
     if (open_csv(job, &w, err))
         return -1;
     print_header(job, io);
@@ -675,8 +665,8 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
     }
     job->base = (fb_job){"sweep", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
     pthread_mutex_init(&job->lock, NULL);
-    pthread_cond_init(&job->row_done, NULL);
-    pthread_cond_init(&job->room, NULL);
+    clock_cond_init(&job->row_done);
+    clock_cond_init(&job->room);
     job->scene = scene_copy_make(s, job->plan.duration, err);
     if (!job->scene) {
         sweep_destroy(&job->base);

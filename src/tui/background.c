@@ -2,8 +2,12 @@
  * One job thread at a time. The loop thread starts it (background_start, from the session's job
  * runner) and collects it (background_collect); the job itself reads only its copy of the scene,
  * so it never touches the loop's session. Between the two threads: this struct's mutex, over
- * the queue, the progress figures and the output text. The job's cancel flag is its own, so
- * Esc stops the sweep and not the model. */
+ * the queue of waiting jobs, whether a thread runs and has ended, the job's result (rc, err),
+ * the progress figures and the output text. Once the thread has ended and been joined, the loop
+ * thread reads the result and text without the lock: nothing else writes them then. The job's
+ * cancel flag is its own, raised under the lock (background_cancel) so it cannot land on the
+ * next queued job, and atomic so the job may poll it without the lock; Esc stops the sweep, not
+ * the model. Nothing here waits with a timeout: the job wakes the loop through its callback. */
 #include "background.h"
 
 #include <math.h>

@@ -1,12 +1,20 @@
 /* DESIGN
  * One thread, the stepping loop, owns the fb_session: every session call happens on it. The UI
- * thread never touches the model; it talks to the loop through three things behind one mutex:
+ * thread never touches the model; it talks to the loop through what one mutex guards:
  *   - a command queue (UI -> loop): lines as the user typed them or a key produced them; the
  *     loop wakes on the condition variable, takes one at a time and runs it without the lock;
  *   - a sample ring (loop -> UI): every emitted sample, read by the UI from its own cursor;
  *   - a status snapshot and a message queue (loop -> UI), copied whole under the lock, so the
- *     UI never sees a torn sample or half a settings change.
- * The loop wakes the UI through a pipe the UI polls beside its terminal.
+ *     UI never sees a torn sample or half a settings change;
+ *   - the pacing the UI sets (paused, speed), the quit request, the wake-pipe state, and what a
+ *     finished job or `ghost` hands over (document, ghost trace, sweep numbers);
+ *   - when the loop's current work began (busy_since), and the cancel flag's raising and
+ *     clearing: loop_cancel decides and raises under the lock that end_work clears both under,
+ *     so a cancel meant for work that is ending can never land on the next command. The flag is
+ *     atomic only so the session may poll it without the lock.
+ * Everything else in fb_loop is the loop thread's own. The loop wakes the UI through a pipe the
+ * UI polls beside its terminal; its timed waits run on the monotonic clock (base/clock.h), so
+ * setting the date neither stalls nor hurries a slice.
  *
  * Pacing: model time follows wall time times the speed factor from an anchor (wall, model)
  * set at every pause, resume, speed change and command. Each slice advances to the latest
@@ -21,6 +29,7 @@
 
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
+#include "fingerbench/base/clock.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/session.h"
@@ -30,7 +39,6 @@
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,10 +71,12 @@ struct fb_loop {
     int pipe_fd[2];
     bool quit;
     bool wake_pending; /* a byte is in the pipe that the UI has not drained: no need for more */
-    fb_cancel_flag cancel;    /* raised by the UI (loop_cancel, loop_stop), cleared by the loop */
-    _Atomic double busy_since; /* wall time the loop's current work began; 0 when it waits */
 
     /* shared, under lock */
+    fb_cancel_flag cancel; /* raised by the UI (loop_cancel, loop_stop), cleared by the loop */
+    double busy_since;     /* when the loop's current work began (clock_now); 0 when it waits */
+    fb_loop_hook hook;     /* tests only: told of points where threads meet */
+    void *hook_user;
     queued queue[QUEUE];
     int queue_head, queue_count;
     fb_sample ring[RING];
@@ -109,13 +119,6 @@ static void free_chart(fb_chart *chart)
     if (chart)
         chart_free(chart);
     free(chart);
-}
-
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
 /* Called with the lock held. */
@@ -203,7 +206,7 @@ static void report_error(fb_loop *loop, const fb_error *err)
 
 static void anchor(fb_loop *loop)
 {
-    loop->anchor_wall = wall_now();
+    loop->anchor_wall = clock_now();
     loop->anchor_model = sim_time(session_sim(loop->session));
 }
 
@@ -340,7 +343,7 @@ static void run_typed(fb_loop *loop, const queued *q)
  * the latest: a burst of knob presses costs one write, not one each. */
 static void autosave(fb_loop *loop)
 {
-    double now = wall_now();
+    double now = clock_now();
     if (!loop->autosave_due || !loop->autosave_path[0] || now - loop->autosave_at < 1.0)
         return;
     loop->autosave_due = false;
@@ -481,7 +484,7 @@ static void play_scene(fb_loop *loop, const queued *q)
 static double slice_target(fb_loop *loop, double speed)
 {
     double hz = session_config(loop->session)->sample_hz;
-    double t = loop->anchor_model + (wall_now() - loop->anchor_wall) * speed;
+    double t = loop->anchor_model + (clock_now() - loop->anchor_wall) * speed;
     t = floor(t * hz + 1e-6) / hz;
     if (!loop->script_done && loop->script_waiting && t > loop->script_target)
         t = loop->script_target;
@@ -534,24 +537,30 @@ static void wait_for_work(fb_loop *loop, bool busy)
         pthread_cond_wait(&loop->wake, &loop->lock);
         return;
     }
-    struct timespec until;
-    clock_gettime(CLOCK_REALTIME, &until);
-    long ns = until.tv_nsec + (long)(SLICE_S * 1e9);
-    until.tv_sec += ns / 1000000000L;
-    until.tv_nsec = ns % 1000000000L;
+    struct timespec until = clock_deadline(SLICE_S);
     pthread_cond_timedwait(&loop->wake, &loop->lock, &until);
+}
+
+/* Called with the lock held. */
+static void tell_hook(fb_loop *loop, fb_loop_point point)
+{
+    if (loop->hook)
+        loop->hook(loop->hook_user, point);
 }
 
 static void begin_work(fb_loop *loop)
 {
-    atomic_store(&loop->busy_since, wall_now());
+    pthread_mutex_lock(&loop->lock);
+    loop->busy_since = clock_now();
+    tell_hook(loop, FB_LOOP_WORK_BEGUN);
+    pthread_mutex_unlock(&loop->lock);
 }
 
 /* A cancel is for the work it interrupted, not the next; one raised to quit stays. */
 static void end_work(fb_loop *loop)
 {
-    atomic_store(&loop->busy_since, 0.0);
     pthread_mutex_lock(&loop->lock);
+    loop->busy_since = 0.0;
     if (!loop->quit)
         cancel_clear(&loop->cancel);
     pthread_mutex_unlock(&loop->lock);
@@ -743,7 +752,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     loop->script.cancel = &loop->cancel;
     loop->speed = 1.0;
     pthread_mutex_init(&loop->lock, NULL);
-    pthread_cond_init(&loop->wake, NULL);
+    clock_cond_init(&loop->wake);
     /* The loop must never take a signal meant for the UI (SIGWINCH, SIGINT ...). */
     sigset_t all, old;
     sigfillset(&all);
@@ -829,11 +838,22 @@ bool loop_cancel(fb_loop *loop)
 {
     if (loop->background && background_cancel(loop->background))
         return true;
-    double since = atomic_load(&loop->busy_since);
-    if (since == 0.0 || wall_now() - since < CANCEL_AFTER_S)
-        return false;
-    cancel_raise(&loop->cancel);
-    return true;
+    pthread_mutex_lock(&loop->lock);
+    bool due = loop->busy_since != 0.0 && clock_now() - loop->busy_since >= CANCEL_AFTER_S;
+    if (due) {
+        tell_hook(loop, FB_LOOP_CANCEL_DECIDED);
+        cancel_raise(&loop->cancel);
+    }
+    pthread_mutex_unlock(&loop->lock);
+    return due;
+}
+
+void loop_set_hook(fb_loop *loop, fb_loop_hook hook, void *user)
+{
+    pthread_mutex_lock(&loop->lock);
+    loop->hook = hook;
+    loop->hook_user = user;
+    pthread_mutex_unlock(&loop->lock);
 }
 
 /* A dropped command counts as done: the UI, which shows what the queued ones ask for until

@@ -59,6 +59,15 @@ bool loop_stop(fb_loop *loop);
  * Returns false, doing nothing, when the loop is idle or only at a quick slice. */
 bool loop_cancel(fb_loop *loop);
 
+/* For tests: the points where the UI's and the loop's threads meet, so a test can hold one
+ * thread at such a point while the other goes on. The hook runs with the loop's lock held. */
+typedef enum fb_loop_point {
+    FB_LOOP_WORK_BEGUN,     /* on the loop thread: a command or a slice begins */
+    FB_LOOP_CANCEL_DECIDED, /* in loop_cancel: the work is cancelled, the flag not yet raised */
+} fb_loop_point;
+typedef void (*fb_loop_hook)(void *user, fb_loop_point point);
+void loop_set_hook(fb_loop *loop, fb_loop_hook hook, void *user);
+
 /* Queues a command line; `interactive` marks a user's live change for the record. */
 void loop_submit(fb_loop *loop, const char *line, bool interactive);
 

@@ -6,6 +6,7 @@
 #include "autosave.h"
 #include "cmdline.h"
 #include "figure.h"
+#include "fingerbench/base/clock.h"
 #include "fingerbench/lang/lexer.h"
 #include "history.h"
 #include "keys.h"
@@ -141,13 +142,6 @@ static void install_signals(void)
 
 /* ---- paths ---- */
 
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 /* ---- layout ---- */
 
 static void delete_windows(screen *sc)
@@ -211,7 +205,7 @@ static void draw_bars(screen *sc)
     /* Work in the background (sweep, solve, fit, tune) shows its progress here, over any
      * message older than it; one that came since has its few seconds first. */
     bool progress = sc->status.job[0] && (!sc->message[0] || sc->message_at <= sc->progress_since ||
-                                          wall_now() - sc->message_at >= MESSAGE_S);
+                                          clock_now() - sc->message_at >= MESSAGE_S);
     wattron(sc->message_w, attr);
     /* Cut, a message says so and how to read it whole. */
     static const char MORE[] = " ... Enter: all";
@@ -262,7 +256,7 @@ static void draw_frame(screen *sc)
     doupdate();
     sc->frames++;
     sc->dirty = false;
-    sc->last_frame = wall_now();
+    sc->last_frame = clock_now();
     if (sc->frame_log) {
         fprintf(sc->frame_log, "frame %ld t=%.2f paused=%d\n", sc->frames, sc->status.now.t,
                 sc->status.paused);
@@ -284,7 +278,7 @@ static void say(screen *sc, bool error, const char *text)
     if (text[0])
         snprintf(sc->last_message, sizeof sc->last_message, "%s", text);
     sc->message_error = error;
-    sc->message_at = wall_now();
+    sc->message_at = clock_now();
     sc->message_is_listing = false;
     sc->message_command = sc->commands_sent;
     sc->dirty = true;
@@ -314,7 +308,7 @@ static void show_last_message(screen *sc)
 /* Information goes after a few seconds; an error stays until something replaces it. */
 static void expire_message(screen *sc)
 {
-    if (sc->message[0] && !sc->message_error && wall_now() - sc->message_at >= MESSAGE_S) {
+    if (sc->message[0] && !sc->message_error && clock_now() - sc->message_at >= MESSAGE_S) {
         sc->message[0] = '\0';
         sc->dirty = true;
     }
@@ -426,7 +420,7 @@ static void take_samples(screen *sc)
     loop_status(sc->loop, &st);
     if (st.version != sc->status.version) {
         if (st.job[0] && !sc->status.job[0])
-            sc->progress_since = wall_now();
+            sc->progress_since = clock_now();
         if (st.commands_done < sc->commands_sent)
             keys_keep_knobs(&st, &sc->status); /* older than the knob presses still queued */
         sc->status = st;
@@ -615,7 +609,7 @@ static bool autosave_works(const screen *sc)
 
 static void request_quit(screen *sc)
 {
-    double now = wall_now();
+    double now = clock_now();
     if (!has_unsaved(sc) || now - sc->quit_asked_at < CONFIRM_S) {
         sc->quit = true;
         return;
@@ -898,7 +892,7 @@ static void handle_signals(screen *sc)
     if (!got_interrupt)
         return;
     got_interrupt = 0;
-    double now = wall_now();
+    double now = clock_now();
     if (cmdline_active()) {
         cmdline_cancel();
     } else if (loop_cancel(sc->loop)) {
@@ -927,9 +921,9 @@ static void run_ui(screen *sc)
     int idle_reads = 0;
     while (!sc->quit && !got_terminate) {
         expire_message(sc);
-        double wait = sc->dirty ? fmax(sc->last_frame + FRAME_S - wall_now(), 0.0) : -1.0;
+        double wait = sc->dirty ? fmax(sc->last_frame + FRAME_S - clock_now(), 0.0) : -1.0;
         if (sc->message[0] && !sc->message_error) {
-            double expiry = fmax(sc->message_at + MESSAGE_S - wall_now(), 0.0);
+            double expiry = fmax(sc->message_at + MESSAGE_S - clock_now(), 0.0);
             wait = wait < 0.0 || expiry < wait ? expiry : wait;
         }
         if (sc->dirty && wait <= 0.0) {
