@@ -3,6 +3,7 @@
 #include "helpers.h"
 
 #include "fingerbench/base/cancel.h"
+#include "fingerbench/base/clock.h"
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/session.h"
 
@@ -15,13 +16,6 @@
 #include <unistd.h>
 
 static const fb_source CMD = {"command line", 0, NULL, false, NULL};
-
-static double wall_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 static fb_session *plain_session(void)
 {
@@ -60,9 +54,9 @@ static double time_to_cancel(fb_session *s, const char *line, fb_error *err)
     raiser r = {&flag, 0.2};
     pthread_t thread;
     assert_int_equal(pthread_create(&thread, NULL, raise_later, &r), 0);
-    double start = wall_now();
+    double start = clock_now();
     int rc = session_execute(s, line, &CMD, err);
-    double took = wall_now() - start;
+    double took = clock_now() - start;
     pthread_join(thread, NULL);
     assert_int_equal(rc, -1);
     assert_true(session_cancelled(s));
@@ -167,13 +161,13 @@ static void an_at_line_is_checked_in_full_when_given(void **state)
 static double at_lines_in_reverse(int n)
 {
     fb_session *s = plain_session();
-    double start = wall_now();
+    double start = clock_now();
     for (int i = n; i > 0; i--) {
         char line[64];
         snprintf(line, sizeof line, "at %ds power 1W/cm", i);
         must(s, line);
     }
-    double took = wall_now() - start;
+    double took = clock_now() - start;
     session_destroy(s);
     return took;
 }
