@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Hostile and broken input to the headless runner: each case must give a clear one-line error
 # that says where and what (exit 2), or be read correctly (exit 0), never a crash or a hang.
-# Prints TAP. Usage: hostile_test.sh FINGERBENCH
+# The garbage comes from a seed it prints: FB_TEST_SEED=N replays it. Prints TAP.
+# Usage: hostile_test.sh FINGERBENCH
 set -u
 . "$(dirname "$0")/scratch.sh"
+use_seed
 dump() { head -c 600 err; }
 
 : > empty.scene
 run "an empty scene is fine" 0 "" empty.scene
-head -c 4096 /dev/urandom > garbage.scene
+random_bytes 4096 > garbage.scene
 run "binary garbage is refused as not text or as bad words" 2 "garbage.scene:" garbage.scene
 printf 'set damping 1e-3\nthick\0ness 0.4mm\n' > nul.scene
 run "a NUL byte mid-line" 2 "nul.scene:2: line 2 holds a NUL byte" nul.scene

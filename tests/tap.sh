@@ -13,3 +13,21 @@ isolate_home() {
     export HOME=$1 XDG_STATE_HOME=$1/.local/state XDG_DATA_HOME=$1/.local/share \
         XDG_CONFIG_HOME=$1/.config
 }
+# use_seed: random input replays: the seed (FB_TEST_SEED, else a new one) is printed with the
+# results, and bash's RANDOM, random_text and random_bytes draw from it.
+use_seed() {
+    seed=${FB_TEST_SEED:-$((RANDOM * 32768 + RANDOM))} # below 2^30: awk takes it whole
+    echo "# random seed $seed (replay with FB_TEST_SEED=$seed)"
+    RANDOM=$seed
+}
+# random_text N CHARS: N characters taken from the list CHARS; random_bytes N: N bytes of any
+# value. Both are the same for the same seed.
+random_text() {
+    CHARS=$2 LC_ALL=C awk -v n="$1" -v seed="$seed" 'BEGIN {
+        srand(seed); set = ENVIRON["CHARS"]
+        for (i = 0; i < n; i++) printf "%s", substr(set, int(rand() * length(set)) + 1, 1) }'
+}
+random_bytes() {
+    LC_ALL=C awk -v n="$1" -v seed="$seed" 'BEGIN {
+        srand(seed); for (i = 0; i < n; i++) printf "%c", int(rand() * 256) }'
+}

@@ -1,17 +1,24 @@
 #!/usr/bin/env bash
 # The workbench under abuse in tmux: a burst of 10 000 keystrokes, a storm of resizes, 1x1 and
 # 500x200 terminals, stdin closed, TERM unset, SIGTSTP and SIGCONT. It must never crash and must
-# leave the terminal restored. Prints TAP. Usage: tui_abuse.sh FINGERBENCH
+# leave the terminal restored. The keys and sizes come from a seed it prints: FB_TEST_SEED=N
+# replays them. Prints TAP. Usage: tui_abuse.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 bin=$(readlink -f "$1")
 work=$(mktemp -d)
 . "$here/tmux.sh"
+use_seed
 quit() { escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }
 
 start 80 24 TERM=xterm-256color
 wait_for "q quit"
-keys=$(tr -dc 'a-pr-zA-Z0-9 +\-\[\]<>:?' < /dev/urandom | head -c 10000)
+# Every key but q, which would quit.
+key_set="abcdefghijklmnoprstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789 +-[]<>:?"
+keys=$(random_text 10000 "$key_set")
+check "the keys replay from the seed" \
+    '[ ${#keys} = 10000 ] && [ "$(random_text 10000 "$key_set")" = "$keys" ] &&
+     [ "$(seed=$((seed + 1)); random_text 10000 "$key_set")" != "$keys" ]'
 T send-keys -t fb -l "$keys"
 sleep 2
 escape; escape
