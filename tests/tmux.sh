@@ -14,8 +14,9 @@ screen() { T capture-pane -p -t fb 2>/dev/null; }
 escape() { T send-keys -t fb Escape; sleep 0.1; }
 dump() { screen; }
 
-# start W H [-u VAR]... [VAR=VALUE]... [-- ARG...]: the workbench in session fb; its exit
-# status and the terminal's modes afterwards land in $work/status and $work/stty.
+# start W H [-u VAR]... [VAR=VALUE]... [-- ARG...]: the workbench in session fb, HOME in $work
+# unless -u HOME unsets it (each -u goes after the defaults); its exit status and the
+# terminal's modes afterwards land in $work/status and $work/stty.
 start() {
     local w=$1 h=$2 unset="" vars="" args=""
     shift 2
@@ -25,7 +26,7 @@ start() {
     rm -f "$work/status" "$work/stty" "$work/frames"
     T kill-session -t fb 2>/dev/null
     T -f /dev/null new-session -d -s fb -x "$w" -y "$h" \
-        "env $unset HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames $vars $bin $args; \
+        "env HOME=$work LANG=C.UTF-8 FINGERBENCH_FRAME_LOG=$work/frames env $unset $vars $bin $args; \
          rc=\$?; stty -a > $work/stty; echo \$rc > $work/status; sleep 60"
 }
 

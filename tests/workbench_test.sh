@@ -9,14 +9,6 @@ work=$(mktemp -d)
 . "$here/tmux.sh"
 state=$work/.local/state/fingerbench
 msg() { screen | tail -3 | head -1; }
-# bench 'ENV...' 'ARGS...': the workbench with this environment (HOME is $work unless ENV
-# unsets it) and these arguments, in session fb as start() runs it.
-bench() {
-    rm -f "$work/status"
-    T kill-session -t fb 2>/dev/null
-    T -f /dev/null new-session -d -s fb -x 80 -y 24 \
-        "env HOME=$work LANG=C.UTF-8 TERM=xterm-256color env $1 $bin $2; echo \$? > $work/status; sleep 60"
-}
 
 # 1. An overlay never eats keys: `:` after `:info` opens the command line.
 start 80 24 TERM=xterm-256color
@@ -155,11 +147,11 @@ check "the restored work is this session's autosave now, the old one gone" \
     '[ "$(grep -l "thickness 0.65mm" $state/autosave-*.scene | wc -l)" = 1 ] && ! ls $state/*.lock 2>/dev/null | grep -v "$(pgrep -f "^$bin\$")" | grep -q .'
 kill -KILL "$(pgrep -f "^$bin\$")"
 wait_exit
-bench "" --restore
+start 80 24 TERM=xterm-256color -- --restore
 check "--restore at start replays the latest autosave" 'wait_for "restored autosave-" && wait_for "thick 0.65/0.65/0.65 mm"'
 T send-keys -t fb q q
 wait_exit
-bench "" ""
+start 80 24 TERM=xterm-256color
 wait_for "1 unsaved session left"
 T send-keys -t fb ':' 'restore remove 1' Enter
 check "restore remove N deletes one without replaying it" \
@@ -168,7 +160,7 @@ T send-keys -t fb q q
 wait_exit
 
 # 8. One options path: -c splits on ; in the workbench too, --csv records the live trace.
-bench "" "-c 'material nylon; power 3W/cm' --csv $work/live.csv"
+start 80 24 TERM=xterm-256color -- "-c 'material nylon; power 3W/cm'" --csv "$work/live.csv"
 check "-c 'material nylon; power 3W/cm' works in the workbench" \
     'wait_for "^nylon E" && wait_for "power 3 W/cm \(now 3 W/cm\)"'
 sleep 1
@@ -181,7 +173,7 @@ check "--help says what applies where and what a -c run starts from" \
 
 # Nothing lost: no state folder is said at once, and q then warns; a queue overflow leaves the
 # panel on the model's real state.
-bench "-u HOME -u XDG_STATE_HOME" ""
+start 80 24 -u HOME -u XDG_STATE_HOME TERM=xterm-256color
 check "without HOME or XDG_STATE_HOME it says at once there is no autosave" \
     'wait_for "no autosave or history: HOME and XDG_STATE_HOME are not set"'
 T send-keys -t fb '+' q
@@ -189,7 +181,7 @@ check "and q warns that live changes will be lost" 'wait_for "no autosave: q aga
 T send-keys -t fb q
 wait_exit
 echo x > "$work/notadir"
-bench "XDG_STATE_HOME=$work/notadir" ""
+start 80 24 TERM=xterm-256color XDG_STATE_HOME=$work/notadir
 check "a state folder that cannot be made is said at once" 'wait_for "no autosave or history: cannot make"'
 T send-keys -t fb q q
 wait_exit
