@@ -161,14 +161,18 @@ static void cancel_meant_for_ending_work_spares_the_next(void **state)
     pthread_mutex_init(&m.lock, NULL);
     assert_int_equal(clock_cond_init(&m.begun), 0);
     loop_set_hook(loop, hold_cancel, &m);
-    const char *scene = "power 3.4W/cm\nrun 20000s\n";
-    play_at_once(loop, scene);
-    play_at_once(loop, scene);
-    while (!loop_cancel(loop))
+    /* The first runs long enough to be cancelled, the second to notice a cancel. */
+    play_at_once(loop, "power 3.4W/cm\nrun 90000s\n");
+    play_at_once(loop, "power 3.4W/cm\nrun 5000s\n");
+    fb_status st = {0};
+    while (!loop_cancel(loop)) {
+        loop_status(loop, &st);
+        if (st.commands_done > 0)
+            fail_msg("the first command ended before a cancel could be aimed at it");
         sleep_s(0.001);
+    }
     fb_message got[8];
     int n = 0;
-    fb_status st = {0};
     while (st.commands_done < 2) {
         sleep_s(0.01);
         n += loop_take_messages(loop, got + n, 8 - n);
