@@ -69,10 +69,10 @@ struct fb_loop {
     pthread_mutex_t lock;
     pthread_cond_t wake;
     int pipe_fd[2];
-    bool quit;
-    bool wake_pending; /* a byte is in the pipe that the UI has not drained: no need for more */
 
     /* shared, under lock */
+    bool quit;
+    bool wake_pending;     /* a byte is in the pipe that the UI has not drained: no need for more */
     fb_cancel_flag cancel; /* raised by the UI (loop_cancel, loop_stop), cleared by the loop */
     double busy_since;     /* when the loop's current work began (clock_now); 0 when it waits */
     fb_loop_hook hook;     /* tests only: told of points where threads meet */
