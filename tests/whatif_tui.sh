@@ -87,6 +87,11 @@ check "and export plot writes that figure, a line per material" \
     'xmllint --noout "$work/sweep.svg" && [ "$(grep -c "class=\"series\"" "$work/sweep.svg")" = 2 ] && grep -q ">nylon</text>" "$work/sweep.svg" && grep -q "peak_q1 (deg)" "$work/sweep.svg"'
 T send-keys -t fb ':' 'plot sweep nope' Enter
 check "an unknown column is refused with the ones there are" 'wait_for "no column .nope. \(the sweep has peak_defl, peak_q1\)"'
+# From the sweep's plot, a plot switch and an export on one line: the figure is the new plot.
+T send-keys -t fb ':' "plot angles; export plot $work/combo.svg" Enter
+wait_for "wrote .*combo.svg"
+check "plot MODE; export plot on one line exports the new plot with its own time axis" \
+    'grep -q ">fingerbench: joint angles<" "$work/combo.svg" && grep -q ">t (s)<" "$work/combo.svg" && ! grep -q ">0.3</text>" "$work/combo.svg"'
 T send-keys -t fb q q
 wait_exit
 check "it quits" '[ "$(cat "$work/status")" = 0 ]'

@@ -540,6 +540,9 @@ static fb_view_targets view_targets(screen *sc)
 /* `export plot FILE`: the chart of what the plot shows goes with the command to the loop. */
 static void export_shown(screen *sc, const char *line)
 {
+    /* The plot as shown: a `plot MODE` earlier on the same line has switched the view but not
+     * yet drawn it, and its axes are fitted as it is drawn. */
+    draw_frame(sc);
     fb_chart *chart = malloc(sizeof *chart);
     if (!chart || plot_view_chart(&sc->plot.view, &sc->history, &sc->pins, chart)) {
         free(chart);
