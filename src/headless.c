@@ -6,7 +6,7 @@
 #include "fingerbench/lang/job.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
-#include "tui/keys.h"
+#include "key_text.h"
 
 #include <errno.h>
 #include <math.h>

@@ -4,9 +4,9 @@
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/shard.h"
 #include "headless.h"
+#include "key_text.h"
 #include "options.h"
 #include "revision.h"
-#include "tui/keys.h"
 #include "tui/theme_choice.h"
 #include "tui/tui.h"
 

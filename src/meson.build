@@ -100,8 +100,8 @@ default_scene_c = custom_target('default_scene',
   output : 'default_scene.c',
   command : [embed, '@INPUT@', '@OUTPUT@', 'fb_default_scene'])
 
-# keys.c: the loop's session answers `help keys` from the key table.
-loop_source = files('tui/loop.c', 'tui/background.c', 'tui/keys.c')
+# key_text.c: the loop's session answers `help keys` from the keys' words (curses-free).
+loop_source = files('tui/loop.c', 'tui/background.c', 'key_text.c')
 
 tui_sources = files(
   'tui/theme_choice.c',
@@ -116,6 +116,7 @@ tui_sources = files(
   'tui/view_cmds.c',
   'tui/figure.c',
   'tui/panel.c',
+  'tui/keys.c',
   'tui/keyseq.c',
   'tui/cmdline.c',
   'tui/pager.c',

@@ -1,7 +1,8 @@
 #!/bin/sh
 # layers_test.sh - the include rules of README, Layout: base needs nothing of ours, the model
 # needs only base, the language only model and base; no library file uses curses or readline,
-# and a private header beside the sources names a source file that exists.
+# a private header beside the sources names a source file that exists, and the two front ends
+# (src/tui and src/headless.c) are siblings: neither includes the other.
 . "$(dirname "$0")/tap.sh"
 root=$1
 cd "$root" || exit 1
@@ -25,11 +26,15 @@ offending=$(for f in src/base/* src/model/* src/lang/* include/fingerbench/*/*; 
     done
 done)
 check "the library includes only its own headers" '[ -z "$offending" ]'
-offending=$(grep -ln "curses\|readline" src/base/* src/model/* src/lang/* include/fingerbench/*/* |
+offending=$(grep -ln "curses\|readline" src/base/* src/model/* src/lang/* include/fingerbench/*/* src/key_text.* |
     xargs -r grep -ln "#include <\(n\?curses\|readline\)")
-check "no library file uses curses or readline" '[ -z "$offending" ]'
+check "no library file (nor the keys' words) uses curses or readline" '[ -z "$offending" ]'
 offending=$(ls include/fingerbench/*.h 2>/dev/null)
 check "every public header lives in a layer's folder" '[ -z "$offending" ]'
 offending=$(for h in src/lang/cmd_*.h; do [ -f "${h%.h}.c" ] || echo "$h"; done)
 check "every cmd_*.h names an existing cmd_*.c" '[ -z "$offending" ]'
+offending=$(grep -Hn '#include "\(\.\./\)\?tui/' src/headless.c src/headless.h)
+check "the headless runner includes nothing of the workbench" '[ -z "$offending" ]'
+offending=$(grep -Hn '#include "\(\.\./\)\?headless\.h"' src/tui/*)
+check "the workbench includes nothing of the headless runner" '[ -z "$offending" ]'
 finish

@@ -32,8 +32,8 @@ test('view', executable('test_view', 'test_view.c', view_sources,
   link_with : helpers, dependencies : [fb_dep, cmocka_dep]), timeout : 120)
 
 # The workbench's key table (curses' key codes are macros: its header only).
-test('keys', executable('test_keys', 'test_keys.c', '../src/tui/keys.c',
-  include_directories : include_directories('../src/tui'),
+test('keys', executable('test_keys', 'test_keys.c', '../src/tui/keys.c', '../src/key_text.c',
+  include_directories : include_directories('../src/tui', '../src'),
   link_with : helpers,
   dependencies : [fb_dep, cmocka_dep, ncurses_dep.partial_dependency(compile_args : true)]),
   timeout : 30)

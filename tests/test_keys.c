@@ -1,6 +1,7 @@
 /* The workbench's key table (src/tui/keys.c), without curses: every key found by its row, help
- * and an action for each, the key bar at every width, the help lines, the README's Markdown,
- * and the knobs: their commands, their range ends, and the status parts they keep. */
+ * and an action for each, its words (key_text.c) named once and in order, the key bar at every
+ * width, the help lines, the README's Markdown, and the knobs: their commands, their range ends,
+ * and the status parts they keep. */
 #include "helpers.h"
 
 #include "keys.h"
@@ -52,21 +53,37 @@ static void every_key_has_help_and_something_to_do(void **state)
     for (int i = 0; i < n; i++) {
         const fb_key *k = &table[i];
         assert_true(k->action >= FB_ACT_NONE && k->action < FB_ACT_COUNT);
-        if (k->label) {
-            assert_non_null(k->note);
+        const fb_key_text *words = key_text(k->text);
+        if (words) {
+            assert_non_null(words->label);
+            assert_non_null(words->note);
             /* one pager line at 80 columns, and nothing that breaks a Markdown table */
-            assert_true(13 + strlen(k->note) <= 80);
-            assert_null(strchr(k->note, '|'));
-            assert_null(strchr(k->label, '|'));
+            assert_true(13 + strlen(words->note) <= 80);
+            assert_null(strchr(words->note, '|'));
+            assert_null(strchr(words->label, '|'));
         }
         assert_true(k->codes[0] || k->action == FB_ACT_NONE);
-        assert_true(k->codes[0] || k->label);
+        assert_true(k->codes[0] || words);
         assert_true(k->action != FB_ACT_SEND || k->command);
         assert_true(k->action != FB_ACT_KNOB || (k->knob && k->sets[0].size));
         assert_true(!k->down || has_code(k, k->down));
         assert_true(!k->over_pager || has_code(k, k->over_pager));
         assert_true(!k->bar_wide || k->bar_narrow);
     }
+}
+
+/* The help and --keys list the words in their own order: the table's rows name each once, in it. */
+static void the_rows_name_every_key_text_once_in_order(void **state)
+{
+    (void)state;
+    int n = 0, next = KT_NONE + 1;
+    const fb_key *table = keys_table(&n);
+    for (int i = 0; i < n; i++)
+        if (table[i].text != KT_NONE)
+            assert_int_equal(table[i].text, next++);
+    assert_int_equal(next, KT_COUNT);
+    assert_null(key_text(KT_NONE));
+    assert_null(key_text(KT_COUNT));
 }
 
 static void the_pager_takes_every_key_but_f10_and_a_resize(void **state)
@@ -113,9 +130,10 @@ static void help_has_a_line_for_every_key(void **state)
     int n = 0;
     const fb_key *table = keys_table(&n);
     for (int i = 0; i < n; i++) {
-        if (!table[i].label)
+        const fb_key_text *words = key_text(table[i].text);
+        if (!words)
             continue;
-        snprintf(line, sizeof line, "\n  %-10s %s\n", table[i].label, table[i].note);
+        snprintf(line, sizeof line, "\n  %-10s %s\n", words->label, words->note);
         assert_non_null(strstr(text, line));
     }
     for (char *p = text, *end; *p; p = *end ? end + 1 : end) {
@@ -142,7 +160,7 @@ static void markdown_marks_one_character_keys_as_code(void **state)
     int rows = 0, n = 0;
     const fb_key *table = keys_table(&n);
     for (int i = 0; i < n; i++)
-        rows += table[i].label != NULL;
+        rows += key_text(table[i].text) != NULL;
     int lines = 0;
     for (const char *p = out; *p; p++)
         lines += *p == '\n';
@@ -231,7 +249,7 @@ static void knobs_keep_every_part_they_set(void **state)
                     for (size_t at = 0; at < sizeof before; at++)
                         if (b[at] != o[at] && f[at] != o[at])
                             fail_msg("%s: byte %zu of fb_status is set but not kept",
-                                     table[i].label, at);
+                                     key_text(table[i].text)->label, at);
                 }
 }
 
@@ -253,6 +271,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_code_finds_its_own_row),
         cmocka_unit_test(every_key_has_help_and_something_to_do),
+        cmocka_unit_test(the_rows_name_every_key_text_once_in_order),
         cmocka_unit_test(the_pager_takes_every_key_but_f10_and_a_resize),
         cmocka_unit_test(the_bar_fits_and_keeps_quit_command_and_help),
         cmocka_unit_test(help_has_a_line_for_every_key),

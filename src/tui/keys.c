@@ -1,6 +1,6 @@
 /* The one table of the workbench's keys (KEYS below) and what is made from it: the key found
- * for a code, the knobs' commands, the key bar, the help and the README's table. To add a key,
- * add its row; a new kind of action also needs its function in tui.c's KEY_ACTIONS. */
+ * for a code, the knobs' commands and the key bar. To add a key, add its row here and its words
+ * in key_text.c; a new kind of action also needs its function in tui.c's KEY_ACTIONS. */
 #include "keys.h"
 
 #include "fingerbench/base/strutil.h"
@@ -100,21 +100,18 @@ static void material_knob(int dir, fb_status *st, char *cmd, size_t len, char *n
 static const fb_key KEYS[] = {
     {.codes = {'q', KEY_F(10)},
      .over_pager = KEY_F(10),
-     .label = "q, F10",
-     .note = "quit (asks first when live changes are not saved)",
+     .text = KT_QUIT,
      .bar_wide = "q quit",
      .bar_narrow = "q quit",
      .action = FB_ACT_QUIT},
     {.codes = {' '},
-     .label = "space",
-     .note = "pause / resume",
+     .text = KT_PAUSE,
      .bar_wide = "spc pause",
      .bar_narrow = "spc pause",
      .bar_drop = 7,
      .action = FB_ACT_PAUSE},
     {.codes = {'m'},
-     .label = "m",
-     .note = "next material",
+     .text = KT_MATERIAL,
      .bar_wide = "m material",
      .bar_narrow = "m mat",
      .bar_drop = 6,
@@ -123,8 +120,7 @@ static const fb_key KEYS[] = {
      .sets = {PART(cfg.material)}},
     {.codes = {'+', '=', '-'},
      .down = '-',
-     .label = "+ / -",
-     .note = "spring thickness of all joints +/- 0.05 mm",
+     .text = KT_THICKNESS,
      .bar_wide = "+/- thickness",
      .bar_narrow = "+- thk",
      .bar_drop = 5,
@@ -133,8 +129,7 @@ static const fb_key KEYS[] = {
      .sets = {PART(cfg.thickness_m)}},
     {.codes = {']', '['},
      .down = '[',
-     .label = "] / [",
-     .note = "power +/- 0.1 W/cm (force 0.1 N; control on: target 1 deg, 0.5 mm)",
+     .text = KT_INPUT,
      .bar_wide = "]/[ power",
      .bar_narrow = "][ pwr",
      .bar_drop = 4,
@@ -143,85 +138,56 @@ static const fb_key KEYS[] = {
      .sets = {PART(now.power), PART(now.force), PART(now.target)}},
     {.codes = {'>', '<'},
      .down = '<',
-     .label = "> / <",
-     .note = "speed x2 / /2 (0.25x .. 64x real time)",
+     .text = KT_SPEED,
      .bar_wide = ">/< speed",
      .bar_narrow = ">< spd",
      .bar_drop = 1,
      .action = FB_ACT_SPEED},
     {.codes = {'\t'},
-     .label = "Tab",
-     .note = "next plot: angles, per joint, speed, force, T, power, defl, sweep",
+     .text = KT_PLOT,
      .bar_wide = "Tab plot",
      .bar_narrow = "Tab plot",
      .bar_drop = 2,
      .action = FB_ACT_PLOT_MODE},
-    {.codes = {'z', 'Z'},
-     .down = 'Z',
-     .label = "z / Z",
-     .note = "zoom the plot's time axis in / out (see :window)",
-     .action = FB_ACT_ZOOM},
+    {.codes = {'z', 'Z'}, .down = 'Z', .text = KT_ZOOM, .action = FB_ACT_ZOOM},
     {.codes = {'p', 'P'},
      .down = 'P',
-     .label = "p / P",
-     .note = "pin the trace (up to 4; :pin LABEL) / drop the newest pin",
+     .text = KT_PIN,
      .bar_wide = "p pin",
      .bar_narrow = "p pin",
      .bar_drop = 9,
      .action = FB_ACT_PIN},
     {.codes = {'r'},
-     .label = "r",
-     .note = "the scene again from t = 0, its inputs with your settings (:rerun)",
+     .text = KT_RERUN,
      .bar_wide = "r rerun (yours)",
      .bar_narrow = "r rerun",
      .bar_drop = 8,
      .action = FB_ACT_REPLAY,
      .command = "rerun"},
     {.codes = {'R'},
-     .label = "R",
-     .note = "the scene as written from t = 0, defaults first (:replay)",
+     .text = KT_REPLAY,
      .bar_wide = "R as written",
      .bar_narrow = "R orig",
      .bar_drop = 3,
      .action = FB_ACT_REPLAY,
      .command = "replay"},
     {.codes = {':'},
-     .label = ":",
-     .note = "type a command (Tab completes, Up/Down history, Esc/Ctrl-C cancel)",
+     .text = KT_COMMAND,
      .bar_wide = ": command",
      .bar_narrow = ": cmd",
      .action = FB_ACT_COMMAND_LINE},
     {.codes = {'?', 'h', KEY_F(1)},
-     .label = "?, h, F1",
-     .note = "this help, in the pager (:help lists the commands)",
+     .text = KT_HELP,
      .bar_wide = "? help",
      .bar_narrow = "? help",
      .action = FB_ACT_HELP},
-    {.codes = {'\r', '\n', KEY_ENTER},
-     .label = "Enter",
-     .note = "the last message whole (a long one is cut on the message line)",
-     .action = FB_ACT_LAST_MESSAGE},
-    {.codes = {12},
-     .label = "Ctrl-L",
-     .note = "repaint the whole screen",
-     .action = FB_ACT_REPAINT},
-    {.codes = {27},
-     .label = "Esc",
-     .note = "cancel the work in progress (a long run, sweep or solve)",
-     .action = FB_ACT_CANCEL},
-    {.label = "Ctrl-C", .note = "pause (or cancel the work in progress); again within 4 s quits"},
+    {.codes = {'\r', '\n', KEY_ENTER}, .text = KT_LAST_MESSAGE, .action = FB_ACT_LAST_MESSAGE},
+    {.codes = {12}, .text = KT_REPAINT, .action = FB_ACT_REPAINT},
+    {.codes = {27}, .text = KT_CANCEL, .action = FB_ACT_CANCEL},
+    {.text = KT_CTRL_C},
     {.codes = {KEY_RESIZE}, .over_pager = KEY_RESIZE, .action = FB_ACT_RESIZE},
 };
 enum { KEY_COUNT = sizeof KEYS / sizeof KEYS[0] };
-
-/* The pager's own keys (pager.c reads them), after the table in the help. */
-static const char PAGER_HELP[] =
-    "long output opens here, in the pager:\n"
-    "  Space, PgDn / PgUp   page    Up / Down   line    g / G   top / end\n"
-    "  /TEXT Enter          find    n           next    q, Esc, Enter   close\n"
-    "  Left / Right         a wide table's columns\n"
-    "  :                    close and type a command\n"
-    "commands: help lists them, help COMMAND explains one, help set the parameters";
 
 const fb_key *keys_table(int *count)
 {
@@ -295,41 +261,4 @@ const char *keys_bar(int width)
         if (bar_text(false, dropped, bar, sizeof bar) <= width)
             break;
     return bar;
-}
-
-int keys_help_text(char *out, size_t len)
-{
-    size_t used = (size_t)snprintf(out, len, "keys (the workbench)");
-    for (int i = 0; i < KEY_COUNT; i++)
-        if (KEYS[i].label)
-            used += (size_t)snprintf(out + (used < len ? used : len), used < len ? len - used : 0,
-                                     "\n  %-10s %s", KEYS[i].label, KEYS[i].note);
-    used += (size_t)snprintf(out + (used < len ? used : len), used < len ? len - used : 0, "\n%s",
-                             PAGER_HELP);
-    return (int)used;
-}
-
-/* "q, F10" -> "`q`, F10": a key that is one character is code, a named one is not. */
-static void print_markdown_label(FILE *out, const char *label)
-{
-    while (*label) {
-        size_t word = strcspn(label, " ,/");
-        fprintf(out, word == 1 ? "`%.*s`" : "%.*s", (int)word, label);
-        label += word;
-        size_t gap = strspn(label, " ,/");
-        fprintf(out, "%.*s", (int)gap, label);
-        label += gap;
-    }
-}
-
-void keys_print_markdown(FILE *out)
-{
-    fprintf(out, "| key | does |\n|---|---|\n");
-    for (int i = 0; i < KEY_COUNT; i++) {
-        if (!KEYS[i].label)
-            continue;
-        fprintf(out, "| ");
-        print_markdown_label(out, KEYS[i].label);
-        fprintf(out, " | %s |\n", KEYS[i].note);
-    }
 }

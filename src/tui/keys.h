@@ -1,8 +1,9 @@
-/* keys.h - the workbench's keys in one table (key, label, bar entry, help note, what it does),
- * read by the key handling, the help overlay, the key bar and `--keys` (the README's table). */
+/* keys.h - the workbench's keys in one table (codes, bar entry, what it does, and which words of
+ * key_text.h are its label and help), read by the key handling and the key bar. */
 #ifndef FINGERBENCH_TUI_KEYS_H
 #define FINGERBENCH_TUI_KEYS_H
 
+#include "key_text.h"
 #include "loop.h"
 
 #include <stdbool.h>
@@ -46,8 +47,7 @@ typedef struct fb_key {
     int codes[4];         /* what curses reads for this key (0 ends the list; none: a signal) */
     int down;             /* the one of codes that steps the other way (dir -1), or 0 */
     int over_pager;       /* the one of codes that still acts while the pager is open, or 0 */
-    const char *label;    /* "q, F10", "+ / -"; NULL: not a user's key (resize) */
-    const char *note;     /* one line of help */
+    fb_key_text_id text;  /* its label and help; KT_NONE: not a user's key (resize) */
     const char *bar_wide; /* on the key bar ("m material"), or NULL */
     const char *bar_narrow;
     int bar_drop; /* when even narrow labels do not fit, dropped in this order (0: never) */
@@ -57,7 +57,7 @@ typedef struct fb_key {
     fb_status_part sets[3]; /* FB_ACT_KNOB: the status parts the knob changes */
 } fb_key;
 
-/* The table, in the order help, the bar and --keys list it. */
+/* The table, in the order of its words in key_text.h, which is the bar's too. */
 const fb_key *keys_table(int *count);
 
 /* The row for a key curses read, or NULL. */
@@ -82,12 +82,5 @@ double keys_next_speed(int dir, double speed);
 
 /* The key bar for a terminal this wide (shorter labels, then fewer keys, when narrower). */
 const char *keys_bar(int width);
-
-/* The help: one line a key, then the pager's keys; lines joined by '\n', no newline at the
- * end. Returns the length it needed (as snprintf). */
-int keys_help_text(char *out, size_t len);
-
-/* The keys as a Markdown table, the README's "Workbench keys". */
-void keys_print_markdown(FILE *out);
 
 #endif

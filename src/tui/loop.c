@@ -25,7 +25,7 @@
 #include "loop.h"
 
 #include "background.h"
-#include "keys.h"
+#include "key_text.h"
 
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
