@@ -153,6 +153,28 @@ static char *write_file(const char *dir, const char *name, const char *body)
     return p;
 }
 
+/* An `at` line is checked on a probe that replays the settings so far: a setting that no longer
+ * replays (the file it read is gone) fails the check with its reason, not silently. */
+static void a_probe_that_cannot_replay_the_settings_says_why(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-lang-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char *csv = write_file(dir, "gone.csv", "0, 1\n1, 2\n");
+    output out;
+    fb_session *s = new_session(&out);
+    char line[1200];
+    snprintf(line, sizeof line, "power file %s", csv);
+    run(s, line);
+    assert_int_equal(unlink(csv), 0);
+    refused(s, "at 1s echo x", "gone.csv' no longer runs (the settings so far: ");
+    write_file(dir, "gone.csv", "0, 1\n1, 2\n"); /* back: the next check replays on a new probe */
+    run(s, "at 1s echo x");
+    assert_int_equal(unlink(csv), 0);
+    session_destroy(s);
+    rmdir(dir);
+}
+
 static void includes_resolve_nest_and_refuse_cycles(void **state)
 {
     (void)state;
@@ -967,6 +989,7 @@ int main(void)
         cmocka_unit_test(units_convert_to_si),
         cmocka_unit_test(nothing_is_half_applied),
         cmocka_unit_test(at_runs_in_time_order_and_ties_in_given_order),
+        cmocka_unit_test(a_probe_that_cannot_replay_the_settings_says_why),
         cmocka_unit_test(includes_resolve_nest_and_refuse_cycles),
         cmocka_unit_test(save_then_replay_gives_identical_csv),
         cmocka_unit_test(save_is_atomic_and_keeps_what_exists),

@@ -419,15 +419,26 @@ int session_execute(fb_session *s, const char *line, const fb_source *where, fb_
     return rc;
 }
 
-/* Runs the record's lines the probe has not seen (a replaced line again: it overrides). */
-static void probe_catch_up(fb_session *p, fb_record *r, int *seen)
+/* Runs the record's lines the probe has not seen (a replaced line again: it overrides). A line
+ * that ran once but fails now (a file it read is gone) leaves the probe unlike the session: that
+ * is the error, and the next check starts a new probe. */
+static int probe_catch_up(fb_session *p, fb_record *r, int *seen, fb_error *err)
 {
-    fb_error ignored;
-    fb_source where = {"record", 0, NULL, false, NULL};
-    for (int i = *seen < r->changed_from ? *seen : r->changed_from; i < r->count; i++)
-        if (r->lines[i].text)
-            session_execute(p, r->lines[i].text, &where, &ignored);
+    fb_source where = {"the settings so far", 0, NULL, false, NULL};
+    for (int i = *seen < r->changed_from ? *seen : r->changed_from; i < r->count; i++) {
+        fb_error why = {{0}, 0};
+        if (r->lines[i].text && session_execute(p, r->lines[i].text, &where, &why))
+            return fb_fail(err, "cannot be checked: '%s' no longer runs (%s)", r->lines[i].text,
+                           why.msg);
+    }
     *seen = r->changed_from = r->count;
+    return 0;
+}
+
+static fb_session *probe_failed(fb_session *s)
+{
+    s->probe_stale = true;
+    return NULL;
 }
 
 /* A probe is a session that prints and writes nothing, on which the owner's record has been
@@ -447,7 +458,8 @@ static fb_session *synced_probe(fb_session *s, fb_error *err)
         s->probe->no_writes = true;
         s->probe_settings_seen = s->probe_timeline_seen = 0;
         s->settings.changed_from = s->timeline.changed_from = 0;
-        probe_catch_up(s->probe, &s->settings, &s->probe_settings_seen);
+        if (probe_catch_up(s->probe, &s->settings, &s->probe_settings_seen, err))
+            return probe_failed(s);
         const fb_pending **order = pending_in_order(s);
         s->probe->in_at++;
         for (int i = 0; order && i < s->pending_count; i++) {
@@ -458,8 +470,9 @@ static fb_session *synced_probe(fb_session *s, fb_error *err)
         free(order);
     }
     fb_session *p = s->probe;
-    probe_catch_up(p, &s->settings, &s->probe_settings_seen);
-    probe_catch_up(p, &s->timeline, &s->probe_timeline_seen);
+    if (probe_catch_up(p, &s->settings, &s->probe_settings_seen, err) ||
+        probe_catch_up(p, &s->timeline, &s->probe_timeline_seen, err))
+        return probe_failed(s);
     p->keep_count = s->keep_count;
     memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
     p->screen_output = s->screen_output;
