@@ -26,13 +26,17 @@ offending=$(for f in src/base/* src/model/* src/lang/* include/fingerbench/*/*; 
     done
 done)
 check "the library includes only its own headers" '[ -z "$offending" ]'
-offending=$(grep -ln "curses\|readline" src/base/* src/model/* src/lang/* include/fingerbench/*/* src/key_text.* |
-    xargs -r grep -ln "#include <\(n\?curses\|readline\)")
+offending=$(grep -ln "curses\|readline" src/base/* src/model/* src/lang/* include/fingerbench/*/* \
+    src/key_text.* 2>/dev/null | xargs -r grep -ln "#include <\(n\?curses\|readline\)")
 check "no library file (nor the keys' words) uses curses or readline" '[ -z "$offending" ]'
 offending=$(ls include/fingerbench/*.h 2>/dev/null)
 check "every public header lives in a layer's folder" '[ -z "$offending" ]'
 offending=$(for h in src/lang/cmd_*.h; do [ -f "${h%.h}.c" ] || echo "$h"; done)
 check "every cmd_*.h names an existing cmd_*.c" '[ -z "$offending" ]'
+# A command's folder and write root travel in its call (fb_call), not in session fields swapped
+# around it: the session's folder is set once, as it is made (and a probe's, as it is synced).
+offending=$(grep -Hn 's->base_dir = \|s->write_root' src/lang/*.c | grep -v 's->base_dir = ".";')
+check "no command's folder or write root is swapped into the session" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?tui/' src/headless.c src/headless.h)
 check "the headless runner includes nothing of the workbench" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?headless\.h"' src/tui/*)

@@ -18,7 +18,7 @@ int cmd_include(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
         return -1;
     char path[PATH_MAX];
-    scene_find(c->words->word[1], s->base_dir, path, sizeof path);
+    scene_find(c->words->word[1], c->dir, path, sizeof path);
     c->bad_word = 1;
     return session_run_file(s, path, err);
 }
@@ -29,7 +29,7 @@ int cmd_load(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
         return -1;
     char path[PATH_MAX];
-    scene_find(c->words->word[1], s->base_dir, path, sizeof path);
+    scene_find(c->words->word[1], c->dir, path, sizeof path);
     c->bad_word = 1;
     if (session_restart(s, err))
         return -1;
@@ -105,7 +105,7 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
     c->bad_word = 1;
     bool overwrite = strcmp(c->words->word[0], "save!") == 0;
     fb_outpath path;
-    int may = session_output_path(s, "save", c->words->word[1], &path, err);
+    int may = session_output_path(s, c, "save", c->words->word[1], &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)
@@ -117,8 +117,8 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
 }
 
 /* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
-static int export_spring_to(fb_session *s, int joint, const char *path, const char *exists_hint,
-                            fb_error *err)
+static int export_spring_to(fb_session *s, const fb_call *c, int joint, const char *path,
+                            const char *exists_hint, fb_error *err)
 {
     fb_spring_format format;
     if (spring_format_of(path, &format, err))
@@ -137,7 +137,7 @@ static int export_spring_to(fb_session *s, int joint, const char *path, const ch
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
     fb_outpath resolved;
-    int may = rc ? -1 : session_output_path(s, "export", path, &resolved, err);
+    int may = rc ? -1 : session_output_path(s, c, "export", path, &resolved, err);
     if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
@@ -174,7 +174,7 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
         return -1;
     c->bad_word = at;
-    return export_spring_to(s, joint, w->word[at], export_hint(c), err);
+    return export_spring_to(s, c, joint, w->word[at], export_hint(c), err);
 }
 
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
@@ -210,7 +210,7 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
     char path[PATH_MAX], label[FB_LABEL_LEN];
     if (ghost_label(c, label, sizeof label, err))
         return -1;
-    session_resolve_path(s, c->words->word[1], path, sizeof path);
+    session_resolve_path(c, c->words->word[1], path, sizeof path);
     c->bad_word = 1;
     fb_trace trace;
     if (trace_file_read(path, s->cancel, &trace, err)) {

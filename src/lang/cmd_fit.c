@@ -176,7 +176,7 @@ static int parse_plan(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
         return fb_fail(err, "fit: expected 'to FILE.csv' after the parameters");
     if (call_need(c, 3, "a measured CSV file", err))
         return -1;
-    session_resolve_path(s, c->words->word[3], plan->path, sizeof plan->path);
+    session_resolve_path(c, c->words->word[3], plan->path, sizeof plan->path);
     for (int i = 4; i < c->words->count;)
         if (parse_option(c, &i, plan, err))
             return -1;

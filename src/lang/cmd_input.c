@@ -74,7 +74,7 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     if (call_need(c, 2, "a file of time, value rows", err) || call_end(c, 3, err))
         return -1;
     char path[PATH_MAX];
-    session_resolve_path(s, c->words->word[2], path, sizeof path);
+    session_resolve_path(c, c->words->word[2], path, sizeof path);
     c->bad_word = 2;
     if (samples_file_read(path, s->cancel, out, err))
         return -1;

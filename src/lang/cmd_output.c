@@ -207,7 +207,7 @@ int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
     if (strcmp(word, "off") == 0)
         return session_open_trace(s, NULL, false, err);
     fb_outpath path;
-    int may = session_output_path(s, "csv", word, &path, err);
+    int may = session_output_path(s, c, "csv", word, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
     return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, err);

@@ -146,7 +146,7 @@ static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_erro
     c->bad_word = i;
     plan->csv_replace = strcmp(c->words->word[i - 1], "csv!") == 0;
     plan->csv.path[0] = '\0';
-    int may = session_output_path(s, "sweep csv", c->words->word[i], &plan->csv, err);
+    int may = session_output_path(s, c, "sweep csv", c->words->word[i], &plan->csv, err);
     if (may < 0)
         return -1;
     if (may > 0)

@@ -76,9 +76,9 @@ int cmd_at(fb_session *s, fb_call *c, fb_error *err)
     char text[FB_MAX_LINE - 64];
     if (lexer_join(c->words, i, text, sizeof text))
         return fb_fail(err, "at: the command is too long to be saved once quoted");
-    if (session_check_scheduled(s, c->words, i, &c->bad_word, err))
+    if (session_check_scheduled(s, c, i, err))
         return -1;
-    return session_schedule_at(s, t, text, c->where, err);
+    return session_schedule_at(s, t, text, c, err);
 }
 
 int cmd_reset(fb_session *s, fb_call *c, fb_error *err)

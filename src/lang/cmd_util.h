@@ -12,6 +12,8 @@
 typedef struct fb_call {
     const fb_words *words;
     const fb_source *where;
+    const char *dir;             /* the folder relative paths on this line start from */
+    const char *write_root;      /* what the line may write: see fb_source */
     int bad_word;                /* index of the word at fault, for the column in errors */
     char canonical[FB_MAX_LINE]; /* the line to record, if not the words as typed */
     char key[FB_KEY_LEN];        /* overrides the default record key */

@@ -2,7 +2,7 @@
  * scene's folder or an --allow-write folder, by a relative path with no hidden name, `..` or
  * symbolic link below that folder (checked here, and again as it is opened: outfile.c), never
  * in the current folder because it was started there. Typed lines and -c are the user's own. */
-#include "session_internal.h"
+#include "cmd_util.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/outfile.h"
@@ -81,10 +81,10 @@ static bool is_state_dir(const char *real)
 /* The root the path lies in: the scene's folder (never the state folder) or an --allow-write
  * one (by name: what lies below it is walked without links when it is opened, outfile.c). An
  * absolute word only reaches an --allow-write folder. */
-static size_t root_of(const fb_session *s, const char *word, const char *path)
+static size_t root_of(const fb_session *s, const fb_call *c, const char *word, const char *path)
 {
     const fb_session *policy = s->policy ? s->policy : s;
-    char *own = word[0] != '/' ? realpath(s->write_root, NULL) : NULL;
+    char *own = word[0] != '/' ? realpath(c->write_root, NULL) : NULL;
     size_t len = own && inside(path, own) && !is_state_dir(own) ? strlen(own) : 0;
     free(own);
     for (int i = 0; i < policy->allowed_count && !len; i++)
@@ -97,50 +97,50 @@ static size_t root_of(const fb_session *s, const char *word, const char *path)
  * shared scene, whose root is the current folder: scene_path.h; or an include from elsewhere):
  * then from that folder, where the write is allowed. `path` is that as the line names it, for
  * messages; `real` starts from the folder's real path, and is what will be opened. */
-static int resolve_confined(const fb_session *s, const char *verb, const char *word,
-                            fb_outpath *out, fb_error *err)
+static int resolve_confined(const fb_session *s, const fb_call *c, const char *verb,
+                            const char *word, fb_outpath *out, fb_error *err)
 {
-    char *own = word[0] != '/' && s->base_dir ? realpath(s->base_dir, NULL) : NULL;
-    bool elsewhere = own && !inside_dir(own, s->write_root);
+    char *own = word[0] != '/' && c->dir ? realpath(c->dir, NULL) : NULL;
+    bool elsewhere = own && !inside_dir(own, c->write_root);
     if (elsewhere)
-        snprintf(out->path, sizeof out->path, "%s/%s", s->write_root, word);
+        snprintf(out->path, sizeof out->path, "%s/%s", c->write_root, word);
     else
-        session_resolve_path(s, word, out->path, sizeof out->path);
-    char *from = own && !elsewhere ? own : word[0] != '/' ? realpath(s->write_root, NULL) : NULL;
+        session_resolve_path(c, word, out->path, sizeof out->path);
+    char *from = own && !elsewhere ? own : word[0] != '/' ? realpath(c->write_root, NULL) : NULL;
     int n = word[0] == '/' ? snprintf(out->real, sizeof out->real, "%s", word)
             : from         ? snprintf(out->real, sizeof out->real, "%s/%s", from, word)
                            : -1;
     if (from != own)
         free(from);
     free(own);
-    if (n < 0 || (size_t)n >= sizeof out->real || !(out->root_len = root_of(s, word, out->real)) ||
-        sneaky(out->real + out->root_len))
+    if (n < 0 || (size_t)n >= sizeof out->real ||
+        !(out->root_len = root_of(s, c, word, out->real)) || sneaky(out->real + out->root_len))
         return refuse(verb, word, err);
     return 0;
 }
 
-int session_output_path(fb_session *s, const char *verb, const char *word, fb_outpath *out,
-                        fb_error *err)
+int session_output_path(fb_session *s, const fb_call *c, const char *verb, const char *word,
+                        fb_outpath *out, fb_error *err)
 {
     if (strcmp(word, "-") == 0) {
         if (s->screen_output)
             return fb_fail(err, "%s -: standard output is the workbench's screen; name a file",
                            verb);
         outpath_plain(out, "-");
-    } else if (s->write_root && !s->write_root[0]) {
+    } else if (c->write_root && !c->write_root[0]) {
         char shown[256];
         str_printable(word, shown, sizeof shown);
         session_printf(s, "%s %s: skipped: an autosave replays without writing files", verb, shown);
         return 1;
-    } else if (!s->write_root || outfile_is_null_sink(word)) {
+    } else if (!c->write_root || outfile_is_null_sink(word)) {
         char path[PATH_MAX];
-        session_resolve_path(s, word, path, sizeof path);
+        session_resolve_path(c, word, path, sizeof path);
         outpath_plain(out, path);
     } else {
         struct stat st;
         const fb_session *policy = s->policy ? s->policy : s;
         int exists =
-            resolve_confined(s, verb, word, out, err) ? -1 : outfile_check(verb, out, &st, err);
+            resolve_confined(s, c, verb, word, out, err) ? -1 : outfile_check(verb, out, &st, err);
         if (exists < 0)
             return -1;
         if (exists && session_has_read(policy, st.st_dev, st.st_ino))

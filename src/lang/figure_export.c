@@ -100,7 +100,8 @@ static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_erro
     plot_mode_chart(mode, out);
     drawing d = {.mode = mode, .chart = out, .values = m->series};
     for (int k = 0; k < m->series; k++)
-        if (!chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k, plot_series_style(k))) {
+        if (!chart_add_series(out, m->names[k], m->names[k], m->stacked ? k : 0, k,
+                              plot_series_style(k))) {
             chart_free(out);
             return fb_fail(err, "export: out of memory for the figure");
         }
@@ -329,7 +330,7 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     }
     c->bad_word = 2;
     fb_outpath path;
-    int may = session_output_path(s, "export", c->words->word[2], &path, err);
+    int may = session_output_path(s, c, "export", c->words->word[2], &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)

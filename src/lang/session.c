@@ -233,12 +233,12 @@ int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err)
     return sim_configure(s->sim, cfg, err);
 }
 
-void session_resolve_path(const fb_session *s, const char *path, char *out, size_t outlen)
+void session_resolve_path(const fb_call *c, const char *path, char *out, size_t outlen)
 {
-    if (path[0] == '/' || strcmp(path, "-") == 0 || !s->base_dir || strcmp(s->base_dir, ".") == 0)
+    if (path[0] == '/' || strcmp(path, "-") == 0 || !c->dir || strcmp(c->dir, ".") == 0)
         snprintf(out, outlen, "%s", path);
     else
-        snprintf(out, outlen, "%s/%s", s->base_dir, path);
+        snprintf(out, outlen, "%s/%s", c->dir, path);
 }
 
 void session_print_result(fb_session *s, const char *fmt, ...)
@@ -384,18 +384,14 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     call->bad_word = 0;
     call->canonical[0] = call->key[0] = '\0';
     call->no_record = false;
-    const char *saved_dir = s->base_dir, *saved_root = s->write_root;
-    if (where && where->dir)
-        s->base_dir = where->dir;
-    s->write_root = where ? where->write_root : NULL;
+    call->dir = where && where->dir ? where->dir : s->base_dir;
+    call->write_root = where ? where->write_root : NULL;
     bool was_result = s->printing_result;
     s->printing_result = was_result || (cmd->flags & FB_CMD_RESULT);
     int failed = cmd->exec(s, call, err);
     if (!failed && session_front_acts(s, cmd->front))
         failed = s->front[cmd->front].fn(s->front[cmd->front].user, w, err);
     s->printing_result = was_result;
-    s->base_dir = saved_dir;
-    s->write_root = saved_root;
     if (failed) {
         *bad = call->bad_word < w->count ? call->bad_word : w->count - 1;
         suggest_word(s, w, call->bad_word, err);
@@ -443,7 +439,7 @@ static fb_session *probe_failed(fb_session *s)
 
 /* A probe is a session that prints and writes nothing, on which the owner's record has been
  * replayed (no runs) and the `at` lines given so far run: what a scheduled line will meet. */
-static fb_session *synced_probe(fb_session *s, fb_error *err)
+static fb_session *synced_probe(fb_session *s, const char *dir, fb_error *err)
 {
     if (s->probe && s->probe_stale) {
         session_destroy(s->probe);
@@ -476,7 +472,7 @@ static fb_session *synced_probe(fb_session *s, fb_error *err)
     p->keep_count = s->keep_count;
     memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
     p->screen_output = s->screen_output;
-    p->base_dir = s->base_dir;
+    p->base_dir = dir;
     /* `at T control target ..` needs a law running, as it will be by then */
     const fb_controller *law = sim_control(s->sim);
     if (law->on && !sim_control(p->sim)->on)
@@ -484,24 +480,24 @@ static fb_session *synced_probe(fb_session *s, fb_error *err)
     return p;
 }
 
-int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad_word,
-                            fb_error *err)
+int session_check_scheduled(fb_session *s, fb_call *c, int from, fb_error *err)
 {
-    *bad_word = from;
-    fb_session *p = synced_probe(s, err);
+    const fb_words *w = c->words;
+    c->bad_word = from;
+    fb_session *p = synced_probe(s, c->dir, err);
     fb_words *sub = p ? malloc(sizeof *sub) : NULL;
     if (!sub)
         return p ? fb_fail(err, "out of memory") : -1;
     *sub = *w;
     sub->count = w->count - from;
     memmove(sub->word, w->word + from, sizeof sub->word[0] * (size_t)sub->count);
-    fb_source where = {NULL, 0, s->base_dir, false, s->write_root};
+    fb_source where = {NULL, 0, c->dir, false, c->write_root};
     p->in_at++;
     p->defer_runs = true;
     int bad = 0, rc = execute_words(p, sub, &where, &bad, err);
     p->in_at--;
     free(sub);
-    *bad_word = from + bad;
+    c->bad_word = from + bad;
     return rc;
 }
 
@@ -525,9 +521,9 @@ static const char *intern(fb_session *s, const char *name, bool *failed)
     return s->names[s->name_count++] = copy;
 }
 
-int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
-                        fb_error *err)
+int session_schedule_at(fb_session *s, double t, const char *text, const fb_call *c, fb_error *err)
 {
+    const fb_source *where = c->where;
     size_t bytes = strlen(text) + 1;
     if (s->agenda_bytes + bytes > FB_AGENDA_MAX_BYTES)
         return fb_fail(err, "at: the schedule would pass %d MB of lines (since the last reset)",
@@ -535,8 +531,8 @@ int session_schedule_at(fb_session *s, double t, const char *text, const fb_sour
     s->agenda_bytes += bytes;
     bool failed = false;
     fb_pending p = {.t = t, .seq = s->pending_seq++, .text = strdup(text)};
-    p.dir = intern(s, s->base_dir, &failed);
-    p.write_root = intern(s, s->write_root, &failed);
+    p.dir = intern(s, c->dir, &failed);
+    p.write_root = intern(s, c->write_root, &failed);
     char source[FB_ERROR_LEN];
     if (where && where->line > 0)
         snprintf(source, sizeof source, "%s:%d", where->name, where->line);

@@ -63,7 +63,7 @@ struct fb_session {
     int expect_count; /* expectations checked, passed or failed */
     fb_keep keeps[FB_KEEP_MAX];
     int keep_count;
-    const char *base_dir; /* folder of the line being run, for relative paths */
+    const char *base_dir; /* folder of a line whose source names none, for relative paths */
     int in_at;            /* > 0 while an `at` command runs */
     bool defer_runs;      /* `run` hands its target back instead of running */
     bool run_requested;
@@ -71,7 +71,6 @@ struct fb_session {
     fb_sample_sink observer;
     void *observer_user;
     fb_cancel_flag *cancel;
-    const char *write_root;   /* of the line being run: see fb_source */
     const fb_session *policy; /* whose --allow-write list applies: itself, or a probe's owner */
     char *allowed[FB_ALLOW_MAX];
     int allowed_count;
@@ -117,8 +116,8 @@ void session_print_result(fb_session *s, const char *fmt, ...)
 /* Applies a new config to the sim (the settings live there only), whole or not at all. */
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);
 
-/* Resolves a path from a scene against the scene's folder. */
-void session_resolve_path(const fb_session *s, const char *path, char *out, size_t outlen);
+/* Resolves a path from a scene against the scene's folder (the line's: c->dir). */
+void session_resolve_path(const fb_call *c, const char *path, char *out, size_t outlen);
 
 /* Command times are kept to the nanosecond, so that a saved scene writes them briefly and
  * reads them back exactly (5.005 + 7 is 12.004999999999999 otherwise). */
@@ -148,13 +147,13 @@ bool session_has_read(const fb_session *s, dev_t dev, ino_t ino);
  * from a scene file, confined to the scene's folder and the --allow-write folders, with no
  * hidden name or link below them. "-" is standard output (refused on the workbench's screen).
  * Returns 0 to write `out`, 1 when this session writes no files (checked only), -1 refused. */
-int session_output_path(fb_session *s, const char *verb, const char *word, fb_outpath *out,
-                        fb_error *err);
+int session_output_path(fb_session *s, const fb_call *c, const char *verb, const char *word,
+                        fb_outpath *out, fb_error *err);
 
-/* Runs the words of a scheduled command (from `from` on) on a probe that writes nothing, so
- * that it is checked in full when given. On an error, *bad_word is the index at fault. */
-int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad_word,
-                            fb_error *err);
+/* Runs the words of a scheduled command (c's words from `from` on, in c's folder) on a probe
+ * that writes nothing, so that it is checked in full when given. On an error, c->bad_word is
+ * the index at fault. */
+int session_check_scheduled(fb_session *s, fb_call *c, int from, fb_error *err);
 
 /* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
 int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_error *err);
@@ -162,8 +161,8 @@ int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_erro
 /* Refuses a run to `t_end` whose trace would pass the CSV size budget, before it starts. */
 int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err);
 
-int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
-                        fb_error *err);
+/* Schedules `text` at t, to run in the folder and with the write root of c's line. */
+int session_schedule_at(fb_session *s, double t, const char *text, const fb_call *c, fb_error *err);
 void session_reset_run(fb_session *s);
 
 int record_append(fb_record *r, double t, const char *text, const char *key, bool initial_state,

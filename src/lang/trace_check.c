@@ -93,11 +93,11 @@ static void compare(const fb_sample *sample, void *user)
     k->compared++;
 }
 
-static int parse(fb_session *s, fb_call *c, check *k, char *path, double *tol, fb_error *err)
+static int parse(fb_call *c, check *k, char *path, double *tol, fb_error *err)
 {
     if (call_need(c, 2, "a trace file", err))
         return -1;
-    session_resolve_path(s, c->words->word[2], path, PATH_MAX);
+    session_resolve_path(c, c->words->word[2], path, PATH_MAX);
     static const char *const DEFAULT[] = {"q1", "q2", "q3"};
     for (int j = 0; j < 3; j++)
         measure_parse_name(DEFAULT[j], &k->columns[j], NULL);
@@ -148,7 +148,7 @@ int cmd_expect_trace(fb_session *s, fb_call *c, fb_error *err)
     double tol = 0.0;
     if (!k)
         return fb_fail(err, "out of memory");
-    int rc = parse(s, c, k, path, &tol, err);
+    int rc = parse(c, k, path, &tol, err);
     if (rc == 0 && sim_time(s->sim) <= 0.0)
         rc = fb_fail(err, "expect trace: nothing has run yet");
     if (rc == 0)
