@@ -68,7 +68,7 @@ run "at a negative time" 2 "s.scene:1:4: at: -3 s is outside 0 .. 100000 s" s.sc
 line "run -1s"
 run "run of a negative duration" 2 "s.scene:1:5: run: a duration must be >= 0 s" s.scene
 line "run 1e9s"
-run "run of an absurd duration" 2 "s.scene:1:5: run: 1e\+09 s is more than the 100000 s" s.scene
+run "run of an absurd duration" 2 "s.scene:1:5: a run of 1e\+09 s is longer than the 100000 s allowed" s.scene
 printf '0 1\n2 3\n1 2\n' > unsorted.txt
 line "power file unsorted.txt"
 run "power file with unsorted times" 2 "unsorted.txt:3: field 1: time 1 s is not after the previous 2 s" s.scene

@@ -46,6 +46,10 @@ test('keyseq', executable('test_keyseq', 'test_keyseq.c', '../src/tui/keyseq.c',
 test('readme_keys', find_program('readme_keys_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'README.md'], protocol : 'tap',
   timeout : 30)
+test('prose_facts', find_program('prose_facts_test.sh'),
+  args : [fingerbench_exe, meson.project_source_root() / 'README.md',
+    meson.project_source_root() / 'src' / 'doc' / 'fingerbench.1.in'], protocol : 'tap',
+  timeout : 30)
 
 # The stepping loop, and the same under ThreadSanitizer (library sources compiled in, so
 # that every access is instrumented).

@@ -64,7 +64,7 @@ static void bad_lines_say_where_and_what(void **state)
     refused(s, "power -1", "out of range (valid: 0 W/cm .. 50 W/cm)");
     refused(s, "power sine 1 2 0.1Hz", "below 0");
     refused(s, "run -1s", "a duration must be >= 0 s");
-    refused(s, "run 1e6s", "more than the 100000 s");
+    refused(s, "run 1e6s", "longer than the 100000 s allowed");
     refused(s, "at -1s echo x", "outside 0 .. 100000 s");
     refused(s, "at 1s run 2s", "'run' cannot be scheduled");
     refused(s, "stiffness -2Nm/rad", "out of range");

@@ -139,7 +139,7 @@ static int parse_option(fb_call *c, int *i, fit_plan *plan, fb_error *err)
         return 0;
     }
     if (strcmp(key, "from") == 0 || strcmp(key, "to") == 0)
-        return call_value_in(c, i, FB_DIM_TIME, 0.0, 1e5, key,
+        return call_value_in(c, i, FB_DIM_TIME, 0.0, FB_MAX_RUN_S, key,
                              key[0] == 'f' ? &plan->from : &plan->to, err);
     if ((strcmp(key, "columns") != 0 && strcmp(key, "weights") != 0) ||
         call_need(c, *i, "a comma-separated list", err))

@@ -54,7 +54,7 @@ static int parse_options(fb_call *c, int i, solve_plan *plan, fb_error *err)
         if (call_need(c, i, "a value after it", err))
             return -1;
         if (key[0] == 'r' &&
-            call_value_in(c, &i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err))
+            call_value_in(c, &i, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration, err))
             return -1;
         if (key[0] == 't' && call_value_in(c, &i, plan->what.dim, 1e-300, HUGE_VAL, "the tolerance",
                                            &plan->tol, err))

@@ -168,7 +168,8 @@ static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_
     if (strcmp(key, "columns") == 0)
         return call_list(c, *i, "columns", err) || parse_columns(c, (*i)++, plan, err);
     if (strcmp(key, "run") == 0)
-        return call_value_in(c, i, FB_DIM_TIME, 1e-3, 1e5, "the run", &plan->duration, err);
+        return call_value_in(c, i, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration,
+                             err);
     if (strcmp(key, "csv") == 0 || strcmp(key, "csv!") == 0)
         return parse_csv(s, c, (*i)++, plan, err);
     c->bad_word = *i - 1;

@@ -7,8 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-static const double MAX_TIME_S = FB_MAX_RUN_S;
-
 int cmd_run(fb_session *s, fb_call *c, fb_error *err)
 {
     int i = 1;
@@ -25,10 +23,7 @@ int cmd_run(fb_session *s, fb_call *c, fb_error *err)
         return fb_fail(err, "run: a duration must be >= 0 s, got %g s", value);
     if (absolute && target < now)
         return fb_fail(err, "run to %g s: the model is already at %g s", target, now);
-    if (target - now > MAX_TIME_S)
-        return fb_fail(err, "run: %g s is more than the %g s one run may take", target - now,
-                       MAX_TIME_S);
-    if (session_check_trace_budget(s, target, err))
+    if (session_check_run(s, target, err))
         return -1;
     if (s->defer_runs) {
         s->run_requested = true;
@@ -59,8 +54,8 @@ int cmd_at(fb_session *s, fb_call *c, fb_error *err)
     if (relative)
         t += now;
     t = session_quantize_time(t);
-    if (t < 0.0 || t > MAX_TIME_S)
-        return fb_fail(err, "at: %g s is outside 0 .. %g s", t, MAX_TIME_S);
+    if (t < 0.0 || t > FB_MAX_RUN_S)
+        return fb_fail(err, "at: %g s is outside 0 .. %g s", t, FB_MAX_RUN_S);
     if (t < now - 1e-9)
         return fb_fail(err, "at %g s is in the past: the model is at %g s", t, now);
     if (call_need(c, i, "a command to run then", err))

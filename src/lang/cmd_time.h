@@ -1,5 +1,5 @@
 /* cmd_time.h - exec functions of run, at and reset, for the command table.
- * `run` and `at` keep model time within a sane bound (1e5 s). */
+ * `run` and `at` keep model time within a sane bound (FB_MAX_RUN_S). */
 #ifndef FINGERBENCH_CMD_TIME_H
 #define FINGERBENCH_CMD_TIME_H
 

@@ -1,5 +1,9 @@
 #include "fingerbench/lang/help.h"
 
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/model/materials.h"
+#include "fingerbench/model/schedule.h"
+
 #include <stddef.h>
 #include <string.h>
 
@@ -14,7 +18,8 @@ static const fb_command_help COMMAND_HELP[] = {
     {"get", "NAME  a parameter", "get thickness"},
     {"material",
      "NAME    a built-in one (material list shows them, with E and rho), or one defined\n"
-     "define  E=MODULUS (GPa, 0 .. 1000) rho=DENSITY (g/cm3): a new material",
+     "define  E=MODULUS (GPa, " FB_STRINGIFY(FB_MATERIAL_E_MIN_GPA) " .. " FB_STRINGIFY(
+         FB_MATERIAL_E_MAX_GPA) ") rho=DENSITY (g/cm3): a new material",
      "material nylon    material define soft E=0.05GPa rho=1.1"},
     {"thickness",
      "JOINT  1, 2 or 3 (optional: all three)\n"
@@ -41,7 +46,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "tune control for itae run 60s apply"},
     {"initial", "q1 q2 q3  angles, deg, -180 .. 180; w1 w2 w3  speeds, deg/s (unnamed ones 0)",
      "initial q1 30deg q2 10deg"},
-    {"run", "DURATION  s (or ms, min), up to 1e5 s in one go; to TIME  until model time TIME",
+    {"run",
+     "DURATION  s (or ms, min), up to " FB_STRINGIFY(
+         FB_MAX_RUN_S) " s in one go; to TIME  until model time TIME",
      "run 45s    run to 60s"},
     {"at", "TIME  model time, s (+DURATION: from now); COMMAND  any command but run, at, include",
      "at 20s power off    at +5s thickness 0.6mm"},

@@ -295,8 +295,13 @@ int params_set_word(fb_config *cfg, const fb_param *p, const char *word,
     if (p->kind == FB_PARAM_MATERIAL) {
         const fb_material *m = materials_find(materials, word);
         if (!m) {
-            char list[256];
+            char list[FB_MATERIAL_NAMES_LEN];
             materials_list_names(materials, list, (int)sizeof list);
+            if (strlen(list) > FB_ERROR_LEN / 2) /* leave room for a suggestion after it */
+                return fb_fail(err,
+                               "no material '%s' (`material list` shows the %d known; or "
+                               "`material define`)",
+                               word, materials->count);
             return fb_fail(err, "no material '%s' (known: %s; or `material define`)", word, list);
         }
         cfg->material = *m;

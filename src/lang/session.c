@@ -28,7 +28,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-static const double MAX_RUN_S = FB_MAX_RUN_S;
 static const double TIME_TOL_S = 1e-9;
 
 static void on_sample(const fb_sample *sample, void *user)
@@ -144,7 +143,7 @@ void session_set_csv_budget(fb_session *s, double bytes)
 /* A row of a moving finger is about 170 bytes (measured on the default scene's trace). */
 static const double CSV_ROW_BYTES = 170.0;
 
-int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err)
+static int check_trace_budget(const fb_session *s, double t_end, fb_error *err)
 {
     if (!s->csv)
         return 0;
@@ -157,6 +156,15 @@ int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err)
                    "the trace would grow to about %.3g MB, past its budget of %.3g MB (a lower "
                    "`set rate`, a shorter run, `csv off`, or --csv-max BYTES)",
                    bytes / 1e6, budget / 1e6);
+}
+
+int session_check_run(const fb_session *s, double t_end, fb_error *err)
+{
+    double span = t_end - sim_time(s->sim);
+    if (span > FB_MAX_RUN_S)
+        return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go", span,
+                       FB_MAX_RUN_S);
+    return check_trace_budget(s, t_end, err);
 }
 
 void session_set_no_writes(fb_session *s, bool no_writes)
@@ -354,7 +362,7 @@ static int unknown_command(const fb_session *s, const char *word, fb_error *err)
 /* A refused word that is close to one the command's grammar takes there: say which. */
 static void suggest_word(const fb_session *s, const fb_words *w, int bad, fb_error *err)
 {
-    char materials[512], close[160];
+    char materials[FB_MATERIAL_NAMES_LEN], close[160];
     materials_list_names(&s->materials, materials, (int)sizeof materials);
     size_t used = strlen(err->msg);
     if (bad > 0 && !strstr(err->msg, "did you mean") &&
@@ -585,10 +593,7 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
     double now = sim_time(s->sim);
     if (!isfinite(t_end) || t_end < now - TIME_TOL_S)
         return fb_fail(err, "cannot run to %g s: the model is at %g s", t_end, now);
-    if (t_end - now > MAX_RUN_S)
-        return fb_fail(err, "a run of %g s is longer than the %g s allowed in one go", t_end - now,
-                       MAX_RUN_S);
-    if (session_check_trace_budget(s, t_end, err))
+    if (session_check_run(s, t_end, err))
         return -1;
     if (s->time_budget > 0.0 && t_end > s->time_budget)
         return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",

@@ -159,8 +159,9 @@ int session_check_scheduled(fb_session *s, const fb_words *w, int from, int *bad
 /* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
 int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_error *err);
 
-/* Refuses a run to `t_end` whose trace would pass the CSV size budget, before it starts. */
-int session_check_trace_budget(const fb_session *s, double t_end, fb_error *err);
+/* Refuses a run to `t_end` longer than FB_MAX_RUN_S, or whose trace would pass the CSV size
+ * budget, before it starts: the one check of both, for `run` and for every advance. */
+int session_check_run(const fb_session *s, double t_end, fb_error *err);
 
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_source *where,
                         fb_error *err);

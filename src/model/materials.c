@@ -59,8 +59,10 @@ int materials_define(fb_material_table *table, const char *name, double youngs_p
                        "material name '%s': use a letter then letters, digits, '_' or '-' "
                        "(at most %d characters)",
                        name, FB_MATERIAL_NAME_LEN - 1);
-    if (!isfinite(youngs_pa) || youngs_pa < 1e6 || youngs_pa > 500e9)
-        return fb_fail(err, "material %s: E must be between 0.001 and 500 GPa", name);
+    if (!isfinite(youngs_pa) || youngs_pa < FB_MATERIAL_E_MIN_GPA * 1e9 ||
+        youngs_pa > FB_MATERIAL_E_MAX_GPA * 1e9)
+        return fb_fail(err, "material %s: E must be between %g and %g GPa", name,
+                       FB_MATERIAL_E_MIN_GPA, (double)FB_MATERIAL_E_MAX_GPA);
     if (!isfinite(density_kgm3) || density_kgm3 < 100.0 || density_kgm3 > 25000.0)
         return fb_fail(err, "material %s: rho must be between 0.1 and 25 g/cm3", name);
     int found = material_index(table, name);

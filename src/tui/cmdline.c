@@ -4,6 +4,7 @@
 
 #include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/lexer.h"
+#include "fingerbench/model/materials.h"
 
 #include <curses.h>
 #include <fcntl.h>
@@ -25,7 +26,7 @@ static struct {
     fb_line_fn on_line;
     void *user;
     char history_path[1024];
-    char materials[512];
+    char materials[FB_MATERIAL_NAMES_LEN];
     fb_candidates candidates; /* for the word being completed, from the command table */
     int candidate_next;
     char listing[LISTING_LEN];

@@ -8,6 +8,7 @@
 #include "fingerbench/lang/sweep_result.h"
 #include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/config.h"
+#include "fingerbench/model/materials.h"
 #include "fingerbench/model/sample.h"
 
 #include <stdbool.h>
@@ -29,10 +30,11 @@ typedef struct fb_status {
     char input[FB_STATUS_TEXT];  /* the schedule, in words */
     char script[FB_STATUS_TEXT]; /* what the scene is doing, "" when it is done */
     double stiffness[3];         /* N m/rad */
-    char materials[320];         /* the material names, comma-separated, for m and completion */
-    char job[FB_STATUS_TEXT];    /* a sweep or solve in the background, its progress; "" */
-    uint64_t version;            /* changes whenever anything here does */
-    uint64_t commands_done;      /* commands from loop_submit run so far */
+    /* the material names, comma-separated, for m and completion */
+    char materials[FB_MATERIAL_NAMES_LEN];
+    char job[FB_STATUS_TEXT]; /* a sweep or solve in the background, its progress; "" */
+    uint64_t version;         /* changes whenever anything here does */
+    uint64_t commands_done;   /* commands from loop_submit run so far */
 } fb_status;
 
 typedef struct fb_message {

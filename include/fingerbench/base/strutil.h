@@ -5,6 +5,10 @@
 
 #include <stddef.h>
 
+/* A macro's value as a string literal, so fixed help text prints the number the code checks. */
+#define FB_STRINGIFY(x) FB_STRINGIFY_(x)
+#define FB_STRINGIFY_(x) #x
+
 /* Levenshtein distance, case-insensitive; large for words over 31 bytes. */
 int str_edit_distance(const char *a, const char *b);
 

@@ -53,9 +53,6 @@ int session_allow_write(fb_session *s, const char *dir, fb_error *err);
 /* --max-lines: scenes run later may expand to at most `lines` lines (0: FB_SCRIPT_MAX_LINES). */
 void session_set_line_budget(fb_session *s, long lines);
 
-/* The longest one run may take, and so the times a file read back may hold (+-). */
-#define FB_MAX_RUN_S 1e5
-
 /* --csv-max: a run whose CSV would grow past `bytes` is refused before it starts (0: the
  * default, FB_CSV_BUDGET_BYTES), and one that gets there all the same (the rate raised by an
  * `at` line) stops at the last row that fits. */

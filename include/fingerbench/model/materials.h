@@ -9,6 +9,14 @@
 
 enum { FB_MATERIAL_NAME_LEN = 32, FB_MATERIALS_MAX = 32 };
 
+/* Room for every name of a full table joined by materials_list_names, so none is ever cut:
+ * each name is at most FB_MATERIAL_NAME_LEN - 1 bytes, and ", " goes between them. */
+enum { FB_MATERIAL_NAMES_LEN = FB_MATERIALS_MAX * (FB_MATERIAL_NAME_LEN + 1) };
+
+/* The Young's modulus a material may have, GPa (macros, so help text can print them). */
+#define FB_MATERIAL_E_MIN_GPA 0.001
+#define FB_MATERIAL_E_MAX_GPA 500
+
 typedef struct fb_material {
     char name[FB_MATERIAL_NAME_LEN];
     double youngs_pa;    /* E, Pa */

@@ -19,6 +19,10 @@ typedef enum fb_schedule_kind {
     FB_SCHEDULE_KIND_COUNT
 } fb_schedule_kind;
 
+/* The longest one run may take, and so the latest time a schedule, `at` or a file read back
+ * may name (+-); a macro so help text can print it. */
+#define FB_MAX_RUN_S 1e5
+
 enum { FB_SCHEDULE_PATH_LEN = 512, FB_SCHEDULE_MAX_POINTS = 1000000 };
 
 /* The largest level an input takes, in its own unit: 50 W/cm of power, 50 N of force. */
