@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # prose_facts_test.sh - numbers and lists the prose repeats are the program's own: `help`
 # prints the limits the commands enforce, and the README and the man page, written by hand,
-# quote the same run limit; a long list of material names reaches suggestions whole. Prints TAP.
+# quote the same run limit and plot modes; a long list of material names reaches suggestions whole. Prints TAP.
 # Usage: prose_facts_test.sh FINGERBENCH README MANPAGE_SOURCE
 set -u
 readme=$(readlink -f "$2")
@@ -46,6 +46,21 @@ low=${range% *} high=${range#* }
 dump() { cat out err 2>/dev/null | tail -20; }
 check "a modulus at either end of that range is taken" \
     "\"\$bin\" --headless -c 'material define lo E=${low}GPa rho=1; material define hi E=${high}GPa rho=1' >out 2>err"
+
+# The plot modes: the refusal of an unknown one lists the table; help, README and man page
+# copy it by hand (the modes of a run: all but sweep, last).
+modes=$(say 'plot nosuchmode' | sed -n 's/.*no plot .nosuchmode. (\(.*\))$/\1/p' | sed 's/, /,/g')
+run_modes=${modes%,sweep}
+helped=$(say 'help plot' | sed -n 's/^  MODE  \(.*\) (Tab.s round);$/\1/p' | sed 's/, /,/g')
+dump() { echo "help: '$helped' table: '$run_modes'"; }
+check "help plot lists the modes of the table" '[ -n "$helped" ] && [ "$helped" = "$run_modes" ]'
+quoted=$(tr '\n' ' ' <"$readme" | sed 's/| /|/g' |
+    sed -n 's/.*export plot FILE\.svg \([a-z|]*\)`.*/\1/p' | tr '|' ',')
+dump() { echo "README: '$quoted' table: '$modes'"; }
+check "the README lists the modes of the table" '[ -n "$quoted" ] && [ "$quoted" = "$modes" ]'
+quoted=$(sed -n '/^draws:$/{n;p}' "$manpage" | sed 's/^\.BR //; s/ ", " /,/g')
+dump() { echo "man page: '$quoted' table: '$run_modes'"; }
+check "the man page lists the modes of the table" '[ -n "$quoted" ] && [ "$quoted" = "$run_modes" ]'
 
 # A full table of long names: the suggestion for a misspelt last one names it, not an earlier one.
 defines=""
