@@ -25,6 +25,8 @@
 
 static void usage(FILE *out)
 {
+    char themes[THEME_NAMES_LEN];
+    theme_names(themes, sizeof themes);
     fprintf(out,
             "usage: fingerbench [SCENE...] [-c 'COMMANDS'] [--csv FILE] [options]\n"
             "       fingerbench --headless [SCENE...] [-c 'COMMANDS'] [--csv FILE|-] [--quiet]\n"
@@ -60,7 +62,7 @@ static void usage(FILE *out)
             "  --no-color      draw without colour (so does NO_COLOR in the environment)\n"
             "  --ascii         draw with ASCII only, no braille or line drawing\n"
             "  --restore       replay the latest autosave an earlier session left behind\n"
-            "  --theme NAME    dark, light (nothing drawn in white) or mono; the default\n"
+            "  --theme NAME    %s (light draws nothing in white); the default\n"
             "                  follows COLORFGBG, and is mono under NO_COLOR\n"
             "on its own:\n"
             "  --help          this text\n"
@@ -68,7 +70,7 @@ static void usage(FILE *out)
             "  --keys          the workbench's keys, as a Markdown table (the README's)\n"
             "\n"
             "Inside, `help` lists the commands; scenes are files of the same commands.\n",
-            FB_SCRIPT_MAX_LINES, FB_CSV_BUDGET_BYTES);
+            FB_SCRIPT_MAX_LINES, FB_CSV_BUDGET_BYTES, themes);
 }
 
 static int add_input(fb_options *o, const char *text, bool commands)
@@ -222,7 +224,9 @@ static int apply_option(fb_options *o, int opt, char *value, int argc)
         o->theme = value;
         if (theme_by_name(value) >= 0)
             return 0;
-        fprintf(stderr, "fingerbench: --theme '%s': the themes are dark, light, mono\n", value);
+        char names[THEME_NAMES_LEN];
+        theme_names(names, sizeof names);
+        fprintf(stderr, "fingerbench: --theme '%s': the themes are %s\n", value, names);
         return -1;
     case OPT_ALLOW_WRITE:
         return allow_write(o, value);

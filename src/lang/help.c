@@ -134,7 +134,7 @@ static const fb_command_help COMMAND_HELP[] = {
      "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
      "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
     {"theme",
-     "dark, light (nothing in white or yellow) or mono; none: show the one in use;\n"
+     "NAME  dark, light, mono (light: nothing in white or yellow); none: the one in use;\n"
      "both in Okabe-Ito colours, and every series has its own mark or glyph and dashes",
      "theme light"},
     {"window",

@@ -1,5 +1,6 @@
 #include "theme_choice.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,6 +17,14 @@ int theme_by_name(const char *name)
 const char *theme_name(fb_theme_name name)
 {
     return name >= 0 && name < THEME_COUNT ? NAMES[name] : "dark";
+}
+
+void theme_names(char *out, size_t len)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < THEME_COUNT && used < len; i++)
+        used += (size_t)snprintf(out + used, len - used, "%s%s", i ? ", " : "", NAMES[i]);
 }
 
 fb_theme_name theme_default(const char *colorfgbg, bool no_color)

@@ -4,12 +4,20 @@
 #define FINGERBENCH_TUI_THEME_CHOICE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 typedef enum fb_theme_name { THEME_DARK, THEME_LIGHT, THEME_MONO, THEME_COUNT } fb_theme_name;
 
 /* "dark", "light", "mono"; -1 for anything else. */
 int theme_by_name(const char *name);
 const char *theme_name(fb_theme_name name);
+
+/* Room for the names of every theme joined by theme_names. */
+enum { THEME_NAMES_LEN = 64 };
+
+/* The names, in order, joined by ", " ("dark, light, mono"): the one list that --help, the
+ * errors and `theme` print. */
+void theme_names(char *out, size_t len);
 
 /* Mono when colour is refused (NO_COLOR, --no-color); else light when COLORFGBG ("fg;bg" or
  * "fg;default;bg") names a light background (7 or 9..15), else dark. */

@@ -26,7 +26,9 @@ static int refuse_usage(const fb_words *w, char *msg, size_t len)
 static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
 {
     if (w->count == 1) {
-        snprintf(msg, len, "theme %s (themes: dark, light, mono)", theme_name(t->theme->name));
+        char names[THEME_NAMES_LEN];
+        theme_names(names, sizeof names);
+        snprintf(msg, len, "theme %s (themes: %s)", theme_name(t->theme->name), names);
         return 1;
     }
     int name = theme_by_name(w->word[1]);
