@@ -170,7 +170,7 @@ for write in 'export! plot self.scene' 'csv! self.scene' 'save! self.scene' 'sav
     check "which is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
 done
 cp mine/measured.csv keep.csv
-run "a refused run leaves the file csv! would replace as it was" 2 "more than the 100000 s" -c 'csv! keep.csv' -c 'run 1e6s'
+run "a refused run leaves the file csv! would replace as it was" 2 "longer than the 100000 s allowed" -c 'csv! keep.csv' -c 'run 1e6s'
 check "kept, not a header-only file" 'cmp -s keep.csv mine/measured.csv'
 "$bin" --headless --quiet -c 'set hfixed 1e-9' -c 'sweep thickness 0.3mm 0.6mm step 0.1mm run 100s csv! keep.csv' >out 2>err &
 pid=$!

@@ -12,8 +12,21 @@
 #include <stdio.h>
 #include <string.h>
 
-static const double THICKNESS_STEP_M = 0.05e-3;
-static const double INPUT_STEP = 0.1;
+/* The knobs' steps and the speed's bounds: macros, so the key notes print the numbers used. */
+#define THICKNESS_STEP_MM 0.05
+#define INPUT_STEP 0.1 /* W/cm of power, N of force */
+#define TARGET_STEP_DEG 1
+#define TARGET_STEP_MM 0.5
+#define SPEED_MIN 0.25
+#define SPEED_MAX 64
+/* clang-format off */
+#define THICKNESS_NOTE "spring thickness of all joints +/- " FB_STRINGIFY(THICKNESS_STEP_MM) " mm"
+#define INPUT_NOTE "power +/- " FB_STRINGIFY(INPUT_STEP) " W/cm (force " FB_STRINGIFY(INPUT_STEP) \
+    " N; control on: target " FB_STRINGIFY(TARGET_STEP_DEG) " deg, " \
+    FB_STRINGIFY(TARGET_STEP_MM) " mm)"
+#define SPEED_NOTE "speed x2 / /2 (" FB_STRINGIFY(SPEED_MIN) "x .. " FB_STRINGIFY(SPEED_MAX) \
+    "x real time)"
+/* clang-format on */
 
 /* Rounds to the nanometre (or nano-unit), so repeated steps read 0.45, not 0.45000000000000001. */
 static double tidy(double v)
@@ -25,7 +38,7 @@ static void thickness_knob(int dir, fb_status *st, char *cmd, size_t len, char *
                            size_t notelen)
 {
     fb_knob k = {0};
-    double t = tidy(st->cfg.thickness_m[0] + dir * THICKNESS_STEP_M);
+    double t = tidy(st->cfg.thickness_m[0] + dir * THICKNESS_STEP_MM * 1e-3);
     if (knob_find("thickness", &k, NULL) || !knob_in_range(&k, t)) {
         snprintf(note, notelen, "thickness stays at %g mm: the range is %g .. %g mm",
                  st->cfg.thickness_m[0] * 1e3, k.min_si * 1e3, k.max_si * 1e3);
@@ -38,11 +51,11 @@ static void thickness_knob(int dir, fb_status *st, char *cmd, size_t len, char *
         st->cfg.thickness_m[i] = t;
 }
 
-/* With control on, ] and [ move its target instead: 1 deg, or 0.5 mm of deflection. */
+/* With control on, ] and [ move its target instead: degrees, or mm of deflection. */
 static void target_command(int dir, fb_status *st, char *cmd, size_t len)
 {
     bool defl = st->now.control_measure == 3;
-    double v = fmax(0.0, tidy(st->now.target + dir * (defl ? 0.5 : 1.0)));
+    double v = fmax(0.0, tidy(st->now.target + dir * (defl ? TARGET_STEP_MM : TARGET_STEP_DEG)));
     char num[32];
     format_exact(v, num, sizeof num);
     snprintf(cmd, len, "control target %s%s", num, defl ? "mm" : "deg");
@@ -124,7 +137,7 @@ static const fb_key KEYS[] = {
     {.codes = {'+', '=', '-'},
      .down = '-',
      .label = "+ / -",
-     .note = "spring thickness of all joints +/- 0.05 mm",
+     .note = THICKNESS_NOTE,
      .bar_wide = "+/- thickness",
      .bar_narrow = "+- thk",
      .bar_drop = 5,
@@ -134,7 +147,7 @@ static const fb_key KEYS[] = {
     {.codes = {']', '['},
      .down = '[',
      .label = "] / [",
-     .note = "power +/- 0.1 W/cm (force 0.1 N; control on: target 1 deg, 0.5 mm)",
+     .note = INPUT_NOTE,
      .bar_wide = "]/[ power",
      .bar_narrow = "][ pwr",
      .bar_drop = 4,
@@ -144,7 +157,7 @@ static const fb_key KEYS[] = {
     {.codes = {'>', '<'},
      .down = '<',
      .label = "> / <",
-     .note = "speed x2 / /2 (0.25x .. 64x real time)",
+     .note = SPEED_NOTE,
      .bar_wide = ">/< speed",
      .bar_narrow = ">< spd",
      .bar_drop = 1,
@@ -269,7 +282,7 @@ void keys_keep_knobs(fb_status *fresh, const fb_status *ours)
 double keys_next_speed(int dir, double speed)
 {
     double next = dir > 0 ? speed * 2.0 : speed / 2.0;
-    return fmin(64.0, fmax(0.25, next));
+    return fmin(SPEED_MAX, fmax(SPEED_MIN, next));
 }
 
 static int bar_text(bool wide, int dropped, char *out, size_t len)
