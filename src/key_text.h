@@ -4,8 +4,26 @@
 #ifndef FINGERBENCH_KEY_TEXT_H
 #define FINGERBENCH_KEY_TEXT_H
 
+#include "fingerbench/base/strutil.h"
+
 #include <stddef.h>
 #include <stdio.h>
+
+/* The knobs' steps and the speed's bounds: macros, so the key notes print the numbers used. */
+#define THICKNESS_STEP_MM 0.05
+#define INPUT_STEP 0.1 /* W/cm of power, N of force */
+#define TARGET_STEP_DEG 1
+#define TARGET_STEP_MM 0.5
+#define SPEED_MIN 0.25
+#define SPEED_MAX 64
+/* clang-format off */
+#define THICKNESS_NOTE "spring thickness of all joints +/- " FB_STRINGIFY(THICKNESS_STEP_MM) " mm"
+#define INPUT_NOTE "power +/- " FB_STRINGIFY(INPUT_STEP) " W/cm (force " FB_STRINGIFY(INPUT_STEP) \
+    " N; control on: target " FB_STRINGIFY(TARGET_STEP_DEG) " deg, " \
+    FB_STRINGIFY(TARGET_STEP_MM) " mm)"
+#define SPEED_NOTE "speed x2 / /2 (" FB_STRINGIFY(SPEED_MIN) "x .. " FB_STRINGIFY(SPEED_MAX) \
+    "x real time)"
+/* clang-format on */
 
 /* Which key's words: tui/keys.c names one in each row of its table, in this order. */
 typedef enum fb_key_text_id {
