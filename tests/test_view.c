@@ -370,6 +370,18 @@ static void export_chart_is_the_plot_as_shown(void **state)
     history_free(&old);
 }
 
+/* The SVG of a chart on axes 0..1 both ways (freed after). */
+static void unit_chart_svg(fb_chart *c, char *svg, size_t len)
+{
+    FILE *f = tmpfile();
+    c->x = c->y[0] = (fb_axis){.lo = 0, .hi = 1};
+    chart_write_svg(c, f);
+    chart_free(c);
+    rewind(f);
+    svg[fread(svg, 1, len - 1, f)] = '\0';
+    fclose(f);
+}
+
 /* Without colour the series differ by their dashes, the same on the screen and in the SVG; the
  * inks are Okabe-Ito colours, and a white page gets no yellow. */
 static void series_differ_without_colour(void **state)
@@ -390,7 +402,6 @@ static void series_differ_without_colour(void **state)
         assert_true(okabe);
         assert_string_not_equal(hex, okabe_ito_hex(OKABE_YELLOW));
     }
-    FILE *f = tmpfile();
     fb_chart c;
     chart_init(&c, "t", "x");
     for (int k = 0; k < 3; k++) {
@@ -398,13 +409,8 @@ static void series_differ_without_colour(void **state)
         chart_push(s, 0, 0);
         chart_push(s, 1, 1);
     }
-    c.x = c.y[0] = (fb_axis){.lo = 0, .hi = 1};
-    chart_write_svg(&c, f);
-    chart_free(&c);
-    char svg[8192] = "";
-    rewind(f);
-    svg[fread(svg, 1, sizeof svg - 1, f)] = '\0';
-    fclose(f);
+    char svg[8192];
+    unit_chart_svg(&c, svg, sizeof svg);
     assert_non_null(strstr(svg, "stroke=\"#0072B2\" stroke-width=\"2\" points"));
     assert_non_null(strstr(svg, "stroke=\"#D55E00\" stroke-width=\"2\" stroke-dasharray=\"12 4\""));
     assert_non_null(strstr(svg, "stroke=\"#009E73\" stroke-width=\"2\" stroke-dasharray=\"2 2\""));
@@ -415,20 +421,14 @@ static void series_differ_without_colour(void **state)
 static void empty_series_write_no_polyline(void **state)
 {
     (void)state;
-    FILE *f = tmpfile();
     fb_chart c;
     chart_init(&c, "t", "x");
     fb_chart_series *drawn = chart_add_series(&c, "drawn", "drawn", 0, 0, CHART_LINE);
     chart_push(drawn, 0, 0);
     chart_push(drawn, 1, 1);
     chart_add_series(&c, "empty", "empty", 0, 1, CHART_LINE);
-    c.x = c.y[0] = (fb_axis){.lo = 0, .hi = 1};
-    chart_write_svg(&c, f);
-    chart_free(&c);
-    char svg[8192] = "";
-    rewind(f);
-    svg[fread(svg, 1, sizeof svg - 1, f)] = '\0';
-    fclose(f);
+    char svg[8192];
+    unit_chart_svg(&c, svg, sizeof svg);
     assert_non_null(strstr(svg, "id=\"drawn\""));
     assert_null(strstr(svg, "points=\"\""));
 }
