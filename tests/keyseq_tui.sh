@@ -6,8 +6,6 @@
 # Prints TAP. Usage: keyseq_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 
 # send SEQUENCE...: each one's bytes, written as printf's %b reads them (\033 is ESC).

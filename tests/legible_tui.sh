@@ -6,8 +6,6 @@
 # Usage: legible_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 export LC_ALL=C.UTF-8
 

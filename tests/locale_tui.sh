@@ -5,8 +5,6 @@
 # character set still picks the UTF-8 drawing. Prints TAP. Usage: locale_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 
 comma=de_DE.UTF-8

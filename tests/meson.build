@@ -70,18 +70,26 @@ test('loop_tsan', executable('test_loop_tsan', loop_test_sources,
 endif
 
 tmux = find_program('tmux', required : false)
+# The workbench in tmux, one test at a time (they share the machine's timing): name, script,
+# timeout in seconds.
+tmux_tests = {
+  'tui' : ['tui_test.sh', 240],
+  'workbench' : ['workbench_test.sh', 240],
+  'tui_view' : ['tui_view_test.sh', 240],
+  'legible_tui' : ['legible_tui.sh', 240],
+  'safety_tui' : ['safety_tui.sh', 300],
+  'whatif_tui' : ['whatif_tui.sh', 120],
+  'tui_abuse' : ['tui_abuse.sh', 300],
+  'keyseq_tui' : ['keyseq_tui.sh', 240],
+  'locale_tui' : ['locale_tui.sh', 120],
+  'loop_tui' : ['loop_tui.sh', 180],
+  'front_cmds_tui' : ['front_cmds_tui.sh', 120],
+}
 if tmux.found()
-  test('tui', find_program('tui_test.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 240, is_parallel : false)
-  test('workbench', find_program('workbench_test.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 240, is_parallel : false)
-endif
-
-if tmux.found()
-  test('tui_view', find_program('tui_view_test.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 240, is_parallel : false)
-  test('legible_tui', find_program('legible_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 240, is_parallel : false)
+  foreach name, script : tmux_tests
+    test(name, find_program(script[0]), args : [fingerbench_exe],
+      protocol : 'tap', timeout : script[1], is_parallel : false)
+  endforeach
 endif
 
 test('shard', find_program('shard_test.sh'), args : [fingerbench_exe],
@@ -105,24 +113,6 @@ test('quoting', find_program('quoting_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
 test('safety_headless', find_program('safety_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 300)
-if tmux.found()
-  test('safety_tui', find_program('safety_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 300, is_parallel : false)
-endif
-if tmux.found()
-  test('whatif_tui', find_program('whatif_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 120, is_parallel : false)
-  test('tui_abuse', find_program('tui_abuse.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 300, is_parallel : false)
-  test('keyseq_tui', find_program('keyseq_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 240, is_parallel : false)
-  test('locale_tui', find_program('locale_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 120, is_parallel : false)
-  test('loop_tui', find_program('loop_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 180, is_parallel : false)
-  test('front_cmds_tui', find_program('front_cmds_tui.sh'), args : [fingerbench_exe],
-    protocol : 'tap', timeout : 120, is_parallel : false)
-endif
 subdir('fuzz')
 
 test('layers', find_program('layers_test.sh'), args : [meson.project_source_root()],

@@ -6,8 +6,6 @@
 # Prints TAP. Usage: safety_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 now_ms() { date +%s%3N; }
 pid_of() { pgrep -f "^$bin\$" | head -1; }

@@ -1,5 +1,8 @@
 # tmux.sh - a private tmux server for the workbench tests: start the program at a size, read its
-# screen, wait for text or for its exit. Sourced after setting $bin and $work; sources tap.sh.
+# screen, wait for text or for its exit. Sourced with the test's arguments: $bin is the program
+# (the first), $work a scratch folder removed at exit; sources tap.sh.
+bin=$(readlink -f "$1")
+work=$(mktemp -d)
 . "$(dirname "${BASH_SOURCE[0]}")/tap.sh"
 isolate_home "$work"
 sock="fb$$"

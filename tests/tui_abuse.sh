@@ -5,8 +5,6 @@
 # replays them. Prints TAP. Usage: tui_abuse.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 use_seed
 quit() { escape; T send-keys -t fb q; sleep 0.3; T send-keys -t fb q; wait_exit; }

@@ -3,8 +3,6 @@
 # capture-pane reads the screen. Prints TAP. Usage: tui_test.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 
 figure_pane() { screen | cut -c 55- | head -17; }

@@ -4,8 +4,6 @@
 # Prints TAP. Usage: tui_view_test.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 export LC_ALL=C.UTF-8
 

@@ -7,8 +7,6 @@
 # Prints TAP. Usage: whatif_tui.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 model_time() { screen | grep -o ' t [0-9.]* s ' | head -1; }
 

@@ -4,8 +4,6 @@
 # autosaves of two workbenches at once. Prints TAP. Usage: workbench_test.sh FINGERBENCH
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bin=$(readlink -f "$1")
-work=$(mktemp -d)
 . "$here/tmux.sh"
 state=$work/.local/state/fingerbench
 msg() { screen | tail -3 | head -1; }
