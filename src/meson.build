@@ -83,6 +83,7 @@ lang_sources = files(
   'lang/figure_export.c',
   'lang/commands.c',
   'lang/grammar.c',
+  'lang/args.c',
   'lang/help.c',
 )
 library_sources = [base_sources, model_sources, lang_sources]

@@ -46,9 +46,9 @@ run "-0 is zero" 0 "" s.scene
 line "thickness 3N"
 run "a unit that does not fit" 2 "s.scene:1:11: thickness: 'N' is not a unit for this value \(use mm" s.scene
 line "set damping"
-run "a missing value" 2 "s.scene:1:5: set: missing a value" s.scene
+run "a missing value" 2 "s.scene:1:5: set: a word is missing at the end \(usage: set NAME VALUE\)" s.scene
 line "set damping 1e-3 1e-3"
-run "an extra word" 2 "s.scene:1:18: set: unexpected '1e-3' at the end" s.scene
+run "an extra word" 2 "s.scene:1:18: set: unexpected '1e-3' \(usage: set NAME VALUE\)" s.scene
 line "include s.scene"
 run "include of itself" 2 "s.scene includes itself \(an include cycle\)" s.scene
 line "include nowhere.scene"

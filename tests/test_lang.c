@@ -49,18 +49,21 @@ static void bad_lines_say_where_and_what(void **state)
             "x.scene:12:15: thickness: 'N' is not a unit for this value (use mm");
     refused(s, "thickness 9mm",
             "x.scene:12:11: thickness = 9 mm is out of range (valid: 0.05 .. 5 mm)");
-    refused(s, "set dampin 1e-3", "x.scene:12:5: no parameter 'dampin' (did you mean 'damping'?)");
-    refused(s, "set damping", "missing a value");
-    refused(s, "set damping 1e-3 now", "x.scene:12:18: set: unexpected 'now' at the end");
+    refused(s, "set dampin 1e-3",
+            "x.scene:12:5: set: unexpected 'dampin' (did you mean 'damping'?");
+    refused(s, "set damping", "set: a word is missing at the end (usage: set NAME VALUE)");
+    refused(s, "set damping 1e-3 now",
+            "x.scene:12:18: set: unexpected 'now' (usage: set NAME VALUE)");
     refused(s, "set rtol nan", "'nan' is not a number");
     refused(s, "set rtol 0x10", "hexadecimal");
     refused(s, "set l1 1e999", "out of the range of numbers");
     refused(s, "set l1 1e-400", "out of the range of numbers");
     refused(s, "echo \"open", "x.scene:12:6: the quote opened here is not closed");
     refused(s, "expect q1 == 3deg", "needs a tolerance");
-    refused(s, "expect q1 ~ 3deg", "'~' is not one of < <= > >= ==");
+    refused(s, "expect q1 ~ 3deg",
+            "x.scene:12:11: expect: unexpected '~' (usage: expect WHAT <|<=|>|>=|== VALUE");
     refused(s, "material wood", "no material 'wood' (known: abs, nylon, pla, petg, tpu");
-    refused(s, "model fast", "model takes one of full, paper, not 'fast'");
+    refused(s, "model fast", "x.scene:12:7: model: unexpected 'fast' (usage: model full|paper)");
     refused(s, "power -1", "out of range (valid: 0 W/cm .. 50 W/cm)");
     refused(s, "power sine 1 2 0.1Hz", "below 0");
     refused(s, "run -1s", "a duration must be >= 0 s");
@@ -575,17 +578,20 @@ static void did_you_mean_comes_from_the_grammar(void **state)
     (void)state;
     output out;
     fb_session *s = new_session(&out);
-    refused(s, "preset physcal", "(did you mean 'physical'?)");
-    refused(s, "stiffness 2 geomtry", "(did you mean 'geometry'?)");
-    refused(s, "model ful", "(did you mean 'full'?)");
-    refused(s, "power pwm 4 perod 2 duty 0.5", "(did you mean 'period'?)");
-    refused(s, "set stepper rodas", "(did you mean 'rodas4'?)");
-    refused(s, "at 5s preset phsical", "(did you mean 'physical'?)");
+    refused(s, "preset physcal", "(did you mean 'physical'?");
+    refused(s, "stiffness 2 geomtry", "(did you mean 'geometry'?");
+    refused(s, "model ful", "(did you mean 'full'?");
+    refused(s, "power pwm 4 perod 2 duty 0.5", "(did you mean 'period'?");
+    refused(s, "set stepper rodas", "(did you mean 'rodas4'?");
+    refused(s, "at 5s preset phsical", "(did you mean 'physical'?");
     refused(s, "thickness 9mm", "0.05 .. 5 mm");
     /* the lists in messages are the model's */
-    refused(s, "preset", "preset: missing a preset: default, paper or physical");
-    refused(s, "preset soft", "no preset 'soft' (default, paper or physical)");
-    refused(s, "stiffness", "missing paper, geometry, measured, theoretical or a value");
+    refused(s, "preset",
+            "x.scene:12:1: preset: a word is missing at the end (usage: preset "
+            "default|paper|physical)");
+    refused(s, "preset soft",
+            "x.scene:12:8: preset: unexpected 'soft' (usage: preset default|paper|physical)");
+    refused(s, "stiffness", "(usage: stiffness [JOINT] paper|geometry|measured|theoretical|VALUE)");
     refused(s, "set model x", "model takes one of full, paper, not 'x'");
     fb_error err = {{0}, 0};
     session_execute(s, "thickness 9mm", &CMD, &err);
@@ -772,11 +778,11 @@ static void did_you_mean_is_the_slot_s_closest(void **state)
     fb_session *s = new_session(&out);
     static const refusal CASES[] = {
         {"expect peak defl = 12mm",
-         "x.scene:12:18: expect: '=' is not one of < <= > >= == (did you mean '=='?)"},
+         "x.scene:12:18: expect: unexpected '=' (did you mean '=='? usage: expect WHAT "},
         {"expect peak q4 < 3deg",
-         "x.scene:12:13: peak: no column 'q4' (did you mean 'q1', 'q2' or 'q3'?)"},
-        {"expect peek q1 < 3deg", "(did you mean 'peak'?)"},
-        {"material nylonn", "(did you mean 'nylon'?)"},
+         "x.scene:12:13: peak: no column 'q4' (did you mean 'q1', 'q2' or 'q3'?"},
+        {"expect peek q1 < 3deg", "x.scene:12:8: expect: unexpected 'peek' (did you mean 'peak'?"},
+        {"material nylonn", "(did you mean 'nylon'?"},
         {"thickness 4 0.5", "x.scene:12:11: thickness: the joint must be 1..3 (MCP, PIP, DIP), "
                             "not '4'"},
         {"stiffness 9 paper", "x.scene:12:11: stiffness: the joint must be 1..3"},
@@ -805,18 +811,19 @@ static void view_commands_are_checked_by_their_grammar(void **state)
     (void)state;
     fb_words w;
     int bad = 0;
+    fb_error err = {{0}, 0};
     assert_int_equal(lexer_split("theme dark", &w, &bad, NULL), 0);
-    assert_true(grammar_accepts(&w, &bad));
+    assert_int_equal(commands_check_words(&w, &bad, &err), 0);
     assert_int_equal(lexer_split("theme nosuch", &w, &bad, NULL), 0);
-    assert_false(grammar_accepts(&w, &bad));
+    assert_int_equal(commands_check_words(&w, &bad, &err), -1);
     assert_int_equal(bad, 1);
     assert_int_equal(lexer_split("unpin", &w, &bad, NULL), 0);
-    assert_false(grammar_accepts(&w, &bad));
-    assert_int_equal(bad, 1); /* w.count: a word missing */
+    assert_int_equal(commands_check_words(&w, &bad, &err), -1);
+    assert_int_equal(bad, 0); /* a word missing: the last one is shown */
     assert_int_equal(lexer_split("window 20 s", &w, &bad, NULL), 0);
-    assert_true(grammar_accepts(&w, &bad));
+    assert_int_equal(commands_check_words(&w, &bad, &err), 0);
     assert_int_equal(lexer_split("plot sweep peak_q1", &w, &bad, NULL), 0);
-    assert_true(grammar_accepts(&w, &bad));
+    assert_int_equal(commands_check_words(&w, &bad, &err), 0);
     output out;
     fb_session *s = new_session(&out);
     static const refusal CASES[] = {

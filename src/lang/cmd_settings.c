@@ -11,51 +11,26 @@
 #include <string.h>
 #include <strings.h>
 
-static const fb_param *find_param(fb_call *c, int i, fb_error *err)
+/* Sets parameter p to the value slot (a word, or a number with its unit), applying the result. */
+static int set_from(fb_session *s, fb_call *c, const fb_param *p, const char *label, fb_error *err)
 {
-    if (call_need(c, i, "a parameter name (`help set` lists them)", err))
-        return NULL;
-    const fb_param *p = params_find(c->words->word[i]);
-    if (p)
-        return p;
-    c->bad_word = i;
-    char shown[96];
-    str_printable(c->words->word[i], shown, sizeof shown);
-    const char *close = params_closest(c->words->word[i]);
-    if (close)
-        fb_fail(err, "no parameter '%s' (did you mean '%s'?)", shown, close);
-    else
-        fb_fail(err, "no parameter '%s' (`help set` lists them)", shown);
-    return NULL;
-}
-
-/* Sets parameter p from words[i] (and a unit word after it), applying the result. */
-static int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, fb_error *err)
-{
-    if (call_need(c, i, "a value", err))
-        return -1;
-    const fb_words *w = c->words;
-    const char *unit = i + 1 < w->count && unit_is_known(w->word[i + 1]) ? w->word[i + 1] : NULL;
-    if (call_end(c, i + (unit ? 2 : 1), err))
-        return -1;
+    const fb_arg *value = call_arg(c, label);
     fb_config cfg = *session_config(s);
-    c->bad_word = i;
-    if (params_set_text(&cfg, p, w->word[i], unit, &s->materials, err))
+    if (value->has_si ? params_set_number(&cfg, p, value->si, err)
+                      : params_set_text(&cfg, p, value->word, value->next, &s->materials, err))
         return -1;
     return session_apply_config(s, &cfg, err);
 }
 
 int cmd_set(fb_session *s, fb_call *c, fb_error *err)
 {
-    const fb_param *p = find_param(c, 1, err);
-    return p ? set_from_words(s, c, p, 2, err) : -1;
+    return set_from(s, c, params_find(args_word(&c->args, "NAME")), "VALUE", err);
 }
 
 int cmd_get(fb_session *s, fb_call *c, fb_error *err)
 {
-    const fb_param *p = find_param(c, 1, err);
-    if (!p || call_end(c, 2, err))
-        return -1;
+    (void)err;
+    const fb_param *p = params_find(args_word(&c->args, "NAME"));
     char value[64], range[96];
     params_format(session_config(s), p, value, sizeof value);
     if (p->kind == FB_PARAM_NUMBER) {
@@ -67,33 +42,34 @@ int cmd_get(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
+/* One of `E=VALUE` and `rho=VALUE`, the keys written either way round and in either case. */
+static int material_key(fb_call *c, const char *label, double *youngs, double *density,
+                        fb_error *err)
+{
+    const char *w = call_arg(c, label)->word;
+    const char *eq = strchr(w, '=');
+    if (!eq)
+        return fb_fail(err, "material define: expected E=VALUE or rho=VALUE, got '%s'", w);
+    int is_e = (eq - w == 1 && (w[0] == 'E' || w[0] == 'e'));
+    int is_rho = (eq - w == 3 && strncasecmp(w, "rho", 3) == 0);
+    if (!is_e && !is_rho)
+        return fb_fail(err, "material define: known keys are E and rho, not '%.*s'", (int)(eq - w),
+                       w);
+    return unit_parse(eq + 1, NULL, is_e ? FB_DIM_MODULUS : FB_DIM_DENSITY, is_e ? youngs : density,
+                      err);
+}
+
 static int material_define(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 2, "a name for the material", err))
-        return -1;
     double youngs = NAN, density = NAN;
-    for (int i = 3; i < c->words->count; i++) {
-        const char *w = c->words->word[i];
-        const char *eq = strchr(w, '=');
-        c->bad_word = i;
-        if (!eq)
-            return fb_fail(err, "material define: expected E=VALUE or rho=VALUE, got '%s'", w);
-        int is_e = (eq - w == 1 && (w[0] == 'E' || w[0] == 'e'));
-        int is_rho = (eq - w == 3 && strncasecmp(w, "rho", 3) == 0);
-        if (!is_e && !is_rho)
-            return fb_fail(err, "material define: known keys are E and rho, not '%.*s'",
-                           (int)(eq - w), w);
-        if (unit_parse(eq + 1, NULL, is_e ? FB_DIM_MODULUS : FB_DIM_DENSITY,
-                       is_e ? &youngs : &density, err))
-            return -1;
-    }
-    if (isnan(youngs) || isnan(density)) {
-        c->bad_word = c->words->count - 1;
-        return fb_fail(err, "material define %s: give both E=... and rho=...", c->words->word[2]);
-    }
-    c->bad_word = 2;
-    snprintf(c->key, sizeof c->key, "define %s", c->words->word[2]);
-    return materials_define(&s->materials, c->words->word[2], youngs, density, err);
+    if (material_key(c, "E=..", &youngs, &density, err) ||
+        material_key(c, "rho=..", &youngs, &density, err))
+        return -1;
+    const char *name = call_arg(c, "NAME")->word;
+    if (isnan(youngs) || isnan(density))
+        return fb_fail(err, "material define %s: give both E=... and rho=...", name);
+    snprintf(c->key, sizeof c->key, "define %s", name);
+    return materials_define(&s->materials, name, youngs, density, err);
 }
 
 static void material_list(fb_session *s)
@@ -108,53 +84,33 @@ static void material_list(fb_session *s)
 
 int cmd_material(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a material name, `list` or `define`", err))
-        return -1;
-    const char *what = c->words->word[1];
-    if (strcmp(what, "define") == 0)
+    if (args_has(&c->args, "define"))
         return material_define(s, c, err);
-    if (strcmp(what, "list") == 0) {
+    if (args_has(&c->args, "list")) {
         c->no_record = true;
         material_list(s);
-        return call_end(c, 2, err);
+        return 0;
     }
-    return set_from_words(s, c, params_find("material"), 1, err);
+    return set_from(s, c, params_find("material"), "NAME", err);
 }
 
-/* "thickness 2 0.6mm" names a joint; "thickness 2 mm" is a value with its unit; a whole
- * number other than 1..3 before a value is a joint that does not exist. */
-static int joint_word(fb_call *c, int i, int *joint, fb_error *err)
+/* "thickness 2 0.6mm" names a joint (its key is its own); without one, all three. */
+static int joint_of(fb_call *c, const char *command)
 {
-    const fb_words *w = c->words;
-    *joint = 0;
-    if (i + 1 >= w->count || unit_is_known(w->word[i + 1]))
+    double joint = 0.0;
+    if (!args_number(&c->args, "JOINT", &joint))
         return 0;
-    const char *j = w->word[i];
-    char *end = NULL;
-    strtol(j, &end, 10);
-    if (end == j || *end)
-        return 0;
-    if (j[0] >= '1' && j[0] <= '3' && j[1] == '\0') {
-        *joint = j[0] - '0';
-        return 0;
-    }
-    c->bad_word = i;
-    char shown[96];
-    str_printable(j, shown, sizeof shown);
-    return fb_fail(err, "%s: the joint must be 1..3 (MCP, PIP, DIP), not '%s'", w->word[0], shown);
+    snprintf(c->key, sizeof c->key, "%s %d", command, (int)joint);
+    return (int)joint;
 }
 
 int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
 {
-    int joint = 0;
-    if (joint_word(c, 1, &joint, err))
-        return -1;
+    int joint = joint_of(c, "thickness");
     char name[16] = "thickness";
-    if (joint) {
+    if (joint)
         snprintf(name, sizeof name, "t%d", joint);
-        snprintf(c->key, sizeof c->key, "thickness %d", joint);
-    }
-    return set_from_words(s, c, params_find(name), joint ? 2 : 1, err);
+    return set_from(s, c, params_find(name), "VALUE", err);
 }
 
 static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src, double fixed,
@@ -174,80 +130,55 @@ static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source s
 
 int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
 {
-    int joint = 0;
-    if (joint_word(c, 1, &joint, err))
-        return -1;
-    int i = joint ? 2 : 1;
-    if (joint)
-        snprintf(c->key, sizeof c->key, "stiffness %d", joint);
-    char sources[128];
-    str_join_words(config_stiffness_choices, sizeof config_stiffness_choices[0], ", ", sources,
-                   sizeof sources);
-    snprintf(sources + strlen(sources), sizeof sources - strlen(sources), " or a value");
-    if (call_need(c, i, sources, err))
-        return -1;
-    const char *word = c->words->word[i];
+    int joint = joint_of(c, "stiffness");
+    const char *source = args_word(&c->args, "source");
     fb_config cfg = *session_config(s);
-    c->bad_word = i;
-    const fb_stiffness_choice *choice = config_stiffness_choices;
-    while (choice->name && strcmp(choice->name, word) != 0)
-        choice++;
-    if (choice->name) {
+    if (source) {
+        const fb_stiffness_choice *choice = config_stiffness_choices;
+        while (strcmp(choice->name, source) != 0)
+            choice++;
         set_stiffness_source(&cfg, joint, choice->source, choice->fixed_nm_per_rad, choice->label);
     } else {
         double k = 0.0;
         const fb_param *p = params_find("k1");
-        if (call_value_in(c, &i, FB_DIM_STIFFNESS, p->min_si, p->max_si, "stiffness", &k, err))
+        if (call_number_in(c, "VALUE", FB_DIM_STIFFNESS, p->min_si, p->max_si, "stiffness", &k,
+                           err))
             return -1;
         set_stiffness_source(&cfg, joint, FB_STIFFNESS_FIXED, k, "set");
-        i--;
     }
-    if (call_end(c, i + 1, err))
-        return -1;
     return session_apply_config(s, &cfg, err);
 }
 
 int cmd_model(fb_session *s, fb_call *c, fb_error *err)
 {
-    return set_from_words(s, c, params_find("model"), 1, err);
+    return set_from(s, c, params_find("model"), "variant", err);
 }
 
 int cmd_preset(fb_session *s, fb_call *c, fb_error *err)
 {
-    char presets[96], need[128];
-    str_join_words(config_preset_names, sizeof config_preset_names[0], " or ", presets,
-                   sizeof presets);
-    snprintf(need, sizeof need, "a preset: %s", presets);
-    if (call_need(c, 1, need, err) || call_end(c, 2, err))
-        return -1;
-    for (int i = 0; config_preset_names[i]; i++)
-        if (strcmp(c->words->word[1], config_preset_names[i]) == 0) {
-            fb_config cfg = *session_config(s);
-            config_apply_preset(&cfg, (fb_preset)i);
-            return session_apply_config(s, &cfg, err);
-        }
-    c->bad_word = 1;
-    return fb_fail(err, "no preset '%s' (%s)", c->words->word[1], presets);
+    const char *name = args_word(&c->args, "preset");
+    int i = 0;
+    while (strcmp(name, config_preset_names[i]) != 0)
+        i++;
+    fb_config cfg = *session_config(s);
+    config_apply_preset(&cfg, (fb_preset)i);
+    return session_apply_config(s, &cfg, err);
 }
 
+/* `initial q1 A1 w2 V2 ..`: joint angles (A) and speeds (V), each after its keyword, in the
+ * line's order (the last of a joint's holds). */
 int cmd_initial(fb_session *s, fb_call *c, fb_error *err)
 {
     double q[3] = {0, 0, 0}, w[3] = {0, 0, 0};
-    for (int i = 1; i < c->words->count;) {
-        const char *name = c->words->word[i];
-        int joint = (name[0] == 'q' || name[0] == 'w') && name[1] >= '1' && name[1] <= '3' &&
-                            name[2] == '\0'
-                        ? name[1] - '1'
-                        : -1;
-        if (joint < 0) {
-            c->bad_word = i;
-            return fb_fail(err, "initial: expected q1..q3 or w1..w3, got '%s'", name);
-        }
-        i++;
-        int is_angle = name[0] == 'q';
-        double *slot = is_angle ? &q[joint] : &w[joint];
-        if (is_angle ? call_value_in(c, &i, FB_DIM_ANGLE, -M_PI, M_PI, name, slot, err)
-                     : call_value_in(c, &i, FB_DIM_ANGVEL, -1e4, 1e4, name, slot, err))
+    for (int k = 1; k < c->args.count; k++) {
+        const fb_arg *a = &c->args.arg[k];
+        if (a->kind != FB_ARG_NUMBER)
+            continue;
+        bool angle = a->label[0] == 'A';
+        int joint = a->label[1] - '1';
+        const char *name = c->args.arg[k - 1].label;
+        if (angle ? call_arg_in(c, a, FB_DIM_ANGLE, -M_PI, M_PI, name, &q[joint], err)
+                  : call_arg_in(c, a, FB_DIM_ANGVEL, -1e4, 1e4, name, &w[joint], err))
             return -1;
     }
     return sim_set_joints(s->sim, q, w, err);

@@ -3,6 +3,7 @@
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
 
+#include <math.h>
 #include <string.h>
 
 int call_need(fb_call *c, int i, const char *what, fb_error *err)
@@ -72,6 +73,39 @@ static int out_of_range(double si, fb_dim dim, double lo, double hi, const char 
     unit_format(lo, dim, lo_s, sizeof lo_s);
     unit_format(hi, dim, hi_s, sizeof hi_s);
     return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
+}
+
+const fb_arg *call_arg(fb_call *c, const char *label)
+{
+    const fb_arg *arg = args_at(&c->args, label, 0);
+    if (arg)
+        c->bad_word = arg->at;
+    return arg;
+}
+
+int call_arg_in(fb_call *c, const fb_arg *arg, fb_dim dim, double lo, double hi, const char *what,
+                double *si, fb_error *err)
+{
+    c->bad_word = arg->at;
+    if (arg_value(arg, dim, si, err))
+        return -1;
+    if (*si >= lo && *si <= hi)
+        return 0;
+    return out_of_range(*si, dim, lo, hi, what, err);
+}
+
+int call_number_in(fb_call *c, const char *label, fb_dim dim, double lo, double hi,
+                   const char *what, double *si, fb_error *err)
+{
+    const fb_arg *arg = call_arg(c, label);
+    if (!arg)
+        return fb_fail(err, "%s: no %s given", c->words->word[0], label);
+    return call_arg_in(c, arg, dim, lo, hi, what, si, err);
+}
+
+int call_number(fb_call *c, const char *label, fb_dim dim, double *si, fb_error *err)
+{
+    return call_number_in(c, label, dim, -INFINITY, INFINITY, "the value", si, err);
 }
 
 int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,

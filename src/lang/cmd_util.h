@@ -3,13 +3,16 @@
 #ifndef FINGERBENCH_CMD_UTIL_H
 #define FINGERBENCH_CMD_UTIL_H
 
+#include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "session_internal.h"
 
-/* What a command's exec function gets: the words, and room to say what to record. */
+/* What a command's exec function gets: what its grammar matched, the words, and room to say
+ * what to record. */
 typedef struct fb_call {
+    fb_args args; /* the line read as the command's grammar (args.h) */
     const fb_words *words;
     const fb_source *where;
     const char *dir;             /* the folder relative paths on this line start from */
@@ -19,6 +22,19 @@ typedef struct fb_call {
     char key[FB_KEY_LEN];        /* overrides the default record key */
     bool no_record;              /* this use of a recorded command changed nothing */
 } fb_call;
+
+/* The slot of this label that the grammar matched (c->args), or NULL; an error about what
+ * follows is then put at its word. */
+const fb_arg *call_arg(fb_call *c, const char *label);
+
+/* A number slot's value in SI (`dim` for a plain `number` slot, the slot's own if typed), which
+ * must lie within [lo, hi], named `what` in the message. call_number_in looks it up by label. */
+int call_arg_in(fb_call *c, const fb_arg *arg, fb_dim dim, double lo, double hi, const char *what,
+                double *si, fb_error *err);
+int call_number_in(fb_call *c, const char *label, fb_dim dim, double lo, double hi,
+                   const char *what, double *si, fb_error *err);
+/* The same without a range. */
+int call_number(fb_call *c, const char *label, fb_dim dim, double *si, fb_error *err);
 
 /* Word helpers for exec functions; on an error they set call->bad_word. */
 int call_need(fb_call *c, int i, const char *what, fb_error *err);

@@ -55,7 +55,7 @@ static const fb_command TABLE[] = {
     {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control, FB_FRONT_NONE},
     {"tune", "control [for itae|ise|overshoot] [run D:time] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune, FB_FRONT_NONE},
     {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
-    {"initial", "[q1 A:angle] [q2 A:angle] [q3 A:angle] [w1 V:angvel] [w2 V:angvel] [w3 V:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
+    {"initial", "[q1 A1:angle] [q2 A2:angle] [q3 A3:angle] [w1 V1:angvel] [w2 V2:angvel] [w3 V3:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at, FB_FRONT_NONE},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset, FB_FRONT_NONE},
@@ -139,22 +139,34 @@ const fb_command *commands_of_line(const char *line)
     return cmd;
 }
 
-int commands_check_words(const fb_words *w, int *bad, fb_error *err)
+int commands_parse(const fb_words *w, fb_args *args, int *bad, fb_error *err)
 {
     const fb_command *cmd = commands_find(w->word[0]);
-    if (!cmd || grammar_accepts(w, bad))
+    if (!cmd) {
+        args->line = w;
+        args->count = 0;
         return 0;
-    char usage[FB_GRAMMAR_LEN], shown[96], close[160];
-    commands_usage(cmd, usage, sizeof usage);
-    if (*bad >= w->count) {
-        *bad = w->count - 1;
-        return fb_fail(err, "%s: a word is missing at the end (usage: %s)", cmd->name, usage);
     }
-    str_printable(w->word[*bad], shown, sizeof shown);
-    if (grammar_suggest(w, *bad, NULL, close, sizeof close))
-        return fb_fail(err, "%s: unexpected '%s' (did you mean %s? usage: %s)", cmd->name, shown,
-                       close, usage);
-    return fb_fail(err, "%s: unexpected '%s' (usage: %s)", cmd->name, shown, usage);
+    if (grammar_parse(w, args, bad, err) == 0)
+        return 0;
+    char usage[FB_GRAMMAR_LEN], close[160], why[sizeof err->msg];
+    commands_usage(cmd, usage, sizeof usage);
+    snprintf(why, sizeof why, "%s", err->msg);
+    if (*bad >= w->count)
+        *bad = w->count - 1;
+    else if (args->count < 0 && grammar_suggest(w, *bad, NULL, close, sizeof close))
+        return fb_fail(err, "%s: %s (did you mean %s? usage: %s)", cmd->name, why, close, usage);
+    return fb_fail(err, "%s: %s (usage: %s)", cmd->name, why, usage);
+}
+
+int commands_check_words(const fb_words *w, int *bad, fb_error *err)
+{
+    fb_args *args = malloc(sizeof *args);
+    if (!args)
+        return fb_fail(err, "out of memory");
+    int rc = commands_parse(w, args, bad, err);
+    free(args);
+    return rc;
 }
 
 /* What people type to leave a program, from shells, editors and REPLs: none is a command. */

@@ -167,6 +167,30 @@ static int parse_piece(tree *t)
     return id;
 }
 
+/* A slot labelled "+DURATION" takes a number written with a '+' (a span from now), one
+ * labelled "P%" a number written with a '%'. */
+static bool marked(const node *nd, char mark)
+{
+    return nd->kind == NODE_SLOT && nd->len > 0 &&
+           (mark == '+' ? nd->text[0] : nd->text[nd->len - 1]) == mark;
+}
+
+static bool is_marked(const node *nd)
+{
+    return marked(nd, '+') || marked(nd, '%');
+}
+
+/* "TIME:time|+DURATION:time": "+5s" is read as the span, so a marked slot is tried first. */
+static void put_marked_first(const tree *t, int *items, int n)
+{
+    int sorted[MAX_ITEMS], m = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < n; i++)
+            if (is_marked(&t->node[items[i]]) == (pass == 0))
+                sorted[m++] = items[i];
+    memcpy(items, sorted, sizeof *items * (size_t)n);
+}
+
 /* Words joined by '|' without spaces: one word of several. */
 static int parse_word_choice(tree *t)
 {
@@ -176,6 +200,7 @@ static int parse_word_choice(tree *t)
         t->p++;
         items[n++] = parse_piece(t);
     }
+    put_marked_first(t, items, n);
     return n == 1 ? items[0] : add_node(t, NODE_ALT, items, n);
 }
 
@@ -272,6 +297,12 @@ typedef struct step {
     int since; /* >= 0: the end of one round of a repeat begun at this word */
 } step;
 
+/* A word or words the reading being followed has taken, by keyword or slot. */
+typedef struct taken {
+    const node *nd;
+    int at, words;
+} taken;
+
 typedef struct walker {
     const fb_words *w;
     int n; /* the words typed before the one asked about */
@@ -280,6 +311,14 @@ typedef struct walker {
     int steps;
     bool reached;  /* some reading takes all n words and would take more */
     bool complete; /* some reading takes all n words and ends there */
+    /* Reading a line (grammar_parse): the first reading that takes it all is kept. */
+    fb_args *args;
+    int depth, quiet; /* taken[0..depth-1]; quiet inside a command a slot takes whole */
+    taken path[FB_MAX_WORDS];
+    int furthest; /* the most words a reading took */
+    int keywords; /* of the reading kept */
+    int budget;
+    const slot_type *types[FB_MAX_WORDS]; /* of the kept reading's args (NULL: a keyword) */
 } walker;
 
 static void offer_text(fb_candidates *out, const char *text, int len)
@@ -315,11 +354,42 @@ static void offer_listed(fb_candidates *out, const char *m)
     }
 }
 
-static void offer_named(fb_candidates *out, const slot_type *type)
+/* What a list's writer (columns_list, ..) gives, whole however long the list grows; NULL when
+ * out of memory. */
+static char *names_text(void (*names)(char *out, size_t len))
 {
-    char names[1024];
-    type->names(names, sizeof names);
-    offer_listed(out, names);
+    for (size_t len = 1024; len < ((size_t)1 << 24); len *= 2) {
+        char *text = malloc(len);
+        if (!text)
+            return NULL;
+        names(text, len);
+        if (strlen(text) + 1 < len)
+            return text;
+        free(text);
+    }
+    return NULL;
+}
+
+static void offer_named(fb_candidates *out, void (*names)(char *out, size_t len))
+{
+    char *text = names_text(names);
+    offer_listed(out, text ? text : "");
+    free(text);
+}
+
+/* Whether word is one of a list written "a, b, c". */
+static bool is_listed(const char *word, void (*names)(char *out, size_t len))
+{
+    char *text = names_text(names);
+    size_t len = strlen(word);
+    bool found = false;
+    for (const char *m = text ? text : ""; *m && !found; m += strspn(m, ", ")) {
+        size_t n = strcspn(m, ", ");
+        found = n == len && strncmp(m, word, len) == 0;
+        m += n;
+    }
+    free(text);
+    return found;
 }
 
 static void offer_materials(walker *k)
@@ -358,19 +428,18 @@ static void offer_params(fb_candidates *out, bool (*wanted)(const fb_param *p))
             offer(out, table[i].name);
 }
 
-static void offer_columns(fb_candidates *out)
-{
-    char names[1024];
-    columns_list(names, sizeof names);
-    offer_listed(out, names);
-}
-
 static void offer_what(walker *k)
 {
-    char words[1024];
-    measure_first_words(words, sizeof words);
-    offer_listed(k->out, words);
+    offer_named(k->out, measure_first_words);
     offer_params(k->out, number_param);
+}
+
+/* What a value to measure may start with: a column, a summary, a control figure, a number
+ * parameter. */
+static bool what_known(const char *word)
+{
+    const fb_param *p = params_find(word);
+    return (p && number_param(p)) || is_listed(word, measure_first_words);
 }
 
 static void offer_commands(fb_candidates *out)
@@ -404,7 +473,7 @@ static void offer_slot(walker *k, const node *nd, int i)
             offer(k->out, list_word(nd->type, j));
         break;
     case SLOT_LISTED:
-        offer_named(k->out, nd->type);
+        offer_named(k->out, nd->type->names);
         break;
     case SLOT_PARAM:
         offer_params(k->out, any_param);
@@ -487,48 +556,130 @@ static void walk_command(walker *k, int i)
     free(sub);
 }
 
+/* Words i..i+words-1 taken by nd, then the rest; the reading being followed remembers them. */
+static void take(walker *k, const tree *t, const node *nd, int words, const step *rest, int count,
+                 int i)
+{
+    bool kept = k->args && !k->quiet && k->depth < FB_MAX_WORDS;
+    if (kept)
+        k->path[k->depth++] = (taken){nd, i, words};
+    walk(k, t, rest, count, i + words);
+    if (kept)
+        k->depth--;
+}
+
+static bool takes_number(const node *nd, const char *word)
+{
+    if (marked(nd, '+'))
+        return word[0] == '+' && looks_numeric(word + 1);
+    if (marked(nd, '%'))
+        return word[0] && word[strlen(word) - 1] == '%' && looks_numeric(word);
+    return looks_numeric(word);
+}
+
+/* A whole number: a joint's, checked against 1..3 once the reading is chosen. */
+static bool whole_number(const char *word)
+{
+    char *end = NULL;
+    strtol(word, &end, 10);
+    return end != word && *end == '\0';
+}
+
+/* Some reading takes every word. The line's (grammar_parse) is the one that takes the most
+ * words as keywords ("material list" is the list, not a material named "list"), the first
+ * of those. */
+static void reading_ends(walker *k)
+{
+    k->complete = true;
+    if (!k->args)
+        return;
+    int keywords = 0;
+    for (int j = 0; j < k->depth; j++)
+        keywords += k->path[j].nd->kind == NODE_KEYWORD;
+    if (k->args->count >= 0 && keywords <= k->keywords)
+        return;
+    k->keywords = keywords;
+    fb_args *a = k->args;
+    a->count = k->depth;
+    for (int j = 0; j < k->depth; j++) {
+        const taken *tk = &k->path[j];
+        fb_arg *arg = &a->arg[j];
+        const node *nd = tk->nd;
+        const char *label = nd->len ? nd->text : nd->type->name;
+        int len = nd->len ? nd->len : (int)strlen(label);
+        snprintf(arg->label, sizeof arg->label, "%.*s", len, label);
+        k->types[j] = nd->kind == NODE_SLOT ? nd->type : NULL;
+        arg->at = tk->at;
+        arg->words = tk->words;
+        arg->word = k->w->word[tk->at] + (marked(nd, '+') ? 1 : 0);
+        arg->next = tk->words == 2 ? k->w->word[tk->at + 1] : NULL;
+        arg->has_si = false;
+        arg->si = 0.0;
+    }
+}
+
+/* A command (of `at`) or text to the end of the line: taken whole. */
+static void take_rest(walker *k, const node *nd, int i)
+{
+    bool kept = k->args && !k->quiet && k->depth < FB_MAX_WORDS;
+    if (kept)
+        k->path[k->depth++] = (taken){nd, i, k->n - i};
+    if (nd->type->kind == SLOT_TEXT) {
+        reading_ends(k);
+    } else {
+        k->quiet++;
+        walk_command(k, i);
+        k->quiet--;
+    }
+    if (kept)
+        k->depth--;
+}
+
 /* Word i read as the slot: each way it can be taken, followed by the rest. */
 static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
     const char *word = k->w->word[i];
     bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
+    bool offering = !k->args;
     const fb_param *p = NULL;
-    fb_knob knob;
     switch (nd->type->kind) {
     case SLOT_NUMBER:
-        if (!looks_numeric(word))
+        if (!takes_number(nd, word))
             return;
-        offer_units(k, word, i, nd->type->dim);
+        if (offering)
+            offer_units(k, word, i, nd->type->dim);
         if (unit_next)
-            walk(k, t, rest, count, i + 2);
+            take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_VALUE:
-        if (i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
+        if (offering && i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
             offer_units(k, word, i, p->dim);
         if (unit_next)
-            walk(k, t, rest, count, i + 2);
+            take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
+        if (!what_known(word))
+            return;
         if (!measure_takes_column(word))
             break;
-        if (i + 1 == k->n)
-            offer_columns(k->out);
-        walk(k, t, rest, count, i + 2);
+        if (offering && i + 1 == k->n)
+            offer_named(k->out, columns_list);
+        take(k, t, nd, 2, rest, count, i);
         return;
     case SLOT_JOINT:
-        if (!(word[0] >= '1' && word[0] <= '3' && word[1] == '\0'))
+        if (!whole_number(word))
             return;
         break;
     case SLOT_LIST:
         if (!in_list(nd->type, word))
             return;
         break;
-    case SLOT_PARAM:
-        if (!params_find(word))
+    case SLOT_LISTED: /* one word of the list; several are checked by their command */
+        if (!nd->type->several && !is_listed(word, nd->type->names))
             return;
         break;
-    case SLOT_KNOB:
-        if (knob_find(word, &knob, NULL))
+    case SLOT_PARAM:
+        if (!params_find(word))
             return;
         break;
     case SLOT_COMMAND_NAME:
@@ -536,20 +687,20 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             return;
         break;
     case SLOT_COMMAND:
-        walk_command(k, i);
-        return;
     case SLOT_TEXT:
-        k->complete = true;
+        take_rest(k, nd, i);
         return;
-    default:
+    default: /* a knob's name is the command's to look up, saying why it is none */
         break;
     }
-    walk(k, t, rest, count, i + 1);
+    take(k, t, nd, 1, rest, count, i);
 }
 
 static void walk_word(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
     if (i == k->n) {
+        if (k->args)
+            return;
         if (nd->kind == NODE_KEYWORD)
             offer_text(k->out, nd->text, nd->len);
         else
@@ -560,15 +711,18 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
         take_slot(k, t, nd, rest, count, i);
     else if ((int)strlen(k->w->word[i]) == nd->len &&
              strncmp(k->w->word[i], nd->text, (size_t)nd->len) == 0)
-        walk(k, t, rest, count, i + 1);
+        take(k, t, nd, 1, rest, count, i);
 }
 
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
 {
-    if (i > k->n || ++k->steps > STEP_BUDGET)
+    if (i > k->n || ++k->steps > k->budget)
         return;
+    if (i > k->furthest)
+        k->furthest = i;
     if (count == 0) {
-        k->complete = k->complete || i == k->n;
+        if (i == k->n)
+            reading_ends(k);
         return;
     }
     k->reached = k->reached || i == k->n;
@@ -610,34 +764,64 @@ void grammar_candidates(const fb_words *w, int n, const char *materials, fb_cand
         offer_commands(out);
         return;
     }
-    walker k = {w, n, materials, out, 0, false, false};
+    walker k = {.w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
     walk_command(&k, 0);
 }
 
-/* Walks the first n words; false when no reading of the grammar takes them all. */
-static bool takes_words(const fb_words *w, int n, fb_candidates *scratch, bool *ends)
+/* "4" is no joint: the reading's slots checked as their types say, numbers made SI. */
+static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
 {
-    memset(scratch, 0, sizeof *scratch);
-    walker k = {w, n, NULL, scratch, 0, false, false};
-    walk_command(&k, 0);
-    bool unsure = k.steps > STEP_BUDGET; /* not followed to the end: not refused */
-    *ends = k.complete || unsure;
-    return k.reached || k.complete || unsure;
+    if (!type) {
+        arg->kind = FB_ARG_KEYWORD;
+        return 0;
+    }
+    arg->kind = type->kind == SLOT_NUMBER || type->kind == SLOT_JOINT   ? FB_ARG_NUMBER
+                : type->kind == SLOT_COMMAND || type->kind == SLOT_TEXT ? FB_ARG_REST
+                                                                        : FB_ARG_WORD;
+    if (type->kind == SLOT_JOINT) {
+        char shown[96];
+        str_printable(arg->word, shown, sizeof shown);
+        if (!(arg->word[0] >= '1' && arg->word[0] <= '3' && arg->word[1] == '\0'))
+            return fb_fail(err, "the joint must be 1..3 (MCP, PIP, DIP), not '%s'", shown);
+        arg->si = arg->word[0] - '0';
+        arg->has_si = true;
+    } else if (type->kind == SLOT_NUMBER && type->dim != FB_DIM_NONE) {
+        if (unit_parse(arg->word, arg->next, type->dim, &arg->si, err))
+            return -1;
+        arg->has_si = true;
+    }
+    return 0;
 }
 
-bool grammar_accepts(const fb_words *w, int *bad)
+int grammar_parse(const fb_words *w, fb_args *out, int *bad, fb_error *err)
 {
-    fb_candidates *scratch = malloc(sizeof *scratch);
-    bool ends = true;
-    *bad = w->count;
-    if (!scratch || !takes_words(w, w->count, scratch, &ends) || !ends)
-        for (int n = 2; n <= w->count && scratch; n++)
-            if (!takes_words(w, n, scratch, &ends)) {
-                *bad = n - 1;
-                break;
-            }
-    free(scratch);
-    return ends;
+    walker *k = calloc(1, sizeof *k);
+    out->line = w;
+    out->count = -1;
+    if (!k)
+        return fb_fail(err, "out of memory");
+    k->w = w;
+    k->n = w->count;
+    k->args = out;
+    k->budget = STEP_BUDGET;
+    walk_command(k, 0);
+    int rc = 0;
+    if (out->count < 0) {
+        *bad = k->furthest < w->count ? k->furthest : w->count;
+        char shown[96] = "";
+        if (*bad < w->count)
+            str_printable(w->word[*bad], shown, sizeof shown);
+        rc = k->steps > k->budget ? fb_fail(err, "the line can be read in too many ways")
+             : *bad < w->count    ? fb_fail(err, "unexpected '%s'", shown)
+                                  : fb_fail(err, "a word is missing at the end");
+    }
+    for (int j = 0; rc == 0 && j < out->count; j++)
+        if (convert(k->types[j], &out->arg[j], err)) {
+            *bad = out->arg[j].at;
+            rc = -1;
+        }
+    free(k);
+    return rc;
 }
 
 /* "'q1', 'q2' or 'q3'" */

@@ -396,7 +396,9 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     call->write_root = where ? where->write_root : NULL;
     bool was_result = s->printing_result;
     s->printing_result = was_result || (cmd->flags & FB_CMD_RESULT);
-    int failed = cmd->exec(s, call, err);
+    int failed = commands_parse(w, &call->args, &call->bad_word, err);
+    if (!failed)
+        failed = cmd->exec(s, call, err);
     if (!failed && session_front_acts(s, cmd->front))
         failed = s->front[cmd->front].fn(s->front[cmd->front].user, w, err);
     s->printing_result = was_result;

@@ -4,6 +4,7 @@
 #define FINGERBENCH_COMMANDS_H
 
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/session.h"
 
@@ -65,9 +66,13 @@ void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 /* The command a line starts with (read as the language reads it), or NULL. */
 const fb_command *commands_of_line(const char *line);
 
-/* Whether the words (a command's name first) read as its grammar; if not -1, *bad the word at
- * fault and a message with the usage line (and the word meant, when one is close). The
- * workbench's view commands are checked so too, typed or in a scene. */
+/* Reads the words (a command's name first) as its grammar into args (args.h), what its exec
+ * gets; if they do not read, -1, *bad the word at fault and a message naming it, with the
+ * usage line (and the word meant, when one is close). A word that names no command is left to
+ * the caller: 0 and no args. */
+int commands_parse(const fb_words *w, fb_args *args, int *bad, fb_error *err);
+
+/* commands_parse for a line only checked: the workbench's view commands, typed or in a scene. */
 int commands_check_words(const fb_words *w, int *bad, fb_error *err);
 
 /* Whether a word that is no command is one people type to leave a program (quit, exit, :q):

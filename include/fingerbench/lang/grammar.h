@@ -19,6 +19,7 @@
 #define FINGERBENCH_GRAMMAR_H
 
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
 
 #include <stdbool.h>
@@ -41,11 +42,15 @@ void grammar_candidates(const fb_words *w, int n, const char *materials, fb_cand
  * distance <= 2), the closest into out, quoted and joined ("'q1', 'q2' or 'q3'"); else false. */
 bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len);
 
-/* Whether the words of w (the command's name first) read as the command's grammar, every word
- * taken and none missing. If not, *bad is the first word no reading takes, or w->count when
- * the line stops short. A slot's type is checked as far as the grammar knows it (a number looks
- * like one; its range is the command's to check). */
-bool grammar_accepts(const fb_words *w, int *bad);
+/* Reads the words of w (the command's name first) as its grammar into out (args.h): of the
+ * readings that take every word (a number takes a unit word after it if it can), the one that
+ * takes the most words as keywords ("material list" is the list, not a material "list"), the
+ * first such; its slots checked as their types say (a number's unit has its dimension, a joint
+ * is 1..3) and numbers of a dimension made SI. A knob, material or `number` is the command's
+ * to check. If no reading takes the line, -1 with out->count < 0, *bad the first word none
+ * takes (w->count when the line stops short) and a message saying so; if a slot's word is not
+ * of its type, -1 with *bad that word and the message. */
+int grammar_parse(const fb_words *w, fb_args *out, int *bad, fb_error *err);
 
 /* The usage line: the command's name (if any) and its grammar as people read it. */
 void grammar_usage(const char *name, const char *grammar, char *out, size_t len);
