@@ -52,7 +52,7 @@ check "a modulus at either end of that range is taken" \
 
 # The plot modes: the refusal of an unknown one lists the table; help, README and man page
 # copy it by hand (the modes of a run: all but sweep, last).
-modes=$(say 'plot nosuchmode' | sed -n 's/.*no plot .nosuchmode. (\(.*\))$/\1/p' | sed 's/, /,/g')
+modes=$(say 'plot nosuchmode' | sed -n 's/.*no plot .nosuchmode. (\([^)]*\)).*/\1/p' | sed 's/, /,/g')
 run_modes=${modes%,sweep}
 helped=$(say 'help plot' | sed -n 's/^  MODE  \(.*\) (Tab.s round);$/\1/p' | sed 's/, /,/g')
 dump() { echo "help: '$helped' table: '$run_modes'"; }

@@ -11,16 +11,34 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const MEASURES[] = {"q1", "q2", "q3", "defl"};
-static const char *const OPTIONS[] = {"kp", "ki", "kd", "rate", "delay", "noise", "seed", "pmax"};
+static const char MEASURES[] = "q1|q2|q3|defl";
+static const char *const MEASURE_NAMES[] = {"q1", "q2", "q3", "defl"};
+
+typedef enum option_id { KP, KI, KD, RATE, DELAY, NOISE, SEED, PMAX } option_id;
+
+/* The options of a law, in the grammar's order: its word, its slot's label and type. */
+static const struct option {
+    const char *word, *label, *type;
+} OPTIONS[] = {
+    [KP] = {"kp", "KP", "number"},        [KI] = {"ki", "KI", "number"},
+    [KD] = {"kd", "KD", "number"},        [RATE] = {"rate", "RATE", "freq"},
+    [DELAY] = {"delay", "DELAY", "time"}, [NOISE] = {"noise", "NOISE", "number"},
+    [SEED] = {"seed", "SEED", "number"},  [PMAX] = {"pmax", "PMAX", "power"},
+};
 enum { OPTION_COUNT = sizeof OPTIONS / sizeof OPTIONS[0] };
 
-static int is_option(const char *w)
+void control_options_grammar(bool one_at_least, char *out, size_t len)
 {
-    for (int i = 0; i < OPTION_COUNT; i++)
-        if (strcmp(w, OPTIONS[i]) == 0)
-            return i;
-    return -1;
+    size_t used = (size_t)snprintf(out, len, "%s", one_at_least ? "(" : "");
+    for (int i = 0; i < OPTION_COUNT && used < len; i++)
+        used +=
+            (size_t)snprintf(out + used, len - used, one_at_least ? "%s%s %s:%s" : "%s[%s %s:%s]",
+                             i == 0         ? ""
+                             : one_at_least ? " | "
+                                            : " ",
+                             OPTIONS[i].word, OPTIONS[i].label, OPTIONS[i].type);
+    if (used < len)
+        snprintf(out + used, len - used, "%s ..", one_at_least ? ")" : "");
 }
 
 static fb_dim measure_dim(fb_control_measure m)
@@ -39,11 +57,6 @@ static double target_max(fb_control_measure m)
     return m == FB_CONTROL_DEFL ? 0.2 : M_PI;
 }
 
-static int is_option_word(const char *w)
-{
-    return is_option(w) >= 0;
-}
-
 /* A joint may be held below 0 (gravity alone holds q1 at -1.2 deg), down to its lower stop;
  * the fingertip's deflection is a distance. */
 static double target_min(const fb_config *cfg, fb_control_measure m)
@@ -54,116 +67,82 @@ static double target_min(const fb_config *cfg, fb_control_measure m)
 }
 
 /* A target is a schedule of the table in deg (or mm), from `min` to the measure's limit, a
- * constant after `target`; its steps end at an option. */
-static fb_level_rule target_rule(fb_control_measure m, double min)
-{
-    return (fb_level_rule){measure_dim(m), min,          target_max(m),
-                           "target",       "the target", is_option_word};
-}
-
-static bool is_target_form(const char *w)
-{
-    fb_level_rule any = target_rule(FB_CONTROL_Q1, 0.0);
-    return input_is_form(&any, w);
-}
-
-/* "target, pwm, sine, ramp, steps": the words a target starts with, for messages. */
-static void target_words(char *out, size_t len)
-{
-    int count = 0;
-    const fb_schedule_class *kinds = schedule_kinds(&count);
-    snprintf(out, len, "target");
-    for (int k = 0; k < count; k++)
-        if (kinds[k].word && is_target_form(kinds[k].word))
-            snprintf(out + strlen(out), len - strlen(out), ", %s", kinds[k].word);
-}
-
-static int parse_target(fb_session *s, fb_call *c, int *i, fb_control_measure m, fb_schedule *out,
+ * constant after `target`. */
+static int parse_target(fb_session *s, fb_call *c, fb_control_measure m, fb_schedule *out,
                         fb_error *err)
 {
-    fb_level_rule rule = target_rule(m, target_min(session_config(s), m));
-    return input_parse_form(c, i, &rule, sim_time(s->sim), out, err);
+    fb_level_rule rule = {measure_dim(m), target_min(session_config(s), m), target_max(m), "target",
+                          "the target"};
+    return input_parse_form(c, &rule, sim_time(s->sim), out, err);
 }
 
-static int parse_option(fb_call *c, int *i, fb_control_law *law, bool *gain_given, fb_error *err)
+/* One option's slot (the last given of it) into the law. */
+static int read_option(fb_call *c, const fb_arg *arg, option_id which, fb_control_law *law,
+                       fb_error *err)
 {
-    int which = is_option(c->words->word[(*i)++]);
     double v = 0.0, unit = display_unit(law->measure);
+    c->bad_word = arg->at;
     switch (which) {
-    case 0:
-    case 1:
-    case 2:
-        if (call_value(c, i, FB_DIM_NONE, &v, err))
+    case KP:
+    case KI:
+    case KD:
+        if (arg_value(arg, FB_DIM_NONE, &v, err))
             return -1;
-        if (v < 0.0) {
-            c->bad_word = *i - 1;
+        if (v < 0.0)
             return fb_fail(err,
                            "control: %s %g is below 0 (more power flexes more, so a negative "
                            "gain drives away from the target)",
-                           OPTIONS[which], v);
-        }
-        *(which == 0 ? &law->kp : which == 1 ? &law->ki : &law->kd) = v / unit;
-        gain_given[which] = true;
+                           OPTIONS[which].word, v);
+        *(which == KP ? &law->kp : which == KI ? &law->ki : &law->kd) = v / unit;
         return 0;
-    case 3:
-        return call_value_in(c, i, FB_DIM_FREQ, 0.1, 1e4, "the rate", &law->rate_hz, err);
-    case 4:
-        return call_value_in(c, i, FB_DIM_TIME, 0.0, 10.0, "the delay", &law->delay_s, err);
-    case 5:
-        return call_value_in(c, i, measure_dim(law->measure), 0.0, target_max(law->measure),
-                             "the noise", &law->noise, err);
-    case 6:
-        if (call_value_in(c, i, FB_DIM_NONE, 0.0, 4294967295.0, "the seed", &v, err))
+    case RATE:
+        return call_arg_in(c, arg, FB_DIM_FREQ, 0.1, 1e4, "the rate", &law->rate_hz, err);
+    case DELAY:
+        return call_arg_in(c, arg, FB_DIM_TIME, 0.0, 10.0, "the delay", &law->delay_s, err);
+    case NOISE:
+        return call_arg_in(c, arg, measure_dim(law->measure), 0.0, target_max(law->measure),
+                           "the noise", &law->noise, err);
+    case SEED:
+        if (call_arg_in(c, arg, FB_DIM_NONE, 0.0, 4294967295.0, "the seed", &v, err))
             return -1;
         law->seed = (unsigned long)v;
         return 0;
     default:
-        return call_value_in(c, i, FB_DIM_POWER, 1e-3, FB_INPUT_MAX, "pmax", &law->pmax, err);
+        return call_arg_in(c, arg, FB_DIM_POWER, 1e-3, FB_INPUT_MAX, "pmax", &law->pmax, err);
     }
+}
+
+/* The options the line gives, in its order; *gains says whether it set a gain. */
+static int read_options(fb_call *c, fb_control_law *law, bool *gains, fb_error *err)
+{
+    *gains = false;
+    for (int k = 0; k < c->args.count; k++)
+        for (int i = 0; i < OPTION_COUNT; i++)
+            if (strcmp(c->args.arg[k].label, OPTIONS[i].label) == 0) {
+                if (read_option(c, &c->args.arg[k], (option_id)i, law, err))
+                    return -1;
+                *gains = *gains || i <= KD;
+            }
+    return 0;
 }
 
 static int parse_law(fb_session *s, fb_call *c, fb_control_law *law, fb_schedule *target,
                      fb_error *err)
 {
-    bool gain_given[3] = {false, false, false}, have_target = false;
-    int i = 3;
-    while (i < c->words->count) {
-        const char *w = c->words->word[i];
-        int at = i;
-        if (is_option(w) >= 0) {
-            if (parse_option(c, &i, law, gain_given, err))
-                return -1;
-        } else if (is_target_form(w) && !have_target) {
-            if (parse_target(s, c, &i, law->measure, target, err))
-                return -1;
-            have_target = true;
-        } else {
-            char forms[128];
-            target_words(forms, sizeof forms);
-            c->bad_word = at;
-            return fb_fail(err,
-                           "control: '%s' is not kp, ki, kd, rate, delay, noise, seed, pmax "
-                           "or a target (%s)",
-                           w, forms);
-        }
-    }
-    if (!have_target) {
-        char forms[128];
-        target_words(forms, sizeof forms);
-        c->bad_word = c->words->count - 1;
-        return fb_fail(err, "control: missing the target (%s)", forms);
-    }
+    bool gains = false;
+    if (read_options(c, law, &gains, err) || parse_target(s, c, law->measure, target, err))
+        return -1;
     fb_control_law derived = *law;
     if (control_derive_gains(session_config(s), law->measure, &derived, err)) {
         schedule_free(target);
         return -1;
     }
-    law->derived_gains = !gain_given[0] && !gain_given[1] && !gain_given[2];
-    if (!gain_given[0])
+    law->derived_gains = !gains;
+    if (!args_has(&c->args, OPTIONS[KP].label))
         law->kp = derived.kp;
-    if (!gain_given[1])
+    if (!args_has(&c->args, OPTIONS[KI].label))
         law->ki = derived.ki;
-    if (!gain_given[2])
+    if (!args_has(&c->args, OPTIONS[KD].label))
         law->kd = derived.kd;
     return 0;
 }
@@ -179,7 +158,7 @@ static void describe(fb_session *s)
         snprintf(delay, sizeof delay, ", delay %g s", l->delay_s);
     /* one line: more would open the workbench's output overlay over the plot */
     session_printf(s, "control %s: kp %.4g ki %.4g kd %.4g (%s, W/cm per %s), %g Hz%s, 0..%g W/cm",
-                   MEASURES[l->measure], l->kp * unit, l->ki * unit, l->kd * unit,
+                   MEASURE_NAMES[l->measure], l->kp * unit, l->ki * unit, l->kd * unit,
                    l->derived_gains ? "derived" : "set", per, l->rate_hz, delay, l->pmax);
 }
 
@@ -190,17 +169,10 @@ static int new_options(fb_session *s, fb_call *c, fb_error *err)
     if (!ctl->on)
         return fb_fail(err, "control: no law is running (`control q1 pid target 20deg`)");
     fb_control_law law = ctl->law;
-    bool gain_given[3] = {false, false, false};
-    for (int i = 1; i < c->words->count;) {
-        if (is_option(c->words->word[i]) < 0) {
-            c->bad_word = i;
-            return fb_fail(err, "control: '%s' is not kp, ki, kd, rate, delay, noise, seed or pmax",
-                           c->words->word[i]);
-        }
-        if (parse_option(c, &i, &law, gain_given, err))
-            return -1;
-    }
-    if (gain_given[0] || gain_given[1] || gain_given[2])
+    bool gains = false;
+    if (read_options(c, &law, &gains, err))
+        return -1;
+    if (gains)
         law.derived_gains = false;
     return sim_set_control(s->sim, &law, &ctl->target, err);
 }
@@ -212,47 +184,46 @@ static int new_target(fb_session *s, fb_call *c, fb_error *err)
         return fb_fail(err, "control: no law is running (`control q1 pid target 20deg`)");
     fb_control_law law = ctl->law;
     fb_schedule target;
-    int i = 1;
-    if (parse_target(s, c, &i, law.measure, &target, err))
+    if (parse_target(s, c, law.measure, &target, err))
         return -1;
-    int rc = call_end(c, i, err) ? -1 : sim_set_control(s->sim, &law, &target, err);
+    int rc = sim_set_control(s->sim, &law, &target, err);
     schedule_free(&target);
     return rc;
 }
 
+static bool is_option_word(const char *word)
+{
+    for (int i = 0; i < OPTION_COUNT; i++)
+        if (strcmp(word, OPTIONS[i].word) == 0)
+            return true;
+    return false;
+}
+
 int cmd_control(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "q1, q2, q3, defl, a target or off", err))
-        return -1;
     snprintf(c->key, sizeof c->key, "control");
-    const char *what = c->words->word[1];
     c->bad_word = 1;
-    if (strcmp(what, "off") == 0) {
-        if (call_end(c, 2, err))
-            return -1;
+    if (args_has(&c->args, "off")) {
         sim_control_off(s->sim);
         return 0;
     }
+    const char *measure = args_which(&c->args, MEASURES);
     /* A change of the running law must not replace the line that started it in the record
      * (the record keeps only the last line of a key at one moment). */
-    if (is_target_form(what)) {
-        snprintf(c->key, sizeof c->key, "control target");
-        return new_target(s, c, err);
-    }
-    if (is_option(what) >= 0) {
+    if (!measure && is_option_word(c->args.arg[0].word)) {
         lexer_join(c->words, 0, c->key, sizeof c->key);
         return new_options(s, c, err);
+    }
+    if (!measure) {
+        snprintf(c->key, sizeof c->key, "control target");
+        return new_target(s, c, err);
     }
     fb_control_law law;
     control_law_defaults(&law);
     int m = 0;
-    while (m < 4 && strcmp(what, MEASURES[m]) != 0)
+    while (strcmp(measure, MEASURE_NAMES[m]) != 0)
         m++;
-    if (m == 4)
-        return fb_fail(err, "control: '%s' is not q1, q2, q3, defl, a target or off", what);
     law.measure = (fb_control_measure)m;
-    if (call_keyword(c, 2, "pid", err))
-        return -1;
     fb_schedule target = schedule_constant(0.0);
     if (parse_law(s, c, &law, &target, err))
         return -1;

@@ -7,4 +7,9 @@
 
 int cmd_control(fb_session *s, fb_call *c, fb_error *err);
 
+/* The law's options as a grammar (grammar.h), from the one table of them, any number of them
+ * ("[kp KP:number] [ki KI:number] .. [pmax PMAX:power] ..") or one at least
+ * ("(kp KP:number | .. | pmax PMAX:power) .."). */
+void control_options_grammar(bool one_at_least, char *out, size_t len);
+
 #endif

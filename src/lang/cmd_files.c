@@ -15,22 +15,16 @@
 
 int cmd_include(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
-        return -1;
     char path[PATH_MAX];
-    scene_find(c->words->word[1], c->dir, path, sizeof path);
-    c->bad_word = 1;
+    scene_find(call_arg(c, "PATH")->word, c->dir, path, sizeof path);
     return session_run_file(s, path, err);
 }
 
 /* Headless, `load` plays the scene at once; the workbench plays it live (its own handling). */
 int cmd_load(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a scene file", err) || call_end(c, 2, err))
-        return -1;
     char path[PATH_MAX];
-    scene_find(c->words->word[1], c->dir, path, sizeof path);
-    c->bad_word = 1;
+    scene_find(call_arg(c, "PATH")->word, c->dir, path, sizeof path);
     if (session_restart(s, err))
         return -1;
     return session_run_file(s, path, err);
@@ -42,17 +36,15 @@ int cmd_restore(fb_session *s, fb_call *c, fb_error *err)
     return fb_fail(err,
                    "%s: autosaves belong to the workbench; headless, `load FILE` replays "
                    "a scene",
-                   c->words->word[0]);
+                   c->command->name);
 }
 
 /* The workbench carries out `replay` and `rerun` itself: it knows which scene it loaded. */
 int cmd_replay(fb_session *s, fb_call *c, fb_error *err)
 {
     (void)s;
-    if (call_end(c, 1, err))
-        return -1;
     return fb_fail(err, "%s: the workbench's (R and r there); headless, `load FILE` plays a scene",
-                   c->words->word[0]);
+                   c->command->name);
 }
 
 typedef struct scene_printer {
@@ -100,19 +92,17 @@ int cmd_help_scenes(fb_session *s, fb_error *err)
 
 int cmd_save(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a file name", err) || call_end(c, 2, err))
-        return -1;
-    c->bad_word = 1;
-    bool overwrite = strcmp(c->words->word[0], "save!") == 0;
+    const char *name = call_arg(c, "PATH")->word;
+    bool overwrite = c->command->flags & FB_CMD_REPLACES;
     fb_outpath path;
-    int may = session_output_path(s, c, "save", c->words->word[1], &path, err);
+    int may = session_output_path(s, c, "save", name, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "save: name a file to write the scene to");
     if (session_save_to(s, &path, overwrite, err))
         return -1;
-    session_printf(s, "saved %s", c->words->word[1]);
+    session_printf(s, "saved %s", name);
     return 0;
 }
 
@@ -154,27 +144,14 @@ static int export_spring_to(fb_session *s, const fb_call *c, int joint, const ch
 
 int cmd_export(fb_session *s, fb_call *c, fb_error *err)
 {
-    const fb_words *w = c->words;
-    if (call_need(c, 1, "what to export (spring)", err))
-        return -1;
-    c->bad_word = 1;
-    if (strcmp(w->word[1], "plot") == 0 || strcmp(w->word[1], "finger") == 0 ||
-        strcmp(w->word[1], "gnuplot") == 0)
+    if (!args_has(&c->args, "spring"))
         return export_figure(s, c, err);
-    if (strcmp(w->word[1], "spring") != 0)
-        return fb_fail(err, "export: spring, plot, finger or gnuplot (see `help export`)");
-    int joint = 0, at = 2;
-    if (w->count == 4) {
-        c->bad_word = 2;
-        if (strlen(w->word[2]) != 1 || w->word[2][0] < '1' || w->word[2][0] > '3')
-            return fb_fail(err, "export spring: the joint is 1, 2 or 3");
-        joint = w->word[2][0] - '1';
-        at = 3;
-    }
-    if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
-        return -1;
-    c->bad_word = at;
-    return export_spring_to(s, c, joint, w->word[at], export_hint(c), err);
+    double joint = 1.0;
+    args_number(&c->args, "JOINT", &joint);
+    const fb_arg *file = call_arg(c, "FILE.stl");
+    if (!file)
+        file = call_arg(c, "FILE.scad");
+    return export_spring_to(s, c, (int)joint - 1, file->word, export_hint(c), err);
 }
 
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
@@ -185,16 +162,16 @@ void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
 
 /* The label: the one given, checked, else the file's name without its folder and ".csv", shown
  * escaped where it is not printable (a legend and an SVG need valid UTF-8). */
-static int ghost_label(fb_call *c, char *out, size_t len, fb_error *err)
+static int ghost_label(fb_call *c, const char *file, char *out, size_t len, fb_error *err)
 {
-    if (c->words->count > 2) {
-        if (call_label(c, 2, len, err))
+    if (args_has(&c->args, "LABEL")) {
+        if (call_label(c, "LABEL", len, err))
             return -1;
-        snprintf(out, len, "%s", c->words->word[2]);
+        snprintf(out, len, "%s", args_word(&c->args, "LABEL"));
         return 0;
     }
-    const char *name = strrchr(c->words->word[1], '/');
-    name = name ? name + 1 : c->words->word[1];
+    const char *name = strrchr(file, '/');
+    name = name ? name + 1 : file;
     char stem[PATH_MAX];
     size_t n = strlen(name);
     snprintf(stem, sizeof stem, "%.*s",
@@ -205,13 +182,12 @@ static int ghost_label(fb_call *c, char *out, size_t len, fb_error *err)
 
 int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a trace file (FILE.csv)", err) || call_end(c, 3, err))
-        return -1;
     char path[PATH_MAX], label[FB_LABEL_LEN];
-    if (ghost_label(c, label, sizeof label, err))
+    const char *file = args_word(&c->args, "FILE.csv");
+    if (ghost_label(c, file, label, sizeof label, err))
         return -1;
-    session_resolve_path(c, c->words->word[1], path, sizeof path);
-    c->bad_word = 1;
+    session_resolve_path(c, file, path, sizeof path);
+    call_arg(c, "FILE.csv");
     fb_trace trace;
     if (trace_file_read(path, s->cancel, &trace, err)) {
         fb_error_prefix(err, "ghost ");

@@ -82,19 +82,17 @@ static int file_column(const fb_trace *m, const fit_plan *plan, const char *want
     return fb_fail(err, "fit: %s has no column '%s' (it has: %s)", plan->path, want, names);
 }
 
-static int split_list(fb_call *c, int i, char out[][16], int max, int *count, const char *what,
-                      fb_error *err)
+static int split_list(fb_call *c, const fb_arg *arg, char out[][16], int max, int *count,
+                      const char *what, fb_error *err)
 {
-    if (call_list(c, i, what, err))
+    if (call_list(c, arg, what, err))
         return -1;
     char copy[FB_MAX_LINE];
-    snprintf(copy, sizeof copy, "%s", c->words->word[i]);
+    snprintf(copy, sizeof copy, "%s", arg->word);
     *count = 0;
     for (char *save = NULL, *f = strtok_r(copy, ",", &save); f; f = strtok_r(NULL, ",", &save)) {
-        if (*count == max || strlen(f) >= 16) {
-            c->bad_word = i;
+        if (*count == max || strlen(f) >= 16)
             return fb_fail(err, "fit: at most %d %s, each under 16 letters", max, what);
-        }
         snprintf(out[(*count)++], 16, "%s", f);
     }
     return 0;
@@ -106,12 +104,13 @@ static const char *const MUSCLE_PARAMS[] = {"tf1_n1", "tf1_n0", "tf1_d1", "tf1_d
 static int parse_names(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
 {
     char names[MAX_PARAMS][16];
-    plan->muscle = strcmp(c->words->word[1], "muscle") == 0;
+    plan->muscle = args_has(&c->args, "muscle");
     if (plan->muscle) {
         plan->params = 7;
         for (int k = 0; k < 7; k++)
             snprintf(names[k], 16, "%s", MUSCLE_PARAMS[k]);
-    } else if (split_list(c, 1, names, MAX_PARAMS, &plan->params, "parameters", err)) {
+    } else if (split_list(c, call_arg(c, "NAME,.."), names, MAX_PARAMS, &plan->params, "parameters",
+                          err)) {
         return -1;
     }
     for (int k = 0; k < plan->params; k++) {
@@ -130,37 +129,42 @@ static int parse_names(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
     return 0;
 }
 
-static int parse_option(fb_call *c, int *i, fit_plan *plan, fb_error *err)
+static int parse_weights(fb_call *c, const fb_arg *arg, fit_plan *plan, fb_error *err)
 {
-    const char *key = c->words->word[(*i)++];
-    c->bad_word = *i - 1;
-    if (strcmp(key, "apply") == 0) {
-        plan->apply = true;
-        return 0;
-    }
-    if (strcmp(key, "from") == 0 || strcmp(key, "to") == 0)
-        return call_value_in(c, i, FB_DIM_TIME, 0.0, FB_MAX_RUN_S, key,
-                             key[0] == 'f' ? &plan->from : &plan->to, err);
-    if ((strcmp(key, "columns") != 0 && strcmp(key, "weights") != 0) ||
-        call_need(c, *i, "a comma-separated list", err))
-        return fb_fail(err, "fit: expected columns, weights, from, to or apply, got '%s'", key);
-    if (key[0] == 'c')
-        return split_list(c, (*i)++, plan->column, MAX_COLUMNS, &plan->columns, "columns", err);
     char w[MAX_COLUMNS][16];
     int n = 0;
-    if (split_list(c, *i, w, MAX_COLUMNS, &n, "weights", err))
+    if (split_list(c, arg, w, MAX_COLUMNS, &n, "weights", err))
         return -1;
     for (int k = 0; k < n; k++) {
         char *end = NULL;
         plan->weight[k] = strtod(w[k], &end);
-        if (*end || !(plan->weight[k] >= 0.0) || !isfinite(plan->weight[k])) {
-            c->bad_word = *i;
+        if (*end || !(plan->weight[k] >= 0.0) || !isfinite(plan->weight[k]))
             return fb_fail(err, "fit: weight '%s' is not a number >= 0", w[k]);
-        }
     }
     plan->weights_given = true;
     plan->weight_count = n;
-    (*i)++;
+    return 0;
+}
+
+/* The options, in the line's order (the last of a repeated one holds). */
+static int parse_options(fb_call *c, fit_plan *plan, fb_error *err)
+{
+    for (int k = 0; k < c->args.count; k++) {
+        const fb_arg *arg = &c->args.arg[k];
+        const char *label = arg->label;
+        int rc = 0;
+        if (strcmp(label, "T0") == 0 || strcmp(label, "T1") == 0)
+            rc =
+                call_arg_in(c, arg, FB_DIM_TIME, 0.0, FB_MAX_RUN_S, label[1] == '0' ? "from" : "to",
+                            label[1] == '0' ? &plan->from : &plan->to, err);
+        else if (strcmp(label, "q1,q2,q3") == 0)
+            rc = split_list(c, arg, plan->column, MAX_COLUMNS, &plan->columns, "columns", err);
+        else if (strcmp(label, "W,..") == 0)
+            rc = parse_weights(c, arg, plan, err);
+        if (rc)
+            return -1;
+    }
+    plan->apply = args_has(&c->args, "apply");
     return 0;
 }
 
@@ -168,18 +172,11 @@ static int parse_plan(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
 {
     memset(plan, 0, sizeof *plan);
     plan->to = INFINITY;
-    if (call_need(c, 1, "the parameters (k1,damping ..) or muscle", err) ||
-        parse_names(s, c, plan, err) || call_need(c, 2, "`to FILE.csv`", err))
+    if (parse_names(s, c, plan, err))
         return -1;
-    c->bad_word = 2;
-    if (strcmp(c->words->word[2], "to") != 0)
-        return fb_fail(err, "fit: expected 'to FILE.csv' after the parameters");
-    if (call_need(c, 3, "a measured CSV file", err))
+    session_resolve_path(c, args_word(&c->args, "FILE.csv"), plan->path, sizeof plan->path);
+    if (parse_options(c, plan, err))
         return -1;
-    session_resolve_path(c, c->words->word[3], plan->path, sizeof plan->path);
-    for (int i = 4; i < c->words->count;)
-        if (parse_option(c, &i, plan, err))
-            return -1;
     if (!plan->columns) {
         static const char *const JOINTS[] = {"q1", "q2", "q3"}, *const MUSCLE[] = {"temp", "force"};
         plan->columns = plan->muscle ? 2 : 3;

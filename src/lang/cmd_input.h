@@ -6,22 +6,17 @@
 #include "cmd_util.h"
 
 /* How a schedule's levels are read: power and force take 0 .. 50 in their unit as a bare
- * number; a control target takes deg or mm after `target` (down to where the joint can go),
- * and its steps end at an option. */
+ * number; a control target takes deg or mm after `target` (down to where the joint can go). */
 typedef struct fb_level_rule {
     fb_dim dim;
     double min, max;      /* SI: levels run min .. max */
     const char *constant; /* the word before a constant ("target"); NULL: a bare number */
     const char *name;     /* what every level is called in errors ("the target"), or NULL */
-    int (*ends)(const char *word); /* nonzero for a word after a list of steps, or NULL */
 } fb_level_rule;
 
-/* Whether `word` starts a form of the schedule table (or the constant's word) under r; the
- * forms read from a file are the input commands' own. */
-bool input_is_form(const fb_level_rule *r, const char *word);
-
-/* The form at words[*i]: its word and parameters, or r's constant; moves *i past it. */
-int input_parse_form(fb_call *c, int *i, const fb_level_rule *r, double now, fb_schedule *out,
+/* The form the call's grammar matched (input_forms.h): its word's and parameters' slots, or r's
+ * constant. */
+int input_parse_form(fb_call *c, const fb_level_rule *r, double now, fb_schedule *out,
                      fb_error *err);
 
 int cmd_power(fb_session *s, fb_call *c, fb_error *err);

@@ -34,63 +34,49 @@ static const fb_keep *find_keep(const fb_session *s, const char *name)
     return i < 0 ? NULL : &s->keeps[i];
 }
 
-static int expected_value(fb_session *s, fb_call *c, int *i, fb_dim dim, double *v, fb_error *err)
+/* VALUE in the unit of what is checked, or `$NAME`: a value kept before. */
+static int expected_value(fb_session *s, fb_call *c, fb_dim dim, double *v, fb_error *err)
 {
-    if (call_need(c, *i, "a value to compare with", err))
-        return -1;
-    const char *w = c->words->word[*i];
-    if (w[0] != '$')
-        return call_value(c, i, dim, v, err);
-    const fb_keep *k = find_keep(s, w + 1);
-    if (!k) {
-        c->bad_word = *i;
-        return fb_fail(err, "nothing was kept as '%s' (use `keep %s WHAT` first)", w + 1, w + 1);
-    }
+    const fb_arg *value = call_arg(c, "VALUE");
+    if (value->word[0] != '$')
+        return arg_value(value, dim, v, err);
+    const char *name = value->word + 1;
+    const fb_keep *k = find_keep(s, name);
+    if (!k)
+        return fb_fail(err, "nothing was kept as '%s' (use `keep %s WHAT` first)", name, name);
     *v = k->value;
-    *i += 1;
     return 0;
 }
 
 typedef enum op { OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ } op;
 
-static int parse_op(fb_call *c, int i, op *out, fb_error *err)
+static const char OPS[] = "<|<=|>|>=|==";
+
+static op op_of(const char *word)
 {
-    static const char *const OPS[] = {"<", "<=", ">", ">=", "=="};
-    if (call_need(c, i, "a comparison (< <= > >= ==)", err))
-        return -1;
-    for (int k = 0; k < 5; k++)
-        if (strcmp(c->words->word[i], OPS[k]) == 0) {
-            *out = (op)k;
-            return 0;
-        }
-    c->bad_word = i;
-    return fb_fail(err, "expect: '%s' is not one of < <= > >= ==", c->words->word[i]);
+    static const char *const WORDS[] = {"<", "<=", ">", ">="};
+    int k = 0;
+    while (k < OP_EQ && strcmp(word, WORDS[k]) != 0)
+        k++;
+    return (op)k;
 }
 
 /* `tol 0.1deg` (absolute) or `tol 1%` (relative to the expected value). */
-static int parse_tolerance(fb_call *c, int *i, fb_dim dim, double expected, double *tol,
-                           fb_error *err)
+static int parse_tolerance(fb_call *c, fb_dim dim, double expected, double *tol, fb_error *err)
 {
-    if (*i >= c->words->count || strcmp(c->words->word[*i], "tol") != 0)
-        return 0;
-    *i += 1;
-    if (call_need(c, *i, "a tolerance", err))
-        return -1;
-    const char *w = c->words->word[*i];
-    size_t len = strlen(w);
-    if (len > 1 && w[len - 1] == '%') {
-        double pct = 0.0;
-        if (call_value(c, i, FB_DIM_RATIO, &pct, err))
+    double pct = 0.0;
+    if (args_has(&c->args, "P%")) {
+        if (call_number(c, "P%", FB_DIM_RATIO, &pct, err))
             return -1;
         *tol = fabs(expected) * pct;
         return 0;
     }
-    if (call_value(c, i, dim, tol, err))
+    if (!args_has(&c->args, "T"))
+        return 0;
+    if (call_number(c, "T", dim, tol, err))
         return -1;
-    if (*tol < 0.0) {
-        c->bad_word = *i - 1;
+    if (*tol < 0.0)
         return fb_fail(err, "expect: a tolerance must be >= 0");
-    }
     return 0;
 }
 
@@ -133,50 +119,42 @@ static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q
 
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (c->words->count > 1 && strcmp(c->words->word[1], "trace") == 0)
+    if (args_has(&c->args, "trace"))
         return cmd_expect_trace(s, c, err);
-    int i = 1;
     fb_quantity q;
-    op o = OP_EQ;
     double expected = 0.0, tol = 0.0;
-    if (quantity_read(s, c, &i, &q, err))
+    const char *op_word = args_which(&c->args, OPS);
+    op o = op_of(op_word);
+    if (quantity_read(s, c, call_arg(c, "WHAT"), &q, err) ||
+        expected_value(s, c, q.dim, &expected, err) ||
+        parse_tolerance(c, q.dim, expected, &tol, err))
         return -1;
-    int op_at = i++;
-    if (parse_op(c, op_at, &o, err) || expected_value(s, c, &i, q.dim, &expected, err))
-        return -1;
-    int has_tol = i < c->words->count && strcmp(c->words->word[i], "tol") == 0;
-    if (parse_tolerance(c, &i, q.dim, expected, &tol, err) || call_end(c, i, err))
-        return -1;
+    int has_tol = args_has(&c->args, "tol");
     if (o == OP_EQ && !has_tol) {
-        c->bad_word = op_at;
+        call_arg(c, op_word);
         return fb_fail(err, "expect ... == needs a tolerance: add `tol VALUE` (or `tol 1%%`)");
     }
     s->expect_count++;
     if (!isnan(q.value) && holds(o, q.value, expected, tol))
         return 0;
     s->expect_failures++;
-    report_failure(s, c, &q, c->words->word[op_at], expected, has_tol, tol);
+    report_failure(s, c, &q, op_word, expected, has_tol, tol);
     return 0;
 }
 
 int cmd_keep(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a name to keep the value under", err))
-        return -1;
-    const char *name = c->words->word[1];
-    if (strlen(name) >= sizeof s->keeps[0].name || !name[0] || name[0] == '$') {
-        c->bad_word = 1;
+    const char *name = call_arg(c, "NAME")->word;
+    if (strlen(name) >= sizeof s->keeps[0].name || !name[0] || name[0] == '$')
         return fb_fail(err, "keep: '%s' is not a usable name", name);
-    }
-    int i = 2;
     fb_quantity q;
-    if (quantity_read(s, c, &i, &q, err) || call_end(c, i, err))
+    if (quantity_read(s, c, call_arg(c, "WHAT"), &q, err))
         return -1;
     int found = keep_index(s, name);
     fb_keep *slot = found < 0 ? NULL : &s->keeps[found];
     if (!slot) {
         if (s->keep_count == FB_KEEP_MAX) {
-            c->bad_word = 1;
+            call_arg(c, "NAME");
             return fb_fail(err, "keep: at most %d values can be kept", FB_KEEP_MAX);
         }
         slot = &s->keeps[s->keep_count++];
@@ -188,10 +166,8 @@ int cmd_keep(fb_session *s, fb_call *c, fb_error *err)
 
 int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
 {
-    bool clear = c->words->count > 1 && strcmp(c->words->word[1], "clear") == 0;
-    if (call_end(c, clear ? 2 : 1, err))
-        return -1;
-    if (clear)
+    (void)err;
+    if (args_has(&c->args, "clear"))
         sim_clear_summary(s->sim);
     else
         session_print_summary(s);
@@ -200,26 +176,23 @@ int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
 
 int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a file name, - for standard output, or off", err) || call_end(c, 2, err))
-        return -1;
-    const char *word = c->words->word[1];
     c->bad_word = 1;
-    if (strcmp(word, "off") == 0)
+    if (args_has(&c->args, "off"))
         return session_open_trace(s, NULL, false, err);
+    const char *word = args_has(&c->args, "-") ? "-" : args_word(&c->args, "PATH");
     fb_outpath path;
     int may = session_output_path(s, c, "csv", word, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, err);
+    return session_open_trace(s, &path, c->command->flags & FB_CMD_REPLACES, err);
 }
 
-/* Checked in full, as the workbench would check it, so a scene's mistake shows wherever it
- * is played; where no front end acts on it (headless), it says so. */
+/* Checked in full by its grammar, as the workbench would check it, so a scene's mistake shows
+ * wherever it is played; where no front end acts on it (headless), it says so. */
 int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_grammar(c, err))
-        return -1;
-    const fb_command *cmd = commands_find(c->words->word[0]);
+    (void)err;
+    const fb_command *cmd = c->command;
     if (!session_front_acts(s, cmd->front))
         session_printf(s, "%s: changes only what the workbench shows; type it at its command line",
                        cmd->name);
@@ -228,14 +201,10 @@ int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 
 int cmd_window(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_grammar(c, err))
-        return -1;
-    const fb_words *w = c->words;
-    int i = 1;
     double span = 0.0;
-    if (w->count > 1 && strcmp(w->word[1], "all") != 0 && strcmp(w->word[1], "follow") != 0 &&
-        call_value_in(c, &i, FB_DIM_TIME, PLOT_MIN_WINDOW_S, PLOT_MAX_WINDOW_S, "the span", &span,
-                      err)) {
+    if (args_has(&c->args, "DURATION") &&
+        call_number_in(c, "DURATION", FB_DIM_TIME, PLOT_MIN_WINDOW_S, PLOT_MAX_WINDOW_S, "the span",
+                       &span, err)) {
         fb_error_prefix(err, "window: ");
         return -1;
     }
@@ -245,7 +214,7 @@ int cmd_window(fb_session *s, fb_call *c, fb_error *err)
 int cmd_pin(fb_session *s, fb_call *c, fb_error *err)
 {
     /* The label goes into the workbench's legend and figures: checked where it is written. */
-    if (c->words->count > 1 && call_label(c, 1, FB_LABEL_LEN, err))
+    if (args_has(&c->args, "LABEL") && call_label(c, "LABEL", FB_LABEL_LEN, err))
         return -1;
     return cmd_view_only(s, c, err);
 }
@@ -254,9 +223,10 @@ int cmd_echo(fb_session *s, fb_call *c, fb_error *err)
 {
     (void)err;
     char text[FB_MAX_LINE + FB_MAX_WORDS] = "";
+    const fb_arg *rest = args_at(&c->args, "TEXT", 0);
     size_t used = 0;
-    for (int i = 1; i < c->words->count; i++)
-        used += (size_t)snprintf(text + used, sizeof text - used, "%s%s", i > 1 ? " " : "",
+    for (int i = rest ? rest->at : c->words->count; i < c->words->count; i++)
+        used += (size_t)snprintf(text + used, sizeof text - used, "%s%s", used ? " " : "",
                                  c->words->word[i]);
     session_printf(s, "%s", text);
     return 0;
@@ -355,10 +325,8 @@ static int help_keys(fb_session *s, fb_error *err)
 
 int cmd_help(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_end(c, 2, err))
-        return -1;
     int n = 0;
-    if (c->words->count == 1) {
+    if (c->args.count == 0) {
         const fb_command *table = commands_table(&n);
         session_printf(s, "commands (help COMMAND for one, help set for the parameters, help keys, "
                           "help units):");
@@ -369,15 +337,16 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
         }
         return 0;
     }
-    const char *what = c->words->word[1];
-    if (strcmp(what, "keys") == 0)
+    if (args_has(&c->args, "keys"))
         return help_keys(s, err);
-    if (strcmp(what, "units") == 0) {
+    if (args_has(&c->args, "units")) {
         help_units(s);
         return 0;
     }
-    if (strcmp(what, "scenes") == 0)
+    if (args_has(&c->args, "scenes"))
         return cmd_help_scenes(s, err);
+    /* a name may be a command's and a parameter's (power) */
+    const char *what = c->args.arg[0].word;
     const fb_command *cmd = commands_find(what);
     const fb_param *p = params_find(what);
     if (cmd) {
@@ -390,10 +359,5 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     }
     if (p)
         help_param(s, p);
-    if (!cmd && !p) {
-        c->bad_word = 1;
-        return fb_fail(err, "help: no command or parameter '%s' (also: help keys, help units)",
-                       what);
-    }
     return 0;
 }

@@ -39,56 +39,38 @@ typedef struct solve_state {
     char ran[320]; /* what each run runs, said with the answer; "" for nothing */
 } solve_state;
 
-static int parse_options(fb_call *c, int i, solve_plan *plan, fb_error *err)
+/* `run D`, `tol T`, `apply`, in any order; the last of a repeated one holds. */
+static int parse_options(fb_call *c, solve_plan *plan, fb_error *err)
 {
-    while (i < c->words->count) {
-        const char *key = c->words->word[i++];
-        if (strcmp(key, "apply") == 0) {
-            plan->apply = true;
-            continue;
-        }
-        if (strcmp(key, "run") != 0 && strcmp(key, "tol") != 0) {
-            c->bad_word = i - 1;
-            return fb_fail(err, "solve: expected `run D`, `tol T` or `apply`, got '%s'", key);
-        }
-        if (call_need(c, i, "a value after it", err))
+    plan->apply = args_has(&c->args, "apply");
+    for (int n = 0; n < args_count(&c->args, "D"); n++)
+        if (call_arg_in(c, args_at(&c->args, "D", n), FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run",
+                        &plan->duration, err))
             return -1;
-        if (key[0] == 'r' &&
-            call_value_in(c, &i, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration, err))
+    for (int n = 0; n < args_count(&c->args, "T"); n++)
+        if (call_arg_in(c, args_at(&c->args, "T", n), plan->what.dim, 1e-300, HUGE_VAL,
+                        "the tolerance", &plan->tol, err))
             return -1;
-        if (key[0] == 't' && call_value_in(c, &i, plan->what.dim, 1e-300, HUGE_VAL, "the tolerance",
-                                           &plan->tol, err))
-            return -1;
-    }
     return 0;
 }
 
 static int parse_plan(fb_call *c, solve_plan *plan, fb_error *err)
 {
     memset(plan, 0, sizeof *plan);
-    if (call_need(c, 1, "a parameter to solve for (`help set`, power or force)", err))
-        return -1;
-    c->bad_word = 1;
-    if (knob_find(c->words->word[1], &plan->knob, err)) {
-        fb_error_prefix(err, "solve: ");
-        return -1;
-    }
-    int i = 3;
-    if (call_keyword(c, 2, "for", err) || measure_parse(c, &i, &plan->what, err) ||
-        call_keyword(c, i++, "=", err) || call_value(c, &i, plan->what.dim, &plan->target, err))
+    if (call_knob(c, "NAME", &plan->knob, err) ||
+        measure_parse(c, call_arg(c, "WHAT"), &plan->what, err) ||
+        call_number(c, "VALUE", plan->what.dim, &plan->target, err))
         return -1;
     plan->tol = 1e-4 * unit_display_scale(plan->what.dim);
     const fb_knob *k = &plan->knob;
-    int range_at = i + 1;
-    if (call_keyword(c, i++, "in", err) ||
-        call_knob_value(c, &i, k, "the low end", &plan->lo, err) ||
-        call_knob_value(c, &i, k, "the high end", &plan->hi, err))
+    if (call_knob_value(c, call_arg(c, "LO"), k, "the low end", &plan->lo, err) ||
+        call_knob_value(c, call_arg(c, "HI"), k, "the high end", &plan->hi, err))
         return -1;
     if (!(plan->lo < plan->hi)) {
-        c->bad_word = range_at;
+        call_arg(c, "LO");
         return fb_fail(err, "solve: the range LO HI must have LO < HI");
     }
-    return parse_options(c, i, plan, err);
+    return parse_options(c, plan, err);
 }
 
 /* One rerun at x: the quantity minus the target, NAN (and the reason kept) on a failure. */

@@ -67,11 +67,12 @@ typedef struct sweep_plan {
 
 /* ---- parsing ---- */
 
-static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
+static int parse_materials(fb_session *s, fb_call *c, const fb_arg *arg, sweep_plan *plan,
+                           fb_error *err)
 {
     char list[FB_MAX_LINE];
-    snprintf(list, sizeof list, "%s", c->words->word[i]);
-    c->bad_word = i;
+    snprintf(list, sizeof list, "%s", arg->word);
+    c->bad_word = arg->at;
     for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
          name = strtok_r(NULL, ",", &save)) {
         if (plan->material_count == MAX_SWEEP_MATERIALS)
@@ -83,39 +84,32 @@ static int parse_materials(fb_session *s, fb_call *c, int i, sweep_plan *plan, f
     return 0;
 }
 
-static int parse_columns(fb_call *c, int i, sweep_plan *plan, fb_error *err)
+static int parse_columns(fb_call *c, const fb_arg *arg, sweep_plan *plan, fb_error *err)
 {
-    c->bad_word = i;
-    if (measure_parse_list(c->words->word[i], plan->columns, MAX_COLUMNS, &plan->column_count,
-                           err) == 0)
+    c->bad_word = arg->at;
+    if (measure_parse_list(arg->word, plan->columns, MAX_COLUMNS, &plan->column_count, err) == 0)
         return 0;
     fb_error_prefix(err, "sweep columns: ");
     return -1;
 }
 
-/* NAME FROM TO step S, at words[*i]. */
-static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
+/* NAME FROM TO step S (labels with `suffix`: NAME2 FROM2 ..). */
+static int parse_axis(fb_call *c, const char *suffix, axis *a, fb_error *err)
 {
-    if (call_need(c, *i, "a parameter to sweep", err))
+    char name[16], from[16], to_label[16], step[16];
+    snprintf(name, sizeof name, "NAME%s", suffix);
+    snprintf(from, sizeof from, "FROM%s", suffix);
+    snprintf(to_label, sizeof to_label, "TO%s", suffix);
+    snprintf(step, sizeof step, "S%s", suffix);
+    if (call_knob(c, name, &a->knob, err))
         return -1;
-    c->bad_word = *i;
-    if (knob_find(c->words->word[(*i)++], &a->knob, err)) {
-        fb_error_prefix(err, "sweep: ");
-        return -1;
-    }
     const fb_knob *k = &a->knob;
     double to = 0.0;
-    if (call_knob_value(c, i, k, "from", &a->from, err) || call_knob_value(c, i, k, "to", &to, err))
-        return -1;
-    if (call_need(c, *i, "`step S`", err) || strcmp(c->words->word[*i], "step") != 0) {
-        c->bad_word = *i < c->words->count ? *i : c->words->count - 1;
-        return fb_fail(err, "sweep: expected `step S` after the range");
-    }
-    int step_at = ++*i;
-    if (call_value(c, i, k->dim, &a->step, err))
+    if (call_knob_value(c, call_arg(c, from), k, "from", &a->from, err) ||
+        call_knob_value(c, call_arg(c, to_label), k, "to", &to, err) ||
+        call_number(c, step, k->dim, &a->step, err))
         return -1;
     double span = (to - a->from) / a->step;
-    c->bad_word = step_at;
     if (!(a->step > 0.0) || !(span >= -1e-9) || span > MAX_CASES)
         return fb_fail(err, "sweep: the step must be > 0 and give at most %.0f values", MAX_CASES);
     a->count = (long)floor(span + 1e-9) + 1;
@@ -123,15 +117,18 @@ static int parse_axis(fb_call *c, int *i, axis *a, fb_error *err)
 }
 
 /* `x NAME ..`: another parameter than the first axis's (the one would override the other). */
-static int parse_second_axis(fb_call *c, int *i, sweep_plan *plan, fb_error *err)
+static int parse_second_axis(fb_call *c, sweep_plan *plan, fb_error *err)
 {
-    int name_at = *i;
     axis *second = &plan->axes[1];
-    if (parse_axis(c, i, second, err))
+    if (args_count(&c->args, "x") > 1) {
+        c->bad_word = args_at(&c->args, "x", 1)->at;
+        return fb_fail(err, "sweep: at most two axes (one `x NAME2 ..`)");
+    }
+    if (parse_axis(c, "2", second, err))
         return -1;
     const fb_knob *first = &plan->axes[0].knob;
     if (second->knob.kind == first->kind && second->knob.param == first->param) {
-        c->bad_word = name_at;
+        call_arg(c, "NAME2");
         return fb_fail(err, "sweep: %s is on both axes; `x` takes another parameter",
                        second->knob.name);
     }
@@ -141,12 +138,13 @@ static int parse_second_axis(fb_call *c, int *i, sweep_plan *plan, fb_error *err
 
 /* `csv PATH` (or `csv! PATH`, which may replace a file): where the scene may write (confine.c);
  * a session that writes no files (a probe, a fuzzer) checks it and writes none. */
-static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_error *err)
+static int parse_csv(fb_session *s, fb_call *c, const fb_arg *arg, bool replace, sweep_plan *plan,
+                     fb_error *err)
 {
-    c->bad_word = i;
-    plan->csv_replace = strcmp(c->words->word[i - 1], "csv!") == 0;
+    c->bad_word = arg->at;
+    plan->csv_replace = replace;
     plan->csv.path[0] = '\0';
-    int may = session_output_path(s, c, "sweep csv", c->words->word[i], &plan->csv, err);
+    int may = session_output_path(s, c, "sweep csv", arg->word, &plan->csv, err);
     if (may < 0)
         return -1;
     if (may > 0)
@@ -156,27 +154,29 @@ static int parse_csv(fb_session *s, fb_call *c, int i, sweep_plan *plan, fb_erro
     return 0;
 }
 
-static int parse_option(fb_session *s, fb_call *c, int *i, sweep_plan *plan, fb_error *err)
+/* The options, in the line's order: a list given twice adds (materials) or replaces. */
+static int parse_options(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
 {
-    const char *key = c->words->word[(*i)++];
-    if (call_need(c, *i, "a value after it", err))
-        return -1;
-    if (strcmp(key, "x") == 0 && plan->axis_count == 1)
-        return parse_second_axis(c, i, plan, err);
-    if (strcmp(key, "material") == 0)
-        return call_list(c, *i, "materials", err) || parse_materials(s, c, (*i)++, plan, err);
-    if (strcmp(key, "columns") == 0)
-        return call_list(c, *i, "columns", err) || parse_columns(c, (*i)++, plan, err);
-    if (strcmp(key, "run") == 0)
-        return call_value_in(c, i, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration,
+    bool replace = false;
+    for (int k = 0; k < c->args.count; k++) {
+        const fb_arg *arg = &c->args.arg[k];
+        const char *label = arg->label;
+        int rc = 0;
+        if (arg->kind == FB_ARG_KEYWORD && strncmp(label, "csv", 3) == 0)
+            replace = strcmp(label, "csv!") == 0;
+        else if (strcmp(label, "a,b") == 0)
+            rc = call_list(c, arg, "materials", err) || parse_materials(s, c, arg, plan, err);
+        else if (strcmp(label, "C,..") == 0)
+            rc = call_list(c, arg, "columns", err) || parse_columns(c, arg, plan, err);
+        else if (strcmp(label, "T") == 0)
+            rc = call_arg_in(c, arg, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration,
                              err);
-    if (strcmp(key, "csv") == 0 || strcmp(key, "csv!") == 0)
-        return parse_csv(s, c, (*i)++, plan, err);
-    c->bad_word = *i - 1;
-    return fb_fail(err,
-                   "sweep: expected `x NAME FROM TO step S`, `material a,b`, `run T`, "
-                   "`columns c1,c2` or `csv PATH` (`csv! PATH` replaces), got '%s'",
-                   key);
+        else if (strcmp(label, "PATH") == 0)
+            rc = parse_csv(s, c, arg, replace, plan, err);
+        if (rc)
+            return -1;
+    }
+    return 0;
 }
 
 static void default_columns(sweep_plan *plan)
@@ -193,13 +193,12 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     default_columns(plan);
     snprintf(plan->current_material, sizeof plan->current_material, "%s",
              session_config(s)->material.name);
-    int i = 1;
-    if (parse_axis(c, &i, &plan->axes[0], err))
+    if (parse_axis(c, "", &plan->axes[0], err))
         return -1;
     plan->axis_count = 1;
-    while (i < c->words->count)
-        if (parse_option(s, c, &i, plan, err))
-            return -1;
+    if ((args_has(&c->args, "x") && parse_second_axis(c, plan, err)) ||
+        parse_options(s, c, plan, err))
+        return -1;
     double total = (double)plan->axes[0].count * (plan->material_count ? plan->material_count : 1);
     if (plan->axis_count == 2)
         total *= (double)plan->axes[1].count;
@@ -220,7 +219,7 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     if (exists < 0)
         return -1;
     if (exists && !plan->csv_replace) {
-        c->bad_word = c->words->count - 1;
+        call_arg(c, "PATH");
         return fb_fail(err, "sweep csv %s: the file exists (%s)", plan->csv.path, CSV_HINT);
     }
     char words[FB_MAX_LINE];

@@ -42,8 +42,9 @@ int cmd_at(fb_session *s, fb_call *c, fb_error *err)
         return fb_fail(err, "at: %g s is outside 0 .. %g s", t, FB_MAX_RUN_S);
     if (t < now - 1e-9)
         return fb_fail(err, "at %g s is in the past: the model is at %g s", t, now);
-    int i = call_arg(c, "COMMAND")->at;
-    const fb_command *cmd = commands_find(c->words->word[i]);
+    const fb_arg *command = call_arg(c, "COMMAND");
+    int i = command->at;
+    const fb_command *cmd = commands_find(command->word);
     if (cmd->flags & FB_CMD_NOT_IN_AT)
         return fb_fail(err, "at: '%s' cannot be scheduled", cmd->name);
     /* Kept as the canonical line, checked in full now: a scene saved from it holds only

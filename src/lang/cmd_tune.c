@@ -148,36 +148,15 @@ static void show_figures(fb_session *s, const char *when, const double *gain, in
 
 static int parse_tune(fb_call *c, tune_state *st, bool *apply, fb_error *err)
 {
-    if (call_need(c, 1, "what to tune (control)", err))
-        return -1;
-    c->bad_word = 1;
-    if (strcmp(c->words->word[1], "control") != 0)
-        return fb_fail(err, "tune: only `tune control [for itae|ise|overshoot]` exists");
-    for (int i = 2; i < c->words->count;) {
-        const char *w = c->words->word[i++];
-        c->bad_word = i - 1;
-        if (strcmp(w, "apply") == 0) {
-            *apply = true;
-        } else if (strcmp(w, "run") == 0) {
-            if (call_value_in(c, &i, FB_DIM_TIME, 1.0, 1e4, "the run", &st->duration, err))
-                return -1;
-        } else if (strcmp(w, "for") == 0 && i < c->words->count) {
-            int k = 0;
-            while (k < 3 && strcmp(c->words->word[i], OBJECTIVES[k]) != 0)
-                k++;
-            c->bad_word = i;
-            if (k == 3)
-                return fb_fail(err, "tune: for itae, ise or overshoot, not '%s'",
-                               c->words->word[i]);
-            st->goal = (objective)k;
-            i++;
-        } else {
-            return fb_fail(err,
-                           "tune control: expected `for itae|ise|overshoot`, `run D` or "
-                           "`apply`, got '%s'",
-                           w);
-        }
-    }
+    *apply = args_has(&c->args, "apply");
+    for (int n = 0; n < args_count(&c->args, "D"); n++)
+        if (call_arg_in(c, args_at(&c->args, "D", n), FB_DIM_TIME, 1.0, 1e4, "the run",
+                        &st->duration, err))
+            return -1;
+    for (int k = 0; k < c->args.count; k++)
+        for (int goal = 0; goal < 3; goal++)
+            if (strcmp(c->args.arg[k].label, OBJECTIVES[goal]) == 0)
+                st->goal = (objective)goal;
     return 0;
 }
 

@@ -1,9 +1,11 @@
-/* cmd_util.h - what a command's exec function gets (fb_call) and the word helpers it reads its
- * arguments with: a missing word, a stray word, a value with its unit, a value within a range. */
+/* cmd_util.h - what a command's exec function gets (fb_call: the slots its grammar matched, in
+ * args.h) and the helpers it reads them with: a value within a range, a list, a label, a knob,
+ * each putting an error's column at its slot. */
 #ifndef FINGERBENCH_CMD_UTIL_H
 #define FINGERBENCH_CMD_UTIL_H
 
 #include "fingerbench/lang/args.h"
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
@@ -12,6 +14,7 @@
 /* What a command's exec function gets: what its grammar matched, the words, and room to say
  * what to record. */
 typedef struct fb_call {
+    const fb_command *command;
     fb_args args; /* the line read as the command's grammar (args.h) */
     const fb_words *words;
     const fb_source *where;
@@ -36,31 +39,19 @@ int call_number_in(fb_call *c, const char *label, fb_dim dim, double lo, double 
 /* The same without a range. */
 int call_number(fb_call *c, const char *label, fb_dim dim, double *si, fb_error *err);
 
-/* Word helpers for exec functions; on an error they set call->bad_word. */
-int call_need(fb_call *c, int i, const char *what, fb_error *err);
-int call_end(fb_call *c, int i, fb_error *err);
-/* words[i] must be the keyword `word` (`for`, `=`, `over` ...). */
-int call_keyword(fb_call *c, int i, const char *word, fb_error *err);
-/* Reads a value at words[*i] (with its unit attached, or as the next word) and moves *i on. */
-int call_value(fb_call *c, int *i, fb_dim dim, double *si, fb_error *err);
-/* A value that must also lie within [lo, hi] (SI), named `what` in the message. */
-int call_value_in(fb_call *c, int *i, fb_dim dim, double lo, double hi, const char *what,
-                  double *si, fb_error *err);
+/* The slot's word must be names joined by commas, none empty (`columns ,,,` names nothing);
+ * `what` says what they name ("columns"). */
+int call_list(fb_call *c, const fb_arg *arg, const char *what, fb_error *err);
 
-/* The whole line must read as the command's grammar (commands.c): a word it does not take
- * there, or one missing, is refused with the usage line. */
-int call_grammar(fb_call *c, fb_error *err);
+/* The slot's word as a label shown in legends and figures (a pin's, a ghost's): valid UTF-8
+ * without control characters, shorter than `size` bytes. */
+int call_label(fb_call *c, const char *slot, size_t size, fb_error *err);
 
-/* words[i] must be names joined by commas, none empty (`columns ,,,` names nothing); `what`
- * says what they name ("columns"). */
-int call_list(fb_call *c, int i, const char *what, fb_error *err);
+/* The knob (rerun.h) a slot names; else why it is none, prefixed with the command's name. */
+int call_knob(fb_call *c, const char *label, fb_knob *k, fb_error *err);
 
-/* words[i] as a label shown in legends and figures (a pin's, a ghost's): valid UTF-8 without
- * control characters, shorter than `size` bytes. */
-int call_label(fb_call *c, int i, size_t size, fb_error *err);
-
-/* A value of a knob (rerun.h) at words[*i], in its unit, within its range. */
-int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, double *si,
+/* A value of a knob in a plain `number` slot, in its unit, within its range. */
+int call_knob_value(fb_call *c, const fb_arg *arg, const fb_knob *k, const char *what, double *si,
                     fb_error *err);
 
 #endif

@@ -31,14 +31,15 @@ enum {
     PARAMS = FB_CMD_HELP_PARAMS,
     ANSWER = FB_CMD_RESULT,
     WB = FB_CMD_WORKBENCH,
-    VIEW = FB_CMD_VIEW
+    VIEW = FB_CMD_VIEW,
+    BANG = FB_CMD_REPLACES
 };
 
-#define CONTROL_OPTIONS                                                                            \
-    "[kp K:number] [ki K:number] [kd K:number] [rate R:freq] [delay D:time] [noise N:number] "     \
-    "[seed S:number] [pmax P:power] .."
-/* Stands for the control target's forms, written from the schedule table. */
+/* Stand for the control target's forms, written from the schedule table, and the control
+ * law's options (any, or one at least), written from cmd_control.c's table of them. */
 #define TARGET_FORMS "{target}"
+#define CONTROL_OPTIONS "{options}"
+#define CONTROL_CHANGES "{changes}"
 
 /* One entry a line reads better than reflowed. */
 /* clang-format off */
@@ -52,9 +53,9 @@ static const fb_command TABLE[] = {
     {"preset", ":preset", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset, FB_FRONT_NONE},
     {"power", "", "muscle input power, W/cm", REC | INPUT, cmd_power, FB_FRONT_NONE},
     {"force", "", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force, FB_FRONT_NONE},
-    {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control, FB_FRONT_NONE},
-    {"tune", "control [for itae|ise|overshoot] [run D:time] [apply]", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune, FB_FRONT_NONE},
-    {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply]", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
+    {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_CHANGES " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control, FB_FRONT_NONE},
+    {"tune", "control [for itae|ise|overshoot] [run D:time] [apply] ..", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune, FB_FRONT_NONE},
+    {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply] ..", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
     {"initial", "[q1 A1:angle] [q2 A2:angle] [q3 A3:angle] [w1 V1:angvel] [w2 V2:angvel] [w3 V3:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at, FB_FRONT_NONE},
@@ -64,18 +65,18 @@ static const fb_command TABLE[] = {
     {"summary", "[clear]", "print the run summary, or restart it from now", 0, cmd_summary, FB_FRONT_NONE},
     {"info", "", "what is set now, with units and sources", 0, cmd_info, FB_FRONT_NONE},
     {"csv", "PATH:path|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv, FB_FRONT_NONE},
-    {"csv!", "PATH:path", "csv, replacing an existing file", 0, cmd_csv, FB_FRONT_NONE},
+    {"csv!", "PATH:path", "csv, replacing an existing file", BANG, cmd_csv, FB_FRONT_NONE},
     {"load", "PATH:path", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load, FB_FRONT_LOAD},
     {"replay", "", "the scene loaded last, as written, from t = 0 (key R)", NOAT | WB, cmd_replay, FB_FRONT_REPLAY},
     {"rerun", "", "the scene loaded last again from t = 0, with the settings changed live kept (key r)", NOAT | WB, cmd_replay, FB_FRONT_RERUN},
     {"restore", "[N:number | list | remove N:number]", "replay an autosave left by an earlier session (list: the kept ones)", NOAT | WB, cmd_restore, FB_FRONT_RESTORE},
     {"include", "PATH:path", "run another scene (found by name: `help scenes`)", NOAT | SCENE, cmd_include, FB_FRONT_NONE},
     {"save", "PATH:path", "write a scene that replays this run", 0, cmd_save, FB_FRONT_NONE},
-    {"save!", "PATH:path", "save, replacing an existing file", 0, cmd_save, FB_FRONT_NONE},
+    {"save!", "PATH:path", "save, replacing an existing file", BANG, cmd_save, FB_FRONT_NONE},
     {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown (`plot` picks it), in MODE from a replay of the run so far, or the finger", 0, cmd_export, FB_FRONT_EXPORT},
-    {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", 0, cmd_export, FB_FRONT_EXPORT},
-    {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path]", "one run per case (NAME: a model's number parameter, power or force), a row each", NOAT, cmd_sweep, FB_FRONT_NONE},
-    {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
+    {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", BANG, cmd_export, FB_FRONT_EXPORT},
+    {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path] ..", "one run per case (NAME: a model's number parameter, power or force), a row each", NOAT, cmd_sweep, FB_FRONT_NONE},
+    {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply] ..", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost, FB_FRONT_NONE},
     {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", VIEW, cmd_plot, FB_FRONT_PLOT},
     {"echo", "TEXT:text", "print a line", 0, cmd_echo, FB_FRONT_NONE},
@@ -95,19 +96,56 @@ const fb_command *commands_table(int *count)
     return TABLE;
 }
 
+static void target_forms(char *out, size_t len)
+{
+    input_target_grammar("target", "number", out, len);
+}
+
+static void any_options(char *out, size_t len)
+{
+    control_options_grammar(false, out, len);
+}
+
+static void some_options(char *out, size_t len)
+{
+    control_options_grammar(true, out, len);
+}
+
+/* The marks a grammar in the table may hold, and what writes what each stands for. */
+static const struct mark {
+    const char *text;
+    void (*write)(char *out, size_t len);
+} MARKS[] = {
+    {TARGET_FORMS, target_forms}, {CONTROL_OPTIONS, any_options}, {CONTROL_CHANGES, some_options}};
+
+/* The mark that comes first in g, or NULL. */
+static const struct mark *next_mark(const char *g, const char **at)
+{
+    const struct mark *first = NULL;
+    *at = NULL;
+    for (size_t i = 0; i < sizeof MARKS / sizeof MARKS[0]; i++) {
+        const char *p = strstr(g, MARKS[i].text);
+        if (p && (!*at || p < *at)) {
+            *at = p;
+            first = &MARKS[i];
+        }
+    }
+    return first;
+}
+
 void commands_grammar(const fb_command *cmd, char *out, size_t outlen)
 {
     if (cmd->flags & FB_CMD_INPUT) {
         input_forms_grammar(cmd->name, out, outlen);
         return;
     }
-    char targets[FB_GRAMMAR_LEN];
-    input_target_grammar("target", "number", targets, sizeof targets);
-    const char *g = cmd->grammar;
+    char part[FB_GRAMMAR_LEN];
+    const char *g = cmd->grammar, *at = NULL;
     *out = '\0';
-    for (const char *mark; (mark = strstr(g, TARGET_FORMS)); g = mark + strlen(TARGET_FORMS)) {
+    for (const struct mark *m; (m = next_mark(g, &at)); g = at + strlen(m->text)) {
+        m->write(part, sizeof part);
         size_t used = strlen(out);
-        snprintf(out + used, outlen - used, "%.*s%s", (int)(mark - g), g, targets);
+        snprintf(out + used, outlen - used, "%.*s%s", (int)(at - g), g, part);
     }
     size_t used = strlen(out);
     snprintf(out + used, outlen - used, "%s", g);

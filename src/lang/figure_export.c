@@ -199,23 +199,16 @@ static int write_script(FILE *script, fb_plot_mode mode, const char *data_name,
     return 0;
 }
 
-/* MODE at words[i], or the session's (`plot MODE`) when none is given. */
-static int find_mode(const fb_session *s, fb_call *c, int i, fb_error *err)
+/* The MODE slot's plot, or the session's (`plot MODE`) when none is given. */
+static int find_mode(const fb_session *s, const fb_call *c)
 {
-    if (i >= c->words->count)
-        return s->plot_mode;
-    int mode = plot_mode_by_name(c->words->word[i]);
-    if (mode >= 0)
-        return mode;
-    char names[200];
-    plot_mode_list(names, sizeof names);
-    c->bad_word = i;
-    return fb_fail(err, "export: no plot '%s' (%s)", c->words->word[i], names);
+    const char *mode = args_word(&c->args, "MODE");
+    return mode ? plot_mode_by_name(mode) : (int)s->plot_mode;
 }
 
 const char *export_hint(const fb_call *c)
 {
-    return strcmp(c->words->word[0], "export!") == 0 ? NULL : "`export!` replaces it";
+    return c->command->flags & FB_CMD_REPLACES ? NULL : "`export!` replaces it";
 }
 
 /* Writes the chart's SVG to the file, whole. */
@@ -315,27 +308,22 @@ static int export_replay(fb_session *s, const char *what, const fb_outpath *path
 
 int export_figure(fb_session *s, fb_call *c, fb_error *err)
 {
-    const char *what = c->words->word[1];
+    const char *what = args_which(&c->args, "plot|finger|gnuplot");
     bool finger = strcmp(what, "finger") == 0, gnuplot = strcmp(what, "gnuplot") == 0;
-    if (call_need(c, 2, gnuplot ? "a file name (FILE.gp)" : "a file name (FILE.svg)", err) ||
-        call_end(c, finger ? 3 : 4, err))
-        return -1;
-    int mode = finger ? PLOT_ANGLES : find_mode(s, c, 3, err);
-    if (mode < 0)
-        return -1;
+    int mode = finger ? PLOT_ANGLES : find_mode(s, c);
     if (gnuplot && mode == PLOT_SWEEP) {
-        c->bad_word = c->words->count > 3 ? 3 : 1;
+        c->bad_word = args_has(&c->args, "MODE") ? args_where(&c->args, "MODE") : 1;
         return fb_fail(err, "export gnuplot: the sweep's figure is `export plot FILE.svg`; "
                             "`sweep .. csv PATH` gives its numbers");
     }
-    c->bad_word = 2;
+    const fb_arg *file = call_arg(c, gnuplot ? "FILE.gp" : "FILE.svg");
     fb_outpath path;
-    int may = session_output_path(s, c, "export", c->words->word[2], &path, err);
+    int may = session_output_path(s, c, "export", file->word, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "export: give a file name");
-    bool shown = !finger && !gnuplot && c->words->count == 3 && s->shown;
+    bool shown = !finger && !gnuplot && !args_has(&c->args, "MODE") && s->shown;
     fb_chart chart;
     int rc;
     if (shown) {
@@ -368,31 +356,25 @@ int cmd_plot(fb_session *s, fb_call *c, fb_error *err)
 {
     char names[200];
     plot_mode_list(names, sizeof names);
-    if (c->words->count == 1) {
+    if (c->args.count == 0) {
         session_printf(s, "plot: %s (plots: %s)", plot_mode_info(s->plot_mode)->name, names);
         return 0;
     }
-    if (call_end(c, 3, err))
-        return -1;
     c->bad_word = 1;
-    int mode = plot_mode_by_name(c->words->word[1]), column = 0;
-    if (mode < 0)
-        return fb_fail(err, "plot: no plot '%s' (%s)", c->words->word[1], names);
-    if (mode != PLOT_SWEEP && c->words->count > 2)
-        return fb_fail(err, "plot: only `plot sweep` takes a column");
-    if (mode == PLOT_SWEEP && !s->last_sweep)
+    bool sweep = args_has(&c->args, "sweep");
+    int mode = sweep ? PLOT_SWEEP : plot_mode_by_name(args_word(&c->args, "MODE")), column = 0;
+    if (sweep && !s->last_sweep)
         return fb_fail(err, "plot sweep: no sweep has finished yet");
-    if (mode == PLOT_SWEEP && c->words->count > 2 &&
-        (column = sweep_result_column(s->last_sweep, c->words->word[2])) < 0) {
+    const char *name = args_word(&c->args, "COLUMN");
+    if (name && (column = sweep_result_column(s->last_sweep, name)) < 0) {
         sweep_result_list_columns(s->last_sweep, names, sizeof names);
-        c->bad_word = 2;
-        return fb_fail(err, "plot sweep: no column '%s' (the sweep has %s)", c->words->word[2],
-                       names);
+        call_arg(c, "COLUMN");
+        return fb_fail(err, "plot sweep: no column '%s' (the sweep has %s)", name, names);
     }
     s->plot_mode = mode;
-    if (mode == PLOT_SWEEP)
+    if (sweep)
         s->plot_column = column;
     if (!session_front_acts(s, FB_FRONT_PLOT)) /* else the front end says what it shows */
-        session_printf(s, "plot: %s; `export plot FILE.svg` draws it", c->words->word[1]);
+        session_printf(s, "plot: %s; `export plot FILE.svg` draws it", plot_mode_info(mode)->name);
     return 0;
 }

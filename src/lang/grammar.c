@@ -44,39 +44,40 @@ typedef struct slot_type {
     const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
     size_t stride;
     void (*names)(char *out, size_t len); /* SLOT_LISTED: writes "a, b, c" */
+    const char *noun;                     /* SLOT_LISTED: what one is, for "no plot 'x'" */
 } slot_type;
 
 #define WORDS(list) (list), sizeof(list)[0]
 
 static const slot_type TYPES[] = {
-    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL},
-    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL},
-    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL},
-    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL},
-    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL},
-    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL},
-    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},
-    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL},
-    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
-    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL},
-    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL},
-    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL},
-    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list},
-    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list},
+    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL, NULL},
+    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL, NULL},
+    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL, NULL},
+    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL, NULL},
+    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL, NULL},
+    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL, NULL},
+    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
+    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL, NULL},
+    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
+    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL, NULL},
+    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL, NULL},
+    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL, NULL},
+    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list, "plot"},
+    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list, NULL},
 };
 enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
 
@@ -674,10 +675,6 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
         if (!in_list(nd->type, word))
             return;
         break;
-    case SLOT_LISTED: /* one word of the list; several are checked by their command */
-        if (!nd->type->several && !is_listed(word, nd->type->names))
-            return;
-        break;
     case SLOT_PARAM:
         if (!params_find(word))
             return;
@@ -785,6 +782,12 @@ static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
             return fb_fail(err, "the joint must be 1..3 (MCP, PIP, DIP), not '%s'", shown);
         arg->si = arg->word[0] - '0';
         arg->has_si = true;
+    } else if (type->kind == SLOT_LISTED && !type->several && !is_listed(arg->word, type->names)) {
+        char *names = names_text(type->names), shown[96];
+        str_printable(arg->word, shown, sizeof shown);
+        fb_fail(err, "no %s '%s' (%s)", type->noun, shown, names ? names : "");
+        free(names);
+        return -1;
     } else if (type->kind == SLOT_NUMBER && type->dim != FB_DIM_NONE) {
         if (unit_parse(arg->word, arg->next, type->dim, &arg->si, err))
             return -1;

@@ -155,34 +155,22 @@ void measure_first_words(char *out, size_t len)
         snprintf(out + strlen(out), len - strlen(out), ", %s", CONTROL_WORDS[k]);
 }
 
-int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
+int measure_parse(fb_call *c, const fb_arg *what, fb_measure *out, fb_error *err)
 {
-    if (call_need(c, *i, "what to check (q1, peak q1, t90 q2, k1 ...)", err))
-        return -1;
-    const char *first = c->words->word[*i];
+    const char *first = what->word;
     fb_stat stat = stat_from_word(first);
+    c->bad_word = what->at;
     if (stat != FB_STAT_NOW) {
-        if (call_need(c, *i + 1, "a column after it", err))
-            return -1;
-        c->bad_word = *i + 1;
-        if (stat_measure(stat, c->words->word[*i + 1], out, err))
-            return -1;
-        *i += 2;
-        return 0;
+        c->bad_word = what->at + 1;
+        return stat_measure(stat, what->next, out, err);
     }
-    if (control_measure(first, out)) {
-        *i += 1;
+    if (control_measure(first, out))
         return 0;
-    }
     int col = column_find(first);
-    c->bad_word = *i;
-    if (col < 0 && param_measure(first, out, err))
-        return -1;
-    if (col >= 0) {
-        *out = (fb_measure){FB_STAT_NOW, col, NULL, column_at(col)->dim, ""};
-        snprintf(out->label, sizeof out->label, "%s", first);
-    }
-    *i += 1;
+    if (col < 0)
+        return param_measure(first, out, err);
+    *out = (fb_measure){FB_STAT_NOW, col, NULL, column_at(col)->dim, ""};
+    snprintf(out->label, sizeof out->label, "%s", first);
     return 0;
 }
 
@@ -275,10 +263,10 @@ void measure_header(const fb_measure *m, char *out, size_t len)
     unit_header(name, m->dim, out, len);
 }
 
-int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err)
+int quantity_read(fb_session *s, fb_call *c, const fb_arg *what, fb_quantity *out, fb_error *err)
 {
     fb_measure m;
-    if (measure_parse(c, i, &m, err) || measure_eval(s, &m, &out->value, err))
+    if (measure_parse(c, what, &m, err) || measure_eval(s, &m, &out->value, err))
         return -1;
     out->dim = m.dim;
     out->why[0] = '\0';

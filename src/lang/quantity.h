@@ -42,8 +42,8 @@ bool measure_takes_column(const char *word);
  * the columns, the summaries and the control figures. */
 void measure_first_words(char *out, size_t len);
 
-/* Parses WHAT at words[*i] (one word, or two for `peak q1`), moving *i past it. */
-int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err);
+/* Parses a WHAT slot (one word, or two for `peak q1`); an error is put at its word. */
+int measure_parse(fb_call *c, const fb_arg *what, fb_measure *out, fb_error *err);
 
 /* Parses the one-word form of sweep columns: "peak_q1", "t90_q2", "final_q3", "k1". */
 int measure_parse_name(const char *name, fb_measure *out, fb_error *err);
@@ -67,7 +67,7 @@ void unit_header(const char *name, fb_dim dim, char *out, size_t len);
 /* Why a step's figures are undefined ("not reached: power at pmax for 99.9 % of the step"). */
 void control_step_why(const fb_control_step *c, char *out, size_t len);
 
-/* Reads WHAT at words[*i] in the session now: measure_parse, then measure_eval. */
-int quantity_read(fb_session *s, fb_call *c, int *i, fb_quantity *out, fb_error *err);
+/* Reads a WHAT slot in the session now: measure_parse, then measure_eval. */
+int quantity_read(fb_session *s, fb_call *c, const fb_arg *what, fb_quantity *out, fb_error *err);
 
 #endif

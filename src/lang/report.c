@@ -110,8 +110,7 @@ static void info_input(fb_session *s)
 
 int cmd_info(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_end(c, 1, err))
-        return -1;
+    (void)c, (void)err;
     const fb_config *cfg = session_config(s);
     session_printf(s, "model time %g s; model %s; stepper %s, rtol %g, atol %g; %g Hz samples",
                    sim_time(s->sim), config_variant_name(cfg->variant),

@@ -387,6 +387,7 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     fb_call *call = malloc(sizeof *call);
     if (!call)
         return fb_fail(err, "out of memory");
+    call->command = cmd;
     call->words = w;
     call->where = where;
     call->bad_word = 0;

@@ -25,13 +25,12 @@ typedef struct check {
     int worst_column;
 } check;
 
-static int parse_columns(fb_call *c, int i, check *k, fb_error *err)
+static int parse_columns(fb_call *c, check *k, fb_error *err)
 {
-    if (call_list(c, i, "columns", err))
+    if (call_list(c, call_arg(c, "q1,.."), "columns", err))
         return -1;
-    c->bad_word = i;
-    if (measure_parse_list(c->words->word[i], k->columns, MAX_TRACE_COLUMNS, &k->column_count,
-                           err)) {
+    if (measure_parse_list(args_word(&c->args, "q1,.."), k->columns, MAX_TRACE_COLUMNS,
+                           &k->column_count, err)) {
         fb_error_prefix(err, "expect trace: ");
         return -1;
     }
@@ -95,30 +94,14 @@ static void compare(const fb_sample *sample, void *user)
 
 static int parse(fb_call *c, check *k, char *path, double *tol, fb_error *err)
 {
-    if (call_need(c, 2, "a trace file", err))
-        return -1;
-    session_resolve_path(c, c->words->word[2], path, PATH_MAX);
+    session_resolve_path(c, args_word(&c->args, "FILE"), path, PATH_MAX);
     static const char *const DEFAULT[] = {"q1", "q2", "q3"};
     for (int j = 0; j < 3; j++)
         measure_parse_name(DEFAULT[j], &k->columns[j], NULL);
     k->column_count = 3;
-    int n = c->words->count;
-    if (n >= 2 && strcmp(c->words->word[n - 2], "columns") == 0) {
-        if (parse_columns(c, n - 1, k, err))
-            return -1;
-        n -= 2;
-    }
-    c->bad_word = 3;
-    if (call_need(c, 3, "`within TOL`", err) || strcmp(c->words->word[3], "within") != 0)
-        return fb_fail(err, "expect trace: expected `within TOL` after the file");
-    int i = 4;
-    if (call_value(c, &i, k->columns[0].dim, tol, err))
+    if (args_has(&c->args, "columns") && parse_columns(c, k, err))
         return -1;
-    if (i < n || i > n) {
-        c->bad_word = i < c->words->count ? i : c->words->count - 1;
-        return fb_fail(err, "expect trace: expected `columns q1,q2` or the end");
-    }
-    return 0;
+    return call_number(c, "TOL", k->columns[0].dim, tol, err);
 }
 
 static void free_check(check *k)

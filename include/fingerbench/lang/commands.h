@@ -26,6 +26,8 @@ enum {
                                   says what it would do there (or why it cannot) */
     FB_CMD_VIEW = 512          /* changes only what a front end shows: a scene's line of it goes
                                   to the front end's hook too (a `plot` in a scene) */
+    ,
+    FB_CMD_REPLACES = 1024 /* the ! form (save!): replaces a file that exists */
 };
 
 /* The commands a front end may carry out itself, by registering a hook for the id
