@@ -143,7 +143,7 @@ check "Z past the kept trace shows all of it" 'wait_for "window: all of the kept
 T send-keys -t fb : 'window follow' Enter
 check "window follow goes back to following" 'wait_for "window: [0-9.]+ s, following"'
 T send-keys -t fb : 'window 0.1s' Enter
-check "a window out of range is refused with the range" 'wait_for "window: 0.1 s is outside 1 .. 3600 s"'
+check "a window out of range is refused with the range" 'wait_for "window: the span 0.1 s is out of range \\(valid: 1 s .. 3600 s\\)"'
 T send-keys -t fb : 'window soon' Enter
 check "a window that is no duration is refused" 'wait_for "window: .*soon"'
 T send-keys -t fb q q

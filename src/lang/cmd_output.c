@@ -202,9 +202,8 @@ int cmd_view_only(fb_session *s, fb_call *c, fb_error *err)
 int cmd_window(fb_session *s, fb_call *c, fb_error *err)
 {
     double span = 0.0;
-    if (args_has(&c->args, "DURATION") &&
-        call_number_in(c, "DURATION", FB_DIM_TIME, PLOT_MIN_WINDOW_S, PLOT_MAX_WINDOW_S, "the span",
-                       &span, err)) {
+    const fb_arg *duration = call_arg(c, "DURATION");
+    if (duration && plot_window_span(duration, &span, err)) {
         fb_error_prefix(err, "window: ");
         return -1;
     }

@@ -19,16 +19,6 @@ int call_label(fb_call *c, const char *slot, size_t size, fb_error *err)
                    c->command->name, shown);
 }
 
-static int out_of_range(double si, fb_dim dim, double lo, double hi, const char *what,
-                        fb_error *err)
-{
-    char shown[48], lo_s[48], hi_s[48];
-    unit_format(si, dim, shown, sizeof shown);
-    unit_format(lo, dim, lo_s, sizeof lo_s);
-    unit_format(hi, dim, hi_s, sizeof hi_s);
-    return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
-}
-
 const fb_arg *call_arg(fb_call *c, const char *label)
 {
     const fb_arg *arg = args_at(&c->args, label, 0);
@@ -43,9 +33,7 @@ int call_arg_in(fb_call *c, const fb_arg *arg, fb_dim dim, double lo, double hi,
     c->bad_word = arg->at;
     if (arg_value(arg, dim, si, err))
         return -1;
-    if (*si >= lo && *si <= hi)
-        return 0;
-    return out_of_range(*si, dim, lo, hi, what, err);
+    return unit_check_range(*si, dim, lo, hi, what, err);
 }
 
 int call_number_in(fb_call *c, const char *label, fb_dim dim, double lo, double hi,

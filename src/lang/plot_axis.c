@@ -92,3 +92,11 @@ void axis_time_window(bool show_all, double window_s, double first, double lates
         *t_left += window_s / 4.0;
     axis_ticks(*t_left, *t_left + window_s, 6, out);
 }
+
+int plot_window_span(const fb_arg *duration, double *span, fb_error *err)
+{
+    if (arg_value(duration, FB_DIM_TIME, span, err))
+        return -1;
+    return unit_check_range(*span, FB_DIM_TIME, PLOT_MIN_WINDOW_S, PLOT_MAX_WINDOW_S, "the span",
+                            err);
+}

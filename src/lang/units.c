@@ -187,3 +187,14 @@ void unit_format(double si, fb_dim dim, char *out, size_t outlen)
     double shown = si / unit_display_scale(dim);
     snprintf(out, outlen, "%.6g%s%s", shown, *u ? " " : "", u);
 }
+
+int unit_check_range(double si, fb_dim dim, double lo, double hi, const char *what, fb_error *err)
+{
+    if (si >= lo && si <= hi)
+        return 0;
+    char shown[48], lo_s[48], hi_s[48];
+    unit_format(si, dim, shown, sizeof shown);
+    unit_format(lo, dim, lo_s, sizeof lo_s);
+    unit_format(hi, dim, hi_s, sizeof hi_s);
+    return fb_fail(err, "%s %s is out of range (valid: %s .. %s)", what, shown, lo_s, hi_s);
+}

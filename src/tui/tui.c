@@ -503,28 +503,38 @@ static void restore_list(screen *sc, const fb_orphan *o, int n)
     }
 }
 
+/* Which autosave `restore [N | list | remove N]` names, 1 first; 1 when none is given. */
+static long restore_pick(const fb_args *a)
+{
+    const fb_arg *n = args_at(a, "N", 0);
+    double pick = 1.0;
+    fb_error err;
+    if (n && (arg_value(n, FB_DIM_NONE, &pick, &err) || pick != floor(pick) || !(pick >= 1.0) ||
+              pick > FB_MAX_ORPHANS))
+        return -1;
+    return (long)pick;
+}
+
 /* `restore [N|list]`: the workbench's own command (the autosaves are its state). */
 static void restore(screen *sc, const fb_words *w)
 {
     static fb_orphan found[FB_MAX_ORPHANS];
+    static fb_args a;
     int bad;
     fb_error err;
-    if (commands_check_words(w, &bad, &err)) {
+    if (commands_parse(w, &a, &bad, &err)) {
         say(sc, true, err.msg);
         return;
     }
     int n = autosave_orphans(&sc->autosave, found, FB_MAX_ORPHANS);
-    bool drop = w->count > 1 && strcmp(w->word[1], "remove") == 0;
-    const char *arg = w->count > 1 + drop ? w->word[1 + drop] : "1";
-    char *end = NULL;
-    long pick = strtol(arg, &end, 10);
+    long pick = restore_pick(&a);
     if (n == 0)
         say(sc, true, sc->no_state[0] ? sc->no_state : "restore: no autosave is left to restore");
-    else if (strcmp(arg, "list") == 0)
+    else if (args_has(&a, "list"))
         restore_list(sc, found, n);
-    else if (*end || pick < 1 || pick > n)
+    else if (pick < 1 || pick > n)
         say(sc, true, "restore: give N from `restore list`, or nothing for the latest");
-    else if (drop) {
+    else if (args_has(&a, "remove")) {
         loop_remove_autosave(found[pick - 1].path);
         say(sc, false, "removed that autosave; restore list shows the others");
     } else

@@ -1,11 +1,11 @@
 #include "view_cmds.h"
 
 #include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/units.h"
+#include "fingerbench/lang/plot_axis.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int refuse(char *msg, size_t len, const char *text)
@@ -14,60 +14,37 @@ static int refuse(char *msg, size_t len, const char *text)
     return -1;
 }
 
-/* The usage line of the command the words name, from its grammar. */
-static int refuse_usage(const fb_words *w, char *msg, size_t len)
+static int theme_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
-    char usage[FB_GRAMMAR_LEN];
-    commands_usage(commands_find(w->word[0]), usage, sizeof usage);
-    snprintf(msg, len, "usage: %s", usage);
-    return -1;
-}
-
-static int theme_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
-{
-    if (w->count == 1) {
+    const char *word = args_which(a, "dark|light|mono");
+    if (!word) {
         char names[THEME_NAMES_LEN];
         theme_names(names, sizeof names);
         snprintf(msg, len, "theme %s (themes: %s)", theme_name(t->theme->name), names);
         return 1;
     }
-    int name = theme_by_name(w->word[1]);
-    if (w->count > 2 || name < 0)
-        return refuse_usage(w, msg, len);
+    int name = theme_by_name(word);
     theme_set(t->theme, (fb_theme_name)name);
     snprintf(msg, len, "theme %s%s", theme_name(t->theme->name),
              name != THEME_MONO && !t->theme->can_color ? " (this terminal has no colour)" : "");
     return 1;
 }
 
-static int window_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+static int window_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
-    if (w->count > 3)
-        return refuse_usage(w, msg, len);
-    if (w->count == 1) {
-        char what[96];
-        plot_view_describe(t->plot, what, sizeof what);
-        snprintf(msg, len, "window: %s", what);
-        return 1;
-    }
-    const char *arg = w->word[1];
-    if (w->count == 2 && strcmp(arg, "all") == 0) {
+    const fb_arg *duration = args_at(a, "DURATION", 0);
+    double span = 0.0;
+    fb_error err;
+    if (args_has(a, "all")) {
         plot_view_show_all(t->plot);
-    } else if (w->count == 2 && strcmp(arg, "follow") == 0) {
+    } else if (args_has(a, "follow")) {
         plot_view_follow(t->plot);
-    } else {
-        double s;
-        fb_error err;
-        if (unit_parse(arg, w->count == 3 ? w->word[2] : NULL, FB_DIM_TIME, &s, &err)) {
+    } else if (duration) {
+        if (plot_window_span(duration, &span, &err)) {
             snprintf(msg, len, "window: %s", err.msg);
             return -1;
         }
-        if (!(s >= PLOT_MIN_WINDOW_S && s <= PLOT_MAX_WINDOW_S)) {
-            snprintf(msg, len, "window: %g s is outside %d .. %d s", s, PLOT_MIN_WINDOW_S,
-                     PLOT_MAX_WINDOW_S);
-            return -1;
-        }
-        plot_view_set_window(t->plot, s);
+        plot_view_set_window(t->plot, span);
     }
     char what[96];
     plot_view_describe(t->plot, what, sizeof what);
@@ -75,13 +52,13 @@ static int window_cmd(const fb_view_targets *t, const fb_words *w, char *msg, si
     return 1;
 }
 
-static int pin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+static int pin_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
-    const char *label = w->count > 1 ? w->word[1] : "";
+    const char *label = args_word(a, "LABEL");
     if (t->history->count == 0)
         return refuse(msg, len, "pin: there is no trace yet");
     char why[160];
-    int slot = pins_add(t->pins, label, t->cfg, t->history, why, sizeof why);
+    int slot = pins_add(t->pins, label ? label : "", t->cfg, t->history, why, sizeof why);
     if (slot < 0)
         return refuse(msg, len, why);
     snprintf(msg, len, "pinned '%s' (%d of %d; unpin LABEL|all drops)", t->pins->slot[slot].label,
@@ -89,11 +66,12 @@ static int pin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_
     return 1;
 }
 
-static int unpin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+static int unpin_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
-    const char *label = w->word[1];
+    bool all = args_has(a, "all");
+    const char *label = all ? "all" : args_word(a, "LABEL");
     int n = pins_remove(t->pins, label);
-    if (n == 0 && strcmp(label, "all") != 0) {
+    if (n == 0 && !all) {
         snprintf(msg, len, "unpin: no pin '%.60s'", label);
         return -1;
     }
@@ -101,15 +79,16 @@ static int unpin_cmd(const fb_view_targets *t, const fb_words *w, char *msg, siz
     return 1;
 }
 
-static int plot_sweep_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+static int plot_sweep_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
     if (!t->sweep)
         return refuse(msg, len, "plot sweep: no sweep has finished yet");
-    int column = w->count > 2 ? sweep_result_column(t->sweep, w->word[2]) : 0;
+    const char *name = args_word(a, "COLUMN");
+    int column = name ? sweep_result_column(t->sweep, name) : 0;
     if (column < 0) {
         char names[600];
         sweep_result_list_columns(t->sweep, names, sizeof names);
-        snprintf(msg, len, "plot sweep: no column '%.40s' (the sweep has %s)", w->word[2], names);
+        snprintf(msg, len, "plot sweep: no column '%.40s' (the sweep has %s)", name, names);
         return -1;
     }
     if (plot_view_set_sweep(t->plot, t->sweep, column, msg, len))
@@ -119,22 +98,21 @@ static int plot_sweep_cmd(const fb_view_targets *t, const fb_words *w, char *msg
     return 1;
 }
 
-static int plot_cmd(const fb_view_targets *t, const fb_words *w, char *msg, size_t len)
+static int plot_cmd(const fb_view_targets *t, const fb_args *a, char *msg, size_t len)
 {
+    if (args_has(a, "sweep"))
+        return plot_sweep_cmd(t, a, msg, len);
     char names[200];
     plot_mode_list(names, sizeof names);
-    int mode = w->count > 1 ? plot_mode_by_name(w->word[1]) : (int)t->plot->mode;
-    if (mode < 0 || w->count > 3 || (w->count > 2 && mode != PLOT_SWEEP))
-        return refuse_usage(w, msg, len);
-    if (mode == PLOT_SWEEP && w->count > 1)
-        return plot_sweep_cmd(t, w, msg, len);
-    t->plot->mode = (fb_plot_mode)mode;
+    const char *mode = args_word(a, "MODE");
+    if (mode)
+        t->plot->mode = (fb_plot_mode)plot_mode_by_name(mode);
     plot_view_rescale(t->plot);
     snprintf(msg, len, "plot: %s (plots: %s)", plot_mode_info(t->plot->mode)->name, names);
     return 1;
 }
 
-typedef int (*view_fn)(const fb_view_targets *t, const fb_words *w, char *msg, size_t len);
+typedef int (*view_fn)(const fb_view_targets *t, const fb_args *a, char *msg, size_t len);
 
 /* By the command table's front id: the table names them. */
 static const view_fn VIEWS[FB_FRONT_COUNT] = {
@@ -147,19 +125,23 @@ int view_command(const fb_view_targets *t, const fb_words *w, char *msg, size_t 
     const fb_command *cmd = w->count > 0 ? commands_find(w->word[0]) : NULL;
     if (!cmd || !VIEWS[cmd->front])
         return 0;
-    /* Checked by the grammar as a scene's line is: the same words, the same verdict. */
-    int bad;
+    /* Read by the grammar as a scene's line is: the same words, the same verdict. */
+    fb_args *a = malloc(sizeof *a);
+    int bad, rc = -1;
     fb_error err;
-    if (commands_check_words(w, &bad, &err)) {
+    if (!a)
+        snprintf(msg, len, "%s: out of memory", cmd->name);
+    else if (commands_parse(w, a, &bad, &err))
         snprintf(msg, len, "%s", err.msg);
-        return -1;
-    }
-    return VIEWS[cmd->front](t, w, msg, len);
+    else
+        rc = VIEWS[cmd->front](t, a, msg, len);
+    free(a);
+    return rc;
 }
 
 void view_pin_now(const fb_view_targets *t, char *msg, size_t len, bool *error)
 {
-    static fb_words none = {.count = 1};
+    static const fb_args none = {0};
     *error = pin_cmd(t, &none, msg, len) < 0;
 }
 

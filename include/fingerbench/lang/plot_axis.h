@@ -4,6 +4,8 @@
 #ifndef FINGERBENCH_PLOT_AXIS_H
 #define FINGERBENCH_PLOT_AXIS_H
 
+#include "fingerbench/lang/args.h"
+
 #include <stdbool.h>
 
 enum { AXIS_MAX_TICKS = 12, PLOT_MIN_WINDOW_S = 1, PLOT_MAX_WINDOW_S = 3600 };
@@ -28,5 +30,9 @@ int axis_decimals(double step);
  * window_s whose left edge *t_left pages forward by a quarter to keep the newest sample in. */
 void axis_time_window(bool show_all, double window_s, double first, double latest, double *t_left,
                       fb_axis *out);
+
+/* The span of `window DURATION` in s, checked against PLOT_MIN_WINDOW_S .. PLOT_MAX_WINDOW_S:
+ * the one check of it, for the scene's line and the workbench's. */
+int plot_window_span(const fb_arg *duration, double *span, fb_error *err);
 
 #endif

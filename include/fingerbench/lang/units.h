@@ -48,6 +48,10 @@ const char *unit_si_word(fb_dim dim);
 /* Formats an SI value in the display unit with %g-like precision, e.g. "0.4 mm". */
 void unit_format(double si, fb_dim dim, char *out, size_t outlen);
 
+/* 0 if si lies within [lo, hi]; else -1 and "the span -1 s is out of range (valid: 1 s ..
+ * 3600 s)", the value called `what`. */
+int unit_check_range(double si, fb_dim dim, double lo, double hi, const char *what, fb_error *err);
+
 /* The units accepted for a dimension, comma-separated, for help and errors. */
 void unit_list(fb_dim dim, char *out, size_t outlen);
 
