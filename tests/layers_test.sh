@@ -37,6 +37,12 @@ check "every cmd_*.h names an existing cmd_*.c" '[ -z "$offending" ]'
 # around it: the session's folder is set once, as it is made (and a probe's, as it is synced).
 offending=$(grep -Hn 's->base_dir = \|s->write_root' src/lang/*.c | grep -v 's->base_dir = ".";')
 check "no command's folder or write root is swapped into the session" '[ -z "$offending" ]'
+# The grammar is read by the command table, not the other way round: what its walk needs of the
+# commands and the measures comes in a book (grammar.h), so no include runs back up.
+offending=$(grep -Hn '#include "\(fingerbench/lang/\(commands\|session\|rerun\)\|quantity\|cmd_\)' \
+    src/lang/grammar.c include/fingerbench/lang/grammar.h include/fingerbench/lang/args.h \
+    src/lang/args.c src/lang/input_forms.c)
+check "the grammar, its args and the input forms include nothing of the commands" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?tui/' src/headless.c src/headless.h)
 check "the headless runner includes nothing of the workbench" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?headless\.h"' src/tui/*)

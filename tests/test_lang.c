@@ -457,7 +457,7 @@ static fb_candidates *candidates_after(const char *line)
     static fb_candidates c;
     int bad = 0;
     assert_int_equal(lexer_split(line, &w, &bad, NULL), 0);
-    grammar_candidates(&w, w.count, "abs, nylon, pla, petg, tpu, soft", &c);
+    grammar_candidates(commands_book(), &w, w.count, "abs, nylon, pla, petg, tpu, soft", &c);
     return &c;
 }
 

@@ -16,6 +16,7 @@
 #include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/input_forms.h"
 #include "fingerbench/lang/lexer.h"
+#include "quantity.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -177,6 +178,27 @@ const fb_command *commands_of_line(const char *line)
     return cmd;
 }
 
+static bool grammar_of(const char *name, char *out, size_t len)
+{
+    const fb_command *cmd = commands_find(name);
+    if (cmd && out)
+        commands_grammar(cmd, out, len);
+    return cmd != NULL;
+}
+
+static const char *command_at(int i)
+{
+    return i >= 0 && i < TABLE_COUNT ? TABLE[i].name : NULL;
+}
+
+static const fb_grammar_book BOOK = {grammar_of, command_at, measure_first_words,
+                                     measure_takes_column};
+
+const fb_grammar_book *commands_book(void)
+{
+    return &BOOK;
+}
+
 int commands_parse(const fb_words *w, fb_args *args, int *bad, fb_error *err)
 {
     const fb_command *cmd = commands_find(w->word[0]);
@@ -185,14 +207,14 @@ int commands_parse(const fb_words *w, fb_args *args, int *bad, fb_error *err)
         args->count = 0;
         return 0;
     }
-    if (grammar_parse(w, args, bad, err) == 0)
+    if (grammar_parse(&BOOK, w, args, bad, err) == 0)
         return 0;
     char usage[FB_GRAMMAR_LEN], close[160], why[sizeof err->msg];
     commands_usage(cmd, usage, sizeof usage);
     snprintf(why, sizeof why, "%s", err->msg);
     if (*bad >= w->count)
         *bad = w->count - 1;
-    else if (args->count < 0 && grammar_suggest(w, *bad, NULL, close, sizeof close))
+    else if (args->count < 0 && grammar_suggest(&BOOK, w, *bad, NULL, close, sizeof close))
         return fb_fail(err, "%s: %s (did you mean %s? usage: %s)", cmd->name, why, close, usage);
     return fb_fail(err, "%s: %s (usage: %s)", cmd->name, why, usage);
 }

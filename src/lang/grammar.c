@@ -5,13 +5,10 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/columns.h"
-#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/plot_modes.h"
-#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
-#include "quantity.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -305,6 +302,7 @@ typedef struct taken {
 } taken;
 
 typedef struct walker {
+    const fb_grammar_book *book;
     const fb_words *w;
     int n; /* the words typed before the one asked about */
     const char *materials;
@@ -431,24 +429,22 @@ static void offer_params(fb_candidates *out, bool (*wanted)(const fb_param *p))
 
 static void offer_what(walker *k)
 {
-    offer_named(k->out, measure_first_words);
+    offer_named(k->out, k->book->what_words);
     offer_params(k->out, number_param);
 }
 
 /* What a value to measure may start with: a column, a summary, a control figure, a number
  * parameter. */
-static bool what_known(const char *word)
+static bool what_known(const walker *k, const char *word)
 {
     const fb_param *p = params_find(word);
-    return (p && number_param(p)) || is_listed(word, measure_first_words);
+    return (p && number_param(p)) || is_listed(word, k->book->what_words);
 }
 
-static void offer_commands(fb_candidates *out)
+static void offer_commands(const fb_grammar_book *book, fb_candidates *out)
 {
-    int n = 0;
-    const fb_command *table = commands_table(&n);
-    for (int i = 0; i < n; i++)
-        offer(out, table[i].name);
+    for (int i = 0; book->command_at(i); i++)
+        offer(out, book->command_at(i));
 }
 
 static void offer_values_of(walker *k, const char *name)
@@ -501,7 +497,7 @@ static void offer_slot(walker *k, const node *nd, int i)
         break;
     case SLOT_COMMAND_NAME:
     case SLOT_COMMAND:
-        offer_commands(k->out);
+        offer_commands(k->book, k->out);
         break;
     default:
         break;
@@ -543,13 +539,10 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
 
 static void walk_command(walker *k, int i)
 {
-    const fb_command *cmd = commands_find(k->w->word[i]);
     tree *sub = malloc(sizeof *sub);
     int root = -1;
-    if (cmd && sub) {
-        commands_grammar(cmd, sub->text, sizeof sub->text);
+    if (sub && k->book->grammar_of(k->w->word[i], sub->text, sizeof sub->text))
         root = parse(sub, sub->text);
-    }
     if (root >= 0) {
         step start = {root, -1};
         walk(k, sub, &start, 1, i + 1);
@@ -659,9 +652,9 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
-        if (!what_known(word))
+        if (!what_known(k, word))
             return;
-        if (!measure_takes_column(word))
+        if (!k->book->what_takes_column(word))
             break;
         if (offering && i + 1 == k->n)
             offer_named(k->out, columns_list);
@@ -680,7 +673,7 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             return;
         break;
     case SLOT_COMMAND_NAME:
-        if (!commands_find(word))
+        if (!k->book->grammar_of(word, NULL, 0))
             return;
         break;
     case SLOT_COMMAND:
@@ -754,14 +747,16 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
     }
 }
 
-void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out)
+void grammar_candidates(const fb_grammar_book *book, const fb_words *w, int n,
+                        const char *materials, fb_candidates *out)
 {
     memset(out, 0, sizeof *out);
     if (n == 0) {
-        offer_commands(out);
+        offer_commands(book, out);
         return;
     }
-    walker k = {.w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
+    walker k = {
+        .book = book, .w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
     walk_command(&k, 0);
 }
 
@@ -796,13 +791,15 @@ static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
     return 0;
 }
 
-int grammar_parse(const fb_words *w, fb_args *out, int *bad, fb_error *err)
+int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, int *bad,
+                  fb_error *err)
 {
     walker *k = calloc(1, sizeof *k);
     out->line = w;
     out->count = -1;
     if (!k)
         return fb_fail(err, "out of memory");
+    k->book = book;
     k->w = w;
     k->n = w->count;
     k->args = out;
@@ -840,7 +837,8 @@ static void quote_words(const char *const *word, int count, char *out, size_t le
                                  word[i]);
 }
 
-bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len)
+bool grammar_suggest(const fb_grammar_book *book, const fb_words *w, int n, const char *materials,
+                     char *out, size_t len)
 {
     enum { MOST_SHOWN = 4 };
     fb_candidates *c = malloc(sizeof *c);
@@ -848,7 +846,7 @@ bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out,
         free(c);
         return false;
     }
-    grammar_candidates(w, n, materials, c);
+    grammar_candidates(book, w, n, materials, c);
     const char *close[MOST_SHOWN];
     int found = 0;
     bool taken = false;

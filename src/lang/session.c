@@ -366,7 +366,7 @@ static void suggest_word(const fb_session *s, const fb_words *w, int bad, fb_err
     materials_list_names(&s->materials, materials, (int)sizeof materials);
     size_t used = strlen(err->msg);
     if (bad > 0 && !strstr(err->msg, "did you mean") &&
-        grammar_suggest(w, bad, materials, close, sizeof close))
+        grammar_suggest(commands_book(), w, bad, materials, close, sizeof close))
         snprintf(err->msg + used, sizeof err->msg - used, " (did you mean %s?)", close);
 }
 

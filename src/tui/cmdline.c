@@ -2,6 +2,7 @@
  * one command line of the process in a file-static struct. All calls come from the UI thread. */
 #include "cmdline.h"
 
+#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/grammar.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/model/materials.h"
@@ -191,7 +192,7 @@ static char **complete(const char *text, int start, int end)
     cl.candidates.paths = false;
     rl_attempted_completion_over = 1;
     if (w && lexer_split(before, w, &bad, NULL) == 0)
-        grammar_candidates(w, w->count, cl.materials, &cl.candidates);
+        grammar_candidates(commands_book(), w, w->count, cl.materials, &cl.candidates);
     free(w);
     if (cl.candidates.paths)
         return rl_completion_matches(text, rl_filename_completion_function);

@@ -68,6 +68,9 @@ void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 /* The command a line starts with (read as the language reads it), or NULL. */
 const fb_command *commands_of_line(const char *line);
 
+/* What a grammar's walk reads of the table (grammar.h): every command's grammar and name. */
+const struct fb_grammar_book *commands_book(void);
+
 /* Reads the words (a command's name first) as its grammar into args (args.h), what its exec
  * gets; if they do not read, -1, *bad the word at fault and a message naming it, with the
  * usage line (and the word meant, when one is close). A word that names no command is left to

@@ -27,6 +27,16 @@
 
 enum { FB_MAX_CANDIDATES = 256, FB_CANDIDATE_STORE = 4096, FB_GRAMMAR_LEN = 1024 };
 
+/* What a grammar's walk needs of the layers above it, given by the caller (commands_book()):
+ * the commands (for a `command` slot and a `cmdname`) and the values one may measure (`what`). */
+typedef struct fb_grammar_book {
+    /* Whether `name` is a command; its whole grammar into out (if out is not NULL). */
+    bool (*grammar_of)(const char *name, char *out, size_t len);
+    const char *(*command_at)(int i);            /* the i-th command's name; NULL past the last */
+    void (*what_words)(char *out, size_t len);   /* what WHAT may start with: "q1, .., peak, .." */
+    bool (*what_takes_column)(const char *word); /* a summary (peak): a column follows */
+} fb_grammar_book;
+
 typedef struct fb_candidates {
     int count;
     const char *word[FB_MAX_CANDIDATES]; /* each once, in the grammar's order */
@@ -36,11 +46,13 @@ typedef struct fb_candidates {
 
 /* The words that may come as word n of a line whose words 0..n-1 are w's (the command first).
  * Material names are taken from `materials` ("abs, nylon, .."), which may be NULL. */
-void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out);
+void grammar_candidates(const fb_grammar_book *book, const fb_words *w, int n,
+                        const char *materials, fb_candidates *out);
 
 /* If word n of w is not one the grammar takes there but words it offers are close to it (edit
  * distance <= 2), the closest into out, quoted and joined ("'q1', 'q2' or 'q3'"); else false. */
-bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len);
+bool grammar_suggest(const fb_grammar_book *book, const fb_words *w, int n, const char *materials,
+                     char *out, size_t len);
 
 /* Reads the words of w (the command's name first) as its grammar into out (args.h): of the
  * readings that take every word (a number takes a unit word after it if it can), the one that
@@ -50,7 +62,8 @@ bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out,
  * to check. If no reading takes the line, -1 with out->count < 0, *bad the first word none
  * takes (w->count when the line stops short) and a message saying so; if a slot's word is not
  * of its type, -1 with *bad that word and the message. */
-int grammar_parse(const fb_words *w, fb_args *out, int *bad, fb_error *err);
+int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, int *bad,
+                  fb_error *err);
 
 /* The usage line: the command's name (if any) and its grammar as people read it. */
 void grammar_usage(const char *name, const char *grammar, char *out, size_t len);
