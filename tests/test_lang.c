@@ -498,6 +498,11 @@ static void completion_comes_from_the_command_table(void **state)
         if (grammar_check(grammar, &err))
             fail_msg("%s: %s", table[i].name, err.msg);
     }
+    /* a label names one slot of a reading: the exec reads it by that label */
+    fb_error err = {{0}, 0};
+    assert_int_equal(grammar_check("[kp K:number] [ki K:number]", &err), -1);
+    assert_non_null(strstr(err.msg, "column 19: a label two slots of one reading share"));
+    assert_int_equal(grammar_check("N:number | remove N:number", &err), 0);
     assert_int_equal(candidates_after("")->count, n);
     offers("", (const char *const[]){"set", "material", "help", NULL});
     const fb_param *params = params_table(&n);

@@ -904,6 +904,46 @@ void grammar_usage(const char *name, const char *grammar, char *out, size_t len)
     }
 }
 
+/* The node whose kids hold `id`, or -1 for the root. */
+static int parent_of(const tree *t, int id)
+{
+    for (int p = 0; p < t->nodes; p++)
+        for (int k = 0; k < t->node[p].count; k++)
+            if (t->kid[t->node[p].first + k] == id)
+                return p;
+    return -1;
+}
+
+/* Whether slots a and b can be in one reading: their nearest common node is no choice. */
+static bool read_together(const tree *t, int a, int b)
+{
+    for (int x = a; x >= 0; x = parent_of(t, x))
+        for (int y = b; y >= 0; y = parent_of(t, y))
+            if (x == y)
+                return t->node[x].kind != NODE_ALT;
+    return true;
+}
+
+/* A label names one slot of a reading (args.h): the first slot whose label another of its
+ * reading repeats, or whose label does not fit, else NULL. */
+static const node *label_fault(const tree *t)
+{
+    for (int a = 0; a < t->nodes; a++) {
+        const node *na = &t->node[a];
+        if (na->kind != NODE_SLOT)
+            continue;
+        if (na->len >= FB_ARG_LABEL_LEN)
+            return na;
+        for (int b = a + 1; b < t->nodes; b++) {
+            const node *nb = &t->node[b];
+            if (nb->kind == NODE_SLOT && nb->len == na->len && na->len > 0 &&
+                strncmp(na->text, nb->text, (size_t)na->len) == 0 && read_together(t, a, b))
+                return nb;
+        }
+    }
+    return NULL;
+}
+
 int grammar_check(const char *grammar, fb_error *err)
 {
     tree *t = malloc(sizeof *t);
@@ -912,8 +952,14 @@ int grammar_check(const char *grammar, fb_error *err)
     int root = parse(t, grammar);
     int column = (int)(t->p - grammar) + 1;
     const char *fault = t->fault;
+    const node *twice = root >= 0 ? label_fault(t) : NULL;
+    if (twice) {
+        column = (int)(twice->text - grammar) + 1;
+        fault = twice->len >= FB_ARG_LABEL_LEN ? "a label too long"
+                                               : "a label two slots of one reading share";
+    }
     free(t);
-    if (root < 0)
+    if (root < 0 || twice)
         return fb_fail(err, "grammar \"%s\", column %d: %s", grammar, column, fault);
     return 0;
 }
