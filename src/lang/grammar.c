@@ -11,6 +11,7 @@
 #include "fingerbench/model/config.h"
 
 #include <ctype.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -537,17 +538,49 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
     walk(k, t, next, n + count, i);
 }
 
+/* Every line is read with its command's grammar, and the grammars do not change: each is read
+ * into its tree once (a line of `at` cost five times as much before), under a lock, since
+ * sweeps read lines on several threads. A tree stays until the program ends. */
+enum { MAX_CACHED = 128 };
+static struct cached {
+    const fb_grammar_book *book;
+    tree *t;
+    int root;
+} cache[MAX_CACHED];
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+
+/* The tree of the command `name`'s grammar and its root, or NULL when there is no such command. */
+static const tree *command_tree(const fb_grammar_book *book, const char *name, int *root)
+{
+    int i = 0;
+    while (book->command_at(i) && strcmp(book->command_at(i), name) != 0)
+        i++;
+    if (!book->command_at(i) || i >= MAX_CACHED)
+        return NULL;
+    pthread_mutex_lock(&cache_lock);
+    struct cached *c = &cache[i];
+    if (c->book != book) {
+        free(c->t);
+        c->t = malloc(sizeof *c->t);
+        c->root = -1;
+        c->book = book;
+        if (c->t && book->grammar_of(name, c->t->text, sizeof c->t->text))
+            c->root = parse(c->t, c->t->text);
+    }
+    const tree *t = c->root >= 0 ? c->t : NULL;
+    *root = c->root;
+    pthread_mutex_unlock(&cache_lock);
+    return t;
+}
+
 static void walk_command(walker *k, int i)
 {
-    tree *sub = malloc(sizeof *sub);
     int root = -1;
-    if (sub && k->book->grammar_of(k->w->word[i], sub->text, sizeof sub->text))
-        root = parse(sub, sub->text);
-    if (root >= 0) {
+    const tree *sub = command_tree(k->book, k->w->word[i], &root);
+    if (sub) {
         step start = {root, -1};
         walk(k, sub, &start, 1, i + 1);
     }
-    free(sub);
 }
 
 /* Words i..i+words-1 taken by nd, then the rest; the reading being followed remembers them. */
