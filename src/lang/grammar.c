@@ -311,7 +311,7 @@ typedef struct walker {
     int steps;
     bool reached;  /* some reading takes all n words and would take more */
     bool complete; /* some reading takes all n words and ends there */
-    /* Reading a line (grammar_parse): the first reading that takes it all is kept. */
+    /* Reading a line (grammar_parse): the reading kept so far (reading_ends says which wins). */
     fb_args *args;
     int depth, quiet; /* taken[0..depth-1]; quiet inside a command a slot takes whole */
     taken path[FB_MAX_WORDS];
