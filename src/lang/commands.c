@@ -80,7 +80,7 @@ static const fb_command TABLE[] = {
     {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply] ..", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost, FB_FRONT_NONE},
     {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", VIEW, cmd_plot, FB_FRONT_PLOT},
-    {"echo", "TEXT:text", "print a line", 0, cmd_echo, FB_FRONT_NONE},
+    {"echo", "[TEXT:text]", "print a line", 0, cmd_echo, FB_FRONT_NONE},
     {"theme", "[dark|light|mono]", "the colours; light draws nothing in white", WB | VIEW, cmd_view_only, FB_FRONT_THEME},
     {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", WB | VIEW, cmd_window, FB_FRONT_WINDOW},
     {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", WB | VIEW, cmd_pin, FB_FRONT_PIN},
