@@ -313,7 +313,8 @@ typedef struct walker {
     bool complete; /* some reading takes all n words and ends there */
     /* Reading a line (grammar_parse): the reading kept so far (reading_ends says which wins). */
     fb_args *args;
-    int depth, quiet; /* taken[0..depth-1]; quiet inside a command a slot takes whole */
+    int depth, quiet;   /* taken[0..depth-1]; quiet inside a command a slot takes whole */
+    bool command_taken; /* quiet: some reading of that command takes the rest of the line */
     taken path[FB_MAX_WORDS];
     int furthest; /* the most words a reading took */
     int keywords; /* of the reading kept */
@@ -618,6 +619,7 @@ static bool whole_number(const char *word)
 static void reading_ends(walker *k)
 {
     k->complete = true;
+    k->command_taken = k->quiet > 0;
     if (!k->args)
         return;
     int keywords = 0;
@@ -653,20 +655,32 @@ static void take_rest(walker *k, const node *nd, int i)
         k->path[k->depth++] = (taken){nd, i, k->n - i};
     if (nd->type->kind == SLOT_TEXT) {
         reading_ends(k);
-    } else {
+    } else { /* the command's own reading is its line's to keep: one is enough here */
+        bool outer_taken = k->command_taken;
+        k->command_taken = false;
         k->quiet++;
         walk_command(k, i);
         k->quiet--;
+        k->command_taken = outer_taken;
     }
     if (kept)
         k->depth--;
+}
+
+/* Whether the word after word i is a unit ("0.4 mm"): a number may take it. No unit starts
+ * with a digit or a sign, and the next word is most often a number: those are not looked up. */
+static bool unit_next(const walker *k, int i)
+{
+    if (i + 1 >= k->n)
+        return false;
+    const char *next = k->w->word[i + 1];
+    return !isdigit((unsigned char)next[0]) && !strchr("+-.", next[0]) && unit_is_known(next);
 }
 
 /* Word i read as the slot: each way it can be taken, followed by the rest. */
 static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
     const char *word = k->w->word[i];
-    bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
     bool offering = !k->args;
     const fb_param *p = NULL;
     switch (nd->type->kind) {
@@ -675,13 +689,13 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             return;
         if (offering)
             offer_units(k, word, i, nd->type->dim);
-        if (unit_next)
+        if (unit_next(k, i))
             take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_VALUE:
         if (offering && i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
             offer_units(k, word, i, p->dim);
-        if (unit_next)
+        if (unit_next(k, i))
             take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
@@ -739,7 +753,7 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
 
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
 {
-    if (i > k->n || ++k->steps > k->budget)
+    if (i > k->n || ++k->steps > k->budget || (k->args && k->command_taken))
         return;
     if (i > k->furthest)
         k->furthest = i;
