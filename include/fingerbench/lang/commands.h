@@ -4,6 +4,7 @@
 #define FINGERBENCH_COMMANDS_H
 
 #include "fingerbench/base/error.h"
+#include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/session.h"
 
@@ -25,6 +26,8 @@ enum {
                                   says what it would do there (or why it cannot) */
     FB_CMD_VIEW = 512          /* changes only what a front end shows: a scene's line of it goes
                                   to the front end's hook too (a `plot` in a scene) */
+    ,
+    FB_CMD_REPLACES = 1024 /* the ! form (save!): replaces a file that exists */
 };
 
 /* The commands a front end may carry out itself, by registering a hook for the id
@@ -65,9 +68,16 @@ void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 /* The command a line starts with (read as the language reads it), or NULL. */
 const fb_command *commands_of_line(const char *line);
 
-/* Whether the words (a command's name first) read as its grammar; if not -1, *bad the word at
- * fault and a message with the usage line (and the word meant, when one is close). The
- * workbench's view commands are checked so too, typed or in a scene. */
+/* What a grammar's walk reads of the table (grammar.h): every command's grammar and name. */
+const struct fb_grammar_book *commands_book(void);
+
+/* Reads the words (a command's name first) as its grammar into args (args.h), what its exec
+ * gets; if they do not read, -1, *bad the word at fault and a message naming it, with the
+ * usage line (and the word meant, when one is close). A word that names no command is left to
+ * the caller: 0 and no args. */
+int commands_parse(const fb_words *w, fb_args *args, int *bad, fb_error *err);
+
+/* commands_parse for a line only checked: the workbench's view commands, typed or in a scene. */
 int commands_check_words(const fb_words *w, int *bad, fb_error *err);
 
 /* Whether a word that is no command is one people type to leave a program (quit, exit, :q):
