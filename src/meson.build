@@ -67,6 +67,7 @@ lang_sources = files(
   'lang/cmd_control.c',
   'lang/cmd_tune.c',
   'lang/cmd_fit.c',
+  'lang/knob.c',
   'lang/rerun.c',
   'lang/spring_export.c',
   'lang/job.c',

@@ -192,7 +192,7 @@ static void knobs_step_and_stop_at_range_ends(void **state)
         press('+', &st, cmd, note);
     assert_string_equal(cmd, "");
     assert_non_null(strstr(note, "thickness stays at 5 mm: the range is 0.05 .. 5 mm"));
-    assert_true(st.cfg.thickness_m[0] == 5e-3); /* the knob's range (rerun.h) holds its ends */
+    assert_true(st.cfg.thickness_m[0] == 5e-3); /* the knob's range (knob.h) holds its ends */
     press(']', &st, cmd, note);
     assert_string_equal(cmd, "power 3.5W/cm");
     assert_string_equal(note, "");

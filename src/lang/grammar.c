@@ -8,7 +8,7 @@
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/plot_modes.h"
-#include "fingerbench/lang/rerun.h"
+#include "fingerbench/lang/knob.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
 #include "quantity.h"

@@ -252,19 +252,6 @@ double measure_sample_value(const fb_measure *m, const fb_sample *s)
     return column_value_si(column_at(m->column), s);
 }
 
-void unit_header(const char *name, fb_dim dim, char *out, size_t len)
-{
-    const char *unit = unit_display(dim);
-    size_t n = (size_t)snprintf(out, len, "%s", name);
-    if (!*unit || n + 1 >= len)
-        return;
-    out[n++] = '_';
-    for (; *unit && n + 1 < len; unit++)
-        if (isalnum((unsigned char)*unit))
-            out[n++] = *unit;
-    out[n] = '\0';
-}
-
 void measure_header(const fb_measure *m, char *out, size_t len)
 {
     char name[48];

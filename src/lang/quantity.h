@@ -61,9 +61,6 @@ double measure_sample_value(const fb_measure *m, const fb_sample *s);
 /* A column name with its display unit, for CSV headers: "peak_q1_deg", "t90_q1_s". */
 void measure_header(const fb_measure *m, char *out, size_t len);
 
-/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
-void unit_header(const char *name, fb_dim dim, char *out, size_t len);
-
 /* Why a step's figures are undefined ("not reached: power at pmax for 99.9 % of the step"). */
 void control_step_why(const fb_control_step *c, char *out, size_t len);
 

@@ -2,7 +2,7 @@
 #include "fingerbench/lang/samples_file.h"
 
 #include "fingerbench/base/csvread.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/model/schedule.h"
 
 #include <math.h>
 #include <stdio.h>

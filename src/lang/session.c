@@ -177,6 +177,12 @@ void session_set_rerun_headers(fb_session *s, bool on)
     s->rerun_headers = on;
 }
 
+void session_set_shard(fb_session *s, int k, int n)
+{
+    s->shard_index = k;
+    s->shard_count = n;
+}
+
 void session_set_screen_output(fb_session *s, bool screen)
 {
     s->screen_output = screen;

@@ -5,7 +5,6 @@
 
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/csv.h"
-#include "fingerbench/lang/job.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/session.h"

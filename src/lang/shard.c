@@ -6,7 +6,6 @@
 
 #include "fingerbench/base/csvread.h"
 #include "fingerbench/lang/outfile.h"
-#include "session_internal.h"
 
 #include <errno.h>
 #include <inttypes.h>
@@ -33,12 +32,6 @@ int shard_parse(const char *text, int *k, int *n, fb_error *err)
         return fb_fail(err, "--shard '%s': expected K/N with 0 <= K < N <= %d (e.g. 3/100)", text,
                        MAX_SHARDS);
     return 0;
-}
-
-void session_set_shard(fb_session *s, int k, int n)
-{
-    s->shard_index = k;
-    s->shard_count = n;
 }
 
 void shard_format_header(char *out, size_t len, int k, int n, long first, long end, long total,

@@ -2,7 +2,7 @@
 
 #include "fingerbench/lang/plot_modes.h"
 
-#include "quantity.h"
+#include "fingerbench/lang/units.h"
 
 #include <math.h>
 #include <stdio.h>

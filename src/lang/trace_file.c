@@ -5,7 +5,7 @@
 
 #include "fingerbench/base/csvread.h"
 #include "fingerbench/lang/columns.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/model/schedule.h"
 
 #include <math.h>
 #include <stdlib.h>

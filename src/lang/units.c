@@ -1,6 +1,7 @@
 #include "fingerbench/lang/units.h"
 #include "fingerbench/base/angle.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <math.h>
@@ -186,4 +187,17 @@ void unit_format(double si, fb_dim dim, char *out, size_t outlen)
     const char *u = unit_display(dim);
     double shown = si / unit_display_scale(dim);
     snprintf(out, outlen, "%.6g%s%s", shown, *u ? " " : "", u);
+}
+
+void unit_header(const char *name, fb_dim dim, char *out, size_t len)
+{
+    const char *unit = unit_display(dim);
+    size_t n = (size_t)snprintf(out, len, "%s", name);
+    if (!*unit || n + 1 >= len)
+        return;
+    out[n++] = '_';
+    for (; *unit && n + 1 < len; unit++)
+        if (isalnum((unsigned char)*unit))
+            out[n++] = *unit;
+    out[n] = '\0';
 }

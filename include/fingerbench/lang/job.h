@@ -16,8 +16,6 @@ typedef struct fb_job_io {
     fb_cancel_flag *cancel; /* raised: stop soon, keep what is done; may be NULL */
 } fb_job_io;
 
-typedef struct fb_job fb_job;
-
 const char *job_name(const fb_job *job);
 
 /* Runs the work; touches no session, so any thread may call it. */
@@ -28,9 +26,9 @@ int job_finish(fb_job *job, fb_session *s, fb_error *err);
 
 void job_free(fb_job *job);
 
-/* A front end that runs jobs itself takes each one over (and later calls job_run, job_finish
- * and job_free); without one, the session runs them inline with its own output. */
-typedef int (*fb_job_runner)(void *user, fb_job *job, fb_error *err);
+/* A front end that runs jobs itself takes each one over (fb_job_runner, session.h; and later
+ * calls job_run, job_finish and job_free); without one, the session runs them inline with its
+ * own output. */
 void session_set_job_runner(fb_session *s, fb_job_runner runner, void *user);
 
 /* Progress of inline jobs (headless: a line on a terminal's stderr). */

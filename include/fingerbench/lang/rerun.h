@@ -1,38 +1,14 @@
 /* rerun.h - runs the current scene again from t = 0 in a fresh session with some settings
- * changed (what `solve`, `sweep` and `fit` evaluate), and the knobs they turn. */
+ * changed (what `solve`, `sweep` and `fit` evaluate; the knobs they turn are knob.h). */
 #ifndef FINGERBENCH_RERUN_H
 #define FINGERBENCH_RERUN_H
 
-#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/knob.h"
 #include "fingerbench/lang/session.h"
 
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
-
-/* What a what-if command varies: a number parameter, or the level of a constant input. */
-typedef enum fb_knob_kind { FB_KNOB_PARAM, FB_KNOB_POWER, FB_KNOB_FORCE } fb_knob_kind;
-
-typedef struct fb_knob {
-    fb_knob_kind kind;
-    const fb_param *param; /* FB_KNOB_PARAM only */
-    const char *name;      /* "thickness", "power" */
-    fb_dim dim;
-    double min_si, max_si;
-} fb_knob;
-
-/* A knob's line goes in fb_rerun.held for a parameter, in .overrides for an input level. */
-bool knob_is_held(const fb_knob *k);
-/* Any number parameter of the model (`help set`; not a run setting, params.h), `power` or
- * `force`. */
-int knob_find(const char *name, fb_knob *out, fb_error *err);
-
-/* Whether si lies in the knob's range: the one check of it, for every command that turns one. */
-bool knob_in_range(const fb_knob *k, double si);
-
-/* Appends the scene line that sets the knob to si exactly ("set thickness 0.0004m\n",
- * "power 3.4W/cm\n") to out; returns -1 if it does not fit. */
-int knob_line(const fb_knob *k, double si, char *out, size_t len);
 
 /* How a rerun differs from the current scene. */
 typedef struct fb_rerun {

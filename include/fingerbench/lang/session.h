@@ -16,6 +16,11 @@
 
 typedef struct fb_session fb_session;
 
+/* Long what-if work detached from its session (job.h), and the front end's taker of it: the
+ * session keeps the runner, job.h says what it is given. */
+typedef struct fb_job fb_job;
+typedef int (*fb_job_runner)(void *user, fb_job *job, fb_error *err);
+
 /* Where a line came from, for messages: "scenes/x.scene:12:7: ..." or "command line: ...". */
 typedef struct fb_source {
     const char *name; /* a path, or "command line" */
@@ -65,6 +70,10 @@ void session_set_no_writes(fb_session *s, bool no_writes);
 /* A sweep's table and a solve's answer begin with what each of their runs runs ("45 s; power
  * 3.4 W/cm, off at 20 s"): the workbench's, where the scene has moved on since it was loaded. */
 void session_set_rerun_headers(fb_session *s, bool on);
+
+/* Every sweep the session runs from now on runs only shard k of n of its cases (shard.h; n = 0:
+ * all of them). */
+void session_set_shard(fb_session *s, int k, int n);
 
 /* Standard output is a screen (the workbench): `csv -` is refused, `quit` told of the q key. */
 void session_set_screen_output(fb_session *s, bool screen);

@@ -4,7 +4,6 @@
 #define FINGERBENCH_SHARD_H
 
 #include "fingerbench/base/error.h"
-#include "fingerbench/lang/session.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -15,9 +14,6 @@ void shard_range(long total, int k, int n, long *first, long *end);
 
 /* Reads "K/N" (0 <= K < N <= 100000). */
 int shard_parse(const char *text, int *k, int *n, fb_error *err);
-
-/* Every sweep the session runs from now on runs only shard k of n (n = 0: all cases). */
-void session_set_shard(fb_session *s, int k, int n);
 
 /* The first line of a shard's CSV: which shard, which cases, and the sweep's identity. */
 void shard_format_header(char *out, size_t len, int k, int n, long first, long end, long total,

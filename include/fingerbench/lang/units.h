@@ -48,6 +48,9 @@ const char *unit_si_word(fb_dim dim);
 /* Formats an SI value in the display unit with %g-like precision, e.g. "0.4 mm". */
 void unit_format(double si, fb_dim dim, char *out, size_t outlen);
 
+/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
+void unit_header(const char *name, fb_dim dim, char *out, size_t len);
+
 /* The units accepted for a dimension, comma-separated, for help and errors. */
 void unit_list(fb_dim dim, char *out, size_t outlen);
 
