@@ -208,7 +208,8 @@ int headless_run(const fb_options *opts)
     printer p = {csv_on_stdout ? stderr : stdout, opts->quiet,
                  isatty(csv_on_stdout ? STDERR_FILENO : STDOUT_FILENO), 0};
     session_set_output(s, print_line, &p);
-    session_set_key_help(s, keys_help_text); /* the workbench's, for the README and man page */
+    /* No screen, but the workbench's keys, for `help keys` (the README and man page check them). */
+    session_set_view(s, &(fb_view_hooks){.keys = keys_help_text});
     catch_stop_signals();
     /* A reader of standard output that has gone is a write error, reported at the end, not a
      * death by SIGPIPE that would leave the trace in its temporary file. */

@@ -333,7 +333,7 @@ static void ghost_reads_a_written_trace_back(void **state)
     fb_error err = {{0}, 0};
     assert_int_equal(session_finish(s, &err), 0);
     fb_trace kept = {0};
-    session_set_ghost_sink(s, keep_ghost, &kept);
+    session_set_view(s, &(fb_view_hooks){.user = &kept, .take_ghost = keep_ghost});
     snprintf(line, sizeof line, "ghost %s mine", path);
     run(s, line);
     assert_int_equal(kept.count, 201);

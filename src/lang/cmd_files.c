@@ -177,12 +177,6 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     return export_spring_to(s, c, joint, w->word[at], export_hint(c), err);
 }
 
-void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)
-{
-    s->ghost_sink = sink;
-    s->ghost_user = user;
-}
-
 /* The label: the one given, checked, else the file's name without its folder and ".csv", shown
  * escaped where it is not printable (a legend and an SVG need valid UTF-8). */
 static int ghost_label(fb_call *c, char *out, size_t len, fb_error *err)
@@ -220,9 +214,9 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
     session_note_read(s, path);
     session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
                    trace.samples[trace.count - 1].t,
-                   s->ghost_sink ? " (P drops it)" : " (shown in the workbench)");
-    if (s->ghost_sink)
-        s->ghost_sink(s->ghost_user, label, &trace);
+                   s->view.take_ghost ? " (P drops it)" : " (shown in the workbench)");
+    if (s->view.take_ghost)
+        s->view.take_ghost(s->view.user, label, &trace);
     else
         trace_free(&trace);
     return 0;

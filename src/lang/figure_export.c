@@ -335,11 +335,12 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "export: give a file name");
-    bool shown = !finger && !gnuplot && c->words->count == 3 && s->shown;
+    const fb_chart *on_screen = s->view.shown ? s->view.shown(s->view.user) : NULL;
+    bool shown = !finger && !gnuplot && c->words->count == 3 && on_screen;
     fb_chart chart;
     int rc;
     if (shown) {
-        rc = write_chart(&path, s->shown, export_hint(c), err);
+        rc = write_chart(&path, on_screen, export_hint(c), err);
     } else if (mode == PLOT_SWEEP && !finger) {
         rc = sweep_chart(s, &chart, err);
         if (rc == 0) {
@@ -352,11 +353,6 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
     if (rc == 0)
         session_printf(s, "export: wrote %s%s", path.path, shown ? " (the plot as shown)" : "");
     return rc;
-}
-
-void session_show_chart(fb_session *s, const fb_chart *chart)
-{
-    s->shown = chart;
 }
 
 const fb_sweep_result *session_last_sweep(const fb_session *s)

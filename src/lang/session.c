@@ -188,9 +188,9 @@ void session_set_screen_output(fb_session *s, bool screen)
     s->screen_output = screen;
 }
 
-void session_set_key_help(fb_session *s, fb_text_fn write)
+void session_set_view(fb_session *s, const fb_view_hooks *view)
 {
-    s->key_help = write;
+    s->view = *view;
 }
 
 void session_set_front_hook(fb_session *s, int front_id, fb_front_fn fn, void *user)

@@ -92,18 +92,17 @@ struct fb_session {
     void *progress_user;
     int shard_index, shard_count; /* --shard K/N: a sweep runs only shard K's cases */
     double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
-    fb_ghost_fn ghost_sink;       /* the workbench's, for `ghost FILE` */
-    void *ghost_user;
     struct {
         fb_front_fn fn;
         void *user;
     } front[FB_FRONT_COUNT];            /* the front end's hooks, by the table's front id */
     struct fb_sweep_result *last_sweep; /* the last finished sweep's rows, for `plot sweep` */
-    const struct fb_chart *shown;       /* what the front end shows, for `export plot FILE` */
-    int plot_mode;                      /* `plot MODE`: what a headless `export plot` draws */
-    int plot_column;                    /* of the sweep, for `plot sweep COLUMN` */
-    fb_text_fn key_help;                /* the workbench's keys, for `help keys` */
-    bool rerun_headers;                 /* sweep and solve say what each of their runs runs */
+    /* The scene's own `plot MODE` / `plot sweep COLUMN`: what its `export plot FILE` draws when
+     * the front end has no chart on screen (headless too), so the language's, not the view's. */
+    int plot_mode;
+    int plot_column;
+    fb_view_hooks view; /* the front end's view: ghosts, its chart, its keys */
+    bool rerun_headers; /* sweep and solve say what each of their runs runs */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -106,6 +106,7 @@ struct fb_loop {
     fb_message *outbox; /* this command's output, queued whole when it is done */
     int outbox_count, outbox_cap;
     bool job_started;          /* the command being run handed a job to the background */
+    const fb_chart *shown;     /* the screen's chart when the command being run was typed */
     fb_background *background; /* sweeps and solves, beside the model */
     char *document;            /* under lock: a finished job's output, for the pager */
     fb_trace ghost;            /* under lock: a trace from `ghost FILE`, for the UI */
@@ -317,11 +318,11 @@ static void run_typed(fb_loop *loop, const queued *q)
         loop->script_done = loop->script_waiting = false;
         return;
     }
-    session_show_chart(loop->session, q->chart);
+    loop->shown = q->chart;
     int said = loop->outbox_count;
     loop->job_started = false;
     int rc = session_execute_deferred(loop->session, q->line, &where, &target, &err);
-    session_show_chart(loop->session, NULL);
+    loop->shown = NULL;
     if (rc < 0)
         report_error(loop, &err);
     else if (q->interactive && loop->outbox_count == said && !loop->job_started)
@@ -588,6 +589,13 @@ static void take_ghost(void *user, const char *label, fb_trace *trace)
     pthread_mutex_unlock(&loop->lock);
 }
 
+/* The chart the UI showed when the command now running was typed. */
+static const fb_chart *shown_chart(void *user)
+{
+    const fb_loop *loop = user;
+    return loop->shown;
+}
+
 /* A view command of a scene or an `at` (plot, theme ...) acts on the screen, which is the UI
  * thread's: the line goes there, in order; the UI runs it as if typed. */
 static int hand_over_view(void *user, const fb_words *w, fb_error *err)
@@ -778,9 +786,9 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     loop->background = background_create(wake_from_job, loop);
     if (loop->background)
         session_set_job_runner(loop->session, run_in_background, loop);
-    session_set_ghost_sink(loop->session, take_ghost, loop);
+    fb_view_hooks view = {loop, take_ghost, shown_chart, keys_help_text};
+    session_set_view(loop->session, &view);
     register_view_hooks(loop->session, loop);
-    session_set_key_help(loop->session, keys_help_text);
     session_set_sample_observer(loop->session, on_sample, loop);
     loop->script = *script;
     script_init(script);

@@ -88,11 +88,6 @@ enum { FB_LABEL_LEN = 32 };
 /* The most bytes of `at` lines a session schedules between restarts (its record keeps them). */
 enum { FB_AGENDA_MAX_BYTES = 32 * 1024 * 1024 };
 
-/* Receives the trace of `ghost FILE [LABEL]` (taken over: trace_free it) to show beside the
- * run; without one, `ghost` only reads and checks the file. */
-typedef void (*fb_ghost_fn)(void *user, const char *label, fb_trace *trace);
-void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user);
-
 /* A front end's own part of a command (commands.h: the entry's `front`), run after the
  * language has checked and carried out its part; a failure fails the line. The hook is called
  * on the thread that runs the session: one that owns a screen hands the words over to it. */
@@ -101,15 +96,24 @@ void session_set_front_hook(fb_session *s, int front_id, fb_front_fn fn, void *u
 /* Whether a front end acts on the command (then the language does not say what it would do). */
 bool session_front_acts(const fb_session *s, int front_id);
 
-/* What the front end shows as a chart (the workbench's plot) while the next command runs, for
- * `export plot FILE` to write; NULL: none (a replay is drawn). The caller keeps it. */
-struct fb_chart;
-void session_show_chart(fb_session *s, const struct fb_chart *chart);
-
 /* Writes a text into out as snprintf does (lines joined by '\n'); returns the length needed. */
 typedef int (*fb_text_fn)(char *out, size_t len);
-/* The workbench's keys, for `help keys` (the keys are the front end's, not the language's). */
-void session_set_key_help(fb_session *s, fb_text_fn write);
+
+/* What the language asks of a front end's view: the view's state is the front end's (the
+ * workbench's screen), the session keeps only these hooks. Any of them may be NULL. */
+struct fb_chart;
+typedef struct fb_view_hooks {
+    void *user;
+    /* Takes the trace of `ghost FILE [LABEL]` over (trace_free it) to show beside the run;
+     * without it, `ghost` only reads and checks the file. */
+    void (*take_ghost)(void *user, const char *label, fb_trace *trace);
+    /* The chart shown while the command now running was typed (the workbench's plot), which
+     * `export plot FILE` writes; NULL: none (a replay is drawn). The front end keeps it. */
+    const struct fb_chart *(*shown)(void *user);
+    /* The front end's keys, for `help keys` (the keys are the front end's, not the language's). */
+    fb_text_fn keys;
+} fb_view_hooks;
+void session_set_view(fb_session *s, const fb_view_hooks *view);
 
 /* The numbers of the last finished sweep (sweep_result.h), or NULL. */
 struct fb_sweep_result;
