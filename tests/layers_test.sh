@@ -39,7 +39,7 @@ offending=$(grep -Hn 's->base_dir = \|s->write_root' src/lang/*.c | grep -v 's->
 check "no command's folder or write root is swapped into the session" '[ -z "$offending" ]'
 # What a front end shows (its chart, its ghosts, its keys) is its own: the session keeps only
 # the hooks it asks through (fb_view_hooks).
-offending=$(sed -n '/^struct fb_session {/,/^};/p' src/lang/session_internal.h |
+offending=$(grep -v '^ *\(/\*\|\*\)' src/lang/session_internal.h |
     grep 'shown\|ghost\|key_help\|fb_chart' | grep -v 'fb_view_hooks view;')
 check "the session keeps no front end's view state, only its view hooks" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?tui/' src/headless.c src/headless.h)

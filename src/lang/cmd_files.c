@@ -214,9 +214,9 @@ int cmd_ghost(fb_session *s, fb_call *c, fb_error *err)
     session_note_read(s, path);
     session_printf(s, "ghost %s: %ld samples, %g .. %g s%s", label, trace.count, trace.samples[0].t,
                    trace.samples[trace.count - 1].t,
-                   s->view.take_ghost ? " (P drops it)" : " (shown in the workbench)");
-    if (s->view.take_ghost)
-        s->view.take_ghost(s->view.user, label, &trace);
+                   s->hooks.view.take_ghost ? " (P drops it)" : " (shown in the workbench)");
+    if (s->hooks.view.take_ghost)
+        s->hooks.view.take_ghost(s->hooks.view.user, label, &trace);
     else
         trace_free(&trace);
     return 0;

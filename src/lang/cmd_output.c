@@ -339,10 +339,10 @@ static void help_units(fb_session *s)
 /* The front end's keys, a line each (headless too, so the README and man page can be checked). */
 static int help_keys(fb_session *s, fb_error *err)
 {
-    if (!s->view.keys)
+    if (!s->hooks.view.keys)
         return fb_fail(err, "help keys: this front end has no keys");
     char text[4096];
-    if (s->view.keys(text, sizeof text) >= (int)sizeof text)
+    if (s->hooks.view.keys(text, sizeof text) >= (int)sizeof text)
         return fb_fail(err, "help keys: the key help is longer than %zu bytes", sizeof text);
     for (char *line = text, *next; line; line = next) {
         next = strchr(line, '\n');

@@ -17,7 +17,7 @@
 
 int session_allow_write(fb_session *s, const char *dir, fb_error *err)
 {
-    if (s->allowed_count == FB_ALLOW_MAX)
+    if (s->writes.allowed_count == FB_ALLOW_MAX)
         return fb_fail(err, "--allow-write: at most %d folders", FB_ALLOW_MAX);
     struct stat st;
     char *real = realpath(dir, NULL);
@@ -26,7 +26,7 @@ int session_allow_write(fb_session *s, const char *dir, fb_error *err)
         free(real);
         return fb_fail(err, "--allow-write %s: %s", dir, strerror(e));
     }
-    s->allowed[s->allowed_count++] = real;
+    s->writes.allowed[s->writes.allowed_count++] = real;
     return 0;
 }
 
@@ -83,13 +83,13 @@ static bool is_state_dir(const char *real)
  * absolute word only reaches an --allow-write folder. */
 static size_t root_of(const fb_session *s, const fb_call *c, const char *word, const char *path)
 {
-    const fb_session *policy = s->policy ? s->policy : s;
+    const fb_session *policy = s->writes.owner ? s->writes.owner : s;
     char *own = word[0] != '/' ? realpath(c->write_root, NULL) : NULL;
     size_t len = own && inside(path, own) && !is_state_dir(own) ? strlen(own) : 0;
     free(own);
-    for (int i = 0; i < policy->allowed_count && !len; i++)
-        if (inside(path, policy->allowed[i]))
-            len = strlen(policy->allowed[i]);
+    for (int i = 0; i < policy->writes.allowed_count && !len; i++)
+        if (inside(path, policy->writes.allowed[i]))
+            len = strlen(policy->writes.allowed[i]);
     return len;
 }
 
@@ -123,7 +123,7 @@ int session_output_path(fb_session *s, const fb_call *c, const char *verb, const
                         fb_outpath *out, fb_error *err)
 {
     if (strcmp(word, "-") == 0) {
-        if (s->screen_output)
+        if (s->writes.screen)
             return fb_fail(err, "%s -: standard output is the workbench's screen; name a file",
                            verb);
         outpath_plain(out, "-");
@@ -138,7 +138,7 @@ int session_output_path(fb_session *s, const fb_call *c, const char *verb, const
         outpath_plain(out, path);
     } else {
         struct stat st;
-        const fb_session *policy = s->policy ? s->policy : s;
+        const fb_session *policy = s->writes.owner ? s->writes.owner : s;
         int exists =
             resolve_confined(s, c, verb, word, out, err) ? -1 : outfile_check(verb, out, &st, err);
         if (exists < 0)
@@ -149,5 +149,5 @@ int session_output_path(fb_session *s, const fb_call *c, const char *verb, const
                            "and a scene never replaces one",
                            verb, out->path);
     }
-    return s->no_writes ? 1 : 0;
+    return s->writes.none ? 1 : 0;
 }

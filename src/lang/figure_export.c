@@ -335,7 +335,8 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
         return may < 0 ? -1 : 0;
     if (strcmp(path.path, "-") == 0)
         return fb_fail(err, "export: give a file name");
-    const fb_chart *on_screen = s->view.shown ? s->view.shown(s->view.user) : NULL;
+    const fb_chart *on_screen =
+        s->hooks.view.shown ? s->hooks.view.shown(s->hooks.view.user) : NULL;
     bool shown = !finger && !gnuplot && c->words->count == 3 && on_screen;
     fb_chart chart;
     int rc;

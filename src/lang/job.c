@@ -26,8 +26,8 @@ void job_free(fb_job *job)
 
 void session_set_job_runner(fb_session *s, fb_job_runner runner, void *user)
 {
-    s->job_runner = runner;
-    s->job_runner_user = user;
+    s->hooks.job_runner = runner;
+    s->hooks.job_runner_user = user;
 }
 
 void session_set_progress(fb_session *s,
@@ -35,8 +35,8 @@ void session_set_progress(fb_session *s,
                                            double seconds_left),
                           void *user)
 {
-    s->progress = progress;
-    s->progress_user = user;
+    s->hooks.progress = progress;
+    s->hooks.progress_user = user;
 }
 
 int session_start_job(fb_session *s, fb_job *job, const fb_call *c, fb_error *err)
@@ -44,12 +44,12 @@ int session_start_job(fb_session *s, fb_job *job, const fb_call *c, fb_error *er
     const fb_source *where = c->where;
     snprintf(job->where_name, sizeof job->where_name, "%s",
              where && where->name ? where->name : "command line");
-    job->where =
-        (fb_source){job->where_name, where ? where->line : 0, NULL, where && where->interactive,
-                             where ? where->write_root : NULL};
-    if (s->job_runner)
-        return s->job_runner(s->job_runner_user, job, err);
-    fb_job_io io = {s->print, s->print_user, s->progress, s->progress_user, s->cancel};
+    job->where = (fb_source){job->where_name, where ? where->line : 0, NULL,
+                             where && where->interactive, where ? where->write_root : NULL};
+    if (s->hooks.job_runner)
+        return s->hooks.job_runner(s->hooks.job_runner_user, job, err);
+    fb_job_io io = {s->hooks.print, s->hooks.print_user, s->hooks.progress, s->hooks.progress_user,
+                    s->cancel};
     int rc = job_run(job, &io, err);
     if (rc == 0)
         rc = job_finish(job, s, err);

@@ -20,13 +20,13 @@ static void swap(fb_pending *a, fb_pending *b)
 
 int pending_push(fb_session *s, const fb_pending *p)
 {
-    if (array_reserve((void **)&s->pending, &s->pending_cap, s->pending_count, sizeof *s->pending,
-                      16))
+    if (array_reserve((void **)&s->agenda.items, &s->agenda.cap, s->agenda.count,
+                      sizeof *s->agenda.items, 16))
         return -1;
-    int i = s->pending_count++;
-    s->pending[i] = *p;
-    while (i > 0 && earlier(&s->pending[i], &s->pending[(i - 1) / 2])) {
-        swap(&s->pending[i], &s->pending[(i - 1) / 2]);
+    int i = s->agenda.count++;
+    s->agenda.items[i] = *p;
+    while (i > 0 && earlier(&s->agenda.items[i], &s->agenda.items[(i - 1) / 2])) {
+        swap(&s->agenda.items[i], &s->agenda.items[(i - 1) / 2]);
         i = (i - 1) / 2;
     }
     return 0;
@@ -34,14 +34,14 @@ int pending_push(fb_session *s, const fb_pending *p)
 
 void pending_pop(fb_session *s, fb_pending *out)
 {
-    fb_pending *h = s->pending;
+    fb_pending *h = s->agenda.items;
     *out = h[0];
-    h[0] = h[--s->pending_count];
+    h[0] = h[--s->agenda.count];
     for (int i = 0;;) {
         int l = 2 * i + 1, r = l + 1, least = i;
-        if (l < s->pending_count && earlier(&h[l], &h[least]))
+        if (l < s->agenda.count && earlier(&h[l], &h[least]))
             least = l;
-        if (r < s->pending_count && earlier(&h[r], &h[least]))
+        if (r < s->agenda.count && earlier(&h[r], &h[least]))
             least = r;
         if (least == i)
             return;
@@ -58,11 +58,11 @@ static int by_time(const void *a, const void *b)
 
 const fb_pending **pending_in_order(const fb_session *s)
 {
-    const fb_pending **order = malloc(sizeof *order * (size_t)(s->pending_count + 1));
+    const fb_pending **order = malloc(sizeof *order * (size_t)(s->agenda.count + 1));
     if (!order)
         return NULL;
-    for (int i = 0; i < s->pending_count; i++)
-        order[i] = &s->pending[i];
-    qsort(order, (size_t)s->pending_count, sizeof *order, by_time);
+    for (int i = 0; i < s->agenda.count; i++)
+        order[i] = &s->agenda.items[i];
+    qsort(order, (size_t)s->agenda.count, sizeof *order, by_time);
     return order;
 }

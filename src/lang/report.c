@@ -104,8 +104,8 @@ static void info_input(fb_session *s)
     sim_sample_now(s->sim, &now);
     session_printf(s, "input: %s %s; now %g %s", power ? "power" : "force", text,
                    power ? now.power : now.force, power ? "W/cm" : "N");
-    for (int i = 0; i < s->pending_count; i++)
-        session_printf(s, "  at %g s: %s", s->pending[i].t, s->pending[i].text);
+    for (int i = 0; i < s->agenda.count; i++)
+        session_printf(s, "  at %g s: %s", s->agenda.items[i].t, s->agenda.items[i].text);
 }
 
 int cmd_info(fb_session *s, fb_call *c, fb_error *err)

@@ -34,7 +34,7 @@ fb_scene_copy *scene_copy_make(const fb_session *s, double duration, fb_error *e
                          : duration < 0.0 ? sim_time(s->sim)
                                           : session_rerun_duration(s);
         copy->cancel = s->cancel;
-        copy->time_budget = s->time_budget;
+        copy->time_budget = s->limits.model_time;
         double run_to = duration < 0.0 ? 0.0 : copy->duration; /* 0: as recorded */
         if (session_render_scene_split(s, run_to, &copy->head, &copy->tail) == 0)
             return copy;

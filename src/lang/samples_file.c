@@ -40,7 +40,8 @@ int samples_file_read(const char *path, fb_cancel_flag *cancel, fb_schedule *out
     double *t = malloc(sizeof(double) * (size_t)(r.text.count + 1));
     double *v = malloc(sizeof(double) * (size_t)(r.text.count + 1));
     int n = 0;
-    int rc = t && v ? read_points(&r, cancel, t, v, &n, err) : fb_fail(err, "%s: out of memory", path);
+    int rc =
+        t && v ? read_points(&r, cancel, t, v, &n, err) : fb_fail(err, "%s: out of memory", path);
     if (rc == 0 && schedule_samples(out, t, v, n, err) != 0) {
         fb_error_prefix(err, "%s: ", path);
         rc = -1;

@@ -82,8 +82,8 @@ static void render_tail(buffer *b, const fb_session *s, double run_to)
     for (int i = 0; i < s->timeline.count; i++)
         if (s->timeline.lines[i].text)
             append_at(b, s->timeline.lines[i].t, s->timeline.lines[i].text);
-    for (int i = 0; i < s->pending_count; i++)
-        append_at(b, s->pending[i].t, s->pending[i].text);
+    for (int i = 0; i < s->agenda.count; i++)
+        append_at(b, s->agenda.items[i].t, s->agenda.items[i].text);
     if (run_to > 0.0) {
         append_time(b, "run to ", run_to, "\n");
     } else {

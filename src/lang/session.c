@@ -34,24 +34,24 @@ static void on_sample(const fb_sample *sample, void *user)
 {
     fb_session *s = user;
     if (s->csv && csv_write(s->csv, sample) != 0) {
-        s->csv_full = true; /* the rate or the run changed since the run's estimate */
+        s->limits.csv_full = true; /* the rate or the run changed since the run's estimate */
         sim_stop_soon(s->sim);
     }
-    if (s->observer)
-        s->observer(sample, s->observer_user);
+    if (s->hooks.observer)
+        s->hooks.observer(sample, s->hooks.observer_user);
 }
 
 /* Samples go through the session only when something reads their columns; otherwise the
  * sim computes just what the summary needs. */
 static void update_sink(fb_session *s)
 {
-    sim_set_sink(s->sim, s->csv || s->observer ? on_sample : NULL, s);
+    sim_set_sink(s->sim, s->csv || s->hooks.observer ? on_sample : NULL, s);
 }
 
 void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user)
 {
-    s->observer = observer;
-    s->observer_user = user;
+    s->hooks.observer = observer;
+    s->hooks.observer_user = user;
     update_sink(s);
 }
 
@@ -77,27 +77,27 @@ fb_session *session_create(fb_error *err)
 
 static void clear_pending(fb_session *s)
 {
-    for (int i = 0; i < s->pending_count; i++) {
-        free(s->pending[i].text);
-        free(s->pending[i].source);
+    for (int i = 0; i < s->agenda.count; i++) {
+        free(s->agenda.items[i].text);
+        free(s->agenda.items[i].source);
     }
-    s->pending_count = 0;
+    s->agenda.count = 0;
 }
 
 void session_destroy(fb_session *s)
 {
     if (!s)
         return;
-    session_destroy(s->probe);
-    for (int i = 0; i < s->allowed_count; i++)
-        free(s->allowed[i]);
-    for (int i = 0; i < s->name_count; i++)
-        free(s->names[i]);
-    free(s->names);
-    free(s->read_files);
+    session_destroy(s->probe.session);
+    for (int i = 0; i < s->writes.allowed_count; i++)
+        free(s->writes.allowed[i]);
+    for (int i = 0; i < s->agenda.dir_count; i++)
+        free(s->agenda.dirs[i]);
+    free(s->agenda.dirs);
+    free(s->writes.read_files);
     csv_close(s->csv, NULL);
     clear_pending(s);
-    free(s->pending);
+    free(s->agenda.items);
     record_clear(&s->settings);
     record_clear(&s->timeline);
     free(s->settings.lines);
@@ -125,17 +125,17 @@ bool session_cancelled(const fb_session *s)
 
 void session_set_line_budget(fb_session *s, long lines)
 {
-    s->max_lines = lines;
+    s->limits.lines = lines;
 }
 
 static double csv_budget(const fb_session *s)
 {
-    return s->csv_budget > 0.0 ? s->csv_budget : FB_CSV_BUDGET_BYTES;
+    return s->limits.csv_bytes > 0.0 ? s->limits.csv_bytes : FB_CSV_BUDGET_BYTES;
 }
 
 void session_set_csv_budget(fb_session *s, double bytes)
 {
-    s->csv_budget = bytes;
+    s->limits.csv_bytes = bytes;
     if (s->csv)
         csv_set_limit(s->csv, (long long)csv_budget(s));
 }
@@ -169,7 +169,7 @@ int session_check_run(const fb_session *s, double t_end, fb_error *err)
 
 void session_set_no_writes(fb_session *s, bool no_writes)
 {
-    s->no_writes = no_writes;
+    s->writes.none = no_writes;
 }
 
 void session_set_rerun_headers(fb_session *s, bool on)
@@ -185,45 +185,45 @@ void session_set_shard(fb_session *s, int k, int n)
 
 void session_set_screen_output(fb_session *s, bool screen)
 {
-    s->screen_output = screen;
+    s->writes.screen = screen;
 }
 
 void session_set_view(fb_session *s, const fb_view_hooks *view)
 {
-    s->view = *view;
+    s->hooks.view = *view;
 }
 
 void session_set_front_hook(fb_session *s, int front_id, fb_front_fn fn, void *user)
 {
     if (front_id <= FB_FRONT_NONE || front_id >= FB_FRONT_COUNT)
         return;
-    s->front[front_id].fn = fn;
-    s->front[front_id].user = user;
+    s->hooks.front[front_id].fn = fn;
+    s->hooks.front[front_id].user = user;
 }
 
 bool session_front_acts(const fb_session *s, int front_id)
 {
-    return front_id > FB_FRONT_NONE && front_id < FB_FRONT_COUNT && s->front[front_id].fn;
+    return front_id > FB_FRONT_NONE && front_id < FB_FRONT_COUNT && s->hooks.front[front_id].fn;
 }
 
 void session_set_time_budget(fb_session *s, double seconds)
 {
-    s->time_budget = seconds;
+    s->limits.model_time = seconds;
 }
 
 void session_set_output(fb_session *s, fb_print_fn print, void *user)
 {
-    s->print = print;
-    s->print_user = user;
+    s->hooks.print = print;
+    s->hooks.print_user = user;
 }
 
 static void print_line(fb_session *s, fb_output_kind kind, const char *fmt, va_list ap)
 {
-    if (!s->print)
+    if (!s->hooks.print)
         return;
     char line[2048];
     vsnprintf(line, sizeof line, fmt, ap);
-    s->print(s->print_user, kind, line);
+    s->hooks.print(s->hooks.print_user, kind, line);
 }
 
 void session_printf(fb_session *s, const char *fmt, ...)
@@ -356,7 +356,7 @@ static int unknown_command(const fb_session *s, const char *word, fb_error *err)
     str_printable(word, shown, sizeof shown);
     if (commands_means_leaving(word))
         return fb_fail(err, "'%s' is not a command: %s", shown,
-                       s->screen_output ? "the key q (or F10) quits the workbench"
+                       s->writes.screen ? "the key q (or F10) quits the workbench"
                                         : "a scene ends after its last line (Ctrl-C stops it)");
     const char *close = commands_closest(word);
     if (close)
@@ -404,7 +404,7 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     s->printing_result = was_result || (cmd->flags & FB_CMD_RESULT);
     int failed = cmd->exec(s, call, err);
     if (!failed && session_front_acts(s, cmd->front))
-        failed = s->front[cmd->front].fn(s->front[cmd->front].user, w, err);
+        failed = s->hooks.front[cmd->front].fn(s->hooks.front[cmd->front].user, w, err);
     s->printing_result = was_result;
     if (failed) {
         *bad = call->bad_word < w->count ? call->bad_word : w->count - 1;
@@ -447,7 +447,7 @@ static int probe_catch_up(fb_session *p, fb_record *r, int *seen, fb_error *err)
 
 static fb_session *probe_failed(fb_session *s)
 {
-    s->probe_stale = true;
+    s->probe.stale = true;
     return NULL;
 }
 
@@ -455,37 +455,37 @@ static fb_session *probe_failed(fb_session *s)
  * replayed (no runs) and the `at` lines given so far run: what a scheduled line will meet. */
 static fb_session *synced_probe(fb_session *s, const char *dir, fb_error *err)
 {
-    if (s->probe && s->probe_stale) {
-        session_destroy(s->probe);
-        s->probe = NULL;
+    if (s->probe.session && s->probe.stale) {
+        session_destroy(s->probe.session);
+        s->probe.session = NULL;
     }
-    s->probe_stale = false;
-    if (!s->probe) {
-        s->probe = session_create(err);
-        if (!s->probe)
+    s->probe.stale = false;
+    if (!s->probe.session) {
+        s->probe.session = session_create(err);
+        if (!s->probe.session)
             return NULL;
-        s->probe->policy = s;
-        s->probe->no_writes = true;
-        s->probe_settings_seen = s->probe_timeline_seen = 0;
+        s->probe.session->writes.owner = s;
+        s->probe.session->writes.none = true;
+        s->probe.settings_seen = s->probe.timeline_seen = 0;
         s->settings.changed_from = s->timeline.changed_from = 0;
-        if (probe_catch_up(s->probe, &s->settings, &s->probe_settings_seen, err))
+        if (probe_catch_up(s->probe.session, &s->settings, &s->probe.settings_seen, err))
             return probe_failed(s);
         const fb_pending **order = pending_in_order(s);
-        s->probe->in_at++;
-        for (int i = 0; order && i < s->pending_count; i++) {
+        s->probe.session->in_at++;
+        for (int i = 0; order && i < s->agenda.count; i++) {
             fb_error ignored;
-            session_execute(s->probe, order[i]->text, NULL, &ignored);
+            session_execute(s->probe.session, order[i]->text, NULL, &ignored);
         }
-        s->probe->in_at--;
+        s->probe.session->in_at--;
         free(order);
     }
-    fb_session *p = s->probe;
-    if (probe_catch_up(p, &s->settings, &s->probe_settings_seen, err) ||
-        probe_catch_up(p, &s->timeline, &s->probe_timeline_seen, err))
+    fb_session *p = s->probe.session;
+    if (probe_catch_up(p, &s->settings, &s->probe.settings_seen, err) ||
+        probe_catch_up(p, &s->timeline, &s->probe.timeline_seen, err))
         return probe_failed(s);
     p->keep_count = s->keep_count;
     memcpy(p->keeps, s->keeps, sizeof s->keeps[0] * (size_t)s->keep_count);
-    p->screen_output = s->screen_output;
+    p->writes.screen = s->writes.screen;
     p->base_dir = dir;
     /* `at T control target ..` needs a law running, as it will be by then */
     const fb_controller *law = sim_control(s->sim);
@@ -522,29 +522,29 @@ static const char *intern(fb_session *s, const char *name, bool *failed)
 {
     if (!name)
         return NULL;
-    for (int i = 0; i < s->name_count; i++)
-        if (strcmp(s->names[i], name) == 0)
-            return s->names[i];
+    for (int i = 0; i < s->agenda.dir_count; i++)
+        if (strcmp(s->agenda.dirs[i], name) == 0)
+            return s->agenda.dirs[i];
     char *copy = strdup(name);
-    if (!copy ||
-        array_reserve((void **)&s->names, &s->name_cap, s->name_count, sizeof *s->names, 8)) {
+    if (!copy || array_reserve((void **)&s->agenda.dirs, &s->agenda.dir_cap, s->agenda.dir_count,
+                               sizeof *s->agenda.dirs, 8)) {
         free(copy);
         *failed = true;
         return NULL;
     }
-    return s->names[s->name_count++] = copy;
+    return s->agenda.dirs[s->agenda.dir_count++] = copy;
 }
 
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_call *c, fb_error *err)
 {
     const fb_source *where = c->where;
     size_t bytes = strlen(text) + 1;
-    if (s->agenda_bytes + bytes > FB_AGENDA_MAX_BYTES)
+    if (s->agenda.bytes + bytes > FB_AGENDA_MAX_BYTES)
         return fb_fail(err, "at: the schedule would pass %d MB of lines (since the last reset)",
                        FB_AGENDA_MAX_BYTES >> 20);
-    s->agenda_bytes += bytes;
+    s->agenda.bytes += bytes;
     bool failed = false;
-    fb_pending p = {.t = t, .seq = s->pending_seq++, .text = strdup(text)};
+    fb_pending p = {.t = t, .seq = s->agenda.seq++, .text = strdup(text)};
     p.dir = intern(s, c->dir, &failed);
     p.write_root = intern(s, c->write_root, &failed);
     char source[FB_ERROR_LEN];
@@ -567,7 +567,7 @@ int session_schedule_at(fb_session *s, double t, const char *text, const fb_call
 static int run_due(fb_session *s, fb_error *err)
 {
     double now = sim_time(s->sim);
-    while (s->pending_count > 0 && s->pending[0].t <= now + TIME_TOL_S) {
+    while (s->agenda.count > 0 && s->agenda.items[0].t <= now + TIME_TOL_S) {
         fb_pending p;
         pending_pop(s, &p);
         fb_source where = {p.source, 0, p.dir, p.interactive, p.write_root};
@@ -610,11 +610,11 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
         return fb_fail(err, "cannot run to %g s: the model is at %g s", t_end, now);
     if (session_check_run(s, t_end, err))
         return -1;
-    if (s->time_budget > 0.0 && t_end > s->time_budget)
+    if (s->limits.model_time > 0.0 && t_end > s->limits.model_time)
         return fb_fail(err, "a run to %g s passes this session's budget of %g s of model time",
-                       t_end, s->time_budget);
+                       t_end, s->limits.model_time);
     s->run_started = true;
-    s->csv_full = false;
+    s->limits.csv_full = false;
     s->planned_end = fmax(s->planned_end, t_end);
     for (;;) {
         if (cancel_raised(s->cancel))
@@ -625,10 +625,10 @@ int session_run_to(fb_session *s, double t_end, fb_error *err)
         if (now >= t_end - TIME_TOL_S)
             break;
         double next = t_end;
-        if (s->pending_count > 0 && s->pending[0].t < next)
-            next = s->pending[0].t;
+        if (s->agenda.count > 0 && s->agenda.items[0].t < next)
+            next = s->agenda.items[0].t;
         if (sim_advance_to(s->sim, next, err))
-            return s->csv_full ? trace_full(s, err) : -1;
+            return s->limits.csv_full ? trace_full(s, err) : -1;
     }
     if (!on_grid(s, sim_time(s->sim)))
         record_append(&s->timeline, sim_time(s->sim), NULL, "", false, false);
@@ -651,7 +651,7 @@ void session_reset_run(fb_session *s)
             s->settings.lines[kept++] = s->settings.lines[i];
     }
     s->settings.count = kept;
-    s->probe_stale = true;
+    s->probe.stale = true;
     clear_pending(s);
     s->run_started = false;
     s->planned_end = 0.0;
@@ -711,7 +711,7 @@ int session_restart(fb_session *s, fb_error *err)
     materials_init(&s->materials);
     session_reset_run(s);
     record_clear(&s->settings);
-    s->agenda_bytes = 0;
+    s->agenda.bytes = 0;
     s->keep_count = 0;
     s->unsaved = false;
     return 0;
@@ -773,10 +773,10 @@ int session_execute_deferred(fb_session *s, const char *line, const fb_source *w
 static void note_file(fb_session *s, fb_file_id id)
 {
     if (session_has_read(s, id.dev, id.ino) ||
-        array_reserve((void **)&s->read_files, &s->read_cap, s->read_count, sizeof *s->read_files,
-                      8))
+        array_reserve((void **)&s->writes.read_files, &s->writes.read_cap, s->writes.read_count,
+                      sizeof *s->writes.read_files, 8))
         return;
-    s->read_files[s->read_count++] = id;
+    s->writes.read_files[s->writes.read_count++] = id;
 }
 
 void session_note_read(fb_session *s, const char *path)
@@ -788,8 +788,8 @@ void session_note_read(fb_session *s, const char *path)
 
 bool session_has_read(const fb_session *s, dev_t dev, ino_t ino)
 {
-    for (int i = 0; i < s->read_count; i++)
-        if (s->read_files[i].dev == dev && s->read_files[i].ino == ino)
+    for (int i = 0; i < s->writes.read_count; i++)
+        if (s->writes.read_files[i].dev == dev && s->writes.read_files[i].ino == ino)
             return true;
     return false;
 }
@@ -833,7 +833,7 @@ int session_run_text(fb_session *s, const char *body, const char *name, fb_error
     fb_script script;
     script_init(&script);
     script.cancel = s->cancel;
-    script.max_lines = s->max_lines;
+    script.max_lines = s->limits.lines;
     int rc = script_add_text(&script, body, name, s->base_dir ? s->base_dir : ".", err);
     if (rc == 0)
         rc = session_play(s, &script, err);
@@ -846,7 +846,7 @@ int session_run_file(fb_session *s, const char *path, fb_error *err)
     fb_script script;
     script_init(&script);
     script.cancel = s->cancel;
-    script.max_lines = s->max_lines;
+    script.max_lines = s->limits.lines;
     int rc = script_add_file(&script, path, err);
     if (rc == 0)
         rc = session_play(s, &script, err);

@@ -42,67 +42,96 @@ typedef struct fb_keep {
     double value;
 } fb_keep;
 
-struct fb_session {
-    fb_material_table materials;
-    fb_sim *sim;
-    fb_record settings; /* commands that made the settings the run started from */
-    fb_record timeline; /* commands during the run, stamped */
-    bool run_started;
-    bool unsaved;
-    fb_pending *pending;
-    int pending_count, pending_cap;
-    long pending_seq;
-    size_t agenda_bytes; /* of `at` lines scheduled since the restart: the record keeps them */
-    fb_csv *csv;
+/* The `at` lines waiting for their time, a heap (pending.c), and the folder names they point to. */
+typedef struct fb_agenda {
+    fb_pending *items;
+    int count, cap;
+    long seq;
+    size_t bytes; /* of `at` lines scheduled since the restart: the record keeps them */
+    char **dirs;  /* folder names that entries point to, interned */
+    int dir_count, dir_cap;
+} fb_agenda;
+
+/* The session that checks `at` lines in full on a replay of the record. */
+typedef struct fb_probe {
+    fb_session *session;
+    int settings_seen, timeline_seen; /* record lines it has run */
+    bool stale;                       /* the record was rebuilt (reset): it starts again */
+} fb_probe;
+
+/* What the session may write (confine.c), and what it has read, which no scene line replaces. */
+typedef struct fb_write_policy {
+    const fb_session *owner; /* whose --allow-write list applies: itself, or a probe's owner */
+    char *allowed[FB_ALLOW_MAX];
+    int allowed_count;
+    bool none;              /* paths are checked, nothing is written (fuzzers, probes) */
+    bool screen;            /* standard output is the workbench's screen */
+    fb_file_id *read_files; /* every file this session has read */
+    int read_count, read_cap;
+} fb_write_policy;
+
+/* What the front end gave: where output goes, who sees samples and runs jobs, its hooks. */
+typedef struct fb_front_hooks {
     fb_print_fn print;
     void *print_user;
-    /* a command whose output is its result runs: session_printf's kind */
-    bool printing_result;
+    fb_sample_sink observer;
+    void *observer_user;
+    fb_job_runner job_runner; /* for sweep and solve; NULL: inline */
+    void *job_runner_user;
+    void (*progress)(void *user, const char *what, long done, long total, double seconds_left);
+    void *progress_user;
+    struct {
+        fb_front_fn fn;
+        void *user;
+    } front[FB_FRONT_COUNT]; /* by the table's front id */
+    fb_view_hooks view;      /* the front end's view: ghosts, its chart, its keys */
+} fb_front_hooks;
+
+/* How far one session may go. */
+typedef struct fb_limits {
+    double model_time; /* most model time one session may run (0: no limit) */
+    long lines;        /* a scene's budget of lines, includes expanded (0: the default) */
+    double csv_bytes;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
+    bool csv_full;     /* a row was refused by that budget: the run in progress stops */
+} fb_limits;
+
+struct fb_session {
+    /* the run */
+    fb_material_table materials;
+    fb_sim *sim;
+    fb_csv *csv;
+    fb_cancel_flag *cancel;
+    bool run_started;
+    int in_at;       /* > 0 while an `at` command runs */
+    bool defer_runs; /* `run` hands its target back instead of running */
+    bool run_requested;
+    double run_target;
+    double planned_end; /* the latest end of a `run` asked for in this run, done or not */
+    fb_limits limits;
+    /* the record, for `save`, and what waits for its time */
+    fb_record settings; /* commands that made the settings the run started from */
+    fb_record timeline; /* commands during the run, stamped */
+    bool unsaved;
+    fb_agenda agenda;
+    fb_probe probe;
+    /* what the scene checked and kept */
     int expect_failures;
     int expect_count; /* expectations checked, passed or failed */
     fb_keep keeps[FB_KEEP_MAX];
     int keep_count;
+    /* what commands read and write */
     const char *base_dir; /* folder of a line whose source names none, for relative paths */
-    int in_at;            /* > 0 while an `at` command runs */
-    bool defer_runs;      /* `run` hands its target back instead of running */
-    bool run_requested;
-    double run_target;
-    fb_sample_sink observer;
-    void *observer_user;
-    fb_cancel_flag *cancel;
-    const fb_session *policy; /* whose --allow-write list applies: itself, or a probe's owner */
-    char *allowed[FB_ALLOW_MAX];
-    int allowed_count;
-    bool no_writes;     /* paths are checked, nothing is written (fuzzers, probes) */
-    bool screen_output; /* standard output is the workbench's screen */
-    double time_budget; /* most model time one session may run (0: no limit) */
-    long max_lines;     /* a scene's budget of lines, includes expanded (0: the default) */
-    double csv_budget;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
-    bool csv_full;      /* a row was refused by that budget: the run in progress stops */
-    fb_session *probe;  /* checks `at` lines in full on a replay of the record */
-    int probe_settings_seen, probe_timeline_seen; /* record lines the probe has run */
-    bool probe_stale;       /* the record was rebuilt (reset): the probe starts again */
-    char **names;           /* folder names that `at` entries point to */
-    fb_file_id *read_files; /* every file this session has read: a scene never replaces one */
-    int read_count, read_cap;
-    int name_count, name_cap;
-    fb_job_runner job_runner; /* the front end's, for sweep and solve; NULL: inline */
-    void *job_runner_user;
-    void (*progress)(void *user, const char *what, long done, long total, double seconds_left);
-    void *progress_user;
-    int shard_index, shard_count; /* --shard K/N: a sweep runs only shard K's cases */
-    double planned_end;           /* the latest end of a `run` asked for in this run, done or not */
-    struct {
-        fb_front_fn fn;
-        void *user;
-    } front[FB_FRONT_COUNT];            /* the front end's hooks, by the table's front id */
+    fb_write_policy writes;
+    bool printing_result; /* a command whose output is its result runs: session_printf's kind */
+    fb_front_hooks hooks;
+    /* studies */
+    int shard_index, shard_count;       /* --shard K/N: a sweep runs only shard K's cases */
     struct fb_sweep_result *last_sweep; /* the last finished sweep's rows, for `plot sweep` */
+    bool rerun_headers;                 /* sweep and solve say what each of their runs runs */
     /* The scene's own `plot MODE` / `plot sweep COLUMN`: what its `export plot FILE` draws when
      * the front end has no chart on screen (headless too), so the language's, not the view's. */
     int plot_mode;
     int plot_column;
-    fb_view_hooks view; /* the front end's view: ghosts, its chart, its keys */
-    bool rerun_headers; /* sweep and solve say what each of their runs runs */
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
