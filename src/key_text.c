@@ -13,7 +13,7 @@ static const fb_key_text TEXTS[KT_COUNT] = {
     [KT_SPEED] = {"> / <", SPEED_NOTE},
     [KT_PLOT] = {"Tab", "next plot: angles, per joint, speed, force, T, power, defl, sweep"},
     [KT_ZOOM] = {"z / Z", "zoom the plot's time axis in / out (see :window)"},
-    [KT_PIN] = {"p / P", "pin the trace (up to 4; :pin LABEL) / drop the newest pin"},
+    [KT_PIN] = {"p / P", PIN_NOTE},
     [KT_RERUN] = {"r", "the scene again from t = 0, its inputs with your settings (:rerun)"},
     [KT_REPLAY] = {"R", "the scene as written from t = 0, defaults first (:replay)"},
     [KT_COMMAND] = {":", "type a command (Tab completes, Up/Down history, Esc/Ctrl-C cancel)"},
@@ -21,7 +21,7 @@ static const fb_key_text TEXTS[KT_COUNT] = {
     [KT_LAST_MESSAGE] = {"Enter", "the last message whole (a long one is cut on the message line)"},
     [KT_REPAINT] = {"Ctrl-L", "repaint the whole screen"},
     [KT_CANCEL] = {"Esc", "cancel the work in progress (a long run, sweep or solve)"},
-    [KT_CTRL_C] = {"Ctrl-C", "pause (or cancel the work in progress); again within 4 s quits"},
+    [KT_CTRL_C] = {"Ctrl-C", CTRL_C_NOTE},
 };
 
 /* The pager's own keys (pager.c reads them), after the table in the help. */

@@ -5,6 +5,7 @@
 #define FINGERBENCH_KEY_TEXT_H
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/session.h"
 
 #include <stddef.h>
 #include <stdio.h>
@@ -16,11 +17,16 @@
 #define TARGET_STEP_MM 0.5
 #define SPEED_MIN 0.25
 #define SPEED_MAX 64
+/* s: within it a second Ctrl-C quits, as does the second q that unsaved changes asked for */
+#define CONFIRM_S 4
 /* clang-format off */
 #define THICKNESS_NOTE "spring thickness of all joints +/- " FB_STRINGIFY(THICKNESS_STEP_MM) " mm"
 #define INPUT_NOTE "power +/- " FB_STRINGIFY(INPUT_STEP) " W/cm (force " FB_STRINGIFY(INPUT_STEP) \
     " N; control on: target " FB_STRINGIFY(TARGET_STEP_DEG) " deg, " \
     FB_STRINGIFY(TARGET_STEP_MM) " mm)"
+#define PIN_NOTE "pin the trace (up to " FB_STRINGIFY(FB_PINS_MAX) "; :pin LABEL) / drop the newest pin"
+#define CTRL_C_NOTE "pause (or cancel the work in progress); again within " \
+    FB_STRINGIFY(CONFIRM_S) " s quits"
 #define SPEED_NOTE "speed x2 / /2 (" FB_STRINGIFY(SPEED_MIN) "x .. " FB_STRINGIFY(SPEED_MAX) \
     "x real time)"
 /* clang-format on */

@@ -91,6 +91,39 @@ check_themes "the man page's --theme" "$(sed -n '/^\.BI \\-\\-theme " NAME"/,/^T
 check_themes "bash completion" "$(sed -n '/--theme)/{n;s/.*-W "\([a-z ]*\)".*/\1/p}' \
     "$(dirname "$manpage")/fingerbench.bash" | tr ' ' ',')"
 
+# The pin count and the Ctrl-C window: the key notes (--keys) and `help pin` print the program's
+# constants; the README and the man page copy them by hand.
+# numbers_of PATTERN FILE...: the number each line matching PATTERN (a sed regex with one \(N\))
+# holds, one a line.
+numbers_of() {
+    local pattern=$1
+    shift
+    sed -n "s/.*$pattern.*/\\1/p" "$@"
+}
+pins=$("$bin" --keys | sed -n 's/.*pin the trace (up to \([0-9]*\);.*/\1/p')
+helped=$(say 'help pin' >out && numbers_of '(up to \([0-9]*\);' out &&
+    numbers_of 'up to \([0-9]*\) traces' out)
+dump() { echo "--keys: '$pins' help pin: '$helped'"; }
+check "help pin states the pin count the key's note has" \
+    '[ -n "$pins" ] && [ "$(echo "$helped" | wc -l)" = 2 ] && all_same "$pins" $helped'
+quoted=$(numbers_of 'pin the trace (up to \([0-9]*\);' "$readme"
+    numbers_of 'keep up to \([0-9]*\) traces' "$readme")
+dump() { echo "README: '$quoted' program: '$pins'"; }
+check "the README quotes the pin count twice, as the program has it" \
+    '[ "$(echo "$quoted" | wc -l)" = 2 ] && all_same "$pins" $quoted'
+quoted=$(numbers_of 'Pin the trace to compare against (up to \([0-9]*\);' "$manpage")
+dump() { echo "man page: '$quoted' program: '$pins'"; }
+check "the man page quotes the pin count as the program has it" 'same "$quoted" "$pins"'
+window=$("$bin" --keys | sed -n 's/.*again within \([0-9.]*\) s quits.*/\1/p')
+quoted=$(numbers_of 'again within \([0-9.]*\) s quits' "$readme"
+    numbers_of 'a second Ctrl-C within \([0-9.]*\) s quits' "$readme")
+dump() { echo "README: '$quoted' program: '$window'"; }
+check "the README quotes the Ctrl-C window twice, as the program has it" \
+    '[ -n "$window" ] && [ "$(echo "$quoted" | wc -l)" = 2 ] && all_same "$window" $quoted'
+quoted=$(numbers_of 'a second Ctrl\\-C within \([0-9.]*\) s quits' "$manpage")
+dump() { echo "man page: '$quoted' program: '$window'"; }
+check "the man page quotes the Ctrl-C window as the program has it" 'same "$quoted" "$window"'
+
 # A full table of long names: the suggestion for a misspelt last one names it, not an earlier one.
 defines=""
 for i in $(seq 10 36); do

@@ -81,7 +81,7 @@ static const fb_command TABLE[] = {
     {"echo", "TEXT:text", "print a line", 0, cmd_echo, FB_FRONT_NONE},
     {"theme", "[dark|light|mono]", "the colours; light draws nothing in white", WB | VIEW, cmd_view_only, FB_FRONT_THEME},
     {"window", "[DURATION:time|all|follow]", "the plot's time axis: a span following the newest, or all", WB | VIEW, cmd_window, FB_FRONT_WINDOW},
-    {"pin", "[LABEL:word]", "keep this trace to compare (up to 4; label default: abs 0.4mm)", WB | VIEW, cmd_pin, FB_FRONT_PIN},
+    {"pin", "[LABEL:word]", "keep this trace to compare (up to " FB_STRINGIFY(FB_PINS_MAX) "; label default: abs 0.4mm)", WB | VIEW, cmd_pin, FB_FRONT_PIN},
     {"unpin", "LABEL:word|all", "drop a pinned trace, or all of them", WB | VIEW, cmd_view_only, FB_FRONT_UNPIN},
     {"help", "[COMMAND:cmdname|PARAMETER:param|keys|units|scenes]", "this list, one entry, the keys, units, or the scenes found by name", ANSWER, cmd_help, FB_FRONT_NONE},
 };

@@ -1,6 +1,7 @@
 #include "fingerbench/lang/help.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/session.h"
 #include "fingerbench/model/materials.h"
 #include "fingerbench/model/schedule.h"
 
@@ -144,8 +145,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"pin",
      "LABEL  one word for the legend, quoted if it holds spaces (default: material and\n"
      "       thickness, e.g. abs 0.4mm; up to 31 bytes of UTF-8, no control characters);\n"
-     "up to four traces are kept, each in its own colour and mark; the legend names\n"
-     "the series each draws (abs 0.4mm q1/q2/q3), in their dashes as the run's",
+     /* clang-format off */
+     "up to " FB_STRINGIFY(FB_PINS_MAX) " traces are kept, each in its own colour and mark; the\n"
+     "legend names the series each draws (abs 0.4mm q1/q2/q3), in their dashes as the run's",
+     /* clang-format on */
      "pin    pin stiff"},
     {"unpin", "LABEL  a pinned trace's label; all: every one", "unpin stiff    unpin all"},
     {"echo", "TEXT  any words", "echo fig. 7 starts here"},

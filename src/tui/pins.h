@@ -10,7 +10,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-enum { PINS_MAX = 4, PIN_LABEL_LEN = FB_LABEL_LEN };
+enum { PINS_MAX = FB_PINS_MAX, PIN_LABEL_LEN = FB_LABEL_LEN };
 
 typedef struct fb_pin {
     bool used;

@@ -38,7 +38,6 @@
 enum { MIN_COLS = 60, MIN_ROWS = 18, HISTORY_SAMPLES = 20000 };
 
 static const double FRAME_S = 1.0 / 30.0;
-static const double CONFIRM_S = 4.0;
 /* An information message goes after this long; an error stays until the next message. */
 static const double MESSAGE_S = 6.0;
 

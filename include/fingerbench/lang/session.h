@@ -85,6 +85,9 @@ bool session_cancelled(const fb_session *s);
 
 /* The room for a ghost's or a pin's label, with its NUL. */
 enum { FB_LABEL_LEN = 32 };
+/* The most traces the workbench pins at once: a macro, so `pin`'s summary and help, and the
+ * key's note, print the number it keeps. */
+#define FB_PINS_MAX 4
 /* The most bytes of `at` lines a session schedules between restarts (its record keeps them). */
 enum { FB_AGENDA_MAX_BYTES = 32 * 1024 * 1024 };
 
