@@ -51,6 +51,7 @@ lang_sources = files(
   'lang/csv.c',
   'lang/script.c',
   'lang/session.c',
+  'lang/test_hook.c',
   'lang/pending.c',
   'lang/confine.c',
   'lang/outfile.c',

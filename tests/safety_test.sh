@@ -42,9 +42,12 @@ stopped() {
 }
 
 # ---- 3. long work stops when asked ----
-stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
+# A sweep's cases hold at 1 s of model time until cancelled (FINGERBENCH_HOLD_AT), so the signal
+# meets the sweep in its first cases however fast the engine is.
+FINGERBENCH_HOLD_AT=1 stopped "SIGTERM ends a sweep in progress" TERM 143 \
+    -c 'sweep thickness 0.3mm 0.6mm step 0.1mm run 20s'
 check "it says how many cases it kept and where the trace is" \
-    'grep -q -E "stopped by signal 15: command line:1:1: sweep cancelled: [0-9]+ of 301 cases done; their rows are kept; the trace t.csv holds" err'
+    'grep -q -E "stopped by signal 15: command line:1:1: sweep cancelled: 0 of 4 cases done; their rows are kept; the trace t.csv holds" err'
 stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' -c 'run 100s'
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
 rows_first=1 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'

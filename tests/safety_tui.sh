@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The workbench always stops when asked, in tmux: q, SIGTERM and SIGHUP end it within a
-# generous 2 s whatever the loop is doing (a sweep of long runs, a tiny fixed step, a ghost being
+# generous 2 s whatever the loop is doing (a sweep in progress, a tiny fixed step, a ghost being
 # read: there within 1 s, the figure printed), with the
 # exit status a shell expects; Ctrl-C and Esc cancel the work in progress and keep it running.
 # Prints TAP. Usage: safety_tui.sh FINGERBENCH
@@ -9,11 +9,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 . "$here/tmux.sh"
 now_ms() { date +%s%3N; }
 pid_of() { pgrep -f "^$bin\$" | head -1; }
-SWEEP='sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
+# Its cases hold at 1 s of model time until cancelled (FINGERBENCH_HOLD_AT in busy): the sweep is
+# in progress when the key or the signal comes, however fast the engine is.
+SWEEP='sweep thickness 0.3mm 0.6mm step 0.1mm run 20s'
 
 # busy COMMAND: a fresh workbench, stuck in COMMAND for a second.
 busy() {
-    start 80 24 TERM=xterm-256color
+    start 80 24 TERM=xterm-256color FINGERBENCH_HOLD_AT=1
     wait_for "q quit"
     T send-keys -t fb ':' "$1" Enter
     sleep 1
@@ -35,7 +37,7 @@ quit_keys() { T send-keys -t fb q; sleep 0.1; T send-keys -t fb q; }
 signal() { kill -"$1" "$(pid_of)"; }
 
 busy "$SWEEP"
-ended_by "q ends a sweep of long runs" 0 quit_keys
+ended_by "q ends a sweep in progress" 0 quit_keys
 busy "set hfixed 1e-9"
 ended_by "q ends a run with a tiny fixed step" 0 quit_keys
 busy "$SWEEP"

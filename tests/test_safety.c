@@ -78,15 +78,57 @@ static void a_raised_flag_stops_a_tiny_step_run(void **state)
     session_destroy(s);
 }
 
-static void a_raised_flag_stops_a_sweep_of_long_runs(void **state)
+/* The sweep's cases hold at 1 s of model time until cancelled (FINGERBENCH_HOLD_AT), so the
+ * flag raised 0.2 s in meets them in progress however fast the engine is. */
+static void a_raised_flag_stops_a_sweep_in_progress(void **state)
 {
     (void)state;
     fb_session *s = plain_session();
     must(s, "set threads 2");
     fb_error err = {{0}, 0};
-    double late = time_to_cancel(s, "sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s", &err);
+    setenv("FINGERBENCH_HOLD_AT", "1", 1);
+    double late = time_to_cancel(s, "sweep thickness 0.3mm 0.6mm step 0.1mm run 20s", &err);
+    unsetenv("FINGERBENCH_HOLD_AT");
     assert_true(late < 1.0);
-    assert_non_null(strstr(err.msg, "cancelled"));
+    assert_non_null(strstr(err.msg, "sweep cancelled: 0 of 4 cases done"));
+    session_destroy(s);
+}
+
+/* FINGERBENCH_CANCEL_AT raises a rerun's flag at that model time: a sweep, a solve and a replay
+ * stop there, every time; a bad value is refused with its name. */
+static void a_rerun_raises_its_flag_at_the_model_time_asked(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-cancel-at-XXXXXX", replay[64];
+    assert_non_null(mkdtemp(dir));
+    snprintf(replay, sizeof replay, "export plot %s/replay.svg angles", dir);
+    const char *const LINES[] = {
+        "sweep thickness 0.3mm 0.6mm step 0.1mm run 20s",
+        "solve thickness for peak q1 = 40deg in 0.3mm 0.6mm",
+        replay,
+    };
+    for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++) {
+        fb_session *s = plain_session();
+        fb_cancel_flag flag = 0;
+        session_set_cancel(s, &flag);
+        must(s, "power 3.4W/cm");
+        must(s, "run 2s");
+        setenv("FINGERBENCH_CANCEL_AT", "1s", 1);
+        fb_error err = {{0}, 0};
+        int rc = session_execute(s, LINES[i], &CMD, &err);
+        unsetenv("FINGERBENCH_CANCEL_AT");
+        if (rc != -1 || !cancel_raised(&flag) || !strstr(err.msg, "cancel"))
+            fail_msg("'%s': rc %d, flag %d: %s", LINES[i], rc, (int)flag, err.msg);
+        session_destroy(s);
+    }
+    assert_int_equal(rmdir(dir), 0); /* the cancelled export left no file */
+    setenv("FINGERBENCH_HOLD_AT", "soon", 1);
+    fb_session *s = plain_session();
+    fb_error err = {{0}, 0};
+    assert_int_equal(
+        session_execute(s, "solve thickness for peak q1 = 40deg in 0.3mm 0.6mm", &CMD, &err), -1);
+    unsetenv("FINGERBENCH_HOLD_AT");
+    assert_non_null(strstr(err.msg, "FINGERBENCH_HOLD_AT='soon'"));
     session_destroy(s);
 }
 
@@ -337,7 +379,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_raised_flag_stops_a_tiny_step_run),
-        cmocka_unit_test(a_raised_flag_stops_a_sweep_of_long_runs),
+        cmocka_unit_test(a_raised_flag_stops_a_sweep_in_progress),
+        cmocka_unit_test(a_rerun_raises_its_flag_at_the_model_time_asked),
         cmocka_unit_test(saved_scenes_replay_byte_for_byte),
         cmocka_unit_test(an_at_line_is_checked_in_full_when_given),
         cmocka_unit_test(fifty_thousand_at_lines_in_reverse_are_quick),

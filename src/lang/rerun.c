@@ -184,6 +184,10 @@ fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_
         session_set_time_budget(child, copy->time_budget);
         session_set_no_writes(child, true); /* a rerun is a measurement: its `at csv` is not */
     }
+    if (child && session_arm_test_hook(child, err)) {
+        session_destroy(child);
+        child = NULL;
+    }
     if (child && how->observer)
         session_set_sample_observer(child, how->observer, how->observer_user);
     if (child && session_run_text(child, scene, "rerun", err)) {

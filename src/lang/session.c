@@ -39,13 +39,23 @@ static void on_sample(const fb_sample *sample, void *user)
     }
     if (s->hooks.observer)
         s->hooks.observer(sample, s->hooks.observer_user);
+    test_hook_sample(&s->limits.hook, sample->t, s->cancel);
 }
 
 /* Samples go through the session only when something reads their columns; otherwise the
  * sim computes just what the summary needs. */
 static void update_sink(fb_session *s)
 {
-    sim_set_sink(s->sim, s->csv || s->hooks.observer ? on_sample : NULL, s);
+    bool hooked = s->limits.hook.cancel || s->limits.hook.hold;
+    sim_set_sink(s->sim, s->csv || s->hooks.observer || hooked ? on_sample : NULL, s);
+}
+
+int session_arm_test_hook(fb_session *s, fb_error *err)
+{
+    if (test_hook_read(&s->limits.hook, err))
+        return -1;
+    update_sink(s);
+    return 0;
 }
 
 void session_set_sample_observer(fb_session *s, fb_sample_sink observer, void *user)

@@ -9,6 +9,7 @@
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/units.h"
+#include "test_hook.h"
 
 enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48, FB_ALLOW_MAX = 16 };
 
@@ -93,6 +94,7 @@ typedef struct fb_limits {
     long lines;        /* a scene's budget of lines, includes expanded (0: the default) */
     double csv_bytes;  /* most bytes a trace may grow to (0: FB_CSV_BUDGET_BYTES) */
     bool csv_full;     /* a row was refused by that budget: the run in progress stops */
+    fb_test_hook hook; /* a rerun's, armed from the environment (test_hook.h) */
 } fb_limits;
 
 struct fb_session {
@@ -188,6 +190,9 @@ int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_erro
 /* Refuses a run to `t_end` longer than FB_MAX_RUN_S, or whose trace would pass the CSV size
  * budget, before it starts: the one check of both, for `run` and for every advance. */
 int session_check_run(const fb_session *s, double t_end, fb_error *err);
+
+/* Arms a rerun's test hook (test_hook.h) from the environment; -1 for a bad value. */
+int session_arm_test_hook(fb_session *s, fb_error *err);
 
 /* Schedules `text` at t, to run in the folder and with the write root of c's line. */
 int session_schedule_at(fb_session *s, double t, const char *text, const fb_call *c, fb_error *err);
