@@ -146,7 +146,7 @@ run "csv! replaces it" 0 "" s.scene
 printf 'run 0.1s\n' > mine.scene
 cp mine.scene mine.copy
 run "--csv never replaces the scene being read" 2 "--csv mine.scene: that is the scene mine.scene" --csv mine.scene mine.scene
-check "which is intact" 'cmp -s mine.scene mine.copy'
+check "and the scene is intact" 'cmp -s mine.scene mine.copy'
 # Every replacement needs its `!`, and a scene never replaces what it plays or has read.
 mkdir -p mine
 echo 'my thesis' > mine/thesis.tex
@@ -170,7 +170,7 @@ for write in 'export! plot self.scene' 'csv! self.scene' 'save! self.scene' 'sav
     cp mine/self.scene self.copy
     cp mine/piece.inc piece.copy
     run "a scene cannot $write: it plays or has read it" 2 "self.scene:4:.*this run has read that file" mine/self.scene
-    check "which is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
+    check "after $write what it read is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
 done
 cp mine/measured.csv keep.csv
 run "a refused run leaves the file csv! would replace as it was" 2 "longer than the 100000 s allowed" -c 'csv! keep.csv' -c 'run 1e6s'

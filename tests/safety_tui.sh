@@ -57,7 +57,7 @@ escape
 sleep 0.5
 T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the cancels it quits" 0 quit_keys
 
 # A trace of 60 MB (under the 64 MB a reader takes), made here: a ghost takes a second to read.
 "$bin" --headless --quiet --csv "$work/row.csv" -c 'power 3.4W/cm; run 0.2s'
@@ -77,7 +77,7 @@ check "Esc cancels a ghost being read" 'wait_for "cancelled: paused at t = " && 
 sleep 2
 T send-keys -t fb ':' 'echo next' Enter
 check "and 2 s later no ghost was pinned" 'wait_for "next" && ! screen | grep -q near'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the cancelled ghost it quits" 0 quit_keys
 # The promise is 200 ms; the figure is printed, a generous 1 s asserted (sanitizer builds).
 loading
 limit=1000 ended_by "q q ends it during a ghost's read" 0 quit_keys
@@ -91,7 +91,7 @@ check "--csv-max holds in the workbench too: a run of a bigger CSV is refused" \
     'wait_for "about 0.17 MB, past its budget of 0.1 MB" && wait_for "q quit"'
 T send-keys -t fb ':' 'run 20s' Enter
 check "a typed one as well" 'wait_for "about 0\.3[0-9]* MB, past its budget of 0.1 MB"'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused runs it quits" 0 quit_keys
 
 start 100 24 TERM=xterm-256color
 wait_for "q quit"
@@ -100,7 +100,7 @@ check "csv - is refused in the workbench (it would write over the screen)" \
     'wait_for "standard output is the workbench.s screen"'
 T send-keys -t fb ':' 'csv /dev/tty' Enter
 check "so is /dev/tty" 'wait_for "csv /dev/tty: not a regular file"'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused screen writes it quits" 0 quit_keys
 # A mailed scene's writes, left in an autosave by a killed session, replayed by restore: they
 # are skipped, never made with the state folder's rights. An autosave someone else could have
 # written is not offered.
@@ -130,5 +130,5 @@ sleep 0.5
 check "its writes were skipped: the history is whole, nothing new in the state folder" \
     'head -1000 "$state/history" | cmp -s - "$work/history.copy" && ! grep -q "fingerbench scene" "$state/history" &&
      [ ! -e "$state/evil.svg" ] && [ ! -e "$state/evil.csv" ] && [ ! -e "$work/evil.svg" ]'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused writes it quits" 0 quit_keys
 finish

@@ -3,8 +3,30 @@
 n=0
 failed=0
 dump() { :; }
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-not_ok() { n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"; dump | sed 's/^/# /' | head -40; }
+# No two checks of a test share a name: a failure must say which check it was.
+names_seen="
+"
+first_of_name() {
+    case $names_seen in *"
+$1
+"*) return 1 ;; esac
+    names_seen="$names_seen$1
+"
+}
+ok() {
+    n=$((n + 1))
+    if first_of_name "$1"; then echo "ok $n - $1"; else
+        failed=$((failed + 1))
+        echo "not ok $n - $1 (another check has this name)"
+    fi
+}
+not_ok() {
+    n=$((n + 1))
+    failed=$((failed + 1))
+    first_of_name "$1" || set -- "$1 (another check has this name)"
+    echo "not ok $n - $1"
+    dump | sed 's/^/# /' | head -40
+}
 check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
 finish() { echo "1..$n"; [ "$failed" -eq 0 ]; }
 # isolate_home DIR: the user's own state, data and configuration stay out of reach of a test:
