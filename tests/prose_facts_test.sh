@@ -100,29 +100,29 @@ numbers_of() {
     shift
     sed -n "s/.*$pattern.*/\\1/p" "$@"
 }
-pins=$("$bin" --keys | sed -n 's/.*pin the trace (up to \([0-9]*\);.*/\1/p')
-helped=$(say 'help pin' >out && numbers_of '(up to \([0-9]*\);' out &&
-    numbers_of 'up to \([0-9]*\) traces' out)
-dump() { echo "--keys: '$pins' help pin: '$helped'"; }
-check "help pin states the pin count the key's note has" \
-    '[ -n "$pins" ] && [ "$(echo "$helped" | wc -l)" = 2 ] && all_same "$pins" $helped'
-quoted=$(numbers_of 'pin the trace (up to \([0-9]*\);' "$readme"
-    numbers_of 'keep up to \([0-9]*\) traces' "$readme")
-dump() { echo "README: '$quoted' program: '$pins'"; }
-check "the README quotes the pin count twice, as the program has it" \
-    '[ "$(echo "$quoted" | wc -l)" = 2 ] && all_same "$pins" $quoted'
-quoted=$(numbers_of 'Pin the trace to compare against (up to \([0-9]*\);' "$manpage")
-dump() { echo "man page: '$quoted' program: '$pins'"; }
-check "the man page quotes the pin count as the program has it" 'same "$quoted" "$pins"'
-window=$("$bin" --keys | sed -n 's/.*again within \([0-9.]*\) s quits.*/\1/p')
-quoted=$(numbers_of 'again within \([0-9.]*\) s quits' "$readme"
-    numbers_of 'a second Ctrl-C within \([0-9.]*\) s quits' "$readme")
-dump() { echo "README: '$quoted' program: '$window'"; }
-check "the README quotes the Ctrl-C window twice, as the program has it" \
-    '[ -n "$window" ] && [ "$(echo "$quoted" | wc -l)" = 2 ] && all_same "$window" $quoted'
-quoted=$(numbers_of 'a second Ctrl\\-C within \([0-9.]*\) s quits' "$manpage")
-dump() { echo "man page: '$quoted' program: '$window'"; }
-check "the man page quotes the Ctrl-C window as the program has it" 'same "$quoted" "$window"'
+# copies NAME VALUE FILE PATTERN...: FILE holds a copy of VALUE for each PATTERN (its \(N\) the
+# number), each one VALUE.
+copies() {
+    local name=$1 want=$2 file=$3 got="" pattern
+    shift 3
+    local count=$#
+    for pattern in "$@"; do got="$got $(numbers_of "$pattern" "$file")"; done
+    dump() { echo "$file: '$got' program: '$want' ($count copies expected)"; }
+    check "$name" '[ "$(echo $got | wc -w)" = "$count" ] && all_same "$want" $got'
+}
+pins=$("$bin" --keys | numbers_of 'pin the trace (up to \([0-9]*\);' /dev/stdin)
+say 'help pin' >out
+copies "help pin states the pin count the key's note has" "$pins" out \
+    '(up to \([0-9]*\);' 'up to \([0-9]*\) traces'
+copies "the README quotes the pin count twice, as the program has it" "$pins" "$readme" \
+    'pin the trace (up to \([0-9]*\);' 'keep up to \([0-9]*\) traces'
+copies "the man page quotes the pin count as the program has it" "$pins" "$manpage" \
+    'Pin the trace to compare against (up to \([0-9]*\);'
+window=$("$bin" --keys | numbers_of 'again within \([0-9.]*\) s quits' /dev/stdin)
+copies "the README quotes the Ctrl-C window twice, as the program has it" "$window" "$readme" \
+    'again within \([0-9.]*\) s quits' 'a second Ctrl-C within \([0-9.]*\) s quits'
+copies "the man page quotes the Ctrl-C window as the program has it" "$window" "$manpage" \
+    'a second Ctrl\\-C within \([0-9.]*\) s quits'
 
 # A full table of long names: the suggestion for a misspelt last one names it, not an earlier one.
 defines=""
