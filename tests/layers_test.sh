@@ -31,17 +31,17 @@ offending=$(grep -ln "curses\|readline" src/base/* src/model/* src/lang/* includ
 check "no library file (nor the keys' words) uses curses or readline" '[ -z "$offending" ]'
 offending=$(ls include/fingerbench/*.h 2>/dev/null)
 check "every public header lives in a layer's folder" '[ -z "$offending" ]'
+# What a front end shows (its chart, its ghosts, its keys) is its own: the session keeps only
+# the hooks it asks through (fb_view_hooks).
+offending=$(grep -v '^ *\(/\*\|\*\)' src/lang/session_internal.h |
+    grep 'shown\|ghost\|key_help\|fb_chart' | grep -v 'fb_view_hooks view;')
+check "the session keeps no front end's view state, only its view hooks" '[ -z "$offending" ]'
 offending=$(for h in src/lang/cmd_*.h; do [ -f "${h%.h}.c" ] || echo "$h"; done)
 check "every cmd_*.h names an existing cmd_*.c" '[ -z "$offending" ]'
 # A command's folder and write root travel in its call (fb_call), not in session fields swapped
 # around it: the session's folder is set once, as it is made (and a probe's, as it is synced).
 offending=$(grep -Hn 's->base_dir = \|s->write_root' src/lang/*.c | grep -v 's->base_dir = ".";')
 check "no command's folder or write root is swapped into the session" '[ -z "$offending" ]'
-# What a front end shows (its chart, its ghosts, its keys) is its own: the session keeps only
-# the hooks it asks through (fb_view_hooks).
-offending=$(grep -v '^ *\(/\*\|\*\)' src/lang/session_internal.h |
-    grep 'shown\|ghost\|key_help\|fb_chart' | grep -v 'fb_view_hooks view;')
-check "the session keeps no front end's view state, only its view hooks" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?tui/' src/headless.c src/headless.h)
 check "the headless runner includes nothing of the workbench" '[ -z "$offending" ]'
 offending=$(grep -Hn '#include "\(\.\./\)\?headless\.h"' src/tui/*)

@@ -43,7 +43,7 @@ int call_list(fb_call *c, int i, const char *what, fb_error *err);
  * control characters, shorter than `size` bytes. */
 int call_label(fb_call *c, int i, size_t size, fb_error *err);
 
-/* A value of a knob (knob.h) at words[*i], in its unit, within its range. */
+/* A value of a knob (rerun.h) at words[*i], in its unit, within its range. */
 int call_knob_value(fb_call *c, int *i, const fb_knob *k, const char *what, double *si,
                     fb_error *err);
 

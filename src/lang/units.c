@@ -89,6 +89,19 @@ double unit_display_scale(fb_dim dim)
     return 1.0;
 }
 
+void unit_header(const char *name, fb_dim dim, char *out, size_t len)
+{
+    const char *unit = unit_display(dim);
+    size_t n = (size_t)snprintf(out, len, "%s", name);
+    if (!*unit || n + 1 >= len)
+        return;
+    out[n++] = '_';
+    for (; *unit && n + 1 < len; unit++)
+        if (isalnum((unsigned char)*unit))
+            out[n++] = *unit;
+    out[n] = '\0';
+}
+
 const char *unit_si_word(fb_dim dim)
 {
     for (int i = 0; i < UNIT_COUNT; i++)
@@ -187,17 +200,4 @@ void unit_format(double si, fb_dim dim, char *out, size_t outlen)
     const char *u = unit_display(dim);
     double shown = si / unit_display_scale(dim);
     snprintf(out, outlen, "%.6g%s%s", shown, *u ? " " : "", u);
-}
-
-void unit_header(const char *name, fb_dim dim, char *out, size_t len)
-{
-    const char *unit = unit_display(dim);
-    size_t n = (size_t)snprintf(out, len, "%s", name);
-    if (!*unit || n + 1 >= len)
-        return;
-    out[n++] = '_';
-    for (; *unit && n + 1 < len; unit++)
-        if (isalnum((unsigned char)*unit))
-            out[n++] = *unit;
-    out[n] = '\0';
 }

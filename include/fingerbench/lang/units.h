@@ -33,6 +33,8 @@ typedef enum fb_dim {
 /* The unit a bare number of this dimension is read in, and shown in ("mm", "deg", ""). */
 const char *unit_display(fb_dim dim);
 double unit_display_scale(fb_dim dim); /* SI value = display value * scale */
+/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
+void unit_header(const char *name, fb_dim dim, char *out, size_t len);
 
 /* Parses "0.4", "0.4mm" or (number, unit) given as two words into SI. `unit` may be NULL.
  * The message says what was wrong and which units this dimension takes. */
@@ -47,9 +49,6 @@ const char *unit_si_word(fb_dim dim);
 
 /* Formats an SI value in the display unit with %g-like precision, e.g. "0.4 mm". */
 void unit_format(double si, fb_dim dim, char *out, size_t outlen);
-
-/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
-void unit_header(const char *name, fb_dim dim, char *out, size_t len);
 
 /* The units accepted for a dimension, comma-separated, for help and errors. */
 void unit_list(fb_dim dim, char *out, size_t outlen);
