@@ -3,8 +3,8 @@
 #ifndef FINGERBENCH_CMD_UTIL_H
 #define FINGERBENCH_CMD_UTIL_H
 
-#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/knob.h"
+#include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/units.h"
 #include "session_internal.h"
 
