@@ -91,6 +91,39 @@ check_themes "the man page's --theme" "$(sed -n '/^\.BI \\-\\-theme " NAME"/,/^T
 check_themes "bash completion" "$(sed -n '/--theme)/{n;s/.*-W "\([a-z ]*\)".*/\1/p}' \
     "$(dirname "$manpage")/fingerbench.bash" | tr ' ' ',')"
 
+# The pin count and the Ctrl-C window: the key notes (--keys) and `help pin` print the program's
+# constants; the README and the man page copy them by hand.
+# numbers_of PATTERN FILE...: the number each line matching PATTERN (a sed regex with one \(N\))
+# holds, one a line.
+numbers_of() {
+    local pattern=$1
+    shift
+    sed -n "s/.*$pattern.*/\\1/p" "$@"
+}
+# copies NAME VALUE FILE PATTERN...: FILE holds a copy of VALUE for each PATTERN (its \(N\) the
+# number), each one VALUE.
+copies() {
+    local name=$1 want=$2 file=$3 got="" pattern
+    shift 3
+    local count=$#
+    for pattern in "$@"; do got="$got $(numbers_of "$pattern" "$file")"; done
+    dump() { echo "$file: '$got' program: '$want' ($count copies expected)"; }
+    check "$name" '[ "$(echo $got | wc -w)" = "$count" ] && all_same "$want" $got'
+}
+pins=$("$bin" --keys | numbers_of 'pin the trace (up to \([0-9]*\);' /dev/stdin)
+say 'help pin' >out
+copies "help pin states the pin count the key's note has" "$pins" out \
+    '(up to \([0-9]*\);' 'up to \([0-9]*\) traces'
+copies "the README quotes the pin count twice, as the program has it" "$pins" "$readme" \
+    'pin the trace (up to \([0-9]*\);' 'keep up to \([0-9]*\) traces'
+copies "the man page quotes the pin count as the program has it" "$pins" "$manpage" \
+    'Pin the trace to compare against (up to \([0-9]*\);'
+window=$("$bin" --keys | numbers_of 'again within \([0-9.]*\) s quits' /dev/stdin)
+copies "the README quotes the Ctrl-C window twice, as the program has it" "$window" "$readme" \
+    'again within \([0-9.]*\) s quits' 'a second Ctrl-C within \([0-9.]*\) s quits'
+copies "the man page quotes the Ctrl-C window as the program has it" "$window" "$manpage" \
+    'a second Ctrl\\-C within \([0-9.]*\) s quits'
+
 # A full table of long names: the suggestion for a misspelt last one names it, not an earlier one.
 defines=""
 for i in $(seq 10 36); do

@@ -42,9 +42,12 @@ stopped() {
 }
 
 # ---- 3. long work stops when asked ----
-stopped "SIGTERM ends a sweep of long runs" TERM 143 -c 'sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
+# A sweep's cases hold at 1 s of model time until cancelled (FINGERBENCH_HOLD_AT), so the signal
+# meets the sweep in its first cases however fast the engine is.
+FINGERBENCH_HOLD_AT=1 stopped "SIGTERM ends a sweep in progress" TERM 143 \
+    -c 'sweep thickness 0.3mm 0.6mm step 0.1mm run 20s'
 check "it says how many cases it kept and where the trace is" \
-    'grep -q -E "stopped by signal 15: command line:1:1: sweep cancelled: [0-9]+ of 301 cases done; their rows are kept; the trace t.csv holds" err'
+    'grep -q -E "stopped by signal 15: command line:1:1: sweep cancelled: 0 of 4 cases done; their rows are kept; the trace t.csv holds" err'
 stopped "SIGINT ends a run with a tiny fixed step" INT 130 -c 'set hfixed 1e-9' -c 'run 100s'
 stopped "SIGHUP ends a long run" HUP 129 -c 'set hfixed 1e-8' -c 'run 1000s'
 rows_first=1 stopped "SIGTERM mid-run keeps the rows so far" TERM 143 -c 'set hfixed 1e-6' -c 'run 1000s'
@@ -143,7 +146,7 @@ run "csv! replaces it" 0 "" s.scene
 printf 'run 0.1s\n' > mine.scene
 cp mine.scene mine.copy
 run "--csv never replaces the scene being read" 2 "--csv mine.scene: that is the scene mine.scene" --csv mine.scene mine.scene
-check "which is intact" 'cmp -s mine.scene mine.copy'
+check "and the scene is intact" 'cmp -s mine.scene mine.copy'
 # Every replacement needs its `!`, and a scene never replaces what it plays or has read.
 mkdir -p mine
 echo 'my thesis' > mine/thesis.tex
@@ -167,7 +170,7 @@ for write in 'export! plot self.scene' 'csv! self.scene' 'save! self.scene' 'sav
     cp mine/self.scene self.copy
     cp mine/piece.inc piece.copy
     run "a scene cannot $write: it plays or has read it" 2 "self.scene:4:.*this run has read that file" mine/self.scene
-    check "which is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
+    check "after $write what it read is intact" 'cmp -s mine/self.scene self.copy && cmp -s mine/piece.inc piece.copy && grep -q "^10 1" mine/p.txt'
 done
 cp mine/measured.csv keep.csv
 run "a refused run leaves the file csv! would replace as it was" 2 "longer than the 100000 s allowed" -c 'csv! keep.csv' -c 'run 1e6s'

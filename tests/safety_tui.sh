@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The workbench always stops when asked, in tmux: q, SIGTERM and SIGHUP end it within a
-# generous 2 s whatever the loop is doing (a sweep of long runs, a tiny fixed step, a ghost being
+# generous 2 s whatever the loop is doing (a sweep in progress, a tiny fixed step, a ghost being
 # read: there within 1 s, the figure printed), with the
 # exit status a shell expects; Ctrl-C and Esc cancel the work in progress and keep it running.
 # Prints TAP. Usage: safety_tui.sh FINGERBENCH
@@ -9,11 +9,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 . "$here/tmux.sh"
 now_ms() { date +%s%3N; }
 pid_of() { pgrep -f "^$bin\$" | head -1; }
-SWEEP='sweep thickness 0.3mm 0.6mm step 0.001mm run 20000s'
+# Its cases hold at 1 s of model time until cancelled (FINGERBENCH_HOLD_AT in busy): the sweep is
+# in progress when the key or the signal comes, however fast the engine is.
+SWEEP='sweep thickness 0.3mm 0.6mm step 0.1mm run 20s'
 
 # busy COMMAND: a fresh workbench, stuck in COMMAND for a second.
 busy() {
-    start 80 24 TERM=xterm-256color
+    start 80 24 TERM=xterm-256color FINGERBENCH_HOLD_AT=1
     wait_for "q quit"
     T send-keys -t fb ':' "$1" Enter
     sleep 1
@@ -35,7 +37,7 @@ quit_keys() { T send-keys -t fb q; sleep 0.1; T send-keys -t fb q; }
 signal() { kill -"$1" "$(pid_of)"; }
 
 busy "$SWEEP"
-ended_by "q ends a sweep of long runs" 0 quit_keys
+ended_by "q ends a sweep in progress" 0 quit_keys
 busy "set hfixed 1e-9"
 ended_by "q ends a run with a tiny fixed step" 0 quit_keys
 busy "$SWEEP"
@@ -55,7 +57,7 @@ escape
 sleep 0.5
 T send-keys -t fb ':' 'echo after escape' Enter
 check "Esc cancels one too" 'wait_for "after escape" && alive'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the cancels it quits" 0 quit_keys
 
 # A trace of 60 MB (under the 64 MB a reader takes), made here: a ghost takes a second to read.
 "$bin" --headless --quiet --csv "$work/row.csv" -c 'power 3.4W/cm; run 0.2s'
@@ -75,7 +77,7 @@ check "Esc cancels a ghost being read" 'wait_for "cancelled: paused at t = " && 
 sleep 2
 T send-keys -t fb ':' 'echo next' Enter
 check "and 2 s later no ghost was pinned" 'wait_for "next" && ! screen | grep -q near'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the cancelled ghost it quits" 0 quit_keys
 # The promise is 200 ms; the figure is printed, a generous 1 s asserted (sanitizer builds).
 loading
 limit=1000 ended_by "q q ends it during a ghost's read" 0 quit_keys
@@ -89,7 +91,7 @@ check "--csv-max holds in the workbench too: a run of a bigger CSV is refused" \
     'wait_for "about 0.17 MB, past its budget of 0.1 MB" && wait_for "q quit"'
 T send-keys -t fb ':' 'run 20s' Enter
 check "a typed one as well" 'wait_for "about 0\.3[0-9]* MB, past its budget of 0.1 MB"'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused runs it quits" 0 quit_keys
 
 start 100 24 TERM=xterm-256color
 wait_for "q quit"
@@ -98,7 +100,7 @@ check "csv - is refused in the workbench (it would write over the screen)" \
     'wait_for "standard output is the workbench.s screen"'
 T send-keys -t fb ':' 'csv /dev/tty' Enter
 check "so is /dev/tty" 'wait_for "csv /dev/tty: not a regular file"'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused screen writes it quits" 0 quit_keys
 # A mailed scene's writes, left in an autosave by a killed session, replayed by restore: they
 # are skipped, never made with the state folder's rights. An autosave someone else could have
 # written is not offered.
@@ -128,5 +130,5 @@ sleep 0.5
 check "its writes were skipped: the history is whole, nothing new in the state folder" \
     'head -1000 "$state/history" | cmp -s - "$work/history.copy" && ! grep -q "fingerbench scene" "$state/history" &&
      [ ! -e "$state/evil.svg" ] && [ ! -e "$state/evil.csv" ] && [ ! -e "$work/evil.svg" ]'
-ended_by "and it quits" 0 quit_keys
+ended_by "and after the refused writes it quits" 0 quit_keys
 finish

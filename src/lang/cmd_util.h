@@ -6,8 +6,8 @@
 
 #include "fingerbench/lang/args.h"
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/knob.h"
 #include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "session_internal.h"
 

@@ -1,6 +1,7 @@
 #include "fingerbench/lang/units.h"
 #include "fingerbench/base/angle.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <math.h>
@@ -86,6 +87,19 @@ double unit_display_scale(fb_dim dim)
         if (UNITS[i].dim == dim)
             return UNITS[i].to_si;
     return 1.0;
+}
+
+void unit_header(const char *name, fb_dim dim, char *out, size_t len)
+{
+    const char *unit = unit_display(dim);
+    size_t n = (size_t)snprintf(out, len, "%s", name);
+    if (!*unit || n + 1 >= len)
+        return;
+    out[n++] = '_';
+    for (; *unit && n + 1 < len; unit++)
+        if (isalnum((unsigned char)*unit))
+            out[n++] = *unit;
+    out[n] = '\0';
 }
 
 const char *unit_si_word(fb_dim dim)

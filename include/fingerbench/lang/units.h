@@ -33,6 +33,8 @@ typedef enum fb_dim {
 /* The unit a bare number of this dimension is read in, and shown in ("mm", "deg", ""). */
 const char *unit_display(fb_dim dim);
 double unit_display_scale(fb_dim dim); /* SI value = display value * scale */
+/* "thickness_mm", "power_Wcm": a name followed by the unit of a dimension, letters only. */
+void unit_header(const char *name, fb_dim dim, char *out, size_t len);
 
 /* Parses "0.4", "0.4mm" or (number, unit) given as two words into SI. `unit` may be NULL.
  * The message says what was wrong and which units this dimension takes. */
