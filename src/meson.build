@@ -34,6 +34,7 @@ model_sources = files(
   'model/muscle.c',
   'model/schedule.c',
   'model/config.c',
+  'model/contact.c',
   'model/finger.c',
   'model/dynamics.c',
   'model/rosenbrock.c',

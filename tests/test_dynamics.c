@@ -1,5 +1,6 @@
 /* The analytic Jacobian of the nine-state right-hand side against central differences of that
- * right-hand side, in every regime (tendon taut or slack, joints on either stop), both model
+ * right-hand side, in every regime (tendon taut or slack, joints on either stop, links pressing
+ * on objects or not), both model
  * variants, power and force input; and the block solve with W = lambda I - J against the
  * full matrix. */
 #include "helpers.h"
@@ -20,6 +21,22 @@ static double between(unsigned long long *rng, double lo, double hi)
     return lo + (hi - lo) * uniform(rng);
 }
 
+/* Objects near the finger for every third case, each (object, link) pair on a random side:
+ * the contact torques' partials go into the Jacobian too. */
+static void random_objects(fb_config *cfg, unsigned long long *rng, fb_regime *regime)
+{
+    cfg->object_count = 2;
+    for (int k = 0; k < 2; k++)
+        cfg->objects[k] = (fb_object){.radius = between(rng, 1e-3, 8e-3),
+                                      .x = between(rng, 0.0, 0.033),
+                                      .y = between(rng, -0.01, 0.01),
+                                      .stiffness = between(rng, 0.0, 1e4),
+                                      .damping = between(rng, 0.0, 0.1),
+                                      .pad = between(rng, 0.0, 2e-3)};
+    for (int pair = 0; pair < 6; pair++)
+        regime->contacts.side[pair] = (signed char)(floor(between(rng, -1.0, 2.0)));
+}
+
 /* A random case: the physical preset's small inertias half the time, so that the mechanical
  * block has both the paper's scale and the stiff one. */
 static void random_case(fb_dynamics *d, double y[FB_NSTATE], unsigned long long *rng, int k)
@@ -33,6 +50,8 @@ static void random_case(fb_dynamics *d, double y[FB_NSTATE], unsigned long long 
     cfg.limits_on = true;
     fb_error err;
     memset(d, 0, sizeof *d);
+    if (k % 3 == 1)
+        random_objects(&cfg, rng, &d->regime);
     if (finger_build(&cfg, &d->finger, &err))
         fail_msg("finger_build: %s", err.msg);
     muscle_realise(&cfg.muscle, &d->muscle);

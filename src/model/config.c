@@ -1,4 +1,5 @@
 #include "fingerbench/model/config.h"
+#include "fingerbench/model/contact.h"
 #include "fingerbench/base/angle.h"
 
 #include <gsl/gsl_math.h>
@@ -148,6 +149,11 @@ int config_check(const fb_config *cfg, fb_error *err)
             !(cfg->thickness_m[i] < spiral_pitch(&cfg->spiral)))
             return fb_fail(err, "joint %d: a %g mm strip does not fit the %g mm pitch", i + 1,
                            cfg->thickness_m[i] * 1e3, spiral_pitch(&cfg->spiral) * 1e3);
+    if (cfg->object_count < 0 || cfg->object_count > FB_OBJECTS_MAX)
+        return fb_fail(err, "at most %d objects", FB_OBJECTS_MAX);
+    for (int k = 0; k < cfg->object_count; k++)
+        if (contact_check_object(&cfg->objects[k], err))
+            return -1;
     return muscle_check(&cfg->muscle, err);
 }
 

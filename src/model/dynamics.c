@@ -28,6 +28,8 @@ int dynamics_rhs(const fb_dynamics *d, double t, const double y[], double dydt[]
     muscle_derivative(&d->muscle, y, power, dydt);
     double tau[3];
     finger_tendon_torques(&d->finger, tendon_force(d, t, y), tau);
+    if (d->finger.object_count)
+        contact_add_torques(&d->finger, &d->regime.contacts, y + 3, y + 6, tau);
     dydt[3] = y[6];
     dydt[4] = y[7];
     dydt[5] = y[8];
@@ -38,7 +40,16 @@ int dynamics_jacobian(const fb_dynamics *d, double t, const double y[], fb_jacob
 {
     double tau[3];
     finger_tendon_torques(&d->finger, tendon_force(d, t, y), tau);
-    if (finger_acceleration_partials(&d->finger, &d->regime.stops, y + 3, y + 6, tau, &j->acc))
+    fb_torque_partials contact, *outside = NULL;
+    if (d->finger.object_count) {
+        memset(&contact, 0, sizeof contact);
+        contact_add_torques(&d->finger, &d->regime.contacts, y + 3, y + 6, tau);
+        contact_add_partials(&d->finger, &d->regime.contacts, y + 3, y + 6, contact.by_q,
+                             contact.by_qd);
+        outside = &contact;
+    }
+    if (finger_acceleration_partials(&d->finger, &d->regime.stops, y + 3, y + 6, tau, outside,
+                                     &j->acc))
         return -1;
     j->muscle_pulls = d->regime.pulling && !d->force_input;
     memset(j->dfdt, 0, sizeof j->dfdt);

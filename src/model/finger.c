@@ -1,4 +1,5 @@
 #include "fingerbench/model/finger.h"
+#include "fingerbench/model/contact.h"
 
 #include "fastmath.h"
 
@@ -49,6 +50,8 @@ int finger_build(const fb_config *cfg, fb_finger *f, fb_error *err)
     f->paper_variant = cfg->variant == FB_VARIANT_PAPER;
     f->offset = cfg->offset_m;
     memcpy(f->share, cfg->share, sizeof f->share);
+    memcpy(f->objects, cfg->objects, sizeof f->objects);
+    f->object_count = cfg->object_count;
     return 0;
 }
 
@@ -369,14 +372,26 @@ static void solve_columns(const ldl3 *fac, double m[3][3])
     }
 }
 
+static void add_outside(const fb_torque_partials *outside, double by_q[3][3], double by_qd[3][3])
+{
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < 3; k++) {
+            by_q[j][k] += outside->by_q[j][k];
+            by_qd[j][k] += outside->by_qd[j][k];
+        }
+}
+
 int finger_acceleration_partials(const fb_finger *f, const fb_stop_state *stops, const double q[3],
-                                 const double qd[3], const double tau[3], fb_accel_partials *out)
+                                 const double qd[3], const double tau[3],
+                                 const fb_torque_partials *outside, fb_accel_partials *out)
 {
     trig t;
     ldl3 fac;
     if (accelerate(f, stops, q, qd, tau, &t, &fac, out->qdd))
         return -1;
     conservative_partials(f, &t, stops, out->by_q, out->by_qd);
+    if (outside)
+        add_outside(outside, out->by_q, out->by_qd);
     inertial_partials(f, &t, qd, out->qdd, out->by_q, out->by_qd);
     solve_columns(&fac, out->by_q);
     solve_columns(&fac, out->by_qd);
@@ -404,7 +419,7 @@ double finger_energy(const fb_finger *f, const double q[3], const double qd[3])
             potential += 0.5 * f->stop_stiffness * over * over;
         }
     }
-    return kinetic + potential;
+    return kinetic + potential + contact_energy(f, q);
 }
 
 void finger_positions(const fb_finger *f, const double q[3], double xy[4][2])

@@ -33,6 +33,8 @@
 #include <string.h>
 
 enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
+/* Events 1..6 are the stops; contact events follow (contact.h numbers its own from 0). */
+enum { EVENT_CONTACT = 7, EVENTS_MAX = EVENT_CONTACT + FB_CONTACT_PAIRS };
 
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
@@ -150,12 +152,14 @@ static fb_regime regime_of(const fb_sim *sim, double t, const double *y)
     fb_regime r;
     r.pulling = input_force(sim, &sim->dyn.piece, t, y) > 0.0;
     r.stops = finger_stop_state(&sim->dyn.finger, y + 3);
+    r.contacts = contact_sides(&sim->dyn.finger, y + 3, y + 6);
     return r;
 }
 
 static int regime_equal(const fb_regime *a, const fb_regime *b)
 {
-    return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0;
+    return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0 &&
+           memcmp(&a->contacts, &b->contacts, sizeof a->contacts) == 0;
 }
 
 static void restart_stepper(fb_sim *sim)
@@ -490,6 +494,8 @@ static double event_value(const fb_sim *sim, int event, double t, const double *
 {
     if (event == EVENT_TENDON)
         return input_force(sim, &sim->dyn.piece, t, y);
+    if (event >= EVENT_CONTACT)
+        return contact_event_value(&sim->dyn.finger, event - EVENT_CONTACT, y + 3, y + 6);
     int joint = (event - 1) % 3;
     double edge = event <= 3 ? sim->dyn.finger.q_min[joint] : sim->dyn.finger.q_max[joint];
     return y[3 + joint] - edge;
@@ -542,8 +548,8 @@ static double locate_event(fb_sim *sim, int event, double t0, const double *y0, 
     return root;
 }
 
-/* The events whose side differs between two regimes; each stop change is one event. */
-static int changed_events(const fb_regime *a, const fb_regime *b, int events[7])
+/* The events whose side differs between two regimes; each stop or contact change is one event. */
+static int changed_events(const fb_regime *a, const fb_regime *b, int events[EVENTS_MAX])
 {
     int n = 0;
     if (a->pulling != b->pulling)
@@ -554,13 +560,18 @@ static int changed_events(const fb_regime *a, const fb_regime *b, int events[7])
             continue;
         events[n++] = (from < 0 || to < 0) ? 1 + i : 4 + i;
     }
-    return n;
+    int contacts = contact_changed_events(&a->contacts, &b->contacts, events + n);
+    for (int i = n; i < n + contacts; i++)
+        events[i] += EVENT_CONTACT;
+    return n + contacts;
 }
 
 static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
 {
     if (event == EVENT_TENDON)
         r->pulling = target->pulling;
+    else if (event >= EVENT_CONTACT)
+        contact_adopt_side(&r->contacts, &target->contacts, event - EVENT_CONTACT);
     else
         r->stops.side[(event - 1) % 3] = target->stops.side[(event - 1) % 3];
 }
@@ -570,7 +581,7 @@ static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
  * was gained (a stall). */
 static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const fb_regime *next)
 {
-    int events[7] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
+    int events[EVENTS_MAX] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
     double y1[NSTATE], t1 = sim->t_int;
     memcpy(y1, sim->y_int, sizeof y1);
     int first = events[0];
@@ -702,11 +713,19 @@ static void sample_positions(const fb_sim *sim, const double *y, fb_sample *s)
     s->defl_mm = finger_tip_deflection(&sim->dyn.finger, xy[3]) * 1e3;
 }
 
-/* The columns the summary folds (time, angles, velocities, positions, deflection). */
+/* What the objects push with. */
+static void sample_contact(const fb_sim *sim, const double *y, fb_sample *s)
+{
+    s->objects = sim->dyn.finger.object_count;
+    contact_forces(&sim->dyn.finger, y + 3, y + 6, s->contact_link_n, &s->contact_n);
+}
+
+/* The columns the summary folds (time, angles, velocities, positions, deflection, contact). */
 static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
     sample_angles(t, y, s);
     sample_positions(sim, y, s);
+    sample_contact(sim, y, s);
 }
 
 /* The controller's columns (and the power it holds), which the summary's step figures need. */
@@ -802,6 +821,7 @@ static void emit(fb_sim *sim)
         s->defl_mm = NAN; /* below the peak, so the summary takes nothing from it */
     }
     sample_control(sim, sim->t, sim->y, s);
+    sample_contact(sim, sim->y, s);
     summary_add(&sim->summary, s);
     sim->final_due = 1;
     sim->final_t = sim->t;

@@ -27,6 +27,16 @@ typedef enum fb_stepper {
 
 typedef enum fb_preset { FB_PRESET_DEFAULT, FB_PRESET_PAPER, FB_PRESET_PHYSICAL } fb_preset;
 
+/* A fixed circular object in the finger's plane (a cylinder seen end-on), SI, in the frame of
+ * the joint columns: the links press on it through a frictionless spring-damper (contact.h). */
+enum { FB_OBJECTS_MAX = 4 };
+typedef struct fb_object {
+    double radius, x, y;
+    double stiffness; /* N/m */
+    double damping;   /* N s/m */
+    double pad;       /* the finger's half-thickness, added to the radius for contact */
+} fb_object;
+
 typedef struct fb_config {
     fb_material material;
     double thickness_m[3];
@@ -54,6 +64,8 @@ typedef struct fb_config {
     double stop_damping;   /* N m s/rad */
     fb_variant variant;
     fb_muscle_coeffs muscle;
+    fb_object objects[FB_OBJECTS_MAX];
+    int object_count;
 
     fb_stepper stepper;
     double rtol, atol;

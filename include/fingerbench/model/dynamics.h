@@ -3,6 +3,7 @@
 #ifndef FINGERBENCH_DYNAMICS_H
 #define FINGERBENCH_DYNAMICS_H
 
+#include "fingerbench/model/contact.h"
 #include "fingerbench/model/finger.h"
 #include "fingerbench/model/muscle.h"
 #include "fingerbench/model/schedule.h"
@@ -12,10 +13,12 @@
 /* y = (x1, x2, x3, q1, q2, q3, qd1, qd2, qd3): muscle, angles, velocities. */
 enum { FB_NSTATE = 9 };
 
-/* What keeps the right-hand side smooth between events: tendon taut or slack, stop sides. */
+/* What keeps the right-hand side smooth between events: tendon taut or slack, stop sides,
+ * which links press on objects. */
 typedef struct fb_regime {
     int pulling;
     fb_stop_state stops;
+    fb_contact_sides contacts;
 } fb_regime;
 
 typedef struct fb_dynamics {

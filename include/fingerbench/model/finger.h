@@ -26,6 +26,8 @@ typedef struct fb_finger {
     bool paper_variant;
     double offset;
     double share[3];
+    fb_object objects[FB_OBJECTS_MAX]; /* what the links may press on (contact.h) */
+    int object_count;
 } fb_finger;
 
 /* Which side of its range each joint is on: -1 below, 0 inside, +1 above. */
@@ -64,10 +66,20 @@ typedef struct fb_accel_partials {
     double by_force[3];
 } fb_accel_partials;
 
-int finger_acceleration_partials(const fb_finger *f, const fb_stop_state *stops, const double q[3],
-                                 const double qd[3], const double tau[3], fb_accel_partials *out);
+/* Partials of torques from outside the finger (an object's push): [j][k] = d tau_j / d q_k and
+ * d tau_j / d qd_k. */
+typedef struct fb_torque_partials {
+    double by_q[3][3];
+    double by_qd[3][3];
+} fb_torque_partials;
 
-/* 1/2 qd^T D qd + P_g + 1/2 sum K q^2 (+ stop springs where a joint is past a stop). */
+/* tau includes any outside torques; `outside` holds their partials, or is NULL for none. */
+int finger_acceleration_partials(const fb_finger *f, const fb_stop_state *stops, const double q[3],
+                                 const double qd[3], const double tau[3],
+                                 const fb_torque_partials *outside, fb_accel_partials *out);
+
+/* 1/2 qd^T D qd + P_g + 1/2 sum K q^2 (+ stop springs where a joint is past a stop, + the
+ * objects' K delta^2 / 2 where a link presses on one). */
 double finger_energy(const fb_finger *f, const double q[3], const double qd[3]);
 
 /* Base, PIP, DIP and fingertip positions, m, base at the origin. */

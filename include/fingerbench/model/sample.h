@@ -21,6 +21,11 @@ typedef struct fb_sample {
     int control_on;      /* closed-loop control sets the power */
     int control_measure; /* what it holds: 0..2 q1..q3, 3 the fingertip deflection */
     int saturated;       /* the controller asked for power outside 0 .. pmax */
+
+    /* Objects (contact.h): the trace has these columns only when some are set. */
+    int objects;
+    double contact_n;         /* N, the objects' push summed over links and objects */
+    double contact_link_n[3]; /* N, per link */
 } fb_sample;
 
 #endif
