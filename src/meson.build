@@ -58,6 +58,7 @@ lang_sources = files(
   'lang/save.c',
   'lang/cmd_util.c',
   'lang/quantity.c',
+  'lang/cmd_object.c',
   'lang/cmd_settings.c',
   'lang/cmd_input.c',
   'lang/input_forms.c',

@@ -641,7 +641,9 @@ static void csv_columns_come_from_the_table(void **state)
     fb_error err = {{0}, 0};
     fb_csv *csv = csv_open(path, true, &err);
     assert_non_null(csv);
-    fb_sample x = sample_of_distinct_values(), later = x;
+    fb_sample x = sample_of_distinct_values();
+    x.objects = 1; /* a finger with objects: its trace has every column of the table */
+    fb_sample later = x;
     later.t += 1.0;
     csv_write(csv, &x);
     csv_write(csv, &later);

@@ -324,6 +324,8 @@ static void help_units(fb_session *s)
         [FB_DIM_ANGVEL] = "angular speed",
         [FB_DIM_TEMP] = "temperature",
         [FB_DIM_TORQUE] = "torque",
+        [FB_DIM_LIN_STIFFNESS] = "contact stiffness",
+        [FB_DIM_LIN_DAMPING] = "contact damping",
     };
     session_printf(s, "units: a bare number is in the unit shown; another unit of the same kind "
                       "is converted (0.4mm, 0.4 mm, 4e-4m)");

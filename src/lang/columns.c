@@ -14,8 +14,15 @@
     {                                                                                              \
         name, name, "", FB_DIM_NONE, FB_COLUMN_INT, offsetof(fb_sample, member)                    \
     }
+/* A force the summary keeps the extremes of, at index k of its contact records. */
+#define F(name, header, member, k)                                                                 \
+    {                                                                                              \
+        name, header, "N", FB_DIM_FORCE, FB_COLUMN_DOUBLE, offsetof(fb_sample, member), 1,         \
+            offsetof(fb_summary, contact_peak[k]), offsetof(fb_summary, contact_min[k])            \
+    }
 
-/* The first 17 are the trace's fixed columns; more may only follow them. */
+/* The first 17 are the trace's fixed columns; more may only follow them. The contact columns
+ * come last, as a trace has them only when objects are set. */
 /* clang-format off */
 static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
     [FB_COL_T] = D("t", "t_s", "s", FB_DIM_TIME, t),
@@ -42,11 +49,16 @@ static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
     [FB_COL_STOP1] = I("stop1", on_stop[0]),
     [FB_COL_STOP2] = I("stop2", on_stop[1]),
     [FB_COL_STOP3] = I("stop3", on_stop[2]),
+    [FB_COL_CONTACT] = F("contact", "contact_N", contact_n, 0),
+    [FB_COL_CONTACT1] = F("contact1", "contact1_N", contact_link_n[0], 1),
+    [FB_COL_CONTACT2] = F("contact2", "contact2_N", contact_link_n[1], 2),
+    [FB_COL_CONTACT3] = F("contact3", "contact3_N", contact_link_n[2], 3),
 };
 /* clang-format on */
 
 #undef D
 #undef I
+#undef F
 
 enum { COLUMN_COUNT = FB_COLUMN_COUNT };
 
@@ -59,6 +71,11 @@ const fb_column *columns_table(int *count)
 const fb_column *column_of(fb_column_id id)
 {
     return &COLUMNS[id];
+}
+
+int columns_in_trace(const fb_sample *s)
+{
+    return s->objects ? COLUMN_COUNT : FB_COLUMNS_WITHOUT_OBJECTS;
 }
 
 int column_find(const char *name)

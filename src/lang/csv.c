@@ -18,6 +18,7 @@ struct fb_csv {
     int write_errno;
     long long bytes, limit; /* limit: 0 for none */
     long rows;
+    int columns;              /* of each row, fixed by the first; 0 before it */
     char path[PATH_MAX + 32]; /* the file named, written at close */
     fb_outfile file;          /* where the rows go until then */
 };
@@ -38,12 +39,17 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-/* The column table's headers, in its order; the bytes written, or -1. */
-static long long write_header(FILE *out)
+/* The first `columns` of the table's headers, in its order. The header waits for the first
+ * row, which says whether the trace has the objects' columns. */
+static void write_header(fb_csv *csv, int columns)
 {
     char header[2048];
-    int n = csv_format_header(NULL, FB_COLUMN_COUNT, header, (int)sizeof header);
-    return fprintf(out, "%.*s\n", n, header) < 0 ? -1 : n + 1;
+    int n = csv_format_header(NULL, columns, header, (int)sizeof header);
+    csv->columns = columns;
+    if (fprintf(csv->out, "%.*s\n", n, header) < 0)
+        csv->write_errno = errno;
+    else
+        csv->bytes += n + 1;
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
@@ -60,11 +66,6 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
-    long long header = write_header(csv->out);
-    if (header < 0)
-        csv->write_errno = errno;
-    else
-        csv->bytes = header;
     return csv;
 }
 
@@ -159,13 +160,15 @@ int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, c
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    return csv_format_columns(s, NULL, FB_COLUMN_COUNT, out, outlen);
+    return csv_format_columns(s, NULL, columns_in_trace(s), out, outlen);
 }
 
 int csv_write(fb_csv *csv, const fb_sample *s)
 {
+    if (!csv->columns)
+        write_header(csv, columns_in_trace(s));
     char row[1024];
-    int n = csv_format_row(s, row, (int)sizeof row - 1);
+    int n = csv_format_columns(s, NULL, csv->columns, row, (int)sizeof row - 1);
     row[n++] = '\n';
     if (csv->limit > 0 && csv->bytes + n > csv->limit)
         return -1;
@@ -181,6 +184,11 @@ void csv_set_limit(fb_csv *csv, long long bytes)
     csv->limit = bytes;
 }
 
+int csv_columns(const fb_csv *csv)
+{
+    return csv->columns;
+}
+
 long long csv_bytes(const fb_csv *csv)
 {
     return csv->bytes;
@@ -190,6 +198,8 @@ int csv_close(fb_csv *csv, fb_error *err)
 {
     if (!csv)
         return 0;
+    if (!csv->columns)
+        write_header(csv, FB_COLUMNS_WITHOUT_OBJECTS);
     int e = csv->write_errno;
     if (fflush(csv->out) != 0 && e == 0)
         e = errno;

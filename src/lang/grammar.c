@@ -59,6 +59,8 @@ static const slot_type TYPES[] = {
     {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},
     {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL},
     {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
+    {"contactstiffness", SLOT_NUMBER, false, FB_DIM_LIN_STIFFNESS, NULL, 0, NULL},
+    {"contactdamping", SLOT_NUMBER, false, FB_DIM_LIN_DAMPING, NULL, 0, NULL},
     {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
     {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
     {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL},

@@ -44,6 +44,12 @@ static const fb_command_help COMMAND_HELP[] = {
      "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
     {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
      "tune control for itae run 60s apply"},
+    {"object",
+     "circle R  radius, mm, above 0 .. 1000; at X Y  its centre, mm (the base joint at the\n"
+     "          origin, the straight finger along +x); stiffness K  N/m, 0 .. 1e5 (200);\n"
+     "          damping C  N s/m, 0 .. 100 (0.05); pad P  the finger's half-thickness, mm (0)\n"
+     "off       removes every object. Up to 4; the trace then has contact_N, contact1_N ..",
+     "object circle 6mm at 28mm 12mm    object circle 5 at 30 10 stiffness 1e4 pad 1mm"},
     {"initial", "q1 q2 q3  angles, deg, -180 .. 180; w1 w2 w3  speeds, deg/s (unnamed ones 0)",
      "initial q1 30deg q2 10deg"},
     {"run",

@@ -27,12 +27,25 @@ static bool summary_kept(fb_stat stat, const fb_column *col)
         return angle;
     if (stat == FB_STAT_PEAK && strcmp(col->name, "defl") == 0)
         return true;
+    if (col->extremes)
+        return stat == FB_STAT_PEAK || stat == FB_STAT_MIN || stat == FB_STAT_MAXABS;
     return (stat == FB_STAT_PEAK || stat == FB_STAT_MIN || stat == FB_STAT_MAXABS) &&
            (angle || speed);
 }
 
+/* A column whose extremes the table says where to find, in SI. */
+static double table_extreme(const fb_summary *sum, fb_stat stat, const fb_column *col)
+{
+    double hi = *(const double *)((const char *)sum + col->peak_at);
+    double lo = *(const double *)((const char *)sum + col->min_at);
+    double v = stat == FB_STAT_MAXABS ? fmax(fabs(hi), fabs(lo)) : (stat == FB_STAT_PEAK ? hi : lo);
+    return v * unit_display_scale(col->dim);
+}
+
 static double summary_value(const fb_summary *sum, fb_stat stat, const fb_column *col)
 {
+    if (col->extremes)
+        return table_extreme(sum, stat, col);
     int joint = col->name[1] - '1';
     bool angle = col->name[0] == 'q';
     if (stat == FB_STAT_T90)
@@ -63,17 +76,17 @@ static int param_measure(const char *name, fb_measure *out, fb_error *err)
 
 static int stat_measure(fb_stat stat, const char *name, fb_measure *out, fb_error *err)
 {
-    int col = column_find(name);
+    int col = column_find_file(name);
     if (col < 0)
         return fb_fail(err, "%s: no column '%s'", STAT_WORDS[stat], name);
     if (stat != FB_STAT_FINAL && !summary_kept(stat, column_at(col)))
         return fb_fail(err,
-                       "%s %s: no such summary (peak, min, maxabs of q1..3 and w1..3, t90 of "
-                       "q1..3, peak defl, final of any column)",
+                       "%s %s: no such summary (peak, min, maxabs of q1..3, w1..3 and the "
+                       "contact forces, t90 of q1..3, peak defl, final of any column)",
                        STAT_WORDS[stat], name);
     *out =
         (fb_measure){stat, col, NULL, stat == FB_STAT_T90 ? FB_DIM_TIME : column_at(col)->dim, ""};
-    snprintf(out->label, sizeof out->label, "%s %s", STAT_WORDS[stat], name);
+    snprintf(out->label, sizeof out->label, "%s %s", STAT_WORDS[stat], column_at(col)->name);
     return 0;
 }
 
@@ -174,13 +187,13 @@ int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err)
         *i += 1;
         return 0;
     }
-    int col = column_find(first);
+    int col = column_find_file(first);
     c->bad_word = *i;
     if (col < 0 && param_measure(first, out, err))
         return -1;
     if (col >= 0) {
         *out = (fb_measure){FB_STAT_NOW, col, NULL, column_at(col)->dim, ""};
-        snprintf(out->label, sizeof out->label, "%s", first);
+        snprintf(out->label, sizeof out->label, "%s", column_at(col)->name);
     }
     *i += 1;
     return 0;
@@ -198,11 +211,11 @@ int measure_parse_name(const char *name, fb_measure *out, fb_error *err)
     }
     if (control_measure(name, out))
         return 0;
-    int col = column_find(name);
+    int col = column_find_file(name);
     if (col < 0)
         return param_measure(name, out, err);
     *out = (fb_measure){FB_STAT_FINAL, col, NULL, column_at(col)->dim, ""};
-    snprintf(out->label, sizeof out->label, "final %s", name);
+    snprintf(out->label, sizeof out->label, "final %s", column_at(col)->name);
     return 0;
 }
 

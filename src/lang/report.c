@@ -2,6 +2,7 @@
 #include "cmd_output.h"
 #include "fingerbench/base/angle.h"
 
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/params.h"
 #include "quantity.h"
 
@@ -45,6 +46,24 @@ static void print_control_summary(fb_session *s, const fb_summary *sum)
         print_control_step(s, summary_control_kept(sum, k));
 }
 
+/* The columns whose extremes the column table says the summary keeps (the contact forces),
+ * when the trace has them. */
+static void print_table_extremes(fb_session *s, const fb_summary *sum, const fb_sample *now)
+{
+    int count = 0;
+    const fb_column *cols = columns_table(&count);
+    for (int k = 0; k < columns_in_trace(now) && k < count; k++) {
+        const fb_column *c = &cols[k];
+        if (!c->extremes)
+            continue;
+        double hi = *(const double *)((const char *)sum + c->peak_at);
+        double lo = *(const double *)((const char *)sum + c->min_at);
+        char label[24];
+        snprintf(label, sizeof label, "%s %s", c->name, c->unit);
+        session_printf(s, "%-9s%10.5f %10.5f %10s %10.5f", label, hi, lo, "", column_value(c, now));
+    }
+}
+
 void session_print_summary(fb_session *s)
 {
     fb_summary view;
@@ -72,6 +91,7 @@ void session_print_summary(fb_session *s)
     for (int i = 0; i < 3; i++)
         session_printf(s, "w%d deg/s %10.5f %10.5f %10s %10.5f", i + 1, sum->w_peak[i],
                        sum->w_min[i], "", now.w_degs[i]);
+    print_table_extremes(s, sum, &now);
     session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm", sum->defl_peak,
                    sum->defl_peak_t, now.defl_mm);
     print_control_summary(s, sum);
@@ -108,6 +128,19 @@ static void info_input(fb_session *s)
         session_printf(s, "  at %g s: %s", s->pending[i].t, s->pending[i].text);
 }
 
+static void info_objects(fb_session *s)
+{
+    const fb_config *cfg = session_config(s);
+    for (int k = 0; k < cfg->object_count; k++) {
+        const fb_object *o = &cfg->objects[k];
+        session_printf(s,
+                       "object %d: circle R %g mm at (%g, %g) mm, stiffness %g N/m, damping %g "
+                       "N s/m, pad %g mm",
+                       k + 1, o->radius * 1e3, o->x * 1e3, o->y * 1e3, o->stiffness, o->damping,
+                       o->pad * 1e3);
+    }
+}
+
 int cmd_info(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_end(c, 1, err))
@@ -121,6 +154,7 @@ int cmd_info(fb_session *s, fb_call *c, fb_error *err)
                    cfg->material.source);
     info_stiffness(s);
     info_input(s);
+    info_objects(s);
     int n = 0;
     const fb_param *table = params_table(&n);
     for (int i = 0; i < n; i++) {

@@ -50,6 +50,7 @@ static int add_row(const fb_csv_reader *r, const int *which, fb_trace *t, fb_err
     fb_sample *s = &t->samples[t->count];
     double prev = t->count ? t->samples[t->count - 1].t : -INFINITY;
     memset(s, 0, sizeof *s);
+    s->objects = (t->present >> FB_COL_CONTACT) & 1UL; /* a trace of a finger with objects */
     for (int i = 0; i < r->width; i++) {
         double v = 0.0;
         if (which[i] == FB_COL_T && csvread_time(r, i, FB_MAX_RUN_S, prev, &v, err))

@@ -46,6 +46,9 @@ static const unit_word UNITS[] = {
     {"deg/s", FB_DIM_ANGVEL, DEG_RAD},    {"rad/s", FB_DIM_ANGVEL, 1.0},
     {"K", FB_DIM_TEMP, 1.0},              {"Nm", FB_DIM_TORQUE, 1.0},
     {"N*m", FB_DIM_TORQUE, 1.0},          {"mNm", FB_DIM_TORQUE, 1e-3},
+    {"N/m", FB_DIM_LIN_STIFFNESS, 1.0},   {"kN/m", FB_DIM_LIN_STIFFNESS, 1e3},
+    {"N/mm", FB_DIM_LIN_STIFFNESS, 1e3},  {"Ns/m", FB_DIM_LIN_DAMPING, 1.0},
+    {"N*s/m", FB_DIM_LIN_DAMPING, 1.0},
 };
 
 /* clang-format on */
@@ -72,6 +75,8 @@ const char *unit_display(fb_dim dim)
         return "";
     if (dim == FB_DIM_TORQUE)
         return "N m";
+    if (dim == FB_DIM_LIN_DAMPING)
+        return "N s/m";
     for (int i = 0; i < UNIT_COUNT; i++)
         if (UNITS[i].dim == dim)
             return UNITS[i].word;

@@ -1,6 +1,6 @@
 #include "fingerbench/model/config.h"
-#include "fingerbench/model/contact.h"
 #include "fingerbench/base/angle.h"
+#include "fingerbench/model/contact.h"
 
 #include <gsl/gsl_math.h>
 #include <math.h>

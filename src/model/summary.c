@@ -207,10 +207,25 @@ static int summary_first(fb_summary *s, const fb_sample *x)
     return 0;
 }
 
+/* The objects' forces: total, then per link. */
+static void contact_add(fb_summary *s, const fb_sample *x)
+{
+    const double v[4] = {x->contact_n, x->contact_link_n[0], x->contact_link_n[1],
+                         x->contact_link_n[2]};
+    for (int k = 0; k < 4; k++) {
+        if (s->count == 0 || v[k] > s->contact_peak[k])
+            s->contact_peak[k] = v[k];
+        if (s->count == 0 || v[k] < s->contact_min[k])
+            s->contact_min[k] = v[k];
+    }
+}
+
 /* Once per sample: the first sets every extreme, so later ones compare without asking. */
 int summary_add(fb_summary *s, const fb_sample *x)
 {
     control_add(&s->control, x, s->count == 0);
+    if (x->objects)
+        contact_add(s, x);
     if (s->count == 0) {
         if (summary_first(s, x))
             return -1;

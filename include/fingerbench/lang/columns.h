@@ -5,6 +5,7 @@
 
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/sample.h"
+#include "fingerbench/model/summary.h"
 
 #include <stddef.h>
 
@@ -34,8 +35,15 @@ typedef enum fb_column_id {
     FB_COL_STOP1,
     FB_COL_STOP2,
     FB_COL_STOP3,
+    FB_COL_CONTACT, /* the objects' columns: in a trace only when objects are set */
+    FB_COL_CONTACT1,
+    FB_COL_CONTACT2,
+    FB_COL_CONTACT3,
     FB_COLUMN_COUNT
 } fb_column_id;
+
+/* How many columns a trace of a finger without objects has: those before the contact ones. */
+enum { FB_COLUMNS_WITHOUT_OBJECTS = FB_COL_CONTACT };
 
 typedef enum fb_column_type { FB_COLUMN_DOUBLE, FB_COLUMN_INT } fb_column_type;
 
@@ -46,11 +54,18 @@ typedef struct fb_column {
     fb_dim dim;
     fb_column_type type;
     size_t offset; /* of the double (or int) in fb_sample */
+    /* The run summary keeps this column's peak and minimum (doubles at these offsets in
+     * fb_summary) when `extremes` is set. */
+    int extremes;
+    size_t peak_at, min_at;
 } fb_column;
 
 /* Indexed by fb_column_id. */
 const fb_column *columns_table(int *count);
 const fb_column *column_of(fb_column_id id);
+
+/* How many of the table's columns a trace of this sample has (the contact ones with objects). */
+int columns_in_trace(const fb_sample *s);
 
 /* The column of that name, or of that CSV header; -1 if none. */
 int column_find(const char *name);

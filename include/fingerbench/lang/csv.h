@@ -26,6 +26,10 @@ int csv_write(fb_csv *csv, const fb_sample *s);
 void csv_set_limit(fb_csv *csv, long long bytes);
 int csv_close(fb_csv *csv, fb_error *err);
 
+/* The columns of each row, fixed by the first row (the contact ones only if it had objects); 0
+ * before it. */
+int csv_columns(const fb_csv *csv);
+
 /* Bytes written so far, for the size budget. */
 long long csv_bytes(const fb_csv *csv);
 

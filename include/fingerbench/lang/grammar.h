@@ -9,7 +9,8 @@
  * - `a|b` (no spaces) is one word of several; ` | ` (spaced) separates whole alternatives, up to
  *   the enclosing brackets; `[..]` is optional, `(..)` a group;
  * - `..` repeats the optional items just before it, or else the items since the last keyword.
- * Types: number length angle angvel time freq power force ratio stiffness (a number, a unit may
+ * Types: number length angle angvel time freq power force ratio stiffness contactstiffness
+ * contactdamping (a number, a unit may
  * follow as its own word), joint, param (a name), value (of the parameter named just before),
  * knob (what a rerun varies: a model's number parameter, power or force), modelparams (model
  * number parameters joined by commas), material, materials, path, word, what (one word or two:

@@ -27,6 +27,8 @@ typedef enum fb_dim {
     FB_DIM_ANGVEL,
     FB_DIM_TEMP,
     FB_DIM_TORQUE,
+    FB_DIM_LIN_STIFFNESS, /* an object's contact stiffness, N/m */
+    FB_DIM_LIN_DAMPING,   /* and its damping, N s/m */
     FB_DIM_COUNT
 } fb_dim;
 

@@ -50,6 +50,7 @@ typedef struct fb_summary {
     double q_peak[3], q_min[3];
     double w_peak[3], w_min[3];
     double defl_peak, defl_peak_t;
+    double contact_peak[4], contact_min[4]; /* N: the total, then links 1..3 (with objects) */
     fb_sample final;
     fb_rise rise[3];
     fb_control_summary control;
