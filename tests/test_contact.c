@@ -1,13 +1,18 @@
 /* The links against objects (README, The model: Objects): the torques are the Jacobian transpose
  * of the contact point (the gradient of K delta^2 / 2 without damping), energy is conserved with
  * no damping anywhere, contact onset lands on the root of the penetration of the free motion,
- * and a stiff object is integrated without the step collapsing. */
+ * a stiff object is integrated without the step collapsing, and the statics of a finger held by
+ * one balance from the trace's own columns. */
 #include "helpers.h"
 
+#include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/contact.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const double DEG = M_PI / 180.0;
 
@@ -161,6 +166,84 @@ static void a_stiff_object_is_integrated_with_rodas4(void **state)
     sim_destroy(sim);
 }
 
+/* z of (a - b) x f, from positions in mm. */
+static double moment(const double a[2], const double b[2], const double f[2])
+{
+    return ((a[0] - b[0]) * f[1] - (a[1] - b[1]) * f[0]) * 1e-3;
+}
+
+/* The force on link `link` of the trace's last row: its magnitude from the row's contactN_N
+ * column, its point and direction from the row's joint positions and the object it presses on
+ * (the one it is closest to pressing). */
+static void link_force(const fb_sample *row, const fb_config *cfg, int link, double p[2],
+                       double f[2])
+{
+    const double *a = row->joint_mm[link], *b = row->joint_mm[link + 1];
+    double u[2] = {b[0] - a[0], b[1] - a[1]}, len = hypot(u[0], u[1]), best = -INFINITY;
+    for (int k = 0; k < cfg->object_count; k++) {
+        const fb_object *o = &cfg->objects[k];
+        double c[2] = {o->x * 1e3, o->y * 1e3}, at[2];
+        double s = ((c[0] - a[0]) * u[0] + (c[1] - a[1]) * u[1]) / len;
+        s = fmin(fmax(s, 0.0), len);
+        at[0] = a[0] + s * u[0] / len;
+        at[1] = a[1] + s * u[1] / len;
+        double d = hypot(at[0] - c[0], at[1] - c[1]);
+        if ((o->radius + o->pad) * 1e3 - d < best)
+            continue;
+        best = (o->radius + o->pad) * 1e3 - d;
+        memcpy(p, at, sizeof at);
+        f[0] = row->contact_link_n[link] * (at[0] - c[0]) / d;
+        f[1] = row->contact_link_n[link] * (at[1] - c[1]) / d;
+    }
+}
+
+/* Force input, gravity and stops off, a stiff object: at rest K q = tau_tendon + J^T f. */
+static void statics_balance_from_the_trace_columns(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-contact-XXXXXX", line[512], path[64];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/statics.csv", dir);
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "set gravity off");
+    run(s, "set limits off");
+    /* One above link 1, one in the way of link 3 as it flexes. */
+    run(s, "object circle 2mm at 8mm 3mm stiffness 1e5N/m pad 0.5mm");
+    run(s, "object circle 3mm at 14.35mm 14.3mm stiffness 1e5N/m pad 1mm");
+    snprintf(line, sizeof line, "csv! %s", path);
+    run(s, line);
+    run(s, "force 10N");
+    run(s, "run 30s");
+    run(s, "csv off");
+    const fb_config *cfg = session_config(s);
+    const fb_finger *finger = sim_finger(session_sim(s));
+    fb_trace t;
+    fb_error err = {{0}, 0};
+    assert_int_equal(trace_file_read(path, NULL, &t, &err), 0);
+    const fb_sample *row = &t.samples[t.count - 1];
+    /* held by both objects, and not simply at rest on the tendon's own balance */
+    assert_true(row->contact_link_n[0] > 0.5 && row->contact_link_n[2] > 0.1);
+    double p[3][2], f[3][2];
+    for (int link = 0; link < 3; link++)
+        link_force(row, cfg, link, p[link], f[link]);
+    double worst = 0.0;
+    for (int j = 0; j < 3; j++) {
+        double spring = finger->stiffness[j] * row->q_deg[j] * DEG;
+        double tendon = cfg->share[j] * row->tendon * cfg->offset_m, pushed = 0.0;
+        for (int i = j; i < 3; i++)
+            pushed += moment(p[i], row->joint_mm[j], f[i]);
+        double scale = fabs(spring) + fabs(tendon) + fabs(pushed);
+        worst = fmax(worst, fabs(spring - tendon - pushed) / scale);
+    }
+    print_message("statics: worst relative residual %.3g\n", worst);
+    assert_true(worst < 1e-9);
+    trace_free(&t);
+    session_destroy(s);
+    unlink(path);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -168,6 +251,7 @@ int main(void)
         cmocka_unit_test(energy_is_conserved_against_an_undamped_object),
         cmocka_unit_test(onset_lands_on_the_root_of_the_penetration),
         cmocka_unit_test(a_stiff_object_is_integrated_with_rodas4),
+        cmocka_unit_test(statics_balance_from_the_trace_columns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
