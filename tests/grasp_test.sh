@@ -52,4 +52,8 @@ check "the summary has the contact forces" 'grep -q -E "^contact N +0\.0[0-9]+ +
 run "save keeps every object" 0 "" \
     -c "object circle 5mm at 30mm 10mm; object circle 2mm at 10mm 8mm stiffness 1e4; run 1s; save kept.scene"
 check "  (both object lines are in the saved scene)" '[ "$(grep -c "^object circle" kept.scene)" = 2 ]'
+run "export finger draws each object" 0 "" \
+    -c "object circle 5mm at 31mm 14mm pad 1mm; object circle 3mm at 10mm -8mm; power 3.4W/cm; run 20s; export finger fig.svg"
+check "  (an outline and a legend entry per object, in a valid SVG)" \
+    'grep -q "id=\"object1\"" fig.svg && grep -q "id=\"object2\"" fig.svg && grep -q ">object 2<" fig.svg && { ! command -v xmllint >/dev/null || xmllint --noout fig.svg; }'
 finish

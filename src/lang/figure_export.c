@@ -114,7 +114,33 @@ static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_erro
     return 0;
 }
 
-/* The finger now (links and joints) over the fingertip's trail, in mm, one scale both ways. */
+/* Each object as a closed outline, at the finger's scale (the extent takes it in). */
+static int object_outlines(fb_session *s, fb_chart *out, drawing *d)
+{
+    enum { POINTS = 96 };
+    const fb_config *cfg = session_config(s);
+    for (int k = 0; k < cfg->object_count; k++) {
+        const fb_object *o = &cfg->objects[k];
+        char id[32], label[32];
+        snprintf(id, sizeof id, "object%d", k + 1);
+        snprintf(label, sizeof label, "object %d", k + 1);
+        fb_chart_series *ring = chart_add_series(out, id, label, 0, 1 + k % 4, CHART_LINE);
+        for (int i = 0; ring && i <= POINTS; i++) {
+            double a = 2.0 * M_PI * i / POINTS;
+            if (chart_push(ring, (o->x + o->radius * cos(a)) * 1e3,
+                           (o->y + o->radius * sin(a)) * 1e3))
+                ring = NULL;
+        }
+        if (!ring)
+            return -1;
+        d->lo = fmin(d->lo, fmin(o->x, o->y) * 1e3 - o->radius * 1e3);
+        d->hi = fmax(d->hi, fmax(o->x, o->y) * 1e3 + o->radius * 1e3);
+    }
+    return 0;
+}
+
+/* The finger now (links and joints) over the fingertip's trail and the objects, in mm, one
+ * scale both ways. */
 static int finger_chart(fb_session *s, fb_chart *out, fb_error *err)
 {
     chart_init(out, "fingerbench: the finger and its fingertip's trail", "x (mm)");
@@ -129,7 +155,7 @@ static int finger_chart(fb_session *s, fb_chart *out, fb_error *err)
     for (int j = 0; finger && j < 4; j++)
         if (chart_push(finger, d.now.joint_mm[j][0], d.now.joint_mm[j][1]))
             finger = NULL;
-    if (rc == 0 && !finger)
+    if (rc == 0 && (!finger || object_outlines(s, out, &d)))
         rc = fb_fail(err, "export: out of memory for the figure");
     if (rc) {
         chart_free(out);

@@ -31,24 +31,30 @@ int contact_check_object(const fb_object *o, fb_error *err)
     return 0;
 }
 
-/* Link `link` (from xy[link] to xy[link + 1]) against o. */
-static void point_on(double xy[4][2], const fb_object *o, int link, const double qd[3],
-                     fb_contact_point *out)
+void contact_nearest(const double a[2], const double b[2], const double c[2], double p[2])
 {
-    const double *a = xy[link], *b = xy[link + 1];
     double u[2] = {b[0] - a[0], b[1] - a[1]};
     double len = sqrt(u[0] * u[0] + u[1] * u[1]);
     u[0] /= len;
     u[1] /= len;
-    double s = (o->x - a[0]) * u[0] + (o->y - a[1]) * u[1];
+    double s = (c[0] - a[0]) * u[0] + (c[1] - a[1]) * u[1];
     s = s < 0.0 ? 0.0 : (s > len ? len : s);
-    out->p[0] = a[0] + s * u[0];
-    out->p[1] = a[1] + s * u[1];
+    p[0] = a[0] + s * u[0];
+    p[1] = a[1] + s * u[1];
+}
+
+/* Link `link` (from xy[link] to xy[link + 1]) against o. */
+static void point_on(double xy[4][2], const fb_object *o, int link, const double qd[3],
+                     fb_contact_point *out)
+{
+    const double *a = xy[link], *b = xy[link + 1], c[2] = {o->x, o->y};
+    contact_nearest(a, b, c, out->p);
     double e[2] = {out->p[0] - o->x, out->p[1] - o->y};
     double d = sqrt(e[0] * e[0] + e[1] * e[1]);
     /* A centre on the link itself: any normal is as good; the link's own left one. */
-    out->n[0] = d > 0.0 ? e[0] / d : -u[1];
-    out->n[1] = d > 0.0 ? e[1] / d : u[0];
+    double len = sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
+    out->n[0] = d > 0.0 ? e[0] / d : -(b[1] - a[1]) / len;
+    out->n[1] = d > 0.0 ? e[1] / d : (b[0] - a[0]) / len;
     out->delta = o->radius + o->pad - d;
     out->delta_rate = 0.0;
     for (int j = 0; j < 3; j++) {

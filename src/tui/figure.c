@@ -1,5 +1,7 @@
 #include "figure.h"
 
+#include "fingerbench/model/contact.h"
+
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
@@ -35,11 +37,25 @@ static pose pose_of(const fb_sample *s, const fb_config *cfg)
     return p;
 }
 
-/* What the zoom must keep in view: the pose now and the fingertip's last second; older trail
- * may fall off the edge rather than keep a finger that has curled up small. */
-static fb_box extent(const pose *p, const fb_history *h)
+/* An object's centre and radius, mm. */
+static void object_mm(const fb_object *o, double centre[2], double *radius)
+{
+    centre[0] = o->x * 1e3;
+    centre[1] = o->y * 1e3;
+    *radius = o->radius * 1e3;
+}
+
+/* What the zoom must keep in view: the pose now, the objects, and the fingertip's last second;
+ * older trail may fall off the edge rather than keep a finger that has curled up small. */
+static fb_box extent(const pose *p, const fb_config *cfg, const fb_history *h)
 {
     fb_box b = box_empty();
+    for (int k = 0; k < cfg->object_count; k++) {
+        double c[2], r;
+        object_mm(&cfg->objects[k], c, &r);
+        box_add(&b, c[0] - r, c[1] - r);
+        box_add(&b, c[0] + r, c[1] + r);
+    }
     for (int i = 0; i < 4; i++)
         box_add(&b, p->joint[i][0], p->joint[i][1]);
     for (int i = 0; i < 3; i++)
@@ -71,6 +87,39 @@ static void trail(fb_canvas *c, const fb_figure_view *v, const fb_history *h)
     }
 }
 
+/* Each object as a ring of dots at the finger's scale (braille: a circle; ASCII: a ring of o). */
+static void draw_objects(fb_canvas *c, const fb_figure_view *v, const fb_config *cfg)
+{
+    for (int k = 0; k < cfg->object_count; k++) {
+        double centre[2], r;
+        object_mm(&cfg->objects[k], centre, &r);
+        /* about two points a dot of circumference, so that the ring has no gaps */
+        int n = (int)fmin(4000.0, fmax(24.0, 4.0 * M_PI * r * v->scale * fmax(v->aspect, 1.0)));
+        for (int i = 0; i < n; i++) {
+            double a = 2.0 * M_PI * i / n;
+            canvas_dot(c, figure_dot_x(v, centre[0] + r * cos(a)),
+                       figure_dot_y(v, centre[1] + r * sin(a)), INK_OBJECT);
+        }
+    }
+}
+
+/* A mark where a link presses on an object: its point closest to the centre, inside R + P. */
+static void contact_marks(fb_canvas *c, const fb_figure_view *v, const fb_config *cfg,
+                          const fb_sample *s)
+{
+    for (int link = 0; link < 3; link++) {
+        if (!(s->contact_link_n[link] > 0.0))
+            continue;
+        for (int k = 0; k < cfg->object_count; k++) {
+            double centre[2], r, p[2];
+            object_mm(&cfg->objects[k], centre, &r);
+            contact_nearest(s->joint_mm[link], s->joint_mm[link + 1], centre, p);
+            if (hypot(p[0] - centre[0], p[1] - centre[1]) < r + cfg->objects[k].pad * 1e3)
+                canvas_mark(c, figure_dot_x(v, p[0]), figure_dot_y(v, p[1]), INK_CONTACT);
+        }
+    }
+}
+
 static void draw_pose(fb_canvas *c, const fb_figure_view *v, const pose *p, const fb_sample *s)
 {
     segment(c, v, p->base[0], p->base[1], INK_BASE, STROKE_HEAVY);
@@ -85,11 +134,14 @@ static void draw_pose(fb_canvas *c, const fb_figure_view *v, const pose *p, cons
 
 /* The legend names each ink with the very glyph the pane draws it in: spaced out if it fits,
  * else tight, and entries that still do not fit are left off from the end. */
-static void legend(WINDOW *w, int row, int cols, const fb_theme *theme)
+static void legend(WINDOW *w, int row, int cols, const fb_theme *theme, bool objects)
 {
-    static const int INKS[] = {INK_JOINT, INK_STOP, INK_LINK, INK_TENDON, INK_TRAIL_NEW};
-    static const char *const NAMES[] = {"joint", "stop", "link", "tendon", "tip"};
-    enum { N = sizeof INKS / sizeof INKS[0] };
+    static const int INKS[] = {INK_JOINT,     INK_STOP,   INK_LINK,   INK_TENDON,
+                               INK_TRAIL_NEW, INK_OBJECT, INK_CONTACT};
+    static const char *const NAMES[] = {"joint", "stop",   "link",   "tendon",
+                                        "tip",   "object", "contact"};
+    /* the objects' entries only where there are objects */
+    const int N = objects ? 7 : 5;
     int wide = -2;
     for (int i = 0; i < N; i++)
         wide += theme_sample_width(theme, INKS[i]) + 1 + (int)strlen(NAMES[i]) + 2;
@@ -142,12 +194,14 @@ void figure_draw(void *window, fb_figure *fig, const fb_status *st, const fb_his
     canvas_clear(c);
     const fb_sample *s = &st->now;
     pose p = pose_of(s, &st->cfg);
-    fb_box box = extent(&p, h);
+    fb_box box = extent(&p, &st->cfg, h);
     figure_view_follow(&fig->view, &box, canvas_width(c), canvas_height(c), c->braille ? 1.0 : 2.0);
+    draw_objects(c, &fig->view, &st->cfg);
     trail(c, &fig->view, h);
     draw_pose(c, &fig->view, &p, s);
+    contact_marks(c, &fig->view, &st->cfg, s);
     canvas_render(c, w, 1, 0, &theme->inks);
-    legend(w, rows - 1, cols, theme);
+    legend(w, rows - 1, cols, theme, st->cfg.object_count > 0);
     stop_note(w, cols, s, theme);
 }
 

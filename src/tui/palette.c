@@ -25,7 +25,9 @@ static const signed char INKS[2][INK_COUNT] = {
                  [INK_TRAIL_OLD] = OKABE_BLUE,
                  [INK_BASE] = -1,
                  [INK_ERROR] = OKABE_VERMILLION,
-                 [INK_TARGET] = -1},
+                 [INK_TARGET] = -1,
+                 [INK_OBJECT] = OKABE_GREEN,
+                 [INK_CONTACT] = OKABE_ORANGE},
     /* The series and pins as an exported figure has them (chart_ink_color). */
     [LIGHT_BG] = {[INK_NONE] = -1,
                   [INK_SERIES1] = OKABE_BLUE,
@@ -43,7 +45,9 @@ static const signed char INKS[2][INK_COUNT] = {
                   [INK_TRAIL_OLD] = OKABE_SKY_BLUE,
                   [INK_BASE] = -1,
                   [INK_ERROR] = OKABE_VERMILLION,
-                  [INK_TARGET] = -1},
+                  [INK_TARGET] = -1,
+                  [INK_OBJECT] = OKABE_GREEN,
+                  [INK_CONTACT] = OKABE_ORANGE},
 };
 
 int palette_ink_colour(fb_theme_name theme, int ink)

@@ -77,6 +77,10 @@ static void collect(items *it, const fb_status *st)
         st->speed, state, st->lagging ? ", BEHIND real time" : "");
     add(it, INK_NONE, "peak q %.2f/%.2f/%.2f deg", st->peak_q[0], st->peak_q[1], st->peak_q[2]);
     add(it, INK_NONE, "peak defl %.2f mm", st->peak_defl);
+    if (st->cfg.object_count)
+        add(it, st->now.contact_n > 0.0 ? INK_CONTACT : INK_NONE, "contact %.4f N (%.3f/%.3f/%.3f)",
+            st->now.contact_n, st->now.contact_link_n[0], st->now.contact_link_n[1],
+            st->now.contact_link_n[2]);
     if (st->script[0])
         add(it, INK_NONE, "%s", st->script);
     if (st->unsaved)

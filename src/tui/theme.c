@@ -7,7 +7,7 @@
 #include <string.h>
 
 /* Without braille each ink keeps a glyph of its own, as the legends show. */
-static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!T";
+static const char ASCII_GLYPHS[INK_COUNT + 1] = " 123abcd#OX:+.H!To*";
 
 static void set_attrs(fb_theme *t)
 {
@@ -19,6 +19,7 @@ static void set_attrs(fb_theme *t)
     t->attr[INK_STOP] = A_BOLD;
     t->attr[INK_ERROR] = A_BOLD;
     t->attr[INK_TARGET] = A_BOLD;
+    t->attr[INK_CONTACT] = A_BOLD;
 }
 
 /* A mark's glyph in UTF-8 (every mark is past ASCII and inside the Basic Multilingual Plane). */
@@ -45,11 +46,11 @@ static void set_samples(fb_theme *t)
         [INK_SERIES1] = L'\u25c6', [INK_SERIES2] = L'\u25b2', [INK_SERIES3] = L'\u25bc',
         [INK_PIN1] = L'\u25cb',    [INK_PIN2] = L'\u25a1',    [INK_PIN3] = L'\u25b3',
         [INK_PIN4] = L'\u25bd',    [INK_JOINT] = L'\u25cf',   [INK_STOP] = L'\u25a0',
-        [INK_TARGET] = L'\u00d7'};
+        [INK_TARGET] = L'\u00d7',  [INK_CONTACT] = L'\u25c9'};
     memcpy(t->marks, MARKS, sizeof t->marks);
     static const char *const BRAILLE[INK_COUNT] = {
         [INK_LINK] = "\u2836\u2836", [INK_TENDON] = "\u2802\u2802", [INK_TRAIL_NEW] = "\u2801",
-        [INK_TRAIL_OLD] = "\u2801",  [INK_BASE] = "\u2847",
+        [INK_TRAIL_OLD] = "\u2801",  [INK_BASE] = "\u2847",         [INK_OBJECT] = "\u288e\u2871",
     };
     for (int i = 0; i < INK_COUNT; i++)
         if (t->marks[i])

@@ -25,7 +25,9 @@ enum fb_ink {
     INK_TRAIL_OLD,
     INK_BASE,
     INK_ERROR,
-    INK_TARGET, /* the control target on the plot */
+    INK_TARGET,  /* the control target on the plot */
+    INK_OBJECT,  /* an object the finger closes on */
+    INK_CONTACT, /* where a link presses on one */
     INK_COUNT
 };
 

@@ -31,6 +31,9 @@ typedef struct fb_contact_point {
     double arm[3];     /* joint torque per newton along n: z of (p - r_j) x n, 0 beyond the link */
 } fb_contact_point;
 
+/* The point of the segment from a to b closest to c, into p (any one unit for all). */
+void contact_nearest(const double a[2], const double b[2], const double c[2], double p[2]);
+
 /* Refuses an object out of range (R > 0, K, C, P >= 0, all finite and bounded). */
 int contact_check_object(const fb_object *o, fb_error *err);
 
