@@ -23,13 +23,13 @@ for scene in "$scenes"/*.scene; do
         'cut -d, -f1-24 far.csv | cmp -s - plain.csv'
 done
 
-run "a radius of 0 is refused" 2 "command line:1:1: object: the radius must be above 0" \
+run "a radius of 0 is refused" 2 "command line:1:15: object: the radius must be above 0" \
     -c "object circle 0mm at 30mm 10mm"
-run "a negative stiffness is refused" 2 "object: the stiffness must be 0 .. 100000 N/m" \
+run "a negative stiffness is refused" 2 "command line:1:42: the stiffness -1 N/m is out of range .valid: 0 N/m .. 100000 N/m." \
     -c "object circle 5mm at 30mm 10mm stiffness -1N/m"
-run "a negative damping is refused" 2 "object: the damping must be 0 .. 100 N s/m" \
+run "a negative damping is refused" 2 "the damping -1 N s/m is out of range .valid: 0 N s/m .. 100 N s/m." \
     -c "object circle 5mm at 30mm 10mm damping -1"
-run "a unit of another kind is refused" 2 "command line:1:42: 'Nm' is not a unit" \
+run "a unit of another kind is refused" 2 "command line:1:42: object: 'Nm' is not a unit" \
     -c "object circle 5mm at 30mm 10mm stiffness 3 Nm"
 run "a fifth object is refused" 2 "object: at most 4 objects" \
     -c "object circle 1mm at 900mm 0mm; object circle 1mm at 900mm 1mm; object circle 1mm at 900mm 2mm; object circle 1mm at 900mm 3mm; object circle 1mm at 900mm 4mm"

@@ -16,44 +16,39 @@ typedef struct fb_object_args {
 /* The defaults a circle takes: 200 N/m, 0.05 N s/m, no pad. */
 static const fb_object OBJECT_DEFAULTS = {.stiffness = 200.0, .damping = 0.05, .pad = 0.0};
 
-/* The optional `stiffness K`, `damping C` and `pad P` from words[i] on, in any order. */
-static int read_options(fb_call *c, int i, fb_object *o, fb_error *err)
+/* The last of a repeated optional slot (`stiffness 1e3 stiffness 2e3` is 2e3), within
+ * [lo, hi]; *si keeps its default when the line has none. */
+static int read_option(fb_call *c, const char *label, fb_dim dim, double hi, const char *what,
+                       double *si, fb_error *err)
 {
-    while (i < c->words->count) {
-        const char *word = c->words->word[i];
-        double *at = strcmp(word, "stiffness") == 0 ? &o->stiffness
-                     : strcmp(word, "damping") == 0 ? &o->damping
-                     : strcmp(word, "pad") == 0     ? &o->pad
-                                                    : NULL;
-        fb_dim dim = at == &o->stiffness ? FB_DIM_LIN_STIFFNESS
-                     : at == &o->damping ? FB_DIM_LIN_DAMPING
-                                         : FB_DIM_LENGTH;
-        if (!at)
-            return call_end(c, i, err);
-        i++;
-        if (call_value(c, &i, dim, at, err))
-            return -1;
-    }
-    return 0;
+    int n = args_count(&c->args, label);
+    return n ? call_arg_in(c, args_at(&c->args, label, n - 1), dim, 0.0, hi, what, si, err) : 0;
 }
 
+/* The grammar has taken the words; here their values and ranges (R > 0, K, C, P >= 0). */
 static int object_args_read(fb_call *c, fb_object_args *a, fb_error *err)
 {
     memset(a, 0, sizeof *a);
-    if (call_need(c, 1, "circle R at X Y, or off", err))
-        return -1;
-    if (strcmp(c->words->word[1], "off") == 0) {
+    if (args_has(&c->args, "off")) {
         a->off = true;
-        return call_end(c, 2, err);
+        return 0;
     }
-    int i = 2;
-    a->object = OBJECT_DEFAULTS;
-    if (call_keyword(c, 1, "circle", err) ||
-        call_value(c, &i, FB_DIM_LENGTH, &a->object.radius, err) ||
-        call_keyword(c, i++, "at", err) || call_value(c, &i, FB_DIM_LENGTH, &a->object.x, err) ||
-        call_value(c, &i, FB_DIM_LENGTH, &a->object.y, err))
+    fb_object *o = &a->object;
+    *o = OBJECT_DEFAULTS;
+    const double reach = FB_OBJECT_MAX_REACH_M;
+    if (call_number_in(c, "R", FB_DIM_LENGTH, 0.0, reach, "the radius", &o->radius, err) ||
+        call_number_in(c, "X", FB_DIM_LENGTH, -reach, reach, "the centre's x", &o->x, err) ||
+        call_number_in(c, "Y", FB_DIM_LENGTH, -reach, reach, "the centre's y", &o->y, err) ||
+        read_option(c, "K", FB_DIM_LIN_STIFFNESS, FB_OBJECT_MAX_STIFFNESS, "the stiffness",
+                    &o->stiffness, err) ||
+        read_option(c, "C", FB_DIM_LIN_DAMPING, FB_OBJECT_MAX_DAMPING, "the damping", &o->damping,
+                    err) ||
+        read_option(c, "P", FB_DIM_LENGTH, FB_OBJECT_MAX_PAD_M, "the pad", &o->pad, err))
         return -1;
-    return read_options(c, i, &a->object, err);
+    if (o->radius > 0.0)
+        return 0;
+    call_arg(c, "R");
+    return fb_fail(err, "object: the radius must be above 0");
 }
 
 static void warn_if_overlapping(fb_session *s, const fb_config *cfg, int index)
@@ -81,8 +76,6 @@ int cmd_object(fb_session *s, fb_call *c, fb_error *err)
     if (cfg.object_count == FB_OBJECTS_MAX)
         return fb_fail(err, "object: at most %d objects (`object off` removes them)",
                        FB_OBJECTS_MAX);
-    if (contact_check_object(&a.object, err))
-        return -1;
     int index = cfg.object_count++;
     cfg.objects[index] = a.object;
     /* Each object is a line of its own in the record: the next one adds, it does not replace. */
