@@ -61,9 +61,9 @@ static const fb_command_help COMMAND_HELP[] = {
     {"reset", "no arguments: the rest state at t = 0, the settings kept, the schedule cleared",
      "reset"},
     {"expect",
-     "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, a number\n"
-     "      parameter (k1), or rise|overshoot|settle|sserr of the latest control step\n"
-     "      (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
+     "WHAT  a column now (q1 .. defl; contact_N .. with objects), peak|min|maxabs|final|t90\n"
+     "      of one, a number parameter (k1), or rise|overshoot|settle|sserr of the latest\n"
+     "      control step (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
      "VALUE in WHAT's unit or $NAME; tol T (same unit) or P% (== needs one);\n"
      "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
      "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
