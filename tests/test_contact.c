@@ -116,41 +116,77 @@ static void watch_penetration(const fb_sample *s, void *user)
     r->last_delta = delta;
 }
 
-static void onset_lands_on_the_root_of_the_penetration(void **state)
+/* The first root of the penetration of o along the motion of the finger without it, on a
+ * reference run (rtol 1e-12) sampled at `hz`. */
+static double free_motion_root(const fb_config *base, fb_object o, fb_input_mode mode, double level,
+                               double t_end, double hz)
 {
-    (void)state;
-    fb_object o = object_above(200.0, 0.05);
-    fb_config free_cfg;
-    config_defaults(&free_cfg);
-    free_cfg.gravity_on = false;
+    fb_config free_cfg = *base;
     free_cfg.rtol = 1e-12;
     free_cfg.atol = 1e-14;
-    free_cfg.sample_hz = 1e6;
+    free_cfg.sample_hz = hz;
+    free_cfg.object_count = 0;
     fb_error err;
     fb_sim *ref = sim_create(&free_cfg, &err);
     assert_non_null(ref);
     root_finder r = {sim_finger(ref), o, 0.0, -1.0, NAN};
     sim_set_sink(ref, watch_penetration, &r);
-    fb_schedule input = schedule_constant(2.0);
-    assert_int_equal(sim_set_input(ref, FB_INPUT_FORCE, &input, &err), 0);
-    assert_int_equal(sim_advance_to(ref, 0.3, &err), 0);
+    fb_schedule input = schedule_constant(level);
+    assert_int_equal(sim_set_input(ref, mode, &input, &err), 0);
+    assert_int_equal(sim_advance_to(ref, t_end, &err), 0);
+    sim_destroy(ref);
     assert_false(isnan(r.root));
+    return r.root;
+}
 
-    fb_config cfg = free_cfg;
-    cfg.rtol = 1e-7;
-    cfg.atol = 1e-8;
-    cfg.sample_hz = 100;
+/* The time of the event after the first `events_before` of a run with o set (default tolerances). */
+static double onset_time(const fb_config *base, fb_object o, fb_input_mode mode, double level,
+                         double t_end, unsigned long events_before)
+{
+    fb_config cfg = *base;
     cfg.objects[0] = o;
     cfg.object_count = 1;
+    fb_error err;
     fb_sim *sim = sim_create(&cfg, &err);
     assert_non_null(sim);
-    assert_int_equal(sim_set_input(sim, FB_INPUT_FORCE, &input, &err), 0);
-    for (int i = 1; i <= 300 && sim_stats(sim).events == 0; i++)
-        assert_int_equal(sim_advance_to(sim, 0.001 * i, &err), 0);
-    assert_int_equal(sim_stats(sim).events, 1);
-    assert_near(sim_stats(sim).last_event_t, r.root, 1e-6);
+    fb_schedule input = schedule_constant(level);
+    assert_int_equal(sim_set_input(sim, mode, &input, &err), 0);
+    for (int i = 1; i <= 1000 && sim_stats(sim).events <= events_before; i++)
+        assert_int_equal(sim_advance_to(sim, t_end * i / 1000, &err), 0);
+    assert_int_equal(sim_stats(sim).events, events_before + 1);
+    double t = sim_stats(sim).last_event_t;
     sim_destroy(sim);
-    sim_destroy(ref);
+    return t;
+}
+
+static void onset_lands_on_the_root_of_the_penetration(void **state)
+{
+    (void)state;
+    fb_object o = object_above(200.0, 0.05);
+    fb_config cfg;
+    config_defaults(&cfg);
+    cfg.gravity_on = false;
+    double root = free_motion_root(&cfg, o, FB_INPUT_FORCE, 2.0, 0.3, 1e6);
+    assert_near(onset_time(&cfg, o, FB_INPUT_FORCE, 2.0, 0.3, 0), root, 1e-6);
+}
+
+/* A 10 um object just ahead of link 3's middle at t = 40 s of the default run: late, where
+ * the steps are longest, the link would cross all of it within one step and its end would show
+ * no contact; the step is looked into, and the onset found. */
+static void a_thin_object_crossed_within_a_step_is_caught(void **state)
+{
+    (void)state;
+    fb_object o = {.radius = 1e-5,
+                   .x = 0.025273169704,
+                   .y = 0.008729127990,
+                   .stiffness = 200.0,
+                   .damping = 0.05};
+    fb_config cfg;
+    config_defaults(&cfg);
+    double root = free_motion_root(&cfg, o, FB_INPUT_POWER, 3.4, 45.0, 1e4);
+    assert_true(root > 40.0);
+    /* the tendon takes up at 0.52 s: the onset is the second event */
+    assert_near(onset_time(&cfg, o, FB_INPUT_POWER, 3.4, 45.0, 1), root, 1e-6);
 }
 
 /* K = 1e5 N/m: the contact's own mode is some 4000 rad/s, far past the finger's. */
@@ -250,6 +286,7 @@ int main(void)
         cmocka_unit_test(torques_are_the_gradient_of_the_contact_energy),
         cmocka_unit_test(energy_is_conserved_against_an_undamped_object),
         cmocka_unit_test(onset_lands_on_the_root_of_the_penetration),
+        cmocka_unit_test(a_thin_object_crossed_within_a_step_is_caught),
         cmocka_unit_test(a_stiff_object_is_integrated_with_rodas4),
         cmocka_unit_test(statics_balance_from_the_trace_columns),
     };

@@ -612,6 +612,28 @@ static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const 
     return stalled;
 }
 
+/* A link can pass into an object and out again within one step, which its end would not show:
+ * with dense output a step with objects is looked into at a few points, and cut short at the
+ * first whose contacts differ, so that the crossing is located like any other. */
+static void look_for_contact_within(fb_sim *sim, double t0, const double *y0)
+{
+    enum { LOOKS = 4 };
+    if (!sim->dense || sim->dyn.finger.object_count == 0)
+        return;
+    for (int k = 1; k < LOOKS; k++) {
+        double t = t0 + (sim->t_int - t0) * k / LOOKS, y[NSTATE];
+        dense_state(sim, t, y);
+        fb_contact_sides sides = contact_sides(&sim->dyn.finger, y + 3, y + 6);
+        if (memcmp(&sides, &sim->dyn.regime.contacts, sizeof sides) == 0)
+            continue;
+        if (redo_step(sim, t0, y0, t, y) == GSL_SUCCESS) {
+            sim->t_int = t;
+            memcpy(sim->y_int, y, sizeof y);
+        }
+        return;
+    }
+}
+
 /* A failed step leaves the last good state as the present. */
 static int fail_at(fb_sim *sim, double t0, const double *y0, fb_error *err, const char *why)
 {
@@ -668,6 +690,7 @@ static int integrator_step(fb_sim *sim, double limit, unsigned long budget, fb_e
                        sim->dense ? "" : " or `rodas4`");
     sim->step_t0 = t0;
     memcpy(sim->step_y0, y0, sizeof y0);
+    look_for_contact_within(sim, t0, y0);
     fb_regime next = regime_of(sim, sim->t_int, sim->y_int);
     if (regime_equal(&next, &sim->dyn.regime))
         return 0;
