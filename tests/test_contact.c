@@ -64,6 +64,47 @@ static void torques_are_the_gradient_of_the_contact_energy(void **state)
     assert_true(pressing > 20); /* the sweep of angles does reach the object */
 }
 
+/* The material point of link `link` at distance s from its joint, at angles q, m. */
+static void material_point(const fb_finger *f, int link, double s, const double q[3], double p[2])
+{
+    double xy[4][2];
+    finger_positions(f, q, xy);
+    double dx = xy[link + 1][0] - xy[link][0], dy = xy[link + 1][1] - xy[link][1];
+    double len = hypot(dx, dy);
+    p[0] = xy[link][0] + s * dx / len;
+    p[1] = xy[link][1] + s * dy / len;
+}
+
+/* delta' is -n . v_p for the link's material point at p: against its motion by differences. */
+static void the_damper_sees_the_material_point_s_speed(void **state)
+{
+    (void)state;
+    fb_config cfg = one_object(object_above(500.0, 0.1));
+    fb_finger f;
+    fb_error err;
+    assert_int_equal(finger_build(&cfg, &f, &err), 0);
+    for (int k = 0; k < 50; k++) {
+        double q[3] = {0.03 * k, 0.02 * (k % 9) - 0.05, 0.04 * (k % 5)};
+        double qd[3] = {1.0 - 0.04 * k, 0.5 * (k % 3) - 0.5, 0.3 * (k % 7) - 1.0};
+        for (int link = 0; link < 3; link++) {
+            fb_contact_point c;
+            contact_point(&f, &cfg.objects[0], link, q, qd, &c);
+            double xy[4][2];
+            finger_positions(&f, q, xy);
+            double s = hypot(c.p[0] - xy[link][0], c.p[1] - xy[link][1]), h = 1e-7;
+            double qp[3], qm[3], pp[2], pm[2];
+            for (int j = 0; j < 3; j++) {
+                qp[j] = q[j] + h * qd[j];
+                qm[j] = q[j] - h * qd[j];
+            }
+            material_point(&f, link, s, qp, pp);
+            material_point(&f, link, s, qm, pm);
+            double rate = -(c.n[0] * (pp[0] - pm[0]) + c.n[1] * (pp[1] - pm[1])) / (2 * h);
+            assert_near(c.delta_rate, rate, 1e-8);
+        }
+    }
+}
+
 static void energy_is_conserved_against_an_undamped_object(void **state)
 {
     (void)state;
@@ -139,7 +180,8 @@ static double free_motion_root(const fb_config *base, fb_object o, fb_input_mode
     return r.root;
 }
 
-/* The time of the event after the first `events_before` of a run with o set (default tolerances). */
+/* The time of the event after the first `events_before` of a run with o set (default tolerances).
+ */
 static double onset_time(const fb_config *base, fb_object o, fb_input_mode mode, double level,
                          double t_end, unsigned long events_before)
 {
@@ -187,6 +229,71 @@ static void a_thin_object_crossed_within_a_step_is_caught(void **state)
     assert_true(root > 40.0);
     /* the tendon takes up at 0.52 s: the onset is the second event */
     assert_near(onset_time(&cfg, o, FB_INPUT_POWER, 3.4, 45.0, 1), root, 1e-6);
+}
+
+typedef struct trace_angles {
+    double q[8192][3];
+    int count;
+    double peak_contact;
+} trace_angles;
+
+static void keep_angles(const fb_sample *s, void *user)
+{
+    trace_angles *t = user;
+    if (t->count < 8192)
+        memcpy(t->q[t->count++], s->q_deg, sizeof t->q[0]);
+    t->peak_contact = fmax(t->peak_contact, s->contact_n);
+}
+
+static void run_angles(const fb_config *cfg, fb_input_mode mode, double level, double t_end,
+                       trace_angles *out)
+{
+    fb_error err;
+    fb_sim *sim = sim_create(cfg, &err);
+    assert_non_null(sim);
+    out->count = 0;
+    out->peak_contact = 0.0;
+    sim_set_sink(sim, keep_angles, out);
+    fb_schedule input = schedule_constant(level);
+    assert_int_equal(sim_set_input(sim, mode, &input, &err), 0);
+    assert_int_equal(sim_advance_to(sim, t_end, &err), 0);
+    sim_flush(sim);
+    sim_destroy(sim);
+}
+
+/* The default solver against rk8pd at rtol 1e-11 (another method, stopping at every sample,
+ * locating events by integrating again): contact, release and rest agree sample by sample. */
+static void traces_agree_with_a_tight_reference(void **state)
+{
+    (void)state;
+    static trace_angles fast, tight;
+    const struct {
+        fb_object o;
+        fb_input_mode mode;
+        double level, t_end;
+    } CASES[] = {
+        {{5e-3, 0.031, 0.014, 200.0, 0.05, 1e-3}, FB_INPUT_POWER, 3.4, 60.0},
+        {{4e-3, 0.030, 0.010, 1e4, 0.05, 1e-3}, FB_INPUT_FORCE, 2.0, 5.0},
+        {{2e-3, 0.020, -0.0022, 300.0, 0.0, 0.0}, FB_INPUT_FORCE, 0.0, 5.0}, /* sagging onto it */
+    };
+    for (size_t k = 0; k < sizeof CASES / sizeof CASES[0]; k++) {
+        fb_config cfg = one_object(CASES[k].o);
+        run_angles(&cfg, CASES[k].mode, CASES[k].level, CASES[k].t_end, &fast);
+        cfg.stepper = FB_STEPPER_RK8PD;
+        cfg.rtol = 1e-11;
+        cfg.atol = 1e-13;
+        cfg.max_steps_per_s = 1e7;
+        run_angles(&cfg, CASES[k].mode, CASES[k].level, CASES[k].t_end, &tight);
+        assert_int_equal(fast.count, tight.count);
+        double worst = 0.0;
+        for (int i = 0; i < fast.count; i++)
+            for (int j = 0; j < 3; j++)
+                worst = fmax(worst, fabs(fast.q[i][j] - tight.q[i][j]));
+        print_message("case %zu: worst %.3g deg over %d samples, peak contact %.3g N\n", k, worst,
+                      fast.count, fast.peak_contact);
+        assert_true(worst < 1e-4);
+        assert_true(fast.peak_contact > 1e-3);
+    }
 }
 
 /* K = 1e5 N/m: the contact's own mode is some 4000 rad/s, far past the finger's. */
@@ -284,9 +391,11 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(torques_are_the_gradient_of_the_contact_energy),
+        cmocka_unit_test(the_damper_sees_the_material_point_s_speed),
         cmocka_unit_test(energy_is_conserved_against_an_undamped_object),
         cmocka_unit_test(onset_lands_on_the_root_of_the_penetration),
         cmocka_unit_test(a_thin_object_crossed_within_a_step_is_caught),
+        cmocka_unit_test(traces_agree_with_a_tight_reference),
         cmocka_unit_test(a_stiff_object_is_integrated_with_rodas4),
         cmocka_unit_test(statics_balance_from_the_trace_columns),
     };
