@@ -42,8 +42,10 @@ run "expect reads the final contact force by the CSV header's name" 0 "" \
     -c "object circle 5mm at 30mm 10mm; power 3.4W/cm; run 20s; expect final contact_N > 0.02N; keep f final contact3; expect peak contact3_N >= \$f; expect min contact1 == 0N tol 0N"
 run "solve finds the power for a squeeze" 0 "gives final contact = 0.05000 N" \
     -c "object circle 5mm at 30mm 10mm; solve power for final contact_N = 0.05N in 1W/cm 8W/cm run 20s"
-run "sweep columns final_contact_N" 0 "final_contact_N" \
-    -c "object circle 5mm at 30mm 10mm; sweep power 2 4 step 1 run 20s columns final_contact_N"
+run "sweep columns final_contact_N, and plot sweep of it" 0 "final_contact_N" \
+    -c "object circle 5mm at 30mm 10mm; sweep power 2 4 step 1 run 20s columns final_contact_N; plot sweep final_contact_N; export plot squeeze.svg"
+check "  (the squeeze-force curve's title names the column against the power)" \
+    'grep -q "final_contact against power" squeeze.svg'
 check "  (the squeeze grows with the power)" \
     'awk "/^ *[0-9]/ { v[n++] = \$3 } END { exit !(n == 3 && v[0] < v[1] && v[1] < v[2]) }" out'
 "$bin" --headless -c "object circle 5mm at 30mm 10mm; power 3.4W/cm; run 20s; summary" >out 2>err
