@@ -12,14 +12,16 @@
  * trace however it is sliced. A change at the present (a live setting, a new input) takes the
  * last step again from its start to the present exactly, and restarts there.
  *
- * The right-hand side has kinks: the tendon's max(F, 0), each joint stop, and each link's
- * contact with an object (contact.h). Between them the RHS is kept smooth by freezing a
- * *regime* (tendon taut or slack, each joint below, inside or above its range, each link and
- * object apart, pressing, or touching without force). After every step the regime the new state implies is compared
+ * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Between them
+ * the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
+ * inside or above its range). After every step the regime the new state implies is compared
  * with the frozen one; if it differs, the crossing time is located with GSL's Brent solver (on
  * the step's interpolant, or for GSL's steppers by integrating the step again to each probe),
  * the step is taken again to the crossing, and the side of that event is taken from the
- * step's end, where the state is past the kink. So no step ever straddles a kink or an edge. */
+ * step's end, where the state is past the kink. So no step ever straddles a kink or an edge.
+ *
+ * Objects add a third kink, each link's contact with each of them (contact.h): the regime also
+ * holds whether each link and object are apart, pressing, or touching without force. */
 #include "fingerbench/model/sim.h"
 #include "fingerbench/base/angle.h"
 
