@@ -36,8 +36,11 @@
 #include <string.h>
 
 enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
-/* Events 1..6 are the stops; contact events follow (contact.h numbers its own from 0). */
-enum { EVENT_CONTACT = 7, EVENTS_MAX = EVENT_CONTACT + FB_CONTACT_PAIRS };
+/* Events 1..6 are the stops. Contact events (contact.h numbers its own from 0) start well
+ * above, so that another kind of event can take the next number free. */
+enum { EVENT_CONTACT = 32 };
+/* At most one change at a time of the tendon, of each stop and of each contact pair. */
+enum { CHANGES_MAX = 4 + FB_CONTACT_PAIRS };
 
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
@@ -552,7 +555,7 @@ static double locate_event(fb_sim *sim, int event, double t0, const double *y0, 
 }
 
 /* The events whose side differs between two regimes; each stop or contact change is one event. */
-static int changed_events(const fb_regime *a, const fb_regime *b, int events[EVENTS_MAX])
+static int changed_events(const fb_regime *a, const fb_regime *b, int events[CHANGES_MAX])
 {
     int n = 0;
     if (a->pulling != b->pulling)
@@ -584,7 +587,7 @@ static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
  * was gained (a stall). */
 static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const fb_regime *next)
 {
-    int events[EVENTS_MAX] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
+    int events[CHANGES_MAX] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
     double y1[NSTATE], t1 = sim->t_int;
     memcpy(y1, sim->y_int, sizeof y1);
     int first = events[0];
