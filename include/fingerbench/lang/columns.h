@@ -44,6 +44,8 @@ typedef enum fb_column_id {
 
 /* How many columns a trace of a finger without objects has: those before the contact ones. */
 enum { FB_COLUMNS_WITHOUT_OBJECTS = FB_COL_CONTACT };
+_Static_assert(FB_COL_CONTACT3 == FB_COLUMN_COUNT - 1,
+               "the contact columns come last: a trace without objects stops before them");
 
 typedef enum fb_column_type { FB_COLUMN_DOUBLE, FB_COLUMN_INT } fb_column_type;
 
