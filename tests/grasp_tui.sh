@@ -27,6 +27,12 @@ check "the object is a braille circle: many cells besides the finger's" \
 T send-keys -t fb q q
 wait_exit
 
+start 80 24 TERM=xterm-256color -- "$work/grasp.scene"
+check "80x24: the panel says which link presses" 'wait_for "contact 0\.0[0-9]* N at link 3"'
+check "80x24: the legend still names the object" 'legend | grep -q "⢎⡱ \?object"'
+T send-keys -t fb q q
+wait_exit
+
 start 100 30 TERM=xterm-256color LANG=C -- "$work/grasp.scene"
 check "ASCII: the contact force in the panel" 'wait_for "contact 0\.0[0-9]*[1-9]"'
 sleep 0.3

@@ -136,25 +136,31 @@ static void draw_pose(fb_canvas *c, const fb_figure_view *v, const pose *p, cons
  * else tight, and entries that still do not fit are left off from the end. */
 static void legend(WINDOW *w, int row, int cols, const fb_theme *theme, bool objects)
 {
-    static const int INKS[] = {INK_JOINT,     INK_STOP,   INK_LINK,   INK_TENDON,
-                               INK_TRAIL_NEW, INK_OBJECT, INK_CONTACT};
-    static const char *const NAMES[] = {"joint", "stop",   "link",   "tendon",
-                                        "tip",   "object", "contact"};
-    /* the objects' entries only where there are objects */
-    const int N = objects ? 7 : 5;
+    /* With objects theirs come before the tendon and the tip, so that a narrow pane still
+     * names the object. */
+    static const int PLAIN[] = {INK_JOINT, INK_STOP, INK_LINK, INK_TENDON, INK_TRAIL_NEW};
+    static const int WITH_OBJECTS[] = {INK_JOINT,   INK_STOP,   INK_LINK,     INK_OBJECT,
+                                       INK_CONTACT, INK_TENDON, INK_TRAIL_NEW};
+    static const char *const NAMES[INK_COUNT] = {
+        [INK_JOINT] = "joint",    [INK_STOP] = "stop",     [INK_LINK] = "link",
+        [INK_TENDON] = "tendon",  [INK_TRAIL_NEW] = "tip", [INK_OBJECT] = "object",
+        [INK_CONTACT] = "contact"};
+    const int *inks = objects ? WITH_OBJECTS : PLAIN;
+    const int n = objects ? 7 : 5;
     int wide = -2;
-    for (int i = 0; i < N; i++)
-        wide += theme_sample_width(theme, INKS[i]) + 1 + (int)strlen(NAMES[i]) + 2;
+    for (int i = 0; i < n; i++)
+        wide += theme_sample_width(theme, inks[i]) + 1 + (int)strlen(NAMES[inks[i]]) + 2;
     int inner = wide <= cols ? 1 : 0, outer = wide <= cols ? 2 : 1;
     wmove(w, row, 0);
-    for (int i = 0, x = 0; i < N; i++) {
-        int width = theme_sample_width(theme, INKS[i]) + inner + (int)strlen(NAMES[i]);
+    for (int i = 0, x = 0; i < n; i++) {
+        const char *name = NAMES[inks[i]];
+        int width = theme_sample_width(theme, inks[i]) + inner + (int)strlen(name);
         if (x + width > cols)
             break;
-        wattron(w, theme_attr(theme, INKS[i]));
-        mvwaddstr(w, row, x, theme_sample(theme, INKS[i]));
-        wattroff(w, theme_attr(theme, INKS[i]));
-        wprintw(w, "%*s%s", inner, "", NAMES[i]);
+        wattron(w, theme_attr(theme, inks[i]));
+        mvwaddstr(w, row, x, theme_sample(theme, inks[i]));
+        wattroff(w, theme_attr(theme, inks[i]));
+        wprintw(w, "%*s%s", inner, "", name);
         x += width + outer;
     }
 }

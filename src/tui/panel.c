@@ -62,6 +62,24 @@ static void input_item(items *it, const fb_status *st)
         add(it, INK_ERROR, "SATURATED at %.3g W/cm", now->power);
 }
 
+/* "contact 0.0291 N at link 3", short enough to share a row at 80 columns. */
+static void contact_item(items *it, const fb_sample *now)
+{
+    char links[24] = "";
+    int touching = 0;
+    for (int i = 0; i < 3; i++)
+        if (now->contact_link_n[i] > 0.0)
+            snprintf(links + strlen(links), sizeof links - strlen(links), " %d", i + 1);
+    for (int i = 0; i < 3; i++)
+        touching += now->contact_link_n[i] > 0.0;
+    if (!touching) {
+        add(it, INK_NONE, "contact %.4f N", now->contact_n);
+        return;
+    }
+    add(it, INK_CONTACT, "contact %.4f N at link%s%s", now->contact_n, touching > 1 ? "s" : "",
+        links);
+}
+
 static void collect(items *it, const fb_status *st)
 {
     const fb_config *cfg = &st->cfg;
@@ -78,9 +96,7 @@ static void collect(items *it, const fb_status *st)
     add(it, INK_NONE, "peak q %.2f/%.2f/%.2f deg", st->peak_q[0], st->peak_q[1], st->peak_q[2]);
     add(it, INK_NONE, "peak defl %.2f mm", st->peak_defl);
     if (st->cfg.object_count)
-        add(it, st->now.contact_n > 0.0 ? INK_CONTACT : INK_NONE, "contact %.4f N (%.3f/%.3f/%.3f)",
-            st->now.contact_n, st->now.contact_link_n[0], st->now.contact_link_n[1],
-            st->now.contact_link_n[2]);
+        contact_item(it, &st->now);
     if (st->script[0])
         add(it, INK_NONE, "%s", st->script);
     if (st->unsaved)
