@@ -4,15 +4,13 @@
  * the angles even where that point reaches a segment's end, and its gradient is the contact
  * point's Jacobian transpose times the normal (the point minimises the distance, so its own
  * motion along the link drops out): so the torques are exactly that Jacobian transpose times
- * the force, and with no damping they are the gradient of K delta^2 / 2. The angle partials
- * of the torques are central differences of this cheap function (the speed partials are
- * exact); a Rosenbrock step tolerates a Jacobian that is right to about 1e-9. */
+ * the force, and with no damping they are the gradient of K delta^2 / 2. The torques' partials
+ * are analytic too (arm_partials), for the stiff objects' sake: the Rosenbrock stepper's
+ * order rests on its Jacobian. */
 #include "fingerbench/model/contact.h"
 
 #include <math.h>
 #include <string.h>
-
-static const double DIFF_STEP_RAD = 1e-6;
 
 int contact_check_object(const fb_object *o, fb_error *err)
 {
@@ -133,6 +131,60 @@ void contact_add_torques(const fb_finger *f, const fb_contact_sides *sides, cons
     }
 }
 
+/* z of a x b. */
+static double cross2(const double a[2], const double b[2])
+{
+    return a[0] * b[1] - a[1] * b[0];
+}
+
+/* The motion of a point at `at` per unit of q_k when it turns with joint k: z x (at - r_k). */
+static void turned(double xy[4][2], const double at[2], int k, double out[2])
+{
+    out[0] = -(at[1] - xy[k][1]);
+    out[1] = at[0] - xy[k][0];
+}
+
+/* g[m][k] = d arm_m / d q_k for link `link` against o, c its contact point. Inside the segment
+ * n is the link's normal (sign sigma) and arm_m = sigma (centre - r_m) . u, u along the link;
+ * at an end the point is that material end E, and arm_m = z of (E - r_m) x n with n turning
+ * as E moves. */
+static void arm_partials(double xy[4][2], const fb_object *o, int link, const fb_contact_point *c,
+                         double g[3][3])
+{
+    const double *a = xy[link], *b = xy[link + 1], centre[2] = {o->x, o->y};
+    double len = hypot(b[0] - a[0], b[1] - a[1]);
+    double u[2] = {(b[0] - a[0]) / len, (b[1] - a[1]) / len}, w[2] = {-u[1], u[0]};
+    double s = (centre[0] - a[0]) * u[0] + (centre[1] - a[1]) * u[1];
+    double d = hypot(c->p[0] - centre[0], c->p[1] - centre[1]);
+    double sigma = c->n[0] * w[0] + c->n[1] * w[1] > 0.0 ? 1.0 : -1.0;
+    int inside = s > 0.0 && s < len;
+    memset(g, 0, sizeof(double[3][3]));
+    for (int k = 0; k <= link; k++) {
+        double moved[2], dn[2] = {0.0, 0.0};
+        turned(xy, c->p, k, moved);
+        double along = c->n[0] * moved[0] + c->n[1] * moved[1];
+        if (d > 0.0)
+            for (int i = 0; i < 2; i++)
+                dn[i] = (moved[i] - c->n[i] * along) / d;
+        for (int m = 0; m <= link; m++) {
+            double dr[2] = {0.0, 0.0}, from[2] = {c->p[0] - xy[m][0], c->p[1] - xy[m][1]};
+            if (k < m)
+                turned(xy, xy[m], k, dr);
+            if (inside) {
+                double to_centre[2] = {centre[0] - xy[m][0], centre[1] - xy[m][1]};
+                g[m][k] = sigma * (-(dr[0] * u[0] + dr[1] * u[1]) + to_centre[0] * w[0] +
+                                   to_centre[1] * w[1]);
+            } else {
+                double rel[2] = {moved[0] - dr[0], moved[1] - dr[1]};
+                g[m][k] = cross2(rel, c->n) + cross2(from, dn);
+            }
+        }
+    }
+}
+
+/* tau_j = F arm_j, F = K delta + C delta', delta' = -arm . qd and d delta / dq = -arm: so
+ * d tau_j/dq_k = arm_j dF/dq_k + F g[j][k], dF/dq_k = -K arm_k - C sum_m qd_m g[m][k], and
+ * d tau_j/dqd_k = -C arm_j arm_k. */
 void contact_add_partials(const fb_finger *f, const fb_contact_sides *sides, const double q[3],
                           const double qd[3], double by_q[3][3], double by_qd[3][3])
 {
@@ -141,23 +193,21 @@ void contact_add_partials(const fb_finger *f, const fb_contact_sides *sides, con
     for (int pair = 0; pair < 3 * f->object_count; pair++) {
         if (sides->side[pair] != 1)
             continue;
+        const fb_object *o = &f->objects[pair / 3];
         fb_contact_point c;
-        point_on(xy, &f->objects[pair / 3], pair % 3, qd, &c);
-        /* tau_j = F arm_j and dF/dqd_k = -C arm_k */
-        for (int j = 0; j < 3; j++)
-            for (int k = 0; k < 3; k++)
-                by_qd[j][k] -= f->objects[pair / 3].damping * c.arm[j] * c.arm[k];
-    }
-    for (int k = 0; k < 3; k++) {
-        double qp[3], qm[3], up[3] = {0, 0, 0}, down[3] = {0, 0, 0};
-        memcpy(qp, q, sizeof qp);
-        memcpy(qm, q, sizeof qm);
-        qp[k] += DIFF_STEP_RAD;
-        qm[k] -= DIFF_STEP_RAD;
-        contact_add_torques(f, sides, qp, qd, up);
-        contact_add_torques(f, sides, qm, qd, down);
-        for (int j = 0; j < 3; j++)
-            by_q[j][k] += (up[j] - down[j]) / (2.0 * DIFF_STEP_RAD);
+        double g[3][3];
+        point_on(xy, o, pair % 3, qd, &c);
+        arm_partials(xy, o, pair % 3, &c, g);
+        double force = push(o, &c);
+        for (int k = 0; k < 3; k++) {
+            double by_qk = -o->stiffness * c.arm[k];
+            for (int m = 0; m < 3; m++)
+                by_qk -= o->damping * qd[m] * g[m][k];
+            for (int j = 0; j < 3; j++) {
+                by_q[j][k] += c.arm[j] * by_qk + force * g[j][k];
+                by_qd[j][k] -= o->damping * c.arm[j] * c.arm[k];
+            }
+        }
     }
 }
 
