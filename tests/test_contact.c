@@ -36,13 +36,20 @@ static fb_config one_object(fb_object o)
     return cfg;
 }
 
+static fb_finger finger_of(const fb_config *cfg)
+{
+    fb_finger f;
+    fb_error err;
+    if (finger_build(cfg, &f, &err))
+        fail_msg("finger_build: %s", err.msg);
+    return f;
+}
+
 static void torques_are_the_gradient_of_the_contact_energy(void **state)
 {
     (void)state;
     fb_config cfg = one_object(object_above(500.0, 0.0));
-    fb_finger f;
-    fb_error err;
-    assert_int_equal(finger_build(&cfg, &f, &err), 0);
+    fb_finger f = finger_of(&cfg);
     const double still[3] = {0, 0, 0};
     int pressing = 0;
     for (int k = 0; k < 200; k++) {
@@ -80,9 +87,7 @@ static void the_damper_sees_the_material_point_s_speed(void **state)
 {
     (void)state;
     fb_config cfg = one_object(object_above(500.0, 0.1));
-    fb_finger f;
-    fb_error err;
-    assert_int_equal(finger_build(&cfg, &f, &err), 0);
+    fb_finger f = finger_of(&cfg);
     for (int k = 0; k < 50; k++) {
         double q[3] = {0.03 * k, 0.02 * (k % 9) - 0.05, 0.04 * (k % 5)};
         double qd[3] = {1.0 - 0.04 * k, 0.5 * (k % 3) - 0.5, 0.3 * (k % 7) - 1.0};
