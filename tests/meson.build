@@ -14,7 +14,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines']
+unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
@@ -84,6 +84,7 @@ tmux_tests = {
   'locale_tui' : ['locale_tui.sh', 120],
   'loop_tui' : ['loop_tui.sh', 180],
   'front_cmds_tui' : ['front_cmds_tui.sh', 120],
+  'grasp_tui' : ['grasp_tui.sh', 120],
 }
 if tmux.found()
   foreach name, script : tmux_tests
@@ -100,6 +101,9 @@ test('control_figures', find_program('control_figures_test.sh'), args : [fingerb
   protocol : 'tap', timeout : 120)
 test('headless_report', find_program('headless_report_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 120)
+test('grasp', find_program('grasp_test.sh'),
+  args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
+  protocol : 'tap', timeout : 240)
 test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)

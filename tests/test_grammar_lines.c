@@ -29,7 +29,7 @@ enum { MAX_NODES = 256, MAX_KIDS = 48, MAX_TOKENS = 64 };
 typedef struct node {
     kind kind;
     char text[48]; /* a keyword, or a slot's label */
-    char type[16]; /* a slot's type */
+    char type[24]; /* a slot's type */
     int kid[MAX_KIDS], kids;
 } node;
 
@@ -171,6 +171,8 @@ static const char *sample(const node *n)
                                              {"force", "1N"},
                                              {"ratio", "50%"},
                                              {"stiffness", "1e-4Nm/deg"},
+                                             {"contactstiffness", "200N/m"},
+                                             {"contactdamping", "0.05Ns/m"},
                                              {"joint", "2"},
                                              {"param", "damping"},
                                              {"knob", "k1"},
@@ -417,8 +419,9 @@ static void mutate(const tree *t, int root, const line *l, const char *usage, ta
             refused(text, usage, n);
         }
     }
-    static const char *const DIMENSIONED[] = {"length", "angle", "angvel", "time",     "freq",
-                                              "power",  "force", "ratio",  "stiffness"};
+    static const char *const DIMENSIONED[] = {
+        "length", "angle",     "angvel",           "time",          "freq", "power", "force",
+        "ratio",  "stiffness", "contactstiffness", "contactdamping"};
     for (int i = 1; i < l->count; i++)
         for (size_t d = 0; d < sizeof DIMENSIONED / sizeof DIMENSIONED[0]; d++)
             if (l->tok[i].from->kind == SLOT && strcmp(l->tok[i].from->type, DIMENSIONED[d]) == 0) {

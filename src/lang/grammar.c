@@ -58,6 +58,8 @@ static const slot_type TYPES[] = {
     {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
     {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL, NULL},
     {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
+    {"contactstiffness", SLOT_NUMBER, false, FB_DIM_LIN_STIFFNESS, NULL, 0, NULL, NULL},
+    {"contactdamping", SLOT_NUMBER, false, FB_DIM_LIN_DAMPING, NULL, 0, NULL, NULL},
     {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},

@@ -45,6 +45,12 @@ static const fb_command_help COMMAND_HELP[] = {
      "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
     {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
      "tune control for itae run 60s apply"},
+    {"object",
+     "circle R  radius, mm, above 0 .. 1000; at X Y  its centre, mm (the base joint at the\n"
+     "          origin, the straight finger along +x); stiffness K  N/m, 0 .. 1e5 (200);\n"
+     "          damping C  N s/m, 0 .. 100 (0.05); pad P  the finger's half-thickness, mm (0)\n"
+     "off       removes every object. Up to 4; the trace then has contact_N, contact1_N ..",
+     "object circle 6mm at 28mm 12mm    object circle 5 at 30 10 stiffness 1e4 pad 1mm"},
     {"initial", "q1 q2 q3  angles, deg, -180 .. 180; w1 w2 w3  speeds, deg/s (unnamed ones 0)",
      "initial q1 30deg q2 10deg"},
     {"run",
@@ -56,9 +62,9 @@ static const fb_command_help COMMAND_HELP[] = {
     {"reset", "no arguments: the rest state at t = 0, the settings kept, the schedule cleared",
      "reset"},
     {"expect",
-     "WHAT  a column now (q1 .. defl), peak|min|maxabs|final|t90 of one, a number\n"
-     "      parameter (k1), or rise|overshoot|settle|sserr of the latest control step\n"
-     "      (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
+     "WHAT  a column now (q1 .. defl; contact_N .. with objects), peak|min|maxabs|final|t90\n"
+     "      of one, a number parameter (k1), or rise|overshoot|settle|sserr of the latest\n"
+     "      control step (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
      "VALUE in WHAT's unit or $NAME; tol T (same unit) or P% (== needs one);\n"
      "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
      "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
