@@ -233,6 +233,8 @@ int headless_run(const fb_options *opts)
         rc = -1;
     }
     /* the run's summary, if anything ran: after `help` alone an empty table says nothing */
+    if (!stop_signal && session_has_run(s))
+        session_warn_hot(s);
     if (rc == 0 && !opts->quiet && !stop_signal && session_has_run(s))
         session_print_summary(s);
     if (!stop_signal)

@@ -607,8 +607,10 @@ static fb_sample sample_of_distinct_values(void)
 }
 
 /* The trace's header and each row come from the column table: the fixed columns of README,
- * The model: Outputs first, each header the column's name and unit, each cell its accessor's
- * value; the trace reader and `keep`/`expect` know every column by the same table. */
+ * The model: Outputs first, each header the column's name and unit (a name that ends in its
+ * unit is its own header: temp_C), each cell its accessor's value; a column on request is in
+ * a trace only when asked for; the trace reader and `keep`/`expect` know every column by the
+ * same table. */
 static void csv_columns_come_from_the_table(void **state)
 {
     (void)state;
@@ -624,13 +626,16 @@ static void csv_columns_come_from_the_table(void **state)
                 snprintf(suffix + strlen(suffix), sizeof suffix - strlen(suffix), "%s%c",
                          u == first ? "_" : "", *u);
         size_t hl = strlen(c->header), sl = strlen(suffix), nl = strlen(c->name);
-        assert_true(hl >= sl + nl);
+        bool own = nl >= sl && strcmp(c->name + nl - sl, suffix) == 0;
+        assert_true(own ? strcmp(c->header, c->name) == 0 : hl >= sl + nl);
         assert_string_equal(c->header + hl - sl, suffix);
-        assert_memory_equal(c->header + hl - sl - nl, c->name, nl);
+        if (!own)
+            assert_memory_equal(c->header + hl - sl - nl, c->name, nl);
         assert_int_equal(column_find(c->name), i);
         assert_int_equal(column_find_header(c->header), i);
-        snprintf(header + strlen(header), sizeof header - strlen(header), "%s%s", i ? "," : "",
-                 c->header);
+        if (!c->on_request)
+            snprintf(header + strlen(header), sizeof header - strlen(header), "%s%s", i ? "," : "",
+                     c->header);
     }
     const char FIXED[] = "t_s,power_Wcm,temp_K,force_N,tendon_N,tau1_Nm,tau2_Nm,tau3_Nm,"
                          "q1_deg,q2_deg,q3_deg,w1_degs,w2_degs,w3_degs,tip_x_mm,tip_y_mm,defl_mm,";
@@ -654,9 +659,12 @@ static void csv_columns_come_from_the_table(void **state)
     assert_non_null(fgets(line, sizeof line, in));
     fclose(in);
     char *save = NULL, *cell = strtok_r(line, ",\n", &save);
-    for (int i = 0; i < count; i++, cell = strtok_r(NULL, ",\n", &save)) {
+    for (int i = 0; i < count; i++) {
+        if (cols[i].on_request)
+            continue;
         assert_non_null(cell);
         assert_near(strtod(cell, NULL), column_value(&cols[i], &x), 0.0);
+        cell = strtok_r(NULL, ",\n", &save);
     }
     assert_null(cell);
 
@@ -664,8 +672,9 @@ static void csv_columns_come_from_the_table(void **state)
     assert_int_equal(trace_file_read(path, NULL, &back, &err), 0);
     assert_int_equal(back.count, 2);
     for (int i = 0; i < count; i++) {
-        assert_true(trace_has(&back, cols[i].header));
-        assert_near(column_value(&cols[i], &back.samples[0]), column_value(&cols[i], &x), 0.0);
+        assert_true(trace_has(&back, cols[i].header) != cols[i].on_request);
+        if (!cols[i].on_request)
+            assert_near(column_value(&cols[i], &back.samples[0]), column_value(&cols[i], &x), 0.0);
     }
     trace_free(&back);
     unlink(path);

@@ -115,7 +115,7 @@ static void rerun_equals_direct_run(void **state)
     assert_int_equal(knob_find("thickness", &knob, &err), 0);
     char overrides[128] = "";
     assert_int_equal(knob_line(&knob, 0.7e-3, overrides, sizeof overrides), 0);
-    fb_rerun how = {NULL, 8.0, NULL, NULL, NULL, overrides};
+    fb_rerun how = {NULL, 8.0, NULL, NULL, NULL, overrides, false};
     fb_session *child = session_rerun(s, &how, &err);
     assert_non_null(child);
     assert_near(sim_time(session_sim(child)), 8.0, 1e-12);

@@ -6,6 +6,7 @@
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/help.h"
 #include "fingerbench/lang/params.h"
@@ -198,19 +199,53 @@ int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
+typedef struct csv_args {
+    const char *path; /* a file, "-" or "off" */
+    fb_column_id extra[FB_COLUMN_COUNT];
+    int extra_count;
+} csv_args;
+
+/* PATH [with C,..]: the columns on request (temp_C ...) the trace is to have too. */
+static int read_csv_args(fb_call *c, csv_args *a, fb_error *err)
+{
+    const fb_words *w = c->words;
+    if (call_need(c, 1, "a file name, - for standard output, or off", err))
+        return -1;
+    a->path = w->word[1];
+    a->extra_count = 0;
+    if (w->count > 2 && strcmp(w->word[2], "with") == 0 && strcmp(a->path, "off") != 0) {
+        if (call_need(c, 3, "the columns to add (temp_C ..)", err) || call_end(c, 4, err))
+            return -1;
+        char list[FB_MAX_LINE];
+        snprintf(list, sizeof list, "%s", w->word[3]);
+        c->bad_word = 3;
+        for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
+             name = strtok_r(NULL, ",", &save)) {
+            int k = column_find(name);
+            if (k < 0)
+                return fb_fail(err, "csv with: no column '%s'", name);
+            if (a->extra_count < FB_COLUMN_COUNT)
+                a->extra[a->extra_count++] = (fb_column_id)k;
+        }
+        return 0;
+    }
+    return call_end(c, 2, err);
+}
+
 int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 {
-    if (call_need(c, 1, "a file name, - for standard output, or off", err) || call_end(c, 2, err))
+    csv_args a;
+    if (read_csv_args(c, &a, err))
         return -1;
-    const char *word = c->words->word[1];
     c->bad_word = 1;
-    if (strcmp(word, "off") == 0)
-        return session_open_trace(s, NULL, false, err);
+    if (strcmp(a.path, "off") == 0)
+        return session_open_trace(s, NULL, false, NULL, 0, err);
     fb_outpath path;
-    int may = session_output_path(s, c, "csv", word, &path, err);
+    int may = session_output_path(s, c, "csv", a.path, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, err);
+    return session_open_trace(s, &path, strcmp(c->words->word[0], "csv!") == 0, a.extra,
+                              a.extra_count, err);
 }
 
 /* Checked in full, as the workbench would check it, so a scene's mistake shows wherever it
@@ -276,6 +311,15 @@ static void help_param(fb_session *s, const fb_param *p)
     }
 }
 
+/* The summaries there are: one set for every column of the table. */
+static void help_summary_columns(fb_session *s)
+{
+    char names[1024];
+    columns_list(names, sizeof names);
+    session_printf(s, "  peak, min, maxabs, final of: %s", names);
+    session_printf(s, "  t90 of: q1, q2, q3");
+}
+
 /* Where the command acts, before its summary: the table's flag says it. */
 static const char *acts_where(const fb_command *cmd)
 {
@@ -322,8 +366,9 @@ static void help_units(fb_session *s)
         [FB_DIM_FORCE] = "force",
         [FB_DIM_RATIO] = "ratio",
         [FB_DIM_ANGVEL] = "angular speed",
-        [FB_DIM_TEMP] = "temperature",
+        [FB_DIM_TEMP] = "temperature rise",
         [FB_DIM_TORQUE] = "torque",
+        [FB_DIM_CELSIUS] = "temperature",
     };
     session_printf(s, "units: a bare number is in the unit shown; another unit of the same kind "
                       "is converted (0.4mm, 0.4 mm, 4e-4m)");
@@ -382,6 +427,8 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     const fb_param *p = params_find(what);
     if (cmd) {
         help_command(s, cmd);
+        if (strcmp(cmd->name, "summary") == 0)
+            help_summary_columns(s);
         if (cmd->flags & FB_CMD_HELP_PARAMS) {
             const fb_param *table = params_table(&n);
             for (int i = 0; i < n; i++)

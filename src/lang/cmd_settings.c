@@ -29,8 +29,7 @@ static const fb_param *find_param(fb_call *c, int i, fb_error *err)
     return NULL;
 }
 
-/* Sets parameter p from words[i] (and a unit word after it), applying the result. */
-static int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, fb_error *err)
+int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, fb_error *err)
 {
     if (call_need(c, i, "a value", err))
         return -1;

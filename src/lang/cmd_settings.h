@@ -14,4 +14,8 @@ int cmd_model(fb_session *s, fb_call *c, fb_error *err);
 int cmd_preset(fb_session *s, fb_call *c, fb_error *err);
 int cmd_initial(fb_session *s, fb_call *c, fb_error *err);
 
+/* Sets parameter p from words[i] (and a unit word after it) as the command's last words,
+ * applying the result. */
+int set_from_words(fb_session *s, fb_call *c, const fb_param *p, int i, fb_error *err);
+
 #endif

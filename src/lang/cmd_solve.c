@@ -108,7 +108,10 @@ static double evaluate(double x, void *user)
     char line[256] = "";
     knob_line(&st->plan->knob, x, line, sizeof line);
     bool held = knob_is_held(&st->plan->knob);
-    fb_rerun how = {held ? "" : line, 0.0, NULL, NULL, st->cancel, held ? line : ""};
+    fb_rerun how = {.overrides = held ? "" : line,
+                    .cancel = st->cancel,
+                    .held = held ? line : "",
+                    .lean_summary = !measure_needs_whole(&st->plan->what)};
     fb_session *child = scene_copy_rerun(st->scene, &how, &st->err);
     double value = NAN;
     if (!child || measure_eval(child, &st->plan->what, &value, &st->err) || isnan(value)) {

@@ -249,6 +249,15 @@ typedef struct row {
     fb_error err;
 } row;
 
+/* No column needs the extremes of more than the motion: the cases' samples need not be whole. */
+static bool columns_lean(const sweep_plan *plan)
+{
+    for (int k = 0; k < plan->column_count; k++)
+        if (measure_needs_whole(&plan->columns[k]))
+            return false;
+    return true;
+}
+
 static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_cancel_flag *cancel,
                      row *r)
 {
@@ -262,7 +271,7 @@ static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_canc
     }
     if (plan->material_count)
         snprintf(held + strlen(held), sizeof held - strlen(held), "material %s\n", material);
-    fb_rerun how = {overrides, 0.0, NULL, NULL, cancel, held};
+    fb_rerun how = {overrides, 0.0, NULL, NULL, cancel, held, columns_lean(plan)};
     fb_session *child = scene_copy_rerun(scene, &how, &r->err);
     r->failed = !child;
     for (int k = 0; child && k < plan->column_count; k++)
@@ -275,8 +284,8 @@ static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_canc
 static void format_cell(double si, fb_dim dim, bool knob, char *out)
 {
     double v = si / unit_display_scale(dim);
-    static const fb_dim FIXED[] = {FB_DIM_ANGLE, FB_DIM_LENGTH, FB_DIM_TIME, FB_DIM_ANGVEL,
-                                   FB_DIM_TEMP,  FB_DIM_POWER,  FB_DIM_FORCE};
+    static const fb_dim FIXED[] = {FB_DIM_ANGLE, FB_DIM_LENGTH, FB_DIM_TIME,  FB_DIM_ANGVEL,
+                                   FB_DIM_TEMP,  FB_DIM_POWER,  FB_DIM_FORCE, FB_DIM_CELSIUS};
     bool fixed = false;
     for (size_t i = 0; i < sizeof FIXED / sizeof FIXED[0]; i++)
         fixed |= dim == FIXED[i];

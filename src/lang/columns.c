@@ -10,6 +10,11 @@
     {                                                                                              \
         name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member)                     \
     }
+/* A column a trace has only when asked for. */
+#define R(name, header, unit, dim, member)                                                         \
+    {                                                                                              \
+        name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member), true               \
+    }
 #define I(name, member)                                                                            \
     {                                                                                              \
         name, name, "", FB_DIM_NONE, FB_COLUMN_INT, offsetof(fb_sample, member)                    \
@@ -42,10 +47,12 @@ static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
     [FB_COL_STOP1] = I("stop1", on_stop[0]),
     [FB_COL_STOP2] = I("stop2", on_stop[1]),
     [FB_COL_STOP3] = I("stop3", on_stop[2]),
+    [FB_COL_TEMP_C] = R("temp_C", "temp_C", "C", FB_DIM_CELSIUS, temp_c),
 };
 /* clang-format on */
 
 #undef D
+#undef R
 #undef I
 
 enum { COLUMN_COUNT = FB_COLUMN_COUNT };
@@ -95,6 +102,23 @@ void column_store(const fb_column *c, fb_sample *s, double v)
         *(int *)at = (int)lround(v);
     else
         *(double *)at = v;
+}
+
+int columns_of_trace(const fb_column_id *extra, int extra_count, fb_column_id *ids)
+{
+    bool in[COLUMN_COUNT] = {false};
+    int n = 0;
+    for (int i = 0; i < COLUMN_COUNT; i++)
+        if (!COLUMNS[i].on_request) {
+            in[i] = true;
+            ids[n++] = (fb_column_id)i;
+        }
+    for (int k = 0; k < extra_count; k++)
+        if (!in[extra[k]]) {
+            in[extra[k]] = true;
+            ids[n++] = extra[k];
+        }
+    return n;
 }
 
 void columns_list(char *out, size_t outlen)

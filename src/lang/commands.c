@@ -4,6 +4,7 @@
 #include "cmd_control.h"
 #include "cmd_files.h"
 #include "cmd_fit.h"
+#include "cmd_heat.h"
 #include "cmd_input.h"
 #include "cmd_output.h"
 #include "cmd_settings.h"
@@ -50,6 +51,10 @@ static const fb_command TABLE[] = {
     {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness, FB_FRONT_NONE},
     {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model, FB_FRONT_NONE},
     {"preset", ":preset", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset, FB_FRONT_NONE},
+    {"ambient", "T:celsius", "the room's temperature around the muscle (25 C; C or K)", REC, cmd_ambient, FB_FRONT_NONE},
+    {"limit", "tmax on [band B:temp] | tmax off", "the thermal limit: cut the power where the muscle would pass tmax, give it back at tmax - band", REC, cmd_limit, FB_FRONT_NONE},
+    {"muscle", "tf|thermal", "the muscle's heat: the paper's TF1, or a lumped energy balance C dT/dt = P - lambda T", REC, cmd_muscle, FB_FRONT_NONE},
+    {"cooling", "natural | fan F:number | water", "thermal model: how the muscle is cooled (a factor on lambda)", REC, cmd_cooling, FB_FRONT_NONE},
     {"power", "", "muscle input power, W/cm", REC | INPUT, cmd_power, FB_FRONT_NONE},
     {"force", "", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force, FB_FRONT_NONE},
     {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_OPTIONS " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control, FB_FRONT_NONE},
@@ -63,8 +68,8 @@ static const fb_command TABLE[] = {
     {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep, FB_FRONT_NONE},
     {"summary", "[clear]", "print the run summary, or restart it from now", 0, cmd_summary, FB_FRONT_NONE},
     {"info", "", "what is set now, with units and sources", 0, cmd_info, FB_FRONT_NONE},
-    {"csv", "PATH:path|-|off", "write the trace as CSV from now on (written whole when it ends)", 0, cmd_csv, FB_FRONT_NONE},
-    {"csv!", "PATH:path", "csv, replacing an existing file", 0, cmd_csv, FB_FRONT_NONE},
+    {"csv", "PATH:path|-|off [with C,..:columns]", "write the trace as CSV from now on (written whole when it ends; with: add columns on request, temp_C)", 0, cmd_csv, FB_FRONT_NONE},
+    {"csv!", "PATH:path [with C,..:columns]", "csv, replacing an existing file", 0, cmd_csv, FB_FRONT_NONE},
     {"load", "PATH:path", "built-in defaults, then play the scene from t = 0 (live in the workbench; R replays it)", NOAT, cmd_load, FB_FRONT_LOAD},
     {"replay", "", "the scene loaded last, as written, from t = 0 (key R)", NOAT | WB, cmd_replay, FB_FRONT_REPLAY},
     {"rerun", "", "the scene loaded last again from t = 0, with the settings changed live kept (key r)", NOAT | WB, cmd_replay, FB_FRONT_RERUN},

@@ -18,8 +18,10 @@ struct fb_csv {
     int write_errno;
     long long bytes, limit; /* limit: 0 for none */
     long rows;
-    char path[PATH_MAX + 32]; /* the file named, written at close */
-    fb_outfile file;          /* where the rows go until then */
+    char path[PATH_MAX + 32];          /* the file named, written at close */
+    fb_outfile file;                   /* where the rows go until then */
+    fb_column_id ids[FB_COLUMN_COUNT]; /* the columns it writes (columns_of_trace) */
+    int count;
 };
 
 /* The rows go to a temporary file beside the target until csv_close. */
@@ -38,15 +40,21 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-/* The column table's headers, in its order; the bytes written, or -1. */
-static long long write_header(FILE *out)
+/* The headers of its columns; the bytes written, or -1. */
+static long long write_header(const fb_csv *csv)
 {
     char header[2048];
-    int n = csv_format_header(NULL, FB_COLUMN_COUNT, header, (int)sizeof header);
-    return fprintf(out, "%.*s\n", n, header) < 0 ? -1 : n + 1;
+    int n = csv_format_header(csv->ids, csv->count, header, (int)sizeof header);
+    return fprintf(csv->out, "%.*s\n", n, header) < 0 ? -1 : n + 1;
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
+{
+    return csv_open_columns(t, replace, NULL, 0, err);
+}
+
+fb_csv *csv_open_columns(const fb_outpath *t, bool replace, const fb_column_id *extra,
+                         int extra_count, fb_error *err)
 {
     fb_csv *csv = calloc(1, sizeof *csv);
     if (!csv) {
@@ -60,7 +68,8 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
-    long long header = write_header(csv->out);
+    csv->count = columns_of_trace(extra, extra_count, csv->ids);
+    long long header = write_header(csv);
     if (header < 0)
         csv->write_errno = errno;
     else
@@ -159,13 +168,14 @@ int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, c
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    return csv_format_columns(s, NULL, FB_COLUMN_COUNT, out, outlen);
+    fb_column_id ids[FB_COLUMN_COUNT];
+    return csv_format_columns(s, ids, columns_of_trace(NULL, 0, ids), out, outlen);
 }
 
 int csv_write(fb_csv *csv, const fb_sample *s)
 {
-    char row[1024];
-    int n = csv_format_row(s, row, (int)sizeof row - 1);
+    char row[1024 + 25 * FB_COLUMN_COUNT];
+    int n = csv_format_columns(s, csv->ids, csv->count, row, (int)sizeof row - 1);
     row[n++] = '\n';
     if (csv->limit > 0 && csv->bytes + n > csv->limit)
         return -1;

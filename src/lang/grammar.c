@@ -54,6 +54,8 @@ static const slot_type TYPES[] = {
     {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL},
     {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL},
     {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL},
+    {"temp", SLOT_NUMBER, false, FB_DIM_TEMP, NULL, 0, NULL},
+    {"celsius", SLOT_NUMBER, false, FB_DIM_CELSIUS, NULL, 0, NULL},
     {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL},
     {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL},
     {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},

@@ -34,6 +34,21 @@ static const fb_command_help COMMAND_HELP[] = {
      "model paper"},
     {"preset", "default: Table 2 finger with stops; paper: no joint limits; physical: I = m l^2/12",
      "preset physical"},
+    {"ambient", "T  the room, C (or K: 298.15K is 25 C), -50 .. 200 C; shifts temp_C only",
+     "ambient 25C    ambient 300K"},
+    {"limit",
+     "tmax on  cut the power where the muscle, with no more power, would still reach tmax\n"
+     "         (set tmax; default 180 C), and give it back at tmax - band\n"
+     "band B   K, default 5; tmax off: no limit (the default: the paper as printed)",
+     "limit tmax on    limit tmax on band 10K    limit tmax off"},
+    {"muscle",
+     "tf       the paper's TF1 (power to temperature rise) then TF2 (default)\n"
+     "thermal  C dT/dt = P - lambda T per cm (set heatcap, lambda: derived from TF1), then TF2",
+     "muscle thermal"},
+    {"cooling",
+     "natural  lambda as identified (still air); fan F  lambda x F, 1 .. 100;\n"
+     "water    lambda x 25 (thermal model only)",
+     "cooling fan 3    cooling water"},
     {"power", NULL, "power 3.4W/cm    power pwm 4 period 2s duty 50%    power ramp 0 4 over 10s"},
     {"force", NULL, "force 2N    force sine 2 1 0.2Hz"},
     {"control",
@@ -65,16 +80,18 @@ static const fb_command_help COMMAND_HELP[] = {
     {"keep", "NAME  a word; WHAT  as in expect", "keep abs peak q1    expect peak q1 > $abs"},
     {"summary",
      "clear: restart the summary from now\n"
-     "peak   the largest value of each angle and speed over the run; min the smallest\n"
+     "peak   the largest value of a column over the run; min the smallest; maxabs the\n"
+     "       largest magnitude; final the value now (every column below has all four)\n"
      "t90    the first time an angle reached 90 % of its peak (its rise time)\n"
-     "final  the value now; peak defl: the fingertip's largest distance from rest\n"
      "control  a line per target step, from its change: rise 10-90 % of the step, overshoot\n"
      "       past the target (% of the step), settle the last time outside 2 % of the step",
      "summary    summary clear"},
     {"info", "no arguments: every setting with its unit and where it comes from", "info"},
-    {"csv", "PATH  a new file (csv! replaces one); - standard output (headless); off stops",
-     "csv trace.csv    csv off"},
-    {"csv!", "PATH  a file, replaced if it exists", "csv! trace.csv"},
+    {"csv",
+     "PATH  a new file (csv! replaces one); - standard output (headless); off stops\n"
+     "with C,..  columns on request too, after the others (temp_C: the muscle in C)",
+     "csv trace.csv    csv trace.csv with temp_C    csv off"},
+    {"csv!", "PATH  a file, replaced if it exists; with C,.. as for csv", "csv! trace.csv"},
     {"load", "PATH  a scene file, found by name (help scenes), played from the defaults at 0",
      "load scenes/fig7.scene    load fig7"},
     {"replay",

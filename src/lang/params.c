@@ -111,6 +111,18 @@ static void put_variant(fb_config *cfg, const fb_param *p, double v)
     cfg->variant = (fb_variant)(int)v;
 }
 
+static double get_muscle_model(const fb_config *cfg, const fb_param *p)
+{
+    (void)p;
+    return cfg->heat.model;
+}
+
+static void put_muscle_model(fb_config *cfg, const fb_param *p, double v)
+{
+    (void)p;
+    cfg->heat.model = (fb_muscle_model)(int)v;
+}
+
 static double get_stepper(const fb_config *cfg, const fb_param *p)
 {
     (void)p;
@@ -184,6 +196,14 @@ static const fb_param TABLE[] = {
     TF_("tf2_n1", tf2_n1, -1e6, "TF2 numerator, s coefficient"),
     TF_("tf2_n0", tf2_n0, -1e6, "TF2 numerator, constant"),
     TF_("tf2_d0", tf2_d0, 1e-9, "TF2 pole magnitude (> 0)"),
+    NUM("ambient", FB_DIM_CELSIUS, -50.0, 200.0, heat.ambient_c, 0, "our choice (a 25 C room)", "the room's temperature around the muscle"),
+    NUM("tmax", FB_DIM_CELSIUS, -50.0, 400.0, heat.tmax_c, 0, "nylon 6,6 TCP muscles (README: Muscle)", "the highest temperature the muscle may reach"),
+    SWITCH("tlimit", heat.limit_on, "our choice (off: the paper as printed)", "the thermal limit: cut the power so the muscle never passes tmax"),
+    NUM("band", FB_DIM_TEMP, 1e-3, 100.0, heat.band_k, 0, "our choice (5 K)", "the thermal limit gives the power back at tmax - band"),
+    {"muscle", FB_PARAM_CHOICE, FB_DIM_NONE, 0, 1, "muscle model: tf (the paper's TF1, TF2) or thermal (C dT/dt = P - lambda T, then TF2)", "tf: paper Eq. 6; thermal: README, Muscle", 0, 0, thermal_model_names, get_muscle_model, put_muscle_model, false},
+    NUM("heatcap", FB_DIM_NONE, 1e-6, 1e3, heat.heat_capacity, 0, "derived from TF1 (README, Muscle)", "thermal model: heat capacity C, J/(K cm)"),
+    NUM("lambda", FB_DIM_NONE, 1e-6, 1e3, heat.lambda, 0, "derived from TF1 (README, Muscle)", "thermal model: heat loss in still air, W/(K cm)"),
+    NUM("cooling", FB_DIM_NONE, 0.01, 1e3, heat.cooling, 0, "natural 1, water 25 (README, Muscle)", "thermal model: the factor on lambda (cooling natural|fan F|water)"),
     {"stepper", FB_PARAM_CHOICE, FB_DIM_NONE, 0, FB_STEPPER_COUNT - 1, "ODE stepper (GSL's explicit rkf45/rkck/rk8pd/rk4/rk2, implicit msbdf/rk4imp/bsimp; rodas4, Rosenbrock with dense output)", "our choice", 0, 0, config_stepper_names, get_stepper, put_stepper, true},
     RUN_SETTING("rtol", FB_DIM_NONE, 1e-14, 1e-2, rtol, "our choice", "solver relative tolerance"),
     RUN_SETTING("atol", FB_DIM_NONE, 1e-16, 1.0, atol, "our choice", "solver absolute tolerance"),

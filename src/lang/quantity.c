@@ -18,31 +18,36 @@ static const fb_column *column_at(int i)
 static const char *const STAT_WORDS[] = {"", "peak", "min", "final", "t90", "maxabs"};
 enum { STAT_WORD_COUNT = sizeof STAT_WORDS / sizeof STAT_WORDS[0] };
 
-/* peak / min / maxabs of q and w, peak of defl, t90 of q: what the summary keeps. */
+static bool is_angle(const fb_column *col)
+{
+    return col->name[0] == 'q' && col->name[1] >= '1' && col->name[1] <= '3' && !col->name[2];
+}
+
+/* t90 of an angle; peak, min, maxabs and final of every column (of its place in the sample). */
 static bool summary_kept(fb_stat stat, const fb_column *col)
 {
-    bool angle = col->name[0] == 'q' && col->name[2] == '\0';
-    bool speed = col->name[0] == 'w' && col->name[2] == '\0';
-    if (stat == FB_STAT_T90)
-        return angle;
-    if (stat == FB_STAT_PEAK && strcmp(col->name, "defl") == 0)
-        return true;
-    return (stat == FB_STAT_PEAK || stat == FB_STAT_MIN || stat == FB_STAT_MAXABS) &&
-           (angle || speed);
+    return stat != FB_STAT_T90 || is_angle(col);
+}
+
+bool measure_needs_whole(const fb_measure *m)
+{
+    if (m->stat != FB_STAT_PEAK && m->stat != FB_STAT_MIN && m->stat != FB_STAT_MAXABS)
+        return false;
+    const char *name = column_at(m->column)->name;
+    bool speed = name[0] == 'w' && name[1] >= '1' && name[1] <= '3' && !name[2];
+    bool defl_peak = m->stat == FB_STAT_PEAK && strcmp(name, "defl") == 0;
+    return !(is_angle(column_at(m->column)) || speed || defl_peak);
 }
 
 static double summary_value(const fb_summary *sum, fb_stat stat, const fb_column *col)
 {
-    int joint = col->name[1] - '1';
-    bool angle = col->name[0] == 'q';
     if (stat == FB_STAT_T90)
-        return summary_t90(sum, joint);
-    if (strcmp(col->name, "defl") == 0)
-        return sum->defl_peak * 1e-3;
-    const double *hi = angle ? sum->q_peak : sum->w_peak, *lo = angle ? sum->q_min : sum->w_min;
-    if (stat == FB_STAT_MAXABS)
-        return fmax(fabs(hi[joint]), fabs(lo[joint])) * FB_RAD_PER_DEG;
-    return (stat == FB_STAT_PEAK ? hi[joint] : lo[joint]) * FB_RAD_PER_DEG;
+        return summary_t90(sum, col->name[1] - '1');
+    bool is_int = col->type == FB_COLUMN_INT;
+    double hi = summary_peak_at(sum, col->offset, is_int);
+    double lo = summary_min_at(sum, col->offset, is_int);
+    double v = stat == FB_STAT_PEAK ? hi : stat == FB_STAT_MIN ? lo : fmax(fabs(hi), fabs(lo));
+    return v * unit_display_scale(col->dim);
 }
 
 static int param_measure(const char *name, fb_measure *out, fb_error *err)
@@ -66,10 +71,10 @@ static int stat_measure(fb_stat stat, const char *name, fb_measure *out, fb_erro
     int col = column_find(name);
     if (col < 0)
         return fb_fail(err, "%s: no column '%s'", STAT_WORDS[stat], name);
-    if (stat != FB_STAT_FINAL && !summary_kept(stat, column_at(col)))
+    if (!summary_kept(stat, column_at(col)))
         return fb_fail(err,
-                       "%s %s: no such summary (peak, min, maxabs of q1..3 and w1..3, t90 of "
-                       "q1..3, peak defl, final of any column)",
+                       "%s %s: no such summary (peak, min, maxabs and final of any column, t90 "
+                       "of q1..3)",
                        STAT_WORDS[stat], name);
     *out =
         (fb_measure){stat, col, NULL, stat == FB_STAT_T90 ? FB_DIM_TIME : column_at(col)->dim, ""};

@@ -42,6 +42,10 @@ bool measure_takes_column(const char *word);
  * the columns, the summaries and the control figures. */
 void measure_first_words(char *out, size_t len);
 
+/* Whether the measure needs every column's extremes, not only the motion's (a rerun that
+ * needs none of them may skip making its samples whole: sim_set_whole_summary). */
+bool measure_needs_whole(const fb_measure *m);
+
 /* Parses WHAT at words[*i] (one word, or two for `peak q1`), moving *i past it. */
 int measure_parse(fb_call *c, int *i, fb_measure *out, fb_error *err);
 

@@ -45,6 +45,29 @@ static void print_control_summary(fb_session *s, const fb_summary *sum)
         print_control_step(s, summary_control_kept(sum, k));
 }
 
+/* The muscle's temperature: what a summary without a sink (a rerun's) has not, it leaves out. */
+static void print_heat_summary(fb_session *s, const fb_summary *sum, const fb_sample *now)
+{
+    double peak = summary_peak_at(sum, offsetof(fb_sample, temp_c), false);
+    if (isnan(peak) || sim_input_mode(s->sim) != FB_INPUT_POWER)
+        return;
+    session_printf(s, "muscle peak %.2f C (rise %.2f K); final %.2f C; tmax %g C%s", peak,
+                   summary_peak_at(sum, offsetof(fb_sample, temp), false), now->temp_c,
+                   session_config(s)->heat.tmax_c, isnan(sum->hot_t) ? "" : ", passed");
+}
+
+void session_warn_hot(fb_session *s)
+{
+    fb_summary view;
+    if (session_summary(s, &view))
+        return;
+    if (view.count > 0 && !isnan(view.hot_t))
+        session_print_warning(s, "warning: the muscle passed tmax %g C at t = %g s (peak %.2f C)",
+                              session_config(s)->heat.tmax_c, view.hot_t,
+                              summary_peak_at(&view, offsetof(fb_sample, temp_c), false));
+    summary_free(&view);
+}
+
 void session_print_summary(fb_session *s)
 {
     fb_summary view;
@@ -74,6 +97,7 @@ void session_print_summary(fb_session *s)
                        sum->w_min[i], "", now.w_degs[i]);
     session_printf(s, "peak fingertip deflection %.5f mm at %g s; final %.5f mm", sum->defl_peak,
                    sum->defl_peak_t, now.defl_mm);
+    print_heat_summary(s, sum, &now);
     print_control_summary(s, sum);
     summary_free(&view);
 }
@@ -104,6 +128,10 @@ static void info_input(fb_session *s)
     sim_sample_now(s->sim, &now);
     session_printf(s, "input: %s %s; now %g %s", power ? "power" : "force", text,
                    power ? now.power : now.force, power ? "W/cm" : "N");
+    const fb_thermal *heat = &session_config(s)->heat;
+    session_printf(s, "muscle now %.2f C (rise %.3f K over %g C)%s; tmax %g C, limit %s%s",
+                   now.temp_c, now.temp, heat->ambient_c, now.hot ? ", HOT" : "", heat->tmax_c,
+                   heat->limit_on ? "on" : "off", now.cut ? " (cutting the power now)" : "");
     for (int i = 0; i < s->pending_count; i++)
         session_printf(s, "  at %g s: %s", s->pending[i].t, s->pending[i].text);
 }

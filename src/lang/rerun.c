@@ -242,6 +242,7 @@ fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_
         session_set_cancel(child, how->cancel ? how->cancel : copy->cancel);
         session_set_time_budget(child, copy->time_budget);
         session_set_no_writes(child, true); /* a rerun is a measurement: its `at csv` is not */
+        sim_set_whole_summary(child->sim, !how->lean_summary);
     }
     if (child && how->observer)
         session_set_sample_observer(child, how->observer, how->observer_user);

@@ -228,6 +228,14 @@ void session_printf(fb_session *s, const char *fmt, ...)
     va_end(ap);
 }
 
+void session_print_warning(fb_session *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    print_line(s, FB_OUTPUT_WARNING, fmt, ap);
+    va_end(ap);
+}
+
 void session_print_failure(fb_session *s, const char *fmt, ...)
 {
     va_list ap;
@@ -724,16 +732,17 @@ int session_open_csv(fb_session *s, const char *path, fb_error *err)
 {
     fb_outpath t;
     outpath_plain(&t, path);
-    return session_open_trace(s, &t, true, err);
+    return session_open_trace(s, &t, true, NULL, 0, err);
 }
 
-int session_open_trace(fb_session *s, const fb_outpath *path, bool replace, fb_error *err)
+int session_open_trace(fb_session *s, const fb_outpath *path, bool replace,
+                       const fb_column_id *extra, int extra_count, fb_error *err)
 {
     fb_error close_err = {{0}, 0};
     fb_csv *old = s->csv;
     s->csv = NULL;
     int closed = csv_close(old, &close_err);
-    if (path && (s->csv = csv_open_target(path, replace, err)))
+    if (path && (s->csv = csv_open_columns(path, replace, extra, extra_count, err)))
         csv_set_limit(s->csv, (long long)csv_budget(s));
     update_sink(s);
     if (path && !s->csv)

@@ -108,6 +108,8 @@ struct fb_session {
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void session_print_warning(fb_session *s, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
 void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 void session_print_result(fb_session *s, const char *fmt, ...)
@@ -156,7 +158,9 @@ int session_output_path(fb_session *s, const fb_call *c, const char *verb, const
 int session_check_scheduled(fb_session *s, fb_call *c, int from, fb_error *err);
 
 /* Opens (or with NULL closes) the trace; an existing file is replaced only with `replace`. */
-int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, fb_error *err);
+/* extra: columns on request to write too (columns_of_trace), extra_count of them. */
+int session_open_trace(fb_session *s, const fb_outpath *t, bool replace, const fb_column_id *extra,
+                       int extra_count, fb_error *err);
 
 /* Refuses a run to `t_end` longer than FB_MAX_RUN_S, or whose trace would pass the CSV size
  * budget, before it starts: the one check of both, for `run` and for every advance. */

@@ -46,18 +46,31 @@ static const unit_word UNITS[] = {
     {"deg/s", FB_DIM_ANGVEL, DEG_RAD},    {"rad/s", FB_DIM_ANGVEL, 1.0},
     {"K", FB_DIM_TEMP, 1.0},              {"Nm", FB_DIM_TORQUE, 1.0},
     {"N*m", FB_DIM_TORQUE, 1.0},          {"mNm", FB_DIM_TORQUE, 1e-3},
+    {"C", FB_DIM_CELSIUS, 1.0},           {"degC", FB_DIM_CELSIUS, 1.0},
+    {"K", FB_DIM_CELSIUS, 1.0},
 };
 
 /* clang-format on */
 enum { UNIT_COUNT = sizeof UNITS / sizeof UNITS[0] };
 
-static const unit_word *find_unit(const char *word)
+/* The unit of that word for dimension dim (a word may serve two: K), else its first. */
+static const unit_word *find_unit_for(const char *word, fb_dim dim)
 {
+    const unit_word *first = NULL;
     /* The first letter first: every number a line gives asks, and its next word too. */
     for (int i = 0; i < UNIT_COUNT; i++)
-        if (UNITS[i].word[0] == word[0] && strcmp(UNITS[i].word, word) == 0)
-            return &UNITS[i];
-    return NULL;
+        if (UNITS[i].word[0] == word[0] && strcmp(UNITS[i].word, word) == 0) {
+            if (UNITS[i].dim == dim)
+                return &UNITS[i];
+            if (!first)
+                first = &UNITS[i];
+        }
+    return first;
+}
+
+static const unit_word *find_unit(const char *word)
+{
+    return find_unit_for(word, FB_DIM_NONE);
 }
 
 const char *unit_display(fb_dim dim)
@@ -155,6 +168,12 @@ static int parse_number(const char *text, double *value, const char **rest, fb_e
     return 0;
 }
 
+/* The one unit that is not a scale: an absolute temperature in K is 273.15 K above 0 C. */
+static double unit_offset(const unit_word *u)
+{
+    return u->dim == FB_DIM_CELSIUS && strcmp(u->word, "K") == 0 ? -273.15 : 0.0;
+}
+
 int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_error *err)
 {
     double v = 0.0;
@@ -167,13 +186,13 @@ int unit_parse(const char *number, const char *unit, fb_dim dim, double *si, fb_
     if (!word || !*word) {
         *si = v * unit_display_scale(dim);
     } else {
-        const unit_word *u = find_unit(word);
+        const unit_word *u = find_unit_for(word, dim);
         if (!u || u->dim != dim) {
             char allowed[256];
             unit_list(dim, allowed, sizeof allowed);
             return fb_fail(err, "'%s' is not a unit for this value (use %s)", word, allowed);
         }
-        *si = v * u->to_si;
+        *si = v * u->to_si + unit_offset(u);
     }
     /* A bare number is scaled too (it is in the display unit), so it can overflow as well. */
     if (!isfinite(*si))

@@ -81,6 +81,7 @@ void config_defaults(fb_config *cfg)
     cfg->phi0_rad = 0.0;
     cfg->variant = FB_VARIANT_FULL;
     cfg->muscle = muscle_coeffs_paper();
+    thermal_defaults(&cfg->heat, &cfg->muscle);
     /* Measured by bench_accuracy: within 2.1e-6 deg of rk8pd at rtol 1e-12 over the shipped
      * scenes, the benchmark sweep and the property test's random sets. */
     cfg->stepper = FB_STEPPER_RODAS4;
@@ -148,6 +149,12 @@ int config_check(const fb_config *cfg, fb_error *err)
             !(cfg->thickness_m[i] < spiral_pitch(&cfg->spiral)))
             return fb_fail(err, "joint %d: a %g mm strip does not fit the %g mm pitch", i + 1,
                            cfg->thickness_m[i] * 1e3, spiral_pitch(&cfg->spiral) * 1e3);
+    if (cfg->heat.model == FB_MUSCLE_THERMAL &&
+        !(cfg->heat.heat_capacity > 0.0 && thermal_loss(&cfg->heat) > 0.0))
+        return fb_fail(err, "the thermal model needs a heat capacity and a loss above 0");
+    if (cfg->heat.limit_on && !(thermal_restore_rise(&cfg->heat) > 0.0))
+        return fb_fail(err, "limit tmax: tmax - band (%g C) must lie above the ambient %g C",
+                       cfg->heat.tmax_c - cfg->heat.band_k, cfg->heat.ambient_c);
     return muscle_check(&cfg->muscle, err);
 }
 

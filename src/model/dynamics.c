@@ -22,10 +22,14 @@ static double tendon_force(const fb_dynamics *d, double t, const double *y)
     return d->regime.pulling ? dynamics_input_force(d, &d->piece, t, y) : 0.0;
 }
 
+double dynamics_power(const fb_dynamics *d, double t)
+{
+    return d->force_input || d->regime.cut ? 0.0 : piece_value(&d->piece, t);
+}
+
 int dynamics_rhs(const fb_dynamics *d, double t, const double y[], double dydt[])
 {
-    double power = d->force_input ? 0.0 : piece_value(&d->piece, t);
-    muscle_derivative(&d->muscle, y, power, dydt);
+    muscle_derivative(&d->muscle, y, dynamics_power(d, t), dydt);
     double tau[3];
     finger_tendon_torques(&d->finger, tendon_force(d, t, y), tau);
     dydt[3] = y[6];
@@ -44,7 +48,7 @@ int dynamics_jacobian(const fb_dynamics *d, double t, const double y[], fb_jacob
     memset(j->dfdt, 0, sizeof j->dfdt);
     double rate = piece_rate(&d->piece, t);
     if (!d->force_input)
-        j->dfdt[1] = rate; /* the power enters x2' directly */
+        j->dfdt[1] = d->regime.cut ? 0.0 : rate; /* the power enters x2' directly */
     else if (d->regime.pulling)
         for (int i = 0; i < 3; i++)
             j->dfdt[6 + i] = j->acc.by_force[i] * rate;

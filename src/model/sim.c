@@ -32,7 +32,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
+/* Events: 0 the tendon, 1..6 the stops (event_value), 7 the thermal limit's switch. */
+enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, EVENT_THERMAL = 7, EVENT_COUNT = 8 };
+enum { MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
 
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
@@ -66,7 +68,8 @@ struct fb_sim {
     fb_sample_sink sink;
     void *sink_user;
     fb_cancel_flag *cancel;
-    int stop_due; /* sim_stop_soon: the present advance ends after its sample */
+    int stop_due;      /* sim_stop_soon: the present advance ends after its sample */
+    int whole_summary; /* without a sink, samples are still made whole for the summary */
     fb_controller control;
     double control_t, power_before; /* the last update, and the power held until then */
     int saturated_before;
@@ -145,17 +148,32 @@ static double input_force(const fb_sim *sim, const fb_piece *piece, double t, co
     return dynamics_input_force(&sim->dyn, piece, t, y);
 }
 
+/* The thermal limit, as an event like the stops: its side in state y (with the band's
+ * hysteresis from the side the integrator is on), and its event function there. */
+static int thermal_cut_next(const fb_sim *sim, const double *y)
+{
+    return sim->mode == FB_INPUT_POWER &&
+           thermal_limit_cut(&sim->cfg.heat, &sim->dyn.muscle, y, sim->dyn.regime.cut);
+}
+
+static double thermal_event_value(const fb_sim *sim, const double *y)
+{
+    return thermal_limit_value(&sim->cfg.heat, &sim->dyn.muscle, y, sim->dyn.regime.cut);
+}
+
 static fb_regime regime_of(const fb_sim *sim, double t, const double *y)
 {
     fb_regime r;
     r.pulling = input_force(sim, &sim->dyn.piece, t, y) > 0.0;
     r.stops = finger_stop_state(&sim->dyn.finger, y + 3);
+    r.cut = thermal_cut_next(sim, y);
     return r;
 }
 
 static int regime_equal(const fb_regime *a, const fb_regime *b)
 {
-    return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0;
+    return a->pulling == b->pulling && a->cut == b->cut &&
+           memcmp(&a->stops, &b->stops, sizeof a->stops) == 0;
 }
 
 static void restart_stepper(fb_sim *sim)
@@ -307,6 +325,7 @@ fb_sim *sim_create(const fb_config *cfg, fb_error *err)
     sim->input = schedule_constant(0.0);
     summary_init(&sim->summary);
     sim->h = 1e-4;
+    sim->whole_summary = 1;
     if (sim_configure(sim, cfg, err)) {
         sim_destroy(sim);
         return NULL;
@@ -346,7 +365,8 @@ int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
         return -1;
     }
     sim->dyn.finger = finger;
-    muscle_realise(&cfg->muscle, &sim->dyn.muscle);
+    fb_muscle_coeffs muscle = thermal_muscle(&cfg->heat, &cfg->muscle);
+    muscle_realise(&muscle, &sim->dyn.muscle);
     if (sim->control.on && sim->control.law.derived_gains)
         control_derive_gains(cfg, sim->control.law.measure, &sim->control.law, NULL);
     sim->next_sample = first_sample_at_or_after(sim->t, cfg->sample_hz);
@@ -485,11 +505,14 @@ static int take_step(fb_sim *sim, double stop)
                                    sim->y_int);
 }
 
-/* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i. */
+/* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i; 7 the
+ * thermal limit's. */
 static double event_value(const fb_sim *sim, int event, double t, const double *y)
 {
     if (event == EVENT_TENDON)
         return input_force(sim, &sim->dyn.piece, t, y);
+    if (event == EVENT_THERMAL)
+        return thermal_event_value(sim, y);
     int joint = (event - 1) % 3;
     double edge = event <= 3 ? sim->dyn.finger.q_min[joint] : sim->dyn.finger.q_max[joint];
     return y[3 + joint] - edge;
@@ -543,11 +566,13 @@ static double locate_event(fb_sim *sim, int event, double t0, const double *y0, 
 }
 
 /* The events whose side differs between two regimes; each stop change is one event. */
-static int changed_events(const fb_regime *a, const fb_regime *b, int events[7])
+static int changed_events(const fb_regime *a, const fb_regime *b, int events[EVENT_COUNT])
 {
     int n = 0;
     if (a->pulling != b->pulling)
         events[n++] = EVENT_TENDON;
+    if (a->cut != b->cut)
+        events[n++] = EVENT_THERMAL;
     for (int i = 0; i < 3; i++) {
         int from = a->stops.side[i], to = b->stops.side[i];
         if (from == to)
@@ -561,6 +586,8 @@ static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
 {
     if (event == EVENT_TENDON)
         r->pulling = target->pulling;
+    else if (event == EVENT_THERMAL)
+        r->cut = target->cut;
     else
         r->stops.side[(event - 1) % 3] = target->stops.side[(event - 1) % 3];
 }
@@ -570,7 +597,7 @@ static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
  * was gained (a stall). */
 static int handle_regime_change(fb_sim *sim, double t0, const double *y0, const fb_regime *next)
 {
-    int events[7] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
+    int events[EVENT_COUNT] = {EVENT_TENDON}, n = changed_events(&sim->dyn.regime, next, events);
     double y1[NSTATE], t1 = sim->t_int;
     memcpy(y1, sim->y_int, sizeof y1);
     int first = events[0];
@@ -725,6 +752,17 @@ static void sample_control(const fb_sim *sim, double t, const double *y, fb_samp
     s->step_t = control_step_start(&sim->control, t);
 }
 
+/* A rise past tmax by less than this is the limit holding it there, not a crossing. */
+static const double HOT_MARGIN_K = 1e-6;
+
+static void sample_heat(const fb_sim *sim, fb_sample *s)
+{
+    const fb_thermal *heat = &sim->cfg.heat;
+    s->temp_c = heat->ambient_c + s->temp;
+    s->hot = s->temp_c > heat->tmax_c + HOT_MARGIN_K;
+    s->cut = sim->dyn.regime.cut;
+}
+
 static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
     fb_piece piece = schedule_piece_at(&sim->input, t);
@@ -734,6 +772,7 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
         s->power = piece_value(&piece, t);
         s->temp = muscle_temperature(&sim->dyn.muscle, y);
     }
+    sample_heat(sim, s);
     s->force = input_force(sim, &piece, t, y);
     s->tendon = fmax(s->force, 0.0);
     finger_tendon_torques(&sim->dyn.finger, s->tendon, s->tau);
@@ -741,6 +780,8 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
     for (int i = 0; i < 3; i++)
         s->on_stop[i] = stops.side[i];
     sample_control(sim, t, y, s);
+    if (s->cut)
+        s->power = 0.0;
 }
 
 void sim_sample_now(const fb_sim *sim, fb_sample *s)
@@ -793,6 +834,11 @@ static void emit(fb_sim *sim)
         return;
     }
     fb_sample *s = &sim->lean;
+    if (sim->whole_summary) {
+        sample_at(sim, sim->t, sim->y, s);
+        summary_add(&sim->summary, s);
+        return;
+    }
     sample_angles(sim->t, sim->y, s);
     if (deflection_may_peak(sim, sim->y + 3)) {
         sample_positions(sim, sim->y, s);
@@ -802,7 +848,7 @@ static void emit(fb_sim *sim)
         s->defl_mm = NAN; /* below the peak, so the summary takes nothing from it */
     }
     sample_control(sim, sim->t, sim->y, s);
-    summary_add(&sim->summary, s);
+    summary_add_motion(&sim->summary, s);
     sim->final_due = 1;
     sim->final_t = sim->t;
     memcpy(sim->final_y, sim->y, sizeof sim->y);
@@ -902,6 +948,11 @@ void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user)
 {
     sim->sink = sink;
     sim->sink_user = user;
+}
+
+void sim_set_whole_summary(fb_sim *sim, bool whole)
+{
+    sim->whole_summary = whole;
 }
 
 void sim_stop_soon(fb_sim *sim)

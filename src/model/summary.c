@@ -194,6 +194,79 @@ double summary_control_overshoot(const fb_summary *s)
     return c ? control_step_overshoot(c) : NAN;
 }
 
+static const double *sample_doubles(const fb_sample *x)
+{
+    return (const double *)x;
+}
+
+static const int *sample_ints(const fb_sample *x)
+{
+    return (const int *)((const char *)x + offsetof(fb_sample, on_stop));
+}
+
+static void extremes_first(fb_extremes *e, const fb_sample *x)
+{
+    const double *d = sample_doubles(x);
+    const int *n = sample_ints(x);
+    for (int k = 0; k < FB_SAMPLE_DOUBLES; k++)
+        e->hi[k] = e->lo[k] = d[k];
+    for (int k = 0; k < FB_SAMPLE_INTS; k++)
+        e->ihi[k] = e->ilo[k] = n[k];
+}
+
+/* Branch-free, so the compiler keeps it in vector registers: it runs for every column of every
+ * sample. A NaN is no extreme (comparisons with it are false). */
+static void extremes_add(fb_extremes *e, const fb_sample *x)
+{
+    const double *d = sample_doubles(x);
+    const int *n = sample_ints(x);
+    for (int k = 0; k < FB_SAMPLE_DOUBLES; k++) {
+        e->hi[k] = d[k] > e->hi[k] ? d[k] : e->hi[k];
+        e->lo[k] = d[k] < e->lo[k] ? d[k] : e->lo[k];
+    }
+    for (int k = 0; k < FB_SAMPLE_INTS; k++) {
+        e->ihi[k] = n[k] > e->ihi[k] ? n[k] : e->ihi[k];
+        e->ilo[k] = n[k] < e->ilo[k] ? n[k] : e->ilo[k];
+    }
+}
+
+static int double_index(size_t offset)
+{
+    return (int)(offset / sizeof(double));
+}
+
+static int int_index(size_t offset)
+{
+    return (int)((offset - offsetof(fb_sample, on_stop)) / sizeof(int));
+}
+
+/* What a partial summary keeps of the field at `offset`: the angles', the speeds', the
+ * deflection's peak. */
+static double motion_extreme(const fb_summary *s, size_t offset, bool peak)
+{
+    int q = (int)((offset - offsetof(fb_sample, q_deg)) / sizeof(double));
+    int w = (int)((offset - offsetof(fb_sample, w_degs)) / sizeof(double));
+    if (offset >= offsetof(fb_sample, q_deg) && q < 3)
+        return peak ? s->q_peak[q] : s->q_min[q];
+    if (offset >= offsetof(fb_sample, w_degs) && w < 3)
+        return peak ? s->w_peak[w] : s->w_min[w];
+    return peak && offset == offsetof(fb_sample, defl_mm) ? s->defl_peak : NAN;
+}
+
+double summary_peak_at(const fb_summary *s, size_t offset, bool is_int)
+{
+    if (s->partial)
+        return is_int ? NAN : motion_extreme(s, offset, true);
+    return is_int ? s->all.ihi[int_index(offset)] : s->all.hi[double_index(offset)];
+}
+
+double summary_min_at(const fb_summary *s, size_t offset, bool is_int)
+{
+    if (s->partial)
+        return is_int ? NAN : motion_extreme(s, offset, false);
+    return is_int ? s->all.ilo[int_index(offset)] : s->all.lo[double_index(offset)];
+}
+
 static int summary_first(fb_summary *s, const fb_sample *x)
 {
     for (int i = 0; i < 3; i++) {
@@ -208,7 +281,7 @@ static int summary_first(fb_summary *s, const fb_sample *x)
 }
 
 /* Once per sample: the first sets every extreme, so later ones compare without asking. */
-int summary_add(fb_summary *s, const fb_sample *x)
+static int fold_motion(fb_summary *s, const fb_sample *x)
 {
     control_add(&s->control, x, s->count == 0);
     if (s->count == 0) {
@@ -237,6 +310,25 @@ int summary_add(fb_summary *s, const fb_sample *x)
     s->final = *x;
     s->count++;
     return 0;
+}
+
+int summary_add_motion(fb_summary *s, const fb_sample *x)
+{
+    s->partial = true;
+    return fold_motion(s, x);
+}
+
+int summary_add(fb_summary *s, const fb_sample *x)
+{
+    if (s->count == 0) {
+        extremes_first(&s->all, x);
+        s->hot_t = NAN;
+    } else {
+        extremes_add(&s->all, x);
+    }
+    if (x->hot && isnan(s->hot_t))
+        s->hot_t = x->t;
+    return fold_motion(s, x);
 }
 
 double summary_t90(const fb_summary *s, int joint)

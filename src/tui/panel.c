@@ -62,6 +62,19 @@ static void input_item(items *it, const fb_status *st)
         add(it, INK_ERROR, "SATURATED at %.3g W/cm", now->power);
 }
 
+/* The muscle's own temperature, short (the panel has three rows at 80 columns); past tmax
+ * marked hot in the alarm colour and in words, and the limit's cut named. */
+static void muscle_item(items *it, const fb_status *st)
+{
+    const fb_sample *now = &st->now;
+    if (!st->power_mode)
+        return;
+    if (now->hot)
+        add(it, INK_ERROR, "T %.0f C HOT > tmax %g C", now->temp_c, st->cfg.heat.tmax_c);
+    else
+        add(it, INK_NONE, "T %.0f C%s", now->temp_c, now->cut ? " limit: power cut" : "");
+}
+
 static void collect(items *it, const fb_status *st)
 {
     const fb_config *cfg = &st->cfg;
@@ -75,6 +88,7 @@ static void collect(items *it, const fb_status *st)
     const char *state = st->failed ? "STOPPED (error)" : st->paused ? "PAUSED" : "running";
     add(it, st->failed || st->lagging ? INK_ERROR : INK_NONE, "t %.2f s x%g %s%s", st->now.t,
         st->speed, state, st->lagging ? ", BEHIND real time" : "");
+    muscle_item(it, st);
     add(it, INK_NONE, "peak q %.2f/%.2f/%.2f deg", st->peak_q[0], st->peak_q[1], st->peak_q[2]);
     add(it, INK_NONE, "peak defl %.2f mm", st->peak_defl);
     if (st->script[0])

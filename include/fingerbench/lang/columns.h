@@ -6,6 +6,7 @@
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/sample.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 /* The columns in the order of the CSV trace (README, The model: Outputs): the table's index. */
@@ -34,6 +35,7 @@ typedef enum fb_column_id {
     FB_COL_STOP1,
     FB_COL_STOP2,
     FB_COL_STOP3,
+    FB_COL_TEMP_C,
     FB_COLUMN_COUNT
 } fb_column_id;
 
@@ -45,7 +47,9 @@ typedef struct fb_column {
     const char *unit;   /* the unit fb_sample keeps it in, unit_display(dim): "deg", "" */
     fb_dim dim;
     fb_column_type type;
-    size_t offset; /* of the double (or int) in fb_sample */
+    size_t offset;   /* of the double (or int) in fb_sample */
+    bool on_request; /* in a trace only when asked for (csv FILE with C,..): the traces of
+                        earlier versions keep their bytes */
 } fb_column;
 
 /* Indexed by fb_column_id. */
@@ -68,6 +72,10 @@ static inline double column_value(const fb_column *c, const fb_sample *s)
 double column_value_si(const fb_column *c, const fb_sample *s);
 /* Stores v (in the column's unit) into the sample; an int column takes it rounded. */
 void column_store(const fb_column *c, fb_sample *s, double v);
+
+/* The columns of a trace: those not on request, in the table's order, then those of `extra`
+ * (ids; a column twice is written once). The count, at most FB_COLUMN_COUNT, into ids. */
+int columns_of_trace(const fb_column_id *extra, int extra_count, fb_column_id *ids);
 
 /* "t, power, temp, ..., stop3": the names, for messages and help. */
 void columns_list(char *out, size_t outlen);

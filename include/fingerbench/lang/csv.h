@@ -20,6 +20,9 @@ fb_csv *csv_open(const char *path, bool replace, fb_error *err);
 /* The same for a checked target (a scene's, confined: outfile.h). */
 struct fb_outpath;
 fb_csv *csv_open_target(const struct fb_outpath *t, bool replace, fb_error *err);
+/* The same, with the columns on request named in `extra` after the others. */
+fb_csv *csv_open_columns(const struct fb_outpath *t, bool replace, const fb_column_id *extra,
+                         int extra_count, fb_error *err);
 /* -1, writing nothing, when the row would take the file past its limit. */
 int csv_write(fb_csv *csv, const fb_sample *s);
 /* The most bytes the file may hold, header included (0: no limit). */
@@ -29,7 +32,7 @@ int csv_close(fb_csv *csv, fb_error *err);
 /* Bytes written so far, for the size budget. */
 long long csv_bytes(const fb_csv *csv);
 
-/* Formats one row (no newline) into out; returns its length. Used by the writer and tests. */
+/* Formats one row of a trace's usual columns (no newline) into out; returns its length. */
 int csv_format_row(const fb_sample *s, char *out, int outlen);
 
 /* The same format for some columns (ids; NULL: the table's first `count`), so that any file of

@@ -47,6 +47,9 @@ typedef struct fb_rerun {
      * scheduled change (a live `thickness` press, an `at` line), so a swept parameter keeps its
      * value. Input levels go in overrides instead: the schedule's `at 20s power off` stays. */
     const char *held;
+    /* Only the motion's summary figures are read from it (measure_needs_whole says which):
+     * its samples are not made whole for the summary. */
+    bool lean_summary;
 } fb_rerun;
 
 /* The current run's planned length (the end of the latest `run` asked for, even one the

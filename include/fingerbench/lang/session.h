@@ -31,7 +31,8 @@ typedef struct fb_source {
 typedef enum fb_output_kind {
     FB_OUTPUT_INFO,    /* results, tables, help */
     FB_OUTPUT_FAILURE, /* a failed expectation */
-    FB_OUTPUT_RESULT   /* what a what-if command found (solve, sweep rows): kept by --quiet */
+    FB_OUTPUT_RESULT,  /* what a what-if command found (solve, sweep rows): kept by --quiet */
+    FB_OUTPUT_WARNING  /* the model went where it should not (past tmax): kept by --quiet */
 } fb_output_kind;
 
 /* Receives every line the session prints. */
@@ -163,6 +164,8 @@ int session_autosave(fb_session *s, const char *path, fb_error *err);
 
 /* Prints the run summary through the output function. */
 void session_print_summary(fb_session *s);
+/* One warning line if the run's muscle passed its tmax: when first, and its peak. */
+void session_warn_hot(fb_session *s);
 
 /* The run summary over every sample up to now, the one at the present time included (it is
  * emitted only with the next advance); the caller frees it with summary_free. -1: no memory. */

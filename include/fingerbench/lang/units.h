@@ -25,8 +25,9 @@ typedef enum fb_dim {
     FB_DIM_FORCE,
     FB_DIM_RATIO,
     FB_DIM_ANGVEL,
-    FB_DIM_TEMP,
+    FB_DIM_TEMP, /* a temperature rise (a difference), K */
     FB_DIM_TORQUE,
+    FB_DIM_CELSIUS, /* an absolute temperature, kept in degrees Celsius; K is read with -273.15 */
     FB_DIM_COUNT
 } fb_dim;
 

@@ -7,6 +7,7 @@
 #include "fingerbench/model/materials.h"
 #include "fingerbench/model/muscle.h"
 #include "fingerbench/model/spring.h"
+#include "fingerbench/model/thermal.h"
 
 #include <stdbool.h>
 
@@ -54,6 +55,7 @@ typedef struct fb_config {
     double stop_damping;   /* N m s/rad */
     fb_variant variant;
     fb_muscle_coeffs muscle;
+    fb_thermal heat; /* ambient, tmax and its limit, the thermal model */
 
     fb_stepper stepper;
     double rtol, atol;

@@ -16,6 +16,7 @@ enum { FB_NSTATE = 9 };
 typedef struct fb_regime {
     int pulling;
     fb_stop_state stops;
+    int cut; /* the thermal limit holds the power at 0 */
 } fb_regime;
 
 typedef struct fb_dynamics {
@@ -47,6 +48,9 @@ typedef struct fb_wmatrix {
 
 /* The tendon force before max(F, 0): the muscle's, or the scheduled one. */
 double dynamics_input_force(const fb_dynamics *d, const fb_piece *piece, double t, const double *y);
+
+/* The power the muscle gets: the piece's, or 0 under force input or the thermal limit's cut. */
+double dynamics_power(const fb_dynamics *d, double t);
 
 /* dy/dt; -1 if the inertia matrix is not positive definite. */
 int dynamics_rhs(const fb_dynamics *d, double t, const double y[], double dydt[]);

@@ -3,10 +3,13 @@
 #ifndef FINGERBENCH_SAMPLE_H
 #define FINGERBENCH_SAMPLE_H
 
+#include <stddef.h>
+
 typedef struct fb_sample {
     double t;
     double power;  /* W/cm; 0 in force-input mode */
     double temp;   /* K above ambient; 0 in force-input mode */
+    double temp_c; /* the muscle's own temperature, deg C: the ambient plus temp */
     double force;  /* N, the muscle's (or the scheduled) force, may be negative */
     double tendon; /* N, max(force, 0) */
     double tau[3]; /* N m */
@@ -21,6 +24,14 @@ typedef struct fb_sample {
     int control_on;      /* closed-loop control sets the power */
     int control_measure; /* what it holds: 0..2 q1..q3, 3 the fingertip deflection */
     int saturated;       /* the controller asked for power outside 0 .. pmax */
+    int hot;             /* the muscle is above its tmax */
+    int cut;             /* the thermal limit holds the power at 0 */
 } fb_sample;
+
+/* The doubles come first, then the ints: the summary folds each by its place (summary.h). */
+enum {
+    FB_SAMPLE_DOUBLES = offsetof(fb_sample, on_stop) / sizeof(double),
+    FB_SAMPLE_INTS = (sizeof(fb_sample) - offsetof(fb_sample, on_stop)) / sizeof(int)
+};
 
 #endif

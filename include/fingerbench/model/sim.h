@@ -83,6 +83,10 @@ const fb_finger *sim_finger(const fb_sim *sim);
 const fb_summary *sim_summary(const fb_sim *sim);
 fb_sim_stats sim_stats(const fb_sim *sim);
 void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user);
+/* Without a sink a sample is made whole for the summary (every column's extremes) unless this
+ * says it need not be: then only the motion's figures are kept (summary_add_motion), cheaper
+ * for reruns that ask no more. On by default. */
+void sim_set_whole_summary(fb_sim *sim, bool whole);
 /* Called by a sink that can take no more (a trace at its size budget): sim_advance_to stops
  * after the sample it is handing out, with an error, the state valid. */
 void sim_stop_soon(fb_sim *sim);

@@ -5,6 +5,8 @@
 
 #include "fingerbench/model/sample.h"
 
+#include <stdbool.h>
+
 typedef struct fb_rise {
     double *t, *value;
     int count, cap;
@@ -45,8 +47,18 @@ typedef struct fb_control_summary {
     fb_control_step step[FB_CONTROL_STEPS_KEPT];
 } fb_control_summary;
 
+/* The extremes of every field of the samples, by its place: any column has a peak and a
+ * minimum with no code of its own. */
+typedef struct fb_extremes {
+    double hi[FB_SAMPLE_DOUBLES], lo[FB_SAMPLE_DOUBLES];
+    int ihi[FB_SAMPLE_INTS], ilo[FB_SAMPLE_INTS];
+} fb_extremes;
+
 typedef struct fb_summary {
     long count;
+    fb_extremes all; /* of whole samples only: see `partial` */
+    bool partial;    /* some samples had only the motion's columns: `all` is not kept */
+    double hot_t;    /* the first sample above tmax; NAN while none is */
     double q_peak[3], q_min[3];
     double w_peak[3], w_min[3];
     double defl_peak, defl_peak_t;
@@ -63,6 +75,15 @@ int summary_copy(fb_summary *dst, const fb_summary *src);
 
 /* Folds one sample in; -1 only when memory for the rise record runs out. */
 int summary_add(fb_summary *s, const fb_sample *sample);
+/* The same for a sample that has only the motion's and the controller's columns (a rerun that
+ * needs no more): the figures of q, w, peak defl and control are kept, `all` is not. */
+int summary_add_motion(fb_summary *s, const fb_sample *sample);
+
+/* The largest and smallest value, over the samples, of the double or int at `offset` in
+ * fb_sample (a column's place); a partial summary has those of q, w and the peak of defl only,
+ * NAN for the others. */
+double summary_peak_at(const fb_summary *s, size_t offset, bool is_int);
+double summary_min_at(const fb_summary *s, size_t offset, bool is_int);
 
 /* The first sample time at which angle `joint` reached 90 % of its peak; NAN if the peak
  * is not positive or no sample was taken. */
