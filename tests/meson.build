@@ -100,6 +100,8 @@ test('control_figures', find_program('control_figures_test.sh'), args : [fingerb
   protocol : 'tap', timeout : 120)
 test('headless_report', find_program('headless_report_test.sh'), args : [fingerbench_exe],
   protocol : 'tap', timeout : 120)
+test('heat', find_program('heat_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 120)
 test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)
