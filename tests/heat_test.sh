@@ -31,9 +31,9 @@ run "csv with temp_C adds it last" 0 '' -c 'csv hot.csv with temp_C; power 3.4W/
 check "  after stop3, 25 C plus the rise" \
     'head -1 hot.csv | grep -q ",stop3,temp_C$" && awk -F, "NR==2 && \$NF==25" hot.csv | grep -q .'
 run "csv with an unknown column is refused" 2 "csv with: no column 'tempC'" -c 'csv x.csv with tempC'
-run "limit takes tmax only" 2 "the one limit is tmax" -c 'limit tpeak on'
+run "limit takes tmax only" 2 "limit: unexpected 'tpeak' \(usage: limit tmax on" -c 'limit tpeak on'
 run "a band out of range is refused" 2 'band' -c 'limit tmax on band 0K'
-run "cooling takes natural, fan F or water" 2 "cooling: natural, fan F or water" -c 'cooling ice'
+run "cooling takes natural, fan F or water" 2 "cooling: unexpected 'ice'" -c 'cooling ice'
 run "ambient takes a temperature" 2 "not a unit" -c 'ambient 25mm'
 says() { timeout 30 "$bin" --headless "$@" >out 2>err </dev/null; }
 says -c 'help summary'

@@ -5,13 +5,10 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/columns.h"
-#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/plot_modes.h"
-#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
-#include "quantity.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -44,41 +41,43 @@ typedef struct slot_type {
     const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
     size_t stride;
     void (*names)(char *out, size_t len); /* SLOT_LISTED: writes "a, b, c" */
+    const char *noun;                     /* SLOT_LISTED: what one is, for "no plot 'x'" */
 } slot_type;
 
 #define WORDS(list) (list), sizeof(list)[0]
 
 static const slot_type TYPES[] = {
-    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL},
-    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL},
-    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL},
-    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL},
-    {"temp", SLOT_NUMBER, false, FB_DIM_TEMP, NULL, 0, NULL},
-    {"celsius", SLOT_NUMBER, false, FB_DIM_CELSIUS, NULL, 0, NULL},
-    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL},
-    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL},
-    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},
-    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL},
-    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
-    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL},
-    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL},
-    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL},
-    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list},
-    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list},
+    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL, NULL},
+    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL, NULL},
+    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL, NULL},
+    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL, NULL},
+    {"temp", SLOT_NUMBER, false, FB_DIM_TEMP, NULL, 0, NULL, NULL},
+    {"celsius", SLOT_NUMBER, false, FB_DIM_CELSIUS, NULL, 0, NULL, NULL},
+    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL, NULL},
+    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL, NULL},
+    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
+    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL, NULL},
+    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
+    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL, NULL},
+    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL, NULL},
+    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL, NULL},
+    {"musclemodel", SLOT_LIST, false, FB_DIM_NONE, WORDS(thermal_model_names), NULL, NULL},
+    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list, "plot"},
+    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list, NULL},
 };
 enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
 
@@ -169,6 +168,30 @@ static int parse_piece(tree *t)
     return id;
 }
 
+/* A slot labelled "+DURATION" takes a number written with a '+' (a span from now), one
+ * labelled "P%" a number written with a '%'. */
+static bool marked(const node *nd, char mark)
+{
+    return nd->kind == NODE_SLOT && nd->len > 0 &&
+           (mark == '+' ? nd->text[0] : nd->text[nd->len - 1]) == mark;
+}
+
+static bool is_marked(const node *nd)
+{
+    return marked(nd, '+') || marked(nd, '%');
+}
+
+/* "TIME:time|+DURATION:time": "+5s" is read as the span, so a marked slot is tried first. */
+static void put_marked_first(const tree *t, int *items, int n)
+{
+    int sorted[MAX_ITEMS], m = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < n; i++)
+            if (is_marked(&t->node[items[i]]) == (pass == 0))
+                sorted[m++] = items[i];
+    memcpy(items, sorted, sizeof *items * (size_t)n);
+}
+
 /* Words joined by '|' without spaces: one word of several. */
 static int parse_word_choice(tree *t)
 {
@@ -178,6 +201,7 @@ static int parse_word_choice(tree *t)
         t->p++;
         items[n++] = parse_piece(t);
     }
+    put_marked_first(t, items, n);
     return n == 1 ? items[0] : add_node(t, NODE_ALT, items, n);
 }
 
@@ -274,7 +298,14 @@ typedef struct step {
     int since; /* >= 0: the end of one round of a repeat begun at this word */
 } step;
 
+/* A word or words the reading being followed has taken, by keyword or slot. */
+typedef struct taken {
+    const node *nd;
+    int at, words;
+} taken;
+
 typedef struct walker {
+    const fb_grammar_book *book;
     const fb_words *w;
     int n; /* the words typed before the one asked about */
     const char *materials;
@@ -282,6 +313,14 @@ typedef struct walker {
     int steps;
     bool reached;  /* some reading takes all n words and would take more */
     bool complete; /* some reading takes all n words and ends there */
+    /* Reading a line (grammar_parse): the first reading that takes it all is kept. */
+    fb_args *args;
+    int depth, quiet; /* taken[0..depth-1]; quiet inside a command a slot takes whole */
+    taken path[FB_MAX_WORDS];
+    int furthest; /* the most words a reading took */
+    int keywords; /* of the reading kept */
+    int budget;
+    const slot_type *types[FB_MAX_WORDS]; /* of the kept reading's args (NULL: a keyword) */
 } walker;
 
 static void offer_text(fb_candidates *out, const char *text, int len)
@@ -317,11 +356,42 @@ static void offer_listed(fb_candidates *out, const char *m)
     }
 }
 
-static void offer_named(fb_candidates *out, const slot_type *type)
+/* What a list's writer (columns_list, ..) gives, whole however long the list grows; NULL when
+ * out of memory. */
+static char *names_text(void (*names)(char *out, size_t len))
 {
-    char names[1024];
-    type->names(names, sizeof names);
-    offer_listed(out, names);
+    for (size_t len = 1024; len < ((size_t)1 << 24); len *= 2) {
+        char *text = malloc(len);
+        if (!text)
+            return NULL;
+        names(text, len);
+        if (strlen(text) + 1 < len)
+            return text;
+        free(text);
+    }
+    return NULL;
+}
+
+static void offer_named(fb_candidates *out, void (*names)(char *out, size_t len))
+{
+    char *text = names_text(names);
+    offer_listed(out, text ? text : "");
+    free(text);
+}
+
+/* Whether word is one of a list written "a, b, c". */
+static bool is_listed(const char *word, void (*names)(char *out, size_t len))
+{
+    char *text = names_text(names);
+    size_t len = strlen(word);
+    bool found = false;
+    for (const char *m = text ? text : ""; *m && !found; m += strspn(m, ", ")) {
+        size_t n = strcspn(m, ", ");
+        found = n == len && strncmp(m, word, len) == 0;
+        m += n;
+    }
+    free(text);
+    return found;
 }
 
 static void offer_materials(walker *k)
@@ -360,27 +430,24 @@ static void offer_params(fb_candidates *out, bool (*wanted)(const fb_param *p))
             offer(out, table[i].name);
 }
 
-static void offer_columns(fb_candidates *out)
-{
-    char names[1024];
-    columns_list(names, sizeof names);
-    offer_listed(out, names);
-}
-
 static void offer_what(walker *k)
 {
-    char words[1024];
-    measure_first_words(words, sizeof words);
-    offer_listed(k->out, words);
+    offer_named(k->out, k->book->what_words);
     offer_params(k->out, number_param);
 }
 
-static void offer_commands(fb_candidates *out)
+/* What a value to measure may start with: a column, a summary, a control figure, a number
+ * parameter. */
+static bool what_known(const walker *k, const char *word)
 {
-    int n = 0;
-    const fb_command *table = commands_table(&n);
-    for (int i = 0; i < n; i++)
-        offer(out, table[i].name);
+    const fb_param *p = params_find(word);
+    return (p && number_param(p)) || is_listed(word, k->book->what_words);
+}
+
+static void offer_commands(const fb_grammar_book *book, fb_candidates *out)
+{
+    for (int i = 0; book->command_at(i); i++)
+        offer(out, book->command_at(i));
 }
 
 static void offer_values_of(walker *k, const char *name)
@@ -406,7 +473,7 @@ static void offer_slot(walker *k, const node *nd, int i)
             offer(k->out, list_word(nd->type, j));
         break;
     case SLOT_LISTED:
-        offer_named(k->out, nd->type);
+        offer_named(k->out, nd->type->names);
         break;
     case SLOT_PARAM:
         offer_params(k->out, any_param);
@@ -433,7 +500,7 @@ static void offer_slot(walker *k, const node *nd, int i)
         break;
     case SLOT_COMMAND_NAME:
     case SLOT_COMMAND:
-        offer_commands(k->out);
+        offer_commands(k->book, k->out);
         break;
     default:
         break;
@@ -475,13 +542,10 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
 
 static void walk_command(walker *k, int i)
 {
-    const fb_command *cmd = commands_find(k->w->word[i]);
     tree *sub = malloc(sizeof *sub);
     int root = -1;
-    if (cmd && sub) {
-        commands_grammar(cmd, sub->text, sizeof sub->text);
+    if (sub && k->book->grammar_of(k->w->word[i], sub->text, sizeof sub->text))
         root = parse(sub, sub->text);
-    }
     if (root >= 0) {
         step start = {root, -1};
         walk(k, sub, &start, 1, i + 1);
@@ -489,36 +553,118 @@ static void walk_command(walker *k, int i)
     free(sub);
 }
 
+/* Words i..i+words-1 taken by nd, then the rest; the reading being followed remembers them. */
+static void take(walker *k, const tree *t, const node *nd, int words, const step *rest, int count,
+                 int i)
+{
+    bool kept = k->args && !k->quiet && k->depth < FB_MAX_WORDS;
+    if (kept)
+        k->path[k->depth++] = (taken){nd, i, words};
+    walk(k, t, rest, count, i + words);
+    if (kept)
+        k->depth--;
+}
+
+static bool takes_number(const node *nd, const char *word)
+{
+    if (marked(nd, '+'))
+        return word[0] == '+' && looks_numeric(word + 1);
+    if (marked(nd, '%'))
+        return word[0] && word[strlen(word) - 1] == '%' && looks_numeric(word);
+    return looks_numeric(word);
+}
+
+/* A whole number: a joint's, checked against 1..3 once the reading is chosen. */
+static bool whole_number(const char *word)
+{
+    char *end = NULL;
+    strtol(word, &end, 10);
+    return end != word && *end == '\0';
+}
+
+/* Some reading takes every word. The line's (grammar_parse) is the one that takes the most
+ * words as keywords ("material list" is the list, not a material named "list"), the first
+ * of those. */
+static void reading_ends(walker *k)
+{
+    k->complete = true;
+    if (!k->args)
+        return;
+    int keywords = 0;
+    for (int j = 0; j < k->depth; j++)
+        keywords += k->path[j].nd->kind == NODE_KEYWORD;
+    if (k->args->count >= 0 && keywords <= k->keywords)
+        return;
+    k->keywords = keywords;
+    fb_args *a = k->args;
+    a->count = k->depth;
+    for (int j = 0; j < k->depth; j++) {
+        const taken *tk = &k->path[j];
+        fb_arg *arg = &a->arg[j];
+        const node *nd = tk->nd;
+        const char *label = nd->len ? nd->text : nd->type->name;
+        int len = nd->len ? nd->len : (int)strlen(label);
+        snprintf(arg->label, sizeof arg->label, "%.*s", len, label);
+        k->types[j] = nd->kind == NODE_SLOT ? nd->type : NULL;
+        arg->at = tk->at;
+        arg->words = tk->words;
+        arg->word = k->w->word[tk->at] + (marked(nd, '+') ? 1 : 0);
+        arg->next = tk->words == 2 ? k->w->word[tk->at + 1] : NULL;
+        arg->has_si = false;
+        arg->si = 0.0;
+    }
+}
+
+/* A command (of `at`) or text to the end of the line: taken whole. */
+static void take_rest(walker *k, const node *nd, int i)
+{
+    bool kept = k->args && !k->quiet && k->depth < FB_MAX_WORDS;
+    if (kept)
+        k->path[k->depth++] = (taken){nd, i, k->n - i};
+    if (nd->type->kind == SLOT_TEXT) {
+        reading_ends(k);
+    } else {
+        k->quiet++;
+        walk_command(k, i);
+        k->quiet--;
+    }
+    if (kept)
+        k->depth--;
+}
+
 /* Word i read as the slot: each way it can be taken, followed by the rest. */
 static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
     const char *word = k->w->word[i];
     bool unit_next = i + 1 < k->n && unit_is_known(k->w->word[i + 1]);
+    bool offering = !k->args;
     const fb_param *p = NULL;
-    fb_knob knob;
     switch (nd->type->kind) {
     case SLOT_NUMBER:
-        if (!looks_numeric(word))
+        if (!takes_number(nd, word))
             return;
-        offer_units(k, word, i, nd->type->dim);
+        if (offering)
+            offer_units(k, word, i, nd->type->dim);
         if (unit_next)
-            walk(k, t, rest, count, i + 2);
+            take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_VALUE:
-        if (i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
+        if (offering && i > 0 && (p = params_find(k->w->word[i - 1])) && p->kind == FB_PARAM_NUMBER)
             offer_units(k, word, i, p->dim);
         if (unit_next)
-            walk(k, t, rest, count, i + 2);
+            take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
-        if (!measure_takes_column(word))
+        if (!what_known(k, word))
+            return;
+        if (!k->book->what_takes_column(word))
             break;
-        if (i + 1 == k->n)
-            offer_columns(k->out);
-        walk(k, t, rest, count, i + 2);
+        if (offering && i + 1 == k->n)
+            offer_named(k->out, columns_list);
+        take(k, t, nd, 2, rest, count, i);
         return;
     case SLOT_JOINT:
-        if (!(word[0] >= '1' && word[0] <= '3' && word[1] == '\0'))
+        if (!whole_number(word))
             return;
         break;
     case SLOT_LIST:
@@ -529,29 +675,25 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
         if (!params_find(word))
             return;
         break;
-    case SLOT_KNOB:
-        if (knob_find(word, &knob, NULL))
-            return;
-        break;
     case SLOT_COMMAND_NAME:
-        if (!commands_find(word))
+        if (!k->book->grammar_of(word, NULL, 0))
             return;
         break;
     case SLOT_COMMAND:
-        walk_command(k, i);
-        return;
     case SLOT_TEXT:
-        k->complete = true;
+        take_rest(k, nd, i);
         return;
-    default:
+    default: /* a knob's name is the command's to look up, saying why it is none */
         break;
     }
-    walk(k, t, rest, count, i + 1);
+    take(k, t, nd, 1, rest, count, i);
 }
 
 static void walk_word(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
     if (i == k->n) {
+        if (k->args)
+            return;
         if (nd->kind == NODE_KEYWORD)
             offer_text(k->out, nd->text, nd->len);
         else
@@ -562,15 +704,18 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
         take_slot(k, t, nd, rest, count, i);
     else if ((int)strlen(k->w->word[i]) == nd->len &&
              strncmp(k->w->word[i], nd->text, (size_t)nd->len) == 0)
-        walk(k, t, rest, count, i + 1);
+        take(k, t, nd, 1, rest, count, i);
 }
 
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
 {
-    if (i > k->n || ++k->steps > STEP_BUDGET)
+    if (i > k->n || ++k->steps > k->budget)
         return;
+    if (i > k->furthest)
+        k->furthest = i;
     if (count == 0) {
-        k->complete = k->complete || i == k->n;
+        if (i == k->n)
+            reading_ends(k);
         return;
     }
     k->reached = k->reached || i == k->n;
@@ -605,41 +750,81 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
     }
 }
 
-void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out)
+void grammar_candidates(const fb_grammar_book *book, const fb_words *w, int n,
+                        const char *materials, fb_candidates *out)
 {
     memset(out, 0, sizeof *out);
     if (n == 0) {
-        offer_commands(out);
+        offer_commands(book, out);
         return;
     }
-    walker k = {w, n, materials, out, 0, false, false};
+    walker k = {
+        .book = book, .w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
     walk_command(&k, 0);
 }
 
-/* Walks the first n words; false when no reading of the grammar takes them all. */
-static bool takes_words(const fb_words *w, int n, fb_candidates *scratch, bool *ends)
+/* "4" is no joint: the reading's slots checked as their types say, numbers made SI. */
+static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
 {
-    memset(scratch, 0, sizeof *scratch);
-    walker k = {w, n, NULL, scratch, 0, false, false};
-    walk_command(&k, 0);
-    bool unsure = k.steps > STEP_BUDGET; /* not followed to the end: not refused */
-    *ends = k.complete || unsure;
-    return k.reached || k.complete || unsure;
+    if (!type) {
+        arg->kind = FB_ARG_KEYWORD;
+        return 0;
+    }
+    arg->kind = type->kind == SLOT_NUMBER || type->kind == SLOT_JOINT   ? FB_ARG_NUMBER
+                : type->kind == SLOT_COMMAND || type->kind == SLOT_TEXT ? FB_ARG_REST
+                                                                        : FB_ARG_WORD;
+    if (type->kind == SLOT_JOINT) {
+        char shown[96];
+        str_printable(arg->word, shown, sizeof shown);
+        if (!(arg->word[0] >= '1' && arg->word[0] <= '3' && arg->word[1] == '\0'))
+            return fb_fail(err, "the joint must be 1..3 (MCP, PIP, DIP), not '%s'", shown);
+        arg->si = arg->word[0] - '0';
+        arg->has_si = true;
+    } else if (type->kind == SLOT_LISTED && !type->several && !is_listed(arg->word, type->names)) {
+        char *names = names_text(type->names), shown[96];
+        str_printable(arg->word, shown, sizeof shown);
+        fb_fail(err, "no %s '%s' (%s)", type->noun, shown, names ? names : "");
+        free(names);
+        return -1;
+    } else if (type->kind == SLOT_NUMBER && type->dim != FB_DIM_NONE) {
+        if (unit_parse(arg->word, arg->next, type->dim, &arg->si, err))
+            return -1;
+        arg->has_si = true;
+    }
+    return 0;
 }
 
-bool grammar_accepts(const fb_words *w, int *bad)
+int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, int *bad,
+                  fb_error *err)
 {
-    fb_candidates *scratch = malloc(sizeof *scratch);
-    bool ends = true;
-    *bad = w->count;
-    if (!scratch || !takes_words(w, w->count, scratch, &ends) || !ends)
-        for (int n = 2; n <= w->count && scratch; n++)
-            if (!takes_words(w, n, scratch, &ends)) {
-                *bad = n - 1;
-                break;
-            }
-    free(scratch);
-    return ends;
+    walker *k = calloc(1, sizeof *k);
+    out->line = w;
+    out->count = -1;
+    if (!k)
+        return fb_fail(err, "out of memory");
+    k->book = book;
+    k->w = w;
+    k->n = w->count;
+    k->args = out;
+    k->budget = STEP_BUDGET;
+    walk_command(k, 0);
+    int rc = 0;
+    if (out->count < 0) {
+        *bad = k->furthest < w->count ? k->furthest : w->count;
+        char shown[96] = "";
+        if (*bad < w->count)
+            str_printable(w->word[*bad], shown, sizeof shown);
+        rc = k->steps > k->budget ? fb_fail(err, "the line can be read in too many ways")
+             : *bad < w->count    ? fb_fail(err, "unexpected '%s'", shown)
+                                  : fb_fail(err, "a word is missing at the end");
+    }
+    for (int j = 0; rc == 0 && j < out->count; j++)
+        if (convert(k->types[j], &out->arg[j], err)) {
+            *bad = out->arg[j].at;
+            rc = -1;
+        }
+    free(k);
+    return rc;
 }
 
 /* "'q1', 'q2' or 'q3'" */
@@ -655,7 +840,8 @@ static void quote_words(const char *const *word, int count, char *out, size_t le
                                  word[i]);
 }
 
-bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len)
+bool grammar_suggest(const fb_grammar_book *book, const fb_words *w, int n, const char *materials,
+                     char *out, size_t len)
 {
     enum { MOST_SHOWN = 4 };
     fb_candidates *c = malloc(sizeof *c);
@@ -663,7 +849,7 @@ bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out,
         free(c);
         return false;
     }
-    grammar_candidates(w, n, materials, c);
+    grammar_candidates(book, w, n, materials, c);
     const char *close[MOST_SHOWN];
     int found = 0;
     bool taken = false;
@@ -721,6 +907,46 @@ void grammar_usage(const char *name, const char *grammar, char *out, size_t len)
     }
 }
 
+/* The node whose kids hold `id`, or -1 for the root. */
+static int parent_of(const tree *t, int id)
+{
+    for (int p = 0; p < t->nodes; p++)
+        for (int k = 0; k < t->node[p].count; k++)
+            if (t->kid[t->node[p].first + k] == id)
+                return p;
+    return -1;
+}
+
+/* Whether slots a and b can be in one reading: their nearest common node is no choice. */
+static bool read_together(const tree *t, int a, int b)
+{
+    for (int x = a; x >= 0; x = parent_of(t, x))
+        for (int y = b; y >= 0; y = parent_of(t, y))
+            if (x == y)
+                return t->node[x].kind != NODE_ALT;
+    return true;
+}
+
+/* A label names one slot of a reading (args.h): the first slot whose label another of its
+ * reading repeats, or whose label does not fit, else NULL. */
+static const node *label_fault(const tree *t)
+{
+    for (int a = 0; a < t->nodes; a++) {
+        const node *na = &t->node[a];
+        if (na->kind != NODE_SLOT)
+            continue;
+        if (na->len >= FB_ARG_LABEL_LEN)
+            return na;
+        for (int b = a + 1; b < t->nodes; b++) {
+            const node *nb = &t->node[b];
+            if (nb->kind == NODE_SLOT && nb->len == na->len && na->len > 0 &&
+                strncmp(na->text, nb->text, (size_t)na->len) == 0 && read_together(t, a, b))
+                return nb;
+        }
+    }
+    return NULL;
+}
+
 int grammar_check(const char *grammar, fb_error *err)
 {
     tree *t = malloc(sizeof *t);
@@ -729,8 +955,14 @@ int grammar_check(const char *grammar, fb_error *err)
     int root = parse(t, grammar);
     int column = (int)(t->p - grammar) + 1;
     const char *fault = t->fault;
+    const node *twice = root >= 0 ? label_fault(t) : NULL;
+    if (twice) {
+        column = (int)(twice->text - grammar) + 1;
+        fault = twice->len >= FB_ARG_LABEL_LEN ? "a label too long"
+                                               : "a label two slots of one reading share";
+    }
     free(t);
-    if (root < 0)
+    if (root < 0 || twice)
         return fb_fail(err, "grammar \"%s\", column %d: %s", grammar, column, fault);
     return 0;
 }
