@@ -196,6 +196,34 @@ static void the_limit_holds_tmax(void **state)
     }
 }
 
+/* The controller's power passes through the limit: on ABS and nylon 0.4 .. 0.8 mm and four
+ * targets each (some beyond what tmax allows), the muscle never passes tmax, and a target it
+ * cannot reach says why. */
+static void control_stays_within_tmax(void **state)
+{
+    (void)state;
+    const char *const springs[] = {"material abs; thickness 0.4mm", "material nylon; thickness 0.4mm",
+                                   "material nylon; thickness 0.6mm",
+                                   "material nylon; thickness 0.8mm"};
+    const char *const targets[] = {"5deg", "20deg", "45deg", "80deg"};
+    for (int m = 0; m < 4; m++)
+        for (int t = 0; t < 4; t++) {
+            char scene[256];
+            snprintf(scene, sizeof scene,
+                     "%s; set tmax 120C; limit tmax on; control q1 pid pmax 20 target %s; run 120s",
+                     springs[m], targets[t]);
+            output out;
+            samples k;
+            fb_session *s = play(scene, &k, &out);
+            assert_true(peak_temp_c(&k) <= 120.0 + 1e-6);
+            run(s, "summary");
+            if (m == 0 && t == 3)
+                assert_non_null(strstr(out.text, "not reached within tmax"));
+            session_destroy(s);
+            free(k.at);
+        }
+}
+
 /* C dT/dt = P - lambda T from rest: T(t) = P/lambda (1 - exp(-t lambda/C)). */
 static void thermal_step_response_is_its_closed_form(void **state)
 {
@@ -222,6 +250,7 @@ int main(void)
         cmocka_unit_test(every_column_has_its_summaries),
         cmocka_unit_test(free_peak_is_the_free_response_peak),
         cmocka_unit_test(the_limit_holds_tmax),
+        cmocka_unit_test(control_stays_within_tmax),
         cmocka_unit_test(thermal_step_response_is_its_closed_form),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

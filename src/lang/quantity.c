@@ -123,7 +123,12 @@ void control_step_why(const fb_control_step *c, char *out, size_t len)
         snprintf(out, len, "the target moves within the step");
         return;
     case FB_STEP_NOT_REACHED:
-        if (c->limited_samples)
+        if (c->cut_samples)
+            snprintf(out, len,
+                     "not reached within tmax: the thermal limit held the power at 0 "
+                     "for %.1f %% of the step",
+                     100.0 * (double)c->cut_samples / (double)c->samples);
+        else if (c->limited_samples)
             snprintf(out, len, "not reached: power at %s for %.1f %% of the step",
                      c->target > c->start_value ? "pmax" : "0", share);
         else

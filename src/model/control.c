@@ -248,7 +248,8 @@ static void update(fb_controller *c, double t)
     double derivative = c->have_last ? -law->kd * (y - c->last_measured) / period : 0.0;
     double proportional = law->kp * error, step = law->ki * period * error;
     double unclamped = proportional + c->integral + step + derivative;
-    bool pushing_out = (unclamped > law->pmax && error > 0.0) || (unclamped < 0.0 && error < 0.0);
+    bool pushing_out = (unclamped > law->pmax && error > 0.0) || (unclamped < 0.0 && error < 0.0) ||
+                       (c->held_off && error > 0.0);
     if (!pushing_out)
         c->integral += step;
     double u = proportional + c->integral + derivative;

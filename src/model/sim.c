@@ -217,6 +217,7 @@ static void run_controller_if_due(fb_sim *sim)
     sim->power_before = sim->control.power;
     sim->saturated_before = sim->control.saturated;
     sim->control_t = sim->t_int;
+    sim->control.held_off = sim->dyn.regime.cut;
     control_advance(&sim->control, sim->t_int, control_measured(sim, sim->y_int));
 }
 
@@ -739,6 +740,7 @@ static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sampl
 /* The controller's columns (and the power it holds), which the summary's step figures need. */
 static void sample_control(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
+    s->cut = sim->dyn.regime.cut;
     s->control_on = sim->control.on;
     if (!sim->control.on)
         return;
@@ -760,7 +762,6 @@ static void sample_heat(const fb_sim *sim, fb_sample *s)
     const fb_thermal *heat = &sim->cfg.heat;
     s->temp_c = heat->ambient_c + s->temp;
     s->hot = s->temp_c > heat->tmax_c + HOT_MARGIN_K;
-    s->cut = sim->dyn.regime.cut;
 }
 
 static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)

@@ -82,9 +82,15 @@ static void step_begin(fb_control_summary *c, const fb_sample *x, bool restarted
     c->steps++;
     c->change_t = x->step_t;
     double start = restarted ? fmax(x->step_t, x->t) : x->step_t;
-    *latest(c) =
-        (fb_control_step){start, x->measured, x->target, 0.0, NAN, NAN, NAN,
-                          x->t,  x->measured, 0,         0,   0,   0,   x->control_measure};
+    *latest(c) = (fb_control_step){.start_t = start,
+                                   .start_value = x->measured,
+                                   .target = x->target,
+                                   .t10 = NAN,
+                                   .t90 = NAN,
+                                   .last_outside_t = NAN,
+                                   .last_t = x->t,
+                                   .last_value = x->measured,
+                                   .measure = x->control_measure};
 }
 
 static void step_add(fb_control_step *c, const fb_sample *x)
@@ -106,6 +112,7 @@ static void step_add(fb_control_step *c, const fb_sample *x)
     c->saturated_samples += x->saturated != 0;
     /* power above 0 while saturated is power at pmax: the limit of a step up */
     c->limited_samples += x->saturated && (x->power > 0.0) == (dir > 0.0);
+    c->cut_samples += x->cut != 0;
 }
 
 static void control_add(fb_control_summary *c, const fb_sample *x, bool restarted)

@@ -41,6 +41,7 @@ typedef struct fb_controller {
     double target_set_t; /* when the target schedule was given: its own jumps count from then */
     double power;        /* held until the next update */
     bool saturated;
+    bool held_off; /* the thermal limit holds the power at 0: the integral must not wind up */
     long next_measure, next_update; /* sample indices k */
     double *fifo;                   /* measurements taken, not yet used */
     int fifo_cap, fifo_head, fifo_count;

@@ -24,6 +24,7 @@ typedef struct fb_control_step {
     double last_t, last_value;
     long samples, saturated_samples;
     long limited_samples; /* saturated at the actuator's end the step pushes to (pmax or 0) */
+    long cut_samples;     /* the thermal limit held the power at 0 */
     int moving;           /* the target moved within the step (sine, ramp): no step figures */
     int measure;          /* what was held (a sample's control_measure): 3 is mm, else deg */
 } fb_control_step;
