@@ -196,15 +196,66 @@ static void the_limit_holds_tmax(void **state)
     }
 }
 
+/* TF1's state after a step P from rest, in closed form: x1 = P/d0 (1 + (p2 e^p1t - p1 e^p2t) /
+ * (p1 - p2)), x2 = x1'. */
+static void step_state(const fb_muscle_coeffs *c, double power, double t, double x[3])
+{
+    double root = sqrt(c->tf1_d1 * c->tf1_d1 - 4.0 * c->tf1_d0);
+    double p1 = (-c->tf1_d1 + root) / 2.0, p2 = (-c->tf1_d1 - root) / 2.0;
+    double k = power / c->tf1_d0;
+    x[0] = k * (1.0 + (p2 * exp(p1 * t) - p1 * exp(p2 * t)) / (p1 - p2));
+    x[1] = k * p1 * p2 * (exp(p1 * t) - exp(p2 * t)) / (p1 - p2);
+    x[2] = 0.0;
+}
+
+/* The first cut falls at the instant the free response's peak from the step's state is tmax
+ * (found here by bisection on the closed forms), to a sample at 10 kHz; and the run is exact
+ * through the switches: the default stepper and rk8pd at tight tolerances agree. */
+static void the_cut_is_where_the_free_peak_is_tmax(void **state)
+{
+    (void)state;
+    fb_muscle_coeffs c = muscle_coeffs_paper();
+    fb_muscle_ss ss;
+    muscle_realise(&c, &ss);
+    double lo = 0.0, hi = 5.0, x[3];
+    for (int i = 0; i < 80; i++) {
+        double mid = (lo + hi) / 2.0;
+        step_state(&c, 50.0, mid, x);
+        *(thermal_free_peak(&ss, x) < 180.0 - 25.0 ? &lo : &hi) = mid;
+    }
+    output out;
+    samples k, ref;
+    const char *scene = "set rate 10kHz; limit tmax on; power 50W/cm; run 12s";
+    fb_session *s = play(scene, &k, &out);
+    long first = 0;
+    while (first < k.count && !k.at[first].cut)
+        first++;
+    assert_true(first > 0 && first < k.count);
+    assert_true(k.at[first - 1].t < lo + 1e-9 && k.at[first].t >= hi - 1e-9);
+    char tight[160];
+    snprintf(tight, sizeof tight, "set stepper rk8pd; set rtol 1e-12; set atol 1e-12; %s", scene);
+    fb_session *r = play(tight, &ref, &out);
+    assert_int_equal(k.count, ref.count);
+    for (long i = 0; i < k.count; i++) {
+        assert_near(k.at[i].temp, ref.at[i].temp, 1e-5);
+        for (int j = 0; j < 3; j++)
+            assert_near(k.at[i].q_deg[j], ref.at[i].q_deg[j], 1e-4);
+    }
+    session_destroy(s);
+    session_destroy(r);
+    free(k.at);
+    free(ref.at);
+}
+
 /* The controller's power passes through the limit: on ABS and nylon 0.4 .. 0.8 mm and four
  * targets each (some beyond what tmax allows), the muscle never passes tmax, and a target it
  * cannot reach says why. */
 static void control_stays_within_tmax(void **state)
 {
     (void)state;
-    const char *const springs[] = {"material abs; thickness 0.4mm", "material nylon; thickness 0.4mm",
-                                   "material nylon; thickness 0.6mm",
-                                   "material nylon; thickness 0.8mm"};
+    const char *const springs[] = {
+        "material abs; thickness 0.4mm", "material nylon; thickness 0.4mm",
+        "material nylon; thickness 0.6mm", "material nylon; thickness 0.8mm"};
     const char *const targets[] = {"5deg", "20deg", "45deg", "80deg"};
     for (int m = 0; m < 4; m++)
         for (int t = 0; t < 4; t++) {
@@ -250,6 +301,7 @@ int main(void)
         cmocka_unit_test(every_column_has_its_summaries),
         cmocka_unit_test(free_peak_is_the_free_response_peak),
         cmocka_unit_test(the_limit_holds_tmax),
+        cmocka_unit_test(the_cut_is_where_the_free_peak_is_tmax),
         cmocka_unit_test(control_stays_within_tmax),
         cmocka_unit_test(thermal_step_response_is_its_closed_form),
     };
