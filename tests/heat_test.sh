@@ -36,6 +36,15 @@ run "a band out of range is refused" 2 'band' -c 'limit tmax on band 0K'
 run "cooling takes natural, fan F or water" 2 "cooling: unexpected 'ice'" -c 'cooling ice'
 run "ambient takes a temperature" 2 "not a unit" -c 'ambient 25mm'
 says() { timeout 30 "$bin" --headless "$@" >out 2>err </dev/null; }
+says -c 'set tmax 1000C; control q1 pid target 8deg; tune control run 40s'
+free=$(grep "after :" out)
+says -c 'set tmax 150C; control q1 pid target 8deg; tune control run 40s'
+check "tune control refuses gains whose run passes tmax" \
+    'grep "after :" out | grep -qv "passes tmax" && [ "$(grep "after :" out)" != "$free" ]'
+says -c 'set tmax 130C; control q1 pid target 8deg; tune control run 40s'
+check "  and says when the gains it starts from pass it already" \
+    'grep "before:" out | grep -q "; the muscle passes tmax$"'
+
 says -c 'help summary'
 check "help summary lists the columns of the table" 'grep -q "peak, min, maxabs, final of: t, power, temp, .*temp_C" out'
 says -c "$paper"

@@ -22,6 +22,7 @@ typedef struct figures {
     double rise, overshoot, settle, sserr, itae, ise;
     double last_t; /* of the previous sample: the integrals are left Riemann sums */
     bool started;
+    bool hot; /* the muscle passed its tmax */
 } figures;
 
 typedef struct tune_state {
@@ -30,12 +31,14 @@ typedef struct tune_state {
     double duration;
     int dims; /* 2: kp, ki; 3: with kd */
     int runs;
+    bool start_hot; /* the gains it starts from pass tmax: then tmax cannot rule gains out */
     fb_error err;
 } tune_state;
 
 static void integrate_error(const fb_sample *x, void *user)
 {
     figures *f = user;
+    f->hot |= x->hot != 0;
     if (!x->control_on)
         return;
     double e = x->target - x->measured, dt = f->started ? x->t - f->last_t : 0.0;
@@ -88,6 +91,8 @@ static double cost_of(const tune_state *st, const figures *f)
     return f->itae;
 }
 
+static const double TMAX_PENALTY = 1e12;
+
 static double cost(const gsl_vector *x, void *user)
 {
     tune_state *st = user;
@@ -97,7 +102,9 @@ static double cost(const gsl_vector *x, void *user)
     figures f;
     if (st->runs >= MAX_RUNS || run_with(st, gain, &f))
         return GSL_POSINF; /* a run that fails (unstable, too stiff) is the worst place */
-    return cost_of(st, &f);
+    /* One that takes the muscle past tmax is refused: finite, so the simplex can still compare
+     * its corners when all but the start are hot. */
+    return cost_of(st, &f) + (f.hot && !st->start_hot ? TMAX_PENALTY : 0.0);
 }
 
 static int search(tune_state *st, double *gain, int *iterations, fb_error *err)
@@ -141,9 +148,10 @@ static void show_figures(fb_session *s, const char *when, const double *gain, in
         snprintf(settle, sizeof settle, "%.3f s", f->settle);
     session_print_result(s,
                          "  %s: kp %.4g ki %.4g kd %.4g; rise %.3f s, overshoot %.2f %%, settle "
-                         "%s, sserr %.4f %s, itae %.4g, ise %.4g",
+                         "%s, sserr %.4f %s, itae %.4g, ise %.4g%s",
                          when, gain[0], gain[1], dims > 2 ? gain[2] : 0.0, f->rise,
-                         100.0 * f->overshoot, settle, f->sserr, unit, f->itae, f->ise);
+                         100.0 * f->overshoot, settle, f->sserr, unit, f->itae, f->ise,
+                         f->hot ? "; the muscle passes tmax" : "");
 }
 
 static int parse_tune(fb_call *c, tune_state *st, bool *apply, fb_error *err)
@@ -203,6 +211,7 @@ int cmd_tune(fb_session *s, fb_call *c, fb_error *err)
         fb_error_prefix(err, "tune control: the scene does not rerun: ");
         return -1;
     }
+    st.start_hot = f0.hot;
     double gain[3] = {before[0], before[1], before[2]};
     int iterations = 0;
     if (search(&st, gain, &iterations, err) || run_with(&st, gain, &f1))

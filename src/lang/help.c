@@ -57,7 +57,9 @@ static const fb_command_help COMMAND_HELP[] = {
      "target V deg, from the joint's lower stop (q1: -10) to 180 (defl: 0 .. 200 mm),\n"
      "or pwm, sine, ramp, steps as for power; each change of the target starts a step",
      "control q1 pid target 20deg    control q1 pid kp 0.5 target 15deg"},
-    {"tune", "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found",
+    {"tune",
+     "for itae|ise|overshoot  what to minimise; run D s; apply keeps the gains found;\n"
+     "gains whose run takes the muscle past tmax are refused (unless the start's does)",
      "tune control for itae run 60s apply"},
     {"initial", "q1 q2 q3  angles, deg, -180 .. 180; w1 w2 w3  speeds, deg/s (unnamed ones 0)",
      "initial q1 30deg q2 10deg"},
