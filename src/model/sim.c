@@ -12,9 +12,10 @@
  * trace however it is sliced. A change at the present (a live setting, a new input) takes the
  * last step again from its start to the present exactly, and restarts there.
  *
- * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Between them
- * the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
- * inside or above its range). After every step the regime the new state implies is compared
+ * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop; with the
+ * thermal limit on, a third: its power cut. Between them the RHS is kept smooth by freezing a
+ * *regime* (tendon taut or slack, each joint below, inside or above its range, the power cut
+ * or not). After every step the regime the new state implies is compared
  * with the frozen one; if it differs, the crossing time is located with GSL's Brent solver (on
  * the step's interpolant, or for GSL's steppers by integrating the step again to each probe),
  * the step is taken again to the crossing, and the side of that event is taken from the
