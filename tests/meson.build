@@ -14,7 +14,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact']
+unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact', 'thermal']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
@@ -104,6 +104,8 @@ test('headless_report', find_program('headless_report_test.sh'), args : [fingerb
 test('grasp', find_program('grasp_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)
+test('heat', find_program('heat_test.sh'), args : [fingerbench_exe],
+  protocol : 'tap', timeout : 120)
 test('runner', find_program('runner_test.sh'),
   args : [fingerbench_exe, meson.project_source_root() / 'scenes'],
   protocol : 'tap', timeout : 240)

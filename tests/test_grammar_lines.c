@@ -189,6 +189,9 @@ static const char *sample(const node *n)
                                              {"source", "paper"},
                                              {"preset", "paper"},
                                              {"variant", "full"},
+                                             {"temp", "5K"},
+                                             {"celsius", "25C"},
+                                             {"musclemodel", "thermal"},
                                              {"plotmode", "angles"},
                                              {"columns", "q1,q2"}};
     if (n->text[0] == '+')
@@ -267,7 +270,7 @@ static bool takes_any(const char *type)
 {
     static const char *const ANY[] = {"word",   "path",    "material", "materials", "modelparams",
                                       "knob",   "value",   "plotmode", "columns",   "source",
-                                      "preset", "variant", "param",    "cmdname"};
+                                      "preset", "variant", "param",    "cmdname",   "musclemodel"};
     for (size_t i = 0; i < sizeof ANY / sizeof ANY[0]; i++)
         if (strcmp(type, ANY[i]) == 0)
             return true;

@@ -83,7 +83,7 @@ int cmd_object(fb_session *s, fb_call *c, fb_error *err)
     if (session_apply_config(s, &cfg, err))
         return -1;
     warn_if_overlapping(s, &cfg, index);
-    if (s->csv && csv_columns(s->csv) && csv_columns(s->csv) < FB_COLUMN_COUNT)
+    if (s->csv && csv_columns(s->csv) && !csv_writes(s->csv, FB_COL_CONTACT))
         session_print_result(s,
                              "object %d: warning: the trace being written began without "
                              "objects and has no contact columns; a new `csv` has them",

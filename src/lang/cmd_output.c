@@ -6,6 +6,7 @@
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/help.h"
 #include "fingerbench/lang/params.h"
@@ -174,17 +175,45 @@ int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
+/* The columns on request a `with C,..` slot names (temp_C ..), into extra; -1 for a name that
+ * is no column. */
+static int csv_extra_columns(fb_call *c, fb_column_id *extra, int *count, fb_error *err)
+{
+    *count = 0;
+    const fb_arg *with = args_has(&c->args, "C,..") ? call_arg(c, "C,..") : NULL;
+    if (!with)
+        return 0;
+    if (call_list(c, with, "columns", err))
+        return -1;
+    char list[FB_MAX_LINE];
+    snprintf(list, sizeof list, "%s", with->word);
+    for (char *save = NULL, *name = strtok_r(list, ",", &save); name;
+         name = strtok_r(NULL, ",", &save)) {
+        int k = column_find(name);
+        if (k < 0)
+            return fb_fail(err, "csv with: no column '%s'", name);
+        if (*count < FB_COLUMN_COUNT)
+            extra[(*count)++] = (fb_column_id)k;
+    }
+    return 0;
+}
+
 int cmd_csv(fb_session *s, fb_call *c, fb_error *err)
 {
     c->bad_word = 1;
     if (args_has(&c->args, "off"))
-        return session_open_trace(s, NULL, false, err);
+        return session_open_trace(s, NULL, false, NULL, 0, err);
+    fb_column_id extra[FB_COLUMN_COUNT];
+    int extra_count = 0;
+    if (csv_extra_columns(c, extra, &extra_count, err))
+        return -1;
     const char *word = args_has(&c->args, "-") ? "-" : args_word(&c->args, "PATH");
     fb_outpath path;
     int may = session_output_path(s, c, "csv", word, &path, err);
     if (may != 0)
         return may < 0 ? -1 : 0;
-    return session_open_trace(s, &path, c->command->flags & FB_CMD_REPLACES, err);
+    return session_open_trace(s, &path, c->command->flags & FB_CMD_REPLACES, extra, extra_count,
+                              err);
 }
 
 /* Checked in full by its grammar, as the workbench would check it, so a scene's mistake shows
@@ -245,6 +274,15 @@ static void help_param(fb_session *s, const fb_param *p)
     }
 }
 
+/* The summaries there are: one set for every column of the table. */
+static void help_summary_columns(fb_session *s)
+{
+    char names[1024];
+    columns_list(names, sizeof names);
+    session_printf(s, "  peak, min, maxabs, final of: %s", names);
+    session_printf(s, "  t90 of: q1, q2, q3");
+}
+
 /* Where the command acts, before its summary: the table's flag says it. */
 static const char *acts_where(const fb_command *cmd)
 {
@@ -291,10 +329,11 @@ static void help_units(fb_session *s)
         [FB_DIM_FORCE] = "force",
         [FB_DIM_RATIO] = "ratio",
         [FB_DIM_ANGVEL] = "angular speed",
-        [FB_DIM_TEMP] = "temperature",
+        [FB_DIM_TEMP] = "temperature rise",
         [FB_DIM_TORQUE] = "torque",
         [FB_DIM_LIN_STIFFNESS] = "contact stiffness",
         [FB_DIM_LIN_DAMPING] = "contact damping",
+        [FB_DIM_CELSIUS] = "temperature",
     };
     session_printf(s, "units: a bare number is in the unit shown; another unit of the same kind "
                       "is converted (0.4mm, 0.4 mm, 4e-4m)");
@@ -352,6 +391,8 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     const fb_param *p = params_find(what);
     if (cmd) {
         help_command(s, cmd);
+        if (strcmp(cmd->name, "summary") == 0)
+            help_summary_columns(s);
         if (cmd->flags & FB_CMD_HELP_PARAMS) {
             const fb_param *table = params_table(&n);
             for (int i = 0; i < n; i++)

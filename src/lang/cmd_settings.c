@@ -11,8 +11,7 @@
 #include <string.h>
 #include <strings.h>
 
-/* Sets parameter p to the value slot (a word, or a number with its unit), applying the result. */
-static int set_from(fb_session *s, fb_call *c, const fb_param *p, const char *label, fb_error *err)
+int set_from(fb_session *s, fb_call *c, const fb_param *p, const char *label, fb_error *err)
 {
     const fb_arg *value = call_arg(c, label);
     fb_config cfg = *session_config(s);

@@ -8,21 +8,26 @@
 
 #define D(name, header, unit, dim, member)                                                         \
     {                                                                                              \
-        name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member)                     \
+        name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member), FB_COLUMN_ALWAYS   \
+    }
+/* A column a trace has only when asked for. */
+#define R(name, header, unit, dim, member)                                                         \
+    {                                                                                              \
+        name, header, unit, dim, FB_COLUMN_DOUBLE, offsetof(fb_sample, member),                    \
+            FB_COLUMN_ON_REQUEST                                                                   \
     }
 #define I(name, member)                                                                            \
     {                                                                                              \
-        name, name, "", FB_DIM_NONE, FB_COLUMN_INT, offsetof(fb_sample, member)                    \
+        name, name, "", FB_DIM_NONE, FB_COLUMN_INT, offsetof(fb_sample, member), FB_COLUMN_ALWAYS  \
     }
-/* A force the summary keeps the extremes of, at index k of its contact records. */
-#define F(name, header, member, k)                                                                 \
+/* An object's force: a trace has it only when objects are set. */
+#define F(name, header, member)                                                                    \
     {                                                                                              \
-        name, header, "N", FB_DIM_FORCE, FB_COLUMN_DOUBLE, offsetof(fb_sample, member), 1,         \
-            offsetof(fb_summary, contact_peak[k]), offsetof(fb_summary, contact_min[k])            \
+        name, header, "N", FB_DIM_FORCE, FB_COLUMN_DOUBLE, offsetof(fb_sample, member),            \
+            FB_COLUMN_WITH_OBJECTS                                                                 \
     }
 
-/* The first 17 are the trace's fixed columns; more may only follow them. The contact columns
- * come last, as a trace has them only when objects are set. */
+/* The first 17 are the trace's fixed columns; more may only follow them. */
 /* clang-format off */
 static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
     [FB_COL_T] = D("t", "t_s", "s", FB_DIM_TIME, t),
@@ -49,14 +54,16 @@ static const fb_column COLUMNS[FB_COLUMN_COUNT] = {
     [FB_COL_STOP1] = I("stop1", on_stop[0]),
     [FB_COL_STOP2] = I("stop2", on_stop[1]),
     [FB_COL_STOP3] = I("stop3", on_stop[2]),
-    [FB_COL_CONTACT] = F("contact", "contact_N", contact_n, 0),
-    [FB_COL_CONTACT1] = F("contact1", "contact1_N", contact_link_n[0], 1),
-    [FB_COL_CONTACT2] = F("contact2", "contact2_N", contact_link_n[1], 2),
-    [FB_COL_CONTACT3] = F("contact3", "contact3_N", contact_link_n[2], 3),
+    [FB_COL_CONTACT] = F("contact", "contact_N", contact_n),
+    [FB_COL_CONTACT1] = F("contact1", "contact1_N", contact_link_n[0]),
+    [FB_COL_CONTACT2] = F("contact2", "contact2_N", contact_link_n[1]),
+    [FB_COL_CONTACT3] = F("contact3", "contact3_N", contact_link_n[2]),
+    [FB_COL_TEMP_C] = R("temp_C", "temp_C", "C", FB_DIM_CELSIUS, temp_c),
 };
 /* clang-format on */
 
 #undef D
+#undef R
 #undef I
 #undef F
 
@@ -71,11 +78,6 @@ const fb_column *columns_table(int *count)
 const fb_column *column_of(fb_column_id id)
 {
     return &COLUMNS[id];
-}
-
-int columns_in_trace(const fb_sample *s)
-{
-    return s->objects ? COLUMN_COUNT : FB_COLUMNS_WITHOUT_OBJECTS;
 }
 
 int column_find(const char *name)
@@ -112,6 +114,30 @@ void column_store(const fb_column *c, fb_sample *s, double v)
         *(int *)at = (int)lround(v);
     else
         *(double *)at = v;
+}
+
+static bool column_always_in(const fb_column *c, const fb_sample *first)
+{
+    return c->when == FB_COLUMN_ALWAYS ||
+           (c->when == FB_COLUMN_WITH_OBJECTS && first && first->objects);
+}
+
+int columns_of_trace(const fb_sample *first, const fb_column_id *extra, int extra_count,
+                     fb_column_id *ids)
+{
+    bool in[COLUMN_COUNT] = {false};
+    int n = 0;
+    for (int i = 0; i < COLUMN_COUNT; i++)
+        if (column_always_in(&COLUMNS[i], first)) {
+            in[i] = true;
+            ids[n++] = (fb_column_id)i;
+        }
+    for (int k = 0; k < extra_count; k++)
+        if (!in[extra[k]]) {
+            in[extra[k]] = true;
+            ids[n++] = extra[k];
+        }
+    return n;
 }
 
 void columns_list(char *out, size_t outlen)

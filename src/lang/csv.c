@@ -18,9 +18,12 @@ struct fb_csv {
     int write_errno;
     long long bytes, limit; /* limit: 0 for none */
     long rows;
-    int columns;              /* of each row, fixed by the first; 0 before it */
-    char path[PATH_MAX + 32]; /* the file named, written at close */
-    fb_outfile file;          /* where the rows go until then */
+    char path[PATH_MAX + 32];            /* the file named, written at close */
+    fb_outfile file;                     /* where the rows go until then */
+    fb_column_id extra[FB_COLUMN_COUNT]; /* the columns on request asked for */
+    int extra_count;
+    fb_column_id ids[FB_COLUMN_COUNT]; /* the columns it writes (columns_of_trace) */
+    int count;                         /* fixed by the first row; 0 before it */
 };
 
 /* The rows go to a temporary file beside the target until csv_close. */
@@ -39,13 +42,13 @@ static int open_beside(fb_csv *csv, const fb_outpath *t, bool replace, fb_error 
     return 0;
 }
 
-/* The first `columns` of the table's headers, in its order. The header waits for the first
- * row, which says whether the trace has the objects' columns. */
-static void write_header(fb_csv *csv, int columns)
+/* The headers of its columns. The header waits for the first row (NULL: there was none),
+ * which says whether the trace has the objects' columns. */
+static void write_header(fb_csv *csv, const fb_sample *first)
 {
     char header[2048];
-    int n = csv_format_header(NULL, columns, header, (int)sizeof header);
-    csv->columns = columns;
+    csv->count = columns_of_trace(first, csv->extra, csv->extra_count, csv->ids);
+    int n = csv_format_header(csv->ids, csv->count, header, (int)sizeof header);
     if (fprintf(csv->out, "%.*s\n", n, header) < 0)
         csv->write_errno = errno;
     else
@@ -53,6 +56,12 @@ static void write_header(fb_csv *csv, int columns)
 }
 
 fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
+{
+    return csv_open_columns(t, replace, NULL, 0, err);
+}
+
+fb_csv *csv_open_columns(const fb_outpath *t, bool replace, const fb_column_id *extra,
+                         int extra_count, fb_error *err)
 {
     fb_csv *csv = calloc(1, sizeof *csv);
     if (!csv) {
@@ -66,6 +75,9 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
+    csv->extra_count = extra_count < FB_COLUMN_COUNT ? extra_count : FB_COLUMN_COUNT;
+    if (csv->extra_count > 0)
+        memcpy(csv->extra, extra, (size_t)csv->extra_count * sizeof *extra);
     return csv;
 }
 
@@ -160,15 +172,16 @@ int csv_format_columns(const fb_sample *s, const fb_column_id *ids, int count, c
 
 int csv_format_row(const fb_sample *s, char *out, int outlen)
 {
-    return csv_format_columns(s, NULL, columns_in_trace(s), out, outlen);
+    fb_column_id ids[FB_COLUMN_COUNT];
+    return csv_format_columns(s, ids, columns_of_trace(s, NULL, 0, ids), out, outlen);
 }
 
 int csv_write(fb_csv *csv, const fb_sample *s)
 {
-    if (!csv->columns)
-        write_header(csv, columns_in_trace(s));
-    char row[1024];
-    int n = csv_format_columns(s, NULL, csv->columns, row, (int)sizeof row - 1);
+    if (!csv->count)
+        write_header(csv, s);
+    char row[1024 + 25 * FB_COLUMN_COUNT];
+    int n = csv_format_columns(s, csv->ids, csv->count, row, (int)sizeof row - 1);
     row[n++] = '\n';
     if (csv->limit > 0 && csv->bytes + n > csv->limit)
         return -1;
@@ -186,7 +199,15 @@ void csv_set_limit(fb_csv *csv, long long bytes)
 
 int csv_columns(const fb_csv *csv)
 {
-    return csv->columns;
+    return csv->count;
+}
+
+bool csv_writes(const fb_csv *csv, fb_column_id id)
+{
+    for (int k = 0; k < csv->count; k++)
+        if (csv->ids[k] == id)
+            return true;
+    return false;
 }
 
 long long csv_bytes(const fb_csv *csv)
@@ -198,8 +219,8 @@ int csv_close(fb_csv *csv, fb_error *err)
 {
     if (!csv)
         return 0;
-    if (!csv->columns)
-        write_header(csv, FB_COLUMNS_WITHOUT_OBJECTS);
+    if (!csv->count)
+        write_header(csv, NULL);
     int e = csv->write_errno;
     if (fflush(csv->out) != 0 && e == 0)
         e = errno;

@@ -53,6 +53,8 @@ static const slot_type TYPES[] = {
     {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL, NULL},
     {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL, NULL},
     {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL, NULL},
+    {"temp", SLOT_NUMBER, false, FB_DIM_TEMP, NULL, 0, NULL, NULL},
+    {"celsius", SLOT_NUMBER, false, FB_DIM_CELSIUS, NULL, 0, NULL, NULL},
     {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL, NULL},
     {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL, NULL},
     {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
@@ -76,6 +78,7 @@ static const slot_type TYPES[] = {
     {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL, NULL},
     {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL, NULL},
     {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL, NULL},
+    {"musclemodel", SLOT_LIST, false, FB_DIM_NONE, WORDS(thermal_model_names), NULL, NULL},
     {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list, "plot"},
     {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list, NULL},
 };

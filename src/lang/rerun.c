@@ -183,6 +183,7 @@ fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_
         session_set_cancel(child, how->cancel ? how->cancel : copy->cancel);
         session_set_time_budget(child, copy->time_budget);
         session_set_no_writes(child, true); /* a rerun is a measurement: its `at csv` is not */
+        sim_set_whole_summary(child->sim, !how->lean_summary);
     }
     if (child && session_arm_test_hook(child, err)) {
         session_destroy(child);

@@ -12,9 +12,10 @@
  * trace however it is sliced. A change at the present (a live setting, a new input) takes the
  * last step again from its start to the present exactly, and restarts there.
  *
- * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop. Between them
- * the RHS is kept smooth by freezing a *regime* (tendon taut or slack, each joint below,
- * inside or above its range). After every step the regime the new state implies is compared
+ * The right-hand side has two kinks: the tendon's max(F, 0) and each joint stop; with the
+ * thermal limit on, a third: its power cut. Between them the RHS is kept smooth by freezing a
+ * *regime* (tendon taut or slack, each joint below, inside or above its range, the power cut
+ * or not). After every step the regime the new state implies is compared
  * with the frozen one; if it differs, the crossing time is located with GSL's Brent solver (on
  * the step's interpolant, or for GSL's steppers by integrating the step again to each probe),
  * the step is taken again to the crossing, and the side of that event is taken from the
@@ -35,12 +36,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
-/* Events 1..6 are the stops. Contact events (contact.h numbers its own from 0) start well
- * above, so that another kind of event can take the next number free. */
-enum { EVENT_CONTACT = 32 };
-/* At most one change at a time of the tendon, of each stop and of each contact pair. */
-enum { CHANGES_MAX = 4 + FB_CONTACT_PAIRS };
+/* Events: 0 the tendon, 1..6 the stops (event_value), 7 the thermal limit's switch; contact
+ * events (contact.h numbers its own from 0) start well above, so that another kind of event can
+ * take the next number free. */
+enum { NSTATE = FB_NSTATE, EVENT_TENDON = 0, EVENT_THERMAL = 7, EVENT_CONTACT = 32 };
+enum { MAX_STALLS = 8, MIN_STEP_BUDGET = 5000 };
+/* At most one change at a time of the tendon, of each stop, of the limit and of each contact
+ * pair. */
+enum { CHANGES_MAX = 5 + FB_CONTACT_PAIRS };
 
 static const double GRID_SNAP_S = 1e-9;
 static const double EVENT_TIME_TOL_S = 1e-12;
@@ -74,7 +77,8 @@ struct fb_sim {
     fb_sample_sink sink;
     void *sink_user;
     fb_cancel_flag *cancel;
-    int stop_due; /* sim_stop_soon: the present advance ends after its sample */
+    int stop_due;      /* sim_stop_soon: the present advance ends after its sample */
+    int whole_summary; /* without a sink, samples are still made whole for the summary */
     fb_controller control;
     double control_t, power_before; /* the last update, and the power held until then */
     int saturated_before;
@@ -153,18 +157,33 @@ static double input_force(const fb_sim *sim, const fb_piece *piece, double t, co
     return dynamics_input_force(&sim->dyn, piece, t, y);
 }
 
+/* The thermal limit, as an event like the stops: its side in state y (with the band's
+ * hysteresis from the side the integrator is on), and its event function there. */
+static int thermal_cut_next(const fb_sim *sim, const double *y)
+{
+    return sim->mode == FB_INPUT_POWER &&
+           thermal_limit_cut(&sim->cfg.heat, &sim->dyn.muscle, y, sim->dyn.regime.cut);
+}
+
+static double thermal_event_value(const fb_sim *sim, const double *y)
+{
+    return thermal_limit_value(&sim->cfg.heat, &sim->dyn.muscle, y, sim->dyn.regime.cut);
+}
+
 static fb_regime regime_of(const fb_sim *sim, double t, const double *y)
 {
     fb_regime r;
     r.pulling = input_force(sim, &sim->dyn.piece, t, y) > 0.0;
     r.stops = finger_stop_state(&sim->dyn.finger, y + 3);
     r.contacts = contact_sides(&sim->dyn.finger, y + 3, y + 6);
+    r.cut = thermal_cut_next(sim, y);
     return r;
 }
 
 static int regime_equal(const fb_regime *a, const fb_regime *b)
 {
-    return a->pulling == b->pulling && memcmp(&a->stops, &b->stops, sizeof a->stops) == 0 &&
+    return a->pulling == b->pulling && a->cut == b->cut &&
+           memcmp(&a->stops, &b->stops, sizeof a->stops) == 0 &&
            memcmp(&a->contacts, &b->contacts, sizeof a->contacts) == 0;
 }
 
@@ -209,6 +228,7 @@ static void run_controller_if_due(fb_sim *sim)
     sim->power_before = sim->control.power;
     sim->saturated_before = sim->control.saturated;
     sim->control_t = sim->t_int;
+    sim->control.held_off = sim->dyn.regime.cut;
     control_advance(&sim->control, sim->t_int, control_measured(sim, sim->y_int));
 }
 
@@ -317,6 +337,7 @@ fb_sim *sim_create(const fb_config *cfg, fb_error *err)
     sim->input = schedule_constant(0.0);
     summary_init(&sim->summary);
     sim->h = 1e-4;
+    sim->whole_summary = 1;
     if (sim_configure(sim, cfg, err)) {
         sim_destroy(sim);
         return NULL;
@@ -356,7 +377,8 @@ int sim_configure(fb_sim *sim, const fb_config *cfg, fb_error *err)
         return -1;
     }
     sim->dyn.finger = finger;
-    muscle_realise(&cfg->muscle, &sim->dyn.muscle);
+    fb_muscle_coeffs muscle = thermal_muscle(&cfg->heat, &cfg->muscle);
+    muscle_realise(&muscle, &sim->dyn.muscle);
     if (sim->control.on && sim->control.law.derived_gains)
         control_derive_gains(cfg, sim->control.law.measure, &sim->control.law, NULL);
     sim->next_sample = first_sample_at_or_after(sim->t, cfg->sample_hz);
@@ -495,11 +517,14 @@ static int take_step(fb_sim *sim, double stop)
                                    sim->y_int);
 }
 
-/* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i. */
+/* Event functions: 0 is the tendon force; 1..3 q_i - q_min_i; 4..6 q_i - q_max_i; 7 the
+ * thermal limit's. */
 static double event_value(const fb_sim *sim, int event, double t, const double *y)
 {
     if (event == EVENT_TENDON)
         return input_force(sim, &sim->dyn.piece, t, y);
+    if (event == EVENT_THERMAL)
+        return thermal_event_value(sim, y);
     if (event >= EVENT_CONTACT)
         return contact_event_value(&sim->dyn.finger, event - EVENT_CONTACT, y + 3, y + 6);
     int joint = (event - 1) % 3;
@@ -554,12 +579,15 @@ static double locate_event(fb_sim *sim, int event, double t0, const double *y0, 
     return root;
 }
 
-/* The events whose side differs between two regimes; each stop or contact change is one event. */
+/* The events whose side differs between two regimes; each stop, limit or contact change is one
+ * event. */
 static int changed_events(const fb_regime *a, const fb_regime *b, int events[CHANGES_MAX])
 {
     int n = 0;
     if (a->pulling != b->pulling)
         events[n++] = EVENT_TENDON;
+    if (a->cut != b->cut)
+        events[n++] = EVENT_THERMAL;
     for (int i = 0; i < 3; i++) {
         int from = a->stops.side[i], to = b->stops.side[i];
         if (from == to)
@@ -576,6 +604,8 @@ static void adopt_event_side(fb_regime *r, const fb_regime *target, int event)
 {
     if (event == EVENT_TENDON)
         r->pulling = target->pulling;
+    else if (event == EVENT_THERMAL)
+        r->cut = target->cut;
     else if (event >= EVENT_CONTACT)
         contact_adopt_side(&r->contacts, &target->contacts, event - EVENT_CONTACT);
     else
@@ -760,6 +790,7 @@ static void sample_motion(const fb_sim *sim, double t, const double *y, fb_sampl
 /* The controller's columns (and the power it holds), which the summary's step figures need. */
 static void sample_control(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
+    s->cut = sim->dyn.regime.cut;
     s->control_on = sim->control.on;
     if (!sim->control.on)
         return;
@@ -773,6 +804,16 @@ static void sample_control(const fb_sim *sim, double t, const double *y, fb_samp
     s->step_t = control_step_start(&sim->control, t);
 }
 
+/* A rise past tmax by less than this is the limit holding it there, not a crossing. */
+static const double HOT_MARGIN_K = 1e-6;
+
+static void sample_heat(const fb_sim *sim, fb_sample *s)
+{
+    const fb_thermal *heat = &sim->cfg.heat;
+    s->temp_c = heat->ambient_c + s->temp;
+    s->hot = s->temp_c > heat->tmax_c + HOT_MARGIN_K;
+}
+
 static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s)
 {
     fb_piece piece = schedule_piece_at(&sim->input, t);
@@ -782,6 +823,7 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
         s->power = piece_value(&piece, t);
         s->temp = muscle_temperature(&sim->dyn.muscle, y);
     }
+    sample_heat(sim, s);
     s->force = input_force(sim, &piece, t, y);
     s->tendon = fmax(s->force, 0.0);
     finger_tendon_torques(&sim->dyn.finger, s->tendon, s->tau);
@@ -789,6 +831,8 @@ static void sample_at(const fb_sim *sim, double t, const double *y, fb_sample *s
     for (int i = 0; i < 3; i++)
         s->on_stop[i] = stops.side[i];
     sample_control(sim, t, y, s);
+    if (s->cut)
+        s->power = 0.0;
 }
 
 void sim_sample_now(const fb_sim *sim, fb_sample *s)
@@ -841,6 +885,11 @@ static void emit(fb_sim *sim)
         return;
     }
     fb_sample *s = &sim->lean;
+    if (sim->whole_summary) {
+        sample_at(sim, sim->t, sim->y, s);
+        summary_add(&sim->summary, s);
+        return;
+    }
     sample_angles(sim->t, sim->y, s);
     if (deflection_may_peak(sim, sim->y + 3)) {
         sample_positions(sim, sim->y, s);
@@ -850,8 +899,7 @@ static void emit(fb_sim *sim)
         s->defl_mm = NAN; /* below the peak, so the summary takes nothing from it */
     }
     sample_control(sim, sim->t, sim->y, s);
-    sample_contact(sim, sim->y, s);
-    summary_add(&sim->summary, s);
+    summary_add_motion(&sim->summary, s);
     sim->final_due = 1;
     sim->final_t = sim->t;
     memcpy(sim->final_y, sim->y, sizeof sim->y);
@@ -951,6 +999,11 @@ void sim_set_sink(fb_sim *sim, fb_sample_sink sink, void *user)
 {
     sim->sink = sink;
     sim->sink_user = user;
+}
+
+void sim_set_whole_summary(fb_sim *sim, bool whole)
+{
+    sim->whole_summary = whole;
 }
 
 void sim_stop_soon(fb_sim *sim)

@@ -82,9 +82,15 @@ static void step_begin(fb_control_summary *c, const fb_sample *x, bool restarted
     c->steps++;
     c->change_t = x->step_t;
     double start = restarted ? fmax(x->step_t, x->t) : x->step_t;
-    *latest(c) =
-        (fb_control_step){start, x->measured, x->target, 0.0, NAN, NAN, NAN,
-                          x->t,  x->measured, 0,         0,   0,   0,   x->control_measure};
+    *latest(c) = (fb_control_step){.start_t = start,
+                                   .start_value = x->measured,
+                                   .target = x->target,
+                                   .t10 = NAN,
+                                   .t90 = NAN,
+                                   .last_outside_t = NAN,
+                                   .last_t = x->t,
+                                   .last_value = x->measured,
+                                   .measure = x->control_measure};
 }
 
 static void step_add(fb_control_step *c, const fb_sample *x)
@@ -106,6 +112,7 @@ static void step_add(fb_control_step *c, const fb_sample *x)
     c->saturated_samples += x->saturated != 0;
     /* power above 0 while saturated is power at pmax: the limit of a step up */
     c->limited_samples += x->saturated && (x->power > 0.0) == (dir > 0.0);
+    c->cut_samples += x->cut != 0;
 }
 
 static void control_add(fb_control_summary *c, const fb_sample *x, bool restarted)
@@ -194,6 +201,79 @@ double summary_control_overshoot(const fb_summary *s)
     return c ? control_step_overshoot(c) : NAN;
 }
 
+static const double *sample_doubles(const fb_sample *x)
+{
+    return (const double *)x;
+}
+
+static const int *sample_ints(const fb_sample *x)
+{
+    return (const int *)((const char *)x + offsetof(fb_sample, on_stop));
+}
+
+static void extremes_first(fb_extremes *e, const fb_sample *x)
+{
+    const double *d = sample_doubles(x);
+    const int *n = sample_ints(x);
+    for (int k = 0; k < FB_SAMPLE_DOUBLES; k++)
+        e->hi[k] = e->lo[k] = d[k];
+    for (int k = 0; k < FB_SAMPLE_INTS; k++)
+        e->ihi[k] = e->ilo[k] = n[k];
+}
+
+/* Branch-free, so the compiler keeps it in vector registers: it runs for every column of every
+ * sample. A NaN is no extreme (comparisons with it are false). */
+static void extremes_add(fb_extremes *e, const fb_sample *x)
+{
+    const double *d = sample_doubles(x);
+    const int *n = sample_ints(x);
+    for (int k = 0; k < FB_SAMPLE_DOUBLES; k++) {
+        e->hi[k] = d[k] > e->hi[k] ? d[k] : e->hi[k];
+        e->lo[k] = d[k] < e->lo[k] ? d[k] : e->lo[k];
+    }
+    for (int k = 0; k < FB_SAMPLE_INTS; k++) {
+        e->ihi[k] = n[k] > e->ihi[k] ? n[k] : e->ihi[k];
+        e->ilo[k] = n[k] < e->ilo[k] ? n[k] : e->ilo[k];
+    }
+}
+
+static int double_index(size_t offset)
+{
+    return (int)(offset / sizeof(double));
+}
+
+static int int_index(size_t offset)
+{
+    return (int)((offset - offsetof(fb_sample, on_stop)) / sizeof(int));
+}
+
+/* What a partial summary keeps of the field at `offset`: the angles', the speeds', the
+ * deflection's peak. */
+static double motion_extreme(const fb_summary *s, size_t offset, bool peak)
+{
+    int q = (int)((offset - offsetof(fb_sample, q_deg)) / sizeof(double));
+    int w = (int)((offset - offsetof(fb_sample, w_degs)) / sizeof(double));
+    if (offset >= offsetof(fb_sample, q_deg) && q < 3)
+        return peak ? s->q_peak[q] : s->q_min[q];
+    if (offset >= offsetof(fb_sample, w_degs) && w < 3)
+        return peak ? s->w_peak[w] : s->w_min[w];
+    return peak && offset == offsetof(fb_sample, defl_mm) ? s->defl_peak : NAN;
+}
+
+double summary_peak_at(const fb_summary *s, size_t offset, bool is_int)
+{
+    if (s->partial)
+        return is_int ? NAN : motion_extreme(s, offset, true);
+    return is_int ? s->all.ihi[int_index(offset)] : s->all.hi[double_index(offset)];
+}
+
+double summary_min_at(const fb_summary *s, size_t offset, bool is_int)
+{
+    if (s->partial)
+        return is_int ? NAN : motion_extreme(s, offset, false);
+    return is_int ? s->all.ilo[int_index(offset)] : s->all.lo[double_index(offset)];
+}
+
 static int summary_first(fb_summary *s, const fb_sample *x)
 {
     for (int i = 0; i < 3; i++) {
@@ -207,25 +287,10 @@ static int summary_first(fb_summary *s, const fb_sample *x)
     return 0;
 }
 
-/* The objects' forces: total, then per link. */
-static void contact_add(fb_summary *s, const fb_sample *x)
-{
-    const double v[4] = {x->contact_n, x->contact_link_n[0], x->contact_link_n[1],
-                         x->contact_link_n[2]};
-    for (int k = 0; k < 4; k++) {
-        if (s->count == 0 || v[k] > s->contact_peak[k])
-            s->contact_peak[k] = v[k];
-        if (s->count == 0 || v[k] < s->contact_min[k])
-            s->contact_min[k] = v[k];
-    }
-}
-
 /* Once per sample: the first sets every extreme, so later ones compare without asking. */
-int summary_add(fb_summary *s, const fb_sample *x)
+static int fold_motion(fb_summary *s, const fb_sample *x)
 {
     control_add(&s->control, x, s->count == 0);
-    if (x->objects)
-        contact_add(s, x);
     if (s->count == 0) {
         if (summary_first(s, x))
             return -1;
@@ -252,6 +317,25 @@ int summary_add(fb_summary *s, const fb_sample *x)
     s->final = *x;
     s->count++;
     return 0;
+}
+
+int summary_add_motion(fb_summary *s, const fb_sample *x)
+{
+    s->partial = true;
+    return fold_motion(s, x);
+}
+
+int summary_add(fb_summary *s, const fb_sample *x)
+{
+    if (s->count == 0) {
+        extremes_first(&s->all, x);
+        s->hot_t = NAN;
+    } else {
+        extremes_add(&s->all, x);
+    }
+    if (x->hot && isnan(s->hot_t))
+        s->hot_t = x->t;
+    return fold_motion(s, x);
 }
 
 double summary_t90(const fb_summary *s, int joint)

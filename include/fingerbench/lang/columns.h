@@ -5,8 +5,8 @@
 
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/sample.h"
-#include "fingerbench/model/summary.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 /* The columns in the order of the CSV trace (README, The model: Outputs): the table's index. */
@@ -39,15 +39,20 @@ typedef enum fb_column_id {
     FB_COL_CONTACT1,
     FB_COL_CONTACT2,
     FB_COL_CONTACT3,
+    FB_COL_TEMP_C,
     FB_COLUMN_COUNT
 } fb_column_id;
 
-/* How many columns a trace of a finger without objects has: those before the contact ones. */
-enum { FB_COLUMNS_WITHOUT_OBJECTS = FB_COL_CONTACT };
-_Static_assert(FB_COL_CONTACT3 == FB_COLUMN_COUNT - 1,
-               "the contact columns come last: a trace without objects stops before them");
-
 typedef enum fb_column_type { FB_COLUMN_DOUBLE, FB_COLUMN_INT } fb_column_type;
+
+/* Which traces have a column: every one; those of a finger with objects (a trace without is
+ * what it was before objects existed); those that ask for it (csv FILE with C,..), so the
+ * traces of earlier versions keep their bytes. */
+typedef enum fb_column_when {
+    FB_COLUMN_ALWAYS,
+    FB_COLUMN_WITH_OBJECTS,
+    FB_COLUMN_ON_REQUEST
+} fb_column_when;
 
 typedef struct fb_column {
     const char *name;   /* "q1", "x", "stop1" */
@@ -55,19 +60,13 @@ typedef struct fb_column {
     const char *unit;   /* the unit fb_sample keeps it in, unit_display(dim): "deg", "" */
     fb_dim dim;
     fb_column_type type;
-    size_t offset; /* of the double (or int) in fb_sample */
-    /* The run summary keeps this column's peak and minimum (doubles at these offsets in
-     * fb_summary) when `extremes` is set. */
-    int extremes;
-    size_t peak_at, min_at;
+    size_t offset;       /* of the double (or int) in fb_sample */
+    fb_column_when when; /* whether a trace has it */
 } fb_column;
 
 /* Indexed by fb_column_id. */
 const fb_column *columns_table(int *count);
 const fb_column *column_of(fb_column_id id);
-
-/* How many of the table's columns a trace of this sample has (the contact ones with objects). */
-int columns_in_trace(const fb_sample *s);
 
 /* The column of that name, or of that CSV header; -1 if none. */
 int column_find(const char *name);
@@ -85,6 +84,12 @@ static inline double column_value(const fb_column *c, const fb_sample *s)
 double column_value_si(const fb_column *c, const fb_sample *s);
 /* Stores v (in the column's unit) into the sample; an int column takes it rounded. */
 void column_store(const fb_column *c, fb_sample *s, double v);
+
+/* The columns of a trace whose first sample is `first` (NULL: a finger without objects): those
+ * it always has, in the table's order, then those of `extra` (ids; a column twice is written
+ * once). The count, at most FB_COLUMN_COUNT, into ids. */
+int columns_of_trace(const fb_sample *first, const fb_column_id *extra, int extra_count,
+                     fb_column_id *ids);
 
 /* "t, power, temp, ..., stop3": the names, for messages and help. */
 void columns_list(char *out, size_t outlen);

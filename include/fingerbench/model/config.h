@@ -7,6 +7,7 @@
 #include "fingerbench/model/materials.h"
 #include "fingerbench/model/muscle.h"
 #include "fingerbench/model/spring.h"
+#include "fingerbench/model/thermal.h"
 
 #include <stdbool.h>
 
@@ -66,6 +67,7 @@ typedef struct fb_config {
     fb_muscle_coeffs muscle;
     fb_object objects[FB_OBJECTS_MAX];
     int object_count;
+    fb_thermal heat; /* ambient, tmax and its limit, the thermal model */
 
     fb_stepper stepper;
     double rtol, atol;
