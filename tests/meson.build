@@ -117,6 +117,8 @@ subdir('fuzz')
 
 test('layers', find_program('layers_test.sh'), args : [meson.project_source_root()],
   protocol : 'tap', timeout : 30)
+test('command_names', find_program('command_names_test.sh'),
+  args : [meson.project_source_root()], protocol : 'tap', timeout : 30)
 test('isolation', find_program('isolation_test.sh'),
   args : [test_home, meson.current_source_dir()], protocol : 'tap', timeout : 30)
 

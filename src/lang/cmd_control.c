@@ -191,6 +191,21 @@ static int new_target(fb_session *s, fb_call *c, fb_error *err)
     return rc;
 }
 
+bool control_starts_law(const char *line)
+{
+    fb_words *w = malloc(sizeof *w);
+    fb_args *a = malloc(sizeof *a);
+    int bad = 0;
+    fb_error err;
+    const fb_command *cmd = NULL;
+    bool law = w && a && lexer_split(line, w, &bad, NULL) == 0 && w->count > 0 &&
+               (cmd = commands_find(w->word[0])) && cmd->exec == cmd_control &&
+               commands_parse(w, a, &bad, &err) == 0 && args_which(a, MEASURES);
+    free(w);
+    free(a);
+    return law;
+}
+
 static bool is_option_word(const char *word)
 {
     for (int i = 0; i < OPTION_COUNT; i++)

@@ -197,11 +197,11 @@ static int match_columns(fit_plan *plan, const fb_trace *m, fb_error *err)
         return -1;
     for (int k = 0; k < plan->columns; k++) {
         plan->sample_col[k] = column_find(plan->column[k]);
-        if (plan->sample_col[k] < 0 || strcmp(plan->column[k], "t") == 0)
+        int col = plan->sample_col[k];
+        if (col < 0 || col == FB_COL_T)
             return fb_fail(err, "fit: '%s' is not a trace column (q1, force, defl ...)",
                            plan->column[k]);
-        if (plan->muscle && strcmp(plan->column[k], "temp") != 0 &&
-            strcmp(plan->column[k], "force") != 0)
+        if (plan->muscle && col != FB_COL_TEMP && col != FB_COL_FORCE)
             return fb_fail(err, "fit muscle: it compares temp and force, not %s", plan->column[k]);
         if (file_column(m, plan, plan->column[k], err) < 0)
             return -1;
@@ -318,7 +318,7 @@ static int simulate_muscle(fit_state *st, const double *si)
     for (int r = 0; !rc && r < st->nrows; r++)
         for (int k = 0; k < st->plan->columns; k++)
             st->sim[r * st->plan->columns + k] =
-                strcmp(st->plan->column[k], "temp") == 0 ? temp[st->rows[r]] : force[st->rows[r]];
+                st->plan->sample_col[k] == FB_COL_TEMP ? temp[st->rows[r]] : force[st->rows[r]];
     free(buf);
     st->failed = rc != 0;
     return rc;

@@ -130,9 +130,9 @@ int cmd_force(fb_session *s, fb_call *c, fb_error *err)
     return set_input(s, c, &FORCE, err);
 }
 
-void input_help(fb_session *s, const char *command)
+void input_help(fb_session *s, const fb_command *command)
 {
-    const input_kind *k = strcmp(command, "force") == 0 ? &FORCE : &POWER;
+    const input_kind *k = command->exec == cmd_force ? &FORCE : &POWER;
     char line[256];
     for (int i = 0; input_forms_help_line(i, k->levels.dim, k->levels.max, line, sizeof line) == 0;
          i++)

@@ -23,6 +23,6 @@ int cmd_power(fb_session *s, fb_call *c, fb_error *err);
 int cmd_force(fb_session *s, fb_call *c, fb_error *err);
 
 /* `help power` / `help force`: the levels' unit and range, then each form of the schedule table. */
-void input_help(fb_session *s, const char *command);
+void input_help(fb_session *s, const fb_command *command);
 
 #endif

@@ -260,7 +260,7 @@ static void help_command(fb_session *s, const fb_command *cmd)
     session_printf(s, "usage: %s", usage);
     session_printf(s, "  %s%s", acts_where(cmd), cmd->summary);
     if (cmd->flags & FB_CMD_INPUT)
-        input_help(s, cmd->name);
+        input_help(s, cmd);
     if (!h)
         return;
     for (const char *line = h->arguments; line && *line;) {

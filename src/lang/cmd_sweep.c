@@ -154,17 +154,23 @@ static int parse_csv(fb_session *s, fb_call *c, const fb_arg *arg, bool replace,
     return 0;
 }
 
+/* Whether a PATH comes after `csv!` (which replaces a file), not `csv`. */
+static bool replaces(const fb_call *c, const fb_arg *path)
+{
+    for (int i = 0; i < args_count(&c->args, "csv!"); i++)
+        if (args_at(&c->args, "csv!", i)->at == path->at - 1)
+            return true;
+    return false;
+}
+
 /* The options, in the line's order: a list given twice adds (materials) or replaces. */
 static int parse_options(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
 {
-    bool replace = false;
     for (int k = 0; k < c->args.count; k++) {
         const fb_arg *arg = &c->args.arg[k];
         const char *label = arg->label;
         int rc = 0;
-        if (arg->kind == FB_ARG_KEYWORD && strncmp(label, "csv", 3) == 0)
-            replace = strcmp(label, "csv!") == 0;
-        else if (strcmp(label, "a,b") == 0)
+        if (strcmp(label, "a,b") == 0)
             rc = call_list(c, arg, "materials", err) || parse_materials(s, c, arg, plan, err);
         else if (strcmp(label, "C,..") == 0)
             rc = call_list(c, arg, "columns", err) || parse_columns(c, arg, plan, err);
@@ -172,7 +178,7 @@ static int parse_options(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *
             rc = call_arg_in(c, arg, FB_DIM_TIME, 1e-3, FB_MAX_RUN_S, "the run", &plan->duration,
                              err);
         else if (strcmp(label, "PATH") == 0)
-            rc = parse_csv(s, c, arg, replace, plan, err);
+            rc = parse_csv(s, c, arg, replaces(c, arg), plan, err);
         if (rc)
             return -1;
     }

@@ -2,6 +2,7 @@
  * they stay positive and a step is a ratio), each cost a rerun of the scene with the gains
  * overridden. kd joins the search only if the law has one. Reruns are bounded in number. */
 #include "cmd_tune.h"
+#include "cmd_control.h"
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/rerun.h"
@@ -164,12 +165,9 @@ static int parse_tune(fb_call *c, tune_state *st, bool *apply, fb_error *err)
  * during the run. */
 static bool law_in_settings(const fb_session *s)
 {
-    for (int i = 0; i < s->settings.count; i++) {
-        const char *t = s->settings.lines[i].text;
-        if (t && strncmp(t, "control ", 8) == 0 &&
-            (strncmp(t + 8, "q", 1) == 0 || strncmp(t + 8, "defl", 4) == 0))
+    for (int i = 0; i < s->settings.count; i++)
+        if (s->settings.lines[i].text && control_starts_law(s->settings.lines[i].text))
             return true;
-    }
     return false;
 }
 

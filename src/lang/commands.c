@@ -33,7 +33,8 @@ enum {
     ANSWER = FB_CMD_RESULT,
     WB = FB_CMD_WORKBENCH,
     VIEW = FB_CMD_VIEW,
-    BANG = FB_CMD_REPLACES
+    BANG = FB_CMD_REPLACES,
+    LATER = FB_CMD_SCHEDULES
 };
 
 /* Stand for the control target's forms, written from the schedule table, and the control
@@ -59,7 +60,7 @@ static const fb_command TABLE[] = {
     {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply] ..", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
     {"initial", "[q1 A1:angle] [q2 A2:angle] [q3 A3:angle] [w1 V1:angvel] [w2 V2:angvel] [w3 V3:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
-    {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at, FB_FRONT_NONE},
+    {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT | LATER, cmd_at, FB_FRONT_NONE},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset, FB_FRONT_NONE},
     {"expect", "WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
     {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep, FB_FRONT_NONE},

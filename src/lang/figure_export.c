@@ -291,14 +291,14 @@ static int sweep_chart(const fb_session *s, fb_chart *out, fb_error *err)
 }
 
 /* A figure of the run so far: replayed, in `mode` (or of the finger). */
-static int export_replay(fb_session *s, const char *what, const fb_outpath *path, int mode,
+static int export_replay(fb_session *s, const fb_args *what, const fb_outpath *path, int mode,
                          const char *hint, fb_error *err)
 {
-    if (strcmp(what, "gnuplot") == 0)
+    if (args_has(what, "gnuplot"))
         return export_gnuplot(s, path, (fb_plot_mode)mode, hint, err);
     fb_chart chart;
-    int rc = strcmp(what, "finger") == 0 ? finger_chart(s, &chart, err)
-                                         : replay_chart(s, (fb_plot_mode)mode, &chart, err);
+    int rc = args_has(what, "finger") ? finger_chart(s, &chart, err)
+                                      : replay_chart(s, (fb_plot_mode)mode, &chart, err);
     if (rc == 0) {
         rc = write_chart(path, &chart, hint, err);
         chart_free(&chart);
@@ -308,8 +308,7 @@ static int export_replay(fb_session *s, const char *what, const fb_outpath *path
 
 int export_figure(fb_session *s, fb_call *c, fb_error *err)
 {
-    const char *what = args_which(&c->args, "plot|finger|gnuplot");
-    bool finger = strcmp(what, "finger") == 0, gnuplot = strcmp(what, "gnuplot") == 0;
+    bool finger = args_has(&c->args, "finger"), gnuplot = args_has(&c->args, "gnuplot");
     int mode = finger ? PLOT_ANGLES : find_mode(s, c);
     if (gnuplot && mode == PLOT_SWEEP) {
         c->bad_word = args_has(&c->args, "MODE") ? args_where(&c->args, "MODE") : 1;
@@ -335,7 +334,7 @@ int export_figure(fb_session *s, fb_call *c, fb_error *err)
             chart_free(&chart);
         }
     } else {
-        rc = export_replay(s, what, &path, mode, export_hint(c), err);
+        rc = export_replay(s, &c->args, &path, mode, export_hint(c), err);
     }
     if (rc == 0)
         session_printf(s, "export: wrote %s%s", path.path, shown ? " (the plot as shown)" : "");

@@ -143,6 +143,12 @@ static const slot_type *type_named(const char *name, int len)
     return NULL;
 }
 
+fb_dim grammar_type_dim(const char *type)
+{
+    const slot_type *t = type_named(type, (int)strlen(type));
+    return t && t->kind == SLOT_NUMBER ? t->dim : FB_DIM_NONE;
+}
+
 /* One keyword or slot. */
 static int parse_piece(tree *t)
 {

@@ -4,6 +4,7 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 #include "session_internal.h"
 
 #include <math.h>
@@ -13,13 +14,18 @@
 
 static const double DEFAULT_RUN_S = 45.0;
 
-/* The knob name closest to a misspelt one: the model's number parameters, power, force. */
+/* The knob name closest to a misspelt one: the inputs (power, force), the model's number
+ * parameters. */
 static const char *knob_closest(const char *name)
 {
     enum { MOST = 128 };
-    int n = 0, count = 2;
+    int n = 0, commands = 0, count = 0;
+    const fb_command *command = commands_table(&commands);
+    const char *names[MOST];
+    for (int i = 0; i < commands && count < MOST; i++)
+        if (command[i].flags & FB_CMD_INPUT)
+            names[count++] = command[i].name;
     const fb_param *table = params_table(&n);
-    const char *names[MOST] = {"power", "force"};
     for (int i = 0; i < n && count < MOST; i++)
         if (params_is_model_number(&table[i]))
             names[count++] = table[i].name;
@@ -28,10 +34,15 @@ static const char *knob_closest(const char *name)
 
 int knob_find(const char *name, fb_knob *out, fb_error *err)
 {
-    if (strcmp(name, "power") == 0 || strcmp(name, "force") == 0) {
-        bool power = name[0] == 'p';
-        *out = (fb_knob){power ? FB_KNOB_POWER : FB_KNOB_FORCE, NULL, power ? "power" : "force",
-                         power ? FB_DIM_POWER : FB_DIM_FORCE,   0.0,  FB_INPUT_MAX};
+    const fb_command *input = commands_find(name);
+    if (input && (input->flags & FB_CMD_INPUT)) { /* its levels in the dimension it is named */
+        fb_dim dim = grammar_type_dim(input->name);
+        *out = (fb_knob){dim == FB_DIM_POWER ? FB_KNOB_POWER : FB_KNOB_FORCE,
+                         NULL,
+                         input->name,
+                         dim,
+                         0.0,
+                         FB_INPUT_MAX};
         return 0;
     }
     const fb_param *p = params_find(name);
@@ -132,6 +143,16 @@ uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h)
     return fnv1a(&copy->duration, sizeof copy->duration, h);
 }
 
+/* Where the time of a line `save` put at one ("at 5s power 2") starts, or NULL for a line at
+ * none: the scheduling command is known by its table flag. */
+static const char *scheduled_time(const char *line, size_t len)
+{
+    char text[FB_MAX_LINE + 1];
+    snprintf(text, sizeof text, "%.*s", (int)len, line);
+    const fb_command *cmd = commands_of_line(text);
+    return cmd && (cmd->flags & FB_CMD_SCHEDULES) ? line + strlen(cmd->name) + 1 : NULL;
+}
+
 /* Appends text to out (len bytes, a string already), cut where it ends. */
 static void put(char *out, size_t len, const char *text)
 {
@@ -170,7 +191,8 @@ void scene_copy_describe(const fb_scene_copy *copy, char *out, size_t len)
         char text[FB_MAX_LINE + 1], *end = NULL, when[48];
         snprintf(text, sizeof text, "%.*s", (int)n, line);
         line += n + (line[n] == '\n');
-        double t = strncmp(text, "at ", 3) == 0 ? strtod(text + 3, &end) : NAN;
+        const char *at = scheduled_time(text, n);
+        double t = at ? strtod(at, &end) : NAN;
         const fb_command *cmd =
             end && strncmp(end, "s ", 2) == 0 ? commands_of_line(end + 2) : NULL;
         if (!cmd || !(cmd->flags & FB_CMD_INPUT) || session_execute(child, end + 2, NULL, &err))
@@ -195,8 +217,9 @@ static void append_tail(char *out, size_t *n, const char *tail, const char *held
         size_t len = nl ? (size_t)(nl - line) + 1 : strlen(line);
         memcpy(out + *n, line, len);
         *n += len;
-        const char *when = line + 3, *space = strchr(when, ' ');
-        if (*held && strncmp(line, "at ", 3) == 0 && space && space < line + len)
+        const char *when = *held ? scheduled_time(line, len) : NULL;
+        const char *space = when ? strchr(when, ' ') : NULL;
+        if (space && space < line + len)
             for (const char *h = held; *h;) {
                 const char *hnl = strchr(h, '\n');
                 size_t hlen = hnl ? (size_t)(hnl - h) + 1 : strlen(h);

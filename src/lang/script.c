@@ -133,7 +133,8 @@ static int push_line(fb_script *sc, const char *text, const char *file, const ch
 static int add_file(fb_script *sc, const char *path, const char *root, include_chain *chain,
                     fb_error *err);
 
-/* An `include PATH` line: its path word, or NULL if the line is anything else. */
+/* An `include PATH` line: its path word ("" when its grammar does not take the line), or NULL
+ * if the line is anything else. */
 static const char *include_target(const char *line, fb_words *w)
 {
     int bad = 0;
@@ -142,7 +143,11 @@ static const char *include_target(const char *line, fb_words *w)
     const fb_command *cmd = commands_find(w->word[0]);
     if (!cmd || !(cmd->flags & FB_CMD_PLAYS_SCENE))
         return NULL;
-    return w->count == 2 ? w->word[1] : "";
+    fb_args *a = malloc(sizeof *a);
+    fb_error err;
+    const char *path = a && commands_parse(w, a, &bad, &err) == 0 ? args_word(a, "PATH") : NULL;
+    free(a);
+    return path ? path : "";
 }
 
 static int add_lines(fb_script *sc, const fb_text *text, const char *file, const char *dir,

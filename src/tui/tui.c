@@ -574,30 +574,37 @@ static void front_view(screen *sc, const fb_words *w, const char *line)
     clearok(curscr, TRUE); /* a new theme repaints every cell */
 }
 
-/* `load FILE`, `replay` and `rerun` as the workbench plays them: live, from the UI; a line that
- * does not read so goes to the session, whose error says why. */
+/* The slots of a line the command's grammar takes; else NULL, and the line goes to the
+ * session, whose error says why. */
+static const fb_args *front_args(screen *sc, const fb_words *w, const char *line)
+{
+    static fb_args a;
+    int bad;
+    fb_error err;
+    if (commands_parse(w, &a, &bad, &err) == 0)
+        return &a;
+    submit(sc, line);
+    return NULL;
+}
+
+/* `load FILE`, `replay` and `rerun` as the workbench plays them: live, from the UI. */
 static void front_load(screen *sc, const fb_words *w, const char *line)
 {
-    if (w->count == 2)
-        play_file(sc, w->word[1], PLAY_AS_WRITTEN);
-    else
-        submit(sc, line);
+    const fb_args *a = front_args(sc, w, line);
+    if (a)
+        play_file(sc, args_word(a, "PATH"), PLAY_AS_WRITTEN);
 }
 
 static void front_replay(screen *sc, const fb_words *w, const char *line)
 {
-    if (w->count == 1)
+    if (front_args(sc, w, line))
         replay(sc, PLAY_AS_WRITTEN);
-    else
-        submit(sc, line);
 }
 
 static void front_rerun(screen *sc, const fb_words *w, const char *line)
 {
-    if (w->count == 1)
+    if (front_args(sc, w, line))
         replay(sc, PLAY_KEEPING);
-    else
-        submit(sc, line);
 }
 
 static void front_restore(screen *sc, const fb_words *w, const char *line)

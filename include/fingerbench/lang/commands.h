@@ -27,7 +27,8 @@ enum {
     FB_CMD_VIEW = 512          /* changes only what a front end shows: a scene's line of it goes
                                   to the front end's hook too (a `plot` in a scene) */
     ,
-    FB_CMD_REPLACES = 1024 /* the ! form (save!): replaces a file that exists */
+    FB_CMD_REPLACES = 1024, /* the ! form (save!): replaces a file that exists */
+    FB_CMD_SCHEDULES = 2048 /* puts its command at a model time: `save` writes "at 5s CMD" */
 };
 
 /* The commands a front end may carry out itself, by registering a hook for the id

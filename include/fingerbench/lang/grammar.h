@@ -21,6 +21,7 @@
 #include "fingerbench/base/error.h"
 #include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/units.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -67,6 +68,9 @@ int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, 
 
 /* The usage line: the command's name (if any) and its grammar as people read it. */
 void grammar_usage(const char *name, const char *grammar, char *out, size_t len);
+
+/* The dimension of a number type ("power": FB_DIM_POWER); FB_DIM_NONE for any other name. */
+fb_dim grammar_type_dim(const char *type);
 
 /* Checks that a grammar reads: brackets balance, types are known, keywords are lower case. */
 int grammar_check(const char *grammar, fb_error *err);
