@@ -158,8 +158,22 @@ typedef struct line {
     int count;
 } line;
 
+/* A KEY=VALUE slot's word starts with its "KEY=" (E=VALUE:modulus): its length, or 0. */
+static int key_length(const node *n)
+{
+    const char *eq = n->kind == SLOT ? strchr(n->text, '=') : NULL;
+    return eq ? (int)(eq - n->text) + 1 : 0;
+}
+
+/* What a slot's word starts with before its value: a '+' (+DURATION), its "KEY=", or nothing. */
+static void value_prefix(const node *n, const char *word, char *out, size_t len)
+{
+    int key = key_length(n);
+    snprintf(out, len, "%.*s", key ? key : word[0] == '+', key ? n->text : word);
+}
+
 /* A value of each slot type the grammar knows (grammar.h), as one word or two. */
-static const char *sample(const node *n)
+static const char *typed_sample(const node *n)
 {
     static const char *const SAMPLES[][2] = {{"number", "1"},
                                              {"length", "0.4mm"},
@@ -171,6 +185,8 @@ static const char *sample(const node *n)
                                              {"force", "1N"},
                                              {"ratio", "50%"},
                                              {"stiffness", "1e-4Nm/deg"},
+                                             {"modulus", "1GPa"},
+                                             {"density", "1.1g/cm3"},
                                              {"joint", "2"},
                                              {"param", "damping"},
                                              {"knob", "k1"},
@@ -198,6 +214,16 @@ static const char *sample(const node *n)
             return SAMPLES[i][1];
     fail_msg("no sample for the type '%s'", n->type);
     return "";
+}
+
+static const char *sample(const node *n)
+{
+    static char keyed[40];
+    int key = key_length(n);
+    if (!key)
+        return typed_sample(n);
+    snprintf(keyed, sizeof keyed, "%.*s%s", key, n->text, typed_sample(n));
+    return keyed;
 }
 
 static void push(line *l, const char *word, const node *from)
@@ -338,8 +364,11 @@ static bool reads(const tree *t, const line *l, int i, const todo *rest, int dep
         return false;
     if (strcmp(n->type, "command") == 0 || strcmp(n->type, "text") == 0)
         return true;
+    int key = key_length(n);
+    if (key && strncmp(l->tok[i].word, n->text, (size_t)key) != 0)
+        return false;
     bool number = strcmp(n->type, "what") != 0 && !takes_any(n->type);
-    if (number && !numeric(l->tok[i].word))
+    if (number && !numeric(l->tok[i].word + key))
         return false;
     /* a number may take a unit word after it; a summary (peak) a column */
     bool two = i + 1 < l->count && (strcmp(n->type, "what") == 0 || number || takes_any(n->type));
@@ -417,15 +446,17 @@ static void mutate(const tree *t, int root, const line *l, const char *usage, ta
             refused(text, usage, n);
         }
     }
-    static const char *const DIMENSIONED[] = {"length", "angle", "angvel", "time",     "freq",
-                                              "power",  "force", "ratio",  "stiffness"};
+    static const char *const DIMENSIONED[] = {"length",    "angle",   "angvel", "time",
+                                              "freq",      "power",   "force",  "ratio",
+                                              "stiffness", "modulus", "density"};
     for (int i = 1; i < l->count; i++)
         for (size_t d = 0; d < sizeof DIMENSIONED / sizeof DIMENSIONED[0]; d++)
             if (l->tok[i].from->kind == SLOT && strcmp(l->tok[i].from->type, DIMENSIONED[d]) == 0) {
                 line swapped = *l;
                 const char *other = strcmp(DIMENSIONED[d], "time") == 0 ? "1mm" : "1s";
-                snprintf(swapped.tok[i].word, sizeof swapped.tok[i].word, "%s%s",
-                         l->tok[i].word[0] == '+' ? "+" : "", other);
+                char prefix[16];
+                value_prefix(l->tok[i].from, l->tok[i].word, prefix, sizeof prefix);
+                snprintf(swapped.tok[i].word, sizeof swapped.tok[i].word, "%s%s", prefix, other);
                 join(&swapped, text, sizeof text);
                 n->mutations++;
                 refused(text, usage, n);

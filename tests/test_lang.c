@@ -485,6 +485,34 @@ static void offers_none_of(const char *line, const char *const *words)
             fail_msg("'%s' offers '%s' next", line, words[i]);
 }
 
+/* `material define NAME E=VALUE rho=VALUE`: KEY=VALUE slots of the grammar, in SI with their
+ * unit checked, in either order, the key in any case, offered by completion. */
+static void key_value_slots_read_in_si(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    const fb_config *cfg = session_config(s);
+    run(s, "material define mine rho=1.1 e=0.5GPa");
+    run(s, "material mine");
+    assert_near(cfg->material.youngs_pa, 0.5e9, 0.0);
+    assert_near(cfg->material.density_kgm3, 1100.0, 1e-9);
+    run(s, "material define soft2 E=700MPa RHO=1.2g/cm3");
+    run(s, "material soft2");
+    assert_near(cfg->material.youngs_pa, 0.7e9, 0.0);
+    assert_near(cfg->material.density_kgm3, 1200.0, 1e-9);
+    refused(s, "material define x E=2mm rho=1",
+            "x.scene:12:19: material: 'mm' is not a unit for this value (use GPa, MPa, kPa, Pa) "
+            "(usage: material NAME | list | define NAME E=VALUE rho=VALUE)");
+    refused(s, "material define x E=2GPa", "a word is missing at the end");
+    refused(s, "material define x E=2GPa E=3GPa", "unexpected 'E=3GPa'");
+    refused(s, "material define x E= rho=1", "unexpected 'E='");
+    offers("material define x ", (const char *const[]){"E=", "rho=", NULL});
+    offers("material define x rho=1 ", (const char *const[]){"E=", NULL});
+    offers_none_of("material define x rho=1 ", (const char *const[]){"rho=", NULL});
+    session_destroy(s);
+}
+
 /* Completion reads each command's grammar and the tables its words come from. */
 static void completion_comes_from_the_command_table(void **state)
 {
@@ -999,6 +1027,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bad_lines_say_where_and_what),
         cmocka_unit_test(units_convert_to_si),
+        cmocka_unit_test(key_value_slots_read_in_si),
         cmocka_unit_test(nothing_is_half_applied),
         cmocka_unit_test(at_runs_in_time_order_and_ties_in_given_order),
         cmocka_unit_test(a_probe_that_cannot_replay_the_settings_says_why),

@@ -9,7 +9,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 /* Sets parameter p to the value slot (a word, or a number with its unit), applying the result. */
 static int set_from(fb_session *s, fb_call *c, const fb_param *p, const char *label, fb_error *err)
@@ -42,32 +41,12 @@ int cmd_get(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
-/* One of `E=VALUE` and `rho=VALUE`, the keys written either way round and in either case. */
-static int material_key(fb_call *c, const char *label, double *youngs, double *density,
-                        fb_error *err)
-{
-    const char *w = call_arg(c, label)->word;
-    const char *eq = strchr(w, '=');
-    if (!eq)
-        return fb_fail(err, "material define: expected E=VALUE or rho=VALUE, got '%s'", w);
-    int is_e = (eq - w == 1 && (w[0] == 'E' || w[0] == 'e'));
-    int is_rho = (eq - w == 3 && strncasecmp(w, "rho", 3) == 0);
-    if (!is_e && !is_rho)
-        return fb_fail(err, "material define: known keys are E and rho, not '%.*s'", (int)(eq - w),
-                       w);
-    return unit_parse(eq + 1, NULL, is_e ? FB_DIM_MODULUS : FB_DIM_DENSITY, is_e ? youngs : density,
-                      err);
-}
-
 static int material_define(fb_session *s, fb_call *c, fb_error *err)
 {
-    double youngs = NAN, density = NAN;
-    if (material_key(c, "E=..", &youngs, &density, err) ||
-        material_key(c, "rho=..", &youngs, &density, err))
-        return -1;
+    double youngs = 0.0, density = 0.0;
+    args_number(&c->args, "E", &youngs); /* in Pa and kg/m3, the grammar's E= and rho= */
+    args_number(&c->args, "rho", &density);
     const char *name = call_arg(c, "NAME")->word;
-    if (isnan(youngs) || isnan(density))
-        return fb_fail(err, "material define %s: give both E=... and rho=...", name);
     snprintf(c->key, sizeof c->key, "define %s", name);
     return materials_define(&s->materials, name, youngs, density, err);
 }

@@ -48,7 +48,7 @@ enum {
 static const fb_command TABLE[] = {
     {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC | BY_ARG | PARAMS, cmd_set, FB_FRONT_NONE},
     {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get, FB_FRONT_NONE},
-    {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
+    {"material", "NAME:material | list | define NAME:word E=VALUE:modulus rho=VALUE:density", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
     {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness, FB_FRONT_NONE},
     {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness, FB_FRONT_NONE},
     {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model, FB_FRONT_NONE},

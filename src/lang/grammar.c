@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 typedef enum slot_kind {
     SLOT_NUMBER,       /* a unit may follow as its own word */
@@ -58,6 +59,8 @@ static const slot_type TYPES[] = {
     {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
     {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL, NULL},
     {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
+    {"modulus", SLOT_NUMBER, false, FB_DIM_MODULUS, NULL, 0, NULL, NULL},
+    {"density", SLOT_NUMBER, false, FB_DIM_DENSITY, NULL, 0, NULL, NULL},
     {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
@@ -92,13 +95,15 @@ typedef enum node_kind {
     NODE_SEQ,
     NODE_ALT,
     NODE_OPT,
-    NODE_PLUS
+    NODE_PLUS,
+    NODE_ANY_ORDER /* KEY=VALUE slots side by side: in any order, each once */
 } node_kind;
 
 typedef struct node {
     node_kind kind;
     const char *text; /* a keyword, or a slot's label */
     int len;
+    int key; /* a KEY=VALUE slot: the length of the "KEY=" its word starts with (label KEY) */
     const slot_type *type;
     int first, count; /* children, in tree.kid */
 } node;
@@ -166,6 +171,13 @@ static int parse_piece(tree *t)
         t->fault = "an empty word";
     if (colon && !(n->type = type_named(colon + 1, (int)(t->p - colon - 1))))
         t->fault = "an unknown type";
+    const char *eq = colon ? memchr(start, '=', (size_t)(colon - start)) : NULL;
+    if (eq) { /* E=VALUE:modulus: the word is "E=2.3GPa", the slot's label E */
+        n->len = (int)(eq - start);
+        n->key = n->len + 1;
+        if (n->len == 0 || (n->type && n->type->kind != SLOT_NUMBER))
+            t->fault = "a KEY=VALUE slot without its key or a number's type";
+    }
     for (int i = 0; !colon && i < n->len; i++)
         if (isupper((unsigned char)start[i]))
             t->fault = "a keyword in capitals (a placeholder needs its :type)";
@@ -178,6 +190,15 @@ static bool marked(const node *nd, char mark)
 {
     return nd->kind == NODE_SLOT && nd->len > 0 &&
            (mark == '+' ? nd->text[0] : nd->text[nd->len - 1]) == mark;
+}
+
+/* The part of a word that is the slot's value: after its "KEY=" (the key as people write it:
+ * e=2GPa too) or a '+' mark; NULL when the word does not start with the slot's key. */
+static const char *value_of(const node *nd, const char *word)
+{
+    if (nd->key)
+        return strncasecmp(word, nd->text, (size_t)nd->key) == 0 ? word + nd->key : NULL;
+    return word + (marked(nd, '+') ? 1 : 0);
 }
 
 static bool is_marked(const node *nd)
@@ -248,6 +269,29 @@ static int parse_group(tree *t, bool *optional)
     return *optional ? add_node(t, NODE_OPT, &inner, 1) : inner;
 }
 
+static bool keyed(const tree *t, int id)
+{
+    return t->node[id].kind == NODE_SLOT && t->node[id].key;
+}
+
+/* "E=VALUE:modulus rho=VALUE:density" takes "rho=1.1 E=2GPa" too: each run of KEY=VALUE slots
+ * becomes one node read in any order. How many items are left. */
+static int group_keyed(tree *t, int *items, int n)
+{
+    int m = 0;
+    for (int i = 0; i < n;) {
+        int run = 0;
+        while (i + run < n && run < 16 && keyed(t, items[i + run]))
+            run++;
+        if (run > 1) {
+            items[m++] = add_node(t, NODE_ANY_ORDER, items + i, run);
+            i += run;
+        } else
+            items[m++] = items[i++];
+    }
+    return m;
+}
+
 static int parse_sequence(tree *t)
 {
     int items[MAX_ITEMS], n = 0;
@@ -267,7 +311,7 @@ static int parse_sequence(tree *t)
         items[n] = c == '[' || c == '(' ? parse_group(t, &optional[n]) : parse_word_choice(t);
         n++;
     }
-    return add_node(t, NODE_SEQ, items, n);
+    return add_node(t, NODE_SEQ, items, group_keyed(t, items, n));
 }
 
 static int parse_alternatives(tree *t)
@@ -299,7 +343,8 @@ enum { MAX_TODO = 64, STEP_BUDGET = 20000 };
 
 typedef struct step {
     int node;
-    int since; /* >= 0: the end of one round of a repeat begun at this word */
+    int since;     /* >= 0: the end of one round of a repeat begun at this word */
+    unsigned done; /* NODE_ANY_ORDER: the kids taken so far, a bit each */
 } step;
 
 /* A word or words the reading being followed has taken, by keyword or slot. */
@@ -538,7 +583,7 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
     if (firsts + 1 + count > MAX_TODO)
         return;
     for (int j = 0; j < firsts; j++)
-        next[n++] = (step){first[j], -1};
+        next[n++] = (step){first[j], -1, 0};
     if (mark.node >= 0)
         next[n++] = mark;
     memcpy(next + n, rest, (size_t)count * sizeof *next);
@@ -585,7 +630,7 @@ static void walk_command(walker *k, int i)
     int root = -1;
     const tree *sub = command_tree(k->book, k->w->word[i], &root);
     if (sub) {
-        step start = {root, -1};
+        step start = {root, -1, 0};
         walk(k, sub, &start, 1, i + 1);
     }
 }
@@ -646,7 +691,7 @@ static void reading_ends(walker *k)
         k->types[j] = nd->kind == NODE_SLOT ? nd->type : NULL;
         arg->at = tk->at;
         arg->words = tk->words;
-        arg->word = k->w->word[tk->at] + (marked(nd, '+') ? 1 : 0);
+        arg->word = value_of(nd, k->w->word[tk->at]);
         arg->next = tk->words == 2 ? k->w->word[tk->at + 1] : NULL;
         arg->has_si = false;
         arg->si = 0.0;
@@ -686,7 +731,9 @@ static bool unit_next(const walker *k, int i)
 /* Word i read as the slot: each way it can be taken, followed by the rest. */
 static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
-    const char *word = k->w->word[i];
+    const char *word = nd->key ? value_of(nd, k->w->word[i]) : k->w->word[i];
+    if (!word)
+        return;
     bool offering = !k->args;
     const fb_param *p = NULL;
     switch (nd->type->kind) {
@@ -744,8 +791,8 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
     if (i == k->n) {
         if (k->args)
             return;
-        if (nd->kind == NODE_KEYWORD)
-            offer_text(k->out, nd->text, nd->len);
+        if (nd->kind == NODE_KEYWORD || nd->key)
+            offer_text(k->out, nd->text, nd->key ? nd->key : nd->len);
         else
             offer_slot(k, nd, i);
         return;
@@ -773,7 +820,7 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
     count--;
     const node *nd = &t->node[s.node];
     const int *kid = &t->kid[nd->first];
-    const step none = {-1, -1}, round = {s.node, i};
+    const step none = {-1, -1, 0}, round = {s.node, i, 0};
     if (s.since >= 0) { /* one round of a repeat done: on, or (if it took words) again */
         walk(k, t, todo, count, i);
         if (i > s.since)
@@ -794,6 +841,13 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
         break;
     case NODE_PLUS:
         then(k, t, kid, 1, round, todo, count, i);
+        break;
+    case NODE_ANY_ORDER:
+        if (s.done == (1u << nd->count) - 1)
+            walk(k, t, todo, count, i);
+        for (int j = 0; j < nd->count; j++)
+            if (!(s.done & 1u << j))
+                then(k, t, &kid[j], 1, (step){s.node, -1, s.done | 1u << j}, todo, count, i);
         break;
     default:
         walk_word(k, t, nd, todo, count, i);

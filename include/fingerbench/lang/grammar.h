@@ -8,12 +8,14 @@
  *   list type (source, preset, variant) without a label, as the list's words joined by '|';
  * - `a|b` (no spaces) is one word of several; ` | ` (spaced) separates whole alternatives, up to
  *   the enclosing brackets; `[..]` is optional, `(..)` a group;
+ * - `KEY=LABEL:TYPE` (a number's type) is one word "KEY=value", its key in any case, its value
+ *   read as TYPE says; the slot's label is KEY: `define NAME:word E=VALUE:modulus`;
  * - `..` repeats the optional items just before it, or else the items since the last keyword.
- * Types: number length angle angvel time freq power force ratio stiffness (a number, a unit may
- * follow as its own word), joint, param (a name), value (of the parameter named just before),
- * knob (what a rerun varies: a model's number parameter, power or force), modelparams (model
- * number parameters joined by commas), material, materials, path, word, what (one word or two:
- * peak q1), cmdname, command (a whole command follows), text (the rest of the line), and the
+ * Types: number length angle angvel time freq power force ratio stiffness modulus density (a
+ * number, a unit may follow as its own word), joint, param (a name), value (of the parameter named
+ * just before), knob (what a rerun varies: a model's number parameter, power or force), modelparams
+ * (model number parameters joined by commas), material, materials, path, word, what (one word or
+ * two: peak q1), cmdname, command (a whole command follows), text (the rest of the line), and the
  * lists source, preset, variant (model/config.h), plotmode (plot_modes.h), columns (columns.h). */
 #ifndef FINGERBENCH_GRAMMAR_H
 #define FINGERBENCH_GRAMMAR_H
