@@ -513,6 +513,58 @@ static void key_value_slots_read_in_si(void **state)
     session_destroy(s);
 }
 
+/* A book of one command, "define", for a grammar the table has not. */
+static bool define_grammar(const char *name, char *out, size_t len)
+{
+    if (out)
+        snprintf(out, len, "NAME:word E=VALUE:modulus rho=VALUE:density [yield=VALUE:modulus]");
+    return strcmp(name, "define") == 0;
+}
+
+static const char *define_at(int i)
+{
+    return i == 0 ? "define" : NULL;
+}
+
+static void no_words(char *out, size_t len)
+{
+    snprintf(out, len, "%s", "");
+}
+
+static bool no_column(const char *word)
+{
+    (void)word;
+    return false;
+}
+
+static int parse_define(const char *line, fb_args *a, fb_error *err)
+{
+    static const fb_grammar_book book = {define_grammar, define_at, no_words, no_column};
+    static fb_words w;
+    int bad = 0;
+    assert_int_equal(lexer_split(line, &w, &bad, NULL), 0);
+    return grammar_parse(&book, &w, a, &bad, err);
+}
+
+/* An optional KEY=VALUE slot joins the run of them: any order, at most once. */
+static void an_optional_key_value_slot_comes_in_any_order(void **state)
+{
+    (void)state;
+    static fb_args a;
+    fb_error err = {{0}, 0};
+    double yield = 0.0, youngs = 0.0;
+    assert_int_equal(parse_define("define x yield=40MPa rho=1.1 E=2GPa", &a, &err), 0);
+    assert_true(args_number(&a, "yield", &yield) && args_number(&a, "E", &youngs));
+    assert_near(yield, 40e6, 1e-6);
+    assert_near(youngs, 2e9, 1e-3);
+    assert_int_equal(parse_define("define x rho=1.1 E=2GPa", &a, &err), 0);
+    assert_false(args_has(&a, "yield"));
+    assert_int_equal(parse_define("define x E=2 yield=1MPa yield=2MPa rho=1", &a, &err), -1);
+    assert_int_equal(parse_define("define x yield=1MPa rho=1", &a, &err), -1);
+    assert_int_equal(parse_define("define x E=2 rho=1 yield=1s", &a, &err), -1);
+    assert_non_null(strstr(err.msg, "'s' is not a unit"));
+}
+
 /* Completion reads each command's grammar and the tables its words come from. */
 static void completion_comes_from_the_command_table(void **state)
 {
@@ -1028,6 +1080,7 @@ int main(void)
         cmocka_unit_test(bad_lines_say_where_and_what),
         cmocka_unit_test(units_convert_to_si),
         cmocka_unit_test(key_value_slots_read_in_si),
+        cmocka_unit_test(an_optional_key_value_slot_comes_in_any_order),
         cmocka_unit_test(nothing_is_half_applied),
         cmocka_unit_test(at_runs_in_time_order_and_ties_in_given_order),
         cmocka_unit_test(a_probe_that_cannot_replay_the_settings_says_why),

@@ -269,13 +269,23 @@ static int parse_group(tree *t, bool *optional)
     return *optional ? add_node(t, NODE_OPT, &inner, 1) : inner;
 }
 
+/* The node an optional or a group of one item holds ([yield=VALUE:modulus]: the slot). */
+static int inside(const tree *t, int id)
+{
+    while ((t->node[id].kind == NODE_OPT || t->node[id].kind == NODE_SEQ) && t->node[id].count == 1)
+        id = t->kid[t->node[id].first];
+    return id;
+}
+
+/* A KEY=VALUE slot, or an optional one. */
 static bool keyed(const tree *t, int id)
 {
-    return t->node[id].kind == NODE_SLOT && t->node[id].key;
+    const node *nd = &t->node[inside(t, id)];
+    return nd->kind == NODE_SLOT && nd->key;
 }
 
 /* "E=VALUE:modulus rho=VALUE:density" takes "rho=1.1 E=2GPa" too: each run of KEY=VALUE slots
- * becomes one node read in any order. How many items are left. */
+ * (optional ones among them) becomes one node read in any order. How many items are left. */
 static int group_keyed(tree *t, int *items, int n)
 {
     int m = 0;
@@ -804,6 +814,24 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
         take(k, t, nd, 1, rest, count, i);
 }
 
+/* The KEY=VALUE slots not yet taken (s.done), each once, in any order; on when the required
+ * ones are taken. An optional one is taken through its slot, so no word is read twice over. */
+static void walk_any_order(walker *k, const tree *t, step s, const step *rest, int count, int i)
+{
+    const node *nd = &t->node[s.node];
+    const int *kid = &t->kid[nd->first];
+    unsigned required = 0;
+    for (int j = 0; j < nd->count; j++)
+        required |= t->node[kid[j]].kind == NODE_OPT ? 0u : 1u << j;
+    if ((s.done & required) == required)
+        walk(k, t, rest, count, i);
+    for (int j = 0; j < nd->count; j++) {
+        int slot = inside(t, kid[j]);
+        if (!(s.done & 1u << j))
+            then(k, t, &slot, 1, (step){s.node, -1, s.done | 1u << j}, rest, count, i);
+    }
+}
+
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
 {
     if (i > k->n || ++k->steps > k->budget || (k->args && k->command_taken))
@@ -843,11 +871,7 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
         then(k, t, kid, 1, round, todo, count, i);
         break;
     case NODE_ANY_ORDER:
-        if (s.done == (1u << nd->count) - 1)
-            walk(k, t, todo, count, i);
-        for (int j = 0; j < nd->count; j++)
-            if (!(s.done & 1u << j))
-                then(k, t, &kid[j], 1, (step){s.node, -1, s.done | 1u << j}, todo, count, i);
+        walk_any_order(k, t, s, todo, count, i);
         break;
     default:
         walk_word(k, t, nd, todo, count, i);

@@ -9,7 +9,8 @@
  * - `a|b` (no spaces) is one word of several; ` | ` (spaced) separates whole alternatives, up to
  *   the enclosing brackets; `[..]` is optional, `(..)` a group;
  * - `KEY=LABEL:TYPE` (a number's type) is one word "KEY=value", its key in any case, its value
- *   read as TYPE says; the slot's label is KEY: `define NAME:word E=VALUE:modulus`;
+ *   read as TYPE says; the slot's label is KEY: `define NAME:word E=VALUE:modulus`. Such slots
+ *   side by side, optional ones ([yield=VALUE:modulus]) among them, come in any order;
  * - `..` repeats the optional items just before it, or else the items since the last keyword.
  * Types: number length angle angvel time freq power force ratio stiffness modulus density (a
  * number, a unit may follow as its own word), joint, param (a name), value (of the parameter named
