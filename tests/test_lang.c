@@ -485,6 +485,86 @@ static void offers_none_of(const char *line, const char *const *words)
             fail_msg("'%s' offers '%s' next", line, words[i]);
 }
 
+/* `material define NAME E=VALUE rho=VALUE`: KEY=VALUE slots of the grammar, in SI with their
+ * unit checked, in either order, the key in any case, offered by completion. */
+static void key_value_slots_read_in_si(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    const fb_config *cfg = session_config(s);
+    run(s, "material define mine rho=1.1 e=0.5GPa");
+    run(s, "material mine");
+    assert_near(cfg->material.youngs_pa, 0.5e9, 0.0);
+    assert_near(cfg->material.density_kgm3, 1100.0, 1e-9);
+    run(s, "material define soft2 E=700MPa RHO=1.2g/cm3");
+    run(s, "material soft2");
+    assert_near(cfg->material.youngs_pa, 0.7e9, 0.0);
+    assert_near(cfg->material.density_kgm3, 1200.0, 1e-9);
+    refused(s, "material define x E=2mm rho=1",
+            "x.scene:12:19: material: 'mm' is not a unit for this value (use GPa, MPa, kPa, Pa) "
+            "(usage: material NAME | list | define NAME E=VALUE rho=VALUE)");
+    refused(s, "material define x E=2GPa", "a word is missing at the end");
+    refused(s, "material define x E=2GPa E=3GPa", "unexpected 'E=3GPa'");
+    refused(s, "material define x E= rho=1", "unexpected 'E='");
+    offers("material define x ", (const char *const[]){"E=", "rho=", NULL});
+    offers("material define x rho=1 ", (const char *const[]){"E=", NULL});
+    offers_none_of("material define x rho=1 ", (const char *const[]){"rho=", NULL});
+    session_destroy(s);
+}
+
+/* A book of one command, "define", for a grammar the table has not. */
+static bool define_grammar(const char *name, char *out, size_t len)
+{
+    if (out)
+        snprintf(out, len, "NAME:word E=VALUE:modulus rho=VALUE:density [yield=VALUE:modulus]");
+    return strcmp(name, "define") == 0;
+}
+
+static const char *define_at(int i)
+{
+    return i == 0 ? "define" : NULL;
+}
+
+static void no_words(char *out, size_t len)
+{
+    snprintf(out, len, "%s", "");
+}
+
+static bool no_column(const char *word)
+{
+    (void)word;
+    return false;
+}
+
+static int parse_define(const char *line, fb_args *a, fb_error *err)
+{
+    static const fb_grammar_book book = {define_grammar, define_at, no_words, no_column};
+    static fb_words w;
+    int bad = 0;
+    assert_int_equal(lexer_split(line, &w, &bad, NULL), 0);
+    return grammar_parse(&book, &w, a, &bad, err);
+}
+
+/* An optional KEY=VALUE slot joins the run of them: any order, at most once. */
+static void an_optional_key_value_slot_comes_in_any_order(void **state)
+{
+    (void)state;
+    static fb_args a;
+    fb_error err = {{0}, 0};
+    double yield = 0.0, youngs = 0.0;
+    assert_int_equal(parse_define("define x yield=40MPa rho=1.1 E=2GPa", &a, &err), 0);
+    assert_true(args_number(&a, "yield", &yield) && args_number(&a, "E", &youngs));
+    assert_near(yield, 40e6, 1e-6);
+    assert_near(youngs, 2e9, 1e-3);
+    assert_int_equal(parse_define("define x rho=1.1 E=2GPa", &a, &err), 0);
+    assert_false(args_has(&a, "yield"));
+    assert_int_equal(parse_define("define x E=2 yield=1MPa yield=2MPa rho=1", &a, &err), -1);
+    assert_int_equal(parse_define("define x yield=1MPa rho=1", &a, &err), -1);
+    assert_int_equal(parse_define("define x E=2 rho=1 yield=1s", &a, &err), -1);
+    assert_non_null(strstr(err.msg, "'s' is not a unit"));
+}
+
 /* Completion reads each command's grammar and the tables its words come from. */
 static void completion_comes_from_the_command_table(void **state)
 {
@@ -1010,6 +1090,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bad_lines_say_where_and_what),
         cmocka_unit_test(units_convert_to_si),
+        cmocka_unit_test(key_value_slots_read_in_si),
+        cmocka_unit_test(an_optional_key_value_slot_comes_in_any_order),
         cmocka_unit_test(nothing_is_half_applied),
         cmocka_unit_test(at_runs_in_time_order_and_ties_in_given_order),
         cmocka_unit_test(a_probe_that_cannot_replay_the_settings_says_why),

@@ -298,7 +298,7 @@ static void help_command(fb_session *s, const fb_command *cmd)
     session_printf(s, "usage: %s", usage);
     session_printf(s, "  %s%s", acts_where(cmd), cmd->summary);
     if (cmd->flags & FB_CMD_INPUT)
-        input_help(s, cmd->name);
+        input_help(s, cmd);
     if (!h)
         return;
     for (const char *line = h->arguments; line && *line;) {
@@ -391,7 +391,7 @@ int cmd_help(fb_session *s, fb_call *c, fb_error *err)
     const fb_param *p = params_find(what);
     if (cmd) {
         help_command(s, cmd);
-        if (strcmp(cmd->name, "summary") == 0)
+        if (cmd->flags & FB_CMD_HELP_COLUMNS)
             help_summary_columns(s);
         if (cmd->flags & FB_CMD_HELP_PARAMS) {
             const fb_param *table = params_table(&n);

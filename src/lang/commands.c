@@ -35,7 +35,9 @@ enum {
     ANSWER = FB_CMD_RESULT,
     WB = FB_CMD_WORKBENCH,
     VIEW = FB_CMD_VIEW,
-    BANG = FB_CMD_REPLACES
+    BANG = FB_CMD_REPLACES,
+    LATER = FB_CMD_SCHEDULES,
+    COLUMNS = FB_CMD_HELP_COLUMNS
 };
 
 /* Stand for the control target's forms, written from the schedule table, and the control
@@ -49,7 +51,7 @@ enum {
 static const fb_command TABLE[] = {
     {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC | BY_ARG | PARAMS, cmd_set, FB_FRONT_NONE},
     {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get, FB_FRONT_NONE},
-    {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
+    {"material", "NAME:material | list | define NAME:word E=VALUE:modulus rho=VALUE:density", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
     {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness, FB_FRONT_NONE},
     {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness, FB_FRONT_NONE},
     {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model, FB_FRONT_NONE},
@@ -66,11 +68,11 @@ static const fb_command TABLE[] = {
     {"object", "circle R:length at X:length Y:length [stiffness K:contactstiffness] [damping C:contactdamping] [pad P:length] .. | off", "a fixed circular object the finger closes on (up to 4; K 200 N/m, C 0.05 N s/m, pad 0 unless given), or none", REC, cmd_object, FB_FRONT_NONE},
     {"initial", "[q1 A1:angle] [q2 A2:angle] [q3 A3:angle] [w1 V1:angvel] [w2 V2:angvel] [w3 V3:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
-    {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at, FB_FRONT_NONE},
+    {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT | LATER, cmd_at, FB_FRONT_NONE},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset, FB_FRONT_NONE},
     {"expect", "WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
     {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep, FB_FRONT_NONE},
-    {"summary", "[clear]", "print the run summary, or restart it from now", 0, cmd_summary, FB_FRONT_NONE},
+    {"summary", "[clear]", "print the run summary, or restart it from now", COLUMNS, cmd_summary, FB_FRONT_NONE},
     {"info", "", "what is set now, with units and sources", 0, cmd_info, FB_FRONT_NONE},
     {"csv", "PATH:path|-|off [with C,..:columns]", "write the trace as CSV from now on (written whole when it ends; with: add columns on request, temp_C)", 0, cmd_csv, FB_FRONT_NONE},
     {"csv!", "PATH:path [with C,..:columns]", "csv, replacing an existing file", BANG, cmd_csv, FB_FRONT_NONE},

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 typedef enum slot_kind {
     SLOT_NUMBER,       /* a unit may follow as its own word */
@@ -62,6 +63,8 @@ static const slot_type TYPES[] = {
     {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
     {"contactstiffness", SLOT_NUMBER, false, FB_DIM_LIN_STIFFNESS, NULL, 0, NULL, NULL},
     {"contactdamping", SLOT_NUMBER, false, FB_DIM_LIN_DAMPING, NULL, 0, NULL, NULL},
+    {"modulus", SLOT_NUMBER, false, FB_DIM_MODULUS, NULL, 0, NULL, NULL},
+    {"density", SLOT_NUMBER, false, FB_DIM_DENSITY, NULL, 0, NULL, NULL},
     {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
     {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
@@ -97,13 +100,15 @@ typedef enum node_kind {
     NODE_SEQ,
     NODE_ALT,
     NODE_OPT,
-    NODE_PLUS
+    NODE_PLUS,
+    NODE_ANY_ORDER /* KEY=VALUE slots side by side: in any order, each once */
 } node_kind;
 
 typedef struct node {
     node_kind kind;
     const char *text; /* a keyword, or a slot's label */
     int len;
+    int key; /* a KEY=VALUE slot: the length of the "KEY=" its word starts with (label KEY) */
     const slot_type *type;
     int first, count; /* children, in tree.kid */
 } node;
@@ -148,6 +153,12 @@ static const slot_type *type_named(const char *name, int len)
     return NULL;
 }
 
+fb_dim grammar_type_dim(const char *type)
+{
+    const slot_type *t = type_named(type, (int)strlen(type));
+    return t && t->kind == SLOT_NUMBER ? t->dim : FB_DIM_NONE;
+}
+
 /* One keyword or slot. */
 static int parse_piece(tree *t)
 {
@@ -165,6 +176,13 @@ static int parse_piece(tree *t)
         t->fault = "an empty word";
     if (colon && !(n->type = type_named(colon + 1, (int)(t->p - colon - 1))))
         t->fault = "an unknown type";
+    const char *eq = colon ? memchr(start, '=', (size_t)(colon - start)) : NULL;
+    if (eq) { /* E=VALUE:modulus: the word is "E=2.3GPa", the slot's label E */
+        n->len = (int)(eq - start);
+        n->key = n->len + 1;
+        if (n->len == 0 || (n->type && n->type->kind != SLOT_NUMBER))
+            t->fault = "a KEY=VALUE slot without its key or a number's type";
+    }
     for (int i = 0; !colon && i < n->len; i++)
         if (isupper((unsigned char)start[i]))
             t->fault = "a keyword in capitals (a placeholder needs its :type)";
@@ -177,6 +195,15 @@ static bool marked(const node *nd, char mark)
 {
     return nd->kind == NODE_SLOT && nd->len > 0 &&
            (mark == '+' ? nd->text[0] : nd->text[nd->len - 1]) == mark;
+}
+
+/* The part of a word that is the slot's value: after its "KEY=" (the key as people write it:
+ * e=2GPa too) or a '+' mark; NULL when the word does not start with the slot's key. */
+static const char *value_of(const node *nd, const char *word)
+{
+    if (nd->key)
+        return strncasecmp(word, nd->text, (size_t)nd->key) == 0 ? word + nd->key : NULL;
+    return word + (marked(nd, '+') ? 1 : 0);
 }
 
 static bool is_marked(const node *nd)
@@ -247,6 +274,39 @@ static int parse_group(tree *t, bool *optional)
     return *optional ? add_node(t, NODE_OPT, &inner, 1) : inner;
 }
 
+/* The node an optional or a group of one item holds ([yield=VALUE:modulus]: the slot). */
+static int inside(const tree *t, int id)
+{
+    while ((t->node[id].kind == NODE_OPT || t->node[id].kind == NODE_SEQ) && t->node[id].count == 1)
+        id = t->kid[t->node[id].first];
+    return id;
+}
+
+/* A KEY=VALUE slot, or an optional one. */
+static bool keyed(const tree *t, int id)
+{
+    const node *nd = &t->node[inside(t, id)];
+    return nd->kind == NODE_SLOT && nd->key;
+}
+
+/* "E=VALUE:modulus rho=VALUE:density" takes "rho=1.1 E=2GPa" too: each run of KEY=VALUE slots
+ * (optional ones among them) becomes one node read in any order. How many items are left. */
+static int group_keyed(tree *t, int *items, int n)
+{
+    int m = 0;
+    for (int i = 0; i < n;) {
+        int run = 0;
+        while (i + run < n && run < 16 && keyed(t, items[i + run]))
+            run++;
+        if (run > 1) {
+            items[m++] = add_node(t, NODE_ANY_ORDER, items + i, run);
+            i += run;
+        } else
+            items[m++] = items[i++];
+    }
+    return m;
+}
+
 static int parse_sequence(tree *t)
 {
     int items[MAX_ITEMS], n = 0;
@@ -266,7 +326,7 @@ static int parse_sequence(tree *t)
         items[n] = c == '[' || c == '(' ? parse_group(t, &optional[n]) : parse_word_choice(t);
         n++;
     }
-    return add_node(t, NODE_SEQ, items, n);
+    return add_node(t, NODE_SEQ, items, group_keyed(t, items, n));
 }
 
 static int parse_alternatives(tree *t)
@@ -298,7 +358,8 @@ enum { MAX_TODO = 64, STEP_BUDGET = 20000 };
 
 typedef struct step {
     int node;
-    int since; /* >= 0: the end of one round of a repeat begun at this word */
+    int since;     /* >= 0: the end of one round of a repeat begun at this word */
+    unsigned done; /* NODE_ANY_ORDER: the kids taken so far, a bit each */
 } step;
 
 /* A word or words the reading being followed has taken, by keyword or slot. */
@@ -537,7 +598,7 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
     if (firsts + 1 + count > MAX_TODO)
         return;
     for (int j = 0; j < firsts; j++)
-        next[n++] = (step){first[j], -1};
+        next[n++] = (step){first[j], -1, 0};
     if (mark.node >= 0)
         next[n++] = mark;
     memcpy(next + n, rest, (size_t)count * sizeof *next);
@@ -584,7 +645,7 @@ static void walk_command(walker *k, int i)
     int root = -1;
     const tree *sub = command_tree(k->book, k->w->word[i], &root);
     if (sub) {
-        step start = {root, -1};
+        step start = {root, -1, 0};
         walk(k, sub, &start, 1, i + 1);
     }
 }
@@ -645,7 +706,7 @@ static void reading_ends(walker *k)
         k->types[j] = nd->kind == NODE_SLOT ? nd->type : NULL;
         arg->at = tk->at;
         arg->words = tk->words;
-        arg->word = k->w->word[tk->at] + (marked(nd, '+') ? 1 : 0);
+        arg->word = value_of(nd, k->w->word[tk->at]);
         arg->next = tk->words == 2 ? k->w->word[tk->at + 1] : NULL;
         arg->has_si = false;
         arg->si = 0.0;
@@ -685,7 +746,9 @@ static bool unit_next(const walker *k, int i)
 /* Word i read as the slot: each way it can be taken, followed by the rest. */
 static void take_slot(walker *k, const tree *t, const node *nd, const step *rest, int count, int i)
 {
-    const char *word = k->w->word[i];
+    const char *word = nd->key ? value_of(nd, k->w->word[i]) : k->w->word[i];
+    if (!word)
+        return;
     bool offering = !k->args;
     const fb_param *p = NULL;
     switch (nd->type->kind) {
@@ -743,8 +806,8 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
     if (i == k->n) {
         if (k->args)
             return;
-        if (nd->kind == NODE_KEYWORD)
-            offer_text(k->out, nd->text, nd->len);
+        if (nd->kind == NODE_KEYWORD || nd->key)
+            offer_text(k->out, nd->text, nd->key ? nd->key : nd->len);
         else
             offer_slot(k, nd, i);
         return;
@@ -754,6 +817,24 @@ static void walk_word(walker *k, const tree *t, const node *nd, const step *rest
     else if ((int)strlen(k->w->word[i]) == nd->len &&
              strncmp(k->w->word[i], nd->text, (size_t)nd->len) == 0)
         take(k, t, nd, 1, rest, count, i);
+}
+
+/* The KEY=VALUE slots not yet taken (s.done), each once, in any order; on when the required
+ * ones are taken. An optional one is taken through its slot, so no word is read twice over. */
+static void walk_any_order(walker *k, const tree *t, step s, const step *rest, int count, int i)
+{
+    const node *nd = &t->node[s.node];
+    const int *kid = &t->kid[nd->first];
+    unsigned required = 0;
+    for (int j = 0; j < nd->count; j++)
+        required |= t->node[kid[j]].kind == NODE_OPT ? 0u : 1u << j;
+    if ((s.done & required) == required)
+        walk(k, t, rest, count, i);
+    for (int j = 0; j < nd->count; j++) {
+        int slot = inside(t, kid[j]);
+        if (!(s.done & 1u << j))
+            then(k, t, &slot, 1, (step){s.node, -1, s.done | 1u << j}, rest, count, i);
+    }
 }
 
 static void walk(walker *k, const tree *t, const step *todo, int count, int i)
@@ -772,7 +853,7 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
     count--;
     const node *nd = &t->node[s.node];
     const int *kid = &t->kid[nd->first];
-    const step none = {-1, -1}, round = {s.node, i};
+    const step none = {-1, -1, 0}, round = {s.node, i, 0};
     if (s.since >= 0) { /* one round of a repeat done: on, or (if it took words) again */
         walk(k, t, todo, count, i);
         if (i > s.since)
@@ -793,6 +874,9 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
         break;
     case NODE_PLUS:
         then(k, t, kid, 1, round, todo, count, i);
+        break;
+    case NODE_ANY_ORDER:
+        walk_any_order(k, t, s, todo, count, i);
         break;
     default:
         walk_word(k, t, nd, todo, count, i);

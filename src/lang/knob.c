@@ -3,6 +3,8 @@
 #include "fingerbench/lang/knob.h"
 
 #include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -12,13 +14,18 @@ bool knob_is_held(const fb_knob *k)
     return k->kind == FB_KNOB_PARAM;
 }
 
-/* The knob name closest to a misspelt one: the model's number parameters, power, force. */
+/* The knob name closest to a misspelt one: the inputs (power, force), the model's number
+ * parameters. */
 static const char *knob_closest(const char *name)
 {
     enum { MOST = 128 };
-    int n = 0, count = 2;
+    int n = 0, commands = 0, count = 0;
+    const fb_command *command = commands_table(&commands);
+    const char *names[MOST];
+    for (int i = 0; i < commands && count < MOST; i++)
+        if (command[i].flags & FB_CMD_INPUT)
+            names[count++] = command[i].name;
     const fb_param *table = params_table(&n);
-    const char *names[MOST] = {"power", "force"};
     for (int i = 0; i < n && count < MOST; i++)
         if (params_is_model_number(&table[i]))
             names[count++] = table[i].name;
@@ -27,10 +34,15 @@ static const char *knob_closest(const char *name)
 
 int knob_find(const char *name, fb_knob *out, fb_error *err)
 {
-    if (strcmp(name, "power") == 0 || strcmp(name, "force") == 0) {
-        bool power = name[0] == 'p';
-        *out = (fb_knob){power ? FB_KNOB_POWER : FB_KNOB_FORCE, NULL, power ? "power" : "force",
-                         power ? FB_DIM_POWER : FB_DIM_FORCE,   0.0,  FB_INPUT_MAX};
+    const fb_command *input = commands_find(name);
+    if (input && (input->flags & FB_CMD_INPUT)) { /* its levels in the dimension it is named */
+        fb_dim dim = grammar_type_dim(input->name);
+        *out = (fb_knob){dim == FB_DIM_POWER ? FB_KNOB_POWER : FB_KNOB_FORCE,
+                         NULL,
+                         input->name,
+                         dim,
+                         0.0,
+                         FB_INPUT_MAX};
         return 0;
     }
     const fb_param *p = params_find(name);

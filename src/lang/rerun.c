@@ -4,6 +4,7 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/grammar.h"
 #include "session_internal.h"
 
 #include <math.h>
@@ -78,6 +79,16 @@ uint64_t scene_copy_hash(const fb_scene_copy *copy, uint64_t h)
     return fnv1a(&copy->duration, sizeof copy->duration, h);
 }
 
+/* Where the time of a line `save` put at one ("at 5s power 2") starts, or NULL for a line at
+ * none: the scheduling command is known by its table flag. */
+static const char *scheduled_time(const char *line, size_t len)
+{
+    char text[FB_MAX_LINE + 1];
+    snprintf(text, sizeof text, "%.*s", (int)len, line);
+    const fb_command *cmd = commands_of_line(text);
+    return cmd && (cmd->flags & FB_CMD_SCHEDULES) ? line + strlen(cmd->name) + 1 : NULL;
+}
+
 /* Appends text to out (len bytes, a string already), cut where it ends. */
 static void put(char *out, size_t len, const char *text)
 {
@@ -116,7 +127,8 @@ void scene_copy_describe(const fb_scene_copy *copy, char *out, size_t len)
         char text[FB_MAX_LINE + 1], *end = NULL, when[48];
         snprintf(text, sizeof text, "%.*s", (int)n, line);
         line += n + (line[n] == '\n');
-        double t = strncmp(text, "at ", 3) == 0 ? strtod(text + 3, &end) : NAN;
+        const char *at = scheduled_time(text, n);
+        double t = at ? strtod(at, &end) : NAN;
         const fb_command *cmd =
             end && strncmp(end, "s ", 2) == 0 ? commands_of_line(end + 2) : NULL;
         if (!cmd || !(cmd->flags & FB_CMD_INPUT) || session_execute(child, end + 2, NULL, &err))
@@ -136,8 +148,9 @@ static void append_tail(char *out, size_t *n, const char *tail, const char *held
         size_t len = nl ? (size_t)(nl - line) + 1 : strlen(line);
         memcpy(out + *n, line, len);
         *n += len;
-        const char *when = line + 3, *space = strchr(when, ' ');
-        if (*held && strncmp(line, "at ", 3) == 0 && space && space < line + len)
+        const char *when = *held ? scheduled_time(line, len) : NULL;
+        const char *space = when ? strchr(when, ' ') : NULL;
+        if (space && space < line + len)
             for (const char *h = held; *h;) {
                 const char *hnl = strchr(h, '\n');
                 size_t hlen = hnl ? (size_t)(hnl - h) + 1 : strlen(h);

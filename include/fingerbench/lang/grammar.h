@@ -8,20 +8,25 @@
  *   list type (source, preset, variant) without a label, as the list's words joined by '|';
  * - `a|b` (no spaces) is one word of several; ` | ` (spaced) separates whole alternatives, up to
  *   the enclosing brackets; `[..]` is optional, `(..)` a group;
+ * - `KEY=LABEL:TYPE` (a number's type) is one word "KEY=value", its key in any case, its value
+ *   read as TYPE says; the slot's label is KEY: `define NAME:word E=VALUE:modulus`. Such slots
+ *   side by side, optional ones ([yield=VALUE:modulus]) among them, come in any order;
  * - `..` repeats the optional items just before it, or else the items since the last keyword.
  * Types: number length angle angvel time temp (a rise, K) celsius freq power force ratio
- * stiffness contactstiffness contactdamping (a number, a unit may follow as its own word), joint,
- * param (a name), value (of the parameter named just before), knob (what a rerun varies: a
- * model's number parameter, power or force), modelparams (model number parameters joined by
- * commas), material, materials, path, word, what (one word or two: peak q1), cmdname, command
- * (a whole command follows), text (the rest of the line), and the lists source, preset, variant
- * (model/config.h), musclemodel (model/thermal.h), plotmode (plot_modes.h), columns (columns.h). */
+ * stiffness contactstiffness contactdamping modulus density (a number, a unit may follow as its
+ * own word), joint, param (a name), value (of the parameter named just before), knob (what a
+ * rerun varies: a model's number parameter, power or force), modelparams (model number
+ * parameters joined by commas), material, materials, path, word, what (one word or two: peak
+ * q1), cmdname, command (a whole command follows), text (the rest of the line), and the lists
+ * source, preset, variant (model/config.h), musclemodel (model/thermal.h), plotmode
+ * (plot_modes.h), columns (columns.h). */
 #ifndef FINGERBENCH_GRAMMAR_H
 #define FINGERBENCH_GRAMMAR_H
 
 #include "fingerbench/base/error.h"
 #include "fingerbench/lang/args.h"
 #include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/units.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -68,6 +73,9 @@ int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, 
 
 /* The usage line: the command's name (if any) and its grammar as people read it. */
 void grammar_usage(const char *name, const char *grammar, char *out, size_t len);
+
+/* The dimension of a number type ("power": FB_DIM_POWER); FB_DIM_NONE for any other name. */
+fb_dim grammar_type_dim(const char *type);
 
 /* Checks that a grammar reads: brackets balance, types are known, keywords are lower case. */
 int grammar_check(const char *grammar, fb_error *err);
