@@ -19,7 +19,10 @@ canary() { [ -z "$(find "$work" -name 'pwned*')" ]; }
 
 # export NAME in a scene of its own (the name as written between the scene's quotes).
 export_as() {
-    printf 'run 0.5s\nexport %s "%s"\n' "$1" "$2" > s.scene
+    # "spring!" is export! spring: the default spring fails a printability check
+    local what=$1 bang=
+    [ "${what%!}" != "$what" ] && what=${what%!} bang='!'
+    printf 'run 0.5s\nexport%s %s "%s"\n' "$bang" "$what" "$2" > s.scene
     timeout 30 "$bin" --headless --quiet s.scene >out 2>err </dev/null
     rc=$?
 }
@@ -51,8 +54,8 @@ check "a line break cannot enter a name: the quote is left open on its line" \
     '[ $? = 2 ] && grep -q "the quote opened here is not closed" err && [ -z "$(ls | grep "^nl")" ]'
 for name in "x\\\";include <secret.scad>;*.scad" "a\\\`touch pwned\\\`.scad" \
     "\$(touch pwned).scad" "e'\\nuse <secret.scad> *.scad"; do
-    export_as spring "$name"
-    check "export spring \"$name\" is written" '[ $rc = 0 ]'
+    export_as spring! "$name"
+    check "export! spring \"$name\" is written" '[ $rc = 0 ]'
 done
 printf 'material define "x;include <secret.scad>" E=2GPa rho=1000\n' > m.scene
 timeout 30 "$bin" --headless --quiet m.scene >out 2>err </dev/null

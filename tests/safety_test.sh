@@ -198,8 +198,8 @@ start=$(now_ms)
 run "a FIFO is refused at once" 2 "s.scene:1:5: csv fifo: not a regular file" s.scene
 check "at once, not after a hang ($(($(now_ms) - start)) ms)" '[ $(($(now_ms) - start)) -lt 5000 ]'
 run "so is a device" 2 "csv /dev/zero: not a regular file" --csv /dev/zero -c "run 0.1s"
-line "csv /dev/null" "run 0.1s" "save! /dev/null" "export spring /dev/null.stl"
-run "but /dev/null is a sink, from a scene too" 2 "s.scene:4:15: export /dev/null.stl: a scene file may write only" --csv /dev/null s.scene
+line "csv /dev/null" "run 0.1s" "save! /dev/null" "export! spring /dev/null.stl"
+run "but /dev/null is a sink, from a scene too" 2 "s.scene:4:16: export /dev/null.stl: a scene file may write only" --csv /dev/null s.scene
 check "which stays the null device" '[ "$(stat -c %F:%t:%T /dev/null)" = "character special file:1:3" ]'
 rm -f two.csv
 "$bin" --headless --quiet --csv two.csv -c 'run 20s' >/dev/null 2>&1 &

@@ -4,6 +4,7 @@
 #include "helpers.h"
 
 #include "fingerbench/lang/session.h"
+#include "fingerbench/model/config.h"
 #include "fingerbench/model/spring.h"
 
 #include <math.h>
@@ -164,33 +165,114 @@ static fb_session *session_with(const char *commands)
     return s;
 }
 
-static void export_to(fb_session *s, const char *what, char *path, size_t len)
+static void export_as(fb_session *s, const char *command, const char *what, char *path, size_t len)
 {
     snprintf(path, len, "/tmp/fingerbench-test-%d-%s", (int)getpid(), what);
     char line[600];
-    snprintf(line, sizeof line, "export spring %s", path);
+    snprintf(line, sizeof line, "%s %s", command, path);
     fb_error err;
     if (session_execute(s, line, NULL, &err))
         fail_msg("%s", err.msg);
 }
 
+static void export_to(fb_session *s, const char *what, char *path, size_t len)
+{
+    export_as(s, "export spring", what, path, len);
+}
+
+/* The numbers a .scad names (`r0 = 7;`), read back as the file gives them. */
+typedef struct scad_params {
+    double r0, rout, turns, t, h, bore, ring, r_hub, r_ring, lead_hub, lead_ring, segments;
+} scad_params;
+
+static scad_params scad_read(const char *path)
+{
+    static const char *const NAMES[] = {"r0",     "rout",     "turns",     "t",
+                                        "h",      "bore",     "ring",      "r_hub",
+                                        "r_ring", "lead_hub", "lead_ring", "segments_per_turn"};
+    enum { COUNT = sizeof NAMES / sizeof NAMES[0] };
+    scad_params p = {0};
+    double *slot[COUNT] = {&p.r0,   &p.rout,  &p.turns,  &p.t,        &p.h,         &p.bore,
+                           &p.ring, &p.r_hub, &p.r_ring, &p.lead_hub, &p.lead_ring, &p.segments};
+    int found[COUNT] = {0};
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[512], name[64];
+    double v;
+    while (fgets(line, sizeof line, f))
+        if (sscanf(line, "%63[a-z_0-9] = %lf;", name, &v) == 2)
+            for (int k = 0; k < COUNT; k++)
+                if (strcmp(name, NAMES[k]) == 0) {
+                    *slot[k] = v;
+                    found[k] = 1;
+                }
+    fclose(f);
+    for (int k = 0; k < COUNT; k++)
+        if (!found[k])
+            fail_msg("%s names no %s", path, NAMES[k]);
+    return p;
+}
+
+/* Half the strip's radial extent at radius r (the thickness normal to the spiral). */
+static double half_width(const scad_params *p, double r)
+{
+    double b = (p->rout - p->r0) / p->turns / (2.0 * M_PI);
+    return 0.5 * p->t * sqrt(1.0 + (b / r) * (b / r));
+}
+
+/* The plane area of hub, ring and lead-ins as the mesh draws them: polygons of the given
+ * segments per turn (mm^2). */
+static double mounts_area(const scad_params *p)
+{
+    double step = 2.0 * M_PI / p->segments, polygon = 0.5 * p->segments * sin(step);
+    double hub = polygon * (p->r_hub * p->r_hub - 0.25 * p->bore * p->bore);
+    double outer = p->r_ring + p->ring;
+    double ring = polygon * (outer * outer - p->r_ring * p->r_ring);
+    double top = p->r0 + half_width(p, p->r0), low = p->rout - half_width(p, p->rout);
+    double leads = 0.5 * sin(step) *
+                   (p->lead_hub * (top * top - p->r_hub * p->r_hub) +
+                    p->lead_ring * (p->r_ring * p->r_ring - low * low));
+    return hub + ring + leads;
+}
+
+static void stl_box(const stl *m, double lo[3], double hi[3])
+{
+    for (int k = 0; k < 3; k++) {
+        lo[k] = INFINITY;
+        hi[k] = -INFINITY;
+    }
+    for (int i = 0; i < 3 * m->facets; i++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], m->v[i][k]);
+            hi[k] = fmax(hi[k], m->v[i][k]);
+        }
+}
+
+/* The strip's length from the mesh alone: its volume less the mounts', over h t. */
+static double stl_strip_length(const stl *m, const scad_params *p)
+{
+    return (stl_volume(m) / p->h - mounts_area(p)) / p->t;
+}
+
 static void check_case(const spring_case *c)
 {
     fb_session *s = session_with(c->setup);
-    char path[512];
+    char path[512], scad[512];
     export_to(s, "spring.stl", path, sizeof path);
+    export_to(s, "spring.scad", scad, sizeof scad);
     stl m = stl_read(path);
+    scad_params p = scad_read(scad);
     assert_true(m.facets > 1000);
     assert_closed_manifold(&m);
     assert_normals_follow_winding(&m);
+    assert_near(p.r0, c->r0, 1e-9);
+    assert_near(p.rout, c->rout, 1e-9);
+    assert_near(p.h, c->h, 1e-9);
 
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = 0; i < 3 * m.facets; i++)
-        for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], m.v[i][k]);
-            hi[k] = fmax(hi[k], m.v[i][k]);
-        }
-    double outer = c->rout + c->ring;
+    /* the ring stands a nozzle (0.4 mm) outside the strip's outer edge */
+    double lo[3], hi[3];
+    stl_box(&m, lo, hi);
+    double outer = c->rout + half_width(&p, c->rout) + 0.4 + c->ring;
     for (int k = 0; k < 2; k++) {
         assert_near(hi[k], outer, 1e-3 * outer);
         assert_near(lo[k], -outer, 1e-3 * outer);
@@ -199,31 +281,26 @@ static void check_case(const spring_case *c)
     assert_near(hi[2], c->h, 1e-6);
 
     fb_spiral sp = {c->r0 * 1e-3, c->rout * 1e-3, c->turns, c->h * 1e-3};
-    double strip = spiral_length_closed_form(&sp) * 1e3 * c->t * c->h;
-    double hub = M_PI * (c->r0 * c->r0 - 0.25 * c->bore * c->bore) * c->h;
-    double ring = M_PI * (outer * outer - c->rout * c->rout) * c->h;
-    double expected = strip + hub + ring, vol = stl_volume(&m);
-    assert_true(vol > 0.0);
-    assert_near(vol, expected, 0.02 * expected);
-    /* the strip alone must be there too, not lost in the tolerance */
-    assert_true(vol - hub - ring > 0.9 * strip);
+    double length = spiral_length_closed_form(&sp) * 1e3;
+    assert_near(stl_strip_length(&m, &p), length, 1e-3 * length);
     stl_free(&m);
     unlink(path);
+    unlink(scad);
     session_destroy(s);
 }
 
 static void default_spring_is_a_closed_solid_of_the_right_size(void **state)
 {
     (void)state;
-    spring_case c = {"echo", 7, 19, 3, 0.4, 5, 3, 2};
+    spring_case c = {"stiffness geometry", 7, 19, 3, 0.4, 5, 3, 1};
     check_case(&c);
 }
 
 static void other_springs_too(void **state)
 {
     (void)state;
-    spring_case nylon = {"material nylon\nthickness 0.8 mm\nset width 3 mm\nset bore 2 mm\n"
-                         "set ring 1.5 mm",
+    spring_case nylon = {"stiffness geometry\nmaterial nylon\nthickness 0.8 mm\n"
+                         "set width 3 mm\nset bore 2 mm\nset ring 1.5 mm",
                          7,
                          19,
                          3,
@@ -232,15 +309,22 @@ static void other_springs_too(void **state)
                          2,
                          1.5};
     check_case(&nylon);
-    spring_case odd = {
-        "set r0 4 mm\nset turns 2.5\nset rout 14 mm\nset width 6 mm", 4, 14, 2.5, 0.4, 6, 3, 2};
+    spring_case odd = {"stiffness geometry\nset r0 4 mm\nset turns 2.5\nset rout 14 mm\n"
+                       "set width 6 mm",
+                       4,
+                       14,
+                       2.5,
+                       0.4,
+                       6,
+                       3,
+                       1};
     check_case(&odd);
 }
 
 static void header_gives_parameters_and_stiffness(void **state)
 {
     (void)state;
-    fb_session *s = session_with("thickness 0.6 mm");
+    fb_session *s = session_with("stiffness geometry\nthickness 0.6 mm");
     char path[512];
     export_to(s, "head.scad", path, sizeof path);
     FILE *f = fopen(path, "r");
@@ -251,9 +335,11 @@ static void header_gives_parameters_and_stiffness(void **state)
     fclose(f);
     fb_spiral sp = {7e-3, 19e-3, 3.0, 5e-3};
     double k = 1.607e9 * 5e-3 * pow(0.6e-3, 3) / (12.0 * spiral_length_closed_form(&sp));
-    char want[64];
-    snprintf(want, sizeof want, "k = E h t^3 / (12 L) = %.6g N m/rad", k);
+    char want[96];
+    snprintf(want, sizeof want, "k = E h t^3 / (12 L) = %.4g N m/deg (%.4g N m/rad)",
+             k * M_PI / 180.0, k);
     assert_non_null(strstr(text, want));
+    assert_non_null(strstr(text, "[geometry]"));
     assert_non_null(strstr(text, "\nt = 0.6;"));
     assert_non_null(strstr(text, "\nrout = 19;"));
     unlink(path);
@@ -269,7 +355,7 @@ static void scad_renders_in_openscad(void **state)
         print_message("openscad is not installed: the .scad check is skipped\n");
         skip();
     }
-    fb_session *s = session_with("echo");
+    fb_session *s = session_with("stiffness geometry");
     char scad[512], ours[512], theirs[600], cmd[1400];
     export_to(s, "render.scad", scad, sizeof scad);
     export_to(s, "render.stl", ours, sizeof ours);
@@ -291,7 +377,7 @@ static void scad_renders_in_openscad(void **state)
 static void unprintable_springs_are_refused(void **state)
 {
     (void)state;
-    fb_session *s = session_with("set pitch 0.3 mm");
+    fb_session *s = session_with("stiffness geometry\nset pitch 0.41 mm");
     fb_error err;
     assert_int_equal(session_execute(s, "export spring /tmp/x.stl", NULL, &err), -1);
     assert_non_null(strstr(err.msg, "turns would touch"));
@@ -302,6 +388,137 @@ static void unprintable_springs_are_refused(void **state)
     session_destroy(s);
 }
 
+/* The simulated k of joint 1, N m/rad, as `get k1` has it. */
+static double joint_k(fb_session *s)
+{
+    double k = NAN;
+    fb_error err;
+    if (config_joint_stiffness(session_config(s), 0, &k, &err))
+        fail_msg("%s", err.msg);
+    return k;
+}
+
+/* The spring exported for joint 1 has the simulated k twice over, computed from the file alone:
+ * from the .scad's numbers (Eq. 2 in closed form) and from the .stl's volume. */
+static void assert_export_matches(fb_session *s, const char *what)
+{
+    char scad[512], mesh[512];
+    export_as(s, "export! spring", "k.scad", scad, sizeof scad);
+    export_as(s, "export! spring", "k.stl", mesh, sizeof mesh);
+    scad_params p = scad_read(scad);
+    stl m = stl_read(mesh);
+    const fb_config *cfg = session_config(s);
+    double e_mm = cfg->material.youngs_pa * 1e-6; /* N/mm^2, so that k comes in N mm/rad */
+    fb_spiral sp = {p.r0 * 1e-3, p.rout * 1e-3, p.turns, p.h * 1e-3};
+    double l_scad = spiral_length_closed_form(&sp) * 1e3, l_mesh = stl_strip_length(&m, &p);
+    double k = joint_k(s), strip = e_mm * p.h * pow(p.t, 3) / 12.0 * 1e-3;
+    print_message("%s: k %.5g N m/rad, from the scad %.5g, from the stl %.5g\n", what, k,
+                  strip / l_scad, strip / l_mesh);
+    assert_near(strip / l_scad, k, 0.01 * k);
+    assert_near(strip / l_mesh, k, 0.01 * k);
+    stl_free(&m);
+    unlink(scad);
+    unlink(mesh);
+}
+
+static void exported_springs_have_the_simulated_k(void **state)
+{
+    (void)state;
+    const char *materials[] = {"abs", "nylon"}, *thickness[] = {"0.4", "0.6", "0.8"};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 3; j++) {
+            char setup[128];
+            snprintf(setup, sizeof setup, "material %s\nthickness %s mm", materials[i],
+                     thickness[j]);
+            fb_session *s = session_with(setup);
+            assert_export_matches(s, setup);
+            session_destroy(s);
+        }
+    fb_session *typed = session_with("stiffness 1 1.2e-4 Nm/deg");
+    assert_export_matches(typed, "typed");
+    session_destroy(typed);
+
+    char trace[256];
+    snprintf(trace, sizeof trace, "/tmp/fingerbench-test-%d-fit.csv", (int)getpid());
+    char text[512];
+    snprintf(text, sizeof text, "csv! %s\npower 3.4W/cm\nstiffness 1 1.5e-4 Nm/deg\nrun 3s", trace);
+    fb_session *measured = session_with(text);
+    fb_error err;
+    assert_int_equal(session_finish(measured, &err), 0);
+    session_destroy(measured);
+    snprintf(text, sizeof text, "power 3.4W/cm\nfit k1 to %s columns q1,q2,q3 apply", trace);
+    fb_session *fitted = session_with(text);
+    assert_near(joint_k(fitted), 1.5e-4 * 180.0 / M_PI, 1e-3 * 1.5e-4 * 180.0 / M_PI);
+    assert_export_matches(fitted, "fitted");
+    session_destroy(fitted);
+    unlink(trace);
+}
+
+/* A check that fails, or a k no spiral in the envelope has, writes nothing. */
+static void refused_exports_leave_no_file(void **state)
+{
+    (void)state;
+    char path[256];
+    snprintf(path, sizeof path, "/tmp/fingerbench-test-%d-refused.stl", (int)getpid());
+    char line[300];
+    snprintf(line, sizeof line, "export spring %s", path);
+    fb_session *s = session_with("echo"); /* ABS 0.4 mm: over its yield at the stop */
+    fb_error err;
+    assert_int_equal(session_execute(s, line, NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "bending stress"));
+    assert_non_null(strstr(err.msg, "export!"));
+    assert_int_equal(access(path, F_OK), -1);
+    session_destroy(s);
+    s = session_with("stiffness 1 0.5 Nm/deg");
+    snprintf(line, sizeof line, "export! spring %s", path);
+    assert_int_equal(session_execute(s, line, NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "it reaches"));
+    assert_int_equal(access(path, F_OK), -1);
+    session_destroy(s);
+}
+
+/* `design ... apply` makes the design the joint's geometry: get and info show it, a saved
+ * scene replays it, and the export is that spiral. */
+static void design_apply_sets_the_geometry(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "material nylon");
+    fb_error err;
+    assert_int_equal(session_execute(s, "design spring 2 for k = 2e-4 Nm/deg apply", NULL, &err),
+                     -1);
+    assert_non_null(strstr(err.msg, "not applied"));
+    run(s, "design spring 1 for k = 1e-4 Nm/deg apply");
+    assert_non_null(strstr(out.text, "applied: stiffness 1 geometry r0"));
+    const fb_config *cfg = session_config(s);
+    assert_int_equal(cfg->stiffness_source[0], FB_STIFFNESS_GEOMETRY);
+    assert_int_equal(cfg->stiffness_source[1], FB_STIFFNESS_PAPER);
+    assert_near(joint_k(s), 1e-4 * 180.0 / M_PI, 1e-6 * 1e-4 * 180.0 / M_PI);
+    run(s, "get k1");
+    assert_non_null(strstr(out.text, "joint 1's spiral: r0"));
+    run(s, "info");
+    assert_non_null(strstr(out.text, "spiral r0"));
+    assert_export_matches(s, "applied");
+    run(s, "design spring 2 for k = 2e-4 Nm/deg force apply");
+    assert_int_equal(session_config(s)->stiffness_source[1], FB_STIFFNESS_GEOMETRY);
+
+    char scene[256];
+    snprintf(scene, sizeof scene, "/tmp/fingerbench-test-%d-design.scene", (int)getpid());
+    char line[300];
+    snprintf(line, sizeof line, "save! %s", scene);
+    run(s, line);
+    fb_spiral kept = session_config(s)->spiral[0];
+    session_destroy(s);
+    s = new_session(&out);
+    snprintf(line, sizeof line, "load %s", scene);
+    run(s, line);
+    assert_near(session_config(s)->spiral[0].turns, kept.turns, 1e-8 * kept.turns);
+    assert_near(joint_k(s), 1e-4 * 180.0 / M_PI, 1e-6 * 1e-4 * 180.0 / M_PI);
+    session_destroy(s);
+    unlink(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +527,9 @@ int main(void)
         cmocka_unit_test(header_gives_parameters_and_stiffness),
         cmocka_unit_test(scad_renders_in_openscad),
         cmocka_unit_test(unprintable_springs_are_refused),
+        cmocka_unit_test(exported_springs_have_the_simulated_k),
+        cmocka_unit_test(refused_exports_leave_no_file),
+        cmocka_unit_test(design_apply_sets_the_geometry),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

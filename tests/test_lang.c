@@ -549,7 +549,8 @@ static void help_usage_comes_from_the_grammar(void **state)
     (void)state;
     char usage[512];
     commands_usage(commands_find("stiffness"), usage, sizeof usage);
-    assert_string_equal(usage, "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE");
+    assert_string_equal(usage, "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE [r0 R] "
+                               "[rout R] [turns N] [width W] [thickness T]");
     commands_usage(commands_find("power"), usage, sizeof usage);
     assert_string_equal(usage, "power VALUE | off | pwm L period T duty D | sine O A F | ramp A B "
                                "over T | steps T V .. | file PATH");

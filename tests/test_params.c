@@ -93,7 +93,7 @@ static void derived_entries_follow_their_sources(void **state)
     config_apply_preset(&cfg, FB_PRESET_PHYSICAL);
     assert_near(params_get(&cfg, params_find("i1")), 5.85e-4 * 12e-3 * 12e-3 / 12, 1e-20);
     assert_int_equal(params_set_number(&cfg, params_find("pitch"), 5e-3, &err), 0);
-    assert_near(cfg.spiral.outer_radius_m, 22e-3, 1e-15);
+    assert_near(cfg.spiral[0].outer_radius_m, 22e-3, 1e-15);
     assert_string_equal(params_closest("thicknes"), "thickness");
     assert_string_equal(params_closest("dampin"), "damping");
     assert_null(params_closest("xyzzyq"));

@@ -249,8 +249,8 @@ static void a_session_without_writes_writes_nothing(void **state)
     fb_session *s = plain_session();
     session_set_no_writes(s, true);
     session_set_time_budget(s, 1.0);
-    static const char *const LINES[] = {"csv a.csv",     "at 0.05s csv! d.csv", "run 0.1s",
-                                        "save! b.scene", "export spring c.stl", "csv\v-"};
+    static const char *const LINES[] = {"csv a.csv",     "at 0.05s csv! d.csv",  "run 0.1s",
+                                        "save! b.scene", "export! spring c.stl", "csv\v-"};
     for (size_t i = 0; i < sizeof LINES / sizeof LINES[0]; i++)
         must(s, LINES[i]);
     fb_error err = {{0}, 0};

@@ -96,11 +96,11 @@ static void materials_table_and_user_materials(void **state)
     assert_non_null(materials_find(&table, "tpu"));
     assert_non_null(strstr(materials_find(&table, "pla")->source, "not from the paper"));
     fb_error err;
-    assert_int_equal(materials_define(&table, "mine", 2.0e9, 1100.0, &err), 0);
+    assert_int_equal(materials_define(&table, "mine", 2.0e9, 1100.0, NAN, &err), 0);
     assert_near(materials_find(&table, "mine")->youngs_pa, 2.0e9, 0.0);
-    assert_int_equal(materials_define(&table, "abs", 2.0e9, 1100.0, &err), -1);
-    assert_int_equal(materials_define(&table, "x", NAN, 1100.0, &err), -1);
-    assert_int_equal(materials_define(&table, "9lives", 2e9, 1100.0, &err), -1);
+    assert_int_equal(materials_define(&table, "abs", 2.0e9, 1100.0, NAN, &err), -1);
+    assert_int_equal(materials_define(&table, "x", NAN, 1100.0, NAN, &err), -1);
+    assert_int_equal(materials_define(&table, "9lives", 2e9, 1100.0, NAN, &err), -1);
 }
 
 int main(void)

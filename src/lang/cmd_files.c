@@ -4,6 +4,7 @@
 
 #include "figure_export.h"
 
+#include "fingerbench/base/angle.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/scene_path.h"
 #include "fingerbench/lang/spring_export.h"
@@ -116,6 +117,26 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
+/* The print of a joint and what its header says, refused when a check fails unless forced. */
+static int spring_for_export(const fb_config *cfg, int joint, bool forced, fb_spring_print *print,
+                             fb_spring_checks *checks, fb_spring_label *label, fb_error *err)
+{
+    if (spring_print_for_joint(cfg, joint, print, checks, err))
+        return -1;
+    *label = (fb_spring_label){cfg->material.name, cfg->material.youngs_pa, 0.0,
+                               spring_convention_of(cfg, joint), checks};
+    if (config_joint_stiffness(cfg, joint, &label->simulated_nm_per_rad, err))
+        return -1;
+    char failed[200];
+    spring_checks_failed_names(checks, failed, sizeof failed);
+    if (failed[0] && !forced)
+        return fb_fail(err,
+                       "joint %d's spring fails %s (`design spring %d for k = %.4g Nm/deg` shows "
+                       "why; `export!` writes it anyway)",
+                       joint + 1, failed, joint + 1, label->simulated_nm_per_rad * FB_RAD_PER_DEG);
+    return 0;
+}
+
 /* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
 static int export_spring_to(fb_session *s, const fb_call *c, int joint, const char *path,
                             const char *exists_hint, fb_error *err)
@@ -123,17 +144,20 @@ static int export_spring_to(fb_session *s, const fb_call *c, int joint, const ch
     fb_spring_format format;
     if (spring_format_of(path, &format, err))
         return -1;
-    const fb_config *cfg = session_config(s);
+    bool forced = strcmp(c->words->word[0], "export!") == 0;
     fb_spring_print print;
-    spring_print_from_config(cfg, joint, &print);
+    fb_spring_checks checks;
+    fb_spring_label label;
+    if (spring_for_export(session_config(s), joint, forced, &print, &checks, &label, err)) {
+        fb_error_prefix(err, "export spring: ");
+        return -1;
+    }
     char *text = NULL;
     size_t len = 0;
     FILE *mem = open_memstream(&text, &len);
     if (!mem)
         return fb_fail(err, "export %s: out of memory", path);
-    double k = 0.0;
-    int rc =
-        spring_write(mem, format, &print, cfg->material.name, cfg->material.youngs_pa, &k, err);
+    int rc = spring_write(mem, format, &print, &label, err);
     if (fclose(mem) != 0 && !rc)
         rc = fb_fail(err, "export %s: out of memory", path);
     fb_outpath resolved;
@@ -145,10 +169,16 @@ static int export_spring_to(fb_session *s, const fb_call *c, int joint, const ch
     else
         rc = may < 0 ? -1 : 0;
     free(text);
-    if (!rc)
+    if (!rc) {
+        char line[400];
+        spring_describe_stiffness(&print, &label, line, sizeof line);
         session_printf(s,
-                       "exported joint %d's spring to %s: k = %.4g N m/rad (geometry, t = %.3g mm)",
-                       joint + 1, path, k, print.thickness_m * 1e3);
+                       "exported joint %d's spring to %s: h %.4g mm, t %.3g mm, %.4g turns, "
+                       "outer diameter %.4g mm; %s%s",
+                       joint + 1, path, print.spiral.width_m * 1e3, print.thickness_m * 1e3,
+                       print.spiral.turns, spring_print_diameter(&print) * 1e3, line,
+                       checks.failed ? "; forced past failed checks" : "");
+    }
     return rc;
 }
 

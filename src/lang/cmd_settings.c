@@ -1,6 +1,7 @@
 /* Commands that change settings: set, get, material, thickness, stiffness, model, preset,
  * initial. Each builds a new config and applies it whole, or reports why not. */
 #include "cmd_settings.h"
+#include "fingerbench/lang/spring_export.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/params.h"
@@ -64,44 +65,67 @@ int cmd_get(fb_session *s, fb_call *c, fb_error *err)
     } else {
         session_printf(s, "%s = %s  (%s)", p->name, value, p->source);
     }
+    const fb_config *cfg = session_config(s);
+    int joint = p->name[1] - '1';
+    if (p->name[0] == 'k' && joint >= 0 && joint < 3 && !p->name[2] &&
+        cfg->stiffness_source[joint] == FB_STIFFNESS_GEOMETRY) {
+        char geometry[200];
+        spring_describe_geometry(cfg, joint, geometry, sizeof geometry);
+        session_printf(s, "  joint %d's spiral: %s", joint + 1, geometry);
+    }
     return 0;
+}
+
+/* The key of a `material define` word KEY=VALUE: 0 E, 1 rho, 2 yield; -1 unknown. */
+static int define_key(const char *w, const char *eq)
+{
+    static const char *const KEYS[] = {"E", "rho", "yield"};
+    for (int k = 0; k < 3; k++)
+        if ((size_t)(eq - w) == strlen(KEYS[k]) && strncasecmp(w, KEYS[k], strlen(KEYS[k])) == 0)
+            return k;
+    return -1;
 }
 
 static int material_define(fb_session *s, fb_call *c, fb_error *err)
 {
     if (call_need(c, 2, "a name for the material", err))
         return -1;
-    double youngs = NAN, density = NAN;
+    double value[3] = {NAN, NAN, NAN};
+    const fb_dim dims[3] = {FB_DIM_MODULUS, FB_DIM_DENSITY, FB_DIM_MODULUS};
     for (int i = 3; i < c->words->count; i++) {
         const char *w = c->words->word[i];
         const char *eq = strchr(w, '=');
         c->bad_word = i;
         if (!eq)
-            return fb_fail(err, "material define: expected E=VALUE or rho=VALUE, got '%s'", w);
-        int is_e = (eq - w == 1 && (w[0] == 'E' || w[0] == 'e'));
-        int is_rho = (eq - w == 3 && strncasecmp(w, "rho", 3) == 0);
-        if (!is_e && !is_rho)
-            return fb_fail(err, "material define: known keys are E and rho, not '%.*s'",
+            return fb_fail(err,
+                           "material define: expected E=VALUE, rho=VALUE or yield=VALUE, "
+                           "got '%s'",
+                           w);
+        int key = define_key(w, eq);
+        if (key < 0)
+            return fb_fail(err, "material define: known keys are E, rho and yield, not '%.*s'",
                            (int)(eq - w), w);
-        if (unit_parse(eq + 1, NULL, is_e ? FB_DIM_MODULUS : FB_DIM_DENSITY,
-                       is_e ? &youngs : &density, err))
+        if (unit_parse(eq + 1, NULL, dims[key], &value[key], err))
             return -1;
     }
-    if (isnan(youngs) || isnan(density)) {
+    if (isnan(value[0]) || isnan(value[1])) {
         c->bad_word = c->words->count - 1;
         return fb_fail(err, "material define %s: give both E=... and rho=...", c->words->word[2]);
     }
     c->bad_word = 2;
     snprintf(c->key, sizeof c->key, "define %s", c->words->word[2]);
-    return materials_define(&s->materials, c->words->word[2], youngs, density, err);
+    return materials_define(&s->materials, c->words->word[2], value[0], value[1], value[2], err);
 }
 
 static void material_list(fb_session *s)
 {
     for (int i = 0; i < s->materials.count; i++) {
         const fb_material *m = &s->materials.items[i];
-        session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3  %s%s", m->name,
-                       m->youngs_pa / 1e9, m->density_kgm3 / 1e3, m->source,
+        char yield[32] = "  yield ?     ";
+        if (!isnan(m->yield_pa))
+            snprintf(yield, sizeof yield, "  yield %3.0f MPa", m->yield_pa * 1e-6);
+        session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3%s  %s%s", m->name,
+                       m->youngs_pa / 1e9, m->density_kgm3 / 1e3, yield, m->source,
                        strcmp(m->name, session_config(s)->material.name) == 0 ? "  (in use)" : "");
     }
 }
@@ -157,6 +181,38 @@ int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
     return set_from_words(s, c, params_find(name), joint ? 2 : 1, err);
 }
 
+/* `stiffness [J] geometry r0 R rout R turns N width W thickness T`: the spiral's dimensions
+ * (each optional) for joint J, or all three; what `design ... apply` writes. */
+static int geometry_words(fb_call *c, int *i, fb_config *cfg, int joint, fb_error *err)
+{
+    static const char *const NAMES[] = {"r0", "rout", "turns", "width", "thickness"};
+    while (*i + 1 < c->words->count) {
+        int at = *i + 1, k = 0;
+        while (k < 5 && strcmp(c->words->word[at], NAMES[k]) != 0)
+            k++;
+        c->bad_word = at;
+        if (k == 5)
+            return fb_fail(err, "stiffness geometry: r0, rout, turns, width or thickness, not '%s'",
+                           c->words->word[at]);
+        const fb_param *p = params_find(k == 4 ? "t1" : NAMES[k]);
+        double v = 0.0;
+        *i = at + 1;
+        if (call_need(c, *i, NAMES[k], err) ||
+            call_value_in(c, i, p->dim, p->min_si, p->max_si, NAMES[k], &v, err))
+            return -1;
+        (*i)--;
+        for (int j = 0; j < 3; j++) {
+            if (joint && j != joint - 1)
+                continue;
+            fb_spiral *sp = &cfg->spiral[j];
+            double *field[] = {&sp->inner_radius_m, &sp->outer_radius_m, &sp->turns, &sp->width_m,
+                               &cfg->thickness_m[j]};
+            *field[k] = v;
+        }
+    }
+    return 0;
+}
+
 static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src, double fixed,
                                 const char *label)
 {
@@ -194,6 +250,8 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
         choice++;
     if (choice->name) {
         set_stiffness_source(&cfg, joint, choice->source, choice->fixed_nm_per_rad, choice->label);
+        if (choice->source == FB_STIFFNESS_GEOMETRY && geometry_words(c, &i, &cfg, joint, err))
+            return -1;
     } else {
         double k = 0.0;
         const fb_param *p = params_find("k1");

@@ -2,6 +2,7 @@
 #include "fingerbench/lang/commands.h"
 
 #include "cmd_control.h"
+#include "cmd_design.h"
 #include "cmd_files.h"
 #include "cmd_fit.h"
 #include "cmd_input.h"
@@ -45,9 +46,9 @@ enum {
 static const fb_command TABLE[] = {
     {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC | BY_ARG | PARAMS, cmd_set, FB_FRONT_NONE},
     {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get, FB_FRONT_NONE},
-    {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
+    {"material", "NAME:material | list | define NAME:word E=..:word rho=..:word [yield=..:word]", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
     {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness, FB_FRONT_NONE},
-    {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness, FB_FRONT_NONE},
+    {"stiffness", "[JOINT:joint] :source|VALUE:stiffness [r0 R:length] [rout R:length] [turns N:number] [width W:length] [thickness T:length]", "where the spring stiffness comes from; geometry may give the joint's own spiral", REC, cmd_stiffness, FB_FRONT_NONE},
     {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model, FB_FRONT_NONE},
     {"preset", ":preset", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset, FB_FRONT_NONE},
     {"power", "", "muscle input power, W/cm", REC | INPUT, cmd_power, FB_FRONT_NONE},
@@ -74,6 +75,7 @@ static const fb_command TABLE[] = {
     {"save!", "PATH:path", "save, replacing an existing file", 0, cmd_save, FB_FRONT_NONE},
     {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown (`plot` picks it), in MODE from a replay of the run so far, or the finger", 0, cmd_export, FB_FRONT_EXPORT},
     {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", 0, cmd_export, FB_FRONT_EXPORT},
+    {"design", "spring [JOINT:joint] for k = VALUE:stiffness [outer D:length] [width W:length] [turns N:number] [thickness T:length] [nozzle N:length] [apply] [force]", "the printable spiral spring of a stiffness within the finger's envelope, its printability and strength checks; apply makes it the joint's geometry", NOAT, cmd_design, FB_FRONT_NONE},
     {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path]", "one run per case (NAME: a model's number parameter, power or force), a row each", NOAT, cmd_sweep, FB_FRONT_NONE},
     {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply]", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost, FB_FRONT_NONE},

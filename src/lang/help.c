@@ -19,8 +19,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"material",
      "NAME    a built-in one (material list shows them, with E and rho), or one defined\n"
      "define  E=MODULUS (GPa, " FB_STRINGIFY(FB_MATERIAL_E_MIN_GPA) " .. " FB_STRINGIFY(
-         FB_MATERIAL_E_MAX_GPA) ") rho=DENSITY (g/cm3): a new material",
-     "material nylon    material define soft E=0.05GPa rho=1.1"},
+         FB_MATERIAL_E_MAX_GPA) ") rho=DENSITY (g/cm3): a new material;\n"
+                                "        yield=STRENGTH (MPa) for the printed springs' strength "
+                                "check",
+     "material nylon    material define soft E=0.05GPa rho=1.1 yield=20MPa"},
     {"thickness",
      "JOINT  1, 2 or 3 (optional: all three)\n"
      "VALUE  a length, mm by default, 0.05 .. 5 mm",
@@ -28,8 +30,9 @@ static const fb_command_help COMMAND_HELP[] = {
     {"stiffness",
      "JOINT  1, 2 or 3 (optional: all three)\n"
      "paper: E t^4/(12 x 20 mm) in N m/deg; geometry: from the spiral (Eq. 2, 5);\n"
-     "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2",
-     "stiffness geometry    stiffness 1 2e-4"},
+     "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2;\n"
+     "geometry r0 R rout R turns N width W thickness T: this joint's own spiral (each optional)",
+     "stiffness geometry    stiffness 1 2e-4    stiffness 2 geometry r0 2.5mm turns 0.5"},
     {"model", "full: the whole Euler-Lagrange model; paper: its diagonal inertia, no Coriolis",
      "model paper"},
     {"preset", "default: Table 2 finger with stops; paper: no joint limits; physical: I = m l^2/12",
@@ -96,7 +99,12 @@ static const fb_command_help COMMAND_HELP[] = {
      "save mine.scene"},
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
-     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
+     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD): the spiral\n"
+     "               whose k = E h t^3/(12 L) is the joint's simulated k (N m/deg, the panel's\n"
+     "               unit; the header names the convention that set it), designed as `design\n"
+     "               spring` does unless the joint's stiffness is geometry (then its own spiral);\n"
+     "               refused when no spiral in the envelope has k, or one fails a check\n"
+     "               (export! writes it anyway);\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
      "gnuplot FILE.gp MODE  a script and FILE.csv (a trace: ghost reads it) that draw\n"
@@ -124,6 +132,13 @@ static const fb_command_help COMMAND_HELP[] = {
      "          rows); LABEL  its name in the legend (up to 31 bytes of UTF-8, no control\n"
      "          characters)",
      "ghost yesterday.csv before"},
+    {"design",
+     "JOINT  1, 2 or 3 (default 1): its material, thickness and upper stop; k = VALUE N m/deg;\n"
+     "outer D  the part's outer diameter (default: up to 12 mm, the finger's longest link);\n"
+     "width W  strip width h (default: whole 0.25 mm layers up to 12 mm); turns N;\n"
+     "thickness T  (default the joint's); nozzle N  (default `nozzle`, 0.4 mm);\n"
+     "apply  makes it the joint's geometry (refused if a check fails, unless force)",
+     "design spring 1 for k = 1e-4 Nm/deg apply"},
     {"solve",
      "NAME  a number parameter of the model (or power, force); WHAT  as in expect;\n"
      "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",

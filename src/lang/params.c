@@ -87,16 +87,31 @@ static void put_inertia(fb_config *cfg, const fb_param *p, double si)
     cfg->inertia_kgm2[p->index] = si;
 }
 
+/* The spiral's parameters set all three joints' spirals, as `thickness` does, and read joint
+ * 1's; `stiffness J geometry r0 ..` gives one joint its own. `offset` is the member's place in
+ * fb_spiral. */
+static double get_spiral(const fb_config *cfg, const fb_param *p)
+{
+    return *(const double *)((const char *)&cfg->spiral[0] + p->offset);
+}
+
+static void put_spiral(fb_config *cfg, const fb_param *p, double si)
+{
+    for (int i = 0; i < 3; i++)
+        *(double *)((char *)&cfg->spiral[i] + p->offset) = si;
+}
+
 static double get_pitch(const fb_config *cfg, const fb_param *p)
 {
     (void)p;
-    return spiral_pitch(&cfg->spiral);
+    return spiral_pitch(&cfg->spiral[0]);
 }
 
 static void put_pitch(fb_config *cfg, const fb_param *p, double si)
 {
     (void)p;
-    cfg->spiral.outer_radius_m = cfg->spiral.inner_radius_m + si * cfg->spiral.turns;
+    for (int i = 0; i < 3; i++)
+        cfg->spiral[i].outer_radius_m = cfg->spiral[i].inner_radius_m + si * cfg->spiral[i].turns;
 }
 
 static double get_variant(const fb_config *cfg, const fb_param *p)
@@ -131,6 +146,9 @@ static void put_stepper(fb_config *cfg, const fb_param *p, double v)
     {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, FIELD(member), 0, NULL, get_field, put_field, true}
 #define CUSTOM(n, d, lo, hi, idx, get, put, src, desc)                                            \
     {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, 0, idx, NULL, get, put, false}
+#define SPIRAL(n, d, lo, hi, member, src, desc)                                                   \
+    {n, FB_PARAM_NUMBER, d, lo, hi, desc, src, offsetof(fb_spiral, member), 0, NULL, get_spiral,   \
+     put_spiral, false}
 #define SWITCH(n, member, src, desc)                                                              \
     {n, FB_PARAM_SWITCH, FB_DIM_NONE, 0, 1, desc, src, FIELD(member), 0, NULL, get_switch,        \
      put_switch, false}
@@ -152,13 +170,14 @@ static const fb_param TABLE[] = {
     CUSTOM("thickness", FB_DIM_LENGTH, 0.05e-3, 5e-3, 0, get_thickness, put_all_thickness, "paper Table 3 (0.4/0.6/0.8)", "spring strip thickness t of all three joints"),
     PER_JOINT(T_, "t"),
     PER_JOINT(K_, "k"),
-    NUM("r0", FB_DIM_LENGTH, 0.5e-3, 0.1, spiral.inner_radius_m, 0, "paper Fig. 1", "spiral inner radius (geometry convention)"),
-    NUM("rout", FB_DIM_LENGTH, 1e-3, 0.2, spiral.outer_radius_m, 0, "paper Fig. 1", "spiral outer radius (geometry convention)"),
-    NUM("turns", FB_DIM_NONE, 0.25, 50.0, spiral.turns, 0, "paper Fig. 1 (3 turns)", "spiral turns n (geometry convention)"),
+    SPIRAL("r0", FB_DIM_LENGTH, 0.5e-3, 0.1, inner_radius_m, "paper Fig. 1", "spiral inner radius (geometry convention), all joints"),
+    SPIRAL("rout", FB_DIM_LENGTH, 1e-3, 0.2, outer_radius_m, "paper Fig. 1", "spiral outer radius (geometry convention), all joints"),
+    SPIRAL("turns", FB_DIM_NONE, 0.25, 50.0, turns, "paper Fig. 1 (3 turns)", "spiral turns n (geometry convention), all joints"),
     CUSTOM("pitch", FB_DIM_LENGTH, 0.05e-3, 0.1, 0, get_pitch, put_pitch, "derived: (rout - r0) / turns", "radial gap per turn; setting it moves rout"),
-    NUM("width", FB_DIM_LENGTH, 0.1e-3, 0.05, spiral.width_m, 0, "our choice (not in the paper)", "spring strip width h (geometry convention)"),
+    SPIRAL("width", FB_DIM_LENGTH, 0.1e-3, 0.05, width_m, "our choice (not in the paper)", "spring strip width h (geometry convention), all joints"),
     NUM("bore", FB_DIM_LENGTH, 0.1e-3, 0.2, hub_bore_m, 0, "our choice (M3 shaft)", "printed spring: diameter of the hole through the hub"),
     NUM("ring", FB_DIM_LENGTH, 0.1e-3, 0.05, ring_width_m, 0, "our choice", "printed spring: radial width of the mounting ring"),
+    NUM("nozzle", FB_DIM_LENGTH, 0.1e-3, 2e-3, nozzle_m, 0, "our choice (the common 0.4 mm)", "printed spring: nozzle width of the printability checks and the lead-in gaps"),
     PER_JOINT(M_, "m"),
     PER_JOINT(L_, "l"),
     PER_JOINT(LC_, "lc"),

@@ -3,6 +3,7 @@
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/spring_export.h"
 #include "quantity.h"
 
 #include <math.h>
@@ -92,6 +93,11 @@ static void info_stiffness(fb_session *s)
         session_printf(s, "  joint %d  t = %.4g mm  k = %.4g N m/deg = %.4g N m/rad  [%s: %s]",
                        i + 1, cfg->thickness_m[i] * 1e3, k * FB_RAD_PER_DEG, k,
                        spring_source_name(src), how);
+        if (src == FB_STIFFNESS_GEOMETRY) {
+            char geometry[200];
+            spring_describe_geometry(cfg, i, geometry, sizeof geometry);
+            session_printf(s, "           spiral %s", geometry);
+        }
     }
 }
 

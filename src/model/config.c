@@ -69,11 +69,14 @@ void config_defaults(fb_config *cfg)
         snprintf(cfg->stiffness_label[i], sizeof cfg->stiffness_label[i], "Table 2 measured");
     }
     /* The Fig. 1 test spring; the width h is ours, the paper does not give one. */
-    cfg->spiral =
-        (fb_spiral){.inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0, .width_m = 5e-3};
-    /* Mounting parts of a printed spring, ours: an M3 shaft, a ring as wide as a few nozzles. */
+    for (int i = 0; i < 3; i++)
+        cfg->spiral[i] = (fb_spiral){
+            .inner_radius_m = 7e-3, .outer_radius_m = 19e-3, .turns = 3.0, .width_m = 5e-3};
+    /* Mounting parts of a printed spring, ours: an M3 shaft, a ring of two and a half nozzle
+     * widths (a designed spring is only 12 mm across), the common 0.4 mm nozzle. */
     cfg->hub_bore_m = 3e-3;
-    cfg->ring_width_m = 2e-3;
+    cfg->ring_width_m = 1e-3;
+    cfg->nozzle_m = 0.4e-3;
     table2_finger(cfg);
     default_limits(cfg);
     cfg->gravity = 9.81;
@@ -109,7 +112,7 @@ int config_joint_stiffness(const fb_config *cfg, int joint, double *k, fb_error 
         return 0;
     case FB_STIFFNESS_GEOMETRY:
         return spring_stiffness_geometry(cfg->material.youngs_pa, cfg->thickness_m[joint],
-                                         &cfg->spiral, k, err);
+                                         &cfg->spiral[joint], k, err);
     case FB_STIFFNESS_FIXED:
         *k = cfg->stiffness_fixed[joint];
         return 0;
@@ -140,14 +143,16 @@ int config_check(const fb_config *cfg, fb_error *err)
             return fb_fail(err, "link %d: the centre of mass must lie on the link (0 < lc <= l)",
                            i + 1);
     }
-    if (!(cfg->spiral.outer_radius_m > cfg->spiral.inner_radius_m))
-        return fb_fail(err, "spiral: the outer radius %g mm must exceed the inner %g mm",
-                       cfg->spiral.outer_radius_m * 1e3, cfg->spiral.inner_radius_m * 1e3);
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
+        const fb_spiral *sp = &cfg->spiral[i];
+        if (!(sp->outer_radius_m > sp->inner_radius_m))
+            return fb_fail(err, "spiral: the outer radius %g mm must exceed the inner %g mm",
+                           sp->outer_radius_m * 1e3, sp->inner_radius_m * 1e3);
         if (cfg->stiffness_source[i] == FB_STIFFNESS_GEOMETRY &&
-            !(cfg->thickness_m[i] < spiral_pitch(&cfg->spiral)))
+            !(cfg->thickness_m[i] < spiral_pitch(sp)))
             return fb_fail(err, "joint %d: a %g mm strip does not fit the %g mm pitch", i + 1,
-                           cfg->thickness_m[i] * 1e3, spiral_pitch(&cfg->spiral) * 1e3);
+                           cfg->thickness_m[i] * 1e3, spiral_pitch(sp) * 1e3);
+    }
     return muscle_check(&cfg->muscle, err);
 }
 

@@ -11,11 +11,13 @@ static const char SOURCE_TYPICAL[] = "typical FDM value, not from the paper";
 static const char SOURCE_USER[] = "user-defined";
 
 /* Moduli of printed parts vary with infill and raster; these sit mid-range of
- * published FDM tensile tests, and the table says they are not the paper's. */
+ * published FDM tensile tests, and the table says they are not the paper's. The paper gives no
+ * strength: the yield strengths are printed parts' tensile strengths (README, Printable springs,
+ * names the source of each). */
 static const fb_material BUILTIN[] = {
-    {"abs", 1.607e9, 1040.0, SOURCE_PAPER},   {"nylon", 0.793e9, 1060.0, SOURCE_PAPER},
-    {"pla", 3.5e9, 1240.0, SOURCE_TYPICAL},   {"petg", 2.1e9, 1270.0, SOURCE_TYPICAL},
-    {"tpu", 0.026e9, 1210.0, SOURCE_TYPICAL},
+    {"abs", 1.607e9, 1040.0, 33e6, SOURCE_PAPER},  {"nylon", 0.793e9, 1060.0, 30e6, SOURCE_PAPER},
+    {"pla", 3.5e9, 1240.0, 50e6, SOURCE_TYPICAL},  {"petg", 2.1e9, 1270.0, 45e6, SOURCE_TYPICAL},
+    {"tpu", 0.026e9, 1210.0, 8e6, SOURCE_TYPICAL},
 };
 
 void materials_init(fb_material_table *table)
@@ -52,7 +54,7 @@ static int valid_material_name(const char *name)
 }
 
 int materials_define(fb_material_table *table, const char *name, double youngs_pa,
-                     double density_kgm3, fb_error *err)
+                     double density_kgm3, double yield_pa, fb_error *err)
 {
     if (!valid_material_name(name))
         return fb_fail(err,
@@ -65,6 +67,8 @@ int materials_define(fb_material_table *table, const char *name, double youngs_p
                        FB_MATERIAL_E_MIN_GPA, (double)FB_MATERIAL_E_MAX_GPA);
     if (!isfinite(density_kgm3) || density_kgm3 < 100.0 || density_kgm3 > 25000.0)
         return fb_fail(err, "material %s: rho must be between 0.1 and 25 g/cm3", name);
+    if (!isnan(yield_pa) && !(yield_pa >= 1e5 && yield_pa <= 1e10))
+        return fb_fail(err, "material %s: yield must be between 0.1 and 10000 MPa", name);
     int found = material_index(table, name);
     fb_material *slot = found < 0 ? NULL : &table->items[found];
     if (slot && slot->source != SOURCE_USER)
@@ -79,6 +83,7 @@ int materials_define(fb_material_table *table, const char *name, double youngs_p
         *c = (char)tolower((unsigned char)*c);
     slot->youngs_pa = youngs_pa;
     slot->density_kgm3 = density_kgm3;
+    slot->yield_pa = yield_pa;
     slot->source = SOURCE_USER;
     return 0;
 }

@@ -3,10 +3,10 @@
  * is watertight by construction rather than by a union of overlapping solids:
  *   - the strip is a band of quads along the spiral angle theta, between the radial offsets
  *     r_c(theta) -/+ w(theta) of its centre line (w from spring_print_half_width);
- *   - where the band would enter the hub (r < r0) or the ring (r > rout), its edge is clipped to
- *     that circle, and those clipped band vertices are *the same vertices* as the hub's outer
- *     circle (the ring's inner circle) over that arc; the rest of each circle is sampled
- *     uniformly, and hub and ring are rings of quads between their two circles.
+ *   - each end of the band is the side of a lead-in, a solid sector of three rows of polar cells
+ *     (gap, strip, or strip, gap) whose outermost circle's vertices are *the same vertices* as
+ *     the hub's outer circle (the ring's inner circle) over that arc; the rest of each circle is
+ *     sampled uniformly, and hub and ring are rings of quads between their two circles.
  * The boundary of the plane triangulation is every directed edge without its reverse; each gets
  * a wall of two triangles. The edge sort that finds them also proves every interior edge is
  * shared by exactly two triangles of opposite winding. */
@@ -36,6 +36,49 @@ double spring_print_half_width(const fb_spring_print *p, double r)
     return 0.5 * p->thickness_m * sqrt(1.0 + (b / r) * (b / r));
 }
 
+static int lead_segments(const fb_spring_print *p, double r)
+{
+    double step = 2.0 * M_PI / p->segments_per_turn;
+    return (int)ceil(FB_LEAD_IN_THICKNESSES * p->thickness_m / (r * step) - 1e-9);
+}
+
+void spring_print_outline(const fb_spring_print *p, fb_spring_outline *out)
+{
+    const fb_spiral *s = &p->spiral;
+    double w_in = spring_print_half_width(p, s->inner_radius_m);
+    double w_out = spring_print_half_width(p, s->outer_radius_m);
+    /* the hub keeps a wall of a nozzle round its bore even where that narrows the gap */
+    out->hub_radius_m =
+        fmax(s->inner_radius_m - w_in - p->nozzle_m, 0.5 * p->bore_diameter_m + p->nozzle_m);
+    out->ring_radius_m = s->outer_radius_m + w_out + p->nozzle_m;
+    out->hub_gap_m = s->inner_radius_m - w_in - out->hub_radius_m;
+    out->ring_gap_m = out->ring_radius_m - s->outer_radius_m - w_out;
+    out->hub_lead_segments = lead_segments(p, s->inner_radius_m);
+    out->ring_lead_segments = lead_segments(p, s->outer_radius_m);
+}
+
+double spring_print_diameter(const fb_spring_print *p)
+{
+    fb_spring_outline o;
+    spring_print_outline(p, &o);
+    return 2.0 * (o.ring_radius_m + p->ring_width_m);
+}
+
+/* A lead-in of radial length l and tangential depth d bends as l / d^3 against the strip's
+ * L / t^3 (same width h, same moment). */
+double spring_print_lead_in_compliance(const fb_spring_print *p, double length_m)
+{
+    fb_spring_outline o;
+    spring_print_outline(p, &o);
+    const fb_spiral *s = &p->spiral;
+    double step = 2.0 * M_PI / p->segments_per_turn, t = p->thickness_m;
+    double l_hub = 2.0 * spring_print_half_width(p, s->inner_radius_m) + o.hub_gap_m;
+    double l_ring = 2.0 * spring_print_half_width(p, s->outer_radius_m) + o.ring_gap_m;
+    double d_hub = o.hub_lead_segments * step * o.hub_radius_m;
+    double d_ring = o.ring_lead_segments * step * s->outer_radius_m;
+    return (l_hub * pow(t / d_hub, 3) + l_ring * pow(t / d_ring, 3)) / length_m;
+}
+
 int spring_print_check(const fb_spring_print *p, fb_error *err)
 {
     const fb_spiral *s = &p->spiral;
@@ -44,19 +87,28 @@ int spring_print_check(const fb_spring_print *p, fb_error *err)
         return fb_fail(err, "the spiral needs 0 < r0 < rout and turns > 0");
     if (!(p->thickness_m > 0.0) || !(s->width_m > 0.0) || !isfinite(s->width_m))
         return fb_fail(err, "the strip needs a thickness and a width above 0");
-    double radial = 2.0 * spring_print_half_width(p, s->inner_radius_m);
-    if (!(spiral_pitch(s) > radial) || !(s->outer_radius_m - s->inner_radius_m > 2.0 * radial))
-        return fb_fail(err,
-                       "the turns would touch: the pitch %.4g mm must exceed the strip's %.4g mm "
-                       "(and rout - r0 twice that)",
-                       spiral_pitch(s) * 1e3, radial * 1e3);
-    if (!(p->bore_diameter_m > 0.0) || !(p->bore_diameter_m < 2.0 * s->inner_radius_m))
-        return fb_fail(err, "the hub bore %.4g mm must be above 0 and below 2 r0 = %.4g mm",
-                       p->bore_diameter_m * 1e3, 2e3 * s->inner_radius_m);
-    if (!(p->ring_width_m > 0.0) || !isfinite(p->ring_width_m))
-        return fb_fail(err, "the ring width must be above 0");
     if (p->segments_per_turn < 16 || p->segments_per_turn > 3600)
         return fb_fail(err, "segments per turn must be 16 .. 3600");
+    if (!(p->bore_diameter_m > 0.0) || !(p->nozzle_m > 0.0) || !isfinite(p->bore_diameter_m))
+        return fb_fail(err, "the hub bore and the nozzle must be above 0");
+    fb_spring_outline o;
+    spring_print_outline(p, &o);
+    double radial = 2.0 * spring_print_half_width(p, s->inner_radius_m);
+    /* the lead-ins stand where the neighbouring turn passes: the pitch must clear them too */
+    double lead = fmax(o.hub_lead_segments, o.ring_lead_segments) / (double)p->segments_per_turn;
+    if (!(spiral_pitch(s) * (1.0 - lead) > radial))
+        return fb_fail(err,
+                       "the turns would touch: the pitch %.4g mm must exceed the strip's %.4g mm "
+                       "and its lead-ins",
+                       spiral_pitch(s) * 1e3, radial * 1e3);
+    if (!(o.hub_gap_m > 0.0))
+        return fb_fail(err,
+                       "the strip starts inside the hub: a %.4g mm bore and a %.4g mm wall need "
+                       "r0 above %.4g mm",
+                       p->bore_diameter_m * 1e3, p->nozzle_m * 1e3,
+                       (0.5 * p->bore_diameter_m + p->nozzle_m + 0.5 * radial) * 1e3);
+    if (!(p->ring_width_m > 0.0) || !isfinite(p->ring_width_m))
+        return fb_fail(err, "the ring width must be above 0");
     return 0;
 }
 
@@ -121,59 +173,97 @@ static void plane_annulus(plane *p, const int *shared, const double *angle, int 
 
 typedef struct band {
     int *inner, *outer;
-    double *angle;
-    int last_in_hub, first_in_ring, segments;
+    int segments;
 } band;
 
 static void plane_band(plane *p, const fb_spring_print *sp, band *bd)
 {
     const fb_spiral *s = &sp->spiral;
-    double b = spiral_growth_per_rad(s), r_hub = s->inner_radius_m, r_ring = s->outer_radius_m;
+    double b = spiral_growth_per_rad(s);
     int n = bd->segments;
     for (int k = 0; k <= n; k++) {
-        double theta = 2.0 * M_PI * s->turns * k / n, rc = r_hub + b * theta;
+        double theta = 2.0 * M_PI * s->turns * k / n, rc = s->inner_radius_m + b * theta;
         double w = spring_print_half_width(sp, rc);
-        bd->angle[k] = theta;
-        if (rc - w <= r_hub)
-            bd->last_in_hub = k;
-        if (rc + w >= r_ring && bd->first_in_ring > k)
-            bd->first_in_ring = k;
-        bd->inner[k] = plane_vertex(p, fmax(rc - w, r_hub), theta);
-        bd->outer[k] = plane_vertex(p, fmin(rc + w, r_ring), theta);
+        bd->inner[k] = plane_vertex(p, rc - w, theta);
+        bd->outer[k] = plane_vertex(p, rc + w, theta);
     }
     for (int k = 0; k < n; k++)
         plane_quad(p, bd->inner[k], bd->outer[k], bd->outer[k + 1], bd->inner[k + 1]);
 }
 
+/* A lead-in: columns of vertices at radius[0..2] over angle[0..m]; column `joined` is the
+ * strip's end, whose two vertices (rows strip_row, strip_row + 1) are given. The vertices of row
+ * `circle_row` are handed back, for the hub or the ring to share. */
+typedef struct lead_in {
+    double angle0, radius[3];
+    int m, joined, strip_row, circle_row, strip_in, strip_out;
+} lead_in;
+
+static void plane_lead_in(plane *p, const lead_in *li, double step, int *circle, double *angle)
+{
+    int col[3][2];
+    for (int j = 0; j <= li->m; j++) {
+        angle[j] = li->angle0 + step * j;
+        for (int row = 0; row < 3; row++) {
+            int given = j == li->joined && (row == li->strip_row || row == li->strip_row + 1);
+            col[row][j % 2] = given ? (row == li->strip_row ? li->strip_in : li->strip_out)
+                                    : plane_vertex(p, li->radius[row], angle[j]);
+        }
+        circle[j] = col[li->circle_row][j % 2];
+        if (j > 0)
+            for (int row = 0; row < 2; row++)
+                plane_quad(p, col[row][(j - 1) % 2], col[row + 1][(j - 1) % 2], col[row + 1][j % 2],
+                           col[row][j % 2]);
+    }
+}
+
 static int plane_spring(plane *p, const fb_spring_print *sp, fb_error *err)
 {
     const fb_spiral *s = &sp->spiral;
+    fb_spring_outline o;
+    spring_print_outline(sp, &o);
     band bd = {0};
     bd.segments = (int)ceil(s->turns * sp->segments_per_turn - 1e-9);
-    bd.first_in_ring = bd.segments;
+    int m_hub = o.hub_lead_segments, m_ring = o.ring_lead_segments;
     bd.inner = malloc(sizeof(int) * (size_t)(bd.segments + 1));
     bd.outer = malloc(sizeof(int) * (size_t)(bd.segments + 1));
-    bd.angle = malloc(sizeof(double) * (size_t)(bd.segments + 1));
+    int *circle = malloc(sizeof(int) * (size_t)(m_hub + m_ring + 2));
+    double *angle = malloc(sizeof(double) * (size_t)(m_hub + m_ring + 2));
     int rc = 0;
-    if (!bd.inner || !bd.outer || !bd.angle) {
+    if (!bd.inner || !bd.outer || !circle || !angle) {
         rc = fb_fail(err, "out of memory for the spring mesh");
     } else {
         plane_band(p, sp, &bd);
-        if (bd.last_in_hub >= bd.first_in_ring) {
-            rc = fb_fail(err, "the strip is too short to join hub and ring: more turns or a "
-                              "larger rout");
-        } else {
-            double step = 2.0 * M_PI / sp->segments_per_turn;
-            plane_annulus(p, bd.inner, bd.angle, bd.last_in_hub + 1, 1, 0.5 * sp->bore_diameter_m,
-                          s->inner_radius_m, step);
-            int first = bd.first_in_ring;
-            plane_annulus(p, bd.outer + first, bd.angle + first, bd.segments - first + 1, 0,
-                          s->outer_radius_m, s->outer_radius_m + sp->ring_width_m, step);
-        }
+        double step = 2.0 * M_PI / sp->segments_per_turn, end = 2.0 * M_PI * s->turns;
+        double w_in = spring_print_half_width(sp, s->inner_radius_m);
+        double w_out = spring_print_half_width(sp, s->outer_radius_m);
+        lead_in hub = {-m_hub * step,
+                       {o.hub_radius_m, s->inner_radius_m - w_in, s->inner_radius_m + w_in},
+                       m_hub,
+                       m_hub,
+                       1,
+                       0,
+                       bd.inner[0],
+                       bd.outer[0]};
+        lead_in ring = {end,
+                        {s->outer_radius_m - w_out, s->outer_radius_m + w_out, o.ring_radius_m},
+                        m_ring,
+                        0,
+                        0,
+                        2,
+                        bd.inner[bd.segments],
+                        bd.outer[bd.segments]};
+        plane_lead_in(p, &hub, step, circle, angle);
+        plane_annulus(p, circle, angle, m_hub + 1, 1, 0.5 * sp->bore_diameter_m, o.hub_radius_m,
+                      step);
+        plane_lead_in(p, &ring, step, circle, angle);
+        plane_annulus(p, circle, angle, m_ring + 1, 0, o.ring_radius_m,
+                      o.ring_radius_m + sp->ring_width_m, step);
     }
     free(bd.inner);
     free(bd.outer);
-    free(bd.angle);
+    free(circle);
+    free(angle);
     if (!rc && p->failed)
         rc = fb_fail(err, "out of memory for the spring mesh");
     return rc;

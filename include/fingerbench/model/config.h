@@ -33,9 +33,10 @@ typedef struct fb_config {
     fb_stiffness_source stiffness_source[3];
     double stiffness_fixed[3];   /* N m/rad, used where the source is FB_STIFFNESS_FIXED */
     char stiffness_label[3][24]; /* names a fixed value: "Table 2 measured", "user" */
-    fb_spiral spiral;
+    fb_spiral spiral[3]; /* each joint's own, used where its source is FB_STIFFNESS_GEOMETRY */
     double hub_bore_m;   /* printed spring: hole through the hub (diameter) */
     double ring_width_m; /* printed spring: radial width of the mounting ring outside rout */
+    double nozzle_m;     /* printed spring: the nozzle width its printability checks use */
 
     double mass_kg[3];
     double length_m[3];

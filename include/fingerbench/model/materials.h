@@ -1,4 +1,4 @@
-/* materials.h - the printable spring materials: Young's modulus and density.
+/* materials.h - the printable spring materials: Young's modulus, density and yield strength.
  * ABS and Nylon come from the paper; the others are typical FDM values; users may add more. */
 #ifndef FINGERBENCH_MATERIALS_H
 #define FINGERBENCH_MATERIALS_H
@@ -21,6 +21,7 @@ typedef struct fb_material {
     char name[FB_MATERIAL_NAME_LEN];
     double youngs_pa;    /* E, Pa */
     double density_kgm3; /* rho, kg/m^3 */
+    double yield_pa;     /* tensile yield strength of a printed part, Pa; NAN: not known */
     const char *source;  /* where the numbers come from, for display */
 } fb_material;
 
@@ -36,9 +37,10 @@ void materials_init(fb_material_table *table);
 /* Finds a material by name, case-insensitively; NULL if there is none. */
 const fb_material *materials_find(const fb_material_table *table, const char *name);
 
-/* Adds or replaces a user material; refuses bad names and out-of-range values. */
+/* Adds or replaces a user material; refuses bad names and out-of-range values. A yield of NAN
+ * is a strength not known. */
 int materials_define(fb_material_table *table, const char *name, double youngs_pa,
-                     double density_kgm3, fb_error *err);
+                     double density_kgm3, double yield_pa, fb_error *err);
 
 /* Writes the comma-separated list of names, for error messages and help. */
 void materials_list_names(const fb_material_table *table, char *out, int outlen);

@@ -1,0 +1,154 @@
+/* `design spring [JOINT] for k = VALUE [outer D] [width W] [turns N] [thickness T] [nozzle N]
+ * [apply] [force]`: the arguments are read into one plain struct, apart from the action. */
+#include "cmd_design.h"
+
+#include "fingerbench/base/angle.h"
+#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/spring_export.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct fb_design_args {
+    int joint; /* 0..2 */
+    double k_nm_per_rad;
+    double outer_m, width_m, turns, thickness_m, nozzle_m; /* 0: not given */
+    bool apply, force;
+} fb_design_args;
+
+/* The options after `k = VALUE`, each a keyword and (but for apply, force) a value. */
+static int design_option(fb_call *c, int *i, fb_design_args *a, fb_error *err)
+{
+    static const char *const NAMES[] = {"outer", "width", "turns", "thickness", "nozzle"};
+    const char *w = c->words->word[*i];
+    c->bad_word = *i;
+    if (strcmp(w, "apply") == 0 || strcmp(w, "force") == 0) {
+        *(w[0] == 'a' ? &a->apply : &a->force) = true;
+        (*i)++;
+        return 0;
+    }
+    int k = 0;
+    while (k < 5 && strcmp(w, NAMES[k]) != 0)
+        k++;
+    if (k == 5)
+        return fb_fail(err,
+                       "design spring: expected outer, width, turns, thickness, nozzle, "
+                       "apply or force, got '%s'",
+                       w);
+    double *slot[] = {&a->outer_m, &a->width_m, &a->turns, &a->thickness_m, &a->nozzle_m};
+    fb_dim dim = k == 2 ? FB_DIM_NONE : FB_DIM_LENGTH;
+    double lo = k == 2 ? FB_SPRING_TURNS_MIN : 0.05e-3, hi = k == 2 ? 50.0 : 0.2;
+    (*i)++;
+    return call_need(c, *i, NAMES[k], err) ||
+           call_value_in(c, i, dim, lo, hi, NAMES[k], slot[k], err);
+}
+
+static int design_args(fb_call *c, fb_design_args *a, fb_error *err)
+{
+    memset(a, 0, sizeof *a);
+    int i = 2;
+    if (call_keyword(c, 1, "spring", err))
+        return -1;
+    const char *j = i < c->words->count ? c->words->word[i] : "";
+    if (j[0] >= '1' && j[0] <= '3' && !j[1]) {
+        a->joint = j[0] - '1';
+        i++;
+    }
+    if (call_keyword(c, i, "for", err) || call_keyword(c, i + 1, "k", err) ||
+        call_keyword(c, i + 2, "=", err))
+        return -1;
+    i += 3;
+    const fb_param *k = params_find("k1");
+    if (call_need(c, i, "the stiffness", err) ||
+        call_value_in(c, &i, FB_DIM_STIFFNESS, k->min_si, k->max_si, "stiffness", &a->k_nm_per_rad,
+                      err))
+        return -1;
+    while (i < c->words->count)
+        if (design_option(c, &i, a, err))
+            return -1;
+    return 0;
+}
+
+static void show_design(fb_session *s, const fb_design_args *a, const fb_spring_print *p,
+                        const fb_spring_checks *checks, const fb_spring_label *label,
+                        double upper_stop)
+{
+    const fb_spiral *sp = &p->spiral;
+    session_printf(s,
+                   "design spring %d: r0 %.4g mm, rout %.4g mm, pitch %.4g mm, %.4g turns, "
+                   "h %.4g mm, t %.3g mm, L %.4g mm, outer diameter %.4g mm",
+                   a->joint + 1, sp->inner_radius_m * 1e3, sp->outer_radius_m * 1e3,
+                   spiral_pitch(sp) * 1e3, sp->turns, sp->width_m * 1e3, p->thickness_m * 1e3,
+                   checks->length_m * 1e3, spring_print_diameter(p) * 1e3);
+    char line[400];
+    spring_describe_stiffness(p, label, line, sizeof line);
+    session_printf(s, "  %s", line);
+    for (int i = 0; i < FB_CHECK_COUNT; i++) {
+        spring_check_describe(checks, (fb_spring_check)i, line, sizeof line);
+        session_printf(s, "  %s", line);
+    }
+    session_printf(s, "  the strip yields at %.3g deg (the joint's upper stop: %.3g deg)",
+                   checks->yield_angle_rad * FB_DEG_PER_RAD, upper_stop * FB_DEG_PER_RAD);
+}
+
+/* `apply`: the joint's stiffness becomes the geometry convention of this spiral, recorded as
+ * the line that sets it, so a saved scene replays it. */
+static int apply_design(fb_session *s, const fb_call *c, const fb_design_args *a,
+                        const fb_spring_print *p, fb_error *err)
+{
+    const fb_spiral *sp = &p->spiral;
+    char line[400];
+    if (a->nozzle_m > 0.0) {
+        snprintf(line, sizeof line, "set nozzle %.9gmm", a->nozzle_m * 1e3);
+        if (session_execute(s, line, c->where, err))
+            return -1;
+    }
+    snprintf(line, sizeof line,
+             "stiffness %d geometry r0 %.9gmm rout %.9gmm turns %.9g width %.9gmm "
+             "thickness %.9gmm",
+             a->joint + 1, sp->inner_radius_m * 1e3, sp->outer_radius_m * 1e3, sp->turns,
+             sp->width_m * 1e3, p->thickness_m * 1e3);
+    if (session_execute(s, line, c->where, err))
+        return -1;
+    session_printf(s, "  applied: %s", line);
+    return 0;
+}
+
+int cmd_design(fb_session *s, fb_call *c, fb_error *err)
+{
+    fb_design_args a;
+    if (design_args(c, &a, err))
+        return -1;
+    c->bad_word = 0;
+    const fb_config *cfg = session_config(s);
+    fb_spring_request rq;
+    if (spring_request_for_joint(cfg, a.joint, &rq, err))
+        return -1;
+    rq.k_nm_per_rad = a.k_nm_per_rad;
+    rq.diameter_m = a.outer_m;
+    rq.width_m = a.width_m;
+    rq.turns = a.turns;
+    if (a.thickness_m > 0.0)
+        rq.thickness_m = a.thickness_m;
+    if (a.nozzle_m > 0.0)
+        rq.nozzle_m = a.nozzle_m;
+    fb_spring_print p;
+    fb_spring_checks checks;
+    if (spring_design(&rq, &p, &checks, err)) {
+        fb_error_prefix(err, "design spring: ");
+        return -1;
+    }
+    fb_spring_label label = {cfg->material.name, rq.youngs_pa, a.k_nm_per_rad, "asked", &checks};
+    show_design(s, &a, &p, &checks, &label, rq.upper_stop_rad);
+    if (!a.apply)
+        return 0;
+    char failed[200];
+    spring_checks_failed_names(&checks, failed, sizeof failed);
+    if (failed[0] && !a.force)
+        return fb_fail(err,
+                       "design spring: not applied: the design fails %s (add `force` to "
+                       "apply it anyway)",
+                       failed);
+    return apply_design(s, c, &a, &p, err);
+}
