@@ -462,7 +462,7 @@ static void refused_exports_leave_no_file(void **state)
     snprintf(path, sizeof path, "/tmp/fingerbench-test-%d-refused.stl", (int)getpid());
     char line[300];
     snprintf(line, sizeof line, "export spring %s", path);
-    fb_session *s = session_with("echo"); /* ABS 0.4 mm: over its yield at the stop */
+    fb_session *s = session_with("material abs"); /* ABS 0.4 mm: over its yield at the stop */
     fb_error err;
     assert_int_equal(session_execute(s, line, NULL, &err), -1);
     assert_non_null(strstr(err.msg, "bending stress"));
@@ -489,6 +489,8 @@ static void design_apply_sets_the_geometry(void **state)
     assert_int_equal(session_execute(s, "design spring 2 for k = 2e-4 Nm/deg apply", NULL, &err),
                      -1);
     assert_non_null(strstr(err.msg, "not applied"));
+    assert_int_equal(session_execute(s, "stiffness 1 paper r0 3mm", NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "`geometry` only"));
     run(s, "design spring 1 for k = 1e-4 Nm/deg apply");
     assert_non_null(strstr(out.text, "applied: stiffness 1 geometry r0"));
     const fb_config *cfg = session_config(s);

@@ -1,5 +1,5 @@
 /* `design spring [JOINT] for k = VALUE [outer D] [width W] [turns N] [thickness T] [nozzle N]
- * [apply] [force]`: the arguments are read into one plain struct, apart from the action. */
+ * [apply] [force]`: the grammar's slots are read into one plain struct, apart from the action. */
 #include "cmd_design.h"
 
 #include "fingerbench/base/angle.h"
@@ -17,56 +17,31 @@ typedef struct fb_design_args {
     bool apply, force;
 } fb_design_args;
 
-/* The options after `k = VALUE`, each a keyword and (but for apply, force) a value. */
-static int design_option(fb_call *c, int *i, fb_design_args *a, fb_error *err)
-{
-    static const char *const NAMES[] = {"outer", "width", "turns", "thickness", "nozzle"};
-    const char *w = c->words->word[*i];
-    c->bad_word = *i;
-    if (strcmp(w, "apply") == 0 || strcmp(w, "force") == 0) {
-        *(w[0] == 'a' ? &a->apply : &a->force) = true;
-        (*i)++;
-        return 0;
-    }
-    int k = 0;
-    while (k < 5 && strcmp(w, NAMES[k]) != 0)
-        k++;
-    if (k == 5)
-        return fb_fail(err,
-                       "design spring: expected outer, width, turns, thickness, nozzle, "
-                       "apply or force, got '%s'",
-                       w);
-    double *slot[] = {&a->outer_m, &a->width_m, &a->turns, &a->thickness_m, &a->nozzle_m};
-    fb_dim dim = k == 2 ? FB_DIM_NONE : FB_DIM_LENGTH;
-    double lo = k == 2 ? FB_SPRING_TURNS_MIN : 0.05e-3, hi = k == 2 ? 50.0 : 0.2;
-    (*i)++;
-    return call_need(c, *i, NAMES[k], err) ||
-           call_value_in(c, i, dim, lo, hi, NAMES[k], slot[k], err);
-}
-
+/* The grammar has read the line; the values are checked against their ranges here. */
 static int design_args(fb_call *c, fb_design_args *a, fb_error *err)
 {
     memset(a, 0, sizeof *a);
-    int i = 2;
-    if (call_keyword(c, 1, "spring", err))
-        return -1;
-    const char *j = i < c->words->count ? c->words->word[i] : "";
-    if (j[0] >= '1' && j[0] <= '3' && !j[1]) {
-        a->joint = j[0] - '1';
-        i++;
-    }
-    if (call_keyword(c, i, "for", err) || call_keyword(c, i + 1, "k", err) ||
-        call_keyword(c, i + 2, "=", err))
-        return -1;
-    i += 3;
+    double joint = 1.0;
+    args_number(&c->args, "JOINT", &joint);
+    a->joint = (int)joint - 1;
     const fb_param *k = params_find("k1");
-    if (call_need(c, i, "the stiffness", err) ||
-        call_value_in(c, &i, FB_DIM_STIFFNESS, k->min_si, k->max_si, "stiffness", &a->k_nm_per_rad,
-                      err))
+    if (call_number_in(c, "VALUE", FB_DIM_STIFFNESS, k->min_si, k->max_si, "the stiffness",
+                       &a->k_nm_per_rad, err))
         return -1;
-    while (i < c->words->count)
-        if (design_option(c, &i, a, err))
+    static const char *const LABELS[] = {"D", "W", "N", "T", "WIDTH"};
+    static const char *const WHAT[] = {"the outer diameter", "the width", "the turns",
+                                       "the thickness", "the nozzle"};
+    double *slot[] = {&a->outer_m, &a->width_m, &a->turns, &a->thickness_m, &a->nozzle_m};
+    for (int i = 0; i < 5; i++) {
+        if (!args_word(&c->args, LABELS[i]))
+            continue;
+        fb_dim dim = i == 2 ? FB_DIM_NONE : FB_DIM_LENGTH;
+        double lo = i == 2 ? FB_SPRING_TURNS_MIN : 0.05e-3, hi = i == 2 ? 50.0 : 0.2;
+        if (call_number_in(c, LABELS[i], dim, lo, hi, WHAT[i], slot[i], err))
             return -1;
+    }
+    a->apply = args_has(&c->args, "apply");
+    a->force = args_has(&c->args, "force");
     return 0;
 }
 
@@ -120,7 +95,6 @@ int cmd_design(fb_session *s, fb_call *c, fb_error *err)
     fb_design_args a;
     if (design_args(c, &a, err))
         return -1;
-    c->bad_word = 0;
     const fb_config *cfg = session_config(s);
     fb_spring_request rq;
     if (spring_request_for_joint(cfg, a.joint, &rq, err))
