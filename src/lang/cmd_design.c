@@ -1,5 +1,6 @@
-/* `design spring [JOINT] for k = VALUE [outer D] [width W] [turns N] [thickness T] [nozzle N]
- * [apply] [force]`: the grammar's slots are read into one plain struct, apart from the action. */
+/* `design spring [JOINT] [for k = VALUE] [outer D] [width W] [turns N] [thickness T] [nozzle N]
+ * [apply] [force]` (without a k, the joint's simulated one): the grammar's slots are read into one
+ * plain struct, apart from the action. */
 #include "cmd_design.h"
 
 #include "fingerbench/base/angle.h"
@@ -11,8 +12,8 @@
 #include <string.h>
 
 typedef struct fb_design_args {
-    int joint; /* 0..2 */
-    double k_nm_per_rad;
+    int joint;                                             /* 0..2 */
+    double k_nm_per_rad;                                   /* 0: the joint's simulated k */
     double outer_m, width_m, turns, thickness_m, nozzle_m; /* 0: not given */
     bool apply, force;
 } fb_design_args;
@@ -25,7 +26,8 @@ static int design_args(fb_call *c, fb_design_args *a, fb_error *err)
     args_number(&c->args, "JOINT", &joint);
     a->joint = (int)joint - 1;
     const fb_param *k = params_find("k1");
-    if (call_number_in(c, "VALUE", FB_DIM_STIFFNESS, k->min_si, k->max_si, "the stiffness",
+    if (args_word(&c->args, "VALUE") &&
+        call_number_in(c, "VALUE", FB_DIM_STIFFNESS, k->min_si, k->max_si, "the stiffness",
                        &a->k_nm_per_rad, err))
         return -1;
     static const char *const LABELS[] = {"D", "W", "N", "T", "WIDTH"};
@@ -99,7 +101,8 @@ int cmd_design(fb_session *s, fb_call *c, fb_error *err)
     fb_spring_request rq;
     if (spring_request_for_joint(cfg, a.joint, &rq, err))
         return -1;
-    rq.k_nm_per_rad = a.k_nm_per_rad;
+    if (a.k_nm_per_rad > 0.0)
+        rq.k_nm_per_rad = a.k_nm_per_rad;
     rq.diameter_m = a.outer_m;
     rq.width_m = a.width_m;
     rq.turns = a.turns;
@@ -113,7 +116,9 @@ int cmd_design(fb_session *s, fb_call *c, fb_error *err)
         fb_error_prefix(err, "design spring: ");
         return -1;
     }
-    fb_spring_label label = {cfg->material.name, rq.youngs_pa, a.k_nm_per_rad, "asked", &checks};
+    fb_spring_label label = {cfg->material.name, rq.youngs_pa, rq.k_nm_per_rad,
+                             a.k_nm_per_rad > 0.0 ? "asked" : spring_convention_of(cfg, a.joint),
+                             &checks};
     show_design(s, &a, &p, &checks, &label, rq.upper_stop_rad);
     if (!a.apply)
         return 0;

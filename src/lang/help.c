@@ -31,7 +31,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "JOINT  1, 2 or 3 (optional: all three)\n"
      "paper: E t^4/(12 x 20 mm) in N m/deg; geometry: from the spiral (Eq. 2, 5);\n"
      "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2;\n"
-     "geometry r0 R0 rout ROUT turns N width W thickness T: this joint's own spiral (each optional)",
+     "geometry r0 R0 rout ROUT turns N width W thickness T: this joint's own spiral (each "
+     "optional)",
      "stiffness geometry    stiffness 1 2e-4    stiffness 2 geometry r0 2.5mm turns 0.5"},
     {"model", "full: the whole Euler-Lagrange model; paper: its diagonal inertia, no Coriolis",
      "model paper"},
@@ -133,7 +134,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "          characters)",
      "ghost yesterday.csv before"},
     {"design",
-     "JOINT  1, 2 or 3 (default 1): its material, thickness and upper stop; k = VALUE N m/deg;\n"
+     "JOINT  1, 2 or 3 (default 1): its material, thickness and upper stop;\n"
+     "k = VALUE  N m/deg (default: the joint's simulated k, what export spring prints);\n"
      "outer D  the part's outer diameter (default: up to 12 mm, the finger's longest link);\n"
      "width W  strip width h (default: whole 0.25 mm layers up to 12 mm); turns N;\n"
      "thickness T  (default the joint's); nozzle WIDTH  (default `nozzle`, 0.4 mm);\n"
