@@ -30,16 +30,21 @@ static int design_args(fb_call *c, fb_design_args *a, fb_error *err)
         call_number_in(c, "VALUE", FB_DIM_STIFFNESS, k->min_si, k->max_si, "the stiffness",
                        &a->k_nm_per_rad, err))
         return -1;
+    /* each within the range of the parameter `apply` sets with it (the outer diameter: twice
+     * rout's) */
     static const char *const LABELS[] = {"D", "W", "N", "T", "WIDTH"};
-    static const char *const WHAT[] = {"the outer diameter", "the width", "the turns",
-                                       "the thickness", "the nozzle"};
+    static const char *const PARAMS[] = {"rout", "width", "turns", "t1", "nozzle"};
     double *slot[] = {&a->outer_m, &a->width_m, &a->turns, &a->thickness_m, &a->nozzle_m};
     for (int i = 0; i < 5; i++) {
-        if (!args_word(&c->args, LABELS[i]))
-            continue;
-        fb_dim dim = i == 2 ? FB_DIM_NONE : FB_DIM_LENGTH;
-        double lo = i == 2 ? FB_SPRING_TURNS_MIN : 0.05e-3, hi = i == 2 ? 50.0 : 0.2;
-        if (call_number_in(c, LABELS[i], dim, lo, hi, WHAT[i], slot[i], err))
+        if (args_count(&c->args, LABELS[i]) > 1) {
+            call_arg(c, LABELS[i]);
+            return fb_fail(err, "design spring: an option is given twice");
+        }
+        const fb_param *p = params_find(PARAMS[i]);
+        double scale = i == 0 ? 2.0 : 1.0;
+        if (args_word(&c->args, LABELS[i]) &&
+            call_number_in(c, LABELS[i], p->dim, scale * p->min_si, scale * p->max_si,
+                           i == 0 ? "the outer diameter" : p->name, slot[i], err))
             return -1;
     }
     a->apply = args_has(&c->args, "apply");

@@ -221,7 +221,7 @@ static int path_make(const fb_spring_request *rq, design_path *dp, fb_error *err
                        rq->ring_m * 1e3, rq->nozzle_m * 1e3);
     dp->c_lo =
         rq->diameter_m > 0.0 ? dp->c_hi : bisect_valid(dp, dp->c_hi, dp->inner_edge, false) + 1e-9;
-    dp->n_hi = rq->turns > 0.0 ? dp->n_lo : bisect_valid(dp, dp->n_lo, 100.0, true);
+    dp->n_hi = rq->turns > 0.0 ? dp->n_lo : bisect_valid(dp, dp->n_lo, FB_SPRING_TURNS_MAX, true);
     dp->s_lo = dp->c_lo < dp->c_hi ? 0.0 : 1.0;
     dp->s_hi = dp->n_hi > dp->n_lo ? 2.0 : 1.0;
     return 0;

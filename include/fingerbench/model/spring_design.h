@@ -13,8 +13,10 @@
  * the widest section a spring may fill: outer diameter and strip width. */
 #define FB_SPRING_LAYER_M 0.25e-3
 #define FB_SPRING_ENVELOPE_M 12e-3
-/* The fewest turns a design has: below a quarter turn the strip is a spoke, not a spiral. */
+/* The fewest turns a design has (below a quarter turn the strip is a spoke, not a spiral), and
+ * the most (the `turns` parameter's bound). */
 #define FB_SPRING_TURNS_MIN 0.25
+#define FB_SPRING_TURNS_MAX 50.0
 /* The fewest layers a designed strip is high. */
 enum { FB_SPRING_LAYERS_MIN = 4 };
 
