@@ -521,6 +521,31 @@ static void design_apply_sets_the_geometry(void **state)
     unlink(scene);
 }
 
+/* The message, the STL's header and `help export` give k in the panel's unit, N m/deg, and
+ * name the convention that set the simulated k. */
+static void k_is_shown_in_n_m_per_deg_with_its_convention(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run(s, "material nylon");
+    char path[512];
+    export_as(s, "export spring", "unit.stl", path, sizeof path);
+    assert_non_null(strstr(out.text, "simulated k 8.459e-05 N m/deg [paper]"));
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char head[2048] = "";
+    assert_non_null(fgets(head, sizeof head, f));
+    fclose(f);
+    assert_non_null(strstr(head, "k = E h t^3 / (12 L) = 8.459e-05 N m/deg"));
+    assert_non_null(strstr(head, "[paper]"));
+    assert_non_null(strstr(head, "checks: all pass"));
+    run(s, "help export");
+    assert_non_null(strstr(out.text, "(N m/deg, the panel's"));
+    unlink(path);
+    session_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -532,6 +557,7 @@ int main(void)
         cmocka_unit_test(exported_springs_have_the_simulated_k),
         cmocka_unit_test(refused_exports_leave_no_file),
         cmocka_unit_test(design_apply_sets_the_geometry),
+        cmocka_unit_test(k_is_shown_in_n_m_per_deg_with_its_convention),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
