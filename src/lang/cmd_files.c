@@ -4,7 +4,6 @@
 
 #include "figure_export.h"
 
-#include "fingerbench/base/angle.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/scene_path.h"
 #include "fingerbench/lang/spring_export.h"
@@ -131,9 +130,9 @@ static int spring_for_export(const fb_config *cfg, int joint, bool forced, fb_sp
     spring_checks_failed_names(checks, failed, sizeof failed);
     if (failed[0] && !forced)
         return fb_fail(err,
-                       "joint %d's spring fails %s (`design spring %d for k = %.4g Nm/deg` shows "
-                       "why; `export!` writes it anyway)",
-                       joint + 1, failed, joint + 1, label->simulated_nm_per_rad * FB_RAD_PER_DEG);
+                       "joint %d's spring fails %s (`design spring %d` shows why; `export!` "
+                       "writes it anyway)",
+                       joint + 1, failed, joint + 1);
     return 0;
 }
 

@@ -31,7 +31,6 @@ int spring_request_for_joint(const fb_config *cfg, int joint, fb_spring_request 
     rq->bore_m = cfg->hub_bore_m;
     rq->ring_m = cfg->ring_width_m;
     rq->nozzle_m = cfg->nozzle_m;
-    rq->segments_per_turn = FB_SPRING_SEGMENTS_PER_TURN;
     return 0;
 }
 

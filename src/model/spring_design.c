@@ -22,7 +22,7 @@ void spring_request_defaults(fb_spring_request *rq)
     rq->layer_m = FB_SPRING_LAYER_M;
     rq->diameter_max_m = FB_SPRING_ENVELOPE_M;
     rq->width_max_m = FB_SPRING_ENVELOPE_M;
-    rq->segments_per_turn = 180;
+    rq->segments_per_turn = FB_SPRING_SEGMENTS_PER_TURN;
 }
 
 /* ---- checks ---- */

@@ -11,8 +11,6 @@
 
 #include <stdio.h>
 
-enum { FB_SPRING_SEGMENTS_PER_TURN = 180 };
-
 typedef enum fb_spring_format { FB_SPRING_STL, FB_SPRING_SCAD } fb_spring_format;
 
 /* The print of joint `joint` (0..2) as its geometry convention has it: its own spiral and

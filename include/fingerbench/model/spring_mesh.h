@@ -7,6 +7,9 @@
 #include "fingerbench/base/error.h"
 #include "fingerbench/model/spring.h"
 
+/* The angular resolution of an exported spring's curves. */
+enum { FB_SPRING_SEGMENTS_PER_TURN = 180 };
+
 /* What a print needs beyond the spiral: the strip's thickness and the mounting parts. */
 typedef struct fb_spring_print {
     fb_spiral spiral;       /* r0, rout, turns, width h (the extrusion height) */
