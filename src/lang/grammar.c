@@ -5,15 +5,13 @@
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/columns.h"
-#include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/params.h"
 #include "fingerbench/lang/plot_modes.h"
-#include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/units.h"
 #include "fingerbench/model/config.h"
-#include "quantity.h"
 
 #include <ctype.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,39 +42,40 @@ typedef struct slot_type {
     const void *list; /* SLOT_LIST: records whose first member is the word, up to a NULL one */
     size_t stride;
     void (*names)(char *out, size_t len); /* SLOT_LISTED: writes "a, b, c" */
+    const char *noun;                     /* SLOT_LISTED: what one is, for "no plot 'x'" */
 } slot_type;
 
 #define WORDS(list) (list), sizeof(list)[0]
 
 static const slot_type TYPES[] = {
-    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL},
-    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL},
-    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL},
-    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL},
-    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL},
-    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL},
-    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL},
-    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL},
-    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL},
-    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL},
-    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL},
-    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL},
-    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL},
-    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL},
-    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list},
-    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list},
+    {"number", SLOT_NUMBER, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"length", SLOT_NUMBER, false, FB_DIM_LENGTH, NULL, 0, NULL, NULL},
+    {"angle", SLOT_NUMBER, false, FB_DIM_ANGLE, NULL, 0, NULL, NULL},
+    {"angvel", SLOT_NUMBER, false, FB_DIM_ANGVEL, NULL, 0, NULL, NULL},
+    {"time", SLOT_NUMBER, false, FB_DIM_TIME, NULL, 0, NULL, NULL},
+    {"freq", SLOT_NUMBER, false, FB_DIM_FREQ, NULL, 0, NULL, NULL},
+    {"power", SLOT_NUMBER, false, FB_DIM_POWER, NULL, 0, NULL, NULL},
+    {"force", SLOT_NUMBER, false, FB_DIM_FORCE, NULL, 0, NULL, NULL},
+    {"ratio", SLOT_NUMBER, false, FB_DIM_RATIO, NULL, 0, NULL, NULL},
+    {"stiffness", SLOT_NUMBER, false, FB_DIM_STIFFNESS, NULL, 0, NULL, NULL},
+    {"joint", SLOT_JOINT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"param", SLOT_PARAM, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"knob", SLOT_KNOB, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"modelparams", SLOT_MODEL_PARAM, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"value", SLOT_VALUE, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"material", SLOT_MATERIAL, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"materials", SLOT_MATERIAL, true, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"path", SLOT_PATH, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"word", SLOT_WORD, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"what", SLOT_WHAT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"cmdname", SLOT_COMMAND_NAME, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"command", SLOT_COMMAND, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"text", SLOT_TEXT, false, FB_DIM_NONE, NULL, 0, NULL, NULL},
+    {"source", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_stiffness_choices), NULL, NULL},
+    {"preset", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_preset_names), NULL, NULL},
+    {"variant", SLOT_LIST, false, FB_DIM_NONE, WORDS(config_variant_names), NULL, NULL},
+    {"plotmode", SLOT_LISTED, false, FB_DIM_NONE, NULL, 0, plot_mode_list, "plot"},
+    {"columns", SLOT_LISTED, true, FB_DIM_NONE, NULL, 0, columns_list, NULL},
 };
 enum { TYPE_COUNT = sizeof TYPES / sizeof TYPES[0] };
 
@@ -304,6 +303,7 @@ typedef struct taken {
 } taken;
 
 typedef struct walker {
+    const fb_grammar_book *book;
     const fb_words *w;
     int n; /* the words typed before the one asked about */
     const char *materials;
@@ -430,24 +430,22 @@ static void offer_params(fb_candidates *out, bool (*wanted)(const fb_param *p))
 
 static void offer_what(walker *k)
 {
-    offer_named(k->out, measure_first_words);
+    offer_named(k->out, k->book->what_words);
     offer_params(k->out, number_param);
 }
 
 /* What a value to measure may start with: a column, a summary, a control figure, a number
  * parameter. */
-static bool what_known(const char *word)
+static bool what_known(const walker *k, const char *word)
 {
     const fb_param *p = params_find(word);
-    return (p && number_param(p)) || is_listed(word, measure_first_words);
+    return (p && number_param(p)) || is_listed(word, k->book->what_words);
 }
 
-static void offer_commands(fb_candidates *out)
+static void offer_commands(const fb_grammar_book *book, fb_candidates *out)
 {
-    int n = 0;
-    const fb_command *table = commands_table(&n);
-    for (int i = 0; i < n; i++)
-        offer(out, table[i].name);
+    for (int i = 0; book->command_at(i); i++)
+        offer(out, book->command_at(i));
 }
 
 static void offer_values_of(walker *k, const char *name)
@@ -500,7 +498,7 @@ static void offer_slot(walker *k, const node *nd, int i)
         break;
     case SLOT_COMMAND_NAME:
     case SLOT_COMMAND:
-        offer_commands(k->out);
+        offer_commands(k->book, k->out);
         break;
     default:
         break;
@@ -540,20 +538,49 @@ static void then(walker *k, const tree *t, const int *first, int firsts, step ma
     walk(k, t, next, n + count, i);
 }
 
+/* Every line is read with its command's grammar, and the grammars do not change: each is read
+ * into its tree once (a line of `at` cost five times as much before), under a lock, since
+ * sweeps read lines on several threads. A tree stays until the program ends. */
+enum { MAX_CACHED = 128 };
+static struct cached {
+    const fb_grammar_book *book;
+    tree *t;
+    int root;
+} cache[MAX_CACHED];
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+
+/* The tree of the command `name`'s grammar and its root, or NULL when there is no such command. */
+static const tree *command_tree(const fb_grammar_book *book, const char *name, int *root)
+{
+    int i = 0;
+    while (book->command_at(i) && strcmp(book->command_at(i), name) != 0)
+        i++;
+    if (!book->command_at(i) || i >= MAX_CACHED)
+        return NULL;
+    pthread_mutex_lock(&cache_lock);
+    struct cached *c = &cache[i];
+    if (c->book != book) {
+        free(c->t);
+        c->t = malloc(sizeof *c->t);
+        c->root = -1;
+        c->book = book;
+        if (c->t && book->grammar_of(name, c->t->text, sizeof c->t->text))
+            c->root = parse(c->t, c->t->text);
+    }
+    const tree *t = c->root >= 0 ? c->t : NULL;
+    *root = c->root;
+    pthread_mutex_unlock(&cache_lock);
+    return t;
+}
+
 static void walk_command(walker *k, int i)
 {
-    const fb_command *cmd = commands_find(k->w->word[i]);
-    tree *sub = malloc(sizeof *sub);
     int root = -1;
-    if (cmd && sub) {
-        commands_grammar(cmd, sub->text, sizeof sub->text);
-        root = parse(sub, sub->text);
-    }
-    if (root >= 0) {
+    const tree *sub = command_tree(k->book, k->w->word[i], &root);
+    if (sub) {
         step start = {root, -1};
         walk(k, sub, &start, 1, i + 1);
     }
-    free(sub);
 }
 
 /* Words i..i+words-1 taken by nd, then the rest; the reading being followed remembers them. */
@@ -658,9 +685,9 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
             take(k, t, nd, 2, rest, count, i);
         break;
     case SLOT_WHAT: /* a summary takes a column after it: peak q1 */
-        if (!what_known(word))
+        if (!what_known(k, word))
             return;
-        if (!measure_takes_column(word))
+        if (!k->book->what_takes_column(word))
             break;
         if (offering && i + 1 == k->n)
             offer_named(k->out, columns_list);
@@ -674,16 +701,12 @@ static void take_slot(walker *k, const tree *t, const node *nd, const step *rest
         if (!in_list(nd->type, word))
             return;
         break;
-    case SLOT_LISTED: /* one word of the list; several are checked by their command */
-        if (!nd->type->several && !is_listed(word, nd->type->names))
-            return;
-        break;
     case SLOT_PARAM:
         if (!params_find(word))
             return;
         break;
     case SLOT_COMMAND_NAME:
-        if (!commands_find(word))
+        if (!k->book->grammar_of(word, NULL, 0))
             return;
         break;
     case SLOT_COMMAND:
@@ -757,14 +780,16 @@ static void walk(walker *k, const tree *t, const step *todo, int count, int i)
     }
 }
 
-void grammar_candidates(const fb_words *w, int n, const char *materials, fb_candidates *out)
+void grammar_candidates(const fb_grammar_book *book, const fb_words *w, int n,
+                        const char *materials, fb_candidates *out)
 {
     memset(out, 0, sizeof *out);
     if (n == 0) {
-        offer_commands(out);
+        offer_commands(book, out);
         return;
     }
-    walker k = {.w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
+    walker k = {
+        .book = book, .w = w, .n = n, .materials = materials, .out = out, .budget = STEP_BUDGET};
     walk_command(&k, 0);
 }
 
@@ -785,6 +810,12 @@ static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
             return fb_fail(err, "the joint must be 1..3 (MCP, PIP, DIP), not '%s'", shown);
         arg->si = arg->word[0] - '0';
         arg->has_si = true;
+    } else if (type->kind == SLOT_LISTED && !type->several && !is_listed(arg->word, type->names)) {
+        char *names = names_text(type->names), shown[96];
+        str_printable(arg->word, shown, sizeof shown);
+        fb_fail(err, "no %s '%s' (%s)", type->noun, shown, names ? names : "");
+        free(names);
+        return -1;
     } else if (type->kind == SLOT_NUMBER && type->dim != FB_DIM_NONE) {
         if (unit_parse(arg->word, arg->next, type->dim, &arg->si, err))
             return -1;
@@ -793,13 +824,15 @@ static int convert(const slot_type *type, fb_arg *arg, fb_error *err)
     return 0;
 }
 
-int grammar_parse(const fb_words *w, fb_args *out, int *bad, fb_error *err)
+int grammar_parse(const fb_grammar_book *book, const fb_words *w, fb_args *out, int *bad,
+                  fb_error *err)
 {
     walker *k = calloc(1, sizeof *k);
     out->line = w;
     out->count = -1;
     if (!k)
         return fb_fail(err, "out of memory");
+    k->book = book;
     k->w = w;
     k->n = w->count;
     k->args = out;
@@ -837,7 +870,8 @@ static void quote_words(const char *const *word, int count, char *out, size_t le
                                  word[i]);
 }
 
-bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out, size_t len)
+bool grammar_suggest(const fb_grammar_book *book, const fb_words *w, int n, const char *materials,
+                     char *out, size_t len)
 {
     enum { MOST_SHOWN = 4 };
     fb_candidates *c = malloc(sizeof *c);
@@ -845,7 +879,7 @@ bool grammar_suggest(const fb_words *w, int n, const char *materials, char *out,
         free(c);
         return false;
     }
-    grammar_candidates(w, n, materials, c);
+    grammar_candidates(book, w, n, materials, c);
     const char *close[MOST_SHOWN];
     int found = 0;
     bool taken = false;
@@ -903,6 +937,46 @@ void grammar_usage(const char *name, const char *grammar, char *out, size_t len)
     }
 }
 
+/* The node whose kids hold `id`, or -1 for the root. */
+static int parent_of(const tree *t, int id)
+{
+    for (int p = 0; p < t->nodes; p++)
+        for (int k = 0; k < t->node[p].count; k++)
+            if (t->kid[t->node[p].first + k] == id)
+                return p;
+    return -1;
+}
+
+/* Whether slots a and b can be in one reading: their nearest common node is no choice. */
+static bool read_together(const tree *t, int a, int b)
+{
+    for (int x = a; x >= 0; x = parent_of(t, x))
+        for (int y = b; y >= 0; y = parent_of(t, y))
+            if (x == y)
+                return t->node[x].kind != NODE_ALT;
+    return true;
+}
+
+/* A label names one slot of a reading (args.h): the first slot whose label another of its
+ * reading repeats, or whose label does not fit, else NULL. */
+static const node *label_fault(const tree *t)
+{
+    for (int a = 0; a < t->nodes; a++) {
+        const node *na = &t->node[a];
+        if (na->kind != NODE_SLOT)
+            continue;
+        if (na->len >= FB_ARG_LABEL_LEN)
+            return na;
+        for (int b = a + 1; b < t->nodes; b++) {
+            const node *nb = &t->node[b];
+            if (nb->kind == NODE_SLOT && nb->len == na->len && na->len > 0 &&
+                strncmp(na->text, nb->text, (size_t)na->len) == 0 && read_together(t, a, b))
+                return nb;
+        }
+    }
+    return NULL;
+}
+
 int grammar_check(const char *grammar, fb_error *err)
 {
     tree *t = malloc(sizeof *t);
@@ -911,8 +985,14 @@ int grammar_check(const char *grammar, fb_error *err)
     int root = parse(t, grammar);
     int column = (int)(t->p - grammar) + 1;
     const char *fault = t->fault;
+    const node *twice = root >= 0 ? label_fault(t) : NULL;
+    if (twice) {
+        column = (int)(twice->text - grammar) + 1;
+        fault = twice->len >= FB_ARG_LABEL_LEN ? "a label too long"
+                                               : "a label two slots of one reading share";
+    }
     free(t);
-    if (root < 0)
+    if (root < 0 || twice)
         return fb_fail(err, "grammar \"%s\", column %d: %s", grammar, column, fault);
     return 0;
 }

@@ -366,7 +366,7 @@ static void suggest_word(const fb_session *s, const fb_words *w, int bad, fb_err
     materials_list_names(&s->materials, materials, (int)sizeof materials);
     size_t used = strlen(err->msg);
     if (bad > 0 && !strstr(err->msg, "did you mean") &&
-        grammar_suggest(w, bad, materials, close, sizeof close))
+        grammar_suggest(commands_book(), w, bad, materials, close, sizeof close))
         snprintf(err->msg + used, sizeof err->msg - used, " (did you mean %s?)", close);
 }
 
@@ -387,6 +387,7 @@ static int execute_words(fb_session *s, const fb_words *w, const fb_source *wher
     fb_call *call = malloc(sizeof *call);
     if (!call)
         return fb_fail(err, "out of memory");
+    call->command = cmd;
     call->words = w;
     call->where = where;
     call->bad_word = 0;

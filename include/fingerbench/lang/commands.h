@@ -26,6 +26,8 @@ enum {
                                   says what it would do there (or why it cannot) */
     FB_CMD_VIEW = 512          /* changes only what a front end shows: a scene's line of it goes
                                   to the front end's hook too (a `plot` in a scene) */
+    ,
+    FB_CMD_REPLACES = 1024 /* the ! form (save!): replaces a file that exists */
 };
 
 /* The commands a front end may carry out itself, by registering a hook for the id
@@ -65,6 +67,9 @@ void commands_usage(const fb_command *cmd, char *out, size_t outlen);
 
 /* The command a line starts with (read as the language reads it), or NULL. */
 const fb_command *commands_of_line(const char *line);
+
+/* What a grammar's walk reads of the table (grammar.h): every command's grammar and name. */
+const struct fb_grammar_book *commands_book(void);
 
 /* Reads the words (a command's name first) as its grammar into args (args.h), what its exec
  * gets; if they do not read, -1, *bad the word at fault and a message naming it, with the
