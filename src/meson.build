@@ -39,6 +39,7 @@ model_sources = files(
   'model/dynamics.c',
   'model/rosenbrock.c',
   'model/summary.c',
+  'model/spread.c',
   'model/control.c',
   'model/sim.c',
 )
@@ -74,6 +75,7 @@ lang_sources = files(
   'lang/job.c',
   'lang/shard.c',
   'lang/cmd_sweep.c',
+  'lang/cmd_spread.c',
   'lang/cmd_solve.c',
   'lang/trace_file.c',
   'lang/trace_check.c',

@@ -15,7 +15,7 @@ refused() {
 
 # ---- did you mean: among the words valid in that slot ----
 refused "'=' in expect means '=='" 'expect peak defl = 12mm' \
-    "s.scene:1:18: expect: unexpected '=' \(did you mean '=='\? usage: expect WHAT <\|<=\|>\|>=\|== VALUE"
+    "s.scene:1:18: expect: unexpected '=' \(did you mean '=='\? usage: expect \[p5\|p50\|p95\] WHAT <\|<=\|>\|>=\|== VALUE"
 refused "an unknown column after peak: the columns it is closest to" 'expect peak q4 < 3deg' \
     "s.scene:1:13: peak: no column 'q4' \(did you mean 'q1', 'q2' or 'q3'\?\)"
 refused "a misspelt summary: the summary meant" 'expect peek q1 < 3deg' "s.scene:1:8: expect: unexpected 'peek' \(did you mean 'peak'\?"

@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void assert_near_at(double actual, double expected, double tol, const char *what, const char *file,
@@ -45,10 +46,43 @@ fb_session *new_session(output *out)
     return s;
 }
 
+static const fb_source TYPED = {"command line", 0, NULL, false, NULL};
+
 void run(fb_session *s, const char *line)
 {
-    const fb_source typed = {"command line", 0, NULL, false, NULL};
     fb_error err = {{0}, 0};
-    if (session_execute(s, line, &typed, &err))
+    if (session_execute(s, line, &TYPED, &err))
         fail_msg("'%s': %s", line, err.msg);
+}
+
+fb_session *new_sweep_session(output *out, int k, int n, int threads)
+{
+    fb_session *s = new_session(out);
+    char line[48];
+    if (k >= 0)
+        session_set_shard(s, k, n);
+    snprintf(line, sizeof line, "set threads %d", threads);
+    run(s, line);
+    return s;
+}
+
+char *file_text(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        fail_msg("cannot read %s", path);
+    static char data[1 << 16];
+    size_t n = fread(data, 1, sizeof data - 1, f);
+    data[n] = '\0';
+    fclose(f);
+    return strdup(data);
+}
+
+void assert_refused(fb_session *s, const fb_source *where, const char *line, const char *want)
+{
+    fb_error err = {{0}, 0};
+    if (session_execute(s, line, where ? where : &TYPED, &err) == 0)
+        fail_msg("'%s' was accepted", line);
+    if (!strstr(err.msg, want))
+        fail_msg("'%s' said \"%s\", not \"%s\"", line, err.msg, want);
 }

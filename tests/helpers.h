@@ -12,6 +12,7 @@
 #include <cmocka.h>
 
 #include "fingerbench/lang/session.h"
+#include "fingerbench/lang/shard.h"
 #include "fingerbench/model/sim.h"
 
 /* Asserts |actual - expected| <= tol, printing both on failure. */
@@ -35,5 +36,16 @@ fb_session *new_session(output *out);
 
 /* Runs a line as typed at the command line; fails the test with its message if it fails. */
 void run(fb_session *s, const char *line);
+
+/* A new session (as new_session) whose sweeps run shard k of n (k < 0: all their cases) on
+ * `threads` threads. */
+fb_session *new_sweep_session(output *out, int k, int n, int threads);
+
+/* The whole of a (small) file, allocated; fails the test if it cannot be read. */
+char *file_text(const char *path);
+
+/* Runs a line from `where` (NULL: the command line) that must fail with a message holding
+ * `want`; fails the test, saying what it said, otherwise. */
+void assert_refused(fb_session *s, const fb_source *where, const char *line, const char *want);
 
 #endif

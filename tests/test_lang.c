@@ -31,11 +31,7 @@ static const fb_source SCENE = {"x.scene", 12, NULL, false, NULL};
 /* Runs a line that must fail, and checks the message holds `want`. */
 static void refused(fb_session *s, const char *line, const char *want)
 {
-    fb_error err = {{0}, 0};
-    if (session_execute(s, line, &SCENE, &err) == 0)
-        fail_msg("'%s' was accepted", line);
-    if (!strstr(err.msg, want))
-        fail_msg("'%s' said \"%s\", not \"%s\"", line, err.msg, want);
+    assert_refused(s, &SCENE, line, want);
 }
 
 static void bad_lines_say_where_and_what(void **state)
@@ -61,7 +57,8 @@ static void bad_lines_say_where_and_what(void **state)
     refused(s, "echo \"open", "x.scene:12:6: the quote opened here is not closed");
     refused(s, "expect q1 == 3deg", "needs a tolerance");
     refused(s, "expect q1 ~ 3deg",
-            "x.scene:12:11: expect: unexpected '~' (usage: expect WHAT <|<=|>|>=|== VALUE");
+            "x.scene:12:11: expect: unexpected '~' (usage: expect [p5|p50|p95] WHAT <|<=|>|>=|== "
+            "VALUE");
     refused(s, "material wood", "no material 'wood' (known: abs, nylon, pla, petg, tpu");
     refused(s, "model fast", "x.scene:12:7: model: unexpected 'fast' (usage: model full|paper)");
     refused(s, "power -1", "out of range (valid: 0 W/cm .. 50 W/cm)");
@@ -786,8 +783,8 @@ static void did_you_mean_is_the_slot_s_closest(void **state)
     output out;
     fb_session *s = new_session(&out);
     static const refusal CASES[] = {
-        {"expect peak defl = 12mm",
-         "x.scene:12:18: expect: unexpected '=' (did you mean '=='? usage: expect WHAT "},
+        {"expect peak defl = 12mm", "x.scene:12:18: expect: unexpected '=' (did you mean '=='? "
+                                    "usage: expect [p5|p50|p95] WHAT "},
         {"expect peak q4 < 3deg",
          "x.scene:12:13: peak: no column 'q4' (did you mean 'q1', 'q2' or 'q3'?"},
         {"expect peek q1 < 3deg", "x.scene:12:8: expect: unexpected 'peek' (did you mean 'peak'?"},

@@ -170,28 +170,12 @@ static void shards_cover_every_case_once(void **state)
     assert_int_equal(shard_parse("-1/2", &k, &n, &err), -1);
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        fail_msg("cannot read %s", path);
-    static char data[1 << 16];
-    size_t n = fread(data, 1, sizeof data - 1, f);
-    data[n] = '\0';
-    fclose(f);
-    return strdup(data);
-}
-
 /* The sweep of the test, run whole (k = -1) or as shard k of n, with `threads` threads. */
 static void sweep_to(const char *dir, int k, int n, int threads, const char *run_s)
 {
     output out;
-    fb_session *s = new_session(&out);
+    fb_session *s = new_sweep_session(&out, k, n, threads);
     char line[512];
-    if (k >= 0)
-        session_set_shard(s, k, n);
-    snprintf(line, sizeof line, "set threads %d", threads);
-    run(s, line);
     run(s, "force 2N");
     run(s, "at 3s force off");
     snprintf(line, sizeof line,
@@ -212,9 +196,9 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     snprintf(merged, sizeof merged, "%s/merged.csv", dir);
     fb_error err = {{0}, 0};
     sweep_to(dir, -1, 0, 1, "4s");
-    char *want = slurp(whole);
+    char *want = file_text(whole);
     sweep_to(dir, -1, 0, 3, "4s");
-    char *threaded = slurp(whole);
+    char *threaded = file_text(whole);
     assert_string_equal(threaded, want);
     output out;
     fb_session *s = new_session(&out);
@@ -231,7 +215,7 @@ static void merged_shards_equal_the_whole_sweep(void **state)
         paths[k] = shards[k];
     }
     assert_int_equal(shard_merge(merged, paths, 5, &err), 0);
-    char *got = slurp(merged);
+    char *got = file_text(merged);
     assert_string_equal(got, want);
     assert_int_equal(shard_merge(merged, paths, 4, &err), -1);
     assert_non_null(strstr(err.msg, "is missing"));
@@ -244,7 +228,7 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     const char *plain[] = {whole};
     assert_int_equal(shard_merge(merged, plain, 1, &err), -1);
     assert_non_null(strstr(err.msg, "not a shard"));
-    char *after = slurp(merged);
+    char *after = file_text(merged);
     assert_string_equal(after, want); /* a refused merge leaves the old file alone */
     free(want);
     free(threaded);

@@ -5,6 +5,7 @@
 #include "cmd_input.h"
 #include "fingerbench/base/angle.h"
 
+#include "cmd_spread.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/commands.h"
 #include "fingerbench/lang/help.h"
@@ -117,6 +118,22 @@ static void report_failure(fb_session *s, const fb_call *c, const fb_quantity *q
                           op_word, want, tol_s);
 }
 
+/* WHAT now, or with `p5|p50|p95` at that percentile of the last run's spread. */
+static int read_checked(fb_session *s, fb_call *c, fb_quantity *q, fb_error *err)
+{
+    const char *which = args_which(&c->args, "p5|p50|p95");
+    if (!which)
+        return quantity_read(s, c, call_arg(c, "WHAT"), q, err);
+    fb_measure m;
+    if (measure_parse(c, call_arg(c, "WHAT"), &m, err) ||
+        spread_value(s, &m, which, &q->value, err))
+        return -1;
+    q->dim = m.dim;
+    q->why[0] = '\0';
+    snprintf(q->label, sizeof q->label, "%s %.40s", which, m.label);
+    return 0;
+}
+
 int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
 {
     if (args_has(&c->args, "trace"))
@@ -125,8 +142,7 @@ int cmd_expect(fb_session *s, fb_call *c, fb_error *err)
     double expected = 0.0, tol = 0.0;
     const char *op_word = args_which(&c->args, OPS);
     op o = op_of(op_word);
-    if (quantity_read(s, c, call_arg(c, "WHAT"), &q, err) ||
-        expected_value(s, c, q.dim, &expected, err) ||
+    if (read_checked(s, c, &q, err) || expected_value(s, c, q.dim, &expected, err) ||
         parse_tolerance(c, q.dim, expected, &tol, err))
         return -1;
     int has_tol = args_has(&c->args, "tol");
@@ -169,8 +185,10 @@ int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
     (void)err;
     if (args_has(&c->args, "clear"))
         sim_clear_summary(s->sim);
-    else
+    else {
         session_print_summary(s);
+        spread_print(s);
+    }
     return 0;
 }
 

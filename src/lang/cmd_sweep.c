@@ -5,6 +5,7 @@
  * The work reads only a copy of the scene, so it can run beside a live model (job.h). */
 #define _GNU_SOURCE /* sched_getaffinity */
 #include "cmd_sweep.h"
+#include "cmd_spread.h"
 
 #include "fingerbench/base/clock.h"
 #include "fingerbench/base/strutil.h"
@@ -63,6 +64,13 @@ typedef struct sweep_plan {
     long first, end, total; /* the cases this run does, of all */
     uint64_t id;            /* of the sweep: its words and its scene */
     char ran[320];          /* what each case runs, for the header; "" for none */
+    /* With a spread, a row is its nominal case then spread.n cases of drawn parts: first, end
+     * and total count those cases, and each column is shown with its percentiles. */
+    fb_spread spread;
+    long per_row;
+    bool to_session; /* a run's spread: no table; the figures go to the session */
+    fb_measure shown[MAX_COLUMNS];
+    int shown_count;
 } sweep_plan;
 
 /* ---- parsing ---- */
@@ -187,6 +195,35 @@ static void default_columns(sweep_plan *plan)
         measure_parse_name(NAMES[i], &plan->columns[i], NULL);
 }
 
+/* Each column, then with a spread its p5, p50 and p95 ("peak q1 p5"). */
+static int plan_spread(const fb_session *s, sweep_plan *plan, fb_error *err)
+{
+    plan->per_row = 1;
+    plan->shown_count = plan->column_count;
+    memcpy(plan->shown, plan->columns, sizeof plan->shown);
+    if (!s->spread.on)
+        return 0;
+    if (!plan->to_session && plan->column_count * 4 > MAX_COLUMNS)
+        return fb_fail(err, "sweep: with a spread, at most %d columns (each has 3 percentiles)",
+                       MAX_COLUMNS / 4);
+    plan->spread = s->spread;
+    plan->per_row = 1 + s->spread.n;
+    plan->shown_count = 0;
+    for (int k = 0; k < plan->column_count && !plan->to_session; k++) {
+        plan->shown[plan->shown_count++] = plan->columns[k];
+        for (int p = 0; p < 3; p++) {
+            fb_measure *m = &plan->shown[plan->shown_count++];
+            *m = plan->columns[k];
+            snprintf(m->label, sizeof m->label, "%.40s %s", plan->columns[k].label,
+                     spread_percentile_words[p]);
+        }
+    }
+    plan->first *= plan->per_row;
+    plan->end *= plan->per_row;
+    plan->total *= plan->per_row;
+    return 0;
+}
+
 static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err)
 {
     memset(plan, 0, sizeof *plan); /* duration 0: the planned run (rerun.h) */
@@ -211,6 +248,8 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     plan->shard_k = s->shard_index;
     plan->shard_n = s->shard_count > 0 ? s->shard_count : 1;
     shard_range(plan->total, plan->shard_k, plan->shard_n, &plan->first, &plan->end);
+    if (plan_spread(s, plan, err))
+        return -1;
     char suffix[32];
     snprintf(suffix, sizeof suffix, ".%d-of-%d", plan->shard_k, plan->shard_n);
     if (plan->csv.path[0] && s->shard_count > 0 && outpath_swap_suffix(&plan->csv, "", suffix))
@@ -233,7 +272,7 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
 static void case_settings(const sweep_plan *plan, long index, double value[2],
                           const char **material)
 {
-    long rest = index;
+    long rest = index / plan->per_row;
     for (int a = plan->axis_count - 1; a >= 0; a--) {
         value[a] = plan->axes[a].from + (double)(rest % plan->axes[a].count) * plan->axes[a].step;
         rest /= plan->axes[a].count;
@@ -261,8 +300,15 @@ static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_canc
     }
     if (plan->material_count)
         snprintf(held + strlen(held), sizeof held - strlen(held), "material %s\n", material);
+    fb_part parts[3];
+    long draw = r->index % plan->per_row;
+    if (draw > 0 && spread_draw(&plan->spread, r->index / plan->per_row, draw, parts)) {
+        r->failed = true;
+        fb_fail(&r->err, "out of memory for the spread's draw");
+        return;
+    }
     fb_rerun how = {overrides, 0.0, NULL, NULL, cancel, held};
-    fb_session *child = scene_copy_rerun(scene, &how, &r->err);
+    fb_session *child = scene_copy_rerun_parts(scene, &how, draw > 0 ? parts : NULL, &r->err);
     r->failed = !child;
     for (int k = 0; child && k < plan->column_count; k++)
         if (measure_eval(child, &plan->columns[k], &r->values[k], &r->err))
@@ -297,8 +343,8 @@ static void table_layout(const sweep_plan *plan, table *t)
     for (int a = 0; a < plan->axis_count; a++)
         unit_header(plan->axes[a].knob.name, plan->axes[a].knob.dim, t->names[t->count++], 64);
     snprintf(t->names[t->count++], 64, "material");
-    for (int k = 0; k < plan->column_count; k++)
-        measure_header(&plan->columns[k], t->names[t->count++], 64);
+    for (int k = 0; k < plan->shown_count; k++)
+        measure_header(&plan->shown[k], t->names[t->count++], 64);
     for (int k = 0; k < t->count; k++) {
         int len = (int)strlen(t->names[k]);
         t->width[k] = len > 10 ? len : 10;
@@ -317,8 +363,8 @@ static void row_lines(const sweep_plan *plan, const table *t, const row *r, char
     for (int a = 0; a < plan->axis_count; a++)
         format_cell(value[a], plan->axes[a].knob.dim, true, cells[n++]);
     snprintf(cells[n++], CELL, "%s", material);
-    for (int k = 0; k < plan->column_count; k++)
-        format_cell(r->values[k], plan->columns[k].dim, false, cells[n++]);
+    for (int k = 0; k < plan->shown_count; k++)
+        format_cell(r->values[k], plan->shown[k].dim, false, cells[n++]);
     size_t s = 0, c = 0;
     for (int k = 0; k < n; k++) {
         bool left = k == plan->axis_count;
@@ -345,7 +391,9 @@ typedef struct sweep_job {
     int busy;
     bool stop;
     fb_cancel_flag *cancel;
-    fb_sweep_result *result; /* the writer's, then the session's (`plot sweep`) */
+    fb_sweep_result *result;      /* the writer's, then the session's (`plot sweep`) */
+    spread_acc acc;               /* the writer's: a row's cases, with a spread */
+    fb_spread_result *spread_out; /* a run's spread, for the session */
 } sweep_job;
 
 static void *sweep_worker(void *arg)
@@ -416,15 +464,35 @@ static void keep_row(sweep_job *job, const row *r)
         job->result->total = -1; /* out of memory: no chart */
 }
 
-static void emit(sweep_job *job, writer *w, const row *r)
+/* With a spread, a row's cases come in one by one: at the last, r becomes the row (each column
+ * and its percentiles) or, for a run, its figures go to the session's result. */
+static bool fold_case(sweep_job *job, row *r)
 {
+    const sweep_plan *plan = &job->plan;
+    if (!spread_acc_take(&job->acc, r->index % plan->per_row, r->values))
+        return false;
+    r->index -= plan->per_row - 1;
+    for (int k = 0; k < plan->column_count; k++) {
+        double *out = plan->to_session ? job->spread_out->value[k] : r->values + 4 * k;
+        double figures[4];
+        spread_acc_figures(&job->acc, k, figures);
+        memcpy(out, figures, sizeof figures);
+    }
+    return !plan->to_session;
+}
+
+static void emit(sweep_job *job, writer *w, const row *case_row)
+{
+    row folded = *case_row, *r = &folded;
+    if (job->plan.per_row > 1 && !fold_case(job, r))
+        return;
     char screen[2048], line[2048];
     row_lines(&job->plan, &job->table, r, screen, line, sizeof line);
     keep_row(job, r);
     if (w->io->print)
         w->io->print(w->io->print_user, FB_OUTPUT_RESULT, screen);
     if (w->csv && w->csv_errno == 0 &&
-        (job->plan.shard_n > 1 ? fprintf(w->csv, "%ld,%s\n", r->index, line)
+        (job->plan.shard_n > 1 ? fprintf(w->csv, "%ld,%s\n", r->index / job->plan.per_row, line)
                                : fprintf(w->csv, "%s\n", line)) < 0)
         w->csv_errno = errno ? errno : EIO;
 }
@@ -438,7 +506,7 @@ static void report_progress(sweep_job *job, writer *w, bool last)
     w->reported = now;
     long done = job->written - job->plan.first, total = job->plan.end - job->plan.first;
     double left = done > 0 ? (now - w->started) * (double)(total - done) / (double)done : NAN;
-    w->io->progress(w->io->progress_user, "sweep", done, total, last ? 0.0 : left);
+    w->io->progress(w->io->progress_user, job->base.name, done, total, last ? 0.0 : left);
 }
 
 /* Writes rows in case order as they complete, until all are written or the work stopped. */
@@ -489,8 +557,9 @@ static int open_csv(sweep_job *job, writer *w, fb_error *err)
     }
     if (plan->shard_n > 1) {
         char first[256];
-        shard_format_header(first, sizeof first, plan->shard_k, plan->shard_n, plan->first,
-                            plan->end, plan->total, plan->id);
+        shard_format_header(first, sizeof first, plan->shard_k, plan->shard_n,
+                            plan->first / plan->per_row, plan->end / plan->per_row,
+                            plan->total / plan->per_row, plan->id);
         fprintf(w->csv, "%s\ncase,", first);
     }
     for (int k = 0; k < job->table.count; k++)
@@ -525,6 +594,8 @@ static int close_csv(const sweep_job *job, writer *w, fb_error *err)
 
 static void print_header(sweep_job *job, const fb_job_io *io)
 {
+    if (job->plan.to_session)
+        return;
     char line[2048];
     size_t n = 0;
     for (int k = 0; k < job->table.count && n < sizeof line; k++) {
@@ -554,7 +625,7 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
         const char *material;
         case_settings(plan, failed->index, value, &material);
         *err = failed->err;
-        fb_error_prefix(err, "sweep case %ld (%s = %g %s, %s): ", failed->index,
+        fb_error_prefix(err, "sweep case %ld (%s = %g %s, %s): ", failed->index / plan->per_row,
                         plan->axes[0].knob.name,
                         value[0] / unit_display_scale(plan->axes[0].knob.dim),
                         unit_display(plan->axes[0].knob.dim), material);
@@ -572,6 +643,9 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
     int n = thread_count(job->plan.threads, job->plan.end - job->plan.first,
                          scene_copy_bytes(job->scene));
     job->window_size = 4L * n;
+    if (job->plan.per_row > 1 &&
+        spread_acc_init(&job->acc, job->plan.spread.n, job->plan.column_count))
+        return fb_fail(err, "sweep: out of memory for the spread");
     job->window = calloc((size_t)job->window_size, sizeof *job->window);
     if (!job->window)
         return fb_fail(err, "sweep: out of memory");
@@ -609,11 +683,21 @@ static int sweep_run(fb_job *base, const fb_job_io *io, fb_error *err)
     return rc;
 }
 
-/* The rows' numbers go to the session, for `plot sweep`. */
+/* The rows' numbers go to the session, for `plot sweep`; a run's spread, for `summary`. */
 static int sweep_finish(fb_job *base, fb_session *s, fb_error *err)
 {
     sweep_job *job = (sweep_job *)base;
     (void)err;
+    if (job->plan.to_session) {
+        free(s->spread_result);
+        s->spread_result = job->spread_out;
+        job->spread_out = NULL;
+        session_printf(s,
+                       "spread: %ld cases of drawn parts run; `summary` shows their p5, p50 "
+                       "and p95",
+                       job->plan.spread.n);
+        return 0;
+    }
     if (job->result->total >= 0) {
         job->result->serial = s->last_sweep ? s->last_sweep->serial + 1 : 1;
         sweep_result_free(s->last_sweep);
@@ -638,14 +722,14 @@ static fb_sweep_result *result_for(const sweep_plan *plan)
     for (int m = 0; m < r->material_count; m++)
         snprintf(r->materials[m], sizeof r->materials[m], "%s",
                  plan->material_count ? plan->materials[m] : plan->current_material);
-    r->column_count = plan->column_count;
-    for (int k = 0; k < plan->column_count; k++) {
-        snprintf(r->column_name[k], sizeof r->column_name[k], "%s", plan->columns[k].label);
+    r->column_count = plan->shown_count;
+    for (int k = 0; k < plan->shown_count; k++) {
+        snprintf(r->column_name[k], sizeof r->column_name[k], "%s", plan->shown[k].label);
         for (char *p = r->column_name[k]; *p; p++)
             *p = *p == ' ' ? '_' : *p;
-        r->column_dim[k] = plan->columns[k].dim;
+        r->column_dim[k] = plan->shown[k].dim;
     }
-    r->total = plan->end - plan->first;
+    r->total = (plan->end - plan->first) / plan->per_row;
     return r;
 }
 
@@ -653,6 +737,8 @@ static void sweep_destroy(fb_job *base)
 {
     sweep_job *job = (sweep_job *)base;
     sweep_result_free(job->result);
+    spread_acc_free(&job->acc);
+    free(job->spread_out);
     scene_copy_free(job->scene);
     free(job->window);
     pthread_mutex_destroy(&job->lock);
@@ -661,16 +747,9 @@ static void sweep_destroy(fb_job *base)
     free(job);
 }
 
-int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
+/* The scene's copy and the rows' keeping, then the job to the session. */
+static int start_job(fb_session *s, fb_call *c, sweep_job *job, fb_error *err)
 {
-    sweep_job *job = calloc(1, sizeof *job);
-    if (!job)
-        return fb_fail(err, "sweep: out of memory");
-    if (parse_plan(s, c, &job->plan, err)) {
-        free(job);
-        return -1;
-    }
-    job->base = (fb_job){"sweep", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
     pthread_mutex_init(&job->lock, NULL);
     clock_cond_init(&job->row_done);
     clock_cond_init(&job->room);
@@ -690,4 +769,46 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
     table_layout(&job->plan, &job->table);
     c->bad_word = 0;
     return session_start_job(s, &job->base, c, err);
+}
+
+int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
+{
+    sweep_job *job = calloc(1, sizeof *job);
+    if (!job)
+        return fb_fail(err, "sweep: out of memory");
+    if (parse_plan(s, c, &job->plan, err)) {
+        free(job);
+        return -1;
+    }
+    job->base = (fb_job){"sweep", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
+    return start_job(s, c, job, err);
+}
+
+int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err)
+{
+    if (!s->spread.on || s->no_writes || !(duration > 0.0))
+        return 0;
+    sweep_job *job = calloc(1, sizeof *job);
+    fb_spread_result *out = calloc(1, sizeof *out);
+    if (!job || !out || spread_figures(out->figure)) {
+        free(job);
+        free(out);
+        return fb_fail(err, "spread: out of memory");
+    }
+    out->spread = s->spread;
+    out->count = SPREAD_FIGURES;
+    sweep_plan *plan = &job->plan;
+    snprintf(plan->current_material, sizeof plan->current_material, "%s",
+             session_config(s)->material.name);
+    plan->duration = duration;
+    memcpy(plan->columns, out->figure, sizeof out->figure);
+    plan->column_count = SPREAD_FIGURES;
+    plan->threads = (int)session_config(s)->sweep_threads;
+    plan->shard_n = 1;
+    plan->end = plan->total = 1;
+    plan->to_session = true;
+    plan_spread(s, plan, err);
+    job->spread_out = out;
+    job->base = (fb_job){"spread", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
+    return start_job(s, c, job, err);
 }

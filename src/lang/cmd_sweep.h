@@ -7,4 +7,9 @@
 
 int cmd_sweep(fb_session *s, fb_call *c, fb_error *err);
 
+/* With a spread set (and a session that may write: not a rerun, probe or fuzzer), runs its
+ * cases of drawn parts over the run's `duration` from t = 0, for `summary` and `expect p95 ..`;
+ * nothing otherwise. */
+int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err);
+
 #endif

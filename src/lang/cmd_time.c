@@ -1,5 +1,6 @@
 /* Commands that move model time or schedule against it: run, at, reset. */
 #include "cmd_time.h"
+#include "cmd_sweep.h"
 
 #include "fingerbench/lang/commands.h"
 
@@ -24,9 +25,10 @@ int cmd_run(fb_session *s, fb_call *c, fb_error *err)
     if (s->defer_runs) {
         s->run_requested = true;
         s->run_target = target;
-        return 0;
+    } else if (session_run_to(s, target, err)) {
+        return -1;
     }
-    return session_run_to(s, target, err);
+    return sweep_spread_run(s, c, target, err);
 }
 
 int cmd_at(fb_session *s, fb_call *c, fb_error *err)

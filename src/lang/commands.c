@@ -9,6 +9,7 @@
 #include "cmd_output.h"
 #include "cmd_settings.h"
 #include "cmd_solve.h"
+#include "cmd_spread.h"
 #include "cmd_sweep.h"
 #include "cmd_time.h"
 #include "cmd_tune.h"
@@ -62,7 +63,7 @@ static const fb_command TABLE[] = {
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT, cmd_at, FB_FRONT_NONE},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset, FB_FRONT_NONE},
-    {"expect", "WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
+    {"expect", "[p5|p50|p95] WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
     {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep, FB_FRONT_NONE},
     {"summary", "[clear]", "print the run summary, or restart it from now", 0, cmd_summary, FB_FRONT_NONE},
     {"info", "", "what is set now, with units and sources", 0, cmd_info, FB_FRONT_NONE},
@@ -79,6 +80,7 @@ static const fb_command TABLE[] = {
     {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", BANG, cmd_export, FB_FRONT_EXPORT},
     {"design", "spring [JOINT:joint] [for k = VALUE:stiffness] [outer D:length] [width W:length] [turns N:number] [thickness T:length] [nozzle WIDTH:length] [apply] [force] ..", "the printable spiral spring of a stiffness within the finger's envelope, its printability and strength checks; apply makes it the joint's geometry", NOAT | ANSWER, cmd_design, FB_FRONT_NONE},
     {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path] ..", "one run per case (NAME: a model's number parameter, power or force), a row each", NOAT, cmd_sweep, FB_FRONT_NONE},
+    {"spread", "[E DE:number] [thickness DT:number] [width DW:number] [n N:number] [seed SEED:number] .. | off", "how far printed parts stray (sigma, normal cut at 3 sigma): runs and sweeps also run N cases of drawn parts and report p5, p50, p95", REC, cmd_spread, FB_FRONT_NONE},
     {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply] ..", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost, FB_FRONT_NONE},
     {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", VIEW, cmd_plot, FB_FRONT_PLOT},

@@ -160,7 +160,8 @@ static int parse_piece(tree *t)
         t->fault = "an empty word";
     if (colon && !(n->type = type_named(colon + 1, (int)(t->p - colon - 1))))
         t->fault = "an unknown type";
-    for (int i = 0; !colon && i < n->len; i++)
+    /* One capital letter alone is a symbol people type as such (`spread E 10%`). */
+    for (int i = 0; !colon && n->len > 1 && i < n->len; i++)
         if (isupper((unsigned char)start[i]))
             t->fault = "a keyword in capitals (a placeholder needs its :type)";
     return id;

@@ -63,9 +63,10 @@ static const fb_command_help COMMAND_HELP[] = {
      "      parameter (k1), or rise|overshoot|settle|sserr of the latest control step\n"
      "      (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
      "VALUE in WHAT's unit or $NAME; tol T (same unit) or P% (== needs one);\n"
-     "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
+     "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace;\n"
+     "p5|p50|p95 WHAT  that percentile of the last run's spread (see spread)",
      "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
-     "0.01deg"},
+     "0.01deg    expect p95 peak defl < 12mm"},
     {"keep", "NAME  a word; WHAT  as in expect", "keep abs peak q1    expect peak q1 > $abs"},
     {"summary",
      "clear: restart the summary from now\n"
@@ -141,6 +142,16 @@ static const fb_command_help COMMAND_HELP[] = {
      "thickness T  (default the joint's); nozzle WIDTH  (default `nozzle`, 0.4 mm);\n"
      "apply  makes it the joint's geometry (refused if a check fails, unless force)",
      "design spring 1 for k = 1e-4 Nm/deg apply"},
+    {"spread",
+     "E DE  sigma of the printed modulus: 10% of it, or an amount (0.1GPa);\n"
+     "thickness DT, width DW  sigma of the strip's t and h (5%, or 0.03mm); drawn per\n"
+     "      joint and per case from a normal cut at 3 sigma (3 sigma must stay above 0);\n"
+     "n N  cases (1..100000, default 100); seed SEED  (default 1): the same seed draws the\n"
+     "      same parts whatever the threads or shards; off: no spread. Then each run also\n"
+     "      runs N cases from t = 0 (summary and expect p5|p50|p95 WHAT read them), and a\n"
+     "      sweep gives each column its _p5, _p50 and _p95. A typed or measured k moves as\n"
+     "      E h t^3; the paper convention's as E t^4; h counts in geometry and typed k",
+     "spread E 10% thickness 0.03mm n 500 seed 7    spread off"},
     {"solve",
      "NAME  a number parameter of the model (or power, force); WHAT  as in expect;\n"
      "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",

@@ -220,6 +220,12 @@ static size_t count_lines(const char *text)
 
 fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_error *err)
 {
+    return scene_copy_rerun_parts(copy, how, NULL, err);
+}
+
+fb_session *scene_copy_rerun_parts(const fb_scene_copy *copy, const fb_rerun *how,
+                                   const fb_part parts[3], fb_error *err)
+{
     const char *overrides = how->overrides ? how->overrides : "";
     const char *held = how->held ? how->held : "";
     size_t a = strlen(copy->head), b = strlen(overrides), h = strlen(held), c = strlen(copy->tail);
@@ -245,6 +251,14 @@ fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_
     }
     if (child && how->observer)
         session_set_sample_observer(child, how->observer, how->observer_user);
+    if (child && parts) {
+        fb_config cfg = *session_config(child);
+        memcpy(cfg.part, parts, sizeof cfg.part);
+        if (session_apply_config(child, &cfg, err)) {
+            session_destroy(child);
+            child = NULL;
+        }
+    }
     if (child && session_run_text(child, scene, "rerun", err)) {
         session_destroy(child);
         child = NULL;

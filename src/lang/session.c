@@ -104,6 +104,7 @@ void session_destroy(fb_session *s)
     free(s->timeline.lines);
     sim_destroy(s->sim);
     sweep_result_free(s->last_sweep);
+    free(s->spread_result);
     free(s);
 }
 
@@ -708,6 +709,9 @@ int session_restart(fb_session *s, fb_error *err)
     materials_init(&s->materials);
     session_reset_run(s);
     record_clear(&s->settings);
+    s->spread.on = false;
+    free(s->spread_result);
+    s->spread_result = NULL;
     s->agenda_bytes = 0;
     s->keep_count = 0;
     s->unsaved = false;

@@ -10,6 +10,7 @@
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/session.h"
 #include "fingerbench/lang/units.h"
+#include "fingerbench/model/spread.h"
 
 enum { FB_KEEP_MAX = 64, FB_KEY_LEN = 48, FB_ALLOW_MAX = 16 };
 
@@ -105,6 +106,10 @@ struct fb_session {
     int plot_column;                    /* of the sweep, for `plot sweep COLUMN` */
     fb_text_fn key_help;                /* the workbench's keys, for `help keys` */
     bool rerun_headers;                 /* sweep and solve say what each of their runs runs */
+
+    /* `spread`: runs and sweeps also run drawn parts; the last run's figures of it, or NULL */
+    fb_spread spread;
+    struct fb_spread_result *spread_result;
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

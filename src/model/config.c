@@ -104,17 +104,38 @@ void config_apply_preset(fb_config *cfg, fb_preset preset)
         cfg->inertia_from_links = true;
 }
 
+double deviation_apply(const fb_deviation *d, double nominal)
+{
+    return nominal * (1.0 + d->rel) + d->abs;
+}
+
+/* A typed or measured k is taken as a strip made for it: it moves as E h t^3 does. */
+static double part_scale_fixed(const fb_config *cfg, int joint)
+{
+    const fb_part *p = &cfg->part[joint];
+    double t = cfg->thickness_m[joint], h = cfg->spiral[joint].width_m;
+    double dt = deviation_apply(&p->thickness, t) / t;
+    return deviation_apply(&p->youngs, cfg->material.youngs_pa) / cfg->material.youngs_pa *
+           (deviation_apply(&p->width, h) / h) * dt * dt * dt;
+}
+
 int config_joint_stiffness(const fb_config *cfg, int joint, double *k, fb_error *err)
 {
+    const fb_part *p = &cfg->part[joint];
+    double youngs = deviation_apply(&p->youngs, cfg->material.youngs_pa);
+    double t = deviation_apply(&p->thickness, cfg->thickness_m[joint]);
+    fb_spiral spiral = cfg->spiral[joint];
+    spiral.width_m = deviation_apply(&p->width, spiral.width_m);
+    if (!(youngs > 0.0 && t > 0.0 && spiral.width_m > 0.0))
+        return fb_fail(err, "joint %d: the printed part drawn has E, t or h <= 0", joint + 1);
     switch (cfg->stiffness_source[joint]) {
     case FB_STIFFNESS_PAPER:
-        *k = spring_stiffness_paper(cfg->material.youngs_pa, cfg->thickness_m[joint]);
+        *k = spring_stiffness_paper(youngs, t);
         return 0;
     case FB_STIFFNESS_GEOMETRY:
-        return spring_stiffness_geometry(cfg->material.youngs_pa, cfg->thickness_m[joint],
-                                         &cfg->spiral[joint], k, err);
+        return spring_stiffness_geometry(youngs, t, &spiral, k, err);
     case FB_STIFFNESS_FIXED:
-        *k = cfg->stiffness_fixed[joint];
+        *k = cfg->stiffness_fixed[joint] * part_scale_fixed(cfg, joint);
         return 0;
     }
     return fb_fail(err, "joint %d has no stiffness source", joint + 1);

@@ -73,6 +73,9 @@ uint64_t fnv1a(const void *data, size_t len, uint64_t h);
 
 /* A rerun of the copy with these overrides (how->duration is ignored: the copy's holds). */
 fb_session *scene_copy_rerun(const fb_scene_copy *copy, const fb_rerun *how, fb_error *err);
+/* The same with the three joints' printed springs as made (a spread's draw; NULL: as asked). */
+fb_session *scene_copy_rerun_parts(const fb_scene_copy *copy, const fb_rerun *how,
+                                   const fb_part parts[3], fb_error *err);
 
 /* Replays the current scene (the settings, the overrides, its `at` schedule) from t = 0 for
  * the duration, in a new session that the caller reads and destroys. s is only read, so

@@ -27,6 +27,19 @@ typedef enum fb_stepper {
 
 typedef enum fb_preset { FB_PRESET_DEFAULT, FB_PRESET_PAPER, FB_PRESET_PHYSICAL } fb_preset;
 
+/* How one printed part departs from what was asked of the printer: x' = x (1 + rel) + abs. */
+typedef struct fb_deviation {
+    double rel, abs;
+} fb_deviation;
+
+/* A joint's printed spring as made: its modulus, strip thickness t and width h. All zero (the
+ * defaults) is the part as asked; a spread's draw sets them per case (spread.h). */
+typedef struct fb_part {
+    fb_deviation youngs, thickness, width;
+} fb_part;
+
+double deviation_apply(const fb_deviation *d, double nominal);
+
 typedef struct fb_config {
     fb_material material;
     double thickness_m[3];
@@ -37,6 +50,7 @@ typedef struct fb_config {
     double hub_bore_m;   /* printed spring: hole through the hub (diameter) */
     double ring_width_m; /* printed spring: radial width of the mounting ring outside rout */
     double nozzle_m;     /* printed spring: the nozzle width its printability checks use */
+    fb_part part[3];     /* each joint's printed spring as made: it moves the stiffness only */
 
     double mass_kg[3];
     double length_m[3];
