@@ -1,6 +1,7 @@
 /* The spread of printed parts: with many cases the p50 is the nominal run and the p5..p95 width
  * is what the nominal run's sensitivity to each joint's spring predicts; the same seed draws the
- * same sweep whatever the threads or shards; bad spreads are refused with what is wrong. */
+ * same sweep whatever the threads or shards; solve says the spread at its answer; bad spreads are
+ * refused with what is wrong. */
 #include "helpers.h"
 
 #include "fingerbench/lang/session.h"
@@ -139,6 +140,25 @@ static void same_seed_same_sweep_on_any_threads_and_shards(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* solve says WHAT at its answer over the drawn parts: around the target, p5 below, p95 above. */
+static void solve_says_the_spread_at_its_answer(void **state)
+{
+    (void)state;
+    output out;
+    fb_session *s = new_session(&out);
+    run_lines(s, "material nylon; power 3.4W/cm; at 10s power off; spread E 5% n 400 seed 2");
+    run(s, "solve thickness for peak q1 = 20deg in 0.2mm 1.2mm run 15s");
+    const char *said = strstr(out.text, "solve: with the spread of printed parts (400 cases) peak "
+                                        "q1 is p5 ");
+    assert_non_null(said);
+    double p5 = 0, p50 = 0, p95 = 0;
+    assert_int_equal(
+        sscanf(strstr(said, "p5 "), "p5 %lf deg, p50 %lf deg, p95 %lf deg", &p5, &p50, &p95), 3);
+    assert_true(p5 < 20.0 && 20.0 < p95);
+    assert_near(p50, 20.0, 0.02 * 20.0);
+    session_destroy(s);
+}
+
 static void bad_spreads_are_refused(void **state)
 {
     (void)state;
@@ -175,6 +195,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(p50_is_nominal_and_width_is_the_sensitivity),
         cmocka_unit_test(same_seed_same_sweep_on_any_threads_and_shards),
+        cmocka_unit_test(solve_says_the_spread_at_its_answer),
         cmocka_unit_test(bad_spreads_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

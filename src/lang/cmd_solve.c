@@ -2,6 +2,8 @@
  * Each evaluation is a whole rerun, so they are cached (Brent asks for both ends again when it
  * starts) and counted; the count is bounded, so a solve always ends. */
 #include "cmd_solve.h"
+#include "cmd_spread.h"
+#include "cmd_sweep.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/rerun.h"
@@ -22,6 +24,8 @@ typedef struct solve_plan {
     fb_measure what;
     double target, lo, hi, tol, duration;
     bool apply;
+    fb_spread spread; /* on: the answer's spread is run and said too */
+    int threads;
 } solve_plan;
 
 /* The job: a copy of the scene, the runs so far (cached) and, once run, the answer. */
@@ -197,6 +201,26 @@ static void report(const solve_state *st, const fb_job_io *io, double f)
         io->print(io->print_user, FB_OUTPUT_RESULT, line);
 }
 
+/* WHAT at the answer over the spread's parts. */
+static int report_spread(const solve_state *st, const fb_job_io *io, fb_error *err)
+{
+    const solve_plan *plan = st->plan;
+    double v[4];
+    if (sweep_spread_at(st->scene, &plan->knob, st->answer, &plan->spread, plan->threads,
+                        &plan->what, io, v, err))
+        return -1;
+    char cells[3][48], line[400];
+    for (int p = 0; p < 3; p++)
+        unit_format(v[1 + p], plan->what.dim, cells[p], sizeof cells[p]);
+    snprintf(line, sizeof line,
+             "solve: with the spread of printed parts (%ld cases) %s is p5 %s, "
+             "p50 %s, p95 %s",
+             plan->spread.n, plan->what.label, cells[0], cells[1], cells[2]);
+    if (io->print)
+        io->print(io->print_user, FB_OUTPUT_RESULT, line);
+    return 0;
+}
+
 static int solve_run(fb_job *base, const fb_job_io *io, fb_error *err)
 {
     solve_state *st = (solve_state *)base;
@@ -218,6 +242,8 @@ static int solve_run(fb_job *base, const fb_job_io *io, fb_error *err)
     }
     if (rc == 0)
         report(st, io, evaluate(st->answer, st));
+    if (rc == 0 && plan->spread.on)
+        rc = report_spread(st, io, err);
     return rc;
 }
 
@@ -254,6 +280,9 @@ int cmd_solve(fb_session *s, fb_call *c, fb_error *err)
     }
     if (s->rerun_headers)
         scene_copy_describe(st->scene, st->ran, sizeof st->ran);
+    if (!s->no_writes)
+        st->plan_storage.spread = s->spread;
+    st->plan_storage.threads = (int)session_config(s)->sweep_threads;
     c->bad_word = 0;
     return session_start_job(s, &st->base, c, err);
 }

@@ -196,18 +196,18 @@ static void default_columns(sweep_plan *plan)
 }
 
 /* Each column, then with a spread its p5, p50 and p95 ("peak q1 p5"). */
-static int plan_spread(const fb_session *s, sweep_plan *plan, fb_error *err)
+static int plan_spread(const fb_spread *spread, sweep_plan *plan, fb_error *err)
 {
     plan->per_row = 1;
     plan->shown_count = plan->column_count;
     memcpy(plan->shown, plan->columns, sizeof plan->shown);
-    if (!s->spread.on)
+    if (!spread->on)
         return 0;
     if (!plan->to_session && plan->column_count * 4 > MAX_COLUMNS)
         return fb_fail(err, "sweep: with a spread, at most %d columns (each has 3 percentiles)",
                        MAX_COLUMNS / 4);
-    plan->spread = s->spread;
-    plan->per_row = 1 + s->spread.n;
+    plan->spread = *spread;
+    plan->per_row = 1 + spread->n;
     plan->shown_count = 0;
     for (int k = 0; k < plan->column_count && !plan->to_session; k++) {
         plan->shown[plan->shown_count++] = plan->columns[k];
@@ -248,7 +248,7 @@ static int parse_plan(fb_session *s, fb_call *c, sweep_plan *plan, fb_error *err
     plan->shard_k = s->shard_index;
     plan->shard_n = s->shard_count > 0 ? s->shard_count : 1;
     shard_range(plan->total, plan->shard_k, plan->shard_n, &plan->first, &plan->end);
-    if (plan_spread(s, plan, err))
+    if (plan_spread(&s->spread, plan, err))
         return -1;
     char suffix[32];
     snprintf(suffix, sizeof suffix, ".%d-of-%d", plan->shard_k, plan->shard_n);
@@ -747,12 +747,17 @@ static void sweep_destroy(fb_job *base)
     free(job);
 }
 
-/* The scene's copy and the rows' keeping, then the job to the session. */
-static int start_job(fb_session *s, fb_call *c, sweep_job *job, fb_error *err)
+static void init_sync(sweep_job *job)
 {
     pthread_mutex_init(&job->lock, NULL);
     clock_cond_init(&job->row_done);
     clock_cond_init(&job->room);
+}
+
+/* The scene's copy and the rows' keeping, then the job to the session. */
+static int start_job(fb_session *s, fb_call *c, sweep_job *job, fb_error *err)
+{
+    init_sync(job);
     job->scene = scene_copy_make(s, job->plan.duration, err);
     if (!job->scene) {
         sweep_destroy(&job->base);
@@ -807,8 +812,40 @@ int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err)
     plan->shard_n = 1;
     plan->end = plan->total = 1;
     plan->to_session = true;
-    plan_spread(s, plan, err);
+    plan_spread(&s->spread, plan, err);
     job->spread_out = out;
     job->base = (fb_job){"spread", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
     return start_job(s, c, job, err);
+}
+
+int sweep_spread_at(const fb_scene_copy *scene, const fb_knob *knob, double value,
+                    const fb_spread *spread, int threads, const fb_measure *what,
+                    const fb_job_io *io, double figures[4], fb_error *err)
+{
+    sweep_job *job = calloc(1, sizeof *job);
+    fb_spread_result *out = calloc(1, sizeof *out);
+    if (!job || !out) {
+        free(job);
+        free(out);
+        return fb_fail(err, "spread: out of memory");
+    }
+    sweep_plan *plan = &job->plan;
+    plan->axes[0] = (axis){*knob, value, 1.0, 1};
+    plan->axis_count = 1;
+    plan->columns[0] = *what;
+    plan->column_count = 1;
+    plan->threads = threads;
+    plan->shard_n = 1;
+    plan->end = plan->total = 1;
+    plan->to_session = true;
+    plan_spread(spread, plan, err);
+    job->spread_out = out;
+    job->base = (fb_job){"spread", sweep_run, NULL, sweep_destroy, {0}, ""};
+    init_sync(job);
+    job->scene = (fb_scene_copy *)scene; /* borrowed: not freed with the job */
+    int rc = sweep_run(&job->base, io, err);
+    memcpy(figures, out->value[0], sizeof out->value[0]);
+    job->scene = NULL;
+    sweep_destroy(&job->base);
+    return rc;
 }

@@ -4,6 +4,7 @@
 #define FINGERBENCH_CMD_SWEEP_H
 
 #include "cmd_util.h"
+#include "quantity.h"
 
 int cmd_sweep(fb_session *s, fb_call *c, fb_error *err);
 
@@ -11,5 +12,11 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err);
  * cases of drawn parts over the run's `duration` from t = 0, for `summary` and `expect p95 ..`;
  * nothing otherwise. */
 int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err);
+
+/* On a job's thread: the nominal, p5, p50 and p95 of `what` over the spread's cases of a rerun
+ * of the scene with the knob at value (a sweep of one value), on `threads` threads. */
+int sweep_spread_at(const fb_scene_copy *scene, const fb_knob *knob, double value,
+                    const fb_spread *spread, int threads, const fb_measure *what,
+                    const fb_job_io *io, double figures[4], fb_error *err);
 
 #endif
