@@ -465,7 +465,7 @@ static void keep_row(sweep_job *job, const row *r)
 }
 
 /* With a spread, a row's cases come in one by one: at the last, r becomes the row (each column
- * and its percentiles) or, for a run, its figures go to the session's result. */
+ * and its percentiles) or, for a run, its figures go to the result for the session. */
 static bool fold_case(sweep_job *job, row *r)
 {
     const sweep_plan *plan = &job->plan;
@@ -478,7 +478,7 @@ static bool fold_case(sweep_job *job, row *r)
         spread_acc_figures(&job->acc, k, figures);
         memcpy(out, figures, sizeof figures);
     }
-    return !plan->to_session;
+    return true;
 }
 
 static void emit(sweep_job *job, writer *w, const row *case_row)
@@ -486,6 +486,15 @@ static void emit(sweep_job *job, writer *w, const row *case_row)
     row folded = *case_row, *r = &folded;
     if (job->plan.per_row > 1 && !fold_case(job, r))
         return;
+    if (job->plan.to_session) {
+        char note[160];
+        snprintf(note, sizeof note,
+                 "spread: %ld cases of drawn parts run; `summary` shows their p5, p50 and p95",
+                 job->plan.spread.n);
+        if (w->io->print && job->base.finish) /* a run's, not a solve's: that says its own */
+            w->io->print(w->io->print_user, FB_OUTPUT_INFO, note);
+        return;
+    }
     char screen[2048], line[2048];
     row_lines(&job->plan, &job->table, r, screen, line, sizeof line);
     keep_row(job, r);
@@ -692,10 +701,6 @@ static int sweep_finish(fb_job *base, fb_session *s, fb_error *err)
         free(s->spread_result);
         s->spread_result = job->spread_out;
         job->spread_out = NULL;
-        session_printf(s,
-                       "spread: %ld cases of drawn parts run; `summary` shows their p5, p50 "
-                       "and p95",
-                       job->plan.spread.n);
         return 0;
     }
     if (job->result->total >= 0) {
