@@ -185,10 +185,8 @@ int cmd_summary(fb_session *s, fb_call *c, fb_error *err)
     (void)err;
     if (args_has(&c->args, "clear"))
         sim_clear_summary(s->sim);
-    else {
+    else
         session_print_summary(s);
-        spread_print(s);
-    }
     return 0;
 }
 

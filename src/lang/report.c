@@ -1,5 +1,6 @@
 /* The two longer reports: the run summary and `info`, the settings with units and sources. */
 #include "cmd_output.h"
+#include "cmd_spread.h"
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/params.h"
@@ -77,6 +78,7 @@ void session_print_summary(fb_session *s)
                    sum->defl_peak_t, now.defl_mm);
     print_control_summary(s, sum);
     summary_free(&view);
+    spread_print(s);
 }
 
 static void info_stiffness(fb_session *s)
