@@ -76,6 +76,7 @@ lang_sources = files(
   'lang/shard.c',
   'lang/cmd_sweep.c',
   'lang/cmd_spread.c',
+  'lang/spread_band.c',
   'lang/cmd_solve.c',
   'lang/trace_file.c',
   'lang/trace_check.c',

@@ -1,7 +1,7 @@
 /* The spread of printed parts: with many cases the p50 is the nominal run and the p5..p95 width
  * is what the nominal run's sensitivity to each joint's spring predicts; the same seed draws the
- * same sweep whatever the threads or shards; solve says the spread at its answer; bad spreads are
- * refused with what is wrong. */
+ * same sweep whatever the threads or shards; solve says the spread at its answer; export plot draws
+ * the p5..p95 band; bad spreads are refused with what is wrong. */
 #include "helpers.h"
 
 #include "fingerbench/lang/session.h"
@@ -159,6 +159,38 @@ static void solve_says_the_spread_at_its_answer(void **state)
     session_destroy(s);
 }
 
+/* export plot draws each series' p5..p95 band over the drawn parts: its two edges, one named in
+ * the legend; without a spread, none. */
+static void export_plot_draws_the_band(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fb-band-XXXXXX", line[160], path[128];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/f.svg", dir);
+    output out;
+    fb_session *s = new_session(&out);
+    run_lines(s, "power 3.4W/cm; at 5s power off; run 8s");
+    snprintf(line, sizeof line, "export plot %s", path);
+    run(s, line);
+    char *plain = file_text(path);
+    assert_null(strstr(plain, "_p5"));
+    run_lines(s, "spread thickness 5% n 20; reset; run 8s");
+    snprintf(line, sizeof line, "export! plot %s", path);
+    run(s, line);
+    char *band = file_text(path);
+    static const char *const WANT[] = {"id=\"q1_p5\"", "id=\"q1_p95\"", "id=\"q3_p5\"",
+                                       "id=\"q3_p95\"", ">q2 p5..p95 (20 parts)</text>"};
+    for (size_t i = 0; i < sizeof WANT / sizeof WANT[0]; i++)
+        if (!strstr(band, WANT[i]))
+            fail_msg("the figure has no %s", WANT[i]);
+    free(plain);
+    free(band);
+    session_destroy(s);
+    char cmd[160];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
 static void bad_spreads_are_refused(void **state)
 {
     (void)state;
@@ -196,6 +228,7 @@ int main(void)
         cmocka_unit_test(p50_is_nominal_and_width_is_the_sensitivity),
         cmocka_unit_test(same_seed_same_sweep_on_any_threads_and_shards),
         cmocka_unit_test(solve_says_the_spread_at_its_answer),
+        cmocka_unit_test(export_plot_draws_the_band),
         cmocka_unit_test(bad_spreads_are_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -3,6 +3,7 @@
  * (rerun.h), which holds every sample, or from the last sweep's numbers. Files go through the
  * write confinement (confine.c) and are written whole or not at all. */
 #include "figure_export.h"
+#include "spread_band.h"
 
 #include "fingerbench/base/quote.h"
 #include "fingerbench/lang/chart.h"
@@ -105,7 +106,7 @@ static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_erro
             chart_free(out);
             return fb_fail(err, "export: out of memory for the figure");
         }
-    if (replay(s, &d, err)) {
+    if (replay(s, &d, err) || (s->spread.on && spread_band_add(s, mode, out, err))) {
         chart_free(out);
         return -1;
     }
