@@ -78,6 +78,14 @@ char *file_text(const char *path)
     return strdup(data);
 }
 
+void remove_tree(const char *dir)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (system(cmd) != 0)
+        fail_msg("cannot remove %s", dir);
+}
+
 void assert_refused(fb_session *s, const fb_source *where, const char *line, const char *want)
 {
     fb_error err = {{0}, 0};

@@ -44,6 +44,9 @@ fb_session *new_sweep_session(output *out, int k, int n, int threads);
 /* The whole of a (small) file, allocated; fails the test if it cannot be read. */
 char *file_text(const char *path);
 
+/* Removes a scratch folder and all in it; fails the test if it cannot. */
+void remove_tree(const char *dir);
+
 /* Runs a line from `where` (NULL: the command line) that must fail with a message holding
  * `want`; fails the test, saying what it said, otherwise. */
 void assert_refused(fb_session *s, const fb_source *where, const char *line, const char *want);

@@ -135,9 +135,7 @@ static void same_seed_same_sweep_on_any_threads_and_shards(void **state)
     free(want);
     free(threaded);
     free(got);
-    char cmd[256];
-    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
-    assert_int_equal(system(cmd), 0);
+    remove_tree(dir);
 }
 
 /* solve says WHAT at its answer over the drawn parts: around the target, p5 below, p95 above. */
@@ -186,9 +184,7 @@ static void export_plot_draws_the_band(void **state)
     free(plain);
     free(band);
     session_destroy(s);
-    char cmd[160];
-    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
-    assert_int_equal(system(cmd), 0);
+    remove_tree(dir);
 }
 
 static void bad_spreads_are_refused(void **state)

@@ -234,9 +234,7 @@ static void merged_shards_equal_the_whole_sweep(void **state)
     free(threaded);
     free(got);
     free(after);
-    char cmd[256];
-    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
-    assert_int_equal(system(cmd), 0);
+    remove_tree(dir);
 }
 
 /* A session writing its trace to a new file made from the mkstemp template `path`, under a 2 N
