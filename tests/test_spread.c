@@ -215,6 +215,10 @@ static void bad_spreads_are_refused(void **state)
     assert_refused(s, NULL, "expect p95 q1 < 12deg", "the spread keeps the summary's figures");
     run(s, "spread off");
     assert_refused(s, NULL, "expect p50 peak q1 < 12deg", "no spread has run");
+    /* a thinner strip after the spread was set: a part drawn through 0 fails its case */
+    run(s, "spread thickness 0.1mm n 50");
+    run(s, "thickness 0.2mm");
+    assert_refused(s, NULL, "run 1s", "the printed part drawn has E, t or h <= 0");
     session_destroy(s);
 }
 

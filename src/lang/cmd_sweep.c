@@ -629,7 +629,14 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
     if (plan->csv.path[0] && done > 0)
         snprintf(kept, sizeof kept, " (in %.400s)", plan->csv.path);
     const row *failed = &job->window[job->written % job->window_size];
-    if (job->written < plan->end && failed->done && failed->failed && !cancelled) {
+    bool failure = job->written < plan->end && failed->done && failed->failed && !cancelled;
+    if (failure && plan->to_session) {
+        *err = failed->err;
+        fb_error_prefix(err, "spread case %ld of %ld: ", failed->index % plan->per_row,
+                        plan->spread.n);
+        return -1;
+    }
+    if (failure) {
         double value[2];
         const char *material;
         case_settings(plan, failed->index, value, &material);
@@ -640,6 +647,9 @@ static int outcome(sweep_job *job, bool cancelled, fb_error *err)
                         unit_display(plan->axes[0].knob.dim), material);
         return -1;
     }
+    if (job->written < plan->end && plan->to_session)
+        return fb_fail(err, "spread %s: %ld of %ld cases done; no figures are kept",
+                       cancelled ? "cancelled" : "stopped", done, total);
     if (job->written < plan->end)
         return fb_fail(err, "sweep %s: %ld of %ld cases done; their rows are kept%s",
                        cancelled ? "cancelled" : "stopped", done, total, kept);
