@@ -84,6 +84,7 @@ tmux_tests = {
   'locale_tui' : ['locale_tui.sh', 120],
   'loop_tui' : ['loop_tui.sh', 180],
   'front_cmds_tui' : ['front_cmds_tui.sh', 120],
+  'spread_tui' : ['spread_tui.sh', 120],
 }
 if tmux.found()
   foreach name, script : tmux_tests

@@ -109,18 +109,12 @@ static void describe(const fb_spread *sp, char *out, size_t len)
     snprintf(out + used, len - used, "; %ld cases, seed %llu", sp->n, (unsigned long long)sp->seed);
 }
 
-static void clear_result(fb_session *s)
-{
-    free(s->spread_result);
-    s->spread_result = NULL;
-}
-
 int cmd_spread(fb_session *s, fb_call *c, fb_error *err)
 {
     char text[256];
     if (args_has(&c->args, "off")) {
         s->spread.on = false;
-        clear_result(s);
+        session_drop_spread(s);
         return 0;
     }
     if (c->args.count == 0) {
@@ -149,7 +143,7 @@ int cmd_spread(fb_session *s, fb_call *c, fb_error *err)
     sp.n = (long)n;
     sp.seed = (uint64_t)seed;
     s->spread = sp;
-    clear_result(s);
+    session_drop_spread(s);
     return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "fingerbench/lang/outfile.h"
 #include "fingerbench/lang/rerun.h"
 #include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/spread_band.h"
 #include "fingerbench/lang/sweep_result.h"
 #include "job_internal.h"
 #include "quantity.h"
@@ -394,6 +395,8 @@ typedef struct sweep_job {
     fb_sweep_result *result;      /* the writer's, then the session's (`plot sweep`) */
     spread_acc acc;               /* the writer's: a row's cases, with a spread */
     fb_spread_result *spread_out; /* a run's spread, for the session */
+    bool want_band;               /* and its band, for a front end that draws it */
+    fb_spread_band *band;
 } sweep_job;
 
 static void *sweep_worker(void *arg)
@@ -708,9 +711,11 @@ static int sweep_finish(fb_job *base, fb_session *s, fb_error *err)
     sweep_job *job = (sweep_job *)base;
     (void)err;
     if (job->plan.to_session) {
-        free(s->spread_result);
+        session_drop_spread(s);
         s->spread_result = job->spread_out;
+        s->spread_band = job->band;
         job->spread_out = NULL;
+        job->band = NULL;
         return 0;
     }
     if (job->result->total >= 0) {
@@ -754,6 +759,7 @@ static void sweep_destroy(fb_job *base)
     sweep_result_free(job->result);
     spread_acc_free(&job->acc);
     free(job->spread_out);
+    free(job->band);
     scene_copy_free(job->scene);
     free(job->window);
     pthread_mutex_destroy(&job->lock);
@@ -804,6 +810,20 @@ int cmd_sweep(fb_session *s, fb_call *c, fb_error *err)
     return start_job(s, c, job, err);
 }
 
+/* A run's spread: its cases on the workers, then, for a front end that draws it, its band. */
+static int spread_run(fb_job *base, const fb_job_io *io, fb_error *err)
+{
+    sweep_job *job = (sweep_job *)base;
+    int rc = sweep_run(base, io, err);
+    if (rc || !job->want_band)
+        return rc;
+    job->band = malloc(sizeof *job->band);
+    if (!job->band)
+        return fb_fail(err, "spread: out of memory for the band");
+    return spread_band_compute(job->scene, &job->plan.spread, job->plan.duration, io->cancel,
+                               job->band, err);
+}
+
 int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err)
 {
     if (!s->spread.on || s->no_writes || !(duration > 0.0))
@@ -829,7 +849,8 @@ int sweep_spread_run(fb_session *s, fb_call *c, double duration, fb_error *err)
     plan->to_session = true;
     plan_spread(&s->spread, plan, err);
     job->spread_out = out;
-    job->base = (fb_job){"spread", sweep_run, sweep_finish, sweep_destroy, {0}, ""};
+    job->want_band = s->want_spread_band;
+    job->base = (fb_job){"spread", spread_run, sweep_finish, sweep_destroy, {0}, ""};
     return start_job(s, c, job, err);
 }
 

@@ -3,7 +3,7 @@
  * (rerun.h), which holds every sample, or from the last sweep's numbers. Files go through the
  * write confinement (confine.c) and are written whole or not at all. */
 #include "figure_export.h"
-#include "spread_band.h"
+#include "fingerbench/lang/spread_band.h"
 
 #include "fingerbench/base/quote.h"
 #include "fingerbench/lang/chart.h"
@@ -94,6 +94,23 @@ static int replay(fb_session *s, drawing *d, fb_error *err)
     return d->count == 0 ? fb_fail(err, "export: no samples yet") : 0;
 }
 
+/* Around each line its p5..p95 band over the spread's parts, each a replay of the run so far. */
+static int replay_band(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_error *err)
+{
+    fb_spread_band *band = malloc(sizeof *band);
+    fb_scene_copy *copy = band ? scene_copy_make(s, -1.0, err) : NULL;
+    int rc = copy   ? spread_band_compute(copy, &s->spread, sim_time(s->sim), NULL, band, err)
+             : band ? -1
+                    : fb_fail(err, "export: out of memory for the band");
+    if (rc == 0)
+        rc = spread_band_chart(band, mode, 0, 0.0, INFINITY, out, err);
+    if (rc)
+        fb_error_prefix(err, "export: ");
+    scene_copy_free(copy);
+    free(band);
+    return rc;
+}
+
 /* The run so far in one mode, against time from 0. */
 static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_error *err)
 {
@@ -106,7 +123,7 @@ static int replay_chart(fb_session *s, fb_plot_mode mode, fb_chart *out, fb_erro
             chart_free(out);
             return fb_fail(err, "export: out of memory for the figure");
         }
-    if (replay(s, &d, err) || (s->spread.on && spread_band_add(s, mode, out, err))) {
+    if (replay(s, &d, err) || (s->spread.on && replay_band(s, mode, out, err))) {
         chart_free(out);
         return -1;
     }

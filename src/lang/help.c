@@ -149,7 +149,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "n N  cases (1..100000, default 100); seed SEED  (default 1): the same seed draws the\n"
      "      same parts whatever the threads or shards; off: no spread. Then each run also\n"
      "      runs N cases from t = 0 (summary and expect p5|p50|p95 WHAT read them), and a\n"
-     "      sweep gives each column its _p5, _p50 and _p95. A typed or measured k moves as\n"
+     "      sweep gives each column its _p5, _p50 and _p95; the plot and export plot draw\n"
+     "      each series' p5..p95 band around the trace. A typed or measured k moves as\n"
      "      E h t^3; the paper convention's as E t^4; h counts in geometry and typed k",
      "spread E 10% thickness 0.03mm n 500 seed 7    spread off"},
     {"solve",

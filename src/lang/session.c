@@ -104,7 +104,7 @@ void session_destroy(fb_session *s)
     free(s->timeline.lines);
     sim_destroy(s->sim);
     sweep_result_free(s->last_sweep);
-    free(s->spread_result);
+    session_drop_spread(s);
     free(s);
 }
 
@@ -699,6 +699,15 @@ char *session_live_settings(const fb_session *s)
     return NULL;
 }
 
+void session_drop_spread(fb_session *s)
+{
+    free(s->spread_result);
+    free(s->spread_band);
+    s->spread_result = NULL;
+    s->spread_band = NULL;
+    s->spread_band_serial++;
+}
+
 int session_restart(fb_session *s, fb_error *err)
 {
     fb_config cfg;
@@ -710,8 +719,7 @@ int session_restart(fb_session *s, fb_error *err)
     session_reset_run(s);
     record_clear(&s->settings);
     s->spread.on = false;
-    free(s->spread_result);
-    s->spread_result = NULL;
+    session_drop_spread(s);
     s->agenda_bytes = 0;
     s->keep_count = 0;
     s->unsaved = false;

@@ -110,6 +110,9 @@ struct fb_session {
     /* `spread`: runs and sweeps also run drawn parts; the last run's figures of it, or NULL */
     fb_spread spread;
     struct fb_spread_result *spread_result;
+    struct fb_spread_band *spread_band; /* the last run's band, when the front end wants one */
+    long spread_band_serial;            /* counts the bands set and dropped */
+    bool want_spread_band;
 };
 
 void session_printf(fb_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -117,6 +120,9 @@ void session_print_failure(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 void session_print_result(fb_session *s, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+
+/* Forgets the last run's spread (its figures and band): a new spread, `spread off`, a load. */
+void session_drop_spread(fb_session *s);
 
 /* Applies a new config to the sim (the settings live there only), whole or not at all. */
 int session_apply_config(fb_session *s, const fb_config *cfg, fb_error *err);

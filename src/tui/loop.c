@@ -112,6 +112,9 @@ struct fb_loop {
     char ghost_label[FB_LABEL_LEN];
     fb_sweep_result *sweep; /* under lock: a finished sweep's numbers, for the UI */
     long sweep_serial;      /* of the last one handed over */
+    fb_spread_band *band;   /* under lock: the last run's spread band, new for the UI */
+    bool band_new;          /* under lock: band (or its going) not yet taken */
+    long band_serial;       /* of the last one handed over */
 
     char *view_lines[VIEW_LINES]; /* under lock: a scene's view commands, for the UI to run */
     int view_count;
@@ -642,6 +645,39 @@ static void hand_over_sweep(fb_loop *loop)
     pthread_mutex_unlock(&loop->lock);
 }
 
+/* The last run's spread band, new since the last (or gone: `spread off`, a load), goes to the
+ * UI to draw around the live trace. */
+static void hand_over_band(fb_loop *loop)
+{
+    long serial = 0;
+    const fb_spread_band *b = session_spread_band(loop->session, &serial);
+    if (serial == loop->band_serial)
+        return;
+    fb_spread_band *copy = b ? malloc(sizeof *copy) : NULL;
+    if (b && !copy)
+        return;
+    if (copy)
+        *copy = *b;
+    loop->band_serial = serial;
+    pthread_mutex_lock(&loop->lock);
+    free(loop->band);
+    loop->band = copy;
+    loop->band_new = true;
+    pthread_mutex_unlock(&loop->lock);
+}
+
+bool loop_take_band(fb_loop *loop, fb_spread_band **band)
+{
+    pthread_mutex_lock(&loop->lock);
+    bool changed = loop->band_new;
+    *band = changed ? loop->band : NULL;
+    if (changed)
+        loop->band = NULL;
+    loop->band_new = false;
+    pthread_mutex_unlock(&loop->lock);
+    return changed;
+}
+
 /* A finished job: one line of output goes to the message line, a table to the pager. */
 static void collect_job(fb_loop *loop)
 {
@@ -720,6 +756,7 @@ static void *loop_main(void *arg)
         }
         end_work(loop);
         collect_job(loop);
+        hand_over_band(loop);
         autosave(loop);
         publish(loop);
         pthread_mutex_lock(&loop->lock);
@@ -773,6 +810,7 @@ fb_loop *loop_start(fb_script *script, const char *autosave_path, const char *co
     session_set_cancel(loop->session, &loop->cancel);
     session_set_screen_output(loop->session, true); /* `csv -` would write over the screen */
     session_set_rerun_headers(loop->session, true);
+    session_want_spread_band(loop->session, true);
     session_set_csv_budget(loop->session, csv_max);
     session_set_line_budget(loop->session, script->max_lines);
     loop->background = background_create(wake_from_job, loop);
@@ -817,6 +855,7 @@ bool loop_stop(fb_loop *loop)
     free(loop->document);
     trace_free(&loop->ghost);
     sweep_result_free(loop->sweep);
+    free(loop->band);
     for (int i = 0; i < loop->view_count; i++)
         free(loop->view_lines[i]);
     bool kept = false;

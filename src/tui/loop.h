@@ -5,6 +5,7 @@
 
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/script.h"
+#include "fingerbench/lang/spread_band.h"
 #include "fingerbench/lang/sweep_result.h"
 #include "fingerbench/lang/trace_file.h"
 #include "fingerbench/model/config.h"
@@ -105,6 +106,9 @@ char *loop_take_document(fb_loop *loop);
 /* The numbers of a sweep finished since the last call (the caller frees them with
  * sweep_result_free), or NULL. */
 fb_sweep_result *loop_take_sweep(fb_loop *loop);
+/* Whether the spread band changed since the last call; *band the new one (the caller's to free)
+ * or NULL for none any more. */
+bool loop_take_band(fb_loop *loop, fb_spread_band **band);
 
 /* The oldest view command (plot, theme, window, pin, unpin) a scene or an `at` ran, for the
  * UI to carry out as if typed (the caller frees it), or NULL. */

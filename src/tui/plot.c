@@ -37,9 +37,10 @@ typedef struct pen {
     unsigned dots;
     int phase, marked_col;
     bool mark_points; /* a mark at every point: a sweep's few cases */
+    bool unmarked;    /* no marks at all: a band's edges are not lines of their own */
 } pen;
 
-enum { MARK_EVERY = 12 };
+enum { MARK_EVERY = 12, INK_BAND = INK_TRAIL_OLD };
 
 static pen pen_for(fb_canvas *c, const fb_axis *x, int ink, fb_chart_style style)
 {
@@ -54,7 +55,7 @@ static void pen_mark(pen *p, int dx, int dy)
 {
     int col = dx / 2;
     bool due = p->mark_points || (col + 5 * p->ink) % MARK_EVERY == 0;
-    if (!p->canvas->braille || col == p->marked_col || !due)
+    if (!p->canvas->braille || p->unmarked || col == p->marked_col || !due)
         return;
     canvas_mark(p->canvas, dx, dy, p->ink);
     p->marked_col = col;
@@ -97,6 +98,32 @@ static void plot_series(fb_plot *p, const area *a, const fb_history *h, int seri
         canvas_mark(&p->canvas, line.at_x, line.at_y, line.ink);
 }
 
+/* The p5..p95 band of the last run's spread around series k: its two edges, thin grey dashes
+ * without marks (the legend's one entry names them all), through the band's times inside the
+ * window. */
+static void plot_band(fb_plot *p, const area *a, int k)
+{
+    const fb_plot_view *v = &p->view;
+    const fb_spread_band *b = v->band;
+    int ht = a->panel_rows * (canvas_height(&p->canvas) / a->rows);
+    int panel = plot_view_panel_of(v, k);
+    for (int e = 0; e < 2; e++) {
+        const double *edge = e ? b->hi[v->mode][k] : b->lo[v->mode][k];
+        pen line = pen_for(&p->canvas, &v->x, INK_BAND, CHART_TRAIL);
+        line.unmarked = true;
+        line.ht = ht;
+        line.y = &v->y[panel];
+        line.top = panel * ht;
+        for (int i = 0; i <= SPREAD_BAND_POINTS; i++) {
+            double t = b->t_end * i / SPREAD_BAND_POINTS;
+            if (t < v->x.lo || t > v->x.hi || !isfinite(edge[i]))
+                line.down = false;
+            else
+                pen_to(&line, t, edge[i]);
+        }
+    }
+}
+
 /* A line of the sweep's chart, its points joined in order. */
 static void plot_chart_series(fb_plot *p, const fb_chart_series *series, int ink)
 {
@@ -127,7 +154,7 @@ typedef struct legend_item {
     char label[PIN_LABEL_LEN + CHART_TEXT];
 } legend_item;
 
-enum { LEGEND_MAX = PLOT_MAX_SERIES + 1 + CHART_LINES_DRAWN + PINS_MAX };
+enum { LEGEND_MAX = PLOT_MAX_SERIES + 2 + CHART_LINES_DRAWN + PINS_MAX };
 
 static int item_width(const legend_item *it, const fb_theme *theme)
 {
@@ -162,6 +189,10 @@ static int legend_items(const fb_plot *p, const fb_pins *pins, bool target, lege
             snprintf(out[n++].label, sizeof out->label, "%s", p->view.sweep.series[i].label);
         }
         return n;
+    }
+    if (p->view.band) {
+        out[n] = (legend_item){INK_BAND, false, ""};
+        snprintf(out[n++].label, sizeof out->label, "p5..p95 (%ld parts)", p->view.band->cases);
     }
     char shows[CHART_TEXT] = "";
     for (int k = 0; k < m->series; k++)
@@ -321,6 +352,8 @@ void plot_draw(fb_plot *p, void *window, const fb_history *h, const fb_pins *pin
     for (int i = 0; p->view.mode == PLOT_SWEEP && i < p->view.sweep.count && i < CHART_LINES_DRAWN;
          i++)
         plot_chart_series(p, &p->view.sweep.series[i], chart_line_ink(i));
+    for (int k = 0; p->view.mode != PLOT_SWEEP && p->view.band && k < series; k++)
+        plot_band(p, &a, k);
     for (int g = 0; p->view.mode != PLOT_SWEEP && g < n_pins; g++)
         for (int k = 0; k < series; k++)
             plot_series(p, &a, ghosts[g], k, INK_PIN1 + slots[g]);

@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 bool plot_view_shows_target(const fb_plot_view *v, const fb_sample *s)
@@ -33,6 +34,14 @@ void plot_view_init(fb_plot_view *v, double window_s)
 void plot_view_free(fb_plot_view *v)
 {
     chart_free(&v->sweep);
+    free(v->band);
+}
+
+void plot_view_set_band(fb_plot_view *v, fb_spread_band *band)
+{
+    free(v->band);
+    v->band = band;
+    plot_view_rescale(v);
 }
 
 void plot_view_next_mode(fb_plot_view *v)
@@ -146,6 +155,20 @@ static void data_range(const fb_plot_view *v, const fb_history *h, int panel, do
     }
 }
 
+/* The band's edges inside the window count too, so that the band stays on the plot. */
+static void band_range(const fb_plot_view *v, int panel, double *lo, double *hi)
+{
+    const fb_spread_band *b = v->band;
+    for (int k = 0; b && k < plot_mode_info(v->mode)->series; k++)
+        for (int p = 0; p <= SPREAD_BAND_POINTS && plot_view_panel_of(v, k) == panel; p++) {
+            double t = b->t_end * p / SPREAD_BAND_POINTS;
+            if (t < v->x.lo || t > v->x.hi || !isfinite(b->lo[v->mode][k][p]))
+                continue;
+            *lo = fmin(*lo, b->lo[v->mode][k][p]);
+            *hi = fmax(*hi, b->hi[v->mode][k][p]);
+        }
+}
+
 /* Keeps a panel's scale while the data fill it well, so that it does not jump every frame. */
 static void set_y(fb_plot_view *v, int panel, double lo, double hi, int max_ticks)
 {
@@ -175,6 +198,7 @@ void plot_view_update(fb_plot_view *v, const fb_history *h, const fb_history *co
         data_range(v, h, panel, &lo, &hi);
         for (int g = 0; g < ghost_count; g++)
             data_range(v, ghosts[g], panel, &lo, &hi);
+        band_range(v, panel, &lo, &hi);
         set_y(v, panel, lo, hi, max_ticks);
     }
 }
@@ -218,10 +242,14 @@ int plot_view_chart(const fb_plot_view *v, const fb_history *h, const fb_pins *p
                          chart_add_series(out, "target", "target", plot_view_target_panel(v, last),
                                           PLOT_CHART_TARGET_INK,
                                           plot_series_style(PLOT_SERIES_TARGET)));
+    int lines = out->count;
     for (int k = 0; k < m->series && rc == 0; k++)
         rc = chart_trace(v, h, k,
                          chart_add_series(out, m->names[k], m->names[k], plot_view_panel_of(v, k),
                                           k, plot_series_style(k)));
+    fb_error err = {{0}, 0};
+    if (rc == 0 && v->band)
+        rc = spread_band_chart(v->band, v->mode, lines, v->x.lo, v->x.hi, out, &err);
     if (rc)
         chart_free(out);
     return rc;

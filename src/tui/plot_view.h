@@ -7,6 +7,7 @@
 #include "fingerbench/lang/chart.h"
 #include "fingerbench/lang/plot_axis.h"
 #include "fingerbench/lang/plot_modes.h"
+#include "fingerbench/lang/spread_band.h"
 #include "fingerbench/lang/sweep_result.h"
 #include "history.h"
 #include "pins.h"
@@ -25,6 +26,7 @@ typedef struct fb_plot_view {
     bool has_sweep; /* a sweep's result is there: the sweep mode is one of Tab's */
     fb_chart sweep; /* its chart, of column sweep_column */
     int sweep_column;
+    fb_spread_band *band; /* the last run's spread band, owned; NULL for none */
 } fb_plot_view;
 
 void plot_view_init(fb_plot_view *v, double window_s);
@@ -40,6 +42,9 @@ void plot_view_next_mode(fb_plot_view *v);
  * in msg when it cannot. */
 int plot_view_set_sweep(fb_plot_view *v, const fb_sweep_result *r, int column, char *msg,
                         size_t len);
+/* Takes the band over (NULL: none any more), drawn around the live trace in every mode. */
+void plot_view_set_band(fb_plot_view *v, fb_spread_band *band);
+
 /* Forgets the y scales (after a resize): the next update fits them afresh. */
 void plot_view_rescale(fb_plot_view *v);
 

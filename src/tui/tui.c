@@ -370,6 +370,16 @@ static void take_ghost(screen *sc)
     sc->dirty = true;
 }
 
+/* The last run's spread band: drawn around the live trace from now on (or no more). */
+static void take_band(screen *sc)
+{
+    fb_spread_band *band = NULL;
+    if (!loop_take_band(sc->loop, &band))
+        return;
+    plot_view_set_band(&sc->plot.view, band);
+    sc->dirty = true;
+}
+
 /* A finished sweep's table opens in the pager, whole. */
 static void take_document(screen *sc)
 {
@@ -1016,6 +1026,7 @@ static void run_ui(screen *sc)
             take_document(sc);
             take_ghost(sc);
             take_sweep(sc);
+            take_band(sc);
             take_view_lines(sc);
             draw_frame(sc);
             continue;
