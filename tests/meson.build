@@ -14,7 +14,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact', 'thermal']
+unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact', 'thermal', 'design', 'spread']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
@@ -85,6 +85,7 @@ tmux_tests = {
   'loop_tui' : ['loop_tui.sh', 180],
   'front_cmds_tui' : ['front_cmds_tui.sh', 120],
   'grasp_tui' : ['grasp_tui.sh', 120],
+  'spread_tui' : ['spread_tui.sh', 120],
 }
 if tmux.found()
   foreach name, script : tmux_tests

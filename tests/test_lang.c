@@ -31,11 +31,7 @@ static const fb_source SCENE = {"x.scene", 12, NULL, false, NULL};
 /* Runs a line that must fail, and checks the message holds `want`. */
 static void refused(fb_session *s, const char *line, const char *want)
 {
-    fb_error err = {{0}, 0};
-    if (session_execute(s, line, &SCENE, &err) == 0)
-        fail_msg("'%s' was accepted", line);
-    if (!strstr(err.msg, want))
-        fail_msg("'%s' said \"%s\", not \"%s\"", line, err.msg, want);
+    assert_refused(s, &SCENE, line, want);
 }
 
 static void bad_lines_say_where_and_what(void **state)
@@ -61,7 +57,8 @@ static void bad_lines_say_where_and_what(void **state)
     refused(s, "echo \"open", "x.scene:12:6: the quote opened here is not closed");
     refused(s, "expect q1 == 3deg", "needs a tolerance");
     refused(s, "expect q1 ~ 3deg",
-            "x.scene:12:11: expect: unexpected '~' (usage: expect WHAT <|<=|>|>=|== VALUE");
+            "x.scene:12:11: expect: unexpected '~' (usage: expect [p5|p50|p95] WHAT <|<=|>|>=|== "
+            "VALUE");
     refused(s, "material wood", "no material 'wood' (known: abs, nylon, pla, petg, tpu");
     refused(s, "model fast", "x.scene:12:7: model: unexpected 'fast' (usage: model full|paper)");
     refused(s, "power -1", "out of range (valid: 0 W/cm .. 50 W/cm)");
@@ -503,7 +500,7 @@ static void key_value_slots_read_in_si(void **state)
     assert_near(cfg->material.density_kgm3, 1200.0, 1e-9);
     refused(s, "material define x E=2mm rho=1",
             "x.scene:12:19: material: 'mm' is not a unit for this value (use GPa, MPa, kPa, Pa) "
-            "(usage: material NAME | list | define NAME E=VALUE rho=VALUE)");
+            "(usage: material NAME | list | define NAME E=VALUE rho=VALUE [yield=VALUE])");
     refused(s, "material define x E=2GPa", "a word is missing at the end");
     refused(s, "material define x E=2GPa E=3GPa", "unexpected 'E=3GPa'");
     refused(s, "material define x E= rho=1", "unexpected 'E='");
@@ -637,7 +634,9 @@ static void help_usage_comes_from_the_grammar(void **state)
     (void)state;
     char usage[512];
     commands_usage(commands_find("stiffness"), usage, sizeof usage);
-    assert_string_equal(usage, "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE");
+    assert_string_equal(usage,
+                        "stiffness [JOINT] paper|geometry|measured|theoretical|VALUE [r0 R0] "
+                        "[rout ROUT] [turns N] [width W] [thickness T]");
     commands_usage(commands_find("power"), usage, sizeof usage);
     assert_string_equal(usage, "power VALUE | off | pwm L period T duty D | sine O A F | ramp A B "
                                "over T | steps T V .. | file PATH");
@@ -676,7 +675,9 @@ static void did_you_mean_comes_from_the_grammar(void **state)
             "default|paper|physical)");
     refused(s, "preset soft",
             "x.scene:12:8: preset: unexpected 'soft' (usage: preset default|paper|physical)");
-    refused(s, "stiffness", "(usage: stiffness [JOINT] paper|geometry|measured|theoretical|VALUE)");
+    refused(s, "stiffness",
+            "(usage: stiffness [JOINT] paper|geometry|measured|theoretical|VALUE [r0 R0] [rout "
+            "ROUT] [turns N] [width W] [thickness T])");
     refused(s, "set model x", "model takes one of full, paper, not 'x'");
     fb_error err = {{0}, 0};
     session_execute(s, "thickness 9mm", &CMD, &err);
@@ -873,8 +874,8 @@ static void did_you_mean_is_the_slot_s_closest(void **state)
     output out;
     fb_session *s = new_session(&out);
     static const refusal CASES[] = {
-        {"expect peak defl = 12mm",
-         "x.scene:12:18: expect: unexpected '=' (did you mean '=='? usage: expect WHAT "},
+        {"expect peak defl = 12mm", "x.scene:12:18: expect: unexpected '=' (did you mean '=='? "
+                                    "usage: expect [p5|p50|p95] WHAT "},
         {"expect peak q4 < 3deg",
          "x.scene:12:13: peak: no column 'q4' (did you mean 'q1', 'q2' or 'q3'?"},
         {"expect peek q1 < 3deg", "x.scene:12:8: expect: unexpected 'peek' (did you mean 'peak'?"},

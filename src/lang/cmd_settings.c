@@ -1,6 +1,7 @@
 /* Commands that change settings: set, get, material, thickness, stiffness, model, preset,
  * initial. Each builds a new config and applies it whole, or reports why not. */
 #include "cmd_settings.h"
+#include "fingerbench/lang/spring_export.h"
 
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/lang/params.h"
@@ -37,25 +38,37 @@ int cmd_get(fb_session *s, fb_call *c, fb_error *err)
     } else {
         session_printf(s, "%s = %s  (%s)", p->name, value, p->source);
     }
+    const fb_config *cfg = session_config(s);
+    int joint = p->name[1] - '1';
+    if (p->name[0] == 'k' && joint >= 0 && joint < 3 && !p->name[2] &&
+        cfg->stiffness_source[joint] == FB_STIFFNESS_GEOMETRY) {
+        char geometry[200];
+        spring_describe_geometry(cfg, joint, geometry, sizeof geometry);
+        session_printf(s, "  joint %d's spiral: %s", joint + 1, geometry);
+    }
     return 0;
 }
 
 static int material_define(fb_session *s, fb_call *c, fb_error *err)
 {
-    double youngs = 0.0, density = 0.0;
+    double youngs = 0.0, density = 0.0, yield = NAN; /* no yield: the strength check fails */
     args_number(&c->args, "E", &youngs); /* in Pa and kg/m3, the grammar's E= and rho= */
     args_number(&c->args, "rho", &density);
+    args_number(&c->args, "yield", &yield);
     const char *name = call_arg(c, "NAME")->word;
     snprintf(c->key, sizeof c->key, "define %s", name);
-    return materials_define(&s->materials, name, youngs, density, err);
+    return materials_define(&s->materials, name, youngs, density, yield, err);
 }
 
 static void material_list(fb_session *s)
 {
     for (int i = 0; i < s->materials.count; i++) {
         const fb_material *m = &s->materials.items[i];
-        session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3  %s%s", m->name,
-                       m->youngs_pa / 1e9, m->density_kgm3 / 1e3, m->source,
+        char yield[32] = "  yield ?     ";
+        if (!isnan(m->yield_pa))
+            snprintf(yield, sizeof yield, "  yield %3.0f MPa", m->yield_pa * 1e-6);
+        session_printf(s, "%-8s E = %7.4g GPa  rho = %5.3g g/cm3%s  %s%s", m->name,
+                       m->youngs_pa / 1e9, m->density_kgm3 / 1e3, yield, m->source,
                        strcmp(m->name, session_config(s)->material.name) == 0 ? "  (in use)" : "");
     }
 }
@@ -91,6 +104,44 @@ int cmd_thickness(fb_session *s, fb_call *c, fb_error *err)
     return set_from(s, c, params_find(name), "VALUE", err);
 }
 
+/* `stiffness [J] geometry r0 R0 rout ROUT turns N width W thickness T`: the spiral's dimensions
+ * (each optional) for joint J, or all three; what `design ... apply` writes. */
+static int geometry_args(fb_call *c, fb_config *cfg, int joint, fb_error *err)
+{
+    static const char *const LABELS[] = {"R0", "ROUT", "N", "W", "T"};
+    static const char *const PARAMS[] = {"r0", "rout", "turns", "width", "t1"};
+    for (int k = 0; k < 5; k++) {
+        if (!args_word(&c->args, LABELS[k]))
+            continue;
+        const fb_param *p = params_find(PARAMS[k]);
+        double v = 0.0;
+        if (call_number_in(c, LABELS[k], p->dim, p->min_si, p->max_si, p->name, &v, err))
+            return -1;
+        for (int j = 0; j < 3; j++) {
+            if (joint && j != joint - 1)
+                continue;
+            fb_spiral *sp = &cfg->spiral[j];
+            double *field[] = {&sp->inner_radius_m, &sp->outer_radius_m, &sp->turns, &sp->width_m,
+                               &cfg->thickness_m[j]};
+            *field[k] = v;
+        }
+    }
+    return 0;
+}
+
+/* The dimensions belong to the geometry convention alone. */
+static int geometry_only(fb_call *c, fb_error *err)
+{
+    static const char *const LABELS[] = {"R0", "ROUT", "N", "W", "T"};
+    for (int k = 0; k < 5; k++)
+        if (args_word(&c->args, LABELS[k])) {
+            call_arg(c, LABELS[k]);
+            return fb_fail(err, "stiffness: r0, rout, turns, width and thickness go with "
+                                "`geometry` only");
+        }
+    return 0;
+}
+
 static int set_stiffness_source(fb_config *cfg, int joint, fb_stiffness_source src, double fixed,
                                 const char *label)
 {
@@ -116,8 +167,13 @@ int cmd_stiffness(fb_session *s, fb_call *c, fb_error *err)
         while (strcmp(choice->name, source) != 0)
             choice++;
         set_stiffness_source(&cfg, joint, choice->source, choice->fixed_nm_per_rad, choice->label);
+        if (choice->source == FB_STIFFNESS_GEOMETRY ? geometry_args(c, &cfg, joint, err)
+                                                    : geometry_only(c, err))
+            return -1;
     } else {
         double k = 0.0;
+        if (geometry_only(c, err))
+            return -1;
         const fb_param *p = params_find("k1");
         if (call_number_in(c, "VALUE", FB_DIM_STIFFNESS, p->min_si, p->max_si, "stiffness", &k,
                            err))

@@ -2,6 +2,7 @@
 #include "fingerbench/lang/commands.h"
 
 #include "cmd_control.h"
+#include "cmd_design.h"
 #include "cmd_files.h"
 #include "cmd_fit.h"
 #include "cmd_heat.h"
@@ -10,6 +11,7 @@
 #include "cmd_output.h"
 #include "cmd_settings.h"
 #include "cmd_solve.h"
+#include "cmd_spread.h"
 #include "cmd_sweep.h"
 #include "cmd_time.h"
 #include "cmd_tune.h"
@@ -51,9 +53,9 @@ enum {
 static const fb_command TABLE[] = {
     {"set", "NAME:param VALUE:value", "set a parameter (`help set` lists them, with units and ranges)", REC | BY_ARG | PARAMS, cmd_set, FB_FRONT_NONE},
     {"get", "NAME:param", "show a parameter, its range and source", 0, cmd_get, FB_FRONT_NONE},
-    {"material", "NAME:material | list | define NAME:word E=VALUE:modulus rho=VALUE:density", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
+    {"material", "NAME:material | list | define NAME:word E=VALUE:modulus rho=VALUE:density [yield=VALUE:modulus]", "choose, list or define a spring material", REC, cmd_material, FB_FRONT_NONE},
     {"thickness", "[JOINT:joint] VALUE:length", "spring thickness, all joints or joint 1..3", REC, cmd_thickness, FB_FRONT_NONE},
-    {"stiffness", "[JOINT:joint] :source|VALUE:stiffness", "where the spring stiffness comes from", REC, cmd_stiffness, FB_FRONT_NONE},
+    {"stiffness", "[JOINT:joint] :source|VALUE:stiffness [r0 R0:length] [rout ROUT:length] [turns N:number] [width W:length] [thickness T:length]", "where the spring stiffness comes from; geometry may give the joint's own spiral", REC, cmd_stiffness, FB_FRONT_NONE},
     {"model", ":variant", "full dynamics, or the paper's (diagonal D, no Coriolis)", REC, cmd_model, FB_FRONT_NONE},
     {"preset", ":preset", "Table 2 finger (paper: no joint limits; physical: I = m l^2/12)", REC, cmd_preset, FB_FRONT_NONE},
     {"ambient", "T:celsius", "the room's temperature around the muscle (25 C; C or K)", REC, cmd_ambient, FB_FRONT_NONE},
@@ -70,7 +72,7 @@ static const fb_command TABLE[] = {
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},
     {"at", "TIME:time|+DURATION:time COMMAND:command", "run COMMAND at a model time", NOAT | LATER, cmd_at, FB_FRONT_NONE},
     {"reset", "", "rest state, t = 0, schedule cleared (settings kept)", NOAT, cmd_reset, FB_FRONT_NONE},
-    {"expect", "WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
+    {"expect", "[p5|p50|p95] WHAT:what <|<=|>|>=|== VALUE:number [tol T:number|P%:number] | trace FILE:path within TOL:number [columns q1,..:columns]", "check a value: q1, peak|min|maxabs|final q1, t90 q2, peak defl, k1 ..; or the run against a stored trace", 0, cmd_expect, FB_FRONT_NONE},
     {"keep", "NAME:word WHAT:what", "remember a value, for `expect WHAT OP $NAME`", 0, cmd_keep, FB_FRONT_NONE},
     {"summary", "[clear]", "print the run summary, or restart it from now", COLUMNS, cmd_summary, FB_FRONT_NONE},
     {"info", "", "what is set now, with units and sources", 0, cmd_info, FB_FRONT_NONE},
@@ -85,7 +87,9 @@ static const fb_command TABLE[] = {
     {"save!", "PATH:path", "save, replacing an existing file", BANG, cmd_save, FB_FRONT_NONE},
     {"export", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "a printable spring (STL, OpenSCAD), or a figure (SVG; gnuplot script and CSV): the plot as shown (`plot` picks it), in MODE from a replay of the run so far, or the finger", 0, cmd_export, FB_FRONT_EXPORT},
     {"export!", "spring [JOINT:joint] FILE.stl:path|FILE.scad:path | plot FILE.svg:path [MODE:plotmode] | finger FILE.svg:path | gnuplot FILE.gp:path [MODE:plotmode]", "export, replacing files that exist", BANG, cmd_export, FB_FRONT_EXPORT},
+    {"design", "spring [JOINT:joint] [for k = VALUE:stiffness] [outer D:length] [width W:length] [turns N:number] [thickness T:length] [nozzle WIDTH:length] [apply] [force] ..", "the printable spiral spring of a stiffness within the finger's envelope, its printability and strength checks; apply makes it the joint's geometry", NOAT | ANSWER, cmd_design, FB_FRONT_NONE},
     {"sweep", "NAME:knob FROM:number TO:number step S:number [x NAME2:knob FROM2:number TO2:number step S2:number] [material a,b:materials] [run T:time] [columns C,..:word] [csv PATH:path | csv! PATH:path] ..", "one run per case (NAME: a model's number parameter, power or force), a row each", NOAT, cmd_sweep, FB_FRONT_NONE},
+    {"spread", "[E DE:number] [thickness DT:number] [width DW:number] [n N:number] [seed SEED:number] .. | off", "how far printed parts stray (sigma, normal cut at 3 sigma): runs and sweeps also run N cases of drawn parts and report p5, p50, p95", REC, cmd_spread, FB_FRONT_NONE},
     {"solve", "NAME:knob for WHAT:what = VALUE:number in LO:number HI:number [run D:time] [tol T:number] [apply] ..", "the value of NAME (or power, force) that makes WHAT meet VALUE", NOAT, cmd_solve, FB_FRONT_NONE},
     {"ghost", "FILE.csv:path [LABEL:word]", "show a stored trace (one this program wrote, or of its columns) beside the run", 0, cmd_ghost, FB_FRONT_NONE},
     {"plot", "[MODE:plotmode | sweep [COLUMN:word]]", "what the plot shows and `export plot FILE.svg` draws: a mode of the run, or the last sweep's COLUMN against its parameter, a line per material", VIEW, cmd_plot, FB_FRONT_PLOT},

@@ -183,7 +183,8 @@ static int parse_piece(tree *t)
         if (n->len == 0 || (n->type && n->type->kind != SLOT_NUMBER))
             t->fault = "a KEY=VALUE slot without its key or a number's type";
     }
-    for (int i = 0; !colon && i < n->len; i++)
+    /* One capital letter alone is a symbol people type as such (`spread E 10%`). */
+    for (int i = 0; !colon && n->len > 1 && i < n->len; i++)
         if (isupper((unsigned char)start[i]))
             t->fault = "a keyword in capitals (a placeholder needs its :type)";
     return id;

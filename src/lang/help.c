@@ -20,8 +20,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"material",
      "NAME    a built-in one (material list shows them, with E and rho), or one defined\n"
      "define  E=MODULUS (GPa, " FB_STRINGIFY(FB_MATERIAL_E_MIN_GPA) " .. " FB_STRINGIFY(
-         FB_MATERIAL_E_MAX_GPA) ") rho=DENSITY (g/cm3): a new material",
-     "material nylon    material define soft E=0.05GPa rho=1.1"},
+         FB_MATERIAL_E_MAX_GPA) ") rho=DENSITY (g/cm3): a new material;\n"
+                                "        yield=STRENGTH (MPa) for the printed springs' strength "
+                                "check",
+     "material nylon    material define soft E=0.05GPa rho=1.1 yield=20MPa"},
     {"thickness",
      "JOINT  1, 2 or 3 (optional: all three)\n"
      "VALUE  a length, mm by default, 0.05 .. 5 mm",
@@ -29,8 +31,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"stiffness",
      "JOINT  1, 2 or 3 (optional: all three)\n"
      "paper: E t^4/(12 x 20 mm) in N m/deg; geometry: from the spiral (Eq. 2, 5);\n"
-     "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2",
-     "stiffness geometry    stiffness 1 2e-4"},
+     "measured / theoretical: the paper's Table 2; VALUE: N m/deg, 1e-11 .. 2;\n"
+     "geometry r0 R0 rout ROUT turns N width W thickness T: this joint's own spiral (each "
+     "optional)",
+     "stiffness geometry    stiffness 1 2e-4    stiffness 2 geometry r0 2.5mm turns 0.5"},
     {"model", "full: the whole Euler-Lagrange model; paper: its diagonal inertia, no Coriolis",
      "model paper"},
     {"preset", "default: Table 2 finger with stops; paper: no joint limits; physical: I = m l^2/12",
@@ -83,9 +87,10 @@ static const fb_command_help COMMAND_HELP[] = {
      "      of one, a number parameter (k1), or rise|overshoot|settle|sserr of the latest\n"
      "      control step (an undefined figure fails, saying why); OP  < <= > >= ==;\n"
      "VALUE in WHAT's unit or $NAME; tol T (same unit) or P% (== needs one);\n"
-     "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace",
+     "trace FILE.csv within TOL [columns q1,..]  the run so far against a stored trace;\n"
+     "p5|p50|p95 WHAT  that percentile of the last run's spread (see spread)",
      "expect peak q1 > 11deg    expect t90 q1 == 29.3s tol 0.1s    expect trace ref.csv within "
-     "0.01deg"},
+     "0.01deg    expect p95 peak defl < 12mm"},
     {"keep", "NAME  a word; WHAT  as in expect", "keep abs peak q1    expect peak q1 > $abs"},
     {"summary",
      "clear: restart the summary from now\n"
@@ -122,7 +127,12 @@ static const fb_command_help COMMAND_HELP[] = {
      "save mine.scene"},
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
-     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
+     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD): the spiral\n"
+     "               whose k = E h t^3/(12 L) is the joint's simulated k (N m/deg, the panel's\n"
+     "               unit; the header names the convention that set it), designed as `design\n"
+     "               spring` does unless the joint's stiffness is geometry (then its own spiral);\n"
+     "               refused when no spiral in the envelope has k, or one fails a check\n"
+     "               (export! writes it anyway);\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
      "gnuplot FILE.gp MODE  a script and FILE.csv (a trace: ghost reads it) that draw\n"
@@ -150,6 +160,25 @@ static const fb_command_help COMMAND_HELP[] = {
      "          rows); LABEL  its name in the legend (up to 31 bytes of UTF-8, no control\n"
      "          characters)",
      "ghost yesterday.csv before"},
+    {"design",
+     "JOINT  1, 2 or 3 (default 1): its material, thickness and upper stop;\n"
+     "k = VALUE  N m/deg (default: the joint's simulated k, what export spring prints);\n"
+     "outer D  the part's outer diameter (default: up to 12 mm, the finger's longest link);\n"
+     "width W  strip width h (default: whole 0.25 mm layers up to 12 mm); turns N;\n"
+     "thickness T  (default the joint's); nozzle WIDTH  (default `nozzle`, 0.4 mm);\n"
+     "apply  makes it the joint's geometry (refused if a check fails, unless force)",
+     "design spring 1 for k = 1e-4 Nm/deg apply"},
+    {"spread",
+     "E DE  sigma of the printed modulus: 10% of it, or an amount (0.1GPa);\n"
+     "thickness DT, width DW  sigma of the strip's t and h (5%, or 0.03mm); drawn per\n"
+     "      joint and per case from a normal cut at 3 sigma (3 sigma must stay above 0);\n"
+     "n N  cases (1..100000, default 100); seed SEED  (default 1): the same seed draws the\n"
+     "      same parts whatever the threads or shards; off: no spread. Then each run also\n"
+     "      runs N cases from t = 0 (summary and expect p5|p50|p95 WHAT read them), and a\n"
+     "      sweep gives each column its _p5, _p50 and _p95; the plot and export plot draw\n"
+     "      each series' p5..p95 band around the trace. A typed or measured k moves as\n"
+     "      E h t^3; the paper convention's as E t^4; h counts in geometry and typed k",
+     "spread E 10% thickness 0.03mm n 500 seed 7    spread off"},
     {"solve",
      "NAME  a number parameter of the model (or power, force); WHAT  as in expect;\n"
      "LO HI  the bracket, in NAME's unit; run D s; tol T; apply sets the value found",

@@ -1,9 +1,11 @@
 /* The two longer reports: the run summary and `info`, the settings with units and sources. */
 #include "cmd_output.h"
+#include "cmd_spread.h"
 #include "fingerbench/base/angle.h"
 
 #include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/params.h"
+#include "fingerbench/lang/spring_export.h"
 #include "quantity.h"
 
 #include <math.h>
@@ -117,6 +119,7 @@ void session_print_summary(fb_session *s)
     print_heat_summary(s, sum, &now);
     print_control_summary(s, sum);
     summary_free(&view);
+    spread_print(s);
 }
 
 static void info_stiffness(fb_session *s)
@@ -133,6 +136,11 @@ static void info_stiffness(fb_session *s)
         session_printf(s, "  joint %d  t = %.4g mm  k = %.4g N m/deg = %.4g N m/rad  [%s: %s]",
                        i + 1, cfg->thickness_m[i] * 1e3, k * FB_RAD_PER_DEG, k,
                        spring_source_name(src), how);
+        if (src == FB_STIFFNESS_GEOMETRY) {
+            char geometry[200];
+            spring_describe_geometry(cfg, i, geometry, sizeof geometry);
+            session_printf(s, "           spiral %s", geometry);
+        }
     }
 }
 

@@ -114,6 +114,7 @@ void session_destroy(fb_session *s)
     free(s->timeline.lines);
     sim_destroy(s->sim);
     sweep_result_free(s->last_sweep);
+    session_drop_spread(s);
     free(s);
 }
 
@@ -722,6 +723,15 @@ char *session_live_settings(const fb_session *s)
     return NULL;
 }
 
+void session_drop_spread(fb_session *s)
+{
+    free(s->spread_result);
+    free(s->spread_band);
+    s->spread_result = NULL;
+    s->spread_band = NULL;
+    s->spread_band_serial++;
+}
+
 int session_restart(fb_session *s, fb_error *err)
 {
     fb_config cfg;
@@ -732,6 +742,8 @@ int session_restart(fb_session *s, fb_error *err)
     materials_init(&s->materials);
     session_reset_run(s);
     record_clear(&s->settings);
+    s->spread.on = false;
+    session_drop_spread(s);
     s->agenda.bytes = 0;
     s->keep_count = 0;
     s->unsaved = false;

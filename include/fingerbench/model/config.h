@@ -37,6 +37,18 @@ typedef struct fb_object {
     double damping;   /* N s/m */
     double pad;       /* the finger's half-thickness, added to the radius for contact */
 } fb_object;
+/* How one printed part departs from what was asked of the printer: x' = x (1 + rel) + abs. */
+typedef struct fb_deviation {
+    double rel, abs;
+} fb_deviation;
+
+/* A joint's printed spring as made: its modulus, strip thickness t and width h. All zero (the
+ * defaults) is the part as asked; a spread's draw sets them per case (spread.h). */
+typedef struct fb_part {
+    fb_deviation youngs, thickness, width;
+} fb_part;
+
+double deviation_apply(const fb_deviation *d, double nominal);
 
 typedef struct fb_config {
     fb_material material;
@@ -44,9 +56,11 @@ typedef struct fb_config {
     fb_stiffness_source stiffness_source[3];
     double stiffness_fixed[3];   /* N m/rad, used where the source is FB_STIFFNESS_FIXED */
     char stiffness_label[3][24]; /* names a fixed value: "Table 2 measured", "user" */
-    fb_spiral spiral;
+    fb_spiral spiral[3]; /* each joint's own, used where its source is FB_STIFFNESS_GEOMETRY */
     double hub_bore_m;   /* printed spring: hole through the hub (diameter) */
     double ring_width_m; /* printed spring: radial width of the mounting ring outside rout */
+    double nozzle_m;     /* printed spring: the nozzle width its printability checks use */
+    fb_part part[3];     /* each joint's printed spring as made: it moves the stiffness only */
 
     double mass_kg[3];
     double length_m[3];
