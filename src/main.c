@@ -1,4 +1,5 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
+#include "fingerbench/base/heap.h"
 #include "fingerbench/lang/lexer.h"
 #include "fingerbench/lang/script.h"
 #include "fingerbench/lang/session.h"
@@ -295,6 +296,7 @@ static bool reads_scene_from_stdin(const fb_options *o)
 int main(int argc, char **argv)
 {
     hold_standard_descriptors();
+    heap_keep_freed();
     fb_options opts;
     memset(&opts, 0, sizeof opts);
     int rc = parse_options(argc, argv, &opts);

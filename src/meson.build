@@ -26,6 +26,7 @@ base_sources = files(
   'base/textfile.c',
   'base/csvread.c',
   'base/clock.c',
+  'base/heap.c',
 )
 model_sources = files(
   'model/materials.c',

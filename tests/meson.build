@@ -23,6 +23,9 @@ foreach name : unit_tests
   test(name, exe, timeout : 120)
 endforeach
 
+# A sweep's cases reuse their memory (page faults of the program itself).
+test('heap', executable('test_heap', 'test_heap.c'), args : [fingerbench_exe], timeout : 60)
+
 # The workbench's curses-free drawing decisions (figure zoom, themes and their palette, plot
 # axes, pins, series styles).
 view_sources = files('../src/tui/figure_fit.c', '../src/tui/theme_choice.c', '../src/tui/palette.c',

@@ -265,9 +265,8 @@ static void run_case(const fb_scene_copy *scene, const sweep_plan *plan, fb_canc
     fb_rerun how = {overrides, 0.0, NULL, NULL, cancel, held};
     fb_session *child = scene_copy_rerun(scene, &how, &r->err);
     r->failed = !child;
-    for (int k = 0; child && k < plan->column_count; k++)
-        if (measure_eval(child, &plan->columns[k], &r->values[k], &r->err))
-            r->failed = true;
+    if (child && measure_eval_list(child, plan->columns, plan->column_count, r->values, &r->err))
+        r->failed = true;
     session_destroy(child);
 }
 

@@ -221,30 +221,56 @@ int measure_parse_list(const char *list, fb_measure *out, int max, int *count, f
     return 0;
 }
 
-int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err)
+static bool needs_summary(const fb_measure *m)
+{
+    return m->stat != FB_STAT_PARAM && m->stat != FB_STAT_NOW && m->stat != FB_STAT_FINAL;
+}
+
+/* One measure; sum is the session's summary for those that need it. */
+static int eval_with(const fb_session *s, const fb_summary *sum, const fb_measure *m, double *value,
+                     fb_error *err)
 {
     if (m->stat == FB_STAT_PARAM) {
         *value = params_get(session_config(s), m->param);
         return 0;
     }
     const fb_column *col = m->stat == FB_STAT_CONTROL ? NULL : column_at(m->column);
-    if (m->stat == FB_STAT_NOW || m->stat == FB_STAT_FINAL) {
+    if (!needs_summary(m)) {
         fb_sample now;
         sim_sample_now(session_sim(s), &now);
         *value = column_value_si(col, &now);
         return 0;
     }
+    if (sum->count == 0)
+        return fb_fail(err, "%s: nothing has run yet", m->label);
+    if (!col)
+        return control_eval(s, sum, m, value, err);
+    *value = summary_value(sum, m->stat, col);
+    return 0;
+}
+
+/* The summary is taken once for all the measures: it copies what the run keeps. */
+int measure_eval_list(const fb_session *s, const fb_measure *m, int count, double *values,
+                      fb_error *err)
+{
+    bool wanted = false;
+    for (int k = 0; k < count; k++)
+        wanted |= needs_summary(&m[k]);
     /* The sample at the present time counts: `run 45s; expect peak q1 ..` sees t = 45 s. */
     fb_summary sum;
-    if (session_summary(s, &sum))
-        return fb_fail(err, "%s: out of memory for the summary", m->label);
-    int rc = sum.count == 0 ? fb_fail(err, "%s: nothing has run yet", m->label) : 0;
-    if (rc == 0 && !col)
-        rc = control_eval(s, &sum, m, value, err);
-    else if (rc == 0)
-        *value = summary_value(&sum, m->stat, col);
+    summary_init(&sum);
+    if (wanted && session_summary(s, &sum))
+        return fb_fail(err, "%s: out of memory for the summary", m[0].label);
+    int rc = 0;
+    for (int k = 0; k < count && rc == 0; k++)
+        rc = eval_with(s, &sum, &m[k], &values[k], err);
     summary_free(&sum);
     return rc;
+}
+
+int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err)
+{
+    return measure_eval_list(s, m, 1, value, err);
 }
 
 double measure_sample_value(const fb_measure *m, const fb_sample *s)

@@ -55,6 +55,11 @@ int measure_parse_list(const char *list, fb_measure *out, int max, int *count, f
 /* The measure's value in s now, SI; -1 when a summary has no samples yet. */
 int measure_eval(const fb_session *s, const fb_measure *m, double *value, fb_error *err);
 
+/* count measures into values[0 .. count - 1], as many measure_eval calls would, but taking the
+ * run's summary once; stops at the first that fails. */
+int measure_eval_list(const fb_session *s, const fb_measure *m, int count, double *values,
+                      fb_error *err);
+
 /* The measure's column in one sample, SI (for a measure of a sample column). */
 double measure_sample_value(const fb_measure *m, const fb_sample *s);
 

@@ -4,6 +4,7 @@
  * CPU time over all threads, cases per second, the speed-up over one thread and the ratios
  * against rkf45.
  * Usage: bench_sweep [REPEATS] */
+#include "fingerbench/base/heap.h"
 #include "fingerbench/lang/session.h"
 
 #include <stdio.h>
@@ -61,6 +62,7 @@ int main(int argc, char **argv)
     int repeats = argc > 1 ? atoi(argv[1]) : 3;
     if (repeats < 1)
         repeats = 1;
+    heap_keep_freed(); /* as the program does */
     fb_error err = {{0}, 0};
     fb_session *s = session_create(&err);
     int lines = 0;
