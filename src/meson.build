@@ -27,6 +27,7 @@ base_sources = files(
   'base/csvread.c',
   'base/clock.c',
   'base/heap.c',
+  'base/numfmt.c',
 )
 model_sources = files(
   'model/materials.c',

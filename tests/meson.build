@@ -14,7 +14,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety', 'quote', 'csvread', 'thin']
+unit_tests += ['safety', 'quote', 'csvread', 'thin', 'numfmt']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -1,5 +1,7 @@
 #include "fingerbench/lang/csv.h"
 
+#include "fingerbench/base/numfmt.h"
+
 #include "fingerbench/lang/columns.h"
 #include "fingerbench/lang/outfile.h"
 
@@ -12,8 +14,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+enum { BUFFER_BYTES = 64 * 1024 };
+
 struct fb_csv {
     FILE *out;
+    char buffer[BUFFER_BYTES]; /* stdio's own is a page: a write() every 20 rows */
     int own;
     int write_errno;
     long long bytes, limit; /* limit: 0 for none */
@@ -60,6 +65,8 @@ fb_csv *csv_open_target(const fb_outpath *t, bool replace, fb_error *err)
         free(csv);
         return NULL;
     }
+    if (csv->own)
+        setvbuf(csv->out, csv->buffer, _IOFBF, sizeof csv->buffer);
     long long header = write_header(csv->out);
     if (header < 0)
         csv->write_errno = errno;
@@ -73,49 +80,6 @@ fb_csv *csv_open(const char *path, bool replace, fb_error *err)
     fb_outpath t;
     outpath_plain(&t, path);
     return csv_open_target(&t, replace, err);
-}
-
-enum { DECIMALS = 9 };
-
-/* Appends v with up to 9 decimals, trailing zeros dropped ("0.01", "45", "-1.228533").
- * printf's %g cost more than the whole simulation (the 17-column trace of README, The model:
- * Outputs, at 100 Hz);
- * this is exact to the last printed digit for |v| < 1e6 and deterministic everywhere. */
-static char *put_number(char *p, double v)
-{
-    if (!(fabs(v) < 1e9))
-        return p + sprintf(p, "%.10g", v);
-    long long scaled = llround(v * 1e9);
-    if (scaled == 0) {
-        *p++ = '0';
-        return p;
-    }
-    if (scaled < 0) {
-        *p++ = '-';
-        scaled = -scaled;
-    }
-    long long whole = scaled / 1000000000LL, frac = scaled % 1000000000LL;
-    char digits[24];
-    int n = 0;
-    do {
-        digits[n++] = (char)('0' + whole % 10);
-        whole /= 10;
-    } while (whole > 0);
-    while (n > 0)
-        *p++ = digits[--n];
-    if (frac == 0)
-        return p;
-    *p++ = '.';
-    int last = DECIMALS;
-    while (frac % 10 == 0) {
-        frac /= 10;
-        last--;
-    }
-    for (int i = last - 1; i >= 0; i--) {
-        p[i] = (char)('0' + frac % 10);
-        frac /= 10;
-    }
-    return p + last;
 }
 
 /* Column k of the list, or of the table when there is none. */
@@ -140,7 +104,7 @@ int csv_format_values(const double *v, int count, char *out, int outlen)
         return snprintf(out, (size_t)outlen, "row buffer too small");
     char *p = out;
     for (int k = 0; k < count; k++) {
-        p = put_number(p, v[k]);
+        p = numfmt_trace(p, v[k]);
         *p++ = k + 1 < count ? ',' : '\0';
     }
     return (int)(p - out - 1);
