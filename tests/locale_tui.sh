@@ -36,7 +36,7 @@ check "the panel shows the power with a point" 'wait_for "power 2\.5 W/cm"'
 sleep 1
 T send-keys -t fb ':' "save $work/saved.scene" Enter
 T send-keys -t fb ':' "export plot $work/plot.svg" Enter
-T send-keys -t fb ':' "export spring 1 $work/spring.stl" Enter
+T send-keys -t fb ':' "export spring 1 ascii $work/spring.stl" Enter
 for _ in $(seq 100); do [ -s "$work/spring.stl" ] && break; sleep 0.1; done
 dump() { cat "$work/saved.scene"; }
 check "the saved scene writes its numbers with a point" \

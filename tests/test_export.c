@@ -1,12 +1,13 @@
-/* Printable springs: the STL that `export spring` writes is read back as text and checked as a
- * solid (closed, manifold, outward), against the geometry (box, volume), and the .scad is
- * rendered by OpenSCAD where it is installed. */
+/* Printable springs: the STL that `export spring` writes (binary, and ASCII with `ascii`) is read
+ * back and checked as a solid (closed, manifold, outward), against the geometry (box, volume),
+ * the binary against the ASCII, and the .scad is rendered by OpenSCAD where it is installed. */
 #include "helpers.h"
 
 #include "fingerbench/lang/session.h"
 #include "fingerbench/model/spring.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,21 +19,24 @@ typedef struct stl {
     int facets;
 } stl;
 
-static stl stl_read(const char *path)
+static void stl_reserve(stl *s, int *cap)
 {
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
+    if (s->facets < *cap)
+        return;
+    *cap = *cap ? 2 * *cap : 4096;
+    s->v = realloc(s->v, sizeof *s->v * 3 * (size_t)*cap);
+    s->normal = realloc(s->normal, sizeof *s->normal * (size_t)*cap);
+    assert_true(s->v && s->normal);
+}
+
+static stl stl_read_ascii(FILE *f)
+{
     stl s = {0};
     int cap = 0, nv = 0;
     char line[512];
     while (fgets(line, sizeof line, f)) {
         double a, b, c;
-        if (s.facets >= cap) {
-            cap = cap ? 2 * cap : 4096;
-            s.v = realloc(s.v, sizeof *s.v * 3 * (size_t)cap);
-            s.normal = realloc(s.normal, sizeof *s.normal * (size_t)cap);
-            assert_true(s.v && s.normal);
-        }
+        stl_reserve(&s, &cap);
         if (sscanf(line, " facet normal %lf %lf %lf", &a, &b, &c) == 3) {
             s.normal[s.facets][0] = a, s.normal[s.facets][1] = b, s.normal[s.facets][2] = c;
         } else if (sscanf(line, " vertex %lf %lf %lf", &a, &b, &c) == 3) {
@@ -42,8 +46,53 @@ static stl stl_read(const char *path)
                 s.facets++;
         }
     }
-    fclose(f);
     assert_int_equal(nv, 3 * s.facets);
+    return s;
+}
+
+static double float_le(const unsigned char *p)
+{
+    uint32_t bits =
+        (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+    float v;
+    memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
+/* 80 bytes of header, the count, then 50 bytes a facet: the file's size must say the same. */
+static stl stl_read_binary(FILE *f)
+{
+    unsigned char head[84], facet[50];
+    assert_int_equal(fread(head, 1, sizeof head, f), sizeof head);
+    long count = (long)((uint32_t)head[80] | (uint32_t)head[81] << 8 | (uint32_t)head[82] << 16 |
+                        (uint32_t)head[83] << 24);
+    stl s = {0};
+    int cap = 0;
+    while (fread(facet, 1, sizeof facet, f) == sizeof facet) {
+        stl_reserve(&s, &cap);
+        for (int k = 0; k < 3; k++)
+            s.normal[s.facets][k] = float_le(facet + 4 * k);
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++)
+                s.v[3 * s.facets + j][k] = float_le(facet + 12 + 12 * j + 4 * k);
+        assert_int_equal(facet[48] | facet[49], 0);
+        s.facets++;
+    }
+    assert_true(feof(f));
+    assert_int_equal(s.facets, count);
+    return s;
+}
+
+/* ASCII STL starts "solid"; binary must not (ours does not). */
+static stl stl_read(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    char start[6] = "";
+    size_t n = fread(start, 1, 5, f);
+    rewind(f);
+    stl s = n == 5 && memcmp(start, "solid", 5) == 0 ? stl_read_ascii(f) : stl_read_binary(f);
+    fclose(f);
     return s;
 }
 
@@ -164,14 +213,20 @@ static fb_session *session_with(const char *commands)
     return s;
 }
 
-static void export_to(fb_session *s, const char *what, char *path, size_t len)
+/* `export spring [OPTION] PATH`, PATH in /tmp named after `what`. */
+static void export_with(fb_session *s, const char *option, const char *what, char *path, size_t len)
 {
     snprintf(path, len, "/tmp/fingerbench-test-%d-%s", (int)getpid(), what);
     char line[600];
-    snprintf(line, sizeof line, "export spring %s", path);
+    snprintf(line, sizeof line, "export spring %s%s", option, path);
     fb_error err;
     if (session_execute(s, line, NULL, &err))
         fail_msg("%s", err.msg);
+}
+
+static void export_to(fb_session *s, const char *what, char *path, size_t len)
+{
+    export_with(s, "", what, path, len);
 }
 
 static void check_case(const spring_case *c)
@@ -235,6 +290,39 @@ static void other_springs_too(void **state)
     spring_case odd = {
         "set r0 4 mm\nset turns 2.5\nset rout 14 mm\nset width 6 mm", 4, 14, 2.5, 0.4, 6, 3, 2};
     check_case(&odd);
+}
+
+/* The binary STL is the ASCII one in floats: the same facets, vertices within a float's
+ * rounding of the ASCII's 1e-6 mm, and both closed manifolds. */
+static void binary_stl_is_the_ascii_one(void **state)
+{
+    (void)state;
+    fb_session *s = session_with("thickness 0.6 mm");
+    char bin_path[512], text_path[512];
+    export_to(s, "binary.stl", bin_path, sizeof bin_path);
+    export_with(s, "1 ascii ", "ascii.stl", text_path, sizeof text_path);
+    stl bin = stl_read(bin_path), text = stl_read(text_path);
+    FILE *f = fopen(text_path, "r");
+    char start[6] = "";
+    assert_int_equal(fread(start, 1, 5, f), 5);
+    fclose(f);
+    assert_string_equal(start, "solid");
+    assert_true(bin.facets > 1000);
+    assert_int_equal(bin.facets, text.facets);
+    for (int i = 0; i < 3 * bin.facets; i++)
+        for (int k = 0; k < 3; k++)
+            assert_true(fabs(bin.v[i][k] - text.v[i][k]) <= 2e-6 + 1e-7 * fabs(text.v[i][k]));
+    for (int f = 0; f < bin.facets; f++)
+        for (int k = 0; k < 3; k++)
+            assert_true(fabs(bin.normal[f][k] - text.normal[f][k]) <= 1e-6);
+    assert_closed_manifold(&bin);
+    assert_closed_manifold(&text);
+    assert_normals_follow_winding(&bin);
+    stl_free(&bin);
+    stl_free(&text);
+    unlink(bin_path);
+    unlink(text_path);
+    session_destroy(s);
 }
 
 static void header_gives_parameters_and_stiffness(void **state)
@@ -307,6 +395,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(default_spring_is_a_closed_solid_of_the_right_size),
         cmocka_unit_test(other_springs_too),
+        cmocka_unit_test(binary_stl_is_the_ascii_one),
         cmocka_unit_test(header_gives_parameters_and_stiffness),
         cmocka_unit_test(scad_renders_in_openscad),
         cmocka_unit_test(unprintable_springs_are_refused),

@@ -2,6 +2,8 @@
  * Panels are stacked in the plot area and share the x axis; the legend sits at the top right. */
 #include "fingerbench/lang/chart.h"
 
+#include "fingerbench/base/numfmt.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -289,9 +291,16 @@ static void write_series(FILE *out, const fb_chart *c, const fb_axis *x, const f
     write_stroke(out, s);
     fprintf(out, " points=\"");
     bool first = true;
+    char pair[2 * NUMFMT_ROOM + 2];
     for (long k = 0; k < s->count; k++)
         if (isfinite(s->x[k]) && isfinite(s->y[k])) {
-            fprintf(out, "%s%.2f,%.2f", first ? "" : " ", px(x, s->x[k]), py(y, &f, s->y[k]));
+            char *p = pair;
+            if (!first)
+                *p++ = ' ';
+            p = numfmt_fixed(p, px(x, s->x[k]), 2);
+            *p++ = ',';
+            p = numfmt_fixed(p, py(y, &f, s->y[k]), 2);
+            fwrite(pair, 1, (size_t)(p - pair), out);
             first = false;
         }
     fprintf(out, "\"/>\n");

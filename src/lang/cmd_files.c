@@ -116,12 +116,12 @@ int cmd_save(fb_session *s, fb_call *c, fb_error *err)
     return 0;
 }
 
-/* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
-static int export_spring_to(fb_session *s, const fb_call *c, int joint, const char *path,
-                            const char *exists_hint, fb_error *err)
+/* `export spring [JOINT] [ascii] FILE`: the file is made in memory, then written atomically. */
+static int export_spring_to(fb_session *s, const fb_call *c, int joint, bool ascii,
+                            const char *path, const char *exists_hint, fb_error *err)
 {
     fb_spring_format format;
-    if (spring_format_of(path, &format, err))
+    if (spring_format_of(path, ascii, &format, err))
         return -1;
     const fb_config *cfg = session_config(s);
     fb_spring_print print;
@@ -141,7 +141,7 @@ static int export_spring_to(fb_session *s, const fb_call *c, int joint, const ch
     if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
-        rc = session_write_atomically("export", &resolved, text, exists_hint, err);
+        rc = session_write_bytes_atomically("export", &resolved, text, len, exists_hint, err);
     else
         rc = may < 0 ? -1 : 0;
     free(text);
@@ -164,17 +164,18 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     if (strcmp(w->word[1], "spring") != 0)
         return fb_fail(err, "export: spring, plot, finger or gnuplot (see `help export`)");
     int joint = 0, at = 2;
-    if (w->count == 4) {
-        c->bad_word = 2;
-        if (strlen(w->word[2]) != 1 || w->word[2][0] < '1' || w->word[2][0] > '3')
+    if (w->count > at + 1 && strcmp(w->word[at], "ascii") != 0) {
+        c->bad_word = at;
+        if (strlen(w->word[at]) != 1 || w->word[at][0] < '1' || w->word[at][0] > '3')
             return fb_fail(err, "export spring: the joint is 1, 2 or 3");
-        joint = w->word[2][0] - '1';
-        at = 3;
+        joint = w->word[at++][0] - '1';
     }
+    bool ascii = w->count > at + 1 && strcmp(w->word[at], "ascii") == 0;
+    at += ascii;
     if (call_need(c, at, "a file name (.stl or .scad)", err) || call_end(c, at + 1, err))
         return -1;
     c->bad_word = at;
-    return export_spring_to(s, c, joint, w->word[at], export_hint(c), err);
+    return export_spring_to(s, c, joint, ascii, w->word[at], export_hint(c), err);
 }
 
 void session_set_ghost_sink(fb_session *s, fb_ghost_fn sink, void *user)

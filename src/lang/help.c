@@ -96,7 +96,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "save mine.scene"},
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
-     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD)\n"
+     "spring JOINT [ascii] FILE  JOINT 1, 2 or 3; FILE.stl (binary mesh; ascii: ASCII STL)\n"
+     "               or FILE.scad (OpenSCAD)\n"
      "plot FILE.svg  the plot as shown (window, pins; `plot` picks it); with MODE (see plot),\n"
      "               the run so far replayed; finger FILE.svg  the finger now and its trail;\n"
      "gnuplot FILE.gp MODE  a script and FILE.csv (a trace: ghost reads it) that draw\n"

@@ -159,11 +159,17 @@ static int write_fully(int fd, const char *data, size_t len)
 int session_write_atomically(const char *verb, const fb_outpath *t, const char *text,
                              const char *exists_hint, fb_error *err)
 {
+    return session_write_bytes_atomically(verb, t, text, strlen(text), exists_hint, err);
+}
+
+int session_write_bytes_atomically(const char *verb, const fb_outpath *t, const char *data,
+                                   size_t len, const char *exists_hint, fb_error *err)
+{
     fb_outfile f;
     int fd = outfile_create(verb, t, exists_hint, &f, err);
     if (fd < 0)
         return -1;
-    int failed = write_fully(fd, text, strlen(text)) || outfile_sync(fd) != 0;
+    int failed = write_fully(fd, data, len) || outfile_sync(fd) != 0;
     int e = errno;
     if (close(fd) != 0 && !failed) {
         failed = 1;

@@ -127,6 +127,9 @@ double session_quantize_time(double t);
  * with `verb` ("save", "export"); with `exists_hint` an existing file is refused (outfile.h). */
 int session_write_atomically(const char *verb, const fb_outpath *t, const char *text,
                              const char *exists_hint, fb_error *err);
+/* The same for `len` bytes that may hold NULs (binary STL). */
+int session_write_bytes_atomically(const char *verb, const fb_outpath *t, const char *data,
+                                   size_t len, const char *exists_hint, fb_error *err);
 
 /* `save` to a checked target: an existing file only with `overwrite`. */
 int session_save_to(fb_session *s, const fb_outpath *t, bool overwrite, fb_error *err);

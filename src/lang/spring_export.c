@@ -1,11 +1,14 @@
-/* Text writers of the printable spring: ASCII STL from the library's mesh, and OpenSCAD source
- * that rebuilds the same outline from named variables. */
+/* Writers of the printable spring: STL (binary, or ASCII on request) from the library's mesh,
+ * and OpenSCAD source that rebuilds the same outline from named variables. */
 #include "fingerbench/lang/spring_export.h"
 #include "fingerbench/base/angle.h"
 
+#include "fingerbench/base/numfmt.h"
 #include "fingerbench/base/quote.h"
 
 #include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <string.h>
 #include <strings.h>
 
@@ -24,12 +27,14 @@ static int ends_with(const char *s, const char *end)
     return n > m && strcasecmp(s + n - m, end) == 0;
 }
 
-int spring_format_of(const char *path, fb_spring_format *out, fb_error *err)
+int spring_format_of(const char *path, bool ascii, fb_spring_format *out, fb_error *err)
 {
     if (ends_with(path, ".stl"))
-        *out = FB_SPRING_STL;
-    else if (ends_with(path, ".scad"))
+        *out = ascii ? FB_SPRING_STL_ASCII : FB_SPRING_STL;
+    else if (ends_with(path, ".scad") && !ascii)
         *out = FB_SPRING_SCAD;
+    else if (ascii)
+        return fb_fail(err, "export spring: ascii is for an .stl file");
     else
         return fb_fail(err, "export spring: the file must end in .stl or .scad");
     return 0;
@@ -53,18 +58,79 @@ static void write_header(FILE *out, const char *lead, const char *sep, const fb_
             k, k * FB_RAD_PER_DEG, sep);
 }
 
+static char *put_triple(char *p, const char *lead, const double v[3], double scale, bool sci)
+{
+    size_t n = strlen(lead);
+    memcpy(p, lead, n);
+    p += n;
+    for (int k = 0; k < 3; k++) {
+        *p++ = ' ';
+        p = sci ? numfmt_sci(p, v[k] * scale, 6) : numfmt_fixed(p, v[k] * scale, 6);
+    }
+    *p++ = '\n';
+    return p;
+}
+
+/* The numbers as printf's %.6e (normals) and %.6f (vertices, mm) would give them. */
 static void write_stl_facets(FILE *out, const fb_mesh *m)
 {
+    char text[4 * (3 * NUMFMT_ROOM + 32)];
     for (int i = 0; i < m->triangle_count; i++) {
         double n[3];
         mesh_triangle_normal(m, i, n);
-        fprintf(out, "  facet normal %.6e %.6e %.6e\n    outer loop\n", n[0], n[1], n[2]);
-        for (int j = 0; j < 3; j++) {
-            const double *v = m->vertex[m->triangle[i][j]];
-            fprintf(out, "      vertex %.6f %.6f %.6f\n", v[0] * 1e3, v[1] * 1e3, v[2] * 1e3);
-        }
-        fprintf(out, "    endloop\n  endfacet\n");
+        char *p = put_triple(text, "  facet normal", n, 1.0, true);
+        p += sprintf(p, "    outer loop\n");
+        for (int j = 0; j < 3; j++)
+            p = put_triple(p, "      vertex", m->vertex[m->triangle[i][j]], 1e3, false);
+        p += sprintf(p, "    endloop\n  endfacet\n");
+        fwrite(text, 1, (size_t)(p - text), out);
     }
+}
+
+static char *put_float_le(char *p, double v)
+{
+    float f = (float)v;
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof bits);
+    for (int b = 0; b < 4; b++)
+        *p++ = (char)(bits >> (8 * b) & 0xff);
+    return p;
+}
+
+/* Binary STL: an 80-byte header (not starting "solid", which readers take for ASCII), the
+ * facet count, then per facet the normal and three vertices as little-endian floats (mm) and
+ * two bytes of attributes. A sixth of the ASCII size, and no number formatting. */
+static int write_stl_binary(FILE *out, const fb_spring_print *p, const char *material, double k,
+                            fb_error *err)
+{
+    fb_mesh m;
+    if (spring_mesh_build(p, &m, err))
+        return -1;
+    char header[80] = {0}, line[256];
+    snprintf(line, sizeof line,
+             "fingerbench spring, mm: t = %.6g, material %s, k = %.6g N m/rad (geometry)",
+             p->thickness_m * 1e3, material, k);
+    memcpy(header, line, strlen(line) < sizeof header ? strlen(line) : sizeof header);
+    fwrite(header, 1, sizeof header, out);
+    uint32_t count = (uint32_t)m.triangle_count;
+    char facet[50] = {0};
+    for (int b = 0; b < 4; b++)
+        facet[b] = (char)(count >> (8 * b) & 0xff);
+    fwrite(facet, 1, 4, out);
+    for (int i = 0; i < m.triangle_count; i++) {
+        double n[3];
+        mesh_triangle_normal(&m, i, n);
+        char *q = facet;
+        for (int c = 0; c < 3; c++)
+            q = put_float_le(q, n[c]);
+        for (int j = 0; j < 3; j++)
+            for (int c = 0; c < 3; c++)
+                q = put_float_le(q, m.vertex[m.triangle[i][j]][c] * 1e3);
+        q[0] = q[1] = 0;
+        fwrite(facet, 1, sizeof facet, out);
+    }
+    mesh_free(&m);
+    return 0;
 }
 
 /* STL has no comment syntax: the header goes on the `solid` line, which readers take as a name. */
@@ -131,6 +197,8 @@ int spring_write(FILE *out, fb_spring_format format, const fb_spring_print *p, c
         return -1;
     *stiffness = spring_stiffness_strip(youngs_pa, p->spiral.width_m, p->thickness_m, length_m);
     if (format == FB_SPRING_STL)
+        return write_stl_binary(out, p, material, *stiffness, err);
+    if (format == FB_SPRING_STL_ASCII)
         return write_stl(out, p, material, youngs_pa, length_m, *stiffness, err);
     return write_scad(out, p, material, youngs_pa, length_m, *stiffness, err);
 }
