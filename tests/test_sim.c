@@ -159,6 +159,78 @@ static void grid_and_right_continuity(void **state)
     sim_destroy(sim);
 }
 
+/* The first sample at or above 90 % of each joint's peak, by a sink that sees every sample. */
+typedef struct first_at {
+    double threshold[3], t[3];
+} first_at;
+
+static void find_first_at(const fb_sample *x, void *user)
+{
+    first_at *f = user;
+    for (int i = 0; i < 3; i++)
+        if (isnan(f->t[i]) && x->q_deg[i] >= f->threshold[i])
+            f->t[i] = x->t;
+}
+
+/* Power on from t = 0 to `until` at `hz`: the summary's t90 and the exact one, by a second run
+ * (the same bits) whose sink looks for the first sample at 90 % of the first run's peaks. */
+static void rise_run(double hz, double until, double t90[3], double exact[3], int *kept)
+{
+    fb_config cfg;
+    config_defaults(&cfg);
+    cfg.sample_hz = hz;
+    fb_sim *sim = run_constant(&cfg, FB_INPUT_POWER, 3.4, until);
+    sim_flush(sim);
+    const fb_summary *sum = sim_summary(sim);
+    first_at f = {{0}, {NAN, NAN, NAN}};
+    *kept = 0;
+    for (int i = 0; i < 3; i++) {
+        t90[i] = summary_t90(sum, i);
+        f.threshold[i] = 0.9 * sum->q_peak[i];
+        int n = sum->rise[i].count - sum->rise[i].first;
+        *kept = n > *kept ? n : *kept;
+    }
+    sim_destroy(sim);
+    fb_error err;
+    sim = sim_create(&cfg, &err);
+    sim_set_sink(sim, find_first_at, &f);
+    fb_schedule on = schedule_constant(3.4);
+    if (sim_set_input(sim, FB_INPUT_POWER, &on, &err) || sim_advance_to(sim, until, &err))
+        fail_msg("%s", err.msg);
+    sim_flush(sim);
+    memcpy(exact, f.t, sizeof f.t);
+    sim_destroy(sim);
+}
+
+/* Under its cap the record drops only what can no longer be the answer: t90 is exact. */
+static void t90_is_exact_under_the_records_cap(void **state)
+{
+    (void)state;
+    double t90[3], exact[3];
+    int kept = 0;
+    rise_run(1000.0, 60.0, t90, exact, &kept);
+    assert_true(kept < FB_RISE_KEPT);
+    for (int i = 0; i < 3; i++)
+        assert_memory_equal(&t90[i], &exact[i], sizeof(double));
+}
+
+/* At 10 kHz for 450 s with the power on every sample is a new peak (4.5 million; all of them
+ * were kept): the record stays within its cap, and t90 is later than the exact one by at most
+ * the time the angle takes to rise one thinning step (0.1 .. 0.2 ms here; a millisecond
+ * allowed). */
+static void rise_record_is_bounded_at_any_rate(void **state)
+{
+    (void)state;
+    double t90[3], exact[3];
+    int kept = 0;
+    rise_run(10000.0, 450.0, t90, exact, &kept);
+    assert_true(kept <= FB_RISE_KEPT);
+    for (int i = 0; i < 3; i++) {
+        print_message("q%d: t90 %.5f s, exact %.5f s\n", i + 1, t90[i], exact[i]);
+        assert_true(t90[i] >= exact[i] && t90[i] - exact[i] <= 1e-3);
+    }
+}
+
 static void live_change_keeps_state(void **state)
 {
     (void)state;
@@ -432,6 +504,8 @@ int main(void)
         cmocka_unit_test(fig7_nylon_deflects_more_than_abs),
         cmocka_unit_test(steppers_agree_to_a_ten_thousandth_degree),
         cmocka_unit_test(grid_and_right_continuity),
+        cmocka_unit_test(t90_is_exact_under_the_records_cap),
+        cmocka_unit_test(rise_record_is_bounded_at_any_rate),
         cmocka_unit_test(live_change_keeps_state),
         cmocka_unit_test(slices_match_one_advance),
         cmocka_unit_test(dense_output_makes_slicing_invisible),

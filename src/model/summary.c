@@ -26,11 +26,14 @@ int summary_copy(fb_summary *dst, const fb_summary *src)
     summary_init(dst);
     *dst = *src;
     for (int i = 0; i < 3; i++) {
+        const fb_rise *from = &src->rise[i];
         fb_rise *r = &dst->rise[i];
-        size_t bytes = sizeof(double) * (size_t)src->rise[i].count;
+        int kept = from->count - from->first;
+        size_t bytes = sizeof(double) * (size_t)kept;
         r->t = bytes ? malloc(bytes) : NULL;
         r->value = bytes ? malloc(bytes) : NULL;
-        r->cap = src->rise[i].count;
+        r->first = 0;
+        r->count = r->cap = kept;
         if (bytes && (!r->t || !r->value)) {
             for (int j = 0; j <= i; j++) {
                 free(dst->rise[j].t);
@@ -40,15 +43,48 @@ int summary_copy(fb_summary *dst, const fb_summary *src)
             return -1;
         }
         if (bytes) {
-            memcpy(r->t, src->rise[i].t, bytes);
-            memcpy(r->value, src->rise[i].value, bytes);
+            memcpy(r->t, from->t + from->first, bytes);
+            memcpy(r->value, from->value + from->first, bytes);
         }
     }
     return 0;
 }
 
+/* Entries from i on move to the front, keeping those at least `step` above the last kept, and
+ * the newest always. */
+static void rise_keep(fb_rise *r, double step)
+{
+    int out = 0;
+    for (int i = r->first; i < r->count; i++)
+        if (out == 0 || i == r->count - 1 || r->value[i] >= r->value[out - 1] + step) {
+            r->t[out] = r->t[i];
+            r->value[out] = r->value[i];
+            out++;
+        }
+    r->first = 0;
+    r->count = out;
+}
+
+/* Full at FB_RISE_KEPT: drop what pruning let go, and if that is not enough thin to about half,
+ * a value step apart, so that the steep rise keeps every sample and the creep fewer. */
+static void rise_make_room(fb_rise *r)
+{
+    if (r->first > 0) {
+        rise_keep(r, 0.0);
+        return;
+    }
+    rise_keep(r, (r->value[r->count - 1] - r->value[0]) / (FB_RISE_KEPT / 2));
+    r->thinned++;
+}
+
+/* A new running maximum; those below 90 % of it can no longer be the answer of t90. */
 static int rise_push(fb_rise *r, double t, double value)
 {
+    if (value > 0.0)
+        while (r->first < r->count && r->value[r->first] < 0.9 * value)
+            r->first++;
+    if (r->count == FB_RISE_KEPT)
+        rise_make_room(r);
     int cap_t = r->cap, cap_v = r->cap;
     if (array_reserve((void **)&r->t, &cap_t, r->count, sizeof(double), 256) ||
         array_reserve((void **)&r->value, &cap_v, r->count, sizeof(double), 256))
@@ -247,7 +283,7 @@ double summary_t90(const fb_summary *s, int joint)
     double threshold = 0.9 * s->q_peak[joint];
     /* The record rises strictly, so its first entry at or above the threshold is the
      * first sample that reached it. */
-    int lo = 0, hi = r->count - 1;
+    int lo = r->first, hi = r->count - 1;
     while (lo < hi) {
         int mid = lo + (hi - lo) / 2;
         if (r->value[mid] >= threshold)

@@ -1,13 +1,22 @@
 /* summary.h - per-run figures folded from the sampled trace: peaks, minima, t90, finals.
- * t90 needs the final peak, so the running maxima are kept as they rise. */
+ * t90 needs the final peak, so the running maxima are kept as they rise, in bounded memory. */
 #ifndef FINGERBENCH_SUMMARY_H
 #define FINGERBENCH_SUMMARY_H
 
 #include "fingerbench/model/sample.h"
 
+/* The most running maxima a joint keeps (16 bytes each): 2 MB, whatever the sample rate. */
+enum { FB_RISE_KEPT = 1 << 17 };
+
+/* The running maxima that may still be the first at 90 % of the final peak: entries first ..
+ * count - 1 (those below 90 % of the peak so far can no longer be). Past FB_RISE_KEPT entries
+ * the record is thinned to values at least a step apart (`thinned` times): t90 is then the
+ * first kept entry at the threshold, later than the exact one by at most the time the angle
+ * takes to rise that step, which is where it crept (README, Performance). */
 typedef struct fb_rise {
     double *t, *value;
-    int count, cap;
+    int first, count, cap;
+    int thinned;
 } fb_rise;
 
 /* One step of the controlled quantity's target (display units, deg or mm): from the change
