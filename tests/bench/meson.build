@@ -14,3 +14,5 @@ benchmark('process', bench_process,
   timeout : 600)
 bench_agenda = executable('bench_agenda', 'bench_agenda.c', dependencies : [fb_dep])
 benchmark('agenda', bench_agenda, args : ['50000', '5'], timeout : 600)
+bench_edges = executable('bench_edges', 'bench_edges.c', dependencies : [fb_dep])
+benchmark('edges', bench_edges, args : ['5'], timeout : 600)
