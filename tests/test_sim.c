@@ -187,7 +187,7 @@ static void rise_run(double hz, double until, double t90[3], double exact[3], in
     for (int i = 0; i < 3; i++) {
         t90[i] = summary_t90(sum, i);
         f.threshold[i] = 0.9 * sum->q_peak[i];
-        int n = sum->rise[i].count - sum->rise[i].first;
+        int n = sum->rise[i].count;
         *kept = n > *kept ? n : *kept;
     }
     sim_destroy(sim);

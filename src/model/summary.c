@@ -21,6 +21,29 @@ void summary_free(fb_summary *s)
     summary_init(s);
 }
 
+/* The record rises strictly: the index of its first entry at or above `threshold` (the last if
+ * none is). */
+static int first_at_least(const fb_rise *r, double threshold)
+{
+    int lo = 0, hi = r->count - 1;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (r->value[mid] >= threshold)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+/* Entries below 90 % of the peak so far can no longer be t90's answer. */
+static int first_needed(const fb_rise *r)
+{
+    double peak = r->count ? r->value[r->count - 1] : 0.0;
+    return peak > 0.0 ? first_at_least(r, 0.9 * peak) : 0;
+}
+
+/* The copy leaves out the entries no longer needed. */
 int summary_copy(fb_summary *dst, const fb_summary *src)
 {
     summary_init(dst);
@@ -28,11 +51,10 @@ int summary_copy(fb_summary *dst, const fb_summary *src)
     for (int i = 0; i < 3; i++) {
         const fb_rise *from = &src->rise[i];
         fb_rise *r = &dst->rise[i];
-        int kept = from->count - from->first;
+        int first = first_needed(from), kept = from->count - first;
         size_t bytes = sizeof(double) * (size_t)kept;
         r->t = bytes ? malloc(bytes) : NULL;
         r->value = bytes ? malloc(bytes) : NULL;
-        r->first = 0;
         r->count = r->cap = kept;
         if (bytes && (!r->t || !r->value)) {
             for (int j = 0; j <= i; j++) {
@@ -43,46 +65,43 @@ int summary_copy(fb_summary *dst, const fb_summary *src)
             return -1;
         }
         if (bytes) {
-            memcpy(r->t, from->t + from->first, bytes);
-            memcpy(r->value, from->value + from->first, bytes);
+            memcpy(r->t, from->t + first, bytes);
+            memcpy(r->value, from->value + first, bytes);
         }
     }
     return 0;
 }
 
-/* Entries from i on move to the front, keeping those at least `step` above the last kept, and
- * the newest always. */
-static void rise_keep(fb_rise *r, double step)
+/* Entries from `first` on move to the front, keeping those at least `step` above the last
+ * kept, and the newest always. */
+static void rise_keep(fb_rise *r, int first, double step)
 {
     int out = 0;
-    for (int i = r->first; i < r->count; i++)
+    for (int i = first; i < r->count; i++)
         if (out == 0 || i == r->count - 1 || r->value[i] >= r->value[out - 1] + step) {
             r->t[out] = r->t[i];
             r->value[out] = r->value[i];
             out++;
         }
-    r->first = 0;
     r->count = out;
 }
 
-/* Full at FB_RISE_KEPT: drop what pruning let go, and if that is not enough thin to about half,
- * a value step apart, so that the steep rise keeps every sample and the creep fewer. */
+/* Full at FB_RISE_KEPT: drop the entries no longer needed, and unless that frees a quarter thin
+ * the rest to about half, a value step apart, so that the steep rise keeps every sample and the
+ * creep fewer (each pass then frees enough for many pushes). */
 static void rise_make_room(fb_rise *r)
 {
-    if (r->first > 0) {
-        rise_keep(r, 0.0);
+    int first = first_needed(r);
+    if (first >= FB_RISE_KEPT / 4) {
+        rise_keep(r, first, 0.0);
         return;
     }
-    rise_keep(r, (r->value[r->count - 1] - r->value[0]) / (FB_RISE_KEPT / 2));
+    rise_keep(r, first, (r->value[r->count - 1] - r->value[first]) / (FB_RISE_KEPT / 2));
     r->thinned++;
 }
 
-/* A new running maximum; those below 90 % of it can no longer be the answer of t90. */
 static int rise_push(fb_rise *r, double t, double value)
 {
-    if (value > 0.0)
-        while (r->first < r->count && r->value[r->first] < 0.9 * value)
-            r->first++;
     if (r->count == FB_RISE_KEPT)
         rise_make_room(r);
     int cap_t = r->cap, cap_v = r->cap;
@@ -280,16 +299,6 @@ double summary_t90(const fb_summary *s, int joint)
     const fb_rise *r = &s->rise[joint];
     if (s->count == 0 || !(s->q_peak[joint] > 0.0))
         return NAN;
-    double threshold = 0.9 * s->q_peak[joint];
-    /* The record rises strictly, so its first entry at or above the threshold is the
-     * first sample that reached it. */
-    int lo = r->first, hi = r->count - 1;
-    while (lo < hi) {
-        int mid = lo + (hi - lo) / 2;
-        if (r->value[mid] >= threshold)
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    return r->t[lo];
+    /* The first entry at or above the threshold is the first sample that reached it. */
+    return r->t[first_at_least(r, 0.9 * s->q_peak[joint])];
 }

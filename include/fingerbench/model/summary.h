@@ -8,14 +8,14 @@
 /* The most running maxima a joint keeps (16 bytes each): 2 MB, whatever the sample rate. */
 enum { FB_RISE_KEPT = 1 << 17 };
 
-/* The running maxima that may still be the first at 90 % of the final peak: entries first ..
- * count - 1 (those below 90 % of the peak so far can no longer be). Past FB_RISE_KEPT entries
- * the record is thinned to values at least a step apart (`thinned` times): t90 is then the
- * first kept entry at the threshold, later than the exact one by at most the time the angle
- * takes to rise that step, which is where it crept (README, Performance). */
+/* The running maxima as they rose (strictly). When a joint's record is full, those below 90 % of
+ * the peak so far are dropped (they can no longer be the first at 90 % of the final peak), and
+ * if none is, the record is thinned to values at least a step apart (`thinned` times): t90 is
+ * then the first kept entry at the threshold, later than the exact one by at most the time the
+ * angle takes to rise that step, where it crept (README, Performance). */
 typedef struct fb_rise {
     double *t, *value;
-    int first, count, cap;
+    int count, cap;
     int thinned;
 } fb_rise;
 
