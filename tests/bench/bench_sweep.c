@@ -2,7 +2,8 @@
  * each, summaries only) through the `sweep` command: under rkf45 at rtol 1e-8 (the scheme
  * before rodas4) on every core, then under the default solver on 1 .. N threads: wall time,
  * CPU time over all threads, cases per second, the speed-up over one thread and the ratios
- * against rkf45.
+ * against rkf45; then the cost of a sweep's columns: 20 cases of 450 s at 1 kHz with one column
+ * and with the default five (their summary is taken once a case).
  * Usage: bench_sweep [REPEATS] */
 #include "fingerbench/base/heap.h"
 #include "fingerbench/lang/session.h"
@@ -55,6 +56,31 @@ static double time_sweep(fb_session *s, int repeats, int *lines, double *min, do
     *min = t[0];
     *cpu = c[n / 2];
     return t[n / 2];
+}
+
+/* CPU seconds of `sweep` on a fresh session at 1 kHz with the power on, median of `repeats`. */
+static double columns_cpu(const char *columns, int repeats)
+{
+    char sweep[256];
+    snprintf(sweep, sizeof sweep, "sweep thickness 0.30mm 0.49mm step 0.01mm run 450s%s%s",
+             *columns ? " columns " : "", columns);
+    double c[16];
+    int n = repeats < 16 ? repeats : 16;
+    for (int r = 0; r < n; r++) {
+        fb_error err = {{0}, 0};
+        fb_session *s = session_create(&err);
+        int lines = 0;
+        session_set_output(s, count_lines, &lines);
+        run(s, "set rate 1000");
+        run(s, "power 3.4W/cm");
+        run(s, "set threads 1");
+        double c0 = bench_cpu_now(CLOCK_PROCESS_CPUTIME_ID);
+        run(s, sweep);
+        c[r] = bench_cpu_now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+        session_destroy(s);
+    }
+    bench_sort(c, n);
+    return c[n / 2];
 }
 
 int main(int argc, char **argv)
@@ -110,5 +136,9 @@ int main(int argc, char **argv)
         printf("\n");
     }
     session_destroy(s);
+    double one = columns_cpu("peak_q1", repeats), five = columns_cpu("", repeats);
+    printf("20 cases, 450 s at 1 kHz, 1 thread: 1 column cpu %6.3f s, the default 5 columns cpu "
+           "%6.3f s: x%.2f\n",
+           one, five, five / one);
     return 0;
 }

@@ -16,3 +16,5 @@ bench_agenda = executable('bench_agenda', 'bench_agenda.c', dependencies : [fb_d
 benchmark('agenda', bench_agenda, args : ['50000', '5'], timeout : 600)
 bench_edges = executable('bench_edges', 'bench_edges.c', dependencies : [fb_dep])
 benchmark('edges', bench_edges, args : ['5'], timeout : 600)
+bench_export = executable('bench_export', 'bench_export.c', dependencies : [fb_dep])
+benchmark('export', bench_export, args : ['5'], timeout : 600)
