@@ -23,8 +23,11 @@ foreach name : unit_tests
   test(name, exe, timeout : 120)
 endforeach
 
-# A sweep's cases reuse their memory (page faults of the program itself).
-test('heap', executable('test_heap', 'test_heap.c'), args : [fingerbench_exe], timeout : 60)
+# A sweep's cases reuse their memory, and a run's is flat in the sample rate (page faults and
+# peak RSS of the program itself: a sanitizer's allocator keeps freed memory aside, so not there).
+if get_option('b_sanitize') == 'none'
+  test('heap', executable('test_heap', 'test_heap.c'), args : [fingerbench_exe], timeout : 60)
+endif
 
 # The workbench's curses-free drawing decisions (figure zoom, themes and their palette, plot
 # axes, pins, series styles).
