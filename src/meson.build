@@ -26,6 +26,8 @@ base_sources = files(
   'base/textfile.c',
   'base/csvread.c',
   'base/clock.c',
+  'base/heap.c',
+  'base/numfmt.c',
 )
 model_sources = files(
   'model/materials.c',

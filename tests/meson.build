@@ -14,7 +14,7 @@ helpers = static_library('testhelpers', 'helpers.c',
   dependencies : [fb_dep, cmocka_dep])
 
 unit_tests = ['muscle', 'spring', 'finger', 'dynamics', 'rosenbrock', 'schedule', 'sim', 'params', 'lang', 'fastmath', 'property', 'whatif', 'export', 'control', 'fit']
-unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact', 'thermal', 'design', 'spread']
+unit_tests += ['safety', 'quote', 'csvread', 'thin', 'grammar_lines', 'contact', 'thermal', 'design', 'spread', 'numfmt']
 # fastmath.h is private to the model; its test alone looks into src/model.
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
@@ -22,6 +22,12 @@ foreach name : unit_tests
     link_with : helpers, dependencies : [fb_dep, cmocka_dep])
   test(name, exe, timeout : 120)
 endforeach
+
+# A sweep's cases reuse their memory, and a run's is flat in the sample rate (page faults and
+# peak RSS of the program itself: a sanitizer's allocator keeps freed memory aside, so not there).
+if get_option('b_sanitize') == 'none'
+  test('heap', executable('test_heap', 'test_heap.c'), args : [fingerbench_exe], timeout : 60)
+endif
 
 # The workbench's curses-free drawing decisions (figure zoom, themes and their palette, plot
 # axes, pins, series styles).

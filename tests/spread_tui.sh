@@ -11,14 +11,15 @@ at 10s power off
 spread E 10% thickness 0.03mm n 40
 run 20s
 SCENE
-# The rows under the legend and above the time axis holding a mark of the plot: braille dots
-# (the finger pane's are the same before and after), or in ASCII a '.' right of the y axis and
-# left of the finger pane. The band reaches rows the first seconds' live trace does not.
-rows_with() {
+# The marks of the plot under the legend and above the time axis, left of the finger pane:
+# braille cells (the finger pane's are the same before and after), or in ASCII '.'s right of the
+# y axis. Cells, not rows: `spread off` rescales the y axis to the live trace alone, which then
+# spans more rows than it did beside the band.
+marks_of() {
     if [ "$1" = braille ]; then
-        screen | sed -n '3,26p' | LC_ALL=C grep -c $'\xe2[\xa0-\xa3]' # U+2800..U+28FF
+        screen | sed -n '3,26p' | LC_ALL=C grep -o $'\xe2[\xa0-\xa3][\x80-\xbf]' | wc -l
     else
-        screen | sed -n '3,26p' | cut -c9-60 | grep -c '[.]'
+        screen | sed -n '3,26p' | cut -c9-60 | grep -o '[.]' | wc -l
     fi
 }
 
@@ -32,12 +33,12 @@ for kind in braille ascii; do
         'wait_for "p5\.\.p95 \(40 parts\)"'
     T send-keys -t fb Space
     wait_for "PAUSED"
-    with=$(rows_with $kind)
+    with=$(marks_of $kind)
     T send-keys -t fb ':' 'spread off' Enter
     check "$kind: spread off takes the band and its legend entry away" 'wait_gone "p5\.\.p95"'
-    without=$(rows_with $kind)
-    check "$kind: the band is drawn around the trace ($with rows with marks, $without without)" \
-        '[ "$with" -ge $((without + 4)) ]'
+    without=$(marks_of $kind)
+    check "$kind: the band is drawn around the trace ($with marks with it, $without without)" \
+        '[ "$with" -ge $((without + 50)) ]'
     T send-keys -t fb q
     wait_exit
 done

@@ -126,12 +126,12 @@ static int spring_for_export(const fb_config *cfg, int joint, bool forced, fb_sp
     return 0;
 }
 
-/* `export spring [JOINT] FILE`: the text is made in memory, then written atomically. */
-static int export_spring_to(fb_session *s, const fb_call *c, int joint, const char *path,
-                            const char *exists_hint, fb_error *err)
+/* `export spring [JOINT] [ascii] FILE`: the file is made in memory, then written atomically. */
+static int export_spring_to(fb_session *s, const fb_call *c, int joint, bool ascii,
+                            const char *path, const char *exists_hint, fb_error *err)
 {
     fb_spring_format format;
-    if (spring_format_of(path, &format, err))
+    if (spring_format_of(path, ascii, &format, err))
         return -1;
     bool forced = c->command->flags & FB_CMD_REPLACES;
     fb_spring_print print;
@@ -154,7 +154,7 @@ static int export_spring_to(fb_session *s, const fb_call *c, int joint, const ch
     if (may == 0 && strcmp(resolved.path, "-") == 0)
         may = fb_fail(err, "export: name a file");
     if (may == 0)
-        rc = session_write_atomically("export", &resolved, text, exists_hint, err);
+        rc = session_write_bytes_atomically("export", &resolved, text, len, exists_hint, err);
     else
         rc = may < 0 ? -1 : 0;
     free(text);
@@ -180,7 +180,8 @@ int cmd_export(fb_session *s, fb_call *c, fb_error *err)
     const fb_arg *file = call_arg(c, "FILE.stl");
     if (!file)
         file = call_arg(c, "FILE.scad");
-    return export_spring_to(s, c, (int)joint - 1, file->word, export_hint(c), err);
+    return export_spring_to(s, c, (int)joint - 1, args_has(&c->args, "ascii"), file->word,
+                            export_hint(c), err);
 }
 
 /* The label: the one given, checked, else the file's name without its folder and ".csv", shown

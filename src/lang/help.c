@@ -127,7 +127,8 @@ static const fb_command_help COMMAND_HELP[] = {
      "save mine.scene"},
     {"save!", "PATH  a file, replaced if it exists", "save! mine.scene"},
     {"export",
-     "spring JOINT FILE  JOINT 1, 2 or 3; FILE.stl (mesh) or FILE.scad (OpenSCAD): the spiral\n"
+     "spring JOINT [ascii] FILE  JOINT 1, 2 or 3; FILE.stl (binary mesh; ascii: ASCII STL)\n"
+     "               or FILE.scad (OpenSCAD): the spiral\n"
      "               whose k = E h t^3/(12 L) is the joint's simulated k (N m/deg, the panel's\n"
      "               unit; the header names the convention that set it), designed as `design\n"
      "               spring` does unless the joint's stiffness is geometry (then its own spiral);\n"

@@ -1,6 +1,6 @@
 /* spring_export.h - the printable spring of a joint: the spiral whose geometry stiffness is the
- * joint's simulated one, written as an ASCII STL mesh or an OpenSCAD program, each headed by its
- * parameters, its stiffness beside the simulated one, and its checks. */
+ * joint's simulated one, written as an STL mesh (binary, or ASCII) or an OpenSCAD program, each
+ * headed by its parameters, its stiffness beside the simulated one, and its checks. */
 #ifndef FINGERBENCH_SPRING_EXPORT_H
 #define FINGERBENCH_SPRING_EXPORT_H
 
@@ -9,9 +9,14 @@
 #include "fingerbench/model/spring_design.h"
 #include "fingerbench/model/spring_mesh.h"
 
+#include <stdbool.h>
 #include <stdio.h>
 
-typedef enum fb_spring_format { FB_SPRING_STL, FB_SPRING_SCAD } fb_spring_format;
+typedef enum fb_spring_format {
+    FB_SPRING_STL,
+    FB_SPRING_STL_ASCII,
+    FB_SPRING_SCAD
+} fb_spring_format;
 
 /* The print of joint `joint` (0..2) as its geometry convention has it: its own spiral and
  * thickness, the session's bore, ring and nozzle. */
@@ -48,10 +53,11 @@ typedef struct fb_spring_label {
 void spring_describe_stiffness(const fb_spring_print *p, const fb_spring_label *label, char *out,
                                size_t len);
 
-/* From the file name's ending (.stl or .scad, any case); -1 with a message otherwise. */
-int spring_format_of(const char *path, fb_spring_format *out, fb_error *err);
+/* From the file name's ending (.stl or .scad, any case) and whether ASCII STL is asked for; -1
+ * with a message otherwise. */
+int spring_format_of(const char *path, bool ascii, fb_spring_format *out, fb_error *err);
 
-/* Writes the whole file text to `out`. */
+/* Writes the whole file to `out` (binary STL has NUL bytes: its length is what `out` took). */
 int spring_write(FILE *out, fb_spring_format format, const fb_spring_print *p,
                  const fb_spring_label *label, fb_error *err);
 

@@ -1,5 +1,5 @@
 /* summary.h - per-run figures folded from the sampled trace: peaks, minima, t90, finals.
- * t90 needs the final peak, so the running maxima are kept as they rise. */
+ * t90 needs the final peak, so the running maxima are kept as they rise, in bounded memory. */
 #ifndef FINGERBENCH_SUMMARY_H
 #define FINGERBENCH_SUMMARY_H
 
@@ -7,9 +7,18 @@
 
 #include <stdbool.h>
 
+/* The most running maxima a joint keeps (16 bytes each): 2 MB, whatever the sample rate. */
+enum { FB_RISE_KEPT = 1 << 17 };
+
+/* The running maxima as they rose (strictly). When a joint's record is full, those below 90 % of
+ * the peak so far are dropped (they can no longer be the first at 90 % of the final peak), and
+ * if none is, the record is thinned to values at least a step apart (`thinned` times): t90 is
+ * then the first kept entry at the threshold, later than the exact one by at most the time the
+ * angle takes to rise that step, where it crept (README, Performance). */
 typedef struct fb_rise {
     double *t, *value;
     int count, cap;
+    int thinned;
 } fb_rise;
 
 /* One step of the controlled quantity's target (display units, deg or mm): from the change
