@@ -3,9 +3,9 @@
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/strutil.h"
 #include "fingerbench/base/textfile.h"
-#include "fingerbench/lang/job.h"
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/studies/job.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
 #include "key_text.h"
 
 #include <errno.h>

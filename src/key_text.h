@@ -5,7 +5,7 @@
 #define FINGERBENCH_KEY_TEXT_H
 
 #include "fingerbench/base/strutil.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stddef.h>
 #include <stdio.h>

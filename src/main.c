@@ -1,9 +1,9 @@
 /* fingerbench: picks a front end, the workbench (default) or the headless runner. */
 #include "fingerbench/base/heap.h"
-#include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/script.h"
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/words/lexer.h"
+#include "fingerbench/lang/interpreter/script.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
 #include "headless.h"
 #include "key_text.h"
 #include "options.h"

@@ -11,8 +11,8 @@
 
 #include <cmocka.h>
 
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
 #include "fingerbench/model/sim.h"
 
 /* Asserts |actual - expected| <= tol, printing both on failure. */

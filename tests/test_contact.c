@@ -5,7 +5,7 @@
  * one balance from the trace's own columns. */
 #include "helpers.h"
 
-#include "fingerbench/lang/trace_file.h"
+#include "fingerbench/lang/outputs/trace_file.h"
 #include "fingerbench/model/contact.h"
 
 #include <math.h>

@@ -3,7 +3,7 @@
  * seeded noise and replays are reproducible; the control figures of the summary. */
 #include "helpers.h"
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <math.h>
 #include <stdio.h>

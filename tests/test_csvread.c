@@ -5,11 +5,11 @@
 #include "helpers.h"
 
 #include "fingerbench/base/csvread.h"
-#include "fingerbench/lang/csv.h"
-#include "fingerbench/lang/samples_file.h"
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
-#include "fingerbench/lang/trace_file.h"
+#include "fingerbench/lang/outputs/csv.h"
+#include "fingerbench/lang/outputs/samples_file.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
+#include "fingerbench/lang/outputs/trace_file.h"
 
 #include <fcntl.h>
 #include <stdio.h>

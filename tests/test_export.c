@@ -3,7 +3,7 @@
  * the binary against the ASCII, and the .scad is rendered by OpenSCAD where it is installed. */
 #include "helpers.h"
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 #include "fingerbench/model/config.h"
 #include "fingerbench/model/spring.h"
 

@@ -4,8 +4,8 @@
 #include "fingerbench/base/strutil.h"
 #include "helpers.h"
 
-#include "fingerbench/lang/params.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/words/params.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>

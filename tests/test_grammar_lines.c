@@ -10,9 +10,9 @@
  * number), so a line it refuses is surely outside. */
 #include "helpers.h"
 
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/grammar.h"
-#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/interpreter/commands.h"
+#include "fingerbench/lang/interpreter/grammar.h"
+#include "fingerbench/lang/words/lexer.h"
 
 #include <ctype.h>
 #include <stdbool.h>

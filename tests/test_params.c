@@ -2,7 +2,7 @@
  * message, and a refused set leaves the config untouched. */
 #include "helpers.h"
 
-#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/words/params.h"
 
 #include <math.h>
 #include <string.h>

@@ -4,7 +4,7 @@
  * clear message, never a hang or a crash. */
 #include "helpers.h"
 
-#include "fingerbench/lang/params.h"
+#include "fingerbench/lang/words/params.h"
 
 #include "random_cases.h"
 

@@ -5,7 +5,7 @@
 
 #include "fingerbench/base/quote.h"
 #include "fingerbench/base/strutil.h"
-#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/words/lexer.h"
 
 #include <stdio.h>
 #include <stdlib.h>

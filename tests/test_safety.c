@@ -5,8 +5,8 @@
 
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/clock.h"
-#include "fingerbench/lang/job.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/studies/job.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <pthread.h>
 #include <stdio.h>

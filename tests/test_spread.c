@@ -4,7 +4,7 @@
  * the p5..p95 band; bad spreads are refused with what is wrong. */
 #include "helpers.h"
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -4,7 +4,7 @@
  * step response against its closed form. */
 #include "helpers.h"
 
-#include "fingerbench/lang/columns.h"
+#include "fingerbench/lang/words/columns.h"
 #include "fingerbench/model/thermal.h"
 
 #include <math.h>

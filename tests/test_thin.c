@@ -1,8 +1,8 @@
-/* A figure's thinning (lang/thin.h): a run of any length keeps a bounded number of rows, in x
+/* A figure's thinning (lang/outputs/thin.h): a run of any length keeps a bounded number of rows, in x
  * order, and every column's extremes, so a one-sample spike among millions is still drawn. */
 #include "helpers.h"
 
-#include "fingerbench/lang/thin.h"
+#include "fingerbench/lang/outputs/thin.h"
 
 #include <math.h>
 

@@ -6,10 +6,10 @@
  * workbench rerun keeps, and what a what-if table's header says each case runs. */
 #include "helpers.h"
 
-#include "fingerbench/lang/rerun.h"
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
-#include "fingerbench/lang/sweep_result.h"
+#include "fingerbench/lang/studies/rerun.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
+#include "fingerbench/lang/outputs/sweep_result.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 # What `meson install` puts beside the program: its manual page, the shipped scenes (found by
-# name, src/lang/scene_path.c), the README the manual points at for the model, and bash
+# name, src/lang/words/scene_path.c), the README the manual points at for the model, and bash
 # completion of the options.
 man_page = configure_file(input : 'fingerbench.1.in', output : 'fingerbench.1',
   configuration : {'VERSION' : meson.project_version(),

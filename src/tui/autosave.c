@@ -4,7 +4,7 @@
  * its .restore), has no lock and counts as left behind. */
 #include "autosave.h"
 
-#include "fingerbench/lang/scene_path.h"
+#include "fingerbench/lang/words/scene_path.h"
 
 #include <dirent.h>
 #include <errno.h>

@@ -4,7 +4,7 @@
 #ifndef FINGERBENCH_TUI_BACKGROUND_H
 #define FINGERBENCH_TUI_BACKGROUND_H
 
-#include "fingerbench/lang/job.h"
+#include "fingerbench/lang/studies/job.h"
 
 #include <stdbool.h>
 #include <stddef.h>

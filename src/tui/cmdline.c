@@ -2,9 +2,9 @@
  * one command line of the process in a file-static struct. All calls come from the UI thread. */
 #include "cmdline.h"
 
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/grammar.h"
-#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/interpreter/commands.h"
+#include "fingerbench/lang/interpreter/grammar.h"
+#include "fingerbench/lang/words/lexer.h"
 #include "fingerbench/model/materials.h"
 
 #include <curses.h>

@@ -4,7 +4,7 @@
 #include "keys.h"
 
 #include "fingerbench/base/strutil.h"
-#include "fingerbench/lang/knob.h"
+#include "fingerbench/lang/interpreter/knob.h"
 
 #include <curses.h> /* the codes curses reads (KEY_F, KEY_ENTER ...): macros, no calls */
 #include <math.h>

@@ -30,9 +30,9 @@
 #include "fingerbench/base/array.h"
 #include "fingerbench/base/cancel.h"
 #include "fingerbench/base/clock.h"
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/commands.h"
+#include "fingerbench/lang/words/lexer.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <errno.h>
 #include <fcntl.h>

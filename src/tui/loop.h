@@ -3,11 +3,11 @@
 #ifndef FINGERBENCH_TUI_LOOP_H
 #define FINGERBENCH_TUI_LOOP_H
 
-#include "fingerbench/lang/chart.h"
-#include "fingerbench/lang/script.h"
-#include "fingerbench/lang/spread_band.h"
-#include "fingerbench/lang/sweep_result.h"
-#include "fingerbench/lang/trace_file.h"
+#include "fingerbench/lang/outputs/chart.h"
+#include "fingerbench/lang/interpreter/script.h"
+#include "fingerbench/lang/studies/spread_band.h"
+#include "fingerbench/lang/outputs/sweep_result.h"
+#include "fingerbench/lang/outputs/trace_file.h"
 #include "fingerbench/model/config.h"
 #include "fingerbench/model/materials.h"
 #include "fingerbench/model/sample.h"

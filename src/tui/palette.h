@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TUI_PALETTE_H
 #define FINGERBENCH_TUI_PALETTE_H
 
-#include "fingerbench/lang/chart.h"
+#include "fingerbench/lang/outputs/chart.h"
 #include "theme_choice.h"
 
 #include <stdbool.h>

@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TUI_PINS_H
 #define FINGERBENCH_TUI_PINS_H
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 #include "fingerbench/model/config.h"
 #include "history.h"
 

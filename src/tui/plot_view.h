@@ -4,11 +4,11 @@
 #ifndef FINGERBENCH_TUI_PLOT_VIEW_H
 #define FINGERBENCH_TUI_PLOT_VIEW_H
 
-#include "fingerbench/lang/chart.h"
-#include "fingerbench/lang/plot_axis.h"
-#include "fingerbench/lang/plot_modes.h"
-#include "fingerbench/lang/spread_band.h"
-#include "fingerbench/lang/sweep_result.h"
+#include "fingerbench/lang/outputs/chart.h"
+#include "fingerbench/lang/outputs/plot_axis.h"
+#include "fingerbench/lang/outputs/plot_modes.h"
+#include "fingerbench/lang/studies/spread_band.h"
+#include "fingerbench/lang/outputs/sweep_result.h"
 #include "history.h"
 #include "pins.h"
 

@@ -7,7 +7,7 @@
 #include "cmdline.h"
 #include "figure.h"
 #include "fingerbench/base/clock.h"
-#include "fingerbench/lang/lexer.h"
+#include "fingerbench/lang/words/lexer.h"
 #include "history.h"
 #include "keys.h"
 #include "keyseq.h"

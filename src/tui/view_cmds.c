@@ -1,8 +1,8 @@
 #include "view_cmds.h"
 
-#include "fingerbench/lang/commands.h"
-#include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/plot_axis.h"
+#include "fingerbench/lang/interpreter/commands.h"
+#include "fingerbench/lang/words/lexer.h"
+#include "fingerbench/lang/outputs/plot_axis.h"
 
 #include <stdio.h>
 #include <stdlib.h>

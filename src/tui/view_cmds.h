@@ -3,7 +3,7 @@
 #ifndef FINGERBENCH_TUI_VIEW_CMDS_H
 #define FINGERBENCH_TUI_VIEW_CMDS_H
 
-#include "fingerbench/lang/commands.h"
+#include "fingerbench/lang/interpreter/commands.h"
 #include "fingerbench/model/config.h"
 #include "history.h"
 #include "pins.h"

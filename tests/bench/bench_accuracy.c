@@ -3,7 +3,7 @@
  * per run, so that the default tolerance is a measured choice; then, under the default
  * settings, the worst case over every shipped scene, the benchmark sweep's 1001 cases and the
  * property test's random parameter sets. Usage: bench_accuracy [REPEATS [SCENES_DIR]] */
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 #include "fingerbench/model/sim.h"
 
 #include <dirent.h>

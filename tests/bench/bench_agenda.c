@@ -2,8 +2,8 @@
  * agenda), as a scene or a typed session would give them: the median over the repeats of the
  * wall time and of the processor time (what a loaded machine does not inflate), and the part
  * of it spent splitting the lines into words. Usage: bench_agenda [N [REPEATS]] */
-#include "fingerbench/lang/lexer.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/words/lexer.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>

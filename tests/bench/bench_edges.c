@@ -3,7 +3,7 @@
  * a 90 s PWM run of 0.1 s period, and `tune control` on the PID demo. For each: steps (and of
  * them rejected), restarts, median CPU time and wall time.
  * Usage: bench_edges [REPEATS] */
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
  * ASCII STL, `export plot` of the default run, and the default run's 100 Hz CSV over 4500 s;
  * median CPU and wall time of each, in files under a scratch folder removed at the end.
  * Usage: bench_export [REPEATS] */
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -5,7 +5,7 @@
  * /dev/null and to a file; then each stepper at the default tolerances.
  * Usage: bench_model [REPEATS [default|rkf45]]: with a solver named, only its summaries-only
  * row (for an instruction count: valgrind --tool=callgrind, 13 repeats less 3). */
-#include "fingerbench/lang/csv.h"
+#include "fingerbench/lang/outputs/csv.h"
 #include "fingerbench/model/sim.h"
 
 #include <stdio.h>

@@ -6,7 +6,7 @@
  * and with the default five (their summary is taken once a case).
  * Usage: bench_sweep [REPEATS] */
 #include "fingerbench/base/heap.h"
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>

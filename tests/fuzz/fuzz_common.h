@@ -4,7 +4,7 @@
 #ifndef FINGERBENCH_FUZZ_COMMON_H
 #define FINGERBENCH_FUZZ_COMMON_H
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stddef.h>
 #include <stdint.h>

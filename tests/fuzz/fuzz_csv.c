@@ -4,8 +4,8 @@
  * not the solver. */
 #include "fuzz_common.h"
 
-#include "fingerbench/lang/session.h"
-#include "fingerbench/lang/shard.h"
+#include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/outputs/shard.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
 /* Fuzz target: one command line through a session, as typed at the workbench. */
 #include "fuzz_common.h"
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <stdlib.h>
 

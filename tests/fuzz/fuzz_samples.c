@@ -1,7 +1,7 @@
 /* Fuzz target: the input-sample file reader (power file / force file). */
 #include "fuzz_common.h"
 
-#include "fingerbench/lang/samples_file.h"
+#include "fingerbench/lang/outputs/samples_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>

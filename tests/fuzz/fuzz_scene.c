@@ -2,7 +2,7 @@
  * clamped to a tenth of a second (and the session's budget caps the rest: sweeps, at). */
 #include "fuzz_common.h"
 
-#include "fingerbench/lang/session.h"
+#include "fingerbench/lang/interpreter/session.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
 /* Fuzz target: the number-and-unit parser, for every dimension. */
 #include "fuzz_common.h"
 
-#include "fingerbench/lang/units.h"
+#include "fingerbench/lang/words/units.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* sample.h - one row of output: the state and everything derived from it at one model time.
- * In display units (deg, mm); the column table (lang/columns.h) names and writes each field. */
+ * In display units (deg, mm); the column table (lang/words/columns.h) names and writes each field. */
 #ifndef FINGERBENCH_SAMPLE_H
 #define FINGERBENCH_SAMPLE_H
 
