@@ -55,6 +55,15 @@ void run(fb_session *s, const char *line)
         fail_msg("'%s': %s", line, err.msg);
 }
 
+void run_lines(fb_session *s, const char *lines)
+{
+    char copy[512];
+    snprintf(copy, sizeof copy, "%s", lines);
+    for (char *save = NULL, *line = strtok_r(copy, ";", &save); line;
+         line = strtok_r(NULL, ";", &save))
+        run(s, line);
+}
+
 fb_session *new_sweep_session(output *out, int k, int n, int threads)
 {
     fb_session *s = new_session(out);

@@ -36,6 +36,8 @@ fb_session *new_session(output *out);
 
 /* Runs a line as typed at the command line; fails the test with its message if it fails. */
 void run(fb_session *s, const char *line);
+/* Runs the lines of a `;`-separated list in order, each as run does. */
+void run_lines(fb_session *s, const char *lines);
 
 /* A new session (as new_session) whose sweeps run shard k of n (k < 0: all their cases) on
  * `threads` threads. */

@@ -15,15 +15,6 @@
 static const char SCENE[] = "power 3.4W/cm; at 10s power off";
 static const double SIGMA = 0.05; /* of E */
 
-static void run_lines(fb_session *s, const char *lines)
-{
-    char copy[512];
-    snprintf(copy, sizeof copy, "%s", lines);
-    for (char *save = NULL, *line = strtok_r(copy, ";", &save); line;
-         line = strtok_r(NULL, ";", &save))
-        run(s, line);
-}
-
 /* Peak fingertip deflection (mm) of a 15 s run of the scene with joint j's k scaled (j < 0:
  * none): in the paper convention k is proportional to E, so this is that joint's E scaled. */
 static double peak_defl(int j, double scale)

@@ -28,16 +28,6 @@ static void collect(const fb_sample *x, void *user)
     k->at[k->count++] = *x;
 }
 
-/* Runs the lines of a `;`-separated list in order. */
-static void run_lines(fb_session *s, const char *lines)
-{
-    char copy[512];
-    snprintf(copy, sizeof copy, "%s", lines);
-    for (char *save = NULL, *line = strtok_r(copy, ";", &save); line;
-         line = strtok_r(NULL, ";", &save))
-        run(s, line);
-}
-
 /* The samples of a scene's lines played in a new session, and the session. */
 static fb_session *play(const char *lines, samples *k, output *out)
 {
