@@ -99,9 +99,11 @@ char *numfmt_fixed(char *p, double v, int decimals)
 char *numfmt_sci(char *p, double v, int digits)
 {
     double a = fabs(v);
+    if (!isfinite(a)) /* before log10: an infinite exponent is no int */
+        return p + snprintf(p, NUMFMT_ROOM, "%.*e", digits, v);
     int exp10 = a > 0.0 ? (int)floor(log10(a)) : 0;
     int k = digits - exp10; /* a * 10^k has digits + 1 digits before the point */
-    if (!isfinite(a) || k < 0 || k > 22)
+    if (k < 0 || k > 22)
         return p + snprintf(p, NUMFMT_ROOM, "%.*e", digits, v);
     double n = nearest_scaled(a, POW10[k]);
     if (n >= POW10[digits + 1] && k > 0) { /* log10 said one too few, or it rounded up */
