@@ -359,7 +359,8 @@ static void expectations_count_failures(void **state)
 }
 
 /* Fills the line for one form from its own usage: each symbol becomes a sample in its role
- * (levels 2, then 1; times 3 s; 0.5 Hz; a duty of 0.25), PATH the given file, ".." nothing. */
+ * (levels 2, then 1; times 3 s; 0.5 Hz; a duty of 0.25), PATH the given file, ".." and
+ * options nothing. */
 static void line_from_usage(const char *command, const fb_schedule_class *k, const char *path,
                             char *line, size_t len)
 {
@@ -378,7 +379,7 @@ static void line_from_usage(const char *command, const fb_schedule_class *k, con
             }
         if (strcmp(w, "PATH") == 0)
             put = path;
-        if (strcmp(w, "..") != 0)
+        if (strcmp(w, "..") != 0 && *w != '[') /* options are left at their defaults */
             snprintf(line + strlen(line), len - strlen(line), " %s", put);
     }
 }
@@ -391,7 +392,7 @@ static void every_input_form_parses_from_its_usage(void **state)
     char usage[512];
     input_forms_usage(usage, sizeof usage);
     assert_string_equal(usage, "VALUE | off | pwm L period T duty D | sine O A F | ramp A B over "
-                               "T | steps T V .. | file PATH");
+                               "T | steps T V .. | file PATH [linear]");
     char path[] = "/tmp/fb-forms-XXXXXX";
     int fd = mkstemp(path);
     assert_true(fd >= 0);
@@ -639,7 +640,7 @@ static void help_usage_comes_from_the_grammar(void **state)
                         "[rout ROUT] [turns N] [width W] [thickness T]");
     commands_usage(commands_find("power"), usage, sizeof usage);
     assert_string_equal(usage, "power VALUE | off | pwm L period T duty D | sine O A F | ramp A B "
-                               "over T | steps T V .. | file PATH");
+                               "over T | steps T V .. | file PATH [linear]");
     output out;
     fb_session *s = new_session(&out);
     run(s, "help preset");

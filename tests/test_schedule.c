@@ -72,6 +72,13 @@ static void steps_and_samples(void **state)
     assert_near(schedule_value(&st, 100.0), 5.0, 0.0);
     assert_int_equal(schedule_samples(&sm, t, v, 3, &err), 0);
     assert_near(schedule_value(&sm, 0.0), 3.0, 0.0);
+    /* held by default: a row's value until the next row, a jump there */
+    assert_near(schedule_value(&sm, 1.5), 3.0, 0.0);
+    assert_near(schedule_value(&sm, 2.0 - EPS), 3.0, 0.0);
+    assert_near(schedule_value(&sm, 3.0), 1.0, 0.0);
+    assert_true(schedule_last_jump(&sm, 3.0, 0.0) == 2.0);
+    assert_near(schedule_value(&sm, 9.0), 5.0, 0.0);
+    sm.linear = true;
     assert_near(schedule_value(&sm, 1.5), 2.0, 1e-15);
     assert_near(schedule_value(&sm, 3.0), 3.0, 1e-15);
     assert_near(schedule_value(&sm, 9.0), 5.0, 0.0);
@@ -203,8 +210,10 @@ static void shape_check_uses_the_rows_ranges(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(constant_and_ramp),  cmocka_unit_test(pwm_edges),
-        cmocka_unit_test(sine_values),        cmocka_unit_test(steps_and_samples),
+        cmocka_unit_test(constant_and_ramp),
+        cmocka_unit_test(pwm_edges),
+        cmocka_unit_test(sine_values),
+        cmocka_unit_test(steps_and_samples),
         cmocka_unit_test(sim_lands_on_edges),
         cmocka_unit_test(kind_table_rows_are_whole),
         cmocka_unit_test(table_constructors_match_the_direct_ones),

@@ -171,6 +171,8 @@ static fb_piece samples_piece(const fb_schedule *s, double t)
         return flat(-FOREVER, s->times[0], s->values[0]);
     if (i == s->count - 1)
         return flat(s->times[i], FOREVER, s->values[i]);
+    if (!s->linear)
+        return flat(s->times[i], s->times[i + 1], s->values[i]);
     double dt = s->times[i + 1] - s->times[i];
     return (fb_piece){.start = s->times[i],
                       .end = s->times[i + 1],
@@ -351,7 +353,7 @@ static void steps_describe(const fb_schedule *s, const char *unit, char *out, si
 static void samples_describe(const fb_schedule *s, const char *unit, char *out, size_t outlen)
 {
     (void)unit;
-    snprintf(out, outlen, "file %s (%d rows)", s->path, s->count);
+    snprintf(out, outlen, "file %s (%d rows%s)", s->path, s->count, s->linear ? ", linear" : "");
 }
 
 #define AT(field) offsetof(fb_schedule, field)
@@ -389,7 +391,7 @@ static const fb_schedule_class KINDS[FB_SCHEDULE_KIND_COUNT] = {
         "V from time T on (0 before the first)",
         make_steps, steps_piece, points_extremes, steps_describe},
     [FB_SCHEDULE_SAMPLES] = {"file", FB_SHAPE_FILE, 0, {{0}},
-        "rows of time and value, interpolated linearly",
+        "rows of time and value, each held to the next (linear: interpolated)",
         NULL, samples_piece, points_extremes, samples_describe},
 };
 /* clang-format on */

@@ -5,6 +5,7 @@
 
 #include "fingerbench/base/error.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 /* The kinds, in the order the command language lists them; each has its row in the table of
@@ -15,7 +16,7 @@ typedef enum fb_schedule_kind {
     FB_SCHEDULE_SINE,    /* offset + amplitude sin(2 pi f (t - origin)) */
     FB_SCHEDULE_RAMP,    /* from -> to, linearly over a duration that starts at `origin` */
     FB_SCHEDULE_STEPS,   /* value v_i from time t_i on; 0 before the first */
-    FB_SCHEDULE_SAMPLES, /* (t_i, v_i) interpolated linearly, held flat outside */
+    FB_SCHEDULE_SAMPLES, /* (t_i, v_i) each held to the next (or linear), flat outside */
     FB_SCHEDULE_KIND_COUNT
 } fb_schedule_kind;
 
@@ -39,6 +40,9 @@ typedef struct fb_schedule {
     double *times;
     double *values;
     char path[FB_SCHEDULE_PATH_LEN]; /* samples: the file they came from */
+    /* samples: interpolated linearly between rows (a smooth signal) instead of each row held
+     * until the next (a stepped one, as a PWM sampled by a logger) */
+    bool linear;
 } fb_schedule;
 
 /* One smooth stretch [start, end): value(t) = base + slope (t - start) + amp sin(omega (t -
@@ -68,7 +72,11 @@ typedef struct fb_schedule_param {
 } fb_schedule_param;
 
 /* How a kind is written: a fixed list of numbers, repeated (time, value) pairs, or a file. */
-typedef enum fb_schedule_shape { FB_SHAPE_NUMBERS, FB_SHAPE_PAIRS, FB_SHAPE_FILE } fb_schedule_shape;
+typedef enum fb_schedule_shape {
+    FB_SHAPE_NUMBERS,
+    FB_SHAPE_PAIRS,
+    FB_SHAPE_FILE
+} fb_schedule_shape;
 
 enum { FB_SCHEDULE_MAX_PARAMS = 4 };
 

@@ -38,7 +38,7 @@ static void form_grammar(const fb_schedule_class *k, const char *level_type, cha
 {
     append(out, outlen, k->word ? k->word : "");
     if (k->shape == FB_SHAPE_FILE)
-        append(out, outlen, " PATH:path");
+        append(out, outlen, " PATH:path [linear]");
     for (int i = 0; i < k->param_count; i++) {
         const fb_schedule_param *p = &k->params[i];
         if (k->word || i)

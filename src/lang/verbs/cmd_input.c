@@ -60,6 +60,7 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     session_resolve_path(c, call_arg(c, "PATH")->word, path, sizeof path);
     if (samples_file_read(path, s->cancel, out, err))
         return -1;
+    out->linear = args_has(&c->args, "linear");
     session_note_read(s, path);
     if (schedule_check_range(out, k->min, k->max, err)) {
         schedule_free(out);
@@ -69,7 +70,8 @@ static int parse_file(fb_session *s, fb_call *c, const fb_level_rule *k, fb_sche
     /* The record names the file absolutely, so a saved scene finds it from anywhere. */
     char *absolute = realpath(path, NULL), quoted[FB_MAX_LINE - 32];
     if (absolute && lexer_quote(absolute, quoted, sizeof quoted) == 0)
-        snprintf(c->canonical, sizeof c->canonical, "%s file %s", c->command->name, quoted);
+        snprintf(c->canonical, sizeof c->canonical, "%s file %s%s", c->command->name, quoted,
+                 out->linear ? " linear" : "");
     free(absolute);
     return 0;
 }
