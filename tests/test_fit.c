@@ -4,8 +4,8 @@
 #include "fingerbench/base/strutil.h"
 #include "helpers.h"
 
-#include "fingerbench/lang/words/params.h"
 #include "fingerbench/lang/interpreter/session.h"
+#include "fingerbench/lang/words/params.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -161,16 +161,24 @@ static const char *const MUSCLE_START = "set tf1_n0 6\nset tf1_d0 0.14\nset tf2_
                                         "set tf2_d0 0.25\nset tf1_n1 -2.3";
 static const double MUSCLE_TRUTH[] = {-2.072, 6.622, 2.112, 0.1259, 0.02032, 0.003318, 0.2947};
 
+/* `fit muscle` to a noise-free trace gives the truth within `rel`. */
+static void muscle_fitted_exactly(const char *path, double rel)
+{
+    char line[512];
+    estimate est[8];
+    snprintf(line, sizeof line, "fit muscle to %s", path);
+    assert_int_equal(fit_ok(MUSCLE_START, line, est, 8), 7);
+    for (int k = 0; k < 7; k++)
+        assert_near(est[k].value, MUSCLE_TRUTH[k], rel * fabs(MUSCLE_TRUTH[k]));
+}
+
 static void muscle_is_identified(void **state)
 {
     (void)state;
     char *clean = temp_path("muscle.csv"), *noisy = temp_path("muscle-noisy.csv"), line[512];
     make_trace(MUSCLE_SCENE, clean);
     estimate est[8];
-    snprintf(line, sizeof line, "fit muscle to %s", clean);
-    assert_int_equal(fit_ok(MUSCLE_START, line, est, 8), 7);
-    for (int k = 0; k < 7; k++)
-        assert_near(est[k].value, MUSCLE_TRUTH[k], 1e-6 * fabs(MUSCLE_TRUTH[k]));
+    muscle_fitted_exactly(clean, 1e-6);
     const char *cols[] = {"temp", "force"};
     const double sigma[] = {0.5, 0.005};
     add_noise(clean, noisy, cols, sigma, 2, 7);
@@ -180,6 +188,102 @@ static void muscle_is_identified(void **state)
         print_message("%s = %.8g +- %.3g (true %g)\n", est[k].name, est[k].value, est[k].se,
                       MUSCLE_TRUTH[k]);
         assert_true(fabs(est[k].value - MUSCLE_TRUTH[k]) < 2.0 * est[k].se);
+    }
+    unlink(clean);
+    unlink(noisy);
+}
+
+static bool same_bytes(const char *a, const char *b)
+{
+    FILE *f = fopen(a, "rb"), *g = fopen(b, "rb");
+    assert_true(f && g);
+    int x, y;
+    do {
+        x = fgetc(f);
+        y = fgetc(g);
+    } while (x == y && x != EOF);
+    fclose(f);
+    fclose(g);
+    return x == y;
+}
+
+/* A file input is held from row to row: the run is the one of the same steps, to the byte. */
+static void file_input_is_held_like_steps(void **state)
+{
+    (void)state;
+    char *rows = temp_path("rows.csv"), *held = temp_path("held.csv"),
+         *steps = temp_path("steps.csv"), scene[512];
+    FILE *f = fopen(rows, "w");
+    assert_non_null(f);
+    fputs("t_s,power_Wcm\n0,0\n0.1,3.4\n0.35,1\n0.6,0\n", f);
+    fclose(f);
+    snprintf(scene, sizeof scene, "power file %s\nrun 1s", rows);
+    make_trace(scene, held);
+    make_trace("power steps 0 0 0.1 3.4 0.35 1 0.6 0\nrun 1s", steps);
+    assert_true(same_bytes(held, steps));
+    snprintf(scene, sizeof scene, "power file %s linear\nrun 1s", rows);
+    make_trace(scene, held);
+    assert_false(same_bytes(held, steps));
+    unlink(rows);
+    unlink(held);
+    unlink(steps);
+}
+
+/* A PWM logged at 20 Hz, its edges on samples: the muscle's temperature and force. */
+static const char *const PWM_SCENE = "set rtol 1e-12\nset atol 1e-14\nset rate 20Hz\n"
+                                     "power pwm 3.4W/cm period 4s duty 0.5\nrun 30s";
+
+static void pwm_trace_is_fitted_without_bias(void **state)
+{
+    (void)state;
+    char *clean = temp_path("pwm.csv"), line[512];
+    make_trace(PWM_SCENE, clean);
+    muscle_fitted_exactly(clean, 1e-5);
+    estimate est[8];
+    /* read as a smooth signal, each edge is smeared over a sample: the fit is off */
+    snprintf(line, sizeof line, "fit muscle to %s linear", clean);
+    assert_int_equal(fit_ok(MUSCLE_START, line, est, 8), 7);
+    double worst = 0.0;
+    for (int k = 0; k < 7; k++)
+        worst = fmax(worst, fabs(est[k].value / MUSCLE_TRUTH[k] - 1.0));
+    print_message("linear: worst relative error %.3g\n", worst);
+    assert_true(worst > 1e-3);
+    unlink(clean);
+}
+
+/* 300 seeds, not the 20 of the first check: the spread of 20 fits is itself uncertain by 1 in
+ * sqrt(2 x 19), 16%, so 0.8 .. 1.25 is missed by chance (seeds 1 .. 20 give up to 1.28, blocks of
+ * 100 seeds 0.93 .. 1.25); over 300 it is uncertain by 4%. */
+enum { SEEDS = 300 };
+
+/* With each column's noise given, the standard errors are the estimates' spread: over the
+ * seeds the mean is within a standard error of the truth and the spread is 0.8 .. 1.25 of it. */
+static void pwm_fit_with_sigma_is_calibrated(void **state)
+{
+    (void)state;
+    char *clean = temp_path("pwm-clean.csv"), *noisy = temp_path("pwm-noisy.csv"), line[512];
+    make_trace(PWM_SCENE, clean);
+    const char *cols[] = {"temp", "force"};
+    const double sigma[] = {0.5, 0.005};
+    double sum[7] = {0}, sum2[7] = {0}, se[7] = {0};
+    for (int seed = 1; seed <= SEEDS; seed++) {
+        add_noise(clean, noisy, cols, sigma, 2, (unsigned long)seed);
+        snprintf(line, sizeof line, "fit muscle to %s sigma 0.5K,5mN", noisy);
+        estimate est[8];
+        assert_int_equal(fit_ok(MUSCLE_START, line, est, 8), 7);
+        for (int k = 0; k < 7; k++) {
+            sum[k] += est[k].value;
+            sum2[k] += est[k].value * est[k].value;
+            se[k] += est[k].se / SEEDS;
+        }
+    }
+    for (int k = 0; k < 7; k++) {
+        double mean = sum[k] / SEEDS;
+        double spread = sqrt(fmax(0.0, (sum2[k] - SEEDS * mean * mean) / (SEEDS - 1)));
+        print_message("%d: bias %.3g SE, spread / SE %.3f\n", k, (mean - MUSCLE_TRUTH[k]) / se[k],
+                      spread / se[k]);
+        assert_true(fabs(mean - MUSCLE_TRUTH[k]) < se[k]);
+        assert_true(spread / se[k] > 0.8 && spread / se[k] < 1.25);
     }
     unlink(clean);
     unlink(noisy);
@@ -221,6 +325,10 @@ static void bad_fits_say_why(void **state)
         {"fit damping to %s weights 1,2", "2 weights for 3 columns"},
         {"fit damping to %s from 9s to 20s", "fewer than two rows"},
         {"fit damping,damping to %s", "named twice"},
+        {"fit damping to %s sigma 0.1deg,0.1deg", "2 noise levels (sigma) for 3 columns"},
+        {"fit damping to %s sigma 1,1,1 weights 1,1,1", "not both"},
+        {"fit damping to %s sigma 0.1deg,0,0.1deg", "sigma of q2 must be above 0"},
+        {"fit damping to %s sigma 0.1deg,0.1deg,1N", "sigma of q3"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         snprintf(line, sizeof line, cases[i].fit, path);
@@ -261,6 +369,9 @@ int main(void)
         cmocka_unit_test(noise_free_trace_is_fitted_exactly),
         cmocka_unit_test(noisy_trace_is_fitted_within_two_standard_errors),
         cmocka_unit_test(muscle_is_identified),
+        cmocka_unit_test(file_input_is_held_like_steps),
+        cmocka_unit_test(pwm_trace_is_fitted_without_bias),
+        cmocka_unit_test(pwm_fit_with_sigma_is_calibrated),
         cmocka_unit_test(apply_sets_the_estimates),
         cmocka_unit_test(bad_fits_say_why),
         cmocka_unit_test(estimates_are_printed_to_the_digits_their_error_supports),

@@ -127,7 +127,7 @@ double muscle_zero_tf2(const fb_muscle_coeffs *c)
 
 typedef struct driven {
     fb_muscle_ss ss;
-    double t0, t1, p0, p1; /* the power's linear piece */
+    double t0, t1, p0, p1; /* the power's piece: linear, or flat when p1 = p0 */
 } driven;
 
 static int driven_rhs(double t, const double x[], double dx[], void *user)
@@ -139,7 +139,7 @@ static int driven_rhs(double t, const double x[], double dx[], void *user)
 }
 
 int muscle_response(const fb_muscle_coeffs *c, const double *times, const double *power, int n,
-                    double *temp, double *force, fb_error *err)
+                    bool linear, double *temp, double *force, fb_error *err)
 {
     if (muscle_check(c, err))
         return -1;
@@ -156,7 +156,8 @@ int muscle_response(const fb_muscle_coeffs *c, const double *times, const double
     for (int i = 0; i < n; i++) {
         if (i > 0) {
             /* each piece is smooth: the solver restarts at every sample */
-            d = (driven){d.ss, times[i - 1], times[i], power[i - 1], power[i]};
+            d = (driven){d.ss, times[i - 1], times[i], power[i - 1],
+                         linear ? power[i] : power[i - 1]};
             double t = times[i - 1];
             gsl_odeiv2_driver_reset(drv);
             status = gsl_odeiv2_driver_apply(drv, &t, times[i], x);

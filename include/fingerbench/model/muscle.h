@@ -5,6 +5,8 @@
 
 #include "fingerbench/base/error.h"
 
+#include <stdbool.h>
+
 /* TF1 = (n1 s + n0) / (s^2 + d1 s + d0),  TF2 = (n1 s + n0) / (s + d0). */
 typedef struct fb_muscle_coeffs {
     double tf1_n1, tf1_n0, tf1_d1, tf1_d0;
@@ -46,9 +48,10 @@ int muscle_poles(const fb_muscle_coeffs *c, double re[3], double im[3], fb_error
 double muscle_zero_tf1(const fb_muscle_coeffs *c);
 double muscle_zero_tf2(const fb_muscle_coeffs *c);
 
-/* The muscle alone, at rest at times[0], driven by power interpolated linearly between the
- * samples (times strictly increasing): temperature rise and force at each sample time. */
+/* The muscle alone, at rest at times[0], driven by power held from each sample to the next (a
+ * stepped input, as a logged PWM), or interpolated linearly between them (times strictly
+ * increasing): temperature rise and force at each sample time. */
 int muscle_response(const fb_muscle_coeffs *c, const double *times, const double *power, int n,
-                    double *temp, double *force, fb_error *err);
+                    bool linear, double *temp, double *force, fb_error *err);
 
 #endif

@@ -3,20 +3,24 @@
  * Levenberg-Marquardt, finite-difference Jacobian). The unknowns are the parameters divided by
  * their start values, so that every one is of order 1 and the difference step is relative.
  * A residual is weight x (simulated - measured) for each chosen column at each measured time
- * in [from, to]; the simulation is interpolated linearly onto the measured times.
+ * in [from, to]; the simulation is interpolated linearly onto the measured times. The weight is
+ * 1 / the column's noise where `sigma` gives it; else a scale (1, or 1 / the column's peak for
+ * the muscle) that only balances columns of different units.
  *   - `fit NAMES`: the simulation is a rerun of the current scene from t = 0 with the
  *     parameters overridden (rerun.h), the same path as any scene;
  *   - `fit muscle`: TF1 and TF2's seven coefficients, the simulation the muscle alone driven by
- *     the measured power, compared with the measured temperature and force.
- * Standard errors come from the covariance (J^T J)^-1 at the solution scaled by the residual
- * variance chi^2 / (n - p). */
+ *     the measured power (held from each row to the next; `linear`: interpolated), compared
+ *     with the measured temperature and force.
+ * Standard errors come from the covariance (J^T J)^-1 at the solution: as it is with `sigma`
+ * (the residuals are then in units of their noise), else scaled by the residual variance
+ * chi^2 / (n - p), since scale weights say nothing of the noise. */
 #include "cmd_fit.h"
 
-#include "fingerbench/base/strutil.h"
-#include "fingerbench/lang/words/columns.h"
-#include "fingerbench/lang/studies/rerun.h"
-#include "fingerbench/lang/outputs/trace_file.h"
 #include "../interpreter/quantity.h"
+#include "fingerbench/base/strutil.h"
+#include "fingerbench/lang/outputs/trace_file.h"
+#include "fingerbench/lang/studies/rerun.h"
+#include "fingerbench/lang/words/columns.h"
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
@@ -38,7 +42,9 @@ typedef struct fit_plan {
     int sample_col[MAX_COLUMNS], columns; /* each in the file and the simulation */
     double weight[MAX_COLUMNS];
     int weight_count;
-    bool weights_given, apply;
+    char sigma[MAX_COLUMNS][16]; /* each column's noise as typed, read in its unit */
+    int sigma_count;
+    bool weights_given, apply, linear;
     double from, to;
     char path[PATH_MAX];
 } fit_plan;
@@ -161,10 +167,14 @@ static int parse_options(fb_call *c, fit_plan *plan, fb_error *err)
             rc = split_list(c, arg, plan->column, MAX_COLUMNS, &plan->columns, "columns", err);
         else if (strcmp(label, "W,..") == 0)
             rc = parse_weights(c, arg, plan, err);
+        else if (strcmp(label, "S,..") == 0)
+            rc = split_list(c, arg, plan->sigma, MAX_COLUMNS, &plan->sigma_count, "noise levels",
+                            err);
         if (rc)
             return -1;
     }
     plan->apply = args_has(&c->args, "apply");
+    plan->linear = args_has(&c->args, "linear");
     return 0;
 }
 
@@ -185,8 +195,32 @@ static int parse_plan(fb_session *s, fb_call *c, fit_plan *plan, fb_error *err)
     }
     if (plan->weights_given && plan->weight_count != plan->columns)
         return fb_fail(err, "fit: %d weights for %d columns", plan->weight_count, plan->columns);
+    if (plan->sigma_count && plan->weights_given)
+        return fb_fail(err, "fit: weights or sigma, not both (sigma sets the weights)");
+    if (plan->sigma_count && plan->sigma_count != plan->columns)
+        return fb_fail(err, "fit: %d noise levels (sigma) for %d columns", plan->sigma_count,
+                       plan->columns);
     if (!(plan->to > plan->from))
         return fb_fail(err, "fit: `to` must come after `from`");
+    return 0;
+}
+
+/* Each column weighed by 1 / its noise, in the unit the trace keeps it in. */
+static int noise_weights(fit_plan *plan, fb_error *err)
+{
+    for (int k = 0; k < plan->columns; k++) {
+        fb_dim dim = column_of((fb_column_id)plan->sample_col[k])->dim;
+        double si = 0.0;
+        if (unit_parse(plan->sigma[k], NULL, dim, &si, err)) {
+            fb_error_prefix(err, "fit: sigma of %s: ", plan->column[k]);
+            return -1;
+        }
+        double sigma = si / unit_display_scale(dim);
+        if (!(sigma > 0.0) || !isfinite(sigma))
+            return fb_fail(err, "fit: sigma of %s must be above 0, got %s", plan->column[k],
+                           plan->sigma[k]);
+        plan->weight[k] = 1.0 / sigma;
+    }
     return 0;
 }
 
@@ -206,6 +240,8 @@ static int match_columns(fit_plan *plan, const fb_trace *m, fb_error *err)
         if (file_column(m, plan, plan->column[k], err) < 0)
             return -1;
     }
+    if (plan->sigma_count)
+        return noise_weights(plan, err);
     if (!plan->weights_given)
         for (int k = 0; k < plan->columns; k++) {
             /* the muscle's columns differ in size (K against N): each weighed by 1 / its peak */
@@ -314,7 +350,7 @@ static int simulate_muscle(fit_state *st, const double *si)
         t[r] = cell(m, r, FB_COL_T);
         p[r] = cell(m, r, FB_COL_POWER);
     }
-    int rc = muscle_response(&c, t, p, rows, temp, force, &st->err);
+    int rc = muscle_response(&c, t, p, rows, st->plan->linear, temp, force, &st->err);
     for (int r = 0; !rc && r < st->nrows; r++)
         for (int k = 0; k < st->plan->columns; k++)
             st->sim[r * st->plan->columns + k] =
@@ -361,7 +397,7 @@ static int residuals(const gsl_vector *x, void *user, gsl_vector *f)
 }
 
 typedef struct fit_result {
-    double si[MAX_PARAMS], se[MAX_PARAMS], rms[MAX_COLUMNS], rcond, chisq;
+    double si[MAX_PARAMS], se[MAX_PARAMS], rms[MAX_COLUMNS], rcond, chisq, dof;
     size_t iterations;
     int info, status;
 } fit_result;
@@ -386,7 +422,8 @@ static void read_solution(fit_state *st, gsl_multifit_nlinear_workspace *w, fit_
     gsl_matrix *covar = gsl_matrix_alloc(p, p);
     gsl_vector *f = gsl_multifit_nlinear_residual(w), *x = gsl_multifit_nlinear_position(w);
     gsl_blas_ddot(f, f, &res->chisq);
-    double variance = res->chisq / (double)(n - p);
+    res->dof = (double)(n - p);
+    double variance = plan->sigma_count ? 1.0 : res->chisq / res->dof;
     if (covar)
         gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
     for (int k = 0; k < plan->params; k++) {
@@ -474,6 +511,11 @@ static void report(fb_session *s, const fit_state *st, const fit_result *res)
                          "simulations, chi^2 %.6g, Jacobian rcond %.2g",
                          plan->path, st->nrows, plan->columns, res->iterations, why, st->runs,
                          res->chisq, res->rcond);
+    if (plan->sigma_count)
+        session_print_result(s,
+                             "  chi^2 / (n - p) = %.3g: near 1 when the noise levels (sigma) are "
+                             "right and the model fits",
+                             res->chisq / res->dof);
     if (res->rcond < 1e-6)
         session_print_result(s, "  poorly determined (rcond under 1e-6): the parameters trade off "
                                 "against each other; the errors below are large for a reason");

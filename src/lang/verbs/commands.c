@@ -66,7 +66,7 @@ static const fb_command TABLE[] = {
     {"force", "", "tendon force input, N (the paper's FIS mode)", REC | INPUT, cmd_force, FB_FRONT_NONE},
     {"control", "q1|q2|q3|defl pid " CONTROL_OPTIONS " (" TARGET_FORMS ") | " TARGET_FORMS " | " CONTROL_CHANGES " | off", "closed-loop power control of a joint angle or the fingertip deflection", REC, cmd_control, FB_FRONT_NONE},
     {"tune", "control [for itae|ise|overshoot] [run D:time] [apply] ..", "search the control gains (Nelder-Mead on reruns), show the metrics before and after", NOAT, cmd_tune, FB_FRONT_NONE},
-    {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [from T0:time] [to T1:time] [apply] ..", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
+    {"fit", "NAME,..:modelparams|muscle to FILE.csv:path [columns q1,q2,q3:columns] [weights W,..:word] [sigma S,..:word] [linear] [from T0:time] [to T1:time] [apply] ..", "fit parameters to a measured trace (Levenberg-Marquardt on reruns)", NOAT, cmd_fit, FB_FRONT_NONE},
     {"object", "circle R:length at X:length Y:length [stiffness K:contactstiffness] [damping C:contactdamping] [pad P:length] .. | off", "a fixed circular object the finger closes on (up to 4; K 200 N/m, C 0.05 N s/m, pad 0 unless given), or none", REC, cmd_object, FB_FRONT_NONE},
     {"initial", "[q1 A1:angle] [q2 A2:angle] [q3 A3:angle] [w1 V1:angvel] [w2 V2:angvel] [w3 V3:angvel] ..", "joint angles and speeds now (others 0)", REC | START, cmd_initial, FB_FRONT_NONE},
     {"run", "DURATION:time | to TIME:time", "advance model time", NOAT, cmd_run, FB_FRONT_NONE},

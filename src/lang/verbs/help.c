@@ -187,8 +187,10 @@ static const fb_command_help COMMAND_HELP[] = {
     {"fit",
      "NAME,..  the model's number parameters to fit (muscle: the TF1/TF2 coefficients);\n"
      "FILE.csv  a measured trace with t_s and the columns; columns q1,q2,q3  to compare;\n"
-     "weights W,.. per column; from T0 to T1 s: the window; apply keeps the values found",
-     "fit damping,alpha to measured.csv columns q1,q2,q3 apply"},
+     "weights W,.. per column (a scale); sigma S,.. each column's noise (0.5K,5mN), which\n"
+     "calibrates the errors; linear: the muscle's power interpolated, not held from row to\n"
+     "row; from T0 to T1 s: the window; apply keeps the values found",
+     "fit muscle to measured.csv sigma 0.5K,5mN"},
     {"theme",
      "NAME  dark, light, mono (light: nothing in white or yellow); none: the one in use;\n"
      "both in Okabe-Ito colours, and every series has its own mark or glyph and dashes",
