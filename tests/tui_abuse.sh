@@ -23,9 +23,18 @@ escape; escape
 T send-keys -t fb C-u
 T send-keys -t fb Enter
 check "a burst of 10 000 keystrokes leaves it running" 'alive'
-T send-keys -t fb x
-T send-keys -t fb ':' 'echo still here' Enter
-check "and it still takes commands" 'wait_for "still here"'
+# The burst may still be queued (a rerun per `m`, a redraw per key, on a loaded machine): a
+# command typed into its tail is garbled by the keys after it, so try again once they are read.
+takes_commands() {
+    for _ in 1 2 3 4 5 6; do
+        escape
+        T send-keys -t fb C-u Enter
+        T send-keys -t fb ':' 'echo still here' Enter
+        wait_for "still here" && return 0
+    done
+    return 1
+}
+check "and it still takes commands" 'takes_commands'
 for i in $(seq 300); do
     T resize-window -t fb -x $((20 + RANDOM % 200)) -y $((5 + RANDOM % 60)) 2>/dev/null
     sleep 0.01
